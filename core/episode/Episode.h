@@ -1,0 +1,121 @@
+#pragma once
+/// One episode of the method as an explicit stage machine over the core interfaces:
+/// capture, describe, ground, segment, lift, afford, plan, execute, judge. Each stage keeps
+/// its artifact in the EpisodeRecord; the operator may edit the description or the code and
+/// re-run from there.
+#include "affordance/AffordanceModel.h"
+#include "perception/Grounding.h"
+#include "policy/PolicyRunner.h"
+#include "reasoning/Reasoner.h"
+#include "robot/Environment.h"
+#include "skills/PrimitiveSkills.h"
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace adarpg {
+
+enum class Stage { Capture, Describe, Ground, Segment, Lift, Afford, Plan, Execute, Judge, Done };
+const char* toString(Stage s);
+/// All stages in order (Done excluded).
+const std::vector<Stage>& allStages();
+
+/// The paper's ablations: full method, no part description prompt, no affordance model.
+enum class Variant { Full, NoPrompt, NoAffordance };
+const char* toString(Variant v);
+/// Throws adarpg::Error("config", ...) for an unknown name.
+Variant parseVariant(const std::string& name);
+
+/// The interchangeable implementations of the stages.
+struct Backends {
+  std::shared_ptr<Reasoner> reasoner;
+  std::shared_ptr<Grounder> grounder;
+  std::shared_ptr<Segmenter> segmenter;
+  std::shared_ptr<AffordanceModel> affordance;
+  std::shared_ptr<PolicyRunner> policy;
+};
+
+struct EpisodeConfig {
+  std::uint64_t seed = 0;
+  Variant variant = Variant::NoAffordance;
+  std::optional<std::string> policyCode; ///< given code replaces the reasoner's (--policy-file)
+  SkillParams skills;
+  PolicyLimits limits;
+};
+
+struct StageTiming {
+  Stage stage;
+  double ms = 0;
+};
+
+struct EpisodeRecord {
+  std::string task, instruction;
+  std::uint64_t seed = 0;
+  Variant variant = Variant::NoAffordance;
+  std::map<std::string, std::string> backends; ///< stage -> implementation name
+
+  Frame frame;
+  PartDescription description;
+  std::string groundingPrompt;   ///< text sent to the grounder (the description, or generic)
+  std::vector<Box> boxes;
+  Mask mask;
+  PartCloud cloud;
+  std::vector<float> scores;
+  std::optional<GraspChoice> grasp;
+  PolicyCode code;
+  bool codeFromFile = false;
+  PolicyResult policy;
+  std::vector<SkillEvent> skillEvents;
+  std::vector<std::string> policyLog;
+  std::optional<Verdict> verdict;
+
+  std::vector<StageTiming> timings;
+  std::string error;             ///< first failure, empty when none
+  std::string errorStage;
+  bool infrastructureFailure = false; ///< the episode could not run (camera, interpreter)
+  bool success() const { return verdict && verdict->success; }
+};
+
+class Episode {
+public:
+  /// Throws adarpg::Error("config", ...) when a backend is missing.
+  Episode(Environment& env, Backends backends, EpisodeConfig config);
+
+  Stage next() const { return next_; }
+  bool finished() const { return next_ == Stage::Done; }
+  /// Runs the next stage. A stage that fails records the error and the episode goes straight
+  /// to judging, so the simulator still gives its verdict. Returns false once finished.
+  bool step();
+  void runToEnd();
+
+  /// Operator edits: replace the description (re-ground from it) or the code (re-execute).
+  /// Later stages are re-run from there by stepping again.
+  void setDescription(const std::string& text);
+  void setPolicyCode(const std::string& code);
+
+  /// Observer of every skill call while executing (called on the executing thread).
+  void setSkillObserver(std::function<void(const SkillEvent&)> o) { skillObserver_ = std::move(o); }
+  void setCancel(std::function<bool()> c) { cancel_ = std::move(c); }
+
+  const EpisodeRecord& record() const { return rec_; }
+
+private:
+  void runStage(Stage s);
+  LocatedPart locate(const std::string& text);
+  void fail(Stage s, const std::string& message, bool infrastructure = false);
+
+  Environment& env_;
+  Backends be_;
+  EpisodeConfig cfg_;
+  EpisodeRecord rec_;
+  Stage next_ = Stage::Capture;
+  std::function<void(const SkillEvent&)> skillObserver_;
+  std::function<bool()> cancel_;
+};
+
+} // namespace adarpg

@@ -1,0 +1,67 @@
+#include "geometry/PartCloud.h"
+#include "common/Error.h"
+
+#include <pcl/features/normal_3d.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <pcl/search/kdtree.h>
+
+#include <cmath>
+
+namespace adarpg {
+
+Eigen::Vector3d backProjectPixel(const Frame& frame, double u, double v, double depth) {
+  const auto& K = frame.K;
+  Eigen::Vector3d pc((u + 0.5 - K.cx) / K.fx * depth, (v + 0.5 - K.cy) / K.fy * depth, depth);
+  return frame.T_world_cam * pc;
+}
+
+PartCloud backProject(const Frame& frame, const Mask& mask) {
+  if (mask.width != frame.width || mask.height != frame.height)
+    throw Error("lift", "the mask is " + std::to_string(mask.width) + "x" +
+                            std::to_string(mask.height) + " but the frame is " +
+                            std::to_string(frame.width) + "x" + std::to_string(frame.height));
+  if (frame.K.fx <= 0 || frame.K.fy <= 0)
+    throw Error("lift", "the frame has no valid intrinsics");
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
+  std::size_t masked = 0;
+  for (int v = 0; v < frame.height; ++v)
+    for (int u = 0; u < frame.width; ++u) {
+      const auto i = static_cast<std::size_t>(v) * frame.width + u;
+      if (!mask.data[i]) continue;
+      ++masked;
+      const float d = frame.depth[i];
+      if (!std::isfinite(d) || d <= 0) continue;
+      const Eigen::Vector3d p = backProjectPixel(frame, u, v, d);
+      cloud->push_back(pcl::PointXYZ(float(p.x()), float(p.y()), float(p.z())));
+    }
+  if (masked == 0) throw Error("lift", "the part mask is empty: nothing to back-project");
+  if (cloud->size() < 3)
+    throw Error("lift", "the part mask covers " + std::to_string(masked) +
+                            " pixels but only " + std::to_string(cloud->size()) +
+                            " have valid depth: the part lies on missing depth");
+
+  pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
+  ne.setInputCloud(cloud);
+  ne.setSearchMethod(pcl::search::KdTree<pcl::PointXYZ>::Ptr(new pcl::search::KdTree<pcl::PointXYZ>));
+  ne.setKSearch(static_cast<int>(std::min<std::size_t>(16, cloud->size())));
+  const Eigen::Vector3d eye = frame.T_world_cam.translation();
+  ne.setViewPoint(float(eye.x()), float(eye.y()), float(eye.z()));
+  pcl::PointCloud<pcl::Normal> normals;
+  ne.compute(normals);
+
+  PartCloud out;
+  out.points.reserve(cloud->size());
+  out.normals.reserve(cloud->size());
+  for (std::size_t i = 0; i < cloud->size(); ++i) {
+    const auto& p = (*cloud)[i];
+    Eigen::Vector3f n(normals[i].normal_x, normals[i].normal_y, normals[i].normal_z);
+    if (!n.allFinite() || n.norm() < 1e-6f) // degenerate neighbourhood: face the camera
+      n = (eye.cast<float>() - p.getVector3fMap()).normalized();
+    out.points.push_back(p.getVector3fMap());
+    out.normals.push_back(n.normalized());
+  }
+  return out;
+}
+
+} // namespace adarpg

@@ -1,0 +1,88 @@
+#include "perception/OraclePerception.h"
+#include "common/Error.h"
+
+#include <algorithm>
+#include <cctype>
+#include <map>
+
+namespace adarpg {
+namespace {
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+std::string partOf(const std::string& labelName) {
+  auto slash = labelName.find('/');
+  return slash == std::string::npos ? labelName : labelName.substr(slash + 1);
+}
+
+} // namespace
+
+std::size_t Mask::count() const {
+  return static_cast<std::size_t>(std::count(data.begin(), data.end(), std::uint8_t(1)));
+}
+
+std::vector<Box> OracleGrounder::ground(const Frame& frame, const std::string& text) {
+  if (!frame.hasGroundTruth())
+    throw Error("ground", "the oracle grounder needs simulator link ids, and this frame has none");
+  const std::string t = lower(text);
+  // The earliest-mentioned declared part wins: "the cap, not the body" means the cap.
+  const LinkLabel* best = nullptr;
+  std::size_t bestPos = std::string::npos;
+  for (const auto& l : frame.labels) {
+    if (l.name.rfind("arm/", 0) == 0) continue; // the robot is never the target
+    std::string part = lower(partOf(l.name));
+    std::replace(part.begin(), part.end(), '_', ' ');
+    auto pos = t.find(part);
+    if (pos != std::string::npos && pos < bestPos) {
+      bestPos = pos;
+      best = &l;
+    }
+  }
+  if (!best) return {};
+  int x0 = frame.width, y0 = frame.height, x1 = -1, y1 = -1;
+  for (int v = 0; v < frame.height; ++v)
+    for (int u = 0; u < frame.width; ++u)
+      if (frame.linkIds[static_cast<std::size_t>(v) * frame.width + u] == best->id) {
+        x0 = std::min(x0, u); y0 = std::min(y0, v);
+        x1 = std::max(x1, u); y1 = std::max(y1, v);
+      }
+  if (x1 < 0) return {}; // declared but not visible from this camera
+  Box b;
+  b.x0 = x0; b.y0 = y0; b.x1 = x1 + 1; b.y1 = y1 + 1;
+  b.score = 1.0;
+  b.phrase = partOf(best->name);
+  return {b};
+}
+
+Mask OracleSegmenter::segment(const Frame& frame, const Box& box) {
+  if (!frame.hasGroundTruth())
+    throw Error("segment", "the oracle segmenter needs simulator link ids, and this frame has none");
+  const int x0 = std::max(0, static_cast<int>(box.x0)), y0 = std::max(0, static_cast<int>(box.y0));
+  const int x1 = std::min(frame.width, static_cast<int>(box.x1));
+  const int y1 = std::min(frame.height, static_cast<int>(box.y1));
+  std::map<std::int32_t, std::size_t> votes;
+  for (int v = y0; v < y1; ++v)
+    for (int u = x0; u < x1; ++u) {
+      auto id = frame.linkIds[static_cast<std::size_t>(v) * frame.width + u];
+      if (id >= 0) ++votes[id];
+    }
+  Mask m;
+  m.width = frame.width;
+  m.height = frame.height;
+  m.data.assign(static_cast<std::size_t>(frame.width) * frame.height, 0);
+  if (votes.empty()) return m;
+  auto target = std::max_element(votes.begin(), votes.end(),
+                                 [](auto& a, auto& b) { return a.second < b.second; })->first;
+  for (int v = y0; v < y1; ++v)
+    for (int u = x0; u < x1; ++u) {
+      auto i = static_cast<std::size_t>(v) * frame.width + u;
+      if (frame.linkIds[i] == target) m.data[i] = 1;
+    }
+  m.score = 1.0;
+  return m;
+}
+
+} // namespace adarpg

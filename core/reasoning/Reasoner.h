@@ -1,0 +1,25 @@
+#pragma once
+/// The method's two language-model calls: describe the functional part, write the policy.
+#include "geometry/Camera.h"
+#include <string>
+
+namespace adarpg {
+
+struct PartDescription {
+  std::string text;     ///< at most three sentences; the grounding prompt
+  std::string partName; ///< short name, e.g. "cap"
+};
+
+struct PolicyCode {
+  std::string code;     ///< Python source calling the skill API
+};
+
+class Reasoner {
+public:
+  virtual ~Reasoner() = default;
+  virtual std::string name() const = 0;
+  virtual PartDescription describePart(const Frame& frame, const std::string& instruction) = 0;
+  virtual PolicyCode writePolicy(const std::string& instruction, const PartDescription& part) = 0;
+};
+
+} // namespace adarpg

@@ -1,0 +1,44 @@
+#pragma once
+/// The robot seen by the primitive skills: an end effector that moves compliantly to Cartesian
+/// targets and a parallel gripper. Implemented by the simulated arm and by a real-arm client.
+#include <Eigen/Geometry>
+#include <string>
+
+namespace adarpg {
+
+/// End-effector pose in the world frame. The orientation's z axis is the gripper's approach
+/// axis (pointing from the hand toward the fingertips); y is the finger opening direction.
+struct Pose {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d axis(int i) const { return orientation.toRotationMatrix().col(i); }
+};
+
+/// What a motion achieved, measured on the robot, not assumed from the command.
+struct MotionResult {
+  bool reached = false;       ///< within tolerance of the target at the end
+  bool collided = false;      ///< stopped early by an unexpected contact or force limit
+  double seconds = 0;         ///< simulated (or real) time spent
+  std::string note;           ///< why it stopped, when it did not reach
+};
+
+class Arm {
+public:
+  virtual ~Arm() = default;
+  virtual std::string name() const = 0;
+  /// Measured end-effector (fingertip centre) pose.
+  virtual Pose endEffector() const = 0;
+  /// Straight-line Cartesian motion to `target` under the compliant controller, at most
+  /// `maxSeconds` long. Returns what was achieved.
+  virtual MotionResult moveTo(const Pose& target, double maxSeconds) = 0;
+  /// Opens or closes the gripper; returns once the fingers have stopped.
+  virtual void setGripper(bool closed) = 0;
+  /// True while the closed gripper holds something (both fingers in contact with it).
+  virtual bool holding() const = 0;
+  /// Lets the controller settle at the measured pose (after a blocked motion).
+  virtual void holdHere() = 0;
+  /// Moves to the start posture (joint space), gripper open.
+  virtual void goHome() = 0;
+};
+
+} // namespace adarpg

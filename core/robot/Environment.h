@@ -1,0 +1,36 @@
+#pragma once
+/// A scene the episode acts in: a camera, an arm, and (in simulation) a judge of success.
+#include "geometry/Camera.h"
+#include "robot/Arm.h"
+#include <memory>
+#include <string>
+
+namespace adarpg {
+
+class RgbdCamera {
+public:
+  virtual ~RgbdCamera() = default;
+  virtual std::string name() const = 0;
+  virtual Frame capture() = 0;
+};
+
+/// The simulator's success check; its verdict is the only source of "success".
+struct Verdict {
+  bool success = false;
+  double progress = 0;      ///< the task's measured quantity (e.g. lift in metres)
+  double threshold = 0;     ///< value the quantity must exceed
+  std::string quantity;     ///< e.g. "cap lift (m)"
+};
+
+class Environment {
+public:
+  virtual ~Environment() = default;
+  virtual std::string task() const = 0;
+  /// Instruction given to the reasoner, e.g. "open the bottle".
+  virtual std::string instruction() const = 0;
+  virtual RgbdCamera& camera() = 0;
+  virtual Arm& arm() = 0;
+  virtual Verdict judge() = 0;
+};
+
+} // namespace adarpg

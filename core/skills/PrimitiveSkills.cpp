@@ -1,0 +1,200 @@
+#include "skills/PrimitiveSkills.h"
+#include "common/Error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace adarpg {
+namespace {
+
+std::string mm(double m) { return std::to_string(int(std::lround(m * 1000))) + " mm"; }
+std::string deg(double r) { return std::to_string(int(std::lround(r * 180 / M_PI))) + " deg"; }
+
+Pose offset(const Pose& p, const Eigen::Vector3d& worldDelta) {
+  Pose q = p;
+  q.position += worldDelta;
+  return q;
+}
+
+} // namespace
+
+GraspChoice chooseGrasp(const PartCloud& cloud, const std::vector<float>& scores,
+                        const SkillParams& params, const Pose& current) {
+  if (cloud.size() == 0) throw Error("afford", "the part cloud is empty: no grasp can be chosen");
+  if (scores.size() != cloud.size())
+    throw Error("afford", "affordance gave " + std::to_string(scores.size()) + " scores for " +
+                              std::to_string(cloud.size()) + " points");
+  std::vector<std::size_t> sel;
+  for (std::size_t i = 0; i < scores.size(); ++i)
+    if (scores[i] >= params.scoreThreshold) sel.push_back(i);
+  if (sel.empty()) { // nothing above the threshold: take the best-scoring tenth
+    std::vector<std::size_t> idx(scores.size());
+    for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+    std::sort(idx.begin(), idx.end(), [&](auto a, auto b) { return scores[a] > scores[b]; });
+    sel.assign(idx.begin(), idx.begin() + std::max<std::ptrdiff_t>(1, std::ptrdiff_t(idx.size() / 10)));
+  }
+  GraspChoice g;
+  g.selected = sel.size();
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (auto i : sel) mean += cloud.points[i].cast<double>();
+  g.point = mean / double(sel.size());
+
+  // Dominant normal: the normal that most selected points agree with (within 20 degrees),
+  // averaged over its supporters. A mean over all normals would tilt toward the sides.
+  const std::size_t stride = std::max<std::size_t>(1, sel.size() / 400);
+  const float cosTol = float(std::cos(20.0 * M_PI / 180));
+  std::size_t bestSupport = 0;
+  Eigen::Vector3d bestNormal = Eigen::Vector3d::UnitZ();
+  for (std::size_t a = 0; a < sel.size(); a += stride) {
+    const Eigen::Vector3f& na = cloud.normals[sel[a]];
+    std::size_t support = 0;
+    Eigen::Vector3f sum = Eigen::Vector3f::Zero();
+    for (std::size_t b = 0; b < sel.size(); b += stride) {
+      const Eigen::Vector3f& nb = cloud.normals[sel[b]];
+      if (na.dot(nb) > cosTol) { ++support; sum += nb; }
+    }
+    if (support > bestSupport) { bestSupport = support; bestNormal = sum.normalized().cast<double>(); }
+  }
+  g.normal = bestNormal;
+
+  // Approach against the normal; keep the finger axis as close as possible to the current one
+  // so the wrist does not twist more than it must.
+  const Eigen::Vector3d z = -g.normal;
+  Eigen::Vector3d y = current.axis(1) - current.axis(1).dot(z) * z;
+  if (y.norm() < 1e-3) y = current.axis(0) - current.axis(0).dot(z) * z;
+  y.normalize();
+  const Eigen::Vector3d x = y.cross(z);
+  Eigen::Matrix3d R;
+  R.col(0) = x; R.col(1) = y; R.col(2) = z;
+  g.pose.orientation = Eigen::Quaterniond(R);
+  g.pose.position = g.point + params.graspDepth * z;
+  return g;
+}
+
+PrimitiveSkills::PrimitiveSkills(Arm& arm, Locator locate, SkillParams params)
+    : arm_(arm), locate_(std::move(locate)), p_(params) {}
+
+bool PrimitiveSkills::inWorkspace(const Eigen::Vector3d& q) const {
+  return (q.array() >= p_.workspaceMin.array()).all() && (q.array() <= p_.workspaceMax.array()).all();
+}
+
+bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string& note) {
+  if (arm_.holding()) arm_.setGripper(false);
+  LocatedPart located;
+  try {
+    located = locate_(part);
+  } catch (const Error& e) {
+    note = e.stage() + ": " + e.what();
+    return false;
+  }
+  GraspChoice g;
+  try {
+    g = chooseGrasp(located.cloud, located.scores, p_, arm_.endEffector());
+  } catch (const Error& e) {
+    note = e.what();
+    return false;
+  }
+  lastPart_ = located;
+  lastGrasp_ = g;
+  const Pose pre = offset(g.pose, -p_.approachDistance * g.pose.axis(2));
+  if (!inWorkspace(pre.position) || !inWorkspace(g.pose.position)) {
+    note = "grasp pose outside the workspace";
+    return false;
+  }
+  arm_.setGripper(!grasp); // open to grasp, closed to touch
+  auto m = arm_.moveTo(pre, p_.motionSeconds);
+  if (!m.reached) {
+    note = "pre-grasp not reached: " + m.note;
+    arm_.holdHere();
+    return false;
+  }
+  m = arm_.moveTo(g.pose, p_.motionSeconds);
+  if (!grasp) {
+    // A touch succeeds when the fingers got to the surface (reached, or stopped by contact there).
+    const double gap = (arm_.endEffector().position - g.pose.position).norm();
+    arm_.holdHere();
+    note = "touched, " + mm(gap) + " from the target";
+    return m.reached || gap < 0.02;
+  }
+  arm_.setGripper(true);
+  if (arm_.holding()) {
+    note = "holding the part";
+    return true;
+  }
+  note = "the fingers closed on nothing" + (m.reached ? std::string() : " (" + m.note + ")");
+  arm_.setGripper(false);
+  arm_.moveTo(pre, p_.motionSeconds);
+  return false;
+}
+
+bool PrimitiveSkills::translate(const Eigen::Vector3d& localDir, std::string& note) {
+  const Pose start = arm_.endEffector();
+  const Eigen::Vector3d dir = start.orientation * localDir;
+  const Pose target = offset(start, p_.translationStep * dir);
+  if (!inWorkspace(target.position)) {
+    note = "target outside the workspace";
+    return false;
+  }
+  const auto m = arm_.moveTo(target, p_.motionSeconds);
+  const double moved = (arm_.endEffector().position - start.position).dot(dir);
+  if (!m.reached) arm_.holdHere(); // relieve the strain of a blocked motion
+  note = "moved " + mm(moved) + " of " + mm(p_.translationStep);
+  return moved >= p_.successFraction * p_.translationStep;
+}
+
+bool PrimitiveSkills::rotate(double angle, std::string& note) {
+  const Pose start = arm_.endEffector();
+  Pose target = start;
+  target.orientation = start.orientation * Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ());
+  const auto m = arm_.moveTo(target, p_.motionSeconds);
+  const Eigen::AngleAxisd rel(start.orientation.conjugate() * arm_.endEffector().orientation);
+  const double turned = rel.angle() * rel.axis().z() * (angle > 0 ? 1 : -1);
+  if (!m.reached) arm_.holdHere();
+  note = "turned " + deg(turned) + " of " + deg(std::abs(angle));
+  return turned >= p_.successFraction * std::abs(angle);
+}
+
+bool PrimitiveSkills::invoke(const SkillCall& call) {
+  SkillEvent ev;
+  ev.call = call;
+  std::string& note = ev.note;
+  const std::string& n = call.name;
+  const bool needsHold = n == "pull_part" || n == "rotate_part" || n == "move_part";
+  if (needsHold && !arm_.holding()) {
+    note = "no part in the gripper";
+    ev.result = false;
+  } else if (n == "grasp_part") {
+    ev.result = approach(call.part, true, note);
+  } else if (n == "touch_part") {
+    ev.result = approach(call.part, false, note);
+  } else if (n == "release_part") {
+    arm_.setGripper(false);
+    const Pose here = arm_.endEffector();
+    const auto m = arm_.moveTo(offset(here, -p_.approachDistance * here.axis(2)), p_.motionSeconds);
+    ev.result = m.reached;
+    note = m.reached ? "released and backed off" : "released; back-off blocked: " + m.note;
+  } else if (n == "push_part") {
+    ev.result = translate(Eigen::Vector3d::UnitZ(), note);
+  } else if (n == "pull_part") {
+    ev.result = translate(-Eigen::Vector3d::UnitZ(), note);
+  } else if (n == "move_part") {
+    ev.result = translate(Eigen::Vector3d(0, call.flag ? 1.0 : -1.0, 0), note);
+  } else if (n == "rotate_part") {
+    // Clockwise as seen looking along the approach axis (from the hand toward the part),
+    // which is a positive turn about the gripper's z axis.
+    ev.result = rotate(call.flag ? p_.rotationStep : -p_.rotationStep, note);
+  } else {
+    note = "unknown skill '" + n + "'";
+    ev.result = false;
+  }
+  events_.push_back(ev);
+  if (observer_) observer_(events_.back());
+  return ev.result;
+}
+
+void PrimitiveSkills::log(const std::string& message, int line) {
+  logLines_.push_back("line " + std::to_string(line) + ": " + message);
+}
+
+} // namespace adarpg

@@ -1,0 +1,90 @@
+#pragma once
+/// The primitive skills of the policy API, written against the Arm interface: grasp or touch
+/// at the affordance-selected pose, release, and six atomic end-effector-frame actions, each
+/// returning a success flag measured on the robot.
+#include "affordance/AffordanceModel.h"
+#include "geometry/PartCloud.h"
+#include "policy/PolicyRunner.h"
+#include "robot/Arm.h"
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace adarpg {
+
+struct SkillParams {
+  double translationStep = 0.03;     ///< m, push/pull/move
+  double rotationStep = M_PI / 6;    ///< rad, rotate
+  double successFraction = 0.5;      ///< of a step that must be achieved to report success
+  double approachDistance = 0.10;    ///< m, pre-grasp stand-off along the normal
+  double graspDepth = 0.005;         ///< m, fingertip centre beyond the grasp point
+  double scoreThreshold = 0.5;       ///< affordance score for a point to count
+  double motionSeconds = 6;          ///< time limit of one motion
+  /// Workspace box (world frame): no target outside it is ever commanded.
+  Eigen::Vector3d workspaceMin{0.10, -0.6, 0.005}, workspaceMax{0.95, 0.6, 0.95};
+};
+
+/// A part located for grasping: its cloud, the affordance scores and the chosen pose.
+struct LocatedPart {
+  std::string text;
+  PartCloud cloud;
+  std::vector<float> scores;
+};
+
+/// The grasp pose the paper prescribes: the mean of the points scoring above the threshold,
+/// approached against the dominant surface normal of those points.
+struct GraspChoice {
+  Pose pose;                   ///< fingertip-centre pose at the grasp
+  Eigen::Vector3d point;       ///< mean of the selected points
+  Eigen::Vector3d normal;      ///< outward surface normal the approach follows
+  std::size_t selected = 0;    ///< points above the threshold
+};
+/// Throws adarpg::Error("afford", ...) for an empty cloud or a score count that does not match.
+GraspChoice chooseGrasp(const PartCloud& cloud, const std::vector<float>& scores,
+                        const SkillParams& params, const Pose& current);
+
+/// One executed skill, for the episode record.
+struct SkillEvent {
+  SkillCall call;
+  bool result = false;
+  std::string note;       ///< what was measured or why it failed
+};
+
+class PrimitiveSkills : public SkillHandler {
+public:
+  /// `locate` grounds and scores a part from its text (empty text: the current description).
+  using Locator = std::function<LocatedPart(const std::string& text)>;
+  PrimitiveSkills(Arm& arm, Locator locate, SkillParams params = {});
+
+  bool invoke(const SkillCall& call) override;
+  void log(const std::string& message, int line) override;
+  bool cancelled() const override { return cancel_ && cancel_(); }
+  void setCancel(std::function<bool()> c) { cancel_ = std::move(c); }
+  /// Called after every skill (the console uses it to show progress).
+  void setObserver(std::function<void(const SkillEvent&)> o) { observer_ = std::move(o); }
+
+  const std::vector<SkillEvent>& events() const { return events_; }
+  const std::vector<std::string>& logLines() const { return logLines_; }
+  const std::optional<GraspChoice>& lastGrasp() const { return lastGrasp_; }
+  const std::optional<LocatedPart>& lastPart() const { return lastPart_; }
+
+private:
+  bool approach(const std::string& part, bool grasp, std::string& note);
+  bool translate(const Eigen::Vector3d& localDir, std::string& note);
+  bool rotate(double angle, std::string& note);
+  bool inWorkspace(const Eigen::Vector3d& p) const;
+
+  Arm& arm_;
+  Locator locate_;
+  SkillParams p_;
+  std::vector<SkillEvent> events_;
+  std::vector<std::string> logLines_;
+  std::optional<GraspChoice> lastGrasp_;
+  std::optional<LocatedPart> lastPart_;
+  std::function<bool()> cancel_;
+  std::function<void(const SkillEvent&)> observer_;
+};
+
+} // namespace adarpg

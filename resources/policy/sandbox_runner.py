@@ -1,0 +1,418 @@
+# Policy sandbox: runs generated control code under `python3 -I -S -c <this text>`.
+#
+# Protocol (one JSON object per line). The host first sends
+#   {"mode": "check"|"run", "code": str, "seed": int, "limits": {"cpu": s, "memory_mib": m}}
+# "check" answers {"issues": [...]} and exits. "run" answers {"issues": [...]} when the
+# code is rejected, else {"ready": true}, then runs it: each skill call is
+#   {"call": name, "args": {...}, "line": n}  -> host {"result": bool} or {"cancel": true}
+# and log()/print() lines are {"log": text, "line": n}. The run ends with {"done": true},
+# {"error": text, "kind": ..., "line": n} or {"cancelled": true}.
+#
+# Containment is layered: a static allow-list (no imports, no attribute access, no dunder
+# names, only known callables), a restricted __builtins__, resource limits, and a private
+# copy of the pipes so policy code cannot reach the channel.
+
+import ast
+import json
+import os
+import random as _random_module
+import resource
+import signal
+import sys
+
+POLICY_FILE = "<policy>"
+SKILLS = ("grasp_part", "touch_part", "release_part", "push_part", "pull_part",
+          "rotate_part", "move_part")
+HELPERS = ("random", "log", "range", "len", "min", "max", "abs", "print")
+MAX_ISSUES = 50
+MAX_TEXT = 4000
+RECURSION_LIMIT = 200
+MAX_OPEN_FILES = 16
+
+# Node types a policy may contain; everything else is rejected with its line.
+ALLOWED_NODES = (
+    ast.Module, ast.Expr, ast.Assign, ast.AugAssign, ast.AnnAssign, ast.For, ast.While,
+    ast.If, ast.Pass, ast.Break, ast.Continue, ast.Return, ast.FunctionDef, ast.Delete,
+    ast.Assert, ast.BoolOp, ast.BinOp, ast.UnaryOp, ast.IfExp, ast.Compare, ast.Call,
+    ast.Constant, ast.Name, ast.List, ast.Tuple, ast.Dict, ast.Set, ast.Subscript,
+    ast.Slice, ast.JoinedStr, ast.FormattedValue, ast.ListComp, ast.SetComp, ast.DictComp,
+    ast.GeneratorExp, ast.comprehension, ast.NamedExpr, ast.arguments, ast.arg,
+    ast.keyword, ast.expr_context, ast.operator, ast.boolop, ast.cmpop, ast.unaryop,
+)
+
+# Clearer words for the constructs people (and models) most often try.
+REJECTED_WORDS = {
+    "Import": "import is not allowed",
+    "ImportFrom": "import is not allowed",
+    "Attribute": "attribute access ('.') is not allowed",
+    "ClassDef": "class definitions are not allowed",
+    "Lambda": "lambda is not allowed; use def",
+    "Try": "try/except is not allowed",
+    "TryStar": "try/except* is not allowed",
+    "Raise": "raise is not allowed",
+    "With": "with is not allowed",
+    "AsyncWith": "async with is not allowed",
+    "Global": "global is not allowed",
+    "Nonlocal": "nonlocal is not allowed",
+    "AsyncFunctionDef": "async functions are not allowed",
+    "AsyncFor": "async for is not allowed",
+    "Await": "await is not allowed",
+    "Yield": "yield is not allowed",
+    "YieldFrom": "yield is not allowed",
+    "Starred": "starred expressions (*x) are not allowed",
+    "Match": "match is not allowed",
+}
+
+
+def _short(text, limit=MAX_TEXT):
+    text = str(text)
+    return text if len(text) <= limit else text[:limit] + "..."
+
+
+def _is_dunder_name(name):
+    return isinstance(name, str) and name.startswith("__")
+
+
+def check_source(code):
+    """Returns (issues, tree); tree is None when the code must not run."""
+    issues = []
+
+    def add(line, message):
+        issues.append({"line": int(line or 0), "message": message})
+
+    try:
+        tree = ast.parse(code, filename=POLICY_FILE, mode="exec")
+    except SyntaxError as e:
+        add(e.lineno, "syntax error: " + _short(e.msg, 300))
+        return issues, None
+    except (RecursionError, MemoryError):
+        add(0, "the code is too deeply nested or too large to parse")
+        return issues, None
+    except ValueError as e:  # e.g. null bytes in the source
+        add(0, "cannot parse the code: " + _short(e, 300))
+        return issues, None
+
+    defined = {n.name for n in ast.walk(tree) if isinstance(n, ast.FunctionDef)}
+    callable_names = set(SKILLS) | set(HELPERS) | defined
+    allowed_text = ", ".join(SKILLS + HELPERS)
+
+    # Iterative walk that remembers the nearest enclosing line for nodes without one.
+    stack = [(tree, 0)]
+    while stack:
+        node, line = stack.pop()
+        line = getattr(node, "lineno", None) or line
+        kind = type(node).__name__
+        if not isinstance(node, ALLOWED_NODES):
+            add(line, REJECTED_WORDS.get(kind, "'%s' is not allowed" % kind))
+            continue  # its children would only repeat the same offence
+        if isinstance(node, ast.Name) and _is_dunder_name(node.id):
+            add(line, "names starting with '__' are not allowed: %s" % node.id)
+        elif isinstance(node, ast.arg) and _is_dunder_name(node.arg):
+            add(line, "names starting with '__' are not allowed: %s" % node.arg)
+        elif isinstance(node, ast.FunctionDef):
+            if _is_dunder_name(node.name):
+                add(line, "names starting with '__' are not allowed: %s" % node.name)
+            if node.decorator_list:
+                add(line, "decorators are not allowed")
+            if node.args.vararg or node.args.kwarg:
+                add(line, "*args and **kwargs parameters are not allowed")
+        elif isinstance(node, ast.keyword):
+            if node.arg is None:
+                add(line, "**kwargs unpacking is not allowed")
+            elif _is_dunder_name(node.arg):
+                add(line, "names starting with '__' are not allowed: %s" % node.arg)
+        elif isinstance(node, ast.Dict) and any(k is None for k in node.keys):
+            add(line, "**dict unpacking is not allowed")
+        elif isinstance(node, ast.Constant) and isinstance(node.value, str):
+            v = node.value
+            if len(v) >= 4 and v.startswith("__") and v.endswith("__"):
+                add(line, "strings that look like special names are not allowed: %r" % _short(v, 60))
+        elif isinstance(node, ast.Call):
+            if not isinstance(node.func, ast.Name):
+                add(line, "only direct calls of named functions are allowed")
+            elif node.func.id not in callable_names and not _is_dunder_name(node.func.id):
+                add(line, "call of '%s' is not allowed (allowed: %s and functions defined "
+                          "with def)" % (node.func.id, allowed_text))
+        for child in ast.iter_child_nodes(node):
+            stack.append((child, line))
+
+    if issues:
+        issues.sort(key=lambda i: i["line"])
+        if len(issues) > MAX_ISSUES:
+            more = len(issues) - MAX_ISSUES
+            issues = issues[:MAX_ISSUES] + [{"line": 0, "message": "%d more issues" % more}]
+        return issues, None
+
+    _strip_annotations(tree)
+    try:
+        compile(tree, POLICY_FILE, "exec")
+    except SyntaxError as e:  # e.g. 'return' outside function, found only by the compiler
+        return [{"line": int(e.lineno or 0), "message": "syntax error: " + _short(e.msg, 300)}], None
+    except (ValueError, RecursionError, MemoryError) as e:
+        return [{"line": 0, "message": "cannot compile the code: " + _short(e, 300)}], None
+    return [], tree
+
+
+def _strip_annotations(tree):
+    # Annotations would be evaluated against the restricted builtins (`int` is not
+    # there), so they are dropped rather than rejected.
+    for node in ast.walk(tree):
+        if isinstance(node, ast.FunctionDef):
+            node.returns = None
+            a = node.args
+            for p in a.posonlyargs + a.args + a.kwonlyargs:
+                p.annotation = None
+        elif isinstance(node, ast.arg):
+            node.annotation = None
+    for node in ast.walk(tree):
+        for field, value in ast.iter_fields(node):
+            if isinstance(value, list):
+                for i, item in enumerate(value):
+                    if isinstance(item, ast.AnnAssign):
+                        value[i] = _plain_assign(item)
+    ast.fix_missing_locations(tree)
+
+
+def _plain_assign(node):
+    if node.value is None:
+        return ast.copy_location(ast.Pass(), node)
+    return ast.copy_location(ast.Assign(targets=[node.target], value=node.value), node)
+
+
+_state = {"sending": False, "cpu_exceeded": False}
+
+
+class _Cancelled(BaseException):
+    pass
+
+
+class _CpuLimit(BaseException):
+    pass
+
+
+class _ChannelClosed(BaseException):
+    pass
+
+
+def _make_channel():
+    """Moves the pipes to private descriptors and points fds 0/1 elsewhere, so nothing
+    the policy might reach (sys.stdout, a C-level write to fd 1) touches the channel."""
+    in_fd = os.dup(0)
+    out_fd = os.dup(1)
+    null_fd = os.open(os.devnull, os.O_RDONLY)
+    os.dup2(null_fd, 0)
+    os.close(null_fd)
+    os.dup2(2, 1)
+    reader = open(in_fd, "rb", buffering=65536, closefd=True)
+    sys.stdin = sys.__stdin__ = None
+    sys.stdout = sys.__stdout__ = sys.stderr
+
+    def send(obj):
+        data = (json.dumps(obj, ensure_ascii=False) + "\n").encode("utf-8")
+        view = memoryview(data)
+        _state["sending"] = True  # a CPU-limit signal must not cut a message in half
+        try:
+            while view:
+                n = os.write(out_fd, view)
+                view = view[n:]
+        finally:
+            _state["sending"] = False
+        if _state["cpu_exceeded"]:
+            _state["cpu_exceeded"] = False
+            raise _CpuLimit()
+
+    def receive():
+        line = reader.readline()
+        if not line:
+            raise _ChannelClosed()
+        return json.loads(line)
+
+    return send, receive
+
+
+def _clean_text(value):
+    # Lone surrogates would make the JSON unreadable to the host.
+    return str(value).encode("utf-8", "replace").decode("utf-8")
+
+
+def _policy_line():
+    f = sys._getframe(1)
+    while f is not None and f.f_code.co_filename != POLICY_FILE:
+        f = f.f_back
+    return f.f_lineno if f is not None else 0
+
+
+def _error_line(exc):
+    line = 0
+    tb = exc.__traceback__
+    while tb is not None:
+        if tb.tb_frame.f_code.co_filename == POLICY_FILE:
+            line = tb.tb_lineno
+        tb = tb.tb_next
+    return line
+
+
+def _make_api(send, receive, seed):
+    rng = _random_module.Random(seed)
+
+    def call(name, args):
+        send({"call": name, "args": args, "line": _policy_line()})
+        reply = receive()
+        if reply.get("cancel"):
+            raise _Cancelled()
+        if "result" not in reply:
+            raise _ChannelClosed()
+        return bool(reply["result"])
+
+    def text_arg(fn, value):
+        if value is None:
+            return {}
+        if not isinstance(value, str):
+            raise TypeError("%s(part=...) expects text or None, got %s" % (fn, type(value).__name__))
+        return {"part": _short(value, 500)}
+
+    def flag_arg(fn, key, value):
+        if not isinstance(value, bool):
+            raise TypeError("%s(%s=...) expects True or False, got %s" % (fn, key, type(value).__name__))
+        return {key: value}
+
+    def grasp_part(part=None):
+        return call("grasp_part", text_arg("grasp_part", part))
+
+    def touch_part(part=None):
+        return call("touch_part", text_arg("touch_part", part))
+
+    def release_part():
+        return call("release_part", {})
+
+    def push_part():
+        return call("push_part", {})
+
+    def pull_part():
+        return call("pull_part", {})
+
+    def rotate_part(clockwise=True):
+        return call("rotate_part", flag_arg("rotate_part", "clockwise", clockwise))
+
+    def move_part(positive=True):
+        return call("move_part", flag_arg("move_part", "positive", positive))
+
+    def random():
+        return rng.random()
+
+    def log(message=""):
+        send({"log": _clean_text(message), "line": _policy_line()})
+
+    def print_(*values, sep=" ", end="\n", file=None, flush=False):
+        if sep is None:
+            sep = " "
+        if not isinstance(sep, str):
+            raise TypeError("print(sep=...) expects text")
+        send({"log": _clean_text(sep.join(str(v) for v in values)), "line": _policy_line()})
+
+    return {
+        "grasp_part": grasp_part, "touch_part": touch_part, "release_part": release_part,
+        "push_part": push_part, "pull_part": pull_part, "rotate_part": rotate_part,
+        "move_part": move_part, "random": random, "log": log, "print": print_,
+        "range": range, "len": len, "min": min, "max": max, "abs": abs,
+    }
+
+
+def _apply_limits(limits):
+    def lower(which, soft, hard):
+        cur_soft, cur_hard = resource.getrlimit(which)
+        if cur_hard != resource.RLIM_INFINITY:
+            hard = min(hard, cur_hard)
+            soft = min(soft, hard)
+        resource.setrlimit(which, (soft, hard))
+
+    cpu = int(limits.get("cpu", 0) or 0)
+    if cpu > 0:
+        lower(resource.RLIMIT_CPU, cpu, cpu + 1)  # soft: SIGXCPU below; hard: SIGKILL
+    mem = int(limits.get("memory_mib", 0) or 0)
+    if mem > 0:
+        lower(resource.RLIMIT_AS, mem * 1024 * 1024, mem * 1024 * 1024)
+    lower(resource.RLIMIT_FSIZE, 0, 0)
+    lower(resource.RLIMIT_NOFILE, MAX_OPEN_FILES, MAX_OPEN_FILES)
+    try:
+        lower(resource.RLIMIT_NPROC, 0, 0)  # best effort: may be refused for root
+    except (ValueError, OSError):
+        pass
+
+
+def _on_cpu_limit(signum, frame):
+    if _state["sending"]:
+        _state["cpu_exceeded"] = True  # raised by send() once the message is complete
+        return
+    raise _CpuLimit()
+
+
+def _run(send, receive, message, tree):
+    limits = message.get("limits") or {}
+    code = compile(tree, POLICY_FILE, "exec")
+    api = _make_api(send, receive, message.get("seed", 0))
+    scope = {"__builtins__": api}
+    # Set only now: the compiler itself counts against a low recursion limit.
+    sys.setrecursionlimit(RECURSION_LIMIT)
+    send({"ready": True})
+    try:
+        exec(code, scope)
+    except _Cancelled:
+        send({"cancelled": True})
+        return 0
+    except _ChannelClosed:
+        return 3
+    except _CpuLimit as e:
+        send({"error": "CPU time limit of %s s exceeded" % limits.get("cpu"), "kind": "CpuLimit",
+              "line": _error_line(e)})
+        return 0
+    except MemoryError as e:
+        line = _error_line(e)
+        e = None  # drop the traceback (and what it holds) before building the reply
+        send({"error": "MemoryError: out of memory (limit %s MiB)" % limits.get("memory_mib"),
+              "kind": "MemoryError", "line": line})
+        return 0
+    except RecursionError as e:
+        send({"error": "RecursionError: maximum recursion depth exceeded", "kind": "RecursionError",
+              "line": _error_line(e)})
+        return 0
+    except BaseException as e:
+        text = type(e).__name__ + (": " + str(e) if str(e) else "")
+        send({"error": _clean_text(_short(text)), "kind": type(e).__name__, "line": _error_line(e)})
+        return 0
+    send({"done": True})
+    return 0
+
+
+def main():
+    send, receive = _make_channel()
+    try:
+        message = receive()
+    except (_ChannelClosed, ValueError):
+        return 2
+    # Limits apply to the check too: parsing hostile text must not exhaust the machine.
+    signal.signal(signal.SIGXCPU, _on_cpu_limit)
+    signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # writes fail with EFBIG instead of killing
+    try:
+        _apply_limits(message.get("limits") or {})
+    except (ValueError, OSError) as e:
+        send({"fatal": "cannot apply the sandbox limits: %s" % e})
+        return 4
+    try:
+        issues, tree = check_source(str(message.get("code", "")))
+    except _CpuLimit:
+        issues, tree = [{"line": 0, "message": "checking the code took too long"}], None
+    if message.get("mode") != "run" or issues:
+        send({"issues": issues})
+        return 0
+    try:
+        return _run(send, receive, message, tree)
+    except (_ChannelClosed, BrokenPipeError):
+        return 3
+    except BaseException as e:  # a fault of the sandbox itself, never of the policy
+        send({"fatal": _clean_text(_short("%s: %s" % (type(e).__name__, e)))})
+        return 4
+
+
+if __name__ == "__main__":
+    os._exit(main())

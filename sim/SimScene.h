@@ -1,0 +1,48 @@
+#pragma once
+/// A simulated scene: the Bullet world with the arm, one task object, and the RGB-D camera.
+/// This is the Environment that episodes run in.
+#include "robot/Environment.h"
+#include "arm/SimArm.h"
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+namespace adarpg::sim {
+
+class World;
+class ArticulatedObject;
+
+struct SceneOptions {
+  int width = 640, height = 480;   ///< camera resolution
+  double verticalFovDeg = 45;
+  ArmGains gains;
+};
+
+/// The tasks this simulator builds (a subset of the task names in DESIGN.md for now).
+const std::vector<std::string>& simulatedTasks();
+
+class SimScene : public Environment {
+public:
+  /// Builds the scene of `task` for `seed`; throws adarpg::Error for an unknown task.
+  SimScene(const std::string& task, std::uint64_t seed, const SceneOptions& options = {});
+  ~SimScene() override;
+
+  std::string task() const override;
+  std::string instruction() const override;
+  RgbdCamera& camera() override;
+  Arm& arm() override;
+  Verdict judge() override;
+
+  World& world();
+  SimArm& simArm();
+  ArticulatedObject& object();
+  std::uint64_t seed() const { return seed_; }
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> d;
+  std::uint64_t seed_;
+};
+
+} // namespace adarpg::sim

@@ -1,0 +1,295 @@
+#include "arm/SimArm.h"
+#include "arm/KinematicChain.h"
+#include "common/Error.h"
+#include "physics/World.h"
+
+#include <BulletDynamics/Featherstone/btMultiBodyFixedConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyGearConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <QFile>
+#include <urdf_model/model.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace adarpg::sim {
+namespace {
+
+constexpr int kDof = 7;
+// Joint impedance per joint (Nm/rad, Nms/rad): the stiffness a Panda's joint impedance mode
+// defaults to, damping near critical for the link inertias.
+const std::array<double, kDof> kStiffness = {600, 600, 600, 600, 250, 150, 50};
+const std::array<double, kDof> kDamping = {40, 40, 40, 40, 12, 8, 3};
+// The start posture: gripper pointing down above the table in front of the base, the wrist
+// in the middle of its range so that a held part can be turned far either way.
+const std::array<double, kDof> kHome = {0.0, -0.5, 0.0, -2.3, 0.0, 1.8, 0.0};
+constexpr double kFingerOpen = 0.04;
+constexpr double kFingerStiffness = 800, kFingerDamping = 10, kFingerForce = 40;
+constexpr double kTcpFromHand = 0.1034;
+
+std::string loadArmUrdf() {
+  QFile f(":/robots/arm7.urdf");
+  if (!f.open(QIODevice::ReadOnly)) throw Error("sim", "the embedded arm model :/robots/arm7.urdf is missing");
+  return f.readAll().toStdString();
+}
+
+} // namespace
+
+struct SimArm::Impl {
+  World& world;
+  ArmGains gains;
+  std::shared_ptr<urdf::ModelInterface> model;
+  Body* arm = nullptr;
+  std::unique_ptr<KinematicChain> chain;
+  std::array<int, kDof> jointLink{};
+  std::array<int, 2> fingerLink{};
+  int handLink = -1;
+  Eigen::VectorXd qDes = Eigen::VectorXd::Zero(kDof);
+  Eigen::VectorXd posture = Eigen::VectorXd::Zero(kDof);
+  double fingerTarget = kFingerOpen;
+  std::unique_ptr<btMultiBodyFixedConstraint> assist;
+  std::unique_ptr<btMultiBodyGearConstraint> fingerGear;
+  std::string heldName;
+  double assistForce = 0; ///< filtered force the grasp assist carries, N
+  btCollisionObject* heldCollider = nullptr;
+
+  Impl(World& w, const ArmGains& g) : world(w), gains(g) {}
+
+  Eigen::VectorXd q() const {
+    Eigen::VectorXd v(kDof);
+    for (int i = 0; i < kDof; ++i) v[i] = arm->mb->getJointPos(jointLink[std::size_t(i)]);
+    return v;
+  }
+  Eigen::VectorXd qd() const {
+    Eigen::VectorXd v(kDof);
+    for (int i = 0; i < kDof; ++i) v[i] = arm->mb->getJointVel(jointLink[std::size_t(i)]);
+    return v;
+  }
+
+  void control() {
+    btMultiBody* mb = arm->mb;
+    const btVector3 g = world.bullet().getGravity();
+    // Gravity compensation: the weight of each link cancelled at its centre of mass, which
+    // is exactly the joint torque g(q) of the model.
+    for (int i = 0; i < mb->getNumLinks(); ++i) mb->addLinkForce(i, -g * mb->getLinkMass(i));
+    const Eigen::VectorXd e = qDes - q();
+    const Eigen::VectorXd v = qd();
+    const auto& limit = chain->effort();
+    for (int i = 0; i < kDof; ++i) {
+      double tau = gains.stiffnessScale * kStiffness[std::size_t(i)] * e[i] -
+                   std::sqrt(gains.stiffnessScale) * kDamping[std::size_t(i)] * v[i];
+      tau = std::clamp(tau, -limit[i], limit[i]);
+      mb->addJointTorque(jointLink[std::size_t(i)], btScalar(tau));
+    }
+    for (int f : fingerLink) {
+      double force = kFingerStiffness * (fingerTarget - mb->getJointPos(f)) - kFingerDamping * mb->getJointVel(f);
+      mb->addJointTorque(f, btScalar(std::clamp(force, -kFingerForce, kFingerForce)));
+    }
+  }
+
+  void checkAssist() {
+    if (!assist) return;
+    double f2 = 0;
+    for (int r = 0; r < 3; ++r) f2 += std::pow(assist->getAppliedImpulse(r) / World::kTimeStep, 2);
+    // Grip slips under a sustained load, not under one solver step's impulse spike: the force
+    // is low-pass filtered over about 50 ms before it is compared with the limit.
+    constexpr double kTau = 0.05;
+    assistForce += (std::sqrt(f2) - assistForce) * World::kTimeStep / kTau;
+    if (assistForce > gains.graspBreakForce) release();
+  }
+
+  void release() {
+    if (!assist) return;
+    world.removeConstraint(assist.get());
+    assist.reset();
+    heldName.clear();
+    for (int f : fingerLink) {
+      world.collider(*arm, f)->setIgnoreCollisionCheck(heldCollider, false);
+      heldCollider->setIgnoreCollisionCheck(world.collider(*arm, f), false);
+    }
+    heldCollider = nullptr;
+  }
+
+  /// Creates the grasp assist when both fingers touch the same object link.
+  void tryAttach() {
+    for (const auto& b : world.bodies()) {
+      if (b.get() == arm) continue;
+      for (int link = -1; link < b->mb->getNumLinks(); ++link) {
+        if (!world.touching(*arm, fingerLink[0], *b, link) || !world.touching(*arm, fingerLink[1], *b, link))
+          continue;
+        const btTransform handCom = arm->mb->getLink(handLink).m_collider->getWorldTransform();
+        const btTransform objCom = link < 0 ? b->mb->getBaseWorldTransform()
+                                            : b->mb->getLink(link).m_collider->getWorldTransform();
+        const btTransform rel = handCom.inverse() * objCom;
+        assist = std::make_unique<btMultiBodyFixedConstraint>(
+            arm->mb, handLink, b->mb, link, rel.getOrigin(), btVector3(0, 0, 0), rel.getBasis(),
+            btMatrix3x3::getIdentity());
+        assist->setMaxAppliedImpulse(btScalar(4 * gains.graspBreakForce * World::kTimeStep));
+        world.addConstraint(assist.get());
+        assistForce = 0;
+        // The assist now stands for the finger contacts: the fingers stop where they touched
+        // and stop colliding with the held link, so squeeze and constraint do not fight.
+        heldCollider = world.collider(*b, link);
+        for (int f : fingerLink) {
+          world.collider(*arm, f)->setIgnoreCollisionCheck(heldCollider, true);
+          heldCollider->setIgnoreCollisionCheck(world.collider(*arm, f), true);
+        }
+        fingerTarget = arm->mb->getJointPos(fingerLink[0]);
+        for (const auto& [n, idx] : b->linkIndex)
+          if (idx == link) heldName = b->name + "/" + n;
+        return;
+      }
+    }
+  }
+
+  void settle(double maxSeconds) {
+    const int steps = int(maxSeconds / World::kTimeStep);
+    for (int s = 0; s < steps; ++s) {
+      world.step();
+      if (s > 12 && qd().cwiseAbs().maxCoeff() < 0.01) break;
+    }
+  }
+
+  Eigen::Isometry3d tcp(const Eigen::VectorXd& qq) const { return chain->forward(qq); }
+};
+
+SimArm::SimArm(World& world, const ArmGains& gains) : d(std::make_unique<Impl>(world, gains)) {
+  d->model = World::parseUrdf(loadArmUrdf(), ":/robots/arm7.urdf");
+  d->arm = &world.addUrdf("arm", *d->model, Eigen::Isometry3d::Identity(), true, kGroupArm);
+  Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();
+  tool.translation().z() = kTcpFromHand;
+  d->chain = std::make_unique<KinematicChain>(*d->model, "hand", tool);
+  for (int i = 0; i < kDof; ++i) d->jointLink[std::size_t(i)] = d->arm->joint(d->chain->jointNames()[std::size_t(i)]);
+  d->fingerLink = {d->arm->joint("finger_joint1"), d->arm->joint("finger_joint2")};
+  d->handLink = d->arm->link("hand");
+  for (int i = 0; i < kDof; ++i) {
+    d->posture[i] = kHome[std::size_t(i)];
+    d->arm->mb->setJointPos(d->jointLink[std::size_t(i)], btScalar(kHome[std::size_t(i)]));
+  }
+  for (int f : d->fingerLink) d->arm->mb->setJointPos(f, btScalar(kFingerOpen));
+  // The fingers move together, as a parallel gripper's rack does: a finger that touches first
+  // does not shove the hand aside while the other is still closing.
+  d->fingerGear = std::make_unique<btMultiBodyGearConstraint>(
+      d->arm->mb, d->fingerLink[0], d->arm->mb, d->fingerLink[1], btVector3(0, 0, 0), btVector3(0, 0, 0),
+      btMatrix3x3::getIdentity(), btMatrix3x3::getIdentity());
+  d->fingerGear->setGearRatio(-1);
+  d->fingerGear->setErp(0.2);
+  d->fingerGear->setMaxAppliedImpulse(btScalar(200 * World::kTimeStep));
+  world.addConstraint(d->fingerGear.get());
+  d->qDes = d->posture;
+  btAlignedObjectArray<btQuaternion> w2l;
+  btAlignedObjectArray<btVector3> origin;
+  d->arm->mb->updateCollisionObjectWorldTransforms(w2l, origin);
+  world.addPreStepHook([this] { d->control(); });
+  world.addPostStepHook([this] { d->checkAssist(); });
+}
+
+SimArm::~SimArm() {
+  d->release();
+  d->world.removeConstraint(d->fingerGear.get());
+}
+
+Pose SimArm::endEffector() const {
+  const Eigen::Isometry3d t = d->tcp(d->q());
+  Pose p;
+  p.position = t.translation();
+  p.orientation = Eigen::Quaterniond(t.rotation());
+  return p;
+}
+
+std::vector<double> SimArm::jointPositions() const {
+  const Eigen::VectorXd q = d->q();
+  return std::vector<double>(q.data(), q.data() + q.size());
+}
+
+MotionResult SimArm::moveTo(const Pose& target, double maxSeconds) {
+  MotionResult r;
+  const double t0 = d->world.time();
+  const Eigen::VectorXd q0 = d->q();
+  const Eigen::Isometry3d start = d->tcp(q0);
+  Eigen::Isometry3d goal = Eigen::Isometry3d::Identity();
+  goal.linear() = target.orientation.normalized().toRotationMatrix();
+  goal.translation() = target.position;
+  const double dist = (goal.translation() - start.translation()).norm();
+  const double ang = Eigen::AngleAxisd(goal.linear() * start.linear().transpose()).angle();
+  const int n = std::max(1, int(std::ceil(std::max(dist / 0.005, ang / 0.05))));
+  const double duration = std::max({0.2, dist / d->gains.maxLinearSpeed, ang / d->gains.maxAngularSpeed});
+
+  // Plan: IK at every waypoint of the straight line, seeded by the previous solution.
+  std::vector<Eigen::VectorXd> path{d->qDes};
+  const Eigen::Quaterniond qa(start.linear()), qb(goal.linear());
+  for (int k = 1; k <= n; ++k) {
+    const double s = double(k) / n;
+    Eigen::Isometry3d w = Eigen::Isometry3d::Identity();
+    w.linear() = qa.slerp(s, qb).toRotationMatrix();
+    w.translation() = (1 - s) * start.translation() + s * goal.translation();
+    auto ik = d->chain->inverse(w, path.back(), d->posture);
+    if (ik.positionError > 0.003 || ik.angleError > 0.03) {
+      r.note = "no inverse-kinematics solution at " + std::to_string(int(100 * s)) + "% of the path";
+      return r;
+    }
+    path.push_back(ik.q);
+  }
+
+  // Execute: the impedance controller tracks the interpolated joint targets.
+  const int steps = std::max(1, int(duration / World::kTimeStep));
+  for (int s = 1; s <= steps; ++s) {
+    const double u = double(s) / steps * n;
+    const int k = std::min(n - 1, int(u));
+    const double f = u - k;
+    d->qDes = (1 - f) * path[std::size_t(k)] + f * path[std::size_t(k + 1)];
+    d->world.step();
+    if (d->world.time() - t0 > maxSeconds) {
+      r.note = "time limit reached";
+      break;
+    }
+  }
+  d->settle(std::min(0.6, std::max(0.0, maxSeconds - (d->world.time() - t0))));
+  const Eigen::Isometry3d end = d->tcp(d->q());
+  const double posErr = (end.translation() - goal.translation()).norm();
+  const double angErr = Eigen::AngleAxisd(goal.linear() * end.linear().transpose()).angle();
+  r.reached = posErr < 0.01 && angErr < 0.06;
+  if (!r.reached && r.note.empty()) {
+    r.collided = true;
+    r.note = "blocked " + std::to_string(int(posErr * 1000)) + " mm / " +
+             std::to_string(int(angErr * 180 / M_PI)) + " deg short of the target";
+  }
+  r.seconds = d->world.time() - t0;
+  return r;
+}
+
+void SimArm::setGripper(bool closed) {
+  if (!closed) d->release();
+  d->fingerTarget = closed ? 0.0 : kFingerOpen;
+  const int steps = int(1.0 / World::kTimeStep);
+  for (int s = 0; s < steps; ++s) {
+    d->world.step();
+    const double v = std::abs(d->arm->mb->getJointVel(d->fingerLink[0])) +
+                     std::abs(d->arm->mb->getJointVel(d->fingerLink[1]));
+    if (s > 24 && v < 1e-3) break;
+  }
+  if (closed && !d->assist) d->tryAttach();
+}
+
+bool SimArm::holding() const { return d->assist != nullptr; }
+std::string SimArm::heldLink() const { return d->heldName; }
+
+void SimArm::holdHere() {
+  d->qDes = d->q();
+  d->settle(0.3);
+}
+
+void SimArm::goHome() {
+  setGripper(false);
+  const Eigen::VectorXd q0 = d->q();
+  const int steps = int(2.0 / World::kTimeStep);
+  for (int s = 1; s <= steps; ++s) {
+    const double f = 0.5 - 0.5 * std::cos(M_PI * s / steps);
+    d->qDes = (1 - f) * q0 + f * d->posture;
+    d->world.step();
+  }
+  d->settle(0.5);
+}
+
+} // namespace adarpg::sim

@@ -1,0 +1,343 @@
+#include "physics/World.h"
+#include "common/Error.h"
+
+#include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
+#include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
+#include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
+#include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btCompoundShape.h>
+#include <BulletCollision/CollisionShapes/btCylinderShape.h>
+#include <BulletCollision/CollisionShapes/btSphereShape.h>
+#include <BulletDynamics/Dynamics/btRigidBody.h>
+#include <LinearMath/btDefaultMotionState.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraint.h>
+#include <urdf_parser/urdf_parser.h>
+
+namespace adarpg::sim {
+
+Eigen::Isometry3d toEigen(const btTransform& t) {
+  Eigen::Isometry3d e = Eigen::Isometry3d::Identity();
+  const btQuaternion q = t.getRotation();
+  e.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).toRotationMatrix();
+  e.translation() = Eigen::Vector3d(t.getOrigin().x(), t.getOrigin().y(), t.getOrigin().z());
+  return e;
+}
+
+btTransform toBullet(const Eigen::Isometry3d& t) {
+  const Eigen::Quaterniond q(t.rotation());
+  return btTransform(btQuaternion(btScalar(q.x()), btScalar(q.y()), btScalar(q.z()), btScalar(q.w())),
+                     btVector3(btScalar(t.translation().x()), btScalar(t.translation().y()),
+                               btScalar(t.translation().z())));
+}
+
+namespace {
+
+Eigen::Isometry3d toEigen(const urdf::Pose& p) {
+  Eigen::Isometry3d e = Eigen::Isometry3d::Identity();
+  e.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).toRotationMatrix();
+  e.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+  return e;
+}
+
+btVector3 bt(const Eigen::Vector3d& v) { return btVector3(btScalar(v.x()), btScalar(v.y()), btScalar(v.z())); }
+
+btQuaternion btq(const Eigen::Matrix3d& r) {
+  const Eigen::Quaterniond q(r);
+  return btQuaternion(btScalar(q.x()), btScalar(q.y()), btScalar(q.z()), btScalar(q.w()));
+}
+
+int collisionMask(CollisionGroup g) {
+  switch (g) {
+  case kGroupStatic: return kGroupArm | kGroupObject;
+  case kGroupArm: return kGroupStatic | kGroupObject;
+  case kGroupObject: return kGroupStatic | kGroupArm | kGroupObject;
+  default: return 0;
+  }
+}
+
+} // namespace
+
+struct World::Owned {
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  std::unique_ptr<btMultiBodyDynamicsWorld> world;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btCollisionObject>> colliders;
+  std::vector<std::unique_ptr<btMultiBody>> multibodies;
+  std::unique_ptr<btRigidBody> table;
+  std::unique_ptr<btDefaultMotionState> tableMotion;
+};
+
+int Body::link(const std::string& n) const {
+  auto it = linkIndex.find(n);
+  if (it == linkIndex.end()) throw Error("sim", "body '" + name + "' has no link '" + n + "'");
+  return it->second;
+}
+
+int Body::joint(const std::string& n) const {
+  auto it = jointIndex.find(n);
+  if (it == jointIndex.end()) throw Error("sim", "body '" + name + "' has no joint '" + n + "'");
+  return it->second;
+}
+
+World::World() : own_(std::make_unique<Owned>()) {
+  own_->world = std::make_unique<btMultiBodyDynamicsWorld>(&own_->dispatcher, &own_->broadphase,
+                                                            &own_->solver, &own_->config);
+  world_ = own_->world.get();
+  world_->setGravity(btVector3(0, 0, btScalar(-9.81)));
+  world_->getSolverInfo().m_numIterations = 50;
+
+  // The table: its top is the plane z = 0, the robot's base stands on it.
+  const Eigen::Vector3d half(0.7, 0.8, 0.025);
+  auto shape = std::make_unique<btBoxShape>(bt(half));
+  own_->tableMotion = std::make_unique<btDefaultMotionState>(
+      btTransform(btQuaternion::getIdentity(), btVector3(btScalar(0.35), 0, btScalar(-half.z()))));
+  own_->table = std::make_unique<btRigidBody>(
+      btRigidBody::btRigidBodyConstructionInfo(0, own_->tableMotion.get(), shape.get()));
+  own_->table->setFriction(1.0);
+  world_->addRigidBody(own_->table.get(), kGroupStatic, collisionMask(kGroupStatic));
+  own_->shapes.push_back(std::move(shape));
+
+  VisualLink table;
+  table.id = 0;
+  table.name = "table/top";
+  VisualShape top;
+  top.kind = VisualShape::Kind::Box;
+  top.size = 2 * half;
+  top.origin.translation() = Eigen::Vector3d(0.35, 0, -half.z());
+  top.rgb = Eigen::Vector3f(0.62f, 0.52f, 0.42f);
+  table.shapes.push_back(top);
+  visuals_.push_back(table);
+  visualOwner_.push_back({nullptr, -1});
+}
+
+World::~World() {
+  // Bullet objects refer to each other: remove constraints and bodies before freeing them.
+  for (int i = world_->getNumMultiBodyConstraints() - 1; i >= 0; --i)
+    world_->removeMultiBodyConstraint(world_->getMultiBodyConstraint(i));
+  for (auto& c : own_->colliders) world_->removeCollisionObject(c.get());
+  for (auto& mb : own_->multibodies) world_->removeMultiBody(mb.get());
+  world_->removeRigidBody(own_->table.get());
+}
+
+std::shared_ptr<urdf::ModelInterface> World::parseUrdf(const std::string& xml, const std::string& source) {
+  auto model = urdf::parseURDF(xml);
+  if (!model) throw Error("sim", source + ": not a valid URDF document (see the parser message above)");
+  return model;
+}
+
+Body& World::addUrdf(const std::string& name, const urdf::ModelInterface& model,
+                     const Eigen::Isometry3d& basePose, bool fixedBase, CollisionGroup group) {
+  auto root = model.getRoot();
+  if (!root) throw Error("sim", name + ": URDF has no root link");
+
+  // Depth-first order: every parent gets its index before its children.
+  std::vector<urdf::LinkConstSharedPtr> order;
+  std::function<void(const urdf::LinkConstSharedPtr&)> visit = [&](const urdf::LinkConstSharedPtr& l) {
+    order.push_back(l);
+    for (const auto& c : l->child_links) visit(c);
+  };
+  visit(root);
+
+  auto body = std::make_unique<Body>();
+  body->name = name;
+  const int nLinks = static_cast<int>(order.size()) - 1;
+  std::vector<double> masses(order.size());
+  std::vector<Eigen::Vector3d> inertias(order.size());
+  body->linkToCom.resize(order.size(), Eigen::Isometry3d::Identity());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const auto& l = order[i];
+    body->linkIndex[l->name] = static_cast<int>(i) - 1;
+    if (l->inertial) {
+      masses[i] = l->inertial->mass;
+      inertias[i] = Eigen::Vector3d(l->inertial->ixx, l->inertial->iyy, l->inertial->izz);
+      body->linkToCom[i] = toEigen(l->inertial->origin);
+    } else {
+      masses[i] = 0.01;
+      inertias[i] = Eigen::Vector3d::Constant(1e-5);
+    }
+    if (i > 0 && (masses[i] <= 0 || inertias[i].minCoeff() <= 0))
+      throw Error("sim", name + ": link '" + l->name + "' needs a positive mass and inertia");
+  }
+
+  auto mbOwned = std::make_unique<btMultiBody>(nLinks, btScalar(fixedBase ? 0 : masses[0]),
+                                               bt(fixedBase ? Eigen::Vector3d::Zero() : inertias[0]),
+                                               fixedBase, false);
+  btMultiBody* mb = mbOwned.get();
+  mb->setBaseWorldTransform(toBullet(basePose * body->linkToCom[0]));
+
+  for (int i = 1; i <= nLinks; ++i) {
+    const auto& l = order[i];
+    const auto& j = l->parent_joint;
+    const int parent = body->linkIndex.at(l->getParent()->name);
+    body->jointIndex[j->name] = i - 1;
+    const Eigen::Isometry3d offsetInA = body->linkToCom[parent + 1].inverse() *
+                                        toEigen(j->parent_to_joint_origin_transform);
+    const Eigen::Isometry3d offsetInB = body->linkToCom[i].inverse();
+    const btQuaternion rotParentToThis = btq(offsetInB.rotation() * offsetInA.rotation().transpose());
+    const Eigen::Vector3d axis = offsetInB.rotation() * Eigen::Vector3d(j->axis.x, j->axis.y, j->axis.z);
+    const btScalar m = btScalar(masses[i]);
+    switch (j->type) {
+    case urdf::Joint::REVOLUTE:
+    case urdf::Joint::CONTINUOUS:
+      mb->setupRevolute(i - 1, m, bt(inertias[i]), parent, rotParentToThis, bt(axis),
+                        bt(offsetInA.translation()), bt(-offsetInB.translation()), true);
+      break;
+    case urdf::Joint::PRISMATIC:
+      mb->setupPrismatic(i - 1, m, bt(inertias[i]), parent, rotParentToThis, bt(axis),
+                         bt(offsetInA.translation()), bt(-offsetInB.translation()), true);
+      break;
+    case urdf::Joint::FIXED:
+      mb->setupFixed(i - 1, m, bt(inertias[i]), parent, rotParentToThis,
+                     bt(offsetInA.translation()), bt(-offsetInB.translation()));
+      break;
+    default:
+      throw Error("sim", name + ": joint '" + j->name + "' has a type this simulator does not support "
+                                "(revolute, continuous, prismatic and fixed are)");
+    }
+  }
+  mb->finalizeMultiDof();
+  mb->setLinearDamping(0.0);
+  mb->setAngularDamping(0.0);
+  mb->setHasSelfCollision(false);
+  world_->addMultiBody(mb);
+
+  // Colliders: every link gets one (a link without a collider never moves).
+  body->visualIds.assign(order.size(), -1);
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const auto& l = order[i];
+    const int linkIdx = static_cast<int>(i) - 1;
+    auto compound = std::make_unique<btCompoundShape>();
+    const Eigen::Isometry3d comToLink = body->linkToCom[i].inverse();
+    VisualLink vis;
+    for (const auto& c : l->collision_array) {
+      std::unique_ptr<btCollisionShape> s;
+      const auto& g = c->geometry;
+      if (!g) continue;
+      if (g->type == urdf::Geometry::BOX) {
+        auto* b = static_cast<urdf::Box*>(g.get());
+        s = std::make_unique<btBoxShape>(btVector3(btScalar(b->dim.x / 2), btScalar(b->dim.y / 2), btScalar(b->dim.z / 2)));
+      } else if (g->type == urdf::Geometry::CYLINDER) {
+        auto* cy = static_cast<urdf::Cylinder*>(g.get());
+        s = std::make_unique<btCylinderShapeZ>(btVector3(btScalar(cy->radius), btScalar(cy->radius), btScalar(cy->length / 2)));
+      } else if (g->type == urdf::Geometry::SPHERE) {
+        s = std::make_unique<btSphereShape>(btScalar(static_cast<urdf::Sphere*>(g.get())->radius));
+      } else {
+        throw Error("sim", name + ": link '" + l->name + "' uses mesh collision geometry, which this "
+                                  "loader does not read (use box, cylinder or sphere)");
+      }
+      s->setMargin(btScalar(0.001));
+      compound->addChildShape(toBullet(comToLink * toEigen(c->origin)), s.get());
+      own_->shapes.push_back(std::move(s));
+    }
+    const bool collides = compound->getNumChildShapes() > 0;
+    if (!collides) {
+      auto s = std::make_unique<btSphereShape>(btScalar(0.001));
+      compound->addChildShape(btTransform::getIdentity(), s.get());
+      own_->shapes.push_back(std::move(s));
+    }
+    auto col = std::make_unique<btMultiBodyLinkCollider>(mb, linkIdx);
+    col->setCollisionShape(compound.get());
+    col->setFriction(1.0);
+    col->setRollingFriction(0.0);
+    const CollisionGroup g = collides ? group : kGroupNone;
+    world_->addCollisionObject(col.get(), g, collides ? collisionMask(group) : 0);
+    if (linkIdx < 0) mb->setBaseCollider(col.get());
+    else mb->getLink(linkIdx).m_collider = col.get();
+    own_->colliders.push_back(std::move(col));
+    own_->shapes.push_back(std::move(compound));
+
+    for (const auto& v : l->visual_array) {
+      if (!v->geometry) continue;
+      VisualShape s;
+      s.origin = toEigen(v->origin);
+      if (v->material) s.rgb = Eigen::Vector3f(v->material->color.r, v->material->color.g, v->material->color.b);
+      const auto& g2 = v->geometry;
+      if (g2->type == urdf::Geometry::BOX) {
+        auto* b = static_cast<urdf::Box*>(g2.get());
+        s.kind = VisualShape::Kind::Box;
+        s.size = Eigen::Vector3d(b->dim.x, b->dim.y, b->dim.z);
+      } else if (g2->type == urdf::Geometry::CYLINDER) {
+        auto* cy = static_cast<urdf::Cylinder*>(g2.get());
+        s.kind = VisualShape::Kind::Cylinder;
+        s.size = Eigen::Vector3d(cy->radius, cy->length, 0);
+      } else if (g2->type == urdf::Geometry::SPHERE) {
+        s.kind = VisualShape::Kind::Sphere;
+        s.size = Eigen::Vector3d(static_cast<urdf::Sphere*>(g2.get())->radius, 0, 0);
+      } else {
+        continue; // meshes are drawn once the mesh loader exists; collision is unaffected
+      }
+      vis.shapes.push_back(s);
+    }
+    if (!vis.shapes.empty()) {
+      vis.id = static_cast<std::int32_t>(visuals_.size());
+      vis.name = name + "/" + l->name;
+      body->visualIds[i] = vis.id;
+      visuals_.push_back(std::move(vis));
+      visualOwner_.push_back({body.get(), linkIdx});
+    }
+  }
+  btAlignedObjectArray<btQuaternion> w2l;
+  btAlignedObjectArray<btVector3> origin;
+  mb->updateCollisionObjectWorldTransforms(w2l, origin);
+
+  body->mb = mb;
+  own_->multibodies.push_back(std::move(mbOwned));
+  bodies_.push_back(std::move(body));
+  return *bodies_.back();
+}
+
+Body& World::body(const std::string& name) {
+  for (auto& b : bodies_)
+    if (b->name == name) return *b;
+  throw Error("sim", "no body named '" + name + "' in the world");
+}
+
+void World::step(int steps) {
+  for (int s = 0; s < steps; ++s) {
+    for (auto& h : preStep_) h();
+    world_->stepSimulation(btScalar(kTimeStep), 0, btScalar(kTimeStep));
+    time_ += kTimeStep;
+    for (auto& h : postStep_) h();
+  }
+}
+
+Eigen::Isometry3d World::linkPose(const Body& b, int link) const {
+  const btTransform com = link < 0 ? b.mb->getBaseWorldTransform()
+                                   : b.mb->getLink(link).m_collider->getWorldTransform();
+  return toEigen(com) * b.linkToCom[static_cast<std::size_t>(link + 1)].inverse();
+}
+
+Eigen::Isometry3d World::visualPose(std::int32_t id) const {
+  if (id < 0 || id >= static_cast<std::int32_t>(visualOwner_.size())) return Eigen::Isometry3d::Identity();
+  const auto& [b, link] = visualOwner_[static_cast<std::size_t>(id)];
+  return b ? linkPose(*b, link) : Eigen::Isometry3d::Identity();
+}
+
+btCollisionObject* World::collider(const Body& b, int link) const {
+  return link < 0 ? static_cast<btCollisionObject*>(b.mb->getBaseCollider())
+                  : static_cast<btCollisionObject*>(b.mb->getLink(link).m_collider);
+}
+
+bool World::touching(const Body& a, int linkA, const Body& b, int linkB) const {
+  const btCollisionObject* ca = collider(a, linkA);
+  const btCollisionObject* cb = collider(b, linkB);
+  auto* d = world_->getDispatcher();
+  for (int i = 0; i < d->getNumManifolds(); ++i) {
+    const btPersistentManifold* m = d->getManifoldByIndexInternal(i);
+    const bool pair = (m->getBody0() == ca && m->getBody1() == cb) || (m->getBody0() == cb && m->getBody1() == ca);
+    if (!pair) continue;
+    for (int k = 0; k < m->getNumContacts(); ++k)
+      if (m->getContactPoint(k).getDistance() < btScalar(0.002)) return true;
+  }
+  return false;
+}
+
+void World::addConstraint(btMultiBodyConstraint* c) { world_->addMultiBodyConstraint(c); }
+void World::removeConstraint(btMultiBodyConstraint* c) { world_->removeMultiBodyConstraint(c); }
+
+} // namespace adarpg::sim

@@ -1,0 +1,94 @@
+#pragma once
+/// The Bullet world: a Featherstone multibody dynamics world stepped at 1/240 s, a table,
+/// the articulated bodies loaded from URDF, and the registry of drawable links.
+/// Internal to adarpg_sim (it includes Bullet); nothing outside sim/ sees it.
+#include "render/Visuals.h"
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <Eigen/Geometry>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+class btMultiBodyConstraint;
+class btCollisionObject;
+
+namespace urdf { class ModelInterface; }
+
+namespace adarpg::sim {
+
+/// Collision groups: the arm never collides with itself; everything else collides.
+enum CollisionGroup : int { kGroupStatic = 1, kGroupArm = 2, kGroupObject = 4, kGroupNone = 0 };
+
+/// One articulated body built from a URDF model.
+struct Body {
+  std::string name;                       ///< e.g. "arm", "bottle"
+  btMultiBody* mb = nullptr;              ///< owned by the World
+  std::map<std::string, int> linkIndex;   ///< link name -> multibody link index (base = -1)
+  std::map<std::string, int> jointIndex;  ///< joint name -> index of its child link
+  std::vector<Eigen::Isometry3d> linkToCom; ///< per link index + 1: pose of the COM frame in the link frame
+  std::vector<std::int32_t> visualIds;    ///< per link index + 1: id in the camera's link ids
+
+  int link(const std::string& linkName) const;   ///< throws when unknown
+  int joint(const std::string& jointName) const; ///< throws when unknown
+};
+
+class World {
+public:
+  static constexpr double kTimeStep = 1.0 / 240.0;
+
+  World();
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  /// Builds a multibody from a URDF model. Only box, cylinder and sphere geometry is
+  /// supported here; a model using anything else is refused with the link's name.
+  Body& addUrdf(const std::string& name, const urdf::ModelInterface& model,
+                const Eigen::Isometry3d& basePose, bool fixedBase, CollisionGroup group);
+  /// Parses URDF text (adarpg::Error naming `source` when it does not parse).
+  static std::shared_ptr<urdf::ModelInterface> parseUrdf(const std::string& xml,
+                                                        const std::string& source);
+
+  Body& body(const std::string& name);
+  const std::vector<std::unique_ptr<Body>>& bodies() const { return bodies_; }
+
+  /// Advances `steps` physics steps; pre-step hooks run before each (controllers, mechanisms).
+  void step(int steps = 1);
+  double time() const { return time_; }
+  using Hook = std::function<void()>;
+  void addPreStepHook(Hook h) { preStep_.push_back(std::move(h)); }
+  void addPostStepHook(Hook h) { postStep_.push_back(std::move(h)); }
+
+  /// World pose of a link frame (URDF link frame, not the COM frame).
+  Eigen::Isometry3d linkPose(const Body& b, int link) const;
+  /// World pose of a drawable link by its visual id.
+  Eigen::Isometry3d visualPose(std::int32_t id) const;
+  const std::vector<VisualLink>& visuals() const { return visuals_; }
+
+  /// True when any contact point lies between the two links' colliders.
+  bool touching(const Body& a, int linkA, const Body& b, int linkB) const;
+  btCollisionObject* collider(const Body& b, int link) const;
+
+  btMultiBodyDynamicsWorld& bullet() { return *world_; }
+  void addConstraint(btMultiBodyConstraint* c);
+  void removeConstraint(btMultiBodyConstraint* c);
+
+private:
+  struct Owned;
+  std::unique_ptr<Owned> own_;
+  btMultiBodyDynamicsWorld* world_ = nullptr;
+  std::vector<std::unique_ptr<Body>> bodies_;
+  std::vector<VisualLink> visuals_;
+  std::vector<std::pair<const Body*, int>> visualOwner_; ///< visual id -> (body, link)
+  std::vector<Hook> preStep_, postStep_;
+  double time_ = 0;
+};
+
+Eigen::Isometry3d toEigen(const btTransform& t);
+btTransform toBullet(const Eigen::Isometry3d& t);
+
+} // namespace adarpg::sim

@@ -1,0 +1,558 @@
+#include "render/OffscreenRenderer.h"
+#include "common/Error.h"
+
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+
+#include <vtkActor.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
+#include <vtkCommand.h>
+#include <vtkCubeSource.h>
+#include <vtkCylinderSource.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkLight.h>
+#include <vtkMatrix4x4.h>
+#include <vtkObjectFactory.h>
+#include <vtkOutputWindow.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+#include <vtkSphereSource.h>
+#include <vtkTransform.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <limits>
+#include <mutex>
+#include <sstream>
+
+namespace adarpg::sim {
+
+namespace {
+
+// Clipping planes are fixed so that the z-buffer converts to metres the same way every frame.
+constexpr double kNear = 0.05;
+constexpr double kFar = 6.0;
+constexpr int kCylinderResolution = 32;
+// Three bytes of (id + 1): zero stays free for the background.
+constexpr std::int64_t kMaxId = (std::int64_t(1) << 24) - 2;
+
+template <class T> using Ptr = vtkSmartPointer<T>;
+template <class T> Ptr<T> make() { return Ptr<T>::New(); }
+
+std::string hex(EGLint code) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "0x%04X", static_cast<unsigned>(code));
+  return buf;
+}
+
+[[noreturn]] void eglFail(const std::string& what, EGLint code) {
+  throw Error("camera", "headless rendering: " + what + " failed (EGL error " + hex(code) + ")");
+}
+[[noreturn]] void eglFail(const std::string& what) { eglFail(what, eglGetError()); }
+
+// Debian's VTK tries GLEW through GLX on every render with an external EGL context; the
+// message is harmless, so it is dropped while everything else still reaches stderr.
+bool isGlewNoise(const char* text) {
+  return text && std::strstr(text, "GLEW could not be initialized");
+}
+
+class FilteredOutputWindow : public vtkOutputWindow {
+public:
+  static FilteredOutputWindow* New();
+  vtkTypeMacro(FilteredOutputWindow, vtkOutputWindow)
+
+  void DisplayText(const char* text) override {
+    if (!text || isGlewNoise(text)) return;
+    std::cerr << text;
+    const std::size_t n = std::strlen(text);
+    if (n == 0 || text[n - 1] != '\n') std::cerr << '\n';
+    std::cerr.flush();
+  }
+
+protected:
+  FilteredOutputWindow() = default;
+};
+vtkStandardNewMacro(FilteredOutputWindow);
+
+// Only the stock window is replaced: an application that installed its own keeps it.
+void installOutputFilter() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    if (std::strcmp(vtkOutputWindow::GetInstance()->GetClassName(), "vtkOutputWindow") != 0)
+      return;
+    auto w = Ptr<FilteredOutputWindow>::New();
+    vtkOutputWindow::SetInstance(w);
+  });
+}
+
+// With VTK's logger enabled, an error without an observer goes to the logger's stderr sink and
+// never through the output window. Observing the window's errors routes them to the output
+// window instead, minus the GLEW noise.
+void onWindowError(vtkObject*, unsigned long, void*, void* callData) {
+  const auto* text = static_cast<const char*>(callData);
+  if (!text || isGlewNoise(text)) return;
+  vtkOutputWindow::GetInstance()->DisplayErrorText(text);
+}
+
+// eglInitialize/eglTerminate are not reference counted and the default display is shared by
+// every renderer in the process, so the last renderer alive terminates it.
+std::mutex gDisplayMutex;
+int gDisplayUsers = 0;
+
+EGLDisplay acquireDisplay() {
+  std::lock_guard<std::mutex> lock(gDisplayMutex);
+  auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
+      eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  if (!getPlatformDisplay)
+    throw Error("camera", "headless rendering: eglGetPlatformDisplayEXT is not available (EGL "
+                          "error " + hex(eglGetError()) + "); install Mesa's EGL (libegl-mesa0)");
+  EGLDisplay dpy = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+  if (dpy == EGL_NO_DISPLAY) eglFail("opening the Mesa surfaceless EGL display");
+  EGLint major = 0, minor = 0;
+  if (!eglInitialize(dpy, &major, &minor)) eglFail("eglInitialize");
+  ++gDisplayUsers;
+  return dpy;
+}
+
+void releaseDisplay(EGLDisplay dpy) {
+  std::lock_guard<std::mutex> lock(gDisplayMutex);
+  if (--gDisplayUsers == 0) eglTerminate(dpy);
+}
+
+// Makes the renderer's context current on the calling thread and puts back whatever EGL
+// context that thread had before (normally none), also when rendering throws.
+class CurrentContext {
+public:
+  CurrentContext(EGLDisplay dpy, EGLContext ctx)
+      : prevDpy_(eglGetCurrentDisplay()), prevDraw_(eglGetCurrentSurface(EGL_DRAW)),
+        prevRead_(eglGetCurrentSurface(EGL_READ)), prevCtx_(eglGetCurrentContext()) {
+    if (!eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx))
+      eglFail("eglMakeCurrent (the renderer may be in use on another thread)");
+    dpy_ = dpy;
+  }
+  ~CurrentContext() {
+    if (prevCtx_ != EGL_NO_CONTEXT && prevDpy_ != EGL_NO_DISPLAY)
+      eglMakeCurrent(prevDpy_, prevDraw_, prevRead_, prevCtx_);
+    else
+      eglMakeCurrent(dpy_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+  }
+  CurrentContext(const CurrentContext&) = delete;
+  CurrentContext& operator=(const CurrentContext&) = delete;
+
+private:
+  EGLDisplay dpy_ = EGL_NO_DISPLAY;
+  EGLDisplay prevDpy_;
+  EGLSurface prevDraw_, prevRead_;
+  EGLContext prevCtx_;
+};
+
+void encodeId(std::int32_t id, double rgb[3]) {
+  const auto code = static_cast<std::uint32_t>(id) + 1u;
+  rgb[0] = double(code & 0xFFu) / 255.0;
+  rgb[1] = double((code >> 8) & 0xFFu) / 255.0;
+  rgb[2] = double((code >> 16) & 0xFFu) / 255.0;
+}
+
+bool positive(double v) { return std::isfinite(v) && v > 0; }
+
+} // namespace
+
+struct OffscreenRenderer::Impl {
+  int width = 0, height = 0;
+  EGLDisplay display = EGL_NO_DISPLAY;
+  EGLContext context = EGL_NO_CONTEXT;
+
+  Ptr<vtkGenericOpenGLRenderWindow> window;
+  Ptr<vtkRenderer> renderer;
+  Ptr<vtkCamera> camera;
+  Ptr<vtkUnsignedCharArray> pixels;
+  std::vector<float> zbuffer;
+
+  // The lit actor and the flat id actor of a shape have their own mappers, so neither pass
+  // changes the other's shader state; both follow one transform.
+  struct ShapeActors {
+    Ptr<vtkActor> lit, flat;
+    Ptr<vtkTransform> transform;
+    Eigen::Isometry3d local = Eigen::Isometry3d::Identity(); // origin (and cylinder axis fix)
+  };
+  struct LinkActors {
+    std::int32_t id = -1;
+    std::vector<ShapeActors> shapes;
+  };
+  std::vector<LinkActors> links;
+  std::vector<LinkLabel> labels;
+
+  Eigen::Isometry3d T_world_cam = Eigen::Isometry3d::Identity();
+  double verticalFovDeg = 60.0;
+
+  void createContext();
+  void createPipeline();
+  void clearActors();
+  void setPass(bool ids);
+  void readRgb(std::vector<std::uint8_t>& out);
+};
+
+void OffscreenRenderer::Impl::createContext() {
+  display = acquireDisplay();
+  const EGLint configAttribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
+                                  EGL_SURFACE_TYPE, EGL_PBUFFER_BIT,
+                                  EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8,
+                                  EGL_NONE};
+  EGLConfig config = nullptr;
+  EGLint count = 0;
+  if (!eglChooseConfig(display, configAttribs, &config, 1, &count) || count < 1) {
+    const EGLint err = eglGetError(); // before eglTerminate can overwrite it
+    releaseDisplay(display);
+    eglFail(count < 1 && err == EGL_SUCCESS ? "finding an EGL config for desktop OpenGL"
+                                            : "choosing an OpenGL EGL config",
+            err);
+  }
+  if (!eglBindAPI(EGL_OPENGL_API)) {
+    const EGLint err = eglGetError();
+    releaseDisplay(display);
+    eglFail("eglBindAPI(EGL_OPENGL_API)", err);
+  }
+  const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3,
+                                   EGL_CONTEXT_MINOR_VERSION, 2,
+                                   EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                   EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                   EGL_NONE};
+  context = eglCreateContext(display, config, EGL_NO_CONTEXT, contextAttribs);
+  if (context == EGL_NO_CONTEXT) {
+    const EGLint err = eglGetError();
+    releaseDisplay(display);
+    eglFail("creating an OpenGL 3.2 core context", err);
+  }
+}
+
+void OffscreenRenderer::Impl::createPipeline() {
+  window = make<vtkGenericOpenGLRenderWindow>();
+  window->SetOwnContext(false);
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0); // id codes must not be blended at edges
+  auto errors = make<vtkCallbackCommand>();
+  errors->SetCallback(onWindowError);
+  window->AddObserver(vtkCommand::ErrorEvent, errors);
+  window->SetSize(width, height);
+  window->InitializeFromCurrentContext();
+  window->SetIsCurrent(true);
+  window->SetReadyForRendering(true);
+
+  renderer = make<vtkRenderer>();
+  // Without VTK's OpenGL overrides (module autoinit not run yet) nothing would be drawn.
+  if (!renderer->IsA("vtkOpenGLRenderer"))
+    throw Error("camera", "headless rendering: VTK's OpenGL2 rendering backend is not "
+                          "registered (vtk_module_autoinit missing for this target)");
+  renderer->SetUseFXAA(false);
+  renderer->SetUseDepthPeeling(false);
+  renderer->GradientBackgroundOff();
+  renderer->SetAutomaticLightCreation(false);
+  renderer->TwoSidedLightingOn();
+  // A headlight keeps every visible face lit; a key light from the viewer's upper left gives
+  // the tabletop readable shading (camera lights follow the view, whatever "up" the scene uses).
+  auto head = make<vtkLight>();
+  head->SetLightTypeToHeadlight();
+  head->SetIntensity(0.55);
+  renderer->AddLight(head);
+  auto key = make<vtkLight>();
+  key->SetLightTypeToCameraLight();
+  key->SetPosition(-0.6, 1.0, 0.8);
+  key->SetFocalPoint(0.0, 0.0, 0.0);
+  key->SetIntensity(0.5);
+  renderer->AddLight(key);
+
+  camera = make<vtkCamera>();
+  renderer->SetActiveCamera(camera); // our own camera: VTK never auto-resets it
+  window->AddRenderer(renderer);
+  pixels = make<vtkUnsignedCharArray>();
+  zbuffer.resize(static_cast<std::size_t>(width) * height);
+}
+
+void OffscreenRenderer::Impl::clearActors() {
+  renderer->RemoveAllViewProps();
+  links.clear();
+}
+
+void OffscreenRenderer::Impl::setPass(bool ids) {
+  for (auto& l : links)
+    for (auto& s : l.shapes) {
+      s.lit->SetVisibility(!ids);
+      s.flat->SetVisibility(ids);
+    }
+  if (ids)
+    renderer->SetBackground(0.0, 0.0, 0.0);
+  else
+    renderer->SetBackground(0.86, 0.87, 0.89);
+}
+
+void OffscreenRenderer::Impl::readRgb(std::vector<std::uint8_t>& out) {
+  window->GetPixelData(0, 0, width - 1, height - 1, 0, pixels, 0);
+  const unsigned char* src = pixels->GetPointer(0);
+  const std::size_t row = static_cast<std::size_t>(width) * 3;
+  out.resize(row * height);
+  for (int y = 0; y < height; ++y) // VTK's first row is the bottom one
+    std::memcpy(out.data() + row * y, src + row * (height - 1 - y), row);
+}
+
+OffscreenRenderer::OffscreenRenderer(int width, int height) : d(std::make_unique<Impl>()) {
+  if (width <= 0 || height <= 0 || width > 16384 || height > 16384)
+    throw Error("camera", "invalid render size " + std::to_string(width) + "x" +
+                              std::to_string(height));
+  d->width = width;
+  d->height = height;
+  installOutputFilter();
+  d->createContext();
+  try {
+    CurrentContext current(d->display, d->context);
+    try {
+      d->createPipeline();
+    } catch (...) {
+      d->renderer = nullptr; // free GL objects while the context is still current
+      d->window = nullptr;
+      throw;
+    }
+  } catch (...) {
+    eglDestroyContext(d->display, d->context);
+    releaseDisplay(d->display);
+    throw;
+  }
+  setView(Eigen::Vector3d(0, -1, 1), Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 60.0);
+}
+
+OffscreenRenderer::~OffscreenRenderer() {
+  if (!d || d->context == EGL_NO_CONTEXT) return;
+  // GL objects must be deleted with their context current.
+  try {
+    CurrentContext current(d->display, d->context);
+    d->clearActors();
+    d->window->Finalize();
+    d->renderer = nullptr;
+    d->window = nullptr;
+  } catch (const Error&) {
+    // Current on another thread: the GL objects go with the context.
+  }
+  eglDestroyContext(d->display, d->context);
+  releaseDisplay(d->display);
+}
+
+void OffscreenRenderer::setLinks(const std::vector<VisualLink>& links) {
+  for (const auto& link : links) {
+    if (link.id < 0 || link.id > kMaxId)
+      throw Error("camera", "visual link '" + link.name + "' has id " + std::to_string(link.id) +
+                                ": ids must lie in 0.." + std::to_string(kMaxId));
+    for (const auto& s : link.shapes) {
+      const bool ok = s.kind == VisualShape::Kind::Box
+                          ? positive(s.size.x()) && positive(s.size.y()) && positive(s.size.z())
+                      : s.kind == VisualShape::Kind::Cylinder
+                          ? positive(s.size.x()) && positive(s.size.y())
+                          : positive(s.size.x());
+      if (!ok)
+        throw Error("camera", "visual link '" + link.name + "' has a shape with a size that is "
+                              "not positive");
+    }
+  }
+
+  CurrentContext current(d->display, d->context); // old actors free GL buffers
+  d->clearActors();
+  d->labels.clear();
+  for (const auto& link : links) {
+    d->labels.push_back(LinkLabel{link.id, link.name});
+    Impl::LinkActors la;
+    la.id = link.id;
+    double code[3];
+    encodeId(link.id, code);
+    for (const auto& s : link.shapes) {
+      Impl::ShapeActors sa;
+      sa.local = s.origin;
+      Ptr<vtkAlgorithm> source;
+      switch (s.kind) {
+      case VisualShape::Kind::Box: {
+        auto cube = make<vtkCubeSource>();
+        cube->SetXLength(s.size.x());
+        cube->SetYLength(s.size.y());
+        cube->SetZLength(s.size.z());
+        source = cube;
+        break;
+      }
+      case VisualShape::Kind::Cylinder: {
+        auto cyl = make<vtkCylinderSource>();
+        cyl->SetRadius(s.size.x());
+        cyl->SetHeight(s.size.y());
+        cyl->SetResolution(kCylinderResolution);
+        cyl->CappingOn();
+        source = cyl;
+        // VTK's cylinder runs along its local y, URDF's along z: rotate y onto z.
+        sa.local = sa.local * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX());
+        break;
+      }
+      case VisualShape::Kind::Sphere: {
+        auto sph = make<vtkSphereSource>();
+        sph->SetRadius(s.size.x());
+        sph->SetThetaResolution(32);
+        sph->SetPhiResolution(20);
+        source = sph;
+        break;
+      }
+      }
+      source->Update();
+      sa.transform = make<vtkTransform>();
+
+      auto litMapper = make<vtkPolyDataMapper>();
+      litMapper->SetInputConnection(source->GetOutputPort());
+      litMapper->ScalarVisibilityOff();
+      sa.lit = make<vtkActor>();
+      sa.lit->SetMapper(litMapper);
+      sa.lit->SetUserTransform(sa.transform);
+      auto* lp = sa.lit->GetProperty();
+      lp->SetColor(s.rgb.x(), s.rgb.y(), s.rgb.z());
+      lp->SetAmbient(0.25);
+      lp->SetDiffuse(0.8);
+      lp->SetSpecular(0.15);
+      lp->SetSpecularPower(25.0);
+      lp->SetInterpolationToGouraud();
+
+      auto flatMapper = make<vtkPolyDataMapper>();
+      flatMapper->SetInputConnection(source->GetOutputPort());
+      flatMapper->ScalarVisibilityOff();
+      sa.flat = make<vtkActor>();
+      sa.flat->SetMapper(flatMapper);
+      sa.flat->SetUserTransform(sa.transform);
+      auto* fp = sa.flat->GetProperty();
+      // Unlit output is ambient*ambientColor + diffuse*diffuseColor: only the code survives.
+      fp->LightingOff();
+      fp->SetColor(code);
+      fp->SetAmbientColor(code);
+      fp->SetAmbient(1.0);
+      fp->SetDiffuse(0.0);
+      fp->SetSpecular(0.0);
+      fp->SetOpacity(1.0);
+      fp->SetInterpolationToFlat();
+
+      d->renderer->AddActor(sa.lit);
+      d->renderer->AddActor(sa.flat);
+      la.shapes.push_back(std::move(sa));
+    }
+    d->links.push_back(std::move(la));
+  }
+}
+
+void OffscreenRenderer::setView(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
+                                const Eigen::Vector3d& up, double verticalFovDeg) {
+  if (!eye.allFinite() || !target.allFinite() || !up.allFinite())
+    throw Error("camera", "the camera view has a non-finite eye, target or up vector");
+  if (!(verticalFovDeg > 1.0 && verticalFovDeg < 170.0))
+    throw Error("camera", "vertical field of view " + std::to_string(verticalFovDeg) +
+                              " deg is outside 1..170 deg");
+  const Eigen::Vector3d forward = target - eye;
+  if (forward.norm() < 1e-9)
+    throw Error("camera", "the camera eye and target coincide");
+  const Eigen::Vector3d z = forward.normalized();
+  const Eigen::Vector3d x = z.cross(up);
+  if (x.norm() < 1e-6 * up.norm() || up.norm() < 1e-12)
+    throw Error("camera", "the camera up vector is parallel to the viewing direction");
+
+  // OpenCV camera frame: x right, y down (y = z cross x), z forward.
+  Eigen::Matrix3d R;
+  R.col(0) = x.normalized();
+  R.col(2) = z;
+  R.col(1) = z.cross(R.col(0));
+  d->T_world_cam = Eigen::Isometry3d::Identity();
+  d->T_world_cam.linear() = R;
+  d->T_world_cam.translation() = eye;
+  d->verticalFovDeg = verticalFovDeg;
+
+  // vtkCamera holds no GL resources, so no context is needed here.
+  d->camera->SetPosition(eye.data());
+  d->camera->SetFocalPoint(target.data());
+  const Eigen::Vector3d vtkUp = -R.col(1); // VTK's view up is the image's upward direction
+  d->camera->SetViewUp(vtkUp.data());
+  d->camera->SetViewAngle(verticalFovDeg);
+  d->camera->SetClippingRange(kNear, kFar);
+}
+
+Frame OffscreenRenderer::render(const std::function<Eigen::Isometry3d(std::int32_t)>& linkPose) {
+  const int w = d->width, h = d->height;
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+
+  // Poses first: a throwing callback leaves the GL state untouched.
+  std::vector<Eigen::Isometry3d> poses;
+  poses.reserve(d->links.size());
+  for (const auto& l : d->links) poses.push_back(linkPose ? linkPose(l.id)
+                                                          : Eigen::Isometry3d::Identity());
+
+  Frame f;
+  f.width = w;
+  f.height = h;
+  f.labels = d->labels;
+  f.T_world_cam = d->T_world_cam;
+  const double fy = (h / 2.0) / std::tan(d->verticalFovDeg * M_PI / 360.0);
+  f.K.fx = fy;
+  f.K.fy = fy;
+  f.K.cx = w / 2.0;
+  f.K.cy = h / 2.0;
+  f.K.width = w;
+  f.K.height = h;
+
+  CurrentContext current(d->display, d->context);
+  d->window->SetIsCurrent(true);
+  d->window->SetReadyForRendering(true);
+
+  for (std::size_t i = 0; i < d->links.size(); ++i)
+    for (auto& s : d->links[i].shapes) {
+      const Eigen::Isometry3d T = poses[i] * s.local;
+      // vtkTransform takes row-major elements.
+      const Eigen::Matrix<double, 4, 4, Eigen::RowMajor> m = T.matrix();
+      s.transform->SetMatrix(m.data());
+    }
+  d->camera->SetClippingRange(kNear, kFar);
+
+  // Lit colour pass.
+  d->setPass(false);
+  d->window->Render();
+  d->readRgb(f.rgb);
+
+  // Flat id pass; the depth is the same geometry, read from here.
+  d->setPass(true);
+  d->window->Render();
+  std::vector<std::uint8_t> codes;
+  d->readRgb(codes);
+  d->window->GetZbufferData(0, 0, w - 1, h - 1, d->zbuffer.data());
+  d->setPass(false);
+
+  f.linkIds.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint8_t* c = codes.data() + 3 * i;
+    const std::uint32_t code = std::uint32_t(c[0]) | (std::uint32_t(c[1]) << 8) |
+                               (std::uint32_t(c[2]) << 16);
+    f.linkIds[i] = static_cast<std::int32_t>(code) - 1;
+  }
+
+  // Window z in [0, 1] back to eye-space distance along the optical axis.
+  double range[2];
+  d->camera->GetClippingRange(range);
+  const double zn = range[0], zf = range[1];
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  f.depth.resize(n);
+  for (int y = 0; y < h; ++y) {
+    const float* src = d->zbuffer.data() + static_cast<std::size_t>(h - 1 - y) * w;
+    float* dst = f.depth.data() + static_cast<std::size_t>(y) * w;
+    for (int x = 0; x < w; ++x) {
+      const double zb = src[x];
+      if (zb >= 1.0) {
+        dst[x] = nan;
+        continue;
+      }
+      const double ndc = 2.0 * zb - 1.0;
+      dst[x] = static_cast<float>(2.0 * zn * zf / (zf + zn - ndc * (zf - zn)));
+    }
+  }
+  return f;
+}
+
+} // namespace adarpg::sim

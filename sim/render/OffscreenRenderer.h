@@ -1,0 +1,34 @@
+#pragma once
+/// Headless RGB-D rendering with VTK on a Mesa surfaceless EGL context (no X server).
+#include "geometry/Camera.h"
+#include "render/Visuals.h"
+#include <functional>
+#include <memory>
+#include <vector>
+
+namespace adarpg::sim {
+
+class OffscreenRenderer {
+public:
+  /// Creates the EGL context and the VTK pipeline. Throws adarpg::Error("camera", ...) with the
+  /// EGL error when no context can be made.
+  OffscreenRenderer(int width = 640, int height = 480);
+  ~OffscreenRenderer();
+  OffscreenRenderer(const OffscreenRenderer&) = delete;
+  OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
+
+  /// Replaces the drawn links.
+  void setLinks(const std::vector<VisualLink>& links);
+  /// Look-at camera pose; `verticalFovDeg` is the full vertical field of view.
+  void setView(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
+               const Eigen::Vector3d& up, double verticalFovDeg);
+  /// Renders with each link at `linkPose(id)` (world frame) and returns RGB, metric depth
+  /// (NaN for background), link ids (-1 background), labels, intrinsics and T_world_cam.
+  Frame render(const std::function<Eigen::Isometry3d(std::int32_t)>& linkPose);
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> d;
+};
+
+} // namespace adarpg::sim
