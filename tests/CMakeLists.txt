@@ -15,3 +15,5 @@ adarpg_add_test(test_policy_sandbox SOURCES test_policy_sandbox.cpp LIBS adarpg_
 adarpg_add_test(test_offscreen_renderer SOURCES test_offscreen_renderer.cpp LIBS adarpg_sim)
 adarpg_add_test(test_bottle_mechanism SOURCES test_bottle_mechanism.cpp LIBS adarpg_sim)
 adarpg_add_test(test_sim_arm SOURCES test_sim_arm.cpp LIBS adarpg_sim PkgConfig::BULLET)
+adarpg_add_test(test_geometry SOURCES test_geometry.cpp LIBS adarpg_core)
+adarpg_add_test(test_episode SOURCES test_episode.cpp LIBS adarpg_sim)

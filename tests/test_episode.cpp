@@ -1,0 +1,79 @@
+// A whole seeded bottle episode headless: every stage runs, and the simulator judges success.
+#include "SimScene.h"
+#include "episode/BackendFactory.h"
+#include "episode/EpisodeJson.h"
+#include "common/Error.h"
+
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace adarpg;
+
+class TestEpisode : public QObject {
+  Q_OBJECT
+private Q_SLOTS:
+  void seededBottleEpisodeSucceeds() {
+    sim::SimScene scene("bottle", 0);
+    EpisodeConfig cfg;
+    cfg.seed = 0;
+    Episode ep(scene, makeBackends({}), cfg);
+    ep.runToEnd();
+    const EpisodeRecord& r = ep.record();
+    QVERIFY2(r.error.empty(), (r.errorStage + ": " + r.error).c_str());
+    QCOMPARE(int(r.timings.size()), int(allStages().size()));
+    QVERIFY(r.mask.count() > 100);
+    QVERIFY(r.cloud.size() > 100);
+    QVERIFY(r.grasp.has_value());
+    QVERIFY(!r.skillEvents.empty());
+    QVERIFY(r.verdict.has_value());
+    QVERIFY2(r.success(), episodeJson(r, 1).c_str());
+    // The stand-ins say what they are.
+    QCOMPARE(QString::fromStdString(r.backends.at("grounder")), QString("oracle"));
+    QCOMPARE(QString::fromStdString(r.backends.at("reasoner")), QString("offline"));
+
+    QTemporaryDir dir;
+    writeEpisodeFolder(r, dir.path().toStdString());
+    for (const char* f : {"manifest.json", "rgb.png", "depth.png", "mask.png", "part_cloud.ply", "policy.py"})
+      QVERIFY2(QFile::exists(dir.filePath(f)), f);
+  }
+
+  void givenCodeRunsInsteadOfThePlan() {
+    sim::SimScene scene("bottle", 1);
+    EpisodeConfig cfg;
+    cfg.seed = 1;
+    cfg.policyCode = "grasp_part()\nrelease_part()\n";
+    Episode ep(scene, makeBackends({}), cfg);
+    ep.runToEnd();
+    const EpisodeRecord& r = ep.record();
+    QVERIFY(r.codeFromFile);
+    QCOMPARE(int(r.skillEvents.size()), 2);
+    QVERIFY(r.verdict.has_value());
+    QVERIFY(!r.success()); // grasping and letting go opens nothing
+  }
+
+  void rejectedCodeFailsTheEpisodeClearly() {
+    sim::SimScene scene("bottle", 1);
+    EpisodeConfig cfg;
+    cfg.policyCode = "import os\ngrasp_part()\n";
+    Episode ep(scene, makeBackends({}), cfg);
+    ep.runToEnd();
+    const EpisodeRecord& r = ep.record();
+    QCOMPARE(QString::fromStdString(r.errorStage), QString("execute"));
+    QVERIFY(QString::fromStdString(r.error).contains("line 1"));
+    QVERIFY(r.skillEvents.empty());
+    QVERIFY(r.verdict.has_value() && !r.success());
+  }
+
+  void unavailableBackendsAreRefusedByName() {
+    BackendChoice c;
+    c.grounder = "embedded";
+    QVERIFY_THROWS_EXCEPTION(Error, makeBackends(c));
+    c = {};
+    c.variant = Variant::Full;
+    QVERIFY_THROWS_EXCEPTION(Error, makeBackends(c));
+    QVERIFY_THROWS_EXCEPTION(Error, sim::SimScene("toaster", 0));
+  }
+};
+
+QTEST_GUILESS_MAIN(TestEpisode)
+#include "test_episode.moc"
