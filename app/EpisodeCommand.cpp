@@ -38,7 +38,8 @@ void printHuman(const EpisodeRecord& r) {
   if (!r.error.empty()) std::cout << "  error in " << r.errorStage << ": " << r.error << "\n";
   if (r.verdict)
     std::cout << "result (judged by the simulator): " << (r.verdict->success ? "SUCCESS" : "FAILURE") << ", "
-              << r.verdict->quantity << " = " << r.verdict->progress << " (needs > " << r.verdict->threshold << ")\n";
+              << r.verdict->quantity << " = " << r.verdict->progress << " (needs > " << r.verdict->threshold << ")\n"
+              << "  hidden mechanism: " << r.verdict->mechanism << "\n";
 }
 
 } // namespace

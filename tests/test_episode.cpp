@@ -45,7 +45,7 @@ private Q_SLOTS:
     Episode ep(scene, makeBackends({}), cfg);
     ep.runToEnd();
     const EpisodeRecord& r = ep.record();
-    QVERIFY(r.codeFromFile);
+    QCOMPARE(QString::fromStdString(r.codeSource), QString("file"));
     QCOMPARE(int(r.skillEvents.size()), 2);
     QVERIFY(r.verdict.has_value());
     QVERIFY(!r.success()); // grasping and letting go opens nothing
@@ -62,6 +62,25 @@ private Q_SLOTS:
     QVERIFY(QString::fromStdString(r.error).contains("line 1"));
     QVERIFY(r.skillEvents.empty());
     QVERIFY(r.verdict.has_value() && !r.success());
+  }
+
+  void operatorFixesRejectedCodeAndReruns() {
+    sim::SimScene scene("bottle", 0);
+    EpisodeConfig cfg;
+    cfg.policyCode = "import os\n";
+    Episode ep(scene, makeBackends({}), cfg);
+    ep.runToEnd();
+    QCOMPARE(QString::fromStdString(ep.record().errorStage), QString("execute"));
+    // Nothing moved, so the operator may correct the code and run it.
+    ep.setPolicyCode("grasp_part()\n");
+    QCOMPARE(ep.next(), Stage::Execute);
+    QVERIFY(ep.record().error.empty());
+    ep.runToEnd();
+    QCOMPARE(int(ep.record().skillEvents.size()), 1);
+    QCOMPARE(QString::fromStdString(ep.record().codeSource), QString("operator"));
+    // Once the arm has acted, earlier stages cannot be re-run in the same world.
+    QVERIFY_THROWS_EXCEPTION(Error, ep.setPolicyCode("release_part()\n"));
+    QVERIFY_THROWS_EXCEPTION(Error, ep.setDescription("the cap"));
   }
 
   void unavailableBackendsAreRefusedByName() {

@@ -104,23 +104,41 @@ void Episode::runToEnd() {
   }
 }
 
+void Episode::clearFailure() {
+  rec_.error.clear();
+  rec_.errorStage.clear();
+  rec_.infrastructureFailure = false;
+  rec_.verdict.reset();
+}
+
 void Episode::setDescription(const std::string& text) {
-  if (static_cast<int>(next_) > static_cast<int>(Stage::Execute) || next_ == Stage::Done)
+  if (executed_)
     throw Error("edit", "the arm has already acted in this episode; start a new one to re-run from the description");
+  if (static_cast<int>(next_) <= static_cast<int>(Stage::Describe))
+    throw Error("edit", "there is no description to replace yet; step past the describe stage first");
   rec_.description.text = text;
   rec_.boxes.clear();
   rec_.mask = {};
   rec_.cloud = {};
   rec_.scores.clear();
-  rec_.error.clear();
+  clearFailure();
   next_ = Stage::Ground;
 }
 
 void Episode::setPolicyCode(const std::string& code) {
-  if (static_cast<int>(next_) > static_cast<int>(Stage::Execute))
+  if (executed_)
     throw Error("edit", "the arm has already acted in this episode; start a new one to run other code");
+  // The operator's code replaces the plan, now and if planning runs again.
+  cfg_.policyCode = code;
+  cfg_.policyCodeSource = "operator";
   rec_.code.code = code;
-  if (next_ == Stage::Plan) next_ = Stage::Execute; // operator code replaces the plan
+  rec_.codeSource = "operator";
+  if (next_ == Stage::Judge || next_ == Stage::Done) { // a failure sent it to judging: go back
+    clearFailure();
+    next_ = rec_.cloud.size() > 0 ? Stage::Execute : Stage::Capture;
+  } else if (next_ == Stage::Plan) {
+    next_ = Stage::Execute;
+  }
 }
 
 LocatedPart Episode::locate(const std::string& text) {
@@ -169,9 +187,10 @@ void Episode::runStage(Stage s) {
   case Stage::Plan:
     if (cfg_.policyCode) {
       rec_.code.code = *cfg_.policyCode;
-      rec_.codeFromFile = true;
+      rec_.codeSource = cfg_.policyCodeSource;
     } else {
       rec_.code = be_.reasoner->writePolicy(rec_.instruction, rec_.description);
+      rec_.codeSource = be_.reasoner->name();
     }
     break;
   case Stage::Execute: {
@@ -180,6 +199,7 @@ void Episode::runStage(Stage s) {
     if (cancel_) skills.setCancel(cancel_);
     rec_.policy = be_.policy->run(rec_.code.code, skills, cfg_.limits);
     rec_.skillEvents = skills.events();
+    executed_ = executed_ || !rec_.skillEvents.empty(); // rejected code never moved the arm
     rec_.policyLog = skills.logLines();
     rec_.grasp = skills.lastGrasp();
     if (!rec_.policy.ok()) // a runtime that never started means the episode could not run

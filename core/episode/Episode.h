@@ -44,6 +44,7 @@ struct EpisodeConfig {
   std::uint64_t seed = 0;
   Variant variant = Variant::NoAffordance;
   std::optional<std::string> policyCode; ///< given code replaces the reasoner's (--policy-file)
+  std::string policyCodeSource = "file"; ///< how given code is labelled in the record
   SkillParams skills;
   PolicyLimits limits;
 };
@@ -68,7 +69,7 @@ struct EpisodeRecord {
   std::vector<float> scores;
   std::optional<GraspChoice> grasp;
   PolicyCode code;
-  bool codeFromFile = false;
+  std::string codeSource;        ///< who wrote the code: the reasoner's name, "file" or "operator"
   PolicyResult policy;
   std::vector<SkillEvent> skillEvents;
   std::vector<std::string> policyLog;
@@ -108,12 +109,14 @@ private:
   void runStage(Stage s);
   LocatedPart locate(const std::string& text);
   void fail(Stage s, const std::string& message, bool infrastructure = false);
+  void clearFailure();
 
   Environment& env_;
   Backends be_;
   EpisodeConfig cfg_;
   EpisodeRecord rec_;
   Stage next_ = Stage::Capture;
+  bool executed_ = false; ///< the arm has acted: earlier stages can no longer be re-run
   std::function<void(const SkillEvent&)> skillObserver_;
   std::function<bool()> cancel_;
 };

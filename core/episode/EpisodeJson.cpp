@@ -23,7 +23,8 @@ nlohmann::json toJson(const EpisodeRecord& r) {
   j["judged"] = r.verdict.has_value();
   if (r.verdict)
     j["verdict"] = {{"quantity", r.verdict->quantity}, {"value", r.verdict->progress},
-                    {"threshold", r.verdict->threshold}, {"success", r.verdict->success}};
+                    {"threshold", r.verdict->threshold}, {"success", r.verdict->success},
+                    {"hidden_mechanism", r.verdict->mechanism}};
   j["backends"] = r.backends;
   json stages = json::array();
   for (const auto& t : r.timings) stages.push_back({{"name", toString(t.stage)}, {"ms", t.ms}});
@@ -42,7 +43,7 @@ nlohmann::json toJson(const EpisodeRecord& r) {
                   {"normal", {g.normal.x(), g.normal.y(), g.normal.z()}},
                   {"selected_points", g.selected}};
   }
-  j["policy_source"] = r.codeFromFile ? "file" : r.backends.count("reasoner") ? r.backends.at("reasoner") : "";
+  j["policy_source"] = r.codeSource;
   j["policy_status"] = toString(r.policy.status);
   json calls = json::array();
   for (const auto& e : r.skillEvents) {

@@ -20,6 +20,7 @@ struct Verdict {
   double progress = 0;      ///< the task's measured quantity (e.g. lift in metres)
   double threshold = 0;     ///< value the quantity must exceed
   std::string quantity;     ///< e.g. "cap lift (m)"
+  std::string mechanism;    ///< the hidden mechanism and its final state (diagnostics only)
 };
 
 class Environment {

@@ -139,7 +139,7 @@ bool PrimitiveSkills::translate(const Eigen::Vector3d& localDir, std::string& no
   const auto m = arm_.moveTo(target, p_.motionSeconds);
   const double moved = (arm_.endEffector().position - start.position).dot(dir);
   if (!m.reached) arm_.holdHere(); // relieve the strain of a blocked motion
-  note = "moved " + mm(moved) + " of " + mm(p_.translationStep);
+  note = "moved " + mm(moved) + " of " + mm(p_.translationStep) + (m.reached ? "" : "; " + m.note);
   return moved >= p_.successFraction * p_.translationStep;
 }
 
@@ -151,7 +151,7 @@ bool PrimitiveSkills::rotate(double angle, std::string& note) {
   const Eigen::AngleAxisd rel(start.orientation.conjugate() * arm_.endEffector().orientation);
   const double turned = rel.angle() * rel.axis().z() * (angle > 0 ? 1 : -1);
   if (!m.reached) arm_.holdHere();
-  note = "turned " + deg(turned) + " of " + deg(std::abs(angle));
+  note = "turned " + deg(turned) + " of " + deg(std::abs(angle)) + (m.reached ? "" : "; " + m.note);
   return turned >= p_.successFraction * std::abs(angle);
 }
 
@@ -187,6 +187,10 @@ bool PrimitiveSkills::invoke(const SkillCall& call) {
   } else {
     note = "unknown skill '" + n + "'";
     ev.result = false;
+  }
+  if (needsHold && ev.result && !arm_.holding()) { // moving freely after the part slipped is no success
+    ev.result = false;
+    note += "; the part slipped out of the gripper";
   }
   events_.push_back(ev);
   if (observer_) observer_(events_.back());

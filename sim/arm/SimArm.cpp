@@ -25,8 +25,12 @@ const std::array<double, kDof> kDamping = {40, 40, 40, 40, 12, 8, 3};
 // in the middle of its range so that a held part can be turned far either way.
 const std::array<double, kDof> kHome = {0.0, -0.5, 0.0, -2.3, 0.0, 1.8, 0.0};
 constexpr double kFingerOpen = 0.04;
-constexpr double kFingerStiffness = 800, kFingerDamping = 10, kFingerForce = 40;
+// Finger force saturates at the 70 N a Panda gripper holds continuously.
+constexpr double kFingerStiffness = 3000, kFingerDamping = 10, kFingerForce = 70;
+constexpr double kFingerSpeed = 0.1; // m/s
 constexpr double kTcpFromHand = 0.1034;
+// Tracking error at which a motion counts as blocked by an unexpected contact.
+constexpr double kBlockedDistance = 0.03, kBlockedAngle = 0.3;
 
 std::string loadArmUrdf() {
   QFile f(":/robots/arm7.urdf");
@@ -46,8 +50,10 @@ struct SimArm::Impl {
   std::array<int, 2> fingerLink{};
   int handLink = -1;
   Eigen::VectorXd qDes = Eigen::VectorXd::Zero(kDof);
+  Eigen::VectorXd qDesVel = Eigen::VectorXd::Zero(kDof); ///< feed-forward, so tracking does not lag
   Eigen::VectorXd posture = Eigen::VectorXd::Zero(kDof);
   double fingerTarget = kFingerOpen;
+  double fingerSetpoint = kFingerOpen;
   std::unique_ptr<btMultiBodyFixedConstraint> assist;
   std::unique_ptr<btMultiBodyGearConstraint> fingerGear;
   std::string heldName;
@@ -74,16 +80,20 @@ struct SimArm::Impl {
     // is exactly the joint torque g(q) of the model.
     for (int i = 0; i < mb->getNumLinks(); ++i) mb->addLinkForce(i, -g * mb->getLinkMass(i));
     const Eigen::VectorXd e = qDes - q();
-    const Eigen::VectorXd v = qd();
+    const Eigen::VectorXd v = qd();  // compared with the desired velocity below
     const auto& limit = chain->effort();
     for (int i = 0; i < kDof; ++i) {
       double tau = gains.stiffnessScale * kStiffness[std::size_t(i)] * e[i] -
-                   std::sqrt(gains.stiffnessScale) * kDamping[std::size_t(i)] * v[i];
+                   std::sqrt(gains.stiffnessScale) * kDamping[std::size_t(i)] * (v[i] - qDesVel[i]);
       tau = std::clamp(tau, -limit[i], limit[i]);
       mb->addJointTorque(jointLink[std::size_t(i)], btScalar(tau));
     }
+    // The set point moves at the gripper's finger speed, so the fingers meet a part gently
+    // and then squeeze with the force limit instead of slamming through it.
+    const double ramp = kFingerSpeed * World::kTimeStep;
+    fingerSetpoint += std::clamp(fingerTarget - fingerSetpoint, -ramp, ramp);
     for (int f : fingerLink) {
-      double force = kFingerStiffness * (fingerTarget - mb->getJointPos(f)) - kFingerDamping * mb->getJointVel(f);
+      double force = kFingerStiffness * (fingerSetpoint - mb->getJointPos(f)) - kFingerDamping * mb->getJointVel(f);
       mb->addJointTorque(f, btScalar(std::clamp(force, -kFingerForce, kFingerForce)));
     }
   }
@@ -103,7 +113,13 @@ struct SimArm::Impl {
     if (!assist) return;
     world.removeConstraint(assist.get());
     assist.reset();
+    assistForce = 0;
     heldName.clear();
+    // The fingers keep passing through the part until the gripper has opened clear of it.
+  }
+
+  void restoreFingerCollisions() {
+    if (!heldCollider) return;
     for (int f : fingerLink) {
       world.collider(*arm, f)->setIgnoreCollisionCheck(heldCollider, false);
       heldCollider->setIgnoreCollisionCheck(world.collider(*arm, f), false);
@@ -130,12 +146,13 @@ struct SimArm::Impl {
         assistForce = 0;
         // The assist now stands for the finger contacts: the fingers stop where they touched
         // and stop colliding with the held link, so squeeze and constraint do not fight.
+        restoreFingerCollisions();
         heldCollider = world.collider(*b, link);
         for (int f : fingerLink) {
           world.collider(*arm, f)->setIgnoreCollisionCheck(heldCollider, true);
           heldCollider->setIgnoreCollisionCheck(world.collider(*arm, f), true);
         }
-        fingerTarget = arm->mb->getJointPos(fingerLink[0]);
+        fingerTarget = fingerSetpoint = arm->mb->getJointPos(fingerLink[0]);
         for (const auto& [n, idx] : b->linkIndex)
           if (idx == link) heldName = b->name + "/" + n;
         return;
@@ -234,17 +251,31 @@ MotionResult SimArm::moveTo(const Pose& target, double maxSeconds) {
 
   // Execute: the impedance controller tracks the interpolated joint targets.
   const int steps = std::max(1, int(duration / World::kTimeStep));
+  int blockedSteps = 0;
   for (int s = 1; s <= steps; ++s) {
     const double u = double(s) / steps * n;
     const int k = std::min(n - 1, int(u));
     const double f = u - k;
-    d->qDes = (1 - f) * path[std::size_t(k)] + f * path[std::size_t(k + 1)];
+    const Eigen::VectorXd next = (1 - f) * path[std::size_t(k)] + f * path[std::size_t(k + 1)];
+    d->qDesVel = (next - d->qDes) / World::kTimeStep;
+    d->qDes = next;
     d->world.step();
     if (d->world.time() - t0 > maxSeconds) {
       r.note = "time limit reached";
       break;
     }
+    // A motion that something resists is stopped where it is, as a compliant arm with a
+    // force limit would: the tracking error stands for the force the impedance builds up.
+    const Eigen::Isometry3d want = d->tcp(d->qDes), have = d->tcp(d->q());
+    const bool strained = (want.translation() - have.translation()).norm() > kBlockedDistance ||
+                          Eigen::AngleAxisd(want.linear() * have.linear().transpose()).angle() > kBlockedAngle;
+    blockedSteps = strained ? blockedSteps + 1 : 0;
+    if (blockedSteps * World::kTimeStep > 0.1 || d->assistForce > d->gains.maxHeldForce) {
+      d->qDes = d->q();
+      break;
+    }
   }
+  d->qDesVel.setZero();
   d->settle(std::min(0.6, std::max(0.0, maxSeconds - (d->world.time() - t0))));
   const Eigen::Isometry3d end = d->tcp(d->q());
   const double posErr = (end.translation() - goal.translation()).norm();
@@ -267,8 +298,9 @@ void SimArm::setGripper(bool closed) {
     d->world.step();
     const double v = std::abs(d->arm->mb->getJointVel(d->fingerLink[0])) +
                      std::abs(d->arm->mb->getJointVel(d->fingerLink[1]));
-    if (s > 24 && v < 1e-3) break;
+    if (d->fingerSetpoint == d->fingerTarget && v < 1e-3) break;
   }
+  if (!closed) d->restoreFingerCollisions();
   if (closed && !d->assist) d->tryAttach();
 }
 

@@ -13,6 +13,7 @@ class World;
 struct ArmGains {
   double stiffnessScale = 1.0;   ///< multiplies the per-joint stiffness (damping by its root)
   double graspBreakForce = 140;  ///< N: two fingers at 70 N with friction 1 slip above this
+  double maxHeldForce = 60;      ///< N: a motion stops when the held part resists harder (wrist force sensing)
   double maxLinearSpeed = 0.2;   ///< m/s along a Cartesian path
   double maxAngularSpeed = 1.0;  ///< rad/s along a Cartesian path
 };

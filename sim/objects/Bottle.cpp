@@ -97,7 +97,7 @@ Bottle::Bottle(World& world, const BottleParams& params) : d(std::make_unique<Im
   d->capLimit = std::make_unique<btMultiBodyJointLimitConstraint>(mb, d->capLink, btScalar(lo), btScalar(hi));
   d->liftLimit = std::make_unique<btMultiBodyJointLimitConstraint>(mb, d->liftLink, 0, 0);
   // Thread and seal friction: velocity motors with a bounded impulse act as Coulomb friction.
-  d->capFriction = std::make_unique<btMultiBodyJointMotor>(mb, d->capLink, 0, btScalar(0.08 * World::kTimeStep));
+  d->capFriction = std::make_unique<btMultiBodyJointMotor>(mb, d->capLink, 0, btScalar(0.4 * World::kTimeStep));
   d->liftFriction = std::make_unique<btMultiBodyJointMotor>(mb, d->liftLink, 0, btScalar(1.0 * World::kTimeStep));
   for (btMultiBodyConstraint* c : {static_cast<btMultiBodyConstraint*>(d->capLimit.get()),
                                    static_cast<btMultiBodyConstraint*>(d->liftLimit.get())})
@@ -133,6 +133,9 @@ Verdict Bottle::judge() const {
   v.progress = lift();
   v.threshold = BottleParams::kSuccessLift;
   v.success = v.progress > v.threshold;
+  std::ostringstream m;
+  m << mechanismSummary() << "; cap turned " << capAngle() << " rad, lift " << (unlocked() ? "unlocked" : "locked");
+  v.mechanism = m.str();
   return v;
 }
 

@@ -1,0 +1,260 @@
+// Tier 2: the console's main window offscreen, driven through its actions as an operator would.
+#include "CameraView.h"
+#include "EpisodeSession.h"
+#include "EpisodeStatusBar.h"
+#include "MainWindow.h"
+#include "PolicyEditor.h"
+#include "PythonHighlighter.h"
+#include "SimScene.h"
+#include "SkillCallsPanel.h"
+#include "StageListPanel.h"
+#include "episode/BackendFactory.h"
+
+#include <QAction>
+#include <QDockWidget>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSpinBox>
+#include <QStandardPaths>
+#include <QTest>
+#include <QTextBlock>
+
+using namespace adarpg;
+using namespace adarpg::widgets;
+
+namespace {
+
+constexpr int kStageTimeoutMs = 120000; // a stage may take tens of seconds on a loaded CPU
+
+ConsoleSetup simSetup() {
+  ConsoleSetup s;
+  BackendChoice choice;
+  s.backends = makeBackends(choice);
+  s.config.variant = choice.variant;
+  s.environment = [](const std::string& task, std::uint64_t seed) -> std::unique_ptr<Environment> {
+    return std::make_unique<sim::SimScene>(task, seed);
+  };
+  return s;
+}
+
+} // namespace
+
+class TestConsole : public QObject {
+  Q_OBJECT
+
+  std::unique_ptr<MainWindow> window_;
+
+  template <class T> T* find(const char* name) {
+    T* w = window_->findChild<T*>(QString::fromLatin1(name));
+    if (!w) qFatal("no child %s", name);
+    return w;
+  }
+  QString logText() { return find<QPlainTextEdit>("logView")->toPlainText(); }
+  StageListPanel* stages() { return find<StageListPanel>("stageList"); }
+
+  // Starts a bottle episode through the toolbar and waits until it is open.
+  bool startBottle(quint64 seed) {
+    find<QSpinBox>("seedSpin")->setValue(static_cast<int>(seed));
+    QAction* newEpisode = find<QAction>("actionNewEpisode");
+    if (!newEpisode->isEnabled()) return false;
+    newEpisode->trigger();
+    return QTest::qWaitFor([&] { return !window_->session().busy() && window_->session().hasEpisode(); },
+                           kStageTimeoutMs);
+  }
+  // Presses Step (or its shortcut) and waits for that stage to finish.
+  bool step(Stage expected, bool byKey = false) {
+    if (window_->session().next() != expected) return false;
+    QAction* stepAction = find<QAction>("actionStep");
+    if (!stepAction->isEnabled()) return false;
+    if (byKey) {
+      QWidget* stageList = stages();
+      stageList->setFocus();
+      QTest::keyClick(stageList, Qt::Key_Space);
+      if (!window_->session().busy() && window_->session().next() == expected) return false; // not taken
+    } else {
+      stepAction->trigger();
+    }
+    return QTest::qWaitFor([&] { return !window_->session().busy(); }, kStageTimeoutMs);
+  }
+
+private Q_SLOTS:
+  void initTestCase() {
+    QStandardPaths::setTestModeEnabled(true); // QSettings goes to a test location
+    QCoreApplication::setOrganizationName(QStringLiteral("AdaRPG-test"));
+    QCoreApplication::setApplicationName(QStringLiteral("test_console"));
+  }
+
+  void init() {
+    window_ = std::make_unique<MainWindow>(simSetup());
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+  }
+  void cleanup() { window_.reset(); }
+
+  void windowLayout() {
+    QCOMPARE(window_->windowTitle(), QStringLiteral("AdaRPG Console"));
+    for (const char* dock : {"descriptionDock", "policyDock", "stagesDock", "skillCallsDock", "logDock"})
+      QVERIFY2(window_->findChild<QDockWidget*>(QString::fromLatin1(dock)), dock);
+    QCOMPARE(find<QAction>("actionStep")->shortcut(), QKeySequence(Qt::Key_Space));
+    QCOMPARE(find<QAction>("actionRun")->shortcut(), QKeySequence(Qt::Key_F5));
+    QVERIFY(!find<QAction>("actionStep")->isEnabled()); // nothing to step before an episode
+    // Stand-ins are labelled before any episode runs.
+    const QString backends = find<EpisodeStatusBar>("statusBar")->backendsText();
+    QVERIFY2(backends.contains("reasoner: offline") && backends.contains("grounder: oracle"), qPrintable(backends));
+  }
+
+  void stepsThroughAnEpisode() {
+    QVERIFY(startBottle(2));
+    auto* camera = find<CameraView>("cameraView");
+    auto* description = find<QPlainTextEdit>("descriptionEdit");
+    auto* editor = find<PolicyEditor>("policyEditor");
+    auto* calls = find<SkillCallsPanel>("skillCallList");
+    QCOMPARE(stages()->statusOf(Stage::Capture), QStringLiteral("next"));
+    QVERIFY(!camera->hasImage());
+
+    QVERIFY(step(Stage::Capture, true)); // Space steps
+    QVERIFY(camera->hasImage());
+    QCOMPARE(stages()->statusOf(Stage::Capture), QStringLiteral("done"));
+
+    QVERIFY(step(Stage::Describe));
+    QVERIFY2(description->toPlainText().contains("cap"), qPrintable(description->toPlainText()));
+
+    QVERIFY(step(Stage::Ground));
+    QVERIFY(camera->boxCount() > 0);
+    QVERIFY2(camera->boxLabel(0).startsWith("cap"), qPrintable(camera->boxLabel(0)));
+
+    QVERIFY(step(Stage::Segment));
+    QVERIFY(camera->hasMask());
+    QVERIFY(step(Stage::Lift));
+    QVERIFY(step(Stage::Afford));
+
+    QVERIFY(editor->toPlainText().isEmpty());
+    QVERIFY(step(Stage::Plan));
+    QVERIFY(editor->toPlainText().contains("grasp_part"));
+
+    // Rows must show up while execute is still running, not only once it has finished.
+    int rowsSeenWhileRunning = 0;
+    auto probe = connect(&window_->session(), &EpisodeSession::skillEvent, this, [&] {
+      if (stages()->statusOf(Stage::Execute) == QStringLiteral("running"))
+        rowsSeenWhileRunning = std::max(rowsSeenWhileRunning, calls->topLevelItemCount());
+    });
+    QVERIFY(step(Stage::Execute));
+    disconnect(probe);
+    QVERIFY(rowsSeenWhileRunning > 0);
+    QCOMPARE(calls->topLevelItemCount(), static_cast<int>(window_->session().record().skillEvents.size()));
+    const QString result = calls->topLevelItem(0)->text(SkillCallsPanel::ResultColumn);
+    QVERIFY(result == "True" || result == "False");
+    QVERIFY(editor->executingLine() > 0);
+
+    QVERIFY(step(Stage::Judge));
+    const QString verdict = find<EpisodeStatusBar>("statusBar")->verdictText();
+    QVERIFY2(verdict.contains("Simulator verdict") && (verdict.contains("SUCCESS") || verdict.contains("FAILURE")),
+             qPrintable(verdict));
+    for (Stage s : allStages())
+      QVERIFY2(stages()->statusOf(s) == QStringLiteral("done"), toString(s));
+    QVERIFY(!find<QAction>("actionStep")->isEnabled());
+    QVERIFY(!logText().contains("error in"));
+  }
+
+  void runToEndWithTheRunAction() {
+    QVERIFY(startBottle(3));
+    QSignalSpy finished(&window_->session(), &EpisodeSession::episodeFinished);
+    QTest::keyClick(window_.get(), Qt::Key_F5);
+    QVERIFY(finished.wait(kStageTimeoutMs) || finished.count() > 0);
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->session().busy(), kStageTimeoutMs);
+    QVERIFY(find<EpisodeStatusBar>("statusBar")->verdictText().contains("Simulator verdict"));
+    QCOMPARE(stages()->statusOf(Stage::Judge), QStringLiteral("done"));
+  }
+
+  void editedDescriptionChangesWhatIsGrounded() {
+    QVERIFY(startBottle(2));
+    QVERIFY(step(Stage::Capture));
+    QVERIFY(step(Stage::Describe));
+    auto* description = find<QPlainTextEdit>("descriptionEdit");
+    auto* apply = find<QPushButton>("applyDescriptionButton");
+    auto* camera = find<CameraView>("cameraView");
+
+    // Another declared part: the box follows the operator's text.
+    description->setPlainText(QStringLiteral("The body of the bottle, below the cap."));
+    QVERIFY(apply->isEnabled());
+    QTest::mouseClick(apply, Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->session().busy(), kStageTimeoutMs);
+    QCOMPARE(stages()->statusOf(Stage::Ground), QStringLiteral("next"));
+    QVERIFY(step(Stage::Ground));
+    QVERIFY2(camera->boxLabel(0).startsWith("body"), qPrintable(camera->boxLabel(0)));
+    // The edit survives the record coming back from the worker.
+    QCOMPARE(description->toPlainText(), QStringLiteral("The body of the bottle, below the cap."));
+
+    // Text that names no part: grounding fails, the log says so, the window carries on.
+    description->setPlainText(QStringLiteral("a purple elephant"));
+    QTest::mouseClick(apply, Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->session().busy(), kStageTimeoutMs);
+    QVERIFY(step(Stage::Ground));
+    QCOMPARE(camera->boxCount(), 0);
+    QCOMPARE(stages()->statusOf(Stage::Ground), QStringLiteral("failed"));
+    QVERIFY2(logText().contains("error in ground") && logText().contains("purple elephant"), qPrintable(logText()));
+    QVERIFY(window_->isVisible());
+    // The simulator still judges the episode.
+    QVERIFY(step(Stage::Judge));
+    QVERIFY(find<EpisodeStatusBar>("statusBar")->verdictText().contains("Simulator verdict"));
+    QCOMPARE(stages()->statusOf(Stage::Segment), QStringLiteral("skipped"));
+  }
+
+  void aFailingScenePutsTheErrorInTheLog() {
+    // A task the simulator does not build: the factory throws on the worker thread.
+    window_->session().start(QStringLiteral("no-such-task"), 1);
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->session().busy(), kStageTimeoutMs);
+    QVERIFY(!window_->session().hasEpisode());
+    // The log is raised over the skill calls it shares a tab with.
+    QVERIFY(!find<QDockWidget>("logDock")->visibleRegion().isEmpty());
+    QVERIFY(find<QDockWidget>("skillCallsDock")->visibleRegion().isEmpty());
+    QVERIFY2(logText().contains("error in episode") && logText().contains("no-such-task"), qPrintable(logText()));
+    QVERIFY(!find<QAction>("actionStep")->isEnabled());
+    QVERIFY(window_->isVisible());
+    // And the window still runs the next episode.
+    QVERIFY(startBottle(2));
+    QVERIFY(step(Stage::Capture));
+  }
+
+  void editedCodeIsWhatExecutes() {
+    QVERIFY(startBottle(2));
+    for (Stage s : {Stage::Capture, Stage::Describe, Stage::Ground, Stage::Segment, Stage::Lift, Stage::Afford,
+                    Stage::Plan})
+      QVERIFY(step(s));
+    auto* editor = find<PolicyEditor>("policyEditor");
+    editor->setPlainText(QStringLiteral("# operator's code\nlog('hello from the operator')\nrotate_part(clockwise=False)\n"));
+    QTest::mouseClick(find<QPushButton>("applyCodeButton"), Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->session().busy(), kStageTimeoutMs);
+    QVERIFY(step(Stage::Execute));
+    auto* calls = find<SkillCallsPanel>("skillCallList");
+    QCOMPARE(calls->topLevelItemCount(), 1);
+    QCOMPARE(calls->topLevelItem(0)->text(SkillCallsPanel::SkillColumn), QStringLiteral("rotate_part"));
+    QCOMPARE(calls->topLevelItem(0)->text(SkillCallsPanel::ArgsColumn), QStringLiteral("clockwise=False"));
+    QCOMPARE(calls->topLevelItem(0)->text(SkillCallsPanel::LineColumn), QStringLiteral("3"));
+    QVERIFY2(logText().contains("hello from the operator"), qPrintable(logText()));
+  }
+
+  void highlighterColoursSkillCalls() {
+    auto* editor = find<PolicyEditor>("policyEditor");
+    editor->setPlainText(QStringLiteral("if grasp_part():  # try\n    s = \"\"\"a\nb\"\"\" + str(3.5)\n"));
+    const QTextBlock first = editor->document()->firstBlock();
+    const auto formatAt = [](const QTextBlock& b, int pos) {
+      for (const auto& r : b.layout()->formats())
+        if (pos >= r.start && pos < r.start + r.length) return r.format;
+      return QTextCharFormat();
+    };
+    const QColor keyword = formatAt(first, 0).foreground().color();
+    const QColor skill = formatAt(first, 3).foreground().color();
+    const QColor comment = formatAt(first, 20).foreground().color();
+    QVERIFY(keyword.isValid() && skill.isValid() && comment.isValid());
+    QVERIFY(keyword != skill && skill != comment);
+    // The triple-quoted string continues onto the next line.
+    const QTextBlock third = first.next().next();
+    QCOMPARE(formatAt(third, 0).foreground().color(), formatAt(first.next(), 8).foreground().color());
+    QVERIFY(PythonHighlighter::skillNames().contains("rotate_part"));
+  }
+};
+
+QTEST_MAIN(TestConsole)
+#include "test_console.moc"

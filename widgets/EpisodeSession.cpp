@@ -1,0 +1,88 @@
+#include "EpisodeSession.h"
+
+#include <QThread>
+
+namespace adarpg::widgets {
+
+EpisodeSession::EpisodeSession(EnvironmentFactory factory, Backends backends, EpisodeConfig config,
+                               QObject* parent)
+    : QObject(parent) {
+  registerEpisodeMetaTypes();
+  thread_ = new QThread(this);
+  thread_->setObjectName(QStringLiteral("episode"));
+  worker_ = new EpisodeWorker(std::move(factory), std::move(backends), std::move(config));
+  worker_->moveToThread(thread_);
+  // Deleted on its own thread as the thread ends, so the scene never leaves that thread.
+  connect(thread_, &QThread::finished, worker_, &QObject::deleteLater);
+
+  connect(worker_, &EpisodeWorker::requestFinished, this, &EpisodeSession::finishRequest);
+  connect(worker_, &EpisodeWorker::episodeClosed, this, [this] {
+    hasEpisode_ = false;
+    adopt(EpisodeRecord{}, Stage::Capture);
+    Q_EMIT recordChanged(record_, next_);
+  });
+  connect(worker_, &EpisodeWorker::episodeStarted, this, [this](const EpisodeRecord& r, Stage next) {
+    hasEpisode_ = true;
+    adopt(r, next);
+    Q_EMIT episodeStarted(record_);
+    Q_EMIT recordChanged(record_, next_);
+  });
+  connect(worker_, &EpisodeWorker::stageStarted, this, &EpisodeSession::stageStarted);
+  connect(worker_, &EpisodeWorker::stageFinished, this, [this](Stage stage, const EpisodeRecord& r, Stage next) {
+    adopt(r, next);
+    Q_EMIT recordChanged(record_, next_);
+    Q_EMIT stageFinished(stage, record_);
+    if (stage == Stage::Judge) Q_EMIT episodeFinished(record_);
+  });
+  connect(worker_, &EpisodeWorker::recordEdited, this, [this](const EpisodeRecord& r, Stage next) {
+    adopt(r, next);
+    Q_EMIT recordChanged(record_, next_);
+  });
+  connect(worker_, &EpisodeWorker::skillEvent, this, &EpisodeSession::skillEvent);
+  connect(worker_, &EpisodeWorker::errorOccurred, this, &EpisodeSession::errorOccurred);
+  connect(worker_, &EpisodeWorker::message, this, &EpisodeSession::message);
+  thread_->start();
+}
+
+EpisodeSession::~EpisodeSession() {
+  worker_->requestStop();
+  thread_->quit();
+  thread_->wait();
+}
+
+template <class F> void EpisodeSession::post(F&& call) {
+  if (++pending_ == 1) Q_EMIT busyChanged(true);
+  // The worker is the context object: the call runs on its thread, in request order.
+  QMetaObject::invokeMethod(worker_, std::forward<F>(call), Qt::QueuedConnection);
+}
+
+void EpisodeSession::finishRequest() {
+  if (pending_ > 0 && --pending_ == 0) Q_EMIT busyChanged(false);
+}
+
+void EpisodeSession::adopt(const EpisodeRecord& record, Stage next) {
+  record_ = record;
+  next_ = next;
+}
+
+void EpisodeSession::start(const QString& task, quint64 seed) {
+  post([w = worker_, task, seed] { w->start(task, seed); });
+}
+
+void EpisodeSession::step() {
+  post([w = worker_] { w->step(); });
+}
+
+void EpisodeSession::runToEnd() {
+  post([w = worker_] { w->runToEnd(); });
+}
+
+void EpisodeSession::setDescription(const QString& text) {
+  post([w = worker_, text] { w->setDescription(text); });
+}
+
+void EpisodeSession::setPolicyCode(const QString& code) {
+  post([w = worker_, code] { w->setPolicyCode(code); });
+}
+
+} // namespace adarpg::widgets

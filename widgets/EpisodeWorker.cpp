@@ -1,0 +1,119 @@
+#include "EpisodeWorker.h"
+
+#include <exception>
+
+namespace adarpg::widgets {
+
+void registerEpisodeMetaTypes() {
+  qRegisterMetaType<adarpg::EpisodeRecord>("adarpg::EpisodeRecord");
+  qRegisterMetaType<adarpg::SkillEvent>("adarpg::SkillEvent");
+  qRegisterMetaType<adarpg::Stage>("adarpg::Stage");
+}
+
+EpisodeWorker::EpisodeWorker(EnvironmentFactory factory, Backends backends, EpisodeConfig config)
+    : factory_(std::move(factory)), backends_(std::move(backends)), config_(std::move(config)) {
+  registerEpisodeMetaTypes();
+}
+
+EpisodeWorker::~EpisodeWorker() {
+  // Explicit order: the episode holds a reference to the environment.
+  episode_.reset();
+  env_.reset();
+}
+
+void EpisodeWorker::start(const QString& task, quint64 seed) {
+  try {
+    episode_.reset();
+    env_.reset();
+    Q_EMIT episodeClosed();
+    if (!factory_) throw std::runtime_error("no environment factory was given to the console");
+    env_ = factory_(task.toStdString(), seed);
+    if (!env_) throw std::runtime_error("the environment factory returned no scene");
+    EpisodeConfig cfg = config_;
+    cfg.seed = seed;
+    episode_ = std::make_unique<Episode>(*env_, backends_, cfg);
+    episode_->setSkillObserver([this](const SkillEvent& e) { Q_EMIT skillEvent(e); });
+    episode_->setCancel([this] { return stop_.load(); });
+    Q_EMIT episodeStarted(episode_->record(), episode_->next());
+  } catch (const std::exception& e) {
+    episode_.reset();
+    env_.reset();
+    Q_EMIT errorOccurred(QStringLiteral("episode"),
+                         tr("could not start a %1 episode (seed %2): %3").arg(task).arg(seed).arg(e.what()));
+  }
+  Q_EMIT requestFinished();
+}
+
+bool EpisodeWorker::haveEpisode() {
+  if (episode_) return true;
+  Q_EMIT errorOccurred(QStringLiteral("episode"), tr("no episode is open; start a new episode first"));
+  return false;
+}
+
+bool EpisodeWorker::runOneStage() {
+  if (episode_->finished()) return false;
+  const Stage stage = episode_->next();
+  const EpisodeRecord& rec = episode_->record();
+  const std::string errorBefore = rec.error, errorStageBefore = rec.errorStage;
+  const std::size_t logBefore = rec.policyLog.size();
+  Q_EMIT stageStarted(stage);
+  try {
+    episode_->step(); // records its own stage failures; anything escaping is reported here
+  } catch (const std::exception& e) {
+    Q_EMIT errorOccurred(QString::fromUtf8(toString(stage)), tr("unexpected failure: %1").arg(e.what()));
+    Q_EMIT stageFinished(stage, rec, episode_->next());
+    return false;
+  }
+  if (stage == Stage::Execute)
+    for (std::size_t i = logBefore; i < rec.policyLog.size(); ++i)
+      Q_EMIT message(QStringLiteral("policy"), QString::fromStdString(rec.policyLog[i]));
+  if (!rec.error.empty() && (rec.error != errorBefore || rec.errorStage != errorStageBefore))
+    Q_EMIT errorOccurred(QString::fromStdString(rec.errorStage), QString::fromStdString(rec.error));
+  Q_EMIT stageFinished(stage, rec, episode_->next());
+  return !episode_->finished();
+}
+
+void EpisodeWorker::step() {
+  if (haveEpisode()) {
+    if (episode_->finished())
+      Q_EMIT errorOccurred(QStringLiteral("episode"), tr("the episode has finished; start a new one"));
+    else
+      runOneStage();
+  }
+  Q_EMIT requestFinished();
+}
+
+void EpisodeWorker::runToEnd() {
+  if (haveEpisode())
+    while (!stop_ && runOneStage()) {
+    }
+  Q_EMIT requestFinished();
+}
+
+void EpisodeWorker::setDescription(const QString& text) {
+  if (haveEpisode()) {
+    try {
+      episode_->setDescription(text.toStdString());
+      Q_EMIT message(QStringLiteral("edit"), tr("description replaced; the next step grounds it"));
+      Q_EMIT recordEdited(episode_->record(), episode_->next());
+    } catch (const std::exception& e) {
+      Q_EMIT errorOccurred(QStringLiteral("edit"), QString::fromUtf8(e.what()));
+    }
+  }
+  Q_EMIT requestFinished();
+}
+
+void EpisodeWorker::setPolicyCode(const QString& code) {
+  if (haveEpisode()) {
+    try {
+      episode_->setPolicyCode(code.toStdString());
+      Q_EMIT message(QStringLiteral("edit"), tr("policy code replaced; it runs at the execute stage"));
+      Q_EMIT recordEdited(episode_->record(), episode_->next());
+    } catch (const std::exception& e) {
+      Q_EMIT errorOccurred(QStringLiteral("edit"), QString::fromUtf8(e.what()));
+    }
+  }
+  Q_EMIT requestFinished();
+}
+
+} // namespace adarpg::widgets

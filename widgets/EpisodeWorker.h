@@ -1,0 +1,82 @@
+#pragma once
+/// The episode's own thread of work: it owns the Environment and the Episode and runs every
+/// stage there. Rendering contexts (EGL) belong to the thread that made them, so the scene is
+/// created, captured from and destroyed on this object's thread only.
+#include "episode/Episode.h"
+
+#include <QMetaType>
+#include <QObject>
+#include <QString>
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+namespace adarpg::widgets {
+
+/// Makes the scene of `task` for `seed`. Called on the worker thread; may throw.
+using EnvironmentFactory =
+    std::function<std::unique_ptr<Environment>(const std::string& task, std::uint64_t seed)>;
+
+/// Registers the types the worker's signals carry across threads (idempotent).
+void registerEpisodeMetaTypes();
+
+class EpisodeWorker : public QObject {
+  Q_OBJECT
+public:
+  /// `config` is the template of every episode; start() sets its seed.
+  EpisodeWorker(EnvironmentFactory factory, Backends backends, EpisodeConfig config);
+  ~EpisodeWorker() override;
+
+  /// Thread-safe. Stops a running execute stage and any run-to-end at their next check;
+  /// used when the window closes so that the thread can finish promptly.
+  void requestStop() { stop_ = true; }
+
+public Q_SLOTS:
+  /// Replaces the current episode with a new one (the old scene is destroyed first).
+  void start(const QString& task, quint64 seed);
+  /// Runs the next stage.
+  void step();
+  /// Runs the remaining stages.
+  void runToEnd();
+  void setDescription(const QString& text);
+  void setPolicyCode(const QString& code);
+
+Q_SIGNALS:
+  /// The previous episode and its scene are gone (emitted by start() before building anew).
+  void episodeClosed();
+  void episodeStarted(const adarpg::EpisodeRecord& record, adarpg::Stage next);
+  void stageStarted(adarpg::Stage stage);
+  /// After each stage, with a copy of the whole record and the stage that runs next.
+  void stageFinished(adarpg::Stage stage, const adarpg::EpisodeRecord& record, adarpg::Stage next);
+  /// After an operator edit changed the record.
+  void recordEdited(const adarpg::EpisodeRecord& record, adarpg::Stage next);
+  /// Each skill call while the policy executes.
+  void skillEvent(const adarpg::SkillEvent& event);
+  /// A failure, with the stage (or "episode"/"edit") it belongs to.
+  void errorOccurred(const QString& stage, const QString& message);
+  /// A line worth logging that is not a failure (the policy's own log lines).
+  void message(const QString& stage, const QString& text);
+  /// Emitted once at the end of every slot call; the GUI counts these to know it is idle.
+  void requestFinished();
+
+private:
+  bool runOneStage();
+  bool haveEpisode();
+
+  EnvironmentFactory factory_;
+  Backends backends_;
+  EpisodeConfig config_;
+  // Declared before the episode: the episode refers to it and must go first.
+  std::unique_ptr<Environment> env_;
+  std::unique_ptr<Episode> episode_;
+  std::atomic<bool> stop_{false};
+};
+
+} // namespace adarpg::widgets
+
+Q_DECLARE_METATYPE(adarpg::EpisodeRecord)
+Q_DECLARE_METATYPE(adarpg::SkillEvent)
+Q_DECLARE_METATYPE(adarpg::Stage)

@@ -1,0 +1,144 @@
+#include "PolicyEditor.h"
+#include "PythonHighlighter.h"
+
+#include <QFontDatabase>
+#include <QKeyEvent>
+#include <QPaintEvent>
+#include <QPainter>
+#include <QScrollBar>
+#include <QTextBlock>
+
+namespace adarpg::widgets {
+namespace {
+
+constexpr int kIndent = 4; // spaces a Tab inserts, as PEP 8 writes Python
+
+// The gutter only forwards painting to the editor, which knows the block geometry.
+class Gutter : public QWidget {
+public:
+  explicit Gutter(PolicyEditor* editor) : QWidget(editor), editor_(editor) {}
+  QSize sizeHint() const override { return {editor_->gutterWidth(), 0}; }
+
+protected:
+  void paintEvent(QPaintEvent* event) override { editor_->paintGutter(event); }
+
+private:
+  PolicyEditor* editor_;
+};
+
+} // namespace
+
+PolicyEditor::PolicyEditor(QWidget* parent) : QPlainTextEdit(parent) {
+  setObjectName(QStringLiteral("policyEditor"));
+  setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+  setLineWrapMode(QPlainTextEdit::NoWrap);
+  setTabStopDistance(kIndent * fontMetrics().horizontalAdvance(QLatin1Char(' ')));
+  setPlaceholderText(tr("The policy code appears here after the plan stage."));
+  gutter_ = new Gutter(this);
+  highlighter_ = new PythonHighlighter(document());
+
+  connect(this, &QPlainTextEdit::blockCountChanged, this, &PolicyEditor::updateGutterWidth);
+  connect(this, &QPlainTextEdit::updateRequest, this, &PolicyEditor::updateGutter);
+  connect(this, &QPlainTextEdit::cursorPositionChanged, this, &PolicyEditor::updateSelections);
+  connect(this, &QPlainTextEdit::textChanged, this, &PolicyEditor::updateSelections);
+  updateGutterWidth();
+  updateSelections();
+}
+
+int PolicyEditor::gutterWidth() const {
+  int digits = 1;
+  for (int n = std::max(1, blockCount()); n >= 10; n /= 10) ++digits;
+  return 12 + fontMetrics().horizontalAdvance(QLatin1Char('9')) * std::max(3, digits);
+}
+
+void PolicyEditor::updateGutterWidth() { setViewportMargins(gutterWidth(), 0, 0, 0); }
+
+void PolicyEditor::updateGutter(const QRect& rect, int dy) {
+  if (dy) gutter_->scroll(0, dy);
+  else gutter_->update(0, rect.y(), gutter_->width(), rect.height());
+  if (rect.contains(viewport()->rect())) updateGutterWidth();
+}
+
+void PolicyEditor::resizeEvent(QResizeEvent* event) {
+  QPlainTextEdit::resizeEvent(event);
+  const QRect cr = contentsRect();
+  gutter_->setGeometry(QRect(cr.left(), cr.top(), gutterWidth(), cr.height()));
+}
+
+void PolicyEditor::keyPressEvent(QKeyEvent* event) {
+  // Python is indentation-sensitive: a Tab character next to spaces is a trap.
+  if (event->key() == Qt::Key_Tab && !(event->modifiers() & (Qt::ControlModifier | Qt::AltModifier)) &&
+      !textCursor().hasSelection()) {
+    const int column = textCursor().positionInBlock();
+    insertPlainText(QString(kIndent - column % kIndent, QLatin1Char(' ')));
+    return;
+  }
+  QPlainTextEdit::keyPressEvent(event);
+}
+
+void PolicyEditor::paintGutter(QPaintEvent* event) {
+  QPainter p(gutter_);
+  p.fillRect(event->rect(), palette().color(QPalette::AlternateBase));
+  QTextBlock block = firstVisibleBlock();
+  int number = block.blockNumber() + 1;
+  int top = qRound(blockBoundingGeometry(block).translated(contentOffset()).top());
+  int bottom = top + qRound(blockBoundingRect(block).height());
+  const int current = textCursor().blockNumber() + 1;
+  while (block.isValid() && top <= event->rect().bottom()) {
+    if (block.isVisible() && bottom >= event->rect().top()) {
+      QFont f = font();
+      f.setBold(number == current || number == executingLine_);
+      p.setFont(f);
+      p.setPen(number == executingLine_ ? QColor(0xc0, 0x39, 0x00) : palette().color(QPalette::PlaceholderText));
+      p.drawText(0, top, gutter_->width() - 6, fontMetrics().height(), Qt::AlignRight, QString::number(number));
+    }
+    block = block.next();
+    top = bottom;
+    bottom = top + qRound(blockBoundingRect(block).height());
+    ++number;
+  }
+}
+
+void PolicyEditor::markExecutingLine(int line) {
+  if (line == executingLine_) return;
+  executingLine_ = line;
+  updateSelections();
+  if (line > 0) {
+    // Keep the executing line in view without moving the operator's cursor.
+    const QTextBlock b = document()->findBlockByNumber(line - 1);
+    if (b.isValid()) {
+      const QRectF g = blockBoundingGeometry(b).translated(contentOffset());
+      if (g.top() < 0 || g.bottom() > viewport()->height())
+        verticalScrollBar()->setValue(std::max(0, b.firstLineNumber() - 3));
+    }
+  }
+  gutter_->update();
+}
+
+void PolicyEditor::updateSelections() {
+  QList<QTextEdit::ExtraSelection> selections;
+  if (document()->isEmpty()) { // a shaded line would hide the placeholder text
+    setExtraSelections(selections);
+    return;
+  }
+  QTextEdit::ExtraSelection cursorLine;
+  cursorLine.format.setBackground(palette().color(QPalette::AlternateBase));
+  cursorLine.format.setProperty(QTextFormat::FullWidthSelection, true);
+  cursorLine.cursor = textCursor();
+  cursorLine.cursor.clearSelection();
+  selections << cursorLine;
+  if (executingLine_ > 0) {
+    const QTextBlock b = document()->findBlockByNumber(executingLine_ - 1);
+    if (b.isValid()) {
+      QTextEdit::ExtraSelection exec;
+      exec.format.setBackground(QColor(255, 220, 160));
+      exec.format.setProperty(QTextFormat::FullWidthSelection, true);
+      exec.cursor = QTextCursor(b);
+      selections << exec;
+    }
+  }
+  setExtraSelections(selections);
+  gutter_->update();
+}
+
+} // namespace adarpg::widgets

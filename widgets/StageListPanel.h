@@ -1,0 +1,28 @@
+#pragma once
+/// The stage list: every stage of the episode with its status (done, next, running, failed,
+/// skipped) and how long it took.
+#include "episode/Episode.h"
+
+#include <QTreeWidget>
+
+namespace adarpg::widgets {
+
+class StageListPanel : public QTreeWidget {
+  Q_OBJECT
+public:
+  enum Column { StageColumn, StatusColumn, TimeColumn };
+
+  explicit StageListPanel(QWidget* parent = nullptr);
+
+  void showRecord(const EpisodeRecord& record, Stage next, bool haveEpisode);
+  /// Marks `stage` as running until the next showRecord().
+  void markRunning(Stage stage);
+
+  /// The status text shown for `stage` (for tests and tooltips).
+  QString statusOf(Stage stage) const;
+
+private:
+  QTreeWidgetItem* itemOf(Stage stage) const;
+};
+
+} // namespace adarpg::widgets
