@@ -1,6 +1,6 @@
 add_library(adarpg_sim STATIC
   SimScene.h SimScene.cpp
-  physics/World.h physics/World.cpp
+  physics/World.h physics/World.cpp physics/UrdfPose.h
   arm/KinematicChain.h arm/KinematicChain.cpp
   arm/SimArm.h arm/SimArm.cpp
   objects/ArticulatedObject.h

@@ -1,22 +1,12 @@
 #include "arm/KinematicChain.h"
 #include "common/Error.h"
+#include "physics/UrdfPose.h"
 
 #include <urdf_model/model.h>
 
 #include <algorithm>
 
 namespace adarpg::sim {
-namespace {
-
-Eigen::Isometry3d toEigen(const urdf::Pose& p) {
-  Eigen::Isometry3d e = Eigen::Isometry3d::Identity();
-  e.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).toRotationMatrix();
-  e.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
-  return e;
-}
-
-} // namespace
-
 KinematicChain::KinematicChain(const urdf::ModelInterface& model, const std::string& tipLink,
                                const Eigen::Isometry3d& tool) {
   auto link = model.getLink(tipLink);

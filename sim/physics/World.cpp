@@ -1,5 +1,6 @@
 #include "physics/World.h"
 #include "common/Error.h"
+#include "physics/UrdfPose.h"
 
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
@@ -33,13 +34,6 @@ btTransform toBullet(const Eigen::Isometry3d& t) {
 }
 
 namespace {
-
-Eigen::Isometry3d toEigen(const urdf::Pose& p) {
-  Eigen::Isometry3d e = Eigen::Isometry3d::Identity();
-  e.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).toRotationMatrix();
-  e.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
-  return e;
-}
 
 btVector3 bt(const Eigen::Vector3d& v) { return btVector3(btScalar(v.x()), btScalar(v.y()), btScalar(v.z())); }
 
