@@ -18,7 +18,7 @@ endif()
 # Qt's signals/slots/emit macros collide with torch headers: keywords are off everywhere.
 add_compile_definitions(QT_NO_KEYWORDS)
 
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Test)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Test LinguistTools)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(PkgConfig REQUIRED)

@@ -12,6 +12,7 @@
 #include <QSaveFile>
 #include <QSurfaceFormat>
 #include <QTimer>
+#include <QTranslator>
 
 #include <iostream>
 #include <memory>
@@ -55,6 +56,7 @@ void describeOptions(QCommandLineParser& p) {
       {"run", QCoreApplication::translate("main", "Run the episode to the end at launch.")},
       {"screenshot", QCoreApplication::translate("main", "Once the episode is idle, save the window as a PNG."), "FILE"},
       {"quit", QCoreApplication::translate("main", "Quit after that (exit status 3 if the episode could not run).")},
+      {"language", QCoreApplication::translate("main", "User interface language, e.g. en or zh_CN (default: the system's)."), "LANG"},
   });
   p.addPositionalArgument("DIR", QCoreApplication::translate(
                                      "main", "Episode record folder to open (not supported yet; ignored)."),
@@ -93,6 +95,12 @@ int main(int argc, char** argv) {
   QCommandLineParser p;
   describeOptions(p);
   p.process(app);
+
+  // English is the source language; other languages come from the embedded .qm files.
+  QTranslator translator;
+  const QLocale locale = p.isSet("language") ? QLocale(p.value("language")) : QLocale::system();
+  if (translator.load(locale, QStringLiteral("adarpg"), QStringLiteral("_"), QStringLiteral(":/i18n")))
+    app.installTranslator(&translator);
 
   bool seedOk = true;
   const quint64 seed = p.isSet("seed") ? p.value("seed").toULongLong(&seedOk) : 0;

@@ -18,3 +18,8 @@ add_library(adarpg_widgets STATIC
 )
 target_include_directories(adarpg_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(adarpg_widgets PUBLIC adarpg_core Qt6::Widgets)
+
+# English is the source language; Simplified Chinese ships as an embedded .qm (":/i18n").
+qt_add_translations(adarpg_widgets
+  TS_FILES ${CMAKE_SOURCE_DIR}/translations/adarpg_zh_CN.ts
+  SOURCES ${CMAKE_SOURCE_DIR}/app/console_main.cpp)
