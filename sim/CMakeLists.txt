@@ -4,16 +4,19 @@ add_library(adarpg_sim STATIC
   arm/KinematicChain.h arm/KinematicChain.cpp
   arm/SimArm.h arm/SimArm.cpp
   objects/ArticulatedObject.h
-  objects/Bottle.h objects/Bottle.cpp
+  objects/Expression.h objects/Expression.cpp
+  objects/DeclaredObject.h objects/DeclaredObject.cpp
   render/Visuals.h
   render/OffscreenRenderer.h render/OffscreenRenderer.cpp
 )
 target_include_directories(adarpg_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(adarpg_sim
   PUBLIC adarpg_core
-  PRIVATE PkgConfig::BULLET PkgConfig::URDFDOM PkgConfig::EGL ${VTK_LIBRARIES})
+  PRIVATE PkgConfig::BULLET PkgConfig::URDFDOM PkgConfig::EGL nlohmann_json::nlohmann_json ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS adarpg_sim MODULES ${VTK_LIBRARIES})
 qt_add_resources(adarpg_sim "adarpg_sim_resources"
   PREFIX "/"
   BASE ${CMAKE_SOURCE_DIR}/resources
-  FILES ${CMAKE_SOURCE_DIR}/resources/robots/arm7.urdf)
+  FILES
+    ${CMAKE_SOURCE_DIR}/resources/robots/arm7.urdf
+    ${CMAKE_SOURCE_DIR}/resources/objects/bottle.json)

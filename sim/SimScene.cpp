@@ -1,13 +1,20 @@
 #include "SimScene.h"
 #include "common/Error.h"
-#include "objects/Bottle.h"
+#include "objects/DeclaredObject.h"
 #include "physics/World.h"
 #include "render/OffscreenRenderer.h"
 
 namespace adarpg::sim {
 
 const std::vector<std::string>& simulatedTasks() {
-  static const std::vector<std::string> tasks = {"bottle"};
+  // The nine task names of the benchmark, in its order; those with an object file are built.
+  static const std::vector<std::string> tasks = [] {
+    std::vector<std::string> t;
+    for (const char* name : {"bottle", "pen", "pressure_cooker", "coffee_machine", "window", "door", "lamp",
+                             "microwave", "safe"})
+      if (!embeddedObjectFile(name).empty()) t.push_back(name);
+    return t;
+  }();
   return tasks;
 }
 
@@ -22,9 +29,9 @@ public:
   Frame capture() override {
     if (!renderer_) {
       renderer_ = std::make_unique<OffscreenRenderer>(opt_.width, opt_.height);
-      // Above and in front of the object, looking down at about 55 degrees, clear of the arm.
+      // Above and in front of the object, looking down at about 64 degrees, clear of the arm.
       const Eigen::Vector3d target = object_.lookAt();
-      const Eigen::Vector3d eye = target + Eigen::Vector3d(0.30, 0.14, 0.42);
+      const Eigen::Vector3d eye = target + Eigen::Vector3d(0.22, 0.10, 0.50);
       renderer_->setView(eye, target, Eigen::Vector3d::UnitZ(), opt_.verticalFovDeg);
     }
     renderer_->setLinks(world_.visuals());
@@ -56,11 +63,13 @@ struct SimScene::Impl {
 
 SimScene::SimScene(const std::string& task, std::uint64_t seed, const SceneOptions& options)
     : d(std::make_unique<Impl>()), seed_(seed) {
-  if (task == "bottle") {
-    d->object = std::make_unique<Bottle>(*d->world, BottleParams::fromSeed(seed));
-  } else {
-    throw Error("sim", "task '" + task + "' is not simulated yet (available: bottle)");
+  const std::string description = embeddedObjectFile(task);
+  if (description.empty()) {
+    std::string known;
+    for (const auto& t : simulatedTasks()) known += (known.empty() ? "" : ", ") + t;
+    throw Error("sim", "task '" + task + "' is not simulated (available: " + known + ")");
   }
+  d->object = std::make_unique<DeclaredObject>(*d->world, description, ":/objects/" + task + ".json", seed);
   d->arm = std::make_unique<SimArm>(*d->world, options.gains);
   d->camera = std::make_unique<SimCamera>(*d->world, *d->object, options);
   d->world->step(24); // let contacts settle before anything looks or moves

@@ -1,6 +1,7 @@
 // The simulated arm: its kinematic model agrees with the physics, and it reaches what it is
 // commanded to under its compliant controller.
 #include "SimScene.h"
+#include "objects/DeclaredObject.h"
 #include "physics/World.h"
 
 #include <QtTest>
@@ -25,6 +26,18 @@ private Q_SLOTS:
       QVERIFY2((tcp - ee.position).norm() < 1e-3, std::to_string((tcp - ee.position).norm()).c_str());
       QVERIFY((hand.linear().col(2) - ee.axis(2)).norm() < 1e-3);
     }
+  }
+
+  void objectJointLimitsHoldAgainstTorque() {
+    SimScene scene("bottle", 5);
+    auto& obj = dynamic_cast<DeclaredObject&>(scene.object());
+    Body& bottle = scene.world().body("bottle");
+    const int cap = bottle.joint("cap_joint");
+    const double direction = obj.value("direction");
+    // Twist the cap hard the closing way: its end stop must hold it at the start.
+    scene.world().addPreStepHook([&] { bottle.mb->addJointTorque(cap, btScalar(-3.0 * direction)); });
+    scene.world().step(240);
+    QVERIFY2(direction * obj.jointPosition("cap_joint") > -0.02, obj.mechanismSummary().c_str());
   }
 
   void reachesCartesianTargets() {

@@ -11,6 +11,12 @@ namespace {
 std::string mm(double m) { return std::to_string(int(std::lround(m * 1000))) + " mm"; }
 std::string deg(double r) { return std::to_string(int(std::lround(r * 180 / M_PI))) + " deg"; }
 
+/// Signed turn about the gripper axis from `start` to `now`, positive in `angle`'s sense.
+double turnedSince(const Pose& start, const Pose& now, double angle) {
+  const Eigen::AngleAxisd rel(start.orientation.conjugate() * now.orientation);
+  return rel.angle() * rel.axis().z() * (angle > 0 ? 1 : -1);
+}
+
 Pose offset(const Pose& p, const Eigen::Vector3d& worldDelta) {
   Pose q = p;
   q.position += worldDelta;
@@ -128,15 +134,34 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
   return false;
 }
 
+// Both atomic actions run in small increments with deviation correction: each increment
+// starts from the measured pose and commands only the action's own degree of freedom, so a
+// held part that moves on a joint of its own (a cap's axis a little off the gripper's, a
+// door's arc) steers the hand instead of being fought by it.
 bool PrimitiveSkills::translate(const Eigen::Vector3d& localDir, std::string& note) {
   const Pose start = arm_.endEffector();
   const Eigen::Vector3d dir = start.orientation * localDir;
-  const Pose target = offset(start, p_.translationStep * dir);
-  if (!inWorkspace(target.position)) {
+  if (!inWorkspace(start.position + p_.translationStep * dir)) {
     note = "target outside the workspace";
     return false;
   }
-  const auto m = arm_.moveTo(target, p_.motionSeconds);
+  const int n = std::max(1, int(std::ceil(p_.translationStep / p_.increment)));
+  MotionResult m;
+  for (int k = 1; k <= n; ++k) {
+    const Pose here = arm_.endEffector();
+    const double along = (here.position - start.position).dot(dir);
+    Pose target = here;
+    target.position += (k * p_.translationStep / n - along) * dir;
+    target.orientation = start.orientation;
+    m = arm_.moveTo(target, p_.motionSeconds / n);
+    // Progress must keep up with the increments: a soft stop that gives way a little per
+    // increment is still a stop.
+    if (m.reached && (arm_.endEffector().position - start.position).dot(dir) < (k - 0.5) * p_.translationStep / n) {
+      m.reached = false;
+      m.note = "blocked: the motion stopped following the command";
+    }
+    if (!m.reached) break;
+  }
   const double moved = (arm_.endEffector().position - start.position).dot(dir);
   if (!m.reached) arm_.holdHere(); // relieve the strain of a blocked motion
   note = "moved " + mm(moved) + " of " + mm(p_.translationStep) + (m.reached ? "" : "; " + m.note);
@@ -145,11 +170,19 @@ bool PrimitiveSkills::translate(const Eigen::Vector3d& localDir, std::string& no
 
 bool PrimitiveSkills::rotate(double angle, std::string& note) {
   const Pose start = arm_.endEffector();
-  Pose target = start;
-  target.orientation = start.orientation * Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ());
-  const auto m = arm_.moveTo(target, p_.motionSeconds);
-  const Eigen::AngleAxisd rel(start.orientation.conjugate() * arm_.endEffector().orientation);
-  const double turned = rel.angle() * rel.axis().z() * (angle > 0 ? 1 : -1);
+  const int n = std::max(1, int(std::ceil(std::abs(angle) / p_.angleIncrement)));
+  MotionResult m;
+  for (int k = 1; k <= n; ++k) {
+    Pose target = arm_.endEffector(); // position follows where the part lets the hand go
+    target.orientation = start.orientation * Eigen::AngleAxisd(k * angle / n, Eigen::Vector3d::UnitZ());
+    m = arm_.moveTo(target, p_.motionSeconds / n);
+    if (m.reached && turnedSince(start, arm_.endEffector(), angle) < (k - 0.5) * std::abs(angle) / n) {
+      m.reached = false;
+      m.note = "blocked: the turn stopped following the command";
+    }
+    if (!m.reached) break;
+  }
+  const double turned = turnedSince(start, arm_.endEffector(), angle);
   if (!m.reached) arm_.holdHere();
   note = "turned " + deg(turned) + " of " + deg(std::abs(angle)) + (m.reached ? "" : "; " + m.note);
   return turned >= p_.successFraction * std::abs(angle);

@@ -21,7 +21,9 @@ struct SkillParams {
   double approachDistance = 0.10;    ///< m, pre-grasp stand-off along the normal
   double graspDepth = 0.005;         ///< m, fingertip centre beyond the grasp point
   double scoreThreshold = 0.5;       ///< affordance score for a point to count
-  double motionSeconds = 6;          ///< time limit of one motion
+  double motionSeconds = 6;          ///< time limit of one skill's motion
+  double increment = 0.006;          ///< m, deviation-corrected sub-step of a translation
+  double angleIncrement = M_PI / 36; ///< rad, deviation-corrected sub-step of a rotation
   /// Workspace box (world frame): no target outside it is ever commanded.
   Eigen::Vector3d workspaceMin{0.10, -0.6, 0.005}, workspaceMax{0.95, 0.6, 0.95};
 };

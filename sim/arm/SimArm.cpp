@@ -252,6 +252,7 @@ MotionResult SimArm::moveTo(const Pose& target, double maxSeconds) {
   // Execute: the impedance controller tracks the interpolated joint targets.
   const int steps = std::max(1, int(duration / World::kTimeStep));
   int blockedSteps = 0;
+  const double tare = d->assistForce; // the held-force limit counts what this motion adds
   for (int s = 1; s <= steps; ++s) {
     const double u = double(s) / steps * n;
     const int k = std::min(n - 1, int(u));
@@ -270,7 +271,7 @@ MotionResult SimArm::moveTo(const Pose& target, double maxSeconds) {
     const bool strained = (want.translation() - have.translation()).norm() > kBlockedDistance ||
                           Eigen::AngleAxisd(want.linear() * have.linear().transpose()).angle() > kBlockedAngle;
     blockedSteps = strained ? blockedSteps + 1 : 0;
-    if (blockedSteps * World::kTimeStep > 0.1 || d->assistForce > d->gains.maxHeldForce) {
+    if (blockedSteps * World::kTimeStep > 0.1 || d->assistForce - tare > d->gains.maxHeldForce) {
       d->qDes = d->q();
       break;
     }
@@ -308,6 +309,12 @@ bool SimArm::holding() const { return d->assist != nullptr; }
 std::string SimArm::heldLink() const { return d->heldName; }
 
 void SimArm::holdHere() {
+  // Follow the arm for a moment, so whatever resisted the last motion pushes it back to where
+  // no strain is left, then hold there.
+  for (int s = 0; s < int(0.15 / World::kTimeStep); ++s) {
+    d->qDes = d->q();
+    d->world.step();
+  }
   d->qDes = d->q();
   d->settle(0.3);
 }

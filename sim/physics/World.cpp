@@ -7,7 +7,7 @@
 #include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletCollision/CollisionShapes/btCompoundShape.h>
-#include <BulletCollision/CollisionShapes/btCylinderShape.h>
+#include <BulletCollision/CollisionShapes/btConvexHullShape.h>
 #include <BulletCollision/CollisionShapes/btSphereShape.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <LinearMath/btDefaultMotionState.h>
@@ -15,6 +15,8 @@
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraint.h>
 #include <urdf_parser/urdf_parser.h>
+
+#include <cmath>
 
 namespace adarpg::sim {
 
@@ -83,7 +85,7 @@ World::World() : own_(std::make_unique<Owned>()) {
                                                             &own_->solver, &own_->config);
   world_ = own_->world.get();
   world_->setGravity(btVector3(0, 0, btScalar(-9.81)));
-  world_->getSolverInfo().m_numIterations = 50;
+  world_->getSolverInfo().m_numIterations = 150;
 
   // The table: its top is the plane z = 0, the robot's base stands on it.
   const Eigen::Vector3d half(0.7, 0.8, 0.025);
@@ -216,8 +218,17 @@ Body& World::addUrdf(const std::string& name, const urdf::ModelInterface& model,
         auto* b = static_cast<urdf::Box*>(g.get());
         s = std::make_unique<btBoxShape>(btVector3(btScalar(b->dim.x / 2), btScalar(b->dim.y / 2), btScalar(b->dim.z / 2)));
       } else if (g->type == urdf::Geometry::CYLINDER) {
+        // A 32-sided prism: convex-hull contacts stay reliable where Bullet's implicit
+        // cylinder let thin finger pads sink into small caps.
         auto* cy = static_cast<urdf::Cylinder*>(g.get());
-        s = std::make_unique<btCylinderShapeZ>(btVector3(btScalar(cy->radius), btScalar(cy->radius), btScalar(cy->length / 2)));
+        auto hull = std::make_unique<btConvexHullShape>();
+        for (int k = 0; k < 32; ++k) {
+          const double a = 2 * M_PI * k / 32;
+          for (double z : {-cy->length / 2, cy->length / 2})
+            hull->addPoint(btVector3(btScalar(cy->radius * std::cos(a)), btScalar(cy->radius * std::sin(a)), btScalar(z)), false);
+        }
+        hull->recalcLocalAabb();
+        s = std::move(hull);
       } else if (g->type == urdf::Geometry::SPHERE) {
         s = std::make_unique<btSphereShape>(btScalar(static_cast<urdf::Sphere*>(g.get())->radius));
       } else {

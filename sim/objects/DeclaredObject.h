@@ -1,0 +1,47 @@
+#pragma once
+/// An articulated object built from a declarative JSON description (resources/objects/*.json,
+/// documented in resources/objects/README.md): seeded parameters, links made of primitive
+/// shapes, joints, the functional parts, the hidden mechanism as rules over joint positions,
+/// and the success check. A new object needs a new file, not new code.
+#include "objects/ArticulatedObject.h"
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+
+namespace adarpg::sim {
+
+class DeclaredObject : public ArticulatedObject {
+public:
+  /// Builds the object described by `json` (read from `source`, named in every error) for
+  /// `seed` into `world`. Throws adarpg::Error("object", "<source>: <field>: <problem>").
+  DeclaredObject(World& world, const std::string& json, const std::string& source, std::uint64_t seed);
+  ~DeclaredObject() override;
+
+  std::string task() const override;
+  std::string instruction() const override;
+  std::vector<FunctionalPart> parts() const override;
+  Eigen::Vector3d lookAt() const override;
+  Verdict judge() const override;
+  std::string mechanismSummary() const override;
+
+  /// Current position of a joint of the object (radians or metres).
+  double jointPosition(const std::string& joint) const;
+  /// A seeded parameter or mechanism state variable (e.g. "threadRange", "locked").
+  double value(const std::string& name) const;
+  /// True while the lock rule on `joint` holds it closed.
+  bool locked(const std::string& joint) const;
+
+  /// The URDF text generated for this seed (for inspection and export).
+  const std::string& urdf() const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> d;
+};
+
+/// Reads resources/objects/<task>.json from the embedded resources; empty when absent.
+std::string embeddedObjectFile(const std::string& task);
+
+} // namespace adarpg::sim
