@@ -4,6 +4,7 @@
 #include "common/Error.h"
 #include "episode/BackendFactory.h"
 #include "episode/EpisodeJson.h"
+#include "policy/PolicyBench.h"
 
 #include <QCommandLineParser>
 #include <QFile>
@@ -55,6 +56,15 @@ int runEpisode(const QStringList& args) {
                 {"policy-file", "Run this Python policy instead of generating one.", "F"},
                 {"out", "Write the episode record folder here.", "DIR"},
                 {"python", "Interpreter for the policy sandbox.", "PATH"},
+                {"llm-base-url", "OpenAI-compatible server (default $OPENAI_BASE_URL or https://api.openai.com/v1).", "URL"},
+                {"llm-model", "Model name.", "NAME", "gpt-4o"},
+                {"llm-mode", "live, record (save every reply to --llm-store) or replay (answer from it, no network).",
+                 "MODE", "live"},
+                {"llm-store", "Response store folder for record and replay.", "DIR"},
+                {"llm-prompts", "Folder with edited part_description.txt and code_generation.txt.", "DIR"},
+                {"llm-timeout", "Seconds per request attempt.", "S", "120"},
+                {"llm-retries", "Retries after a rate limit, server error, timeout or lost connection.", "N", "2"},
+                {"llm-max-tokens", "Longest reply, in tokens.", "N", "2048"},
                 {"json", "Print one JSON object on stdout."}});
   p.addHelpOption();
   if (!p.parse(args)) return usageError(p.errorText());
@@ -71,6 +81,21 @@ int runEpisode(const QStringList& args) {
     choice.grounder = p.value("grounder").toStdString();
     choice.variant = parseVariant(p.value("variant").toStdString());
     choice.python = p.value("python").toStdString();
+    bool okNumbers[3] = {false, false, false};
+    choice.llm.baseUrl = p.value("llm-base-url").toStdString();
+    choice.llm.model = p.value("llm-model").toStdString();
+    choice.llm.mode = p.value("llm-mode").toStdString();
+    choice.llm.storeDir = p.value("llm-store").toStdString();
+    choice.llm.promptDir = p.value("llm-prompts").toStdString();
+    choice.llm.timeoutS = p.value("llm-timeout").toDouble(&okNumbers[0]);
+    choice.llm.maxRetries = p.value("llm-retries").toInt(&okNumbers[1]);
+    choice.llm.maxTokens = p.value("llm-max-tokens").toInt(&okNumbers[2]);
+    if (!okNumbers[0] || !okNumbers[1] || !okNumbers[2])
+      return usageError("--llm-timeout, --llm-retries and --llm-max-tokens take numbers");
+    const bool llmFlags = p.isSet("llm-base-url") || p.isSet("llm-model") || p.isSet("llm-mode") ||
+                          p.isSet("llm-store") || p.isSet("llm-prompts");
+    if (llmFlags && choice.reasoner != "openai")
+      return usageError("the --llm-* options apply to --reasoner openai");
     EpisodeConfig cfg;
     cfg.seed = seed;
     cfg.variant = choice.variant;
@@ -118,6 +143,50 @@ int runPolicyCheck(const QStringList& args) {
     std::cerr << "adarpg: " << e.what() << "\n";
     return 2;
   }
+}
+
+int runPolicyBench(const QStringList& args) {
+  QCommandLineParser p;
+  p.setApplicationDescription("Measure the policy sandbox: start-up and the skill call round trip.");
+  p.addOptions({{"calls", "Skill calls in each timed run.", "N", "1000"},
+                {"runs", "Timed runs; best and median are reported.", "N", "5"},
+                {"python", "Interpreter.", "PATH"},
+                {"json", "Print one JSON object on stdout."}});
+  p.addHelpOption();
+  if (!p.parse(args)) return usageError(p.errorText());
+  if (p.isSet("help")) {
+    std::cout << p.helpText().toStdString();
+    return 0;
+  }
+  bool okCalls = false, okRuns = false;
+  const int calls = p.value("calls").toInt(&okCalls);
+  const int runs = p.value("runs").toInt(&okRuns);
+  if (!okCalls || !okRuns || calls < 1 || runs < 1) return usageError("--calls and --runs take positive numbers");
+  PolicyRunner runner(p.value("python").toStdString());
+  if (runner.interpreter().empty()) {
+    std::cerr << "adarpg: no python3 interpreter was found\n";
+    return 3;
+  }
+  const SandboxBenchResult r = benchSandbox(runner, calls, runs);
+  if (!r.error.empty()) {
+    std::cerr << "adarpg: the sandbox benchmark failed: " << r.error << "\n";
+    return 3;
+  }
+  if (p.isSet("json")) {
+    const nlohmann::json j = {{"interpreter", r.interpreter},
+                              {"calls", r.calls},
+                              {"runs", r.runs},
+                              {"startup_ms", {{"best", r.startupMsBest}, {"median", r.startupMsMedian}}},
+                              {"per_call_us", {{"best", r.callUsBest}, {"median", r.callUsMedian}}}};
+    std::cout << j.dump() << std::endl;
+  } else {
+    std::printf("interpreter %s\n", r.interpreter.c_str());
+    std::printf("sandbox start-up (empty policy, start to reaped child): best %.1f ms, median %.1f ms\n",
+                r.startupMsBest, r.startupMsMedian);
+    std::printf("skill call round trip (%d calls, %d runs): best %.1f us, median %.1f us\n", r.calls, r.runs,
+                r.callUsBest, r.callUsMedian);
+  }
+  return 0;
 }
 
 } // namespace adarpg::cli

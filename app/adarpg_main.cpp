@@ -9,9 +9,11 @@ namespace {
 const char* kUsage =
     "usage: adarpg <command> [options]\n"
     "commands:\n"
-    "  episode --task T --seed S [--variant no-affordance] [--reasoner offline] [--grounder oracle]\n"
+    "  episode --task T --seed S [--variant no-affordance] [--reasoner offline|openai] [--grounder oracle]\n"
+    "          [--llm-base-url URL] [--llm-model M] [--llm-mode live|record|replay] [--llm-store DIR]\n"
     "          [--policy-file F] [--out DIR] [--json]\n"
     "  policy check FILE [--json]\n"
+    "  policy bench [--calls N] [--runs N] [--json]\n"
     "Run 'adarpg <command> --help' for the options of a command.\n";
 
 } // namespace
@@ -29,6 +31,10 @@ int main(int argc, char** argv) {
   if (command == "policy" && args.size() >= 2 && args.at(1) == "check") {
     args.removeAt(1);
     return adarpg::cli::runPolicyCheck(args);
+  }
+  if (command == "policy" && args.size() >= 2 && args.at(1) == "bench") {
+    args.removeAt(1);
+    return adarpg::cli::runPolicyBench(args);
   }
   if (command == "--help" || command == "help") {
     std::cout << kUsage;

@@ -1,3 +1,5 @@
+find_package(CURL REQUIRED)
+
 add_library(adarpg_core STATIC
   common/Error.h
   geometry/Camera.h geometry/Camera.cpp
@@ -7,8 +9,18 @@ add_library(adarpg_core STATIC
   affordance/AffordanceModel.h
   reasoning/Reasoner.h
   reasoning/OfflineReasoner.h reasoning/OfflineReasoner.cpp
+  reasoning/HttpTransport.h reasoning/CurlHttpTransport.cpp
+  reasoning/LlmError.h
+  reasoning/RetryPolicy.h reasoning/RetryPolicy.cpp
+  reasoning/OpenAiClient.h reasoning/OpenAiClient.cpp
+  reasoning/ResponseStore.h reasoning/ResponseStore.cpp
+  reasoning/CodeBlocks.h reasoning/CodeBlocks.cpp
+  reasoning/Prompts.h reasoning/Prompts.cpp
+  reasoning/OpenAiReasoner.h reasoning/OpenAiReasoner.cpp
   robot/Arm.h robot/Environment.h
   policy/PolicyRunner.h policy/PolicyRunner.cpp
+  policy/StepGate.h policy/StepGate.cpp
+  policy/PolicyBench.h policy/PolicyBench.cpp
   skills/PrimitiveSkills.h skills/PrimitiveSkills.cpp
   episode/Episode.h episode/Episode.cpp
   episode/EpisodeJson.h episode/EpisodeJson.cpp
@@ -17,11 +29,18 @@ add_library(adarpg_core STATIC
 target_include_directories(adarpg_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(adarpg_core
   PUBLIC Qt6::Core Eigen3::Eigen
-  PRIVATE Qt6::Gui PkgConfig::PCL nlohmann_json::nlohmann_json)
-# The policy sandbox runner and the prompts ship inside the binary.
+  PRIVATE Qt6::Gui PkgConfig::PCL nlohmann_json::nlohmann_json CURL::libcurl)
+# The policy sandbox runner, the embedded policies and the prompts ship inside the binary.
+set(ADARPG_TASKS bottle pen pressure_cooker coffee_machine window door lamp microwave safe)
+set(ADARPG_POLICY_FILES "")
+foreach(task IN LISTS ADARPG_TASKS)
+  list(APPEND ADARPG_POLICY_FILES ${CMAKE_SOURCE_DIR}/resources/policies/${task}.py)
+endforeach()
 qt_add_resources(adarpg_core "adarpg_resources"
   PREFIX "/"
   BASE ${CMAKE_SOURCE_DIR}/resources
   FILES
     ${CMAKE_SOURCE_DIR}/resources/policy/sandbox_runner.py
-    ${CMAKE_SOURCE_DIR}/resources/policies/bottle.py)
+    ${CMAKE_SOURCE_DIR}/resources/prompts/part_description.txt
+    ${CMAKE_SOURCE_DIR}/resources/prompts/code_generation.txt
+    ${ADARPG_POLICY_FILES})

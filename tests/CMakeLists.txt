@@ -19,3 +19,17 @@ adarpg_add_test(test_geometry SOURCES test_geometry.cpp LIBS adarpg_core)
 adarpg_add_test(test_episode SOURCES test_episode.cpp LIBS adarpg_sim)
 adarpg_add_test(test_console SOURCES test_console.cpp LIBS adarpg_widgets adarpg_sim)
 adarpg_add_test(test_translations SOURCES test_translations.cpp LIBS adarpg_widgets)
+
+# Reasoning and the policy runtime. The language-model tests talk only to a loopback server
+# they start themselves (127.0.0.1, port 0).
+find_package(Qt6 REQUIRED COMPONENTS Network)
+add_library(adarpg_loopback_llm STATIC LoopbackLlmServer.h LoopbackLlmServer.cpp)
+target_link_libraries(adarpg_loopback_llm PUBLIC Qt6::Core Qt6::Network PRIVATE nlohmann_json::nlohmann_json)
+adarpg_add_test(test_openai_client SOURCES test_openai_client.cpp
+                LIBS adarpg_core adarpg_loopback_llm Qt6::Network nlohmann_json::nlohmann_json)
+adarpg_add_test(test_hostile_policies SOURCES test_hostile_policies.cpp LIBS adarpg_core)
+adarpg_add_test(test_offline_reasoner SOURCES test_offline_reasoner.cpp LIBS adarpg_core)
+adarpg_add_test(test_openai_episode SOURCES test_openai_episode.cpp
+                LIBS adarpg_sim adarpg_core adarpg_loopback_llm nlohmann_json::nlohmann_json)
+adarpg_add_test(test_policy_stepping SOURCES test_policy_stepping.cpp LIBS adarpg_core)
+adarpg_add_test(test_object_files SOURCES test_object_files.cpp LIBS adarpg_sim PkgConfig::BULLET)

@@ -2,14 +2,41 @@
 #include "common/Error.h"
 #include "perception/OraclePerception.h"
 #include "reasoning/OfflineReasoner.h"
+#include "reasoning/OpenAiReasoner.h"
+
+#include <QString>
 
 namespace adarpg {
+namespace {
+
+std::shared_ptr<Reasoner> makeOpenAiReasoner(const LlmChoice& c) {
+  OpenAiReasonerConfig cfg;
+  cfg.llm.baseUrl = c.baseUrl;
+  if (cfg.llm.baseUrl.empty()) cfg.llm.baseUrl = qEnvironmentVariable("OPENAI_BASE_URL").toStdString();
+  if (cfg.llm.baseUrl.empty()) cfg.llm.baseUrl = LlmSettings().baseUrl;
+  cfg.llm.model = c.model;
+  cfg.llm.requestTimeoutS = c.timeoutS;
+  cfg.llm.retry.maxRetries = c.maxRetries;
+  cfg.llm.maxTokens = c.maxTokens;
+  cfg.llm.temperature = c.temperature;
+  cfg.mode = parseLlmMode(c.mode);
+  cfg.storeDir = c.storeDir;
+  cfg.promptDir = c.promptDir;
+  if (!(c.timeoutS > 0)) throw Error("config", "the language-model timeout must be positive");
+  if (c.maxRetries < 0 || c.maxTokens <= 0) throw Error("config", "retries must be >= 0 and max tokens > 0");
+  if (cfg.mode == LlmMode::Live && !c.storeDir.empty())
+    throw Error("config", "a response store (--llm-store) is used with --llm-mode record or replay, not live");
+  // Replaying needs no server and so no key: it is not even read.
+  if (cfg.mode != LlmMode::Replay) cfg.llm.apiKey = qEnvironmentVariable("OPENAI_API_KEY").trimmed().toStdString();
+  return std::make_shared<OpenAiReasoner>(std::move(cfg));
+}
+
+} // namespace
 
 Backends makeBackends(const BackendChoice& c) {
   Backends b;
   if (c.reasoner == "offline") b.reasoner = std::make_shared<OfflineReasoner>();
-  else if (c.reasoner == "openai")
-    throw Error("config", "reasoner 'openai' is not available in this build yet; use --reasoner offline");
+  else if (c.reasoner == "openai") b.reasoner = makeOpenAiReasoner(c.llm);
   else throw Error("config", "unknown reasoner '" + c.reasoner + "' (offline, openai)");
 
   if (c.grounder == "oracle") {

@@ -5,11 +5,26 @@
 
 namespace adarpg {
 
+/// The language-model reasoner's settings. The key is not here: it is read from the
+/// environment variable OPENAI_API_KEY when the backends are made, and kept nowhere else.
+struct LlmChoice {
+  std::string baseUrl;            ///< empty: $OPENAI_BASE_URL, else https://api.openai.com/v1
+  std::string model = "gpt-4o";
+  std::string mode = "live";      ///< live, record or replay
+  std::string storeDir;           ///< response store for record and replay
+  std::string promptDir;          ///< edited prompts; empty: the embedded ones
+  double timeoutS = 120;          ///< per attempt
+  int maxRetries = 2;
+  int maxTokens = 2048;
+  double temperature = 0;
+};
+
 struct BackendChoice {
   std::string reasoner = "offline";
   std::string grounder = "oracle";
   Variant variant = Variant::NoAffordance;
   std::string python; ///< interpreter for the policy sandbox; empty: python3 on PATH
+  LlmChoice llm;      ///< used by reasoner "openai"
 };
 
 /// Throws adarpg::Error("config", ...) naming the backend when it is unknown or not

@@ -1,15 +1,19 @@
 #include "policy/PolicyRunner.h"
+#include "policy/StepGate.h"
 
 #include <QByteArray>
+#include <QDir>
 #include <QDeadlineTimer>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
 #include <QProcess>
 #include <QProcessEnvironment>
+#include <QRegularExpression>
 #include <QStandardPaths>
 #include <QString>
 #include <QStringList>
+#include <QTemporaryDir>
 #include <QThread>
 
 #include <nlohmann/json.hpp>
@@ -73,16 +77,19 @@ public:
   explicit SandboxProcess(std::size_t lineCap) : lineCap_(lineCap) {}
   ~SandboxProcess() { stop(); }
 
-  bool start(const QString& python, const QString& script, QString* error) {
+  bool start(const QString& python, const QString& script, const QString& workDir, QString* error) {
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     // Nothing in the child should be able to see credentials, even indirectly.
     for (const QString& key : env.keys()) {
       const QString up = key.toUpper();
-      if (up.contains(QLatin1String("KEY")) || up.contains(QLatin1String("TOKEN")) ||
-          up.contains(QLatin1String("SECRET")) || up.contains(QLatin1String("PASSWORD")))
-        env.remove(key);
+      for (const char* word : {"KEY", "TOKEN", "SECRET", "PASS", "AUTH", "CREDENTIAL", "OPENAI", "COOKIE"})
+        if (up.contains(QLatin1String(word))) {
+          env.remove(key);
+          break;
+        }
     }
     proc_.setProcessEnvironment(env);
+    if (!workDir.isEmpty()) proc_.setWorkingDirectory(workDir);
     proc_.setProcessChannelMode(QProcess::SeparateChannels);
     proc_.setProgram(python);
     proc_.setArguments({QStringLiteral("-I"), QStringLiteral("-S"), QStringLiteral("-c"), script});
@@ -151,23 +158,39 @@ public:
     drainStderr();
   }
 
-  std::string describeExit() {
+  /// Why the child ended by itself. `line` gets the policy line named by the interpreter's
+  /// fatal-error traceback (the runner enables faulthandler), 0 when there is none.
+  std::string describeExit(int* line = nullptr) {
     stop();
+    const QString tail = QString::fromUtf8(stderr_).trimmed();
+    static const QRegularExpression where(QStringLiteral("File \"<policy>\", line (\\d+)"));
+    const QRegularExpressionMatch m = where.match(tail);
+    const int at = m.hasMatch() ? m.captured(1).toInt() : 0;
+    if (line) *line = at;
     std::string s;
     if (proc_.exitStatus() == QProcess::CrashExit) {
       const int sig = proc_.exitCode(); // the signal number for a crash on Unix
-      s = "the sandbox was killed by signal " + std::to_string(sig);
-      if (sig == SIGKILL || sig == SIGXCPU) s += " (CPU or memory limit)";
+      if (sig == SIGSEGV || sig == SIGBUS) {
+        s = "the policy crashed the interpreter (signal " + std::to_string(sig) +
+            ", a stack overflow: hashing, comparing or printing a deeply nested value does this)";
+        if (at > 0) return s; // the traceback said where; the rest of it is noise
+      } else {
+        s = "the sandbox was killed by signal " + std::to_string(sig);
+        if (sig == SIGKILL || sig == SIGXCPU) s += " (CPU or memory limit)";
+      }
     } else {
       s = "the sandbox exited unexpectedly with code " + std::to_string(proc_.exitCode());
     }
-    const QString tail = QString::fromUtf8(stderr_).trimmed();
     if (!tail.isEmpty()) s += ": " + tail.toStdString();
     return s;
   }
 
+  /// The signal that ended the child, 0 when it exited.
+  int exitSignal() const { return proc_.exitStatus() == QProcess::CrashExit ? proc_.exitCode() : 0; }
+
 private:
   void drainStderr() {
+    if (!proc_.isOpen()) return; // never started
     const QByteArray e = proc_.readAllStandardError();
     if (e.isEmpty()) return;
     stderr_.append(e);
@@ -185,8 +208,8 @@ private:
 /// One run (or check) of one policy.
 class Session {
 public:
-  Session(const PolicyLimits& limits, SkillHandler* skills)
-      : limits_(limits), skills_(skills),
+  Session(const PolicyLimits& limits, SkillHandler* skills, StepGate* gate = nullptr)
+      : limits_(limits), skills_(skills), gate_(gate),
         // A log line is JSON-escaped (up to 6 bytes a byte for control characters).
         process_(6 * limits.maxOutputBytes + 64 * 1024),
         wall_(deadlineIn(limits.wallSeconds)) {}
@@ -248,13 +271,22 @@ public:
 
 private:
   bool startWith(const QString& python, const std::string& code, const char* mode) {
+    if (code.size() > limits_.maxCodeBytes) {
+      fail(Status::Rejected, 0, "the code is larger than " + std::to_string(limits_.maxCodeBytes / 1024) +
+                                    " KiB; policies are short programs");
+      return false;
+    }
     const QString script = runnerScript();
     if (script.isEmpty()) {
       fail(Status::Crashed, 0, "the sandbox runner resource :/policy/sandbox_runner.py is missing");
       return false;
     }
     QString error;
-    if (!process_.start(python, script, &error)) {
+    if (!workDir_.isValid()) {
+      fail(Status::Crashed, 0, "cannot create a working folder for the sandbox: " + workDir_.errorString().toStdString());
+      return false;
+    }
+    if (!process_.start(python, script, workDir_.path(), &error)) {
       fail(Status::Crashed, 0, "could not start " + python.toStdString() + ": " + error.toStdString());
       return false;
     }
@@ -293,7 +325,7 @@ private:
         cancelChild(Status::Cancelled, "cancelled by the operator");
         return false;
       case SandboxProcess::Read::Ended:
-        fail(Status::Crashed, 0, process_.describeExit());
+        childEnded(0);
         return false;
     }
     *msg = json::parse(line, nullptr, false);
@@ -330,6 +362,17 @@ private:
       cancelChild(Status::CallLimit, {});
       return false;
     }
+    if (gate_) {
+      QElapsedTimer waited;
+      waited.start();
+      const auto handlerCancelled = [this] { return skills_ && skills_->cancelled(); };
+      const StepGate::Decision d = gate_->pass(call, handlerCancelled);
+      if (!wall_.isForever()) wall_ += waited.elapsed(); // the operator's time is not the policy's
+      if (d == StepGate::Decision::Cancel) {
+        cancelChild(Status::Cancelled, "cancelled by the operator at line " + std::to_string(call.line));
+        return false;
+      }
+    }
     ++result_.skillCalls;
     const bool ok = skills_ ? skills_->invoke(call) : false;
     if (skills_ && skills_->cancelled()) {
@@ -342,7 +385,7 @@ private:
       return false;
     }
     if (!process_.send(json{{"result", ok}}, earlier(QDeadlineTimer(kStartupMs), wall_))) {
-      fail(Status::Crashed, call.line, process_.describeExit());
+      childEnded(call.line);
       return false;
     }
     return true;
@@ -388,6 +431,19 @@ private:
     if (!why.empty()) result_.issues.push_back({0, why});
   }
 
+  // The child died by itself. Once the policy runs, that is the policy's doing (a crash of
+  // the interpreter, the hard CPU limit), not a failure of the sandbox.
+  void childEnded(int line) {
+    int at = 0;
+    const std::string why = process_.describeExit(&at);
+    Status status = Status::Crashed;
+    if (started_) {
+      const int sig = process_.exitSignal();
+      status = (sig == SIGKILL || sig == SIGXCPU) ? Status::Timeout : Status::RuntimeError;
+    }
+    fail(status, at > 0 ? at : line, why);
+  }
+
   // Records why the run stopped and makes sure the child is gone.
   void fail(Status status, int line, const std::string& message) {
     process_.stop();
@@ -414,6 +470,9 @@ private:
 
   PolicyLimits limits_;
   SkillHandler* skills_;
+  StepGate* gate_;
+  // The child's working folder: empty, private, and removed with whatever is in it.
+  QTemporaryDir workDir_{QDir::tempPath() + QStringLiteral("/adarpg-sandbox-XXXXXX")};
   SandboxProcess process_;
   QDeadlineTimer wall_;
   std::size_t outputBytes_ = 0;
@@ -521,7 +580,7 @@ PolicyResult PolicyRunner::run(const std::string& code, SkillHandler& skills,
                                const PolicyLimits& limits) const {
   const std::string python = interpreter();
   if (python.empty()) return missingInterpreter(python_);
-  Session session(limits, &skills);
+  Session session(limits, &skills, gate_.get());
   return session.run(QString::fromStdString(python), code);
 }
 

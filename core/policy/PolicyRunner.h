@@ -3,10 +3,13 @@
 /// skill call of the policy is a request to the host, answered with the skill's feedback.
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace adarpg {
+
+class StepGate;
 
 /// One call of the skill API made by the policy (see DESIGN.md, "Skill API").
 struct SkillCall {
@@ -36,6 +39,7 @@ struct PolicyLimits {
   int memoryMiB = 256;               ///< RLIMIT_AS of the child
   int maxSkillCalls = 400;
   std::size_t maxOutputBytes = 64 * 1024; ///< log/print output kept; more stops the policy
+  std::size_t maxCodeBytes = 256 * 1024;  ///< larger code is rejected unread
   std::uint64_t seed = 0;            ///< seeds the policy's random(), for reproducible episodes
 };
 
@@ -46,6 +50,9 @@ struct PolicyIssue {
 };
 
 struct PolicyResult {
+  /// Crashed means the sandbox itself failed (it could not start, or broke the protocol);
+  /// a policy that brings its interpreter down is a RuntimeError (or a Timeout, for the hard
+  /// CPU limit), with the policy line when the interpreter's traceback names one.
   enum class Status { Finished, Rejected, RuntimeError, Timeout, CallLimit, OutputLimit,
                       Cancelled, Crashed };
   Status status = Status::Crashed;
@@ -67,11 +74,18 @@ public:
   std::string interpreter() const;
   /// Static check only: the allow-list of syntax and names. Empty when the code may run.
   std::vector<PolicyIssue> check(const std::string& code) const;
-  /// Checks, then runs `code` to completion, feeding every skill call to `skills`.
+  /// Checks, then runs `code` to completion, feeding every skill call to `skills`. The child
+  /// runs in an empty temporary folder, removed afterwards.
   PolicyResult run(const std::string& code, SkillHandler& skills, const PolicyLimits& limits = {}) const;
+
+  /// Step mode: every skill call of later runs passes `gate` first (nullptr: none). Time
+  /// spent waiting for the operator does not count against the wall-clock limit.
+  void setStepGate(std::shared_ptr<StepGate> gate) { gate_ = std::move(gate); }
+  const std::shared_ptr<StepGate>& stepGate() const { return gate_; }
 
 private:
   std::string python_;
+  std::shared_ptr<StepGate> gate_;
 };
 
 } // namespace adarpg

@@ -1,6 +1,7 @@
 #pragma once
 /// The method's two language-model calls: describe the functional part, write the policy.
 #include "geometry/Camera.h"
+#include <functional>
 #include <string>
 
 namespace adarpg {
@@ -20,6 +21,9 @@ public:
   virtual std::string name() const = 0;
   virtual PartDescription describePart(const Frame& frame, const std::string& instruction) = 0;
   virtual PolicyCode writePolicy(const std::string& instruction, const PartDescription& part) = 0;
+  /// Polled while a call waits on something slow (a server); true abandons the call with an
+  /// adarpg::Error. Reasoners that answer at once ignore it.
+  virtual void setCancel(std::function<bool()> cancelled) { (void)cancelled; }
 };
 
 } // namespace adarpg

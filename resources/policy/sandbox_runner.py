@@ -13,6 +13,7 @@
 # copy of the pipes so policy code cannot reach the channel.
 
 import ast
+import faulthandler
 import json
 import os
 import random as _random_module
@@ -386,6 +387,9 @@ def _run(send, receive, message, tree):
 
 def main():
     send, receive = _make_channel()
+    # A crash of the interpreter itself (a C stack overflow on a deeply nested value) then
+    # leaves a traceback naming the policy line on stderr, which the host reports.
+    faulthandler.enable(file=sys.stderr, all_threads=False)
     try:
         message = receive()
     except (_ChannelClosed, ValueError):

@@ -420,7 +420,11 @@ DeclaredObject::DeclaredObject(World& world, const std::string& json, const std:
   d->body = &world.addUrdf(d->task, *model, d->pose, true, kGroupObject);
   d->installMechanism();
   if (!d->ruleError.empty()) throw Error("object", source + ": mechanism: " + d->ruleError);
-  judge(); // a success check that cannot be evaluated is a broken file, not a failed episode
+  try {
+    judge(); // a success check that cannot be evaluated is a broken file, not a failed episode
+  } catch (const Error& e) {
+    throw Error("object", source + ": success: " + e.what());
+  }
 }
 
 DeclaredObject::~DeclaredObject() {

@@ -1,0 +1,133 @@
+// Declarative object files: expressions, a small object built from a file, and bad files
+// refused with the file and the field named.
+#include "common/Error.h"
+#include "objects/DeclaredObject.h"
+#include "objects/Expression.h"
+#include "physics/World.h"
+
+#include <QFile>
+#include <QtTest>
+
+using namespace adarpg;
+using namespace adarpg::sim;
+
+namespace {
+
+/// A small drawer object with a lock released by turning its knob: tests/data/drawer.json.
+std::string drawerFile() {
+  QFile f(qEnvironmentVariable("ADARPG_SOURCE_DIR") + "/tests/data/drawer.json");
+  if (!f.open(QIODevice::ReadOnly)) qFatal("tests/data/drawer.json is missing");
+  return f.readAll().toStdString();
+}
+
+/// Writes JSON fragments with single quotes so they read cleanly here.
+std::string dq(std::string s) {
+  for (auto& c : s)
+    if (c == '\'') c = '"';
+  return s;
+}
+
+std::string withReplaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+QString refusal(const std::string& json) {
+  World world;
+  try {
+    DeclaredObject o(world, json, "drawer.json", 1);
+  } catch (const Error& e) {
+    return QString::fromStdString(e.what());
+  }
+  return {};
+}
+
+} // namespace
+
+class TestObjectFiles : public QObject {
+  Q_OBJECT
+private Q_SLOTS:
+  void expressions() {
+    ExpressionContext c(1);
+    c.set("a", 2);
+    QCOMPARE(c.eval("1 + 2 * a ^ 2"), 9.0);
+    QCOMPARE(c.eval("-(a - 5) / 3"), 1.0);
+    QCOMPARE(c.eval("min(a, 1) + max(a, 1)"), 3.0);
+    QCOMPARE(c.eval("a > 1 && !(a == 3) || 0"), 1.0);
+    QVERIFY(qAbs(c.eval("cos(pi)") + 1) < 1e-12);
+    for (int k = 0; k < 100; ++k) {
+      const double u = c.eval("uniform(0.2, 0.3)"), p = c.eval("pick(3)");
+      QVERIFY(u >= 0.2 && u <= 0.3);
+      QVERIFY(p == 0 || p == 1 || p == 2);
+    }
+    ExpressionContext c1(7), c2(7);
+    QCOMPARE(c1.eval("uniform(0, 1)"), c2.eval("uniform(0, 1)")); // seeded
+    for (const char* bad : {"1 +", "b * 2", "sqrt(-1)", "min(1)", "1 / 0", "foo(1)", "(1"})
+      QVERIFY_THROWS_EXCEPTION(Error, c.eval(bad));
+  }
+
+  void drawerFromAFileFollowsItsRules() {
+    World world;
+    DeclaredObject drawer(world, drawerFile(), "drawer.json", 3);
+    QCOMPARE(QString::fromStdString(drawer.task()), QString("drawer"));
+    QVERIFY(drawer.locked("slide"));
+    QVERIFY(!drawer.judge().success);
+    QCOMPARE(int(drawer.parts().size()), 1);
+    QVERIFY(QString::fromStdString(drawer.urdf()).contains("<joint name=\"turn\" type=\"revolute\">"));
+    const double w = drawer.value("w");
+    QVERIFY(w >= 0.2 && w <= 0.3);
+  }
+
+  void badFilesAreRefusedNamingTheField_data() {
+    QTest::addColumn<QString>("json");
+    QTest::addColumn<QString>("expected");
+    const std::string d = drawerFile();
+    QTest::newRow("malformed JSON") << QString::fromStdString(d.substr(0, 40)) << "malformed JSON";
+    QTest::newRow("missing joint")
+        << QString::fromStdString(withReplaced(d, dq("'joint': {'name': 'slide', 'type': 'prismatic', 'parent': 'cabinet', 'axis': [0, -1, 0], 'lower': 0, 'upper': 0.2}"), dq("'note': 1")))
+        << "links[1].joint: missing";
+    QTest::newRow("negative limit")
+        << QString::fromStdString(withReplaced(d, dq("'lower': 0, 'upper': 0.2"), dq("'lower': 0.1, 'upper': -0.2")))
+        << "links[1].joint: limits must satisfy";
+    QTest::newRow("unknown part kind") << QString::fromStdString(withReplaced(d, dq("'kind': 'knob'"), dq("'kind': 'lever arm'")))
+                                       << "parts[0].kind: unknown part kind 'lever arm'";
+    QTest::newRow("unknown parent") << QString::fromStdString(withReplaced(d, dq("'parent': 'drawer'"), dq("'parent': 'lid'")))
+                                    << "links[2].joint.parent: 'lid' is not a link declared before";
+    QTest::newRow("unknown rule") << QString::fromStdString(withReplaced(d, dq("'type': 'set'"), dq("'type': 'magic'")))
+                                  << "mechanism[0].type: unknown rule 'magic'";
+    QTest::newRow("bad expression") << QString::fromStdString(withReplaced(d, dq("'uniform(0.2, 0.3)'"), dq("'uniform(0.2, 0.3'")))
+                                    << "parameters.w: in expression";
+    QTest::newRow("zero size") << QString::fromStdString(withReplaced(d, dq("'box': ['w', 0.3, 0.2]"), dq("'box': ['w', 0, 0.2]")))
+                               << "links[0].shapes[0]: shape dimensions must be positive";
+    QTest::newRow("unknown joint in a rule")
+        << QString::fromStdString(withReplaced(d, dq("'joint': 'slide', 'while'"), dq("'joint': 'hinge', 'while'")))
+        << "mechanism[1].joint: no joint named 'hinge'";
+    QTest::newRow("broken success check")
+        << QString::fromStdString(withReplaced(d, dq("'when': 'slide > 0.05'"), dq("'when': 'slidr > 0.05'")))
+        << "unknown name 'slidr'";
+  }
+
+  void badFilesAreRefusedNamingTheField() {
+    QFETCH(QString, json);
+    QFETCH(QString, expected);
+    const QString why = refusal(json.toStdString());
+    QVERIFY2(why.startsWith("drawer.json") || why.contains("drawer.json"), qPrintable(why));
+    QVERIFY2(why.contains(expected), qPrintable(why));
+  }
+
+  void everyEmbeddedObjectBuildsForManySeeds() {
+    for (const char* task : {"bottle", "pen", "pressure_cooker", "lamp"}) {
+      const std::string file = embeddedObjectFile(task);
+      if (file.empty()) continue; // not every task has its object yet
+      for (std::uint64_t seed = 0; seed < 25; ++seed) {
+        World world;
+        DeclaredObject o(world, file, task, seed);
+        QVERIFY(!o.judge().success); // every object starts closed
+      }
+    }
+  }
+};
+
+QTEST_GUILESS_MAIN(TestObjectFiles)
+#include "test_object_files.moc"
