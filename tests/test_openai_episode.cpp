@@ -136,6 +136,33 @@ private Q_SLOTS:
           r.success() ? "yes" : "no");
   }
 
+  void noAnswerMeansTheEpisodeCouldNotRun() {
+    // An unreachable server gives no plan at all: the episode could not run (the CLI exits non-zero).
+    QTcpServer probe;
+    probe.listen(QHostAddress::LocalHost, 0);
+    const std::string nowhere = "http://127.0.0.1:" + std::to_string(probe.serverPort()) + "/v1";
+    probe.close();
+    BackendChoice c = openAiChoice(nowhere, "live", {});
+    c.llm.maxRetries = 0;
+    sim::SimScene scene("bottle", 0);
+    Episode down(scene, makeBackends(c), EpisodeConfig{});
+    down.runToEnd();
+    QCOMPARE(QString::fromStdString(down.record().errorStage), QString("describe"));
+    QVERIFY(down.record().infrastructureFailure);
+
+    // A model that answers without code has answered: the episode ran, and failed.
+    LoopbackLlmServer server;
+    server.setResponder([](const ReceivedRequest& r) {
+      return LoopbackLlmServer::ok(r.body.contains("\"image_url\"") ? kDescription : std::string("I would turn it."));
+    });
+    sim::SimScene scene2("bottle", 0);
+    Episode noCode(scene2, makeBackends(openAiChoice(server.baseUrl().toStdString(), "live", {})), EpisodeConfig{});
+    noCode.runToEnd();
+    QCOMPARE(QString::fromStdString(noCode.record().errorStage), QString("plan"));
+    QVERIFY(!noCode.record().infrastructureFailure);
+    QVERIFY(noCode.record().verdict.has_value() && !noCode.record().success());
+  }
+
   void configurationErrorsAreClear() {
     qunsetenv("OPENAI_API_KEY");
     BackendChoice c = openAiChoice("https://api.openai.com/v1", "live", {});

@@ -1,6 +1,7 @@
 #include "episode/Episode.h"
 #include "common/Error.h"
 #include "geometry/PartCloud.h"
+#include "reasoning/LlmError.h"
 
 #include <chrono>
 
@@ -84,6 +85,9 @@ bool Episode::step() {
   bool ok = true;
   try {
     runStage(s);
+  } catch (const LlmError& e) { // no answer at all (key, quota, network) means it could not run
+    fail(s, e.what(), !e.modelAnswered());
+    ok = false;
   } catch (const Error& e) {
     fail(s, e.what(), s == Stage::Capture);
     ok = false;

@@ -44,6 +44,7 @@ nlohmann::json toJson(const EpisodeRecord& r) {
                   {"selected_points", g.selected}};
   }
   j["policy_source"] = r.codeSource;
+  j["policy_code"] = r.code.code;
   j["policy_status"] = toString(r.policy.status);
   json calls = json::array();
   for (const auto& e : r.skillEvents) {

@@ -32,6 +32,12 @@ public:
   LlmError(std::string stage, LlmFailure failure, const std::string& message)
       : Error(std::move(stage), message), failure_(failure) {}
   LlmFailure failure() const { return failure_; }
+  /// True when the model answered and the answer was unusable (the episode ran and failed);
+  /// false when no answer could be had at all (the episode could not run).
+  bool modelAnswered() const {
+    return failure_ == LlmFailure::Malformed || failure_ == LlmFailure::Truncated ||
+           failure_ == LlmFailure::Refusal || failure_ == LlmFailure::NoCode;
+  }
 
 private:
   LlmFailure failure_;
