@@ -19,4 +19,5 @@ qt_add_resources(adarpg_sim "adarpg_sim_resources"
   BASE ${CMAKE_SOURCE_DIR}/resources
   FILES
     ${CMAKE_SOURCE_DIR}/resources/robots/arm7.urdf
-    ${CMAKE_SOURCE_DIR}/resources/objects/bottle.json)
+    ${CMAKE_SOURCE_DIR}/resources/objects/bottle.json
+    ${CMAKE_SOURCE_DIR}/resources/objects/pressure_cooker.json)

@@ -1,6 +1,8 @@
 #include "skills/PrimitiveSkills.h"
 #include "common/Error.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -64,12 +66,28 @@ GraspChoice chooseGrasp(const PartCloud& cloud, const std::vector<float>& scores
   }
   g.normal = bestNormal;
 
-  // Approach against the normal; keep the finger axis as close as possible to the current one
-  // so the wrist does not twist more than it must.
+  // Approach against the normal. A parallel gripper closes across the part's narrowest extent
+  // seen along the approach (a bar's width, not its length); for a round part any closing
+  // direction does, so the finger axis stays as close to the current one as it can and the
+  // wrist twists no more than it must.
   const Eigen::Vector3d z = -g.normal;
   Eigen::Vector3d y = current.axis(1) - current.axis(1).dot(z) * z;
   if (y.norm() < 1e-3) y = current.axis(0) - current.axis(0).dot(z) * z;
   y.normalize();
+  const Eigen::Vector3d u = y, v = z.cross(y);
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  for (auto i : sel) {
+    const Eigen::Vector3d d = cloud.points[i].cast<double>() - g.point;
+    const Eigen::Vector2d p(d.dot(u), d.dot(v));
+    cov += p * p.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> pca(cov);
+  if (pca.eigenvalues()(0) < 0.25 * pca.eigenvalues()(1)) { // twice as long as wide: close across it
+    const Eigen::Vector2d minor = pca.eigenvectors().col(0);
+    Eigen::Vector3d across = minor.x() * u + minor.y() * v;
+    if (across.dot(y) < 0) across = -across;
+    y = across.normalized();
+  }
   const Eigen::Vector3d x = y.cross(z);
   Eigen::Matrix3d R;
   R.col(0) = x; R.col(1) = y; R.col(2) = z;

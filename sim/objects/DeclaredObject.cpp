@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <urdf_model/model.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -161,6 +162,7 @@ struct DeclaredObject::Impl {
   void installMechanism();
   void updateJointVariables();
   void applyRules();
+  void projectOntoLimits();
 };
 
 void DeclaredObject::Impl::parse(const std::string& text) {
@@ -386,9 +388,26 @@ void DeclaredObject::Impl::installMechanism() {
       }
   });
   world.addPostStepHook([this] {
+    projectOntoLimits();
     updateJointVariables();
     applyRules();
   });
+}
+
+/// Bullet's joint-limit rows stop motion into a limit but never correct a violation, so a
+/// sustained push (an arm leaning on an end stop or a lock) lets a joint creep through it.
+/// A joint found past its bound is put back on it, at rest.
+void DeclaredObject::Impl::projectOntoLimits() {
+  constexpr double kSlack = 0.002;
+  for (const auto& [name, c] : limits) {
+    const int link = jointLink.at(name);
+    const double q = body->mb->getJointPos(link);
+    const double lo = c->getLowerBound(), hi = c->getUpperBound();
+    if (q < lo - kSlack || q > hi + kSlack) {
+      body->mb->setJointPos(link, btScalar(std::clamp(q, lo, hi)));
+      body->mb->setJointVel(link, 0);
+    }
+  }
 }
 
 void DeclaredObject::Impl::applyRules() {
