@@ -1,5 +1,6 @@
 // adarpg: the headless command-line twin of the console.
 #include "EpisodeCommand.h"
+#include "SimCheckCommand.h"
 
 #include <QCoreApplication>
 #include <iostream>
@@ -14,6 +15,7 @@ const char* kUsage =
     "          [--policy-file F] [--out DIR] [--json]\n"
     "  policy check FILE [--json]\n"
     "  policy bench [--calls N] [--runs N] [--json]\n"
+    "  sim-check --task T --policy oracle|naive --episodes N [--json]\n"
     "Run 'adarpg <command> --help' for the options of a command.\n";
 
 } // namespace
@@ -28,6 +30,7 @@ int main(int argc, char** argv) {
   }
   const QString command = args.takeAt(1);
   if (command == "episode") return adarpg::cli::runEpisode(args);
+  if (command == "sim-check") return adarpg::cli::runSimCheck(args);
   if (command == "policy" && args.size() >= 2 && args.at(1) == "check") {
     args.removeAt(1);
     return adarpg::cli::runPolicyCheck(args);
