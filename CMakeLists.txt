@@ -41,6 +41,7 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/widgets/CMakeLists.txt)
   add_subdirectory(widgets)
 endif()
 add_subdirectory(app)
+add_subdirectory(bench)
 
 include(CTest)
 if(BUILD_TESTING)
