@@ -52,9 +52,9 @@ const Answer kAnswers[] = {
      "robot arm and the bottle's body.",
      "cap"},
     {"pen", "pen",
-     "A pen stands upright in a holder on a table, with a robot arm beside it. The functional part is "
-     "the cap on the top end of the pen, slightly wider than the barrel it covers, not the barrel or the "
-     "holder. It may need a turn before it slides off.",
+     "A pen stands upright on a table, with a robot arm beside it. The functional part is the cap on "
+     "the top end of the pen, slightly wider than the barrel it covers, not the barrel or the holder "
+     "below it. It may need a turn before it slides off.",
      "cap"},
     {"door", "door",
      "The functional part is the lever handle of the closed door in front of the robot arm: the "
