@@ -1,4 +1,4 @@
-add_executable(adarpg adarpg_main.cpp EpisodeCommand.h EpisodeCommand.cpp SimCheckCommand.h SimCheckCommand.cpp)
+add_executable(adarpg adarpg_main.cpp CommandLine.h EpisodeCommand.h EpisodeCommand.cpp SimCheckCommand.h SimCheckCommand.cpp)
 target_link_libraries(adarpg PRIVATE adarpg_sim adarpg_core Qt6::Core nlohmann_json::nlohmann_json)
 
 install(TARGETS adarpg RUNTIME DESTINATION bin)

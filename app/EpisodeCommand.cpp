@@ -1,4 +1,5 @@
 #include "EpisodeCommand.h"
+#include "CommandLine.h"
 
 #include "SimScene.h"
 #include "common/Error.h"
@@ -15,11 +16,6 @@
 
 namespace adarpg::cli {
 namespace {
-
-int usageError(const QString& message) {
-  std::cerr << "adarpg: " << message.toStdString() << "\n";
-  return 2;
-}
 
 std::string readText(const QString& path, const char* what) {
   QFile f(path);
@@ -66,12 +62,7 @@ int runEpisode(const QStringList& args) {
                 {"llm-retries", "Retries after a rate limit, server error, timeout or lost connection.", "N", "2"},
                 {"llm-max-tokens", "Longest reply, in tokens.", "N", "2048"},
                 {"json", "Print one JSON object on stdout."}});
-  p.addHelpOption();
-  if (!p.parse(args)) return usageError(p.errorText());
-  if (p.isSet("help")) {
-    std::cout << p.helpText().toStdString();
-    return 0;
-  }
+  if (auto done = parseCommand(p, args)) return *done;
   try {
     bool okSeed = false;
     const qulonglong seed = p.value("seed").toULongLong(&okSeed);
@@ -124,7 +115,7 @@ int runPolicyCheck(const QStringList& args) {
   p.setApplicationDescription("Check a policy file against the sandbox's allow-lists.");
   p.addPositionalArgument("file", "Python policy file.");
   p.addOptions({{"json", "Print one JSON object on stdout."}, {"python", "Interpreter.", "PATH"}});
-  if (!p.parse(args)) return usageError(p.errorText());
+  if (auto done = parseCommand(p, args)) return *done;
   if (p.positionalArguments().size() != 1) return usageError("policy check needs one FILE");
   try {
     const std::string code = readText(p.positionalArguments().front(), "policy file");
@@ -152,12 +143,7 @@ int runPolicyBench(const QStringList& args) {
                 {"runs", "Timed runs; best and median are reported.", "N", "5"},
                 {"python", "Interpreter.", "PATH"},
                 {"json", "Print one JSON object on stdout."}});
-  p.addHelpOption();
-  if (!p.parse(args)) return usageError(p.errorText());
-  if (p.isSet("help")) {
-    std::cout << p.helpText().toStdString();
-    return 0;
-  }
+  if (auto done = parseCommand(p, args)) return *done;
   bool okCalls = false, okRuns = false;
   const int calls = p.value("calls").toInt(&okCalls);
   const int runs = p.value("runs").toInt(&okRuns);

@@ -1,4 +1,5 @@
 #include "SimCheckCommand.h"
+#include "CommandLine.h"
 
 #include "SimScene.h"
 #include "common/Error.h"
@@ -33,26 +34,12 @@ int runSimCheck(const QStringList& args) {
                 {"policy", "oracle (adaptive, reads feedback) or naive (fixed, ignores it).", "P", "oracle"},
                 {"episodes", "Seeds 0..N-1.", "N", "40"},
                 {"json", "Print one JSON object on stdout."}});
-  p.addHelpOption();
-  if (!p.parse(args)) {
-    std::cerr << "adarpg: " << p.errorText().toStdString() << "\n";
-    return 2;
-  }
-  if (p.isSet("help")) {
-    std::cout << p.helpText().toStdString();
-    return 0;
-  }
+  if (auto done = parseCommand(p, args)) return *done;
   bool ok = false;
   const int episodes = p.value("episodes").toInt(&ok);
   const std::string task = p.value("task").toStdString(), kind = p.value("policy").toStdString();
-  if (!ok || episodes < 1) {
-    std::cerr << "adarpg: --episodes must be a positive integer\n";
-    return 2;
-  }
-  if (kind != "oracle" && kind != "naive") {
-    std::cerr << "adarpg: --policy must be oracle or naive\n";
-    return 2;
-  }
+  if (!ok || episodes < 1) return usageError("--episodes must be a positive integer");
+  if (kind != "oracle" && kind != "naive") return usageError("--policy must be oracle or naive");
   try {
     BackendChoice choice; // oracle grounding, uniform affordance: perception is not under test
     Backends backends = makeBackends(choice);
