@@ -1,0 +1,92 @@
+// The command-line contract of DESIGN.md, through the real `adarpg` binary: one JSON object
+// on stdout with --json, errors on stderr with a non-zero status.
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+namespace {
+
+struct Run {
+  int status = -1;
+  QByteArray out, err;
+};
+
+Run adarpg(const QStringList& args) {
+  QProcess p;
+  p.start(qEnvironmentVariable("ADARPG_BIN"), args);
+  Run r;
+  if (!p.waitForFinished(300000)) return r;
+  r.status = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+  r.out = p.readAllStandardOutput();
+  r.err = p.readAllStandardError();
+  return r;
+}
+
+QJsonObject onlyObject(const QByteArray& out) {
+  QJsonParseError e{};
+  const QJsonDocument d = QJsonDocument::fromJson(out.trimmed(), &e);
+  return e.error == QJsonParseError::NoError && d.isObject() ? d.object() : QJsonObject();
+}
+
+} // namespace
+
+class TestCli : public QObject {
+  Q_OBJECT
+private Q_SLOTS:
+  void episodePrintsOneJsonObject() {
+    QTemporaryDir dir;
+    const Run r = adarpg({"episode", "--task", "bottle", "--seed", "3", "--json", "--out", dir.filePath("ep")});
+    QCOMPARE(r.status, 0);
+    const QJsonObject j = onlyObject(r.out);
+    QVERIFY2(!j.isEmpty(), r.out.left(300).constData());
+    for (const char* key : {"task", "seed", "success", "variant", "backends", "stages", "primitive_calls", "error"})
+      QVERIFY2(j.contains(key), key);
+    QCOMPARE(j["task"].toString(), QString("bottle"));
+    QCOMPARE(j["seed"].toInt(), 3);
+    QCOMPARE(j["backends"].toObject()["grounder"].toString(), QString("oracle"));
+    QCOMPARE(j["stages"].toArray().size(), 9);
+    QVERIFY(QFile::exists(dir.filePath("ep/manifest.json")));
+  }
+
+  void couldNotRunIsAnErrorOnStderr() {
+    const Run unknown = adarpg({"episode", "--task", "toaster", "--json"});
+    QVERIFY(unknown.status != 0);
+    QVERIFY(unknown.out.trimmed().isEmpty());
+    QVERIFY(unknown.err.contains("toaster"));
+    const Run badSeed = adarpg({"episode", "--seed", "minus one"});
+    QVERIFY(badSeed.status != 0);
+    QVERIFY(badSeed.err.contains("--seed"));
+    const Run unavailable = adarpg({"episode", "--grounder", "torchscript"});
+    QVERIFY(unavailable.status != 0);
+    QVERIFY(unavailable.err.contains("torchscript"));
+  }
+
+  void policyCheckReportsTheLine() {
+    QTemporaryDir dir;
+    QFile f(dir.filePath("p.py"));
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("grasp_part()\nimport os\n");
+    f.close();
+    const Run r = adarpg({"policy", "check", f.fileName(), "--json"});
+    QVERIFY(r.status != 0);
+    const QJsonObject j = onlyObject(r.out);
+    QCOMPARE(j["ok"].toBool(true), false);
+    QCOMPARE(j["errors"].toArray().at(0).toObject()["line"].toInt(), 2);
+  }
+
+  void simCheckReportsARate() {
+    const Run r = adarpg({"sim-check", "--task", "bottle", "--policy", "naive", "--episodes", "2", "--json"});
+    QCOMPARE(r.status, 0);
+    const QJsonObject j = onlyObject(r.out);
+    QCOMPARE(j["episodes"].toInt(), 2);
+    QCOMPARE(j["policy"].toString(), QString("naive"));
+    QVERIFY(j["rate"].toDouble(-1) >= 0 && j["rate"].toDouble(-1) <= 1);
+    QCOMPARE(j["rate"].toDouble() * 2, double(j["successes"].toInt()));
+  }
+};
+
+QTEST_GUILESS_MAIN(TestCli)
+#include "test_cli.moc"
