@@ -22,6 +22,8 @@ qt_add_resources(adarpg_sim "adarpg_sim_resources"
     ${CMAKE_SOURCE_DIR}/resources/objects/bottle.json
     ${CMAKE_SOURCE_DIR}/resources/objects/pressure_cooker.json
     ${CMAKE_SOURCE_DIR}/resources/objects/pen.json
+    ${CMAKE_SOURCE_DIR}/resources/objects/lamp.json
     ${CMAKE_SOURCE_DIR}/resources/sim_policies/bottle_naive.py
     ${CMAKE_SOURCE_DIR}/resources/sim_policies/pressure_cooker_naive.py
-    ${CMAKE_SOURCE_DIR}/resources/sim_policies/pen_naive.py)
+    ${CMAKE_SOURCE_DIR}/resources/sim_policies/pen_naive.py
+    ${CMAKE_SOURCE_DIR}/resources/sim_policies/lamp_naive.py)

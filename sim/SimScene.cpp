@@ -29,9 +29,8 @@ public:
   Frame capture() override {
     if (!renderer_) {
       renderer_ = std::make_unique<OffscreenRenderer>(opt_.width, opt_.height);
-      // Above and in front of the object, looking down at about 64 degrees, clear of the arm.
       const Eigen::Vector3d target = object_.lookAt();
-      const Eigen::Vector3d eye = target + Eigen::Vector3d(0.22, 0.10, 0.50);
+      const Eigen::Vector3d eye = target + object_.cameraOffset();
       renderer_->setView(eye, target, Eigen::Vector3d::UnitZ(), opt_.verticalFovDeg);
     }
     renderer_->setLinks(world_.visuals());

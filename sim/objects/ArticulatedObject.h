@@ -25,6 +25,8 @@ public:
   virtual std::vector<FunctionalPart> parts() const = 0;
   /// A point the camera looks at (world frame).
   virtual Eigen::Vector3d lookAt() const = 0;
+  /// Where the camera stands relative to lookAt() (world frame, metres).
+  virtual Eigen::Vector3d cameraOffset() const = 0;
   virtual Verdict judge() const = 0;
   /// The hidden mechanism, for tests and diagnostics only (never shown to the policy).
   virtual std::string mechanismSummary() const = 0;

@@ -144,6 +144,7 @@ struct DeclaredObject::Impl {
   std::vector<std::string> hidden; ///< parameters that make up the hidden mechanism
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   Eigen::Vector3d lookAt = Eigen::Vector3d::Zero();
+  Eigen::Vector3d cameraOffset = Eigen::Vector3d::Zero();
   Json success;
   Body* body = nullptr;
   std::map<std::string, int> jointLink; // movable joint -> multibody link
@@ -195,6 +196,9 @@ void DeclaredObject::Impl::parse(const std::string& text) {
   pose.translation() = rd.vec3(place, "xyz", "pose", Eigen::Vector3d(0.5, 0, 0));
   pose.linear() = Eigen::AngleAxisd(rd.num(place, "yaw", "pose", 0.0), Eigen::Vector3d::UnitZ()).toRotationMatrix();
   lookAt = pose * rd.vec3(j, "look_at", "(document)", Eigen::Vector3d(0, 0, 0.1));
+  // Above and in front of the object, looking down at about 64 degrees, clear of the arm.
+  cameraOffset = rd.vec3(j, "camera", "(document)", Eigen::Vector3d(0.22, 0.10, 0.50));
+  if (cameraOffset.norm() < 0.1) rd.fail("camera", "the camera must stand at least 0.1 m from what it looks at");
 
   if (!j.contains("links") || !j["links"].is_array() || j["links"].empty()) rd.fail("links", "expected a non-empty array");
   std::set<std::string> names, joints;
@@ -455,6 +459,7 @@ std::string DeclaredObject::task() const { return d->task; }
 std::string DeclaredObject::instruction() const { return d->instruction; }
 std::vector<FunctionalPart> DeclaredObject::parts() const { return d->parts; }
 Eigen::Vector3d DeclaredObject::lookAt() const { return d->lookAt; }
+Eigen::Vector3d DeclaredObject::cameraOffset() const { return d->cameraOffset; }
 const std::string& DeclaredObject::urdf() const { return d->urdf; }
 
 double DeclaredObject::jointPosition(const std::string& joint) const {

@@ -23,6 +23,7 @@ public:
   std::string instruction() const override;
   std::vector<FunctionalPart> parts() const override;
   Eigen::Vector3d lookAt() const override;
+  Eigen::Vector3d cameraOffset() const override;
   Verdict judge() const override;
   std::string mechanismSummary() const override;
 
