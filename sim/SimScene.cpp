@@ -82,7 +82,6 @@ RgbdCamera& SimScene::camera() { return *d->camera; }
 Arm& SimScene::arm() { return *d->arm; }
 Verdict SimScene::judge() { return d->object->judge(); }
 World& SimScene::world() { return *d->world; }
-SimArm& SimScene::simArm() { return *d->arm; }
 ArticulatedObject& SimScene::object() { return *d->object; }
 
 } // namespace adarpg::sim

@@ -35,7 +35,6 @@ public:
   Verdict judge() override;
 
   World& world();
-  SimArm& simArm();
   ArticulatedObject& object();
   std::uint64_t seed() const { return seed_; }
 

@@ -37,8 +37,6 @@ public:
   virtual bool holding() const = 0;
   /// Lets the controller settle at the measured pose (after a blocked motion).
   virtual void holdHere() = 0;
-  /// Moves to the start posture (joint space), gripper open.
-  virtual void goHome() = 0;
 };
 
 } // namespace adarpg

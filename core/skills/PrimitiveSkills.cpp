@@ -119,7 +119,6 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
     note = e.what();
     return false;
   }
-  lastPart_ = located;
   lastGrasp_ = g;
   const Pose pre = offset(g.pose, -p_.approachDistance * g.pose.axis(2));
   if (!inWorkspace(pre.position) || !inWorkspace(g.pose.position)) {

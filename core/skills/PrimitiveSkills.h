@@ -70,7 +70,6 @@ public:
   const std::vector<SkillEvent>& events() const { return events_; }
   const std::vector<std::string>& logLines() const { return logLines_; }
   const std::optional<GraspChoice>& lastGrasp() const { return lastGrasp_; }
-  const std::optional<LocatedPart>& lastPart() const { return lastPart_; }
 
 private:
   bool approach(const std::string& part, bool grasp, std::string& note);
@@ -84,7 +83,6 @@ private:
   std::vector<SkillEvent> events_;
   std::vector<std::string> logLines_;
   std::optional<GraspChoice> lastGrasp_;
-  std::optional<LocatedPart> lastPart_;
   std::function<bool()> cancel_;
   std::function<void(const SkillEvent&)> observer_;
 };

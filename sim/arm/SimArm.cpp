@@ -56,7 +56,6 @@ struct SimArm::Impl {
   double fingerSetpoint = kFingerOpen;
   std::unique_ptr<btMultiBodyFixedConstraint> assist;
   std::unique_ptr<btMultiBodyGearConstraint> fingerGear;
-  std::string heldName;
   double assistForce = 0; ///< filtered force the grasp assist carries, N
   btCollisionObject* heldCollider = nullptr;
 
@@ -114,7 +113,6 @@ struct SimArm::Impl {
     world.removeConstraint(assist.get());
     assist.reset();
     assistForce = 0;
-    heldName.clear();
     // The fingers keep passing through the part until the gripper has opened clear of it.
   }
 
@@ -153,8 +151,6 @@ struct SimArm::Impl {
           heldCollider->setIgnoreCollisionCheck(world.collider(*arm, f), true);
         }
         fingerTarget = fingerSetpoint = arm->mb->getJointPos(fingerLink[0]);
-        for (const auto& [n, idx] : b->linkIndex)
-          if (idx == link) heldName = b->name + "/" + n;
         return;
       }
     }
@@ -213,11 +209,6 @@ Pose SimArm::endEffector() const {
   p.position = t.translation();
   p.orientation = Eigen::Quaterniond(t.rotation());
   return p;
-}
-
-std::vector<double> SimArm::jointPositions() const {
-  const Eigen::VectorXd q = d->q();
-  return std::vector<double>(q.data(), q.data() + q.size());
 }
 
 MotionResult SimArm::moveTo(const Pose& target, double maxSeconds) {
@@ -306,7 +297,6 @@ void SimArm::setGripper(bool closed) {
 }
 
 bool SimArm::holding() const { return d->assist != nullptr; }
-std::string SimArm::heldLink() const { return d->heldName; }
 
 void SimArm::holdHere() {
   // Follow the arm for a moment, so whatever resisted the last motion pushes it back to where
@@ -317,18 +307,6 @@ void SimArm::holdHere() {
   }
   d->qDes = d->q();
   d->settle(0.3);
-}
-
-void SimArm::goHome() {
-  setGripper(false);
-  const Eigen::VectorXd q0 = d->q();
-  const int steps = int(2.0 / World::kTimeStep);
-  for (int s = 1; s <= steps; ++s) {
-    const double f = 0.5 - 0.5 * std::cos(M_PI * s / steps);
-    d->qDes = (1 - f) * q0 + f * d->posture;
-    d->world.step();
-  }
-  d->settle(0.5);
 }
 
 } // namespace adarpg::sim

@@ -30,12 +30,7 @@ public:
   void setGripper(bool closed) override;
   bool holding() const override;
   void holdHere() override;
-  void goHome() override;
 
-  /// Name of the object link the grasp assist holds, empty when none.
-  std::string heldLink() const;
-  /// Joint positions of the seven arm joints.
-  std::vector<double> jointPositions() const;
 
 private:
   struct Impl;

@@ -17,6 +17,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
+#include <optional>
 
 namespace adarpg::sim {
 
@@ -42,6 +43,50 @@ btVector3 bt(const Eigen::Vector3d& v) { return btVector3(btScalar(v.x()), btSca
 btQuaternion btq(const Eigen::Matrix3d& r) {
   const Eigen::Quaterniond q(r);
   return btQuaternion(btScalar(q.x()), btScalar(q.y()), btScalar(q.z()), btScalar(q.w()));
+}
+
+/// Kind and size of a primitive URDF geometry, in the camera's terms; nothing for a mesh.
+std::optional<VisualShape> primitiveOf(const urdf::GeometrySharedPtr& g) {
+  if (!g) return std::nullopt;
+  VisualShape s;
+  if (g->type == urdf::Geometry::BOX) {
+    const auto* b = static_cast<const urdf::Box*>(g.get());
+    s.kind = VisualShape::Kind::Box;
+    s.size = Eigen::Vector3d(b->dim.x, b->dim.y, b->dim.z);
+  } else if (g->type == urdf::Geometry::CYLINDER) {
+    const auto* cy = static_cast<const urdf::Cylinder*>(g.get());
+    s.kind = VisualShape::Kind::Cylinder;
+    s.size = Eigen::Vector3d(cy->radius, cy->length, 0);
+  } else if (g->type == urdf::Geometry::SPHERE) {
+    s.kind = VisualShape::Kind::Sphere;
+    s.size = Eigen::Vector3d(static_cast<const urdf::Sphere*>(g.get())->radius, 0, 0);
+  } else {
+    return std::nullopt;
+  }
+  return s;
+}
+
+/// The Bullet shape of a primitive, centred on its own frame.
+std::unique_ptr<btCollisionShape> collisionShapeOf(const VisualShape& p) {
+  switch (p.kind) {
+  case VisualShape::Kind::Box:
+    return std::make_unique<btBoxShape>(bt(p.size / 2));
+  case VisualShape::Kind::Cylinder: {
+    // A 32-sided prism: convex-hull contacts stay reliable where Bullet's implicit
+    // cylinder let thin finger pads sink into small caps.
+    auto hull = std::make_unique<btConvexHullShape>();
+    for (int k = 0; k < 32; ++k) {
+      const double a = 2 * M_PI * k / 32;
+      for (double z : {-p.size.y() / 2, p.size.y() / 2})
+        hull->addPoint(btVector3(btScalar(p.size.x() * std::cos(a)), btScalar(p.size.x() * std::sin(a)), btScalar(z)), false);
+    }
+    hull->recalcLocalAabb();
+    return hull;
+  }
+  case VisualShape::Kind::Sphere:
+    return std::make_unique<btSphereShape>(btScalar(p.size.x()));
+  }
+  return nullptr;
 }
 
 int collisionMask(CollisionGroup g) {
@@ -211,30 +256,12 @@ Body& World::addUrdf(const std::string& name, const urdf::ModelInterface& model,
     const Eigen::Isometry3d comToLink = body->linkToCom[i].inverse();
     VisualLink vis;
     for (const auto& c : l->collision_array) {
-      std::unique_ptr<btCollisionShape> s;
-      const auto& g = c->geometry;
-      if (!g) continue;
-      if (g->type == urdf::Geometry::BOX) {
-        auto* b = static_cast<urdf::Box*>(g.get());
-        s = std::make_unique<btBoxShape>(btVector3(btScalar(b->dim.x / 2), btScalar(b->dim.y / 2), btScalar(b->dim.z / 2)));
-      } else if (g->type == urdf::Geometry::CYLINDER) {
-        // A 32-sided prism: convex-hull contacts stay reliable where Bullet's implicit
-        // cylinder let thin finger pads sink into small caps.
-        auto* cy = static_cast<urdf::Cylinder*>(g.get());
-        auto hull = std::make_unique<btConvexHullShape>();
-        for (int k = 0; k < 32; ++k) {
-          const double a = 2 * M_PI * k / 32;
-          for (double z : {-cy->length / 2, cy->length / 2})
-            hull->addPoint(btVector3(btScalar(cy->radius * std::cos(a)), btScalar(cy->radius * std::sin(a)), btScalar(z)), false);
-        }
-        hull->recalcLocalAabb();
-        s = std::move(hull);
-      } else if (g->type == urdf::Geometry::SPHERE) {
-        s = std::make_unique<btSphereShape>(btScalar(static_cast<urdf::Sphere*>(g.get())->radius));
-      } else {
+      if (!c->geometry) continue;
+      const auto prim = primitiveOf(c->geometry);
+      if (!prim)
         throw Error("sim", name + ": link '" + l->name + "' uses mesh collision geometry, which this "
                                   "loader does not read (use box, cylinder or sphere)");
-      }
+      std::unique_ptr<btCollisionShape> s = collisionShapeOf(*prim);
       s->setMargin(btScalar(0.001));
       compound->addChildShape(toBullet(comToLink * toEigen(c->origin)), s.get());
       own_->shapes.push_back(std::move(s));
@@ -257,26 +284,11 @@ Body& World::addUrdf(const std::string& name, const urdf::ModelInterface& model,
     own_->shapes.push_back(std::move(compound));
 
     for (const auto& v : l->visual_array) {
-      if (!v->geometry) continue;
-      VisualShape s;
-      s.origin = toEigen(v->origin);
-      if (v->material) s.rgb = Eigen::Vector3f(v->material->color.r, v->material->color.g, v->material->color.b);
-      const auto& g2 = v->geometry;
-      if (g2->type == urdf::Geometry::BOX) {
-        auto* b = static_cast<urdf::Box*>(g2.get());
-        s.kind = VisualShape::Kind::Box;
-        s.size = Eigen::Vector3d(b->dim.x, b->dim.y, b->dim.z);
-      } else if (g2->type == urdf::Geometry::CYLINDER) {
-        auto* cy = static_cast<urdf::Cylinder*>(g2.get());
-        s.kind = VisualShape::Kind::Cylinder;
-        s.size = Eigen::Vector3d(cy->radius, cy->length, 0);
-      } else if (g2->type == urdf::Geometry::SPHERE) {
-        s.kind = VisualShape::Kind::Sphere;
-        s.size = Eigen::Vector3d(static_cast<urdf::Sphere*>(g2.get())->radius, 0, 0);
-      } else {
-        continue; // meshes are drawn once the mesh loader exists; collision is unaffected
-      }
-      vis.shapes.push_back(s);
+      auto prim = primitiveOf(v->geometry);
+      if (!prim) continue; // meshes are drawn once the mesh loader exists; collision is unaffected
+      prim->origin = toEigen(v->origin);
+      if (v->material) prim->rgb = Eigen::Vector3f(v->material->color.r, v->material->color.g, v->material->color.b);
+      vis.shapes.push_back(*prim);
     }
     if (!vis.shapes.empty()) {
       vis.id = static_cast<std::int32_t>(visuals_.size());
