@@ -64,9 +64,9 @@ Eigen::MatrixXd KinematicChain::jacobian(const Eigen::VectorXd& q) const {
 KinematicChain::IkResult KinematicChain::inverse(const Eigen::Isometry3d& target, const Eigen::VectorXd& seed,
                                                  const Eigen::VectorXd& posture, int iterations) const {
   IkResult r;
-  r.q = seed;
-  const double lambda = 0.05; // damping keeps steps bounded near singularities
+  r.q = seed.cwiseMax(lower_).cwiseMin(upper_);
   const Eigen::VectorXd margin = Eigen::VectorXd::Constant(dof(), 0.02);
+  const Eigen::VectorXd lo = lower_ + margin, hi = upper_ - margin;
   for (int it = 0; it < iterations; ++it) {
     const Eigen::Isometry3d cur = forward(r.q);
     Eigen::Matrix<double, 6, 1> e;
@@ -81,12 +81,36 @@ KinematicChain::IkResult KinematicChain::inverse(const Eigen::Isometry3d& target
     }
     // Limit the task-space step so the linearisation stays valid.
     const double scale = std::min(1.0, 0.1 / std::max(1e-9, e.head<3>().norm() + 0.1 * e.tail<3>().norm()));
-    const Eigen::MatrixXd J = jacobian(r.q);
-    const Eigen::MatrixXd JJt = J * J.transpose() + lambda * lambda * Eigen::MatrixXd::Identity(6, 6);
-    const Eigen::MatrixXd Jpinv = J.transpose() * JJt.ldlt().solve(Eigen::MatrixXd::Identity(6, 6));
-    const Eigen::MatrixXd N = Eigen::MatrixXd::Identity(dof(), dof()) - Jpinv * J;
-    Eigen::VectorXd dq = Jpinv * (scale * e) + N * (0.1 * (posture - r.q));
-    r.q = (r.q + dq).cwiseMax(lower_ + margin).cwiseMin(upper_ - margin);
+    // The posture pull fades out over the last third of the iterations, so that the small
+    // leak of a damped null-space projector cannot hold the solution off the target.
+    const double pull = it < 2 * iterations / 3 ? 0.1 : 0.0;
+    Eigen::MatrixXd J = jacobian(r.q);
+    Eigen::VectorXd dq;
+    // A joint on its limit that the step would push further is taken out of the solve, so
+    // the others make up for it instead of the step being clipped away (clamping loop).
+    std::vector<bool> frozen(std::size_t(dof()), false);
+    for (int pass = 0; pass < dof(); ++pass) {
+      // Damping grows only near a singularity (smallest singular value below 0.05).
+      const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
+      const double smin = svd.singularValues()(svd.singularValues().size() - 1);
+      const double lambda = smin < 0.05 ? 0.05 * std::sqrt(1 - (smin / 0.05) * (smin / 0.05)) + 0.005 : 0.005;
+      const Eigen::MatrixXd JJt = J * J.transpose() + lambda * lambda * Eigen::MatrixXd::Identity(6, 6);
+      const Eigen::MatrixXd Jpinv = J.transpose() * JJt.ldlt().solve(Eigen::MatrixXd::Identity(6, 6));
+      Eigen::MatrixXd N = Eigen::MatrixXd::Identity(dof(), dof()) - Jpinv * J;
+      for (int i = 0; i < dof(); ++i)
+        if (frozen[std::size_t(i)]) N.row(i).setZero();
+      dq = Jpinv * (scale * e) + N * (pull * (posture - r.q));
+      bool changed = false;
+      for (int i = 0; i < dof(); ++i)
+        if (!frozen[std::size_t(i)] && ((r.q[i] + dq[i] > hi[i] && dq[i] > 0) || (r.q[i] + dq[i] < lo[i] && dq[i] < 0)) &&
+            (r.q[i] >= hi[i] - 1e-6 || r.q[i] <= lo[i] + 1e-6)) {
+          frozen[std::size_t(i)] = true;
+          J.col(i).setZero();
+          changed = true;
+        }
+      if (!changed) break;
+    }
+    r.q = (r.q + dq).cwiseMax(lo).cwiseMin(hi);
   }
   return r;
 }
