@@ -31,6 +31,10 @@ public:
   /// Straight-line Cartesian motion to `target` under the compliant controller, at most
   /// `maxSeconds` long. Returns what was achieved.
   virtual MotionResult moveTo(const Pose& target, double maxSeconds) = 0;
+  /// Free-space motion to `target` (a pre-grasp): the straight line where it is feasible,
+  /// otherwise any path the arm can take, such as a joint-space path that turns a hand
+  /// pointing down into one facing a door. Arms without a planner move in a straight line.
+  virtual MotionResult moveFree(const Pose& target, double maxSeconds) { return moveTo(target, maxSeconds); }
   /// Opens or closes the gripper; returns once the fingers have stopped.
   virtual void setGripper(bool closed) = 0;
   /// True while the closed gripper holds something (both fingers in contact with it).

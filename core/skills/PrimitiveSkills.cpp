@@ -129,7 +129,7 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
     return false;
   }
   arm_.setGripper(!grasp); // open to grasp, closed to touch
-  auto m = arm_.moveTo(pre, p_.motionSeconds);
+  auto m = arm_.moveFree(pre, p_.motionSeconds);
   if (!m.reached) {
     note = "pre-grasp not reached: " + m.note;
     arm_.holdHere();
@@ -157,7 +157,7 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
 // Both atomic actions run in small increments with deviation correction: each increment
 // starts from the measured pose and commands only the action's own degree of freedom, so a
 // held part that moves on a joint of its own (a cap's axis a little off the gripper's, a
-// door's arc) steers the hand instead of being fought by it.
+// door's arc, which also turns the hand) steers the hand instead of being fought by it.
 bool PrimitiveSkills::translate(const Eigen::Vector3d& localDir, std::string& note) {
   const Pose start = arm_.endEffector();
   const Eigen::Vector3d dir = start.orientation * localDir;
@@ -170,13 +170,13 @@ bool PrimitiveSkills::translate(const Eigen::Vector3d& localDir, std::string& no
   for (int k = 1; k <= n; ++k) {
     const Pose here = arm_.endEffector();
     const double along = (here.position - start.position).dot(dir);
-    Pose target = here;
+    Pose target = here; // the orientation too follows the part (a door turns the hand it pulls)
     target.position += (k * p_.translationStep / n - along) * dir;
-    target.orientation = start.orientation;
     m = arm_.moveTo(target, p_.motionSeconds / n);
-    // Progress must keep up with the increments: a soft stop that gives way a little per
+    // The hand may lag the increments by one and a half (a heavy lid follows the compliant
+    // hand a few millimetres behind), not more: a soft stop that gives way a little per
     // increment is still a stop.
-    if (m.reached && (arm_.endEffector().position - start.position).dot(dir) < (k - 0.5) * p_.translationStep / n) {
+    if (m.reached && (arm_.endEffector().position - start.position).dot(dir) < (k - 1.5) * p_.translationStep / n) {
       m.reached = false;
       m.note = "blocked: the motion stopped following the command";
     }
@@ -196,6 +196,7 @@ bool PrimitiveSkills::rotate(double angle, std::string& note) {
     Pose target = arm_.endEffector(); // position follows where the part lets the hand go
     target.orientation = start.orientation * Eigen::AngleAxisd(k * angle / n, Eigen::Vector3d::UnitZ());
     m = arm_.moveTo(target, p_.motionSeconds / n);
+    // A turn may lag half an increment, less than a part turns in the fingers before it slips.
     if (m.reached && turnedSince(start, arm_.endEffector(), angle) < (k - 0.5) * std::abs(angle) / n) {
       m.reached = false;
       m.note = "blocked: the turn stopped following the command";

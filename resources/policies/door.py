@@ -49,7 +49,7 @@ while grasped and opened == 0 and actions < MAX_ACTIONS:
             clockwise = not clockwise
             log(f"the handle does not turn; trying clockwise={clockwise}")
     if (not turned and rotations > 0) or random() < min(1.0, 0.3 * rotations):
-        opened, used = open_door(5)
+        opened, used = open_door(8)
         actions += used
         log(f"after {rotations} turns the door moved {opened} steps")
     if opened == 0 and failures >= 3:

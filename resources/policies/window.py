@@ -49,7 +49,7 @@ while grasped and opened == 0 and actions < MAX_ACTIONS:
             clockwise = not clockwise
             log(f"the handle does not turn; trying clockwise={clockwise}")
     if (not turned and rotations > 0) or random() < min(1.0, 0.3 * rotations):
-        opened, used = open_sash(5)
+        opened, used = open_sash(8)
         actions += used
         log(f"after {rotations} turns the sash moved {opened} steps")
     if opened == 0 and failures >= 3:

@@ -62,7 +62,7 @@ Eigen::MatrixXd KinematicChain::jacobian(const Eigen::VectorXd& q) const {
 }
 
 KinematicChain::IkResult KinematicChain::inverse(const Eigen::Isometry3d& target, const Eigen::VectorXd& seed,
-                                                 const Eigen::VectorXd& posture, int iterations) const {
+                                                 const Eigen::VectorXd& posture, int iterations, bool reach) const {
   IkResult r;
   r.q = seed.cwiseMax(lower_).cwiseMin(upper_);
   const Eigen::VectorXd margin = Eigen::VectorXd::Constant(dof(), 0.02);
@@ -81,19 +81,23 @@ KinematicChain::IkResult KinematicChain::inverse(const Eigen::Isometry3d& target
     }
     // Limit the task-space step so the linearisation stays valid.
     const double scale = std::min(1.0, 0.1 / std::max(1e-9, e.head<3>().norm() + 0.1 * e.tail<3>().norm()));
-    // The posture pull fades out over the last third of the iterations, so that the small
-    // leak of a damped null-space projector cannot hold the solution off the target.
-    const double pull = it < 2 * iterations / 3 ? 0.1 : 0.0;
+    // Two phases: first a strongly damped solve pulled toward the posture (steps stay small
+    // and smooth from waypoint to waypoint, so the elbow never swings in the null space),
+    // then, without the pull, a lightly damped refinement onto the target.
+    // Tracking stays in the first phase throughout: its leak toward the posture is the
+    // smoothness a path of small steps wants, and waypoints land within a millimetre.
+    const bool refine = reach && it >= 2 * iterations / 3;
+    const double pull = refine ? 0.0 : 0.1;
     Eigen::MatrixXd J = jacobian(r.q);
     Eigen::VectorXd dq;
     // A joint on its limit that the step would push further is taken out of the solve, so
     // the others make up for it instead of the step being clipped away (clamping loop).
     std::vector<bool> frozen(std::size_t(dof()), false);
     for (int pass = 0; pass < dof(); ++pass) {
-      // Damping grows only near a singularity (smallest singular value below 0.05).
+      // In refinement, damping grows only near a singularity (smallest singular value below 0.05).
       const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
       const double smin = svd.singularValues()(svd.singularValues().size() - 1);
-      const double lambda = smin < 0.05 ? 0.05 * std::sqrt(1 - (smin / 0.05) * (smin / 0.05)) + 0.005 : 0.005;
+      const double lambda = !refine ? 0.05 : smin < 0.05 ? 0.05 * std::sqrt(1 - (smin / 0.05) * (smin / 0.05)) + 0.005 : 0.005;
       const Eigen::MatrixXd JJt = J * J.transpose() + lambda * lambda * Eigen::MatrixXd::Identity(6, 6);
       const Eigen::MatrixXd Jpinv = J.transpose() * JJt.ldlt().solve(Eigen::MatrixXd::Identity(6, 6));
       Eigen::MatrixXd N = Eigen::MatrixXd::Identity(dof(), dof()) - Jpinv * J;

@@ -35,9 +35,11 @@ public:
     bool converged = false;
   };
   /// Solves for `target` from `seed`, pulled toward `posture` in the null space and kept
-  /// inside the joint limits.
+  /// inside the joint limits. Tracking (small steps along a path) keeps the pull and strong
+  /// damping throughout; `reach` (a far target) ends with a light, unpulled refinement that
+  /// lands on the target exactly.
   IkResult inverse(const Eigen::Isometry3d& target, const Eigen::VectorXd& seed,
-                   const Eigen::VectorXd& posture, int iterations = 200) const;
+                   const Eigen::VectorXd& posture, int iterations = 200, bool reach = false) const;
 
 private:
   struct Joint {

@@ -12,6 +12,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
+#include <vector>
 
 namespace adarpg::sim {
 namespace {
@@ -210,6 +212,13 @@ struct SimArm::Impl {
   }
 
   Eigen::Isometry3d tcp(const Eigen::VectorXd& qq) const { return chain->forward(qq); }
+
+  std::vector<Eigen::VectorXd> linePath(const Eigen::Isometry3d& goal, std::string& why) const;
+  double lineDuration(const Eigen::Isometry3d& goal) const;
+  std::optional<Eigen::VectorXd> freeGoal(const Eigen::Isometry3d& goal) const;
+  double postureCost(const Eigen::VectorXd& qq) const;
+  MotionResult execute(const std::vector<Eigen::VectorXd>& path, double duration, double maxSeconds,
+                       const Eigen::Isometry3d& goal);
 };
 
 SimArm::SimArm(World& world, const ArmGains& gains) : d(std::make_unique<Impl>(world, gains)) {
@@ -256,73 +265,126 @@ Pose SimArm::endEffector() const {
   return p;
 }
 
-MotionResult SimArm::moveTo(const Pose& target, double maxSeconds) {
-  MotionResult r;
-  const double t0 = d->world.time();
-  const Eigen::VectorXd q0 = d->q();
-  const Eigen::Isometry3d start = d->tcp(q0);
-  Eigen::Isometry3d goal = Eigen::Isometry3d::Identity();
-  goal.linear() = target.orientation.normalized().toRotationMatrix();
-  goal.translation() = target.position;
+namespace {
+
+Eigen::Isometry3d toIsometry(const Pose& p) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = p.orientation.normalized().toRotationMatrix();
+  t.translation() = p.position;
+  return t;
+}
+
+} // namespace
+
+/// Joint waypoints along the straight Cartesian line to `goal`, IK seeded by the previous
+/// waypoint; empty (with `why` set) where IK cannot follow the line.
+std::vector<Eigen::VectorXd> SimArm::Impl::linePath(const Eigen::Isometry3d& goal, std::string& why) const {
+  const Eigen::Isometry3d start = tcp(q());
   const double dist = (goal.translation() - start.translation()).norm();
   const double ang = Eigen::AngleAxisd(goal.linear() * start.linear().transpose()).angle();
   const int n = std::max(1, int(std::ceil(std::max(dist / 0.005, ang / 0.05))));
-  const double duration = std::max({0.2, dist / d->gains.maxLinearSpeed, ang / d->gains.maxAngularSpeed});
-
-  // Plan: IK at every waypoint of the straight line, seeded by the previous solution.
-  std::vector<Eigen::VectorXd> path{d->qDes};
+  std::vector<Eigen::VectorXd> path{qDes};
   const Eigen::Quaterniond qa(start.linear()), qb(goal.linear());
   for (int k = 1; k <= n; ++k) {
     const double s = double(k) / n;
     Eigen::Isometry3d w = Eigen::Isometry3d::Identity();
     w.linear() = qa.slerp(s, qb).toRotationMatrix();
     w.translation() = (1 - s) * start.translation() + s * goal.translation();
-    auto ik = d->chain->inverse(w, path.back(), d->posture);
+    auto ik = chain->inverse(w, path.back(), posture);
     if (ik.positionError > 0.003 || ik.angleError > 0.03) {
-      r.note = "no inverse-kinematics solution at " + std::to_string(int(100 * s)) + "% of the path";
-      return r;
+      why = "no inverse-kinematics solution at " + std::to_string(int(100 * s)) + "% of the path";
+      return {};
     }
     path.push_back(ik.q);
   }
+  return path;
+}
 
+/// How poor a posture is to end a free motion in: the joint distance from now, plus room to
+/// every end stop, which the motions after a grasp (a pull toward the base, a turn) need; the
+/// wrist's roll most of all.
+double SimArm::Impl::postureCost(const Eigen::VectorXd& qq) const {
+  const Eigen::VectorXd room = (qq - chain->lower()).cwiseMin(chain->upper() - qq);
+  double cost = 0.5 * (qq - q()).norm() + 2.0 * std::max(0.0, 1.5 - room[kDof - 1]);
+  for (int i = 0; i < kDof - 1; ++i) cost += 4.0 * std::max(0.0, 1.0 - room[i]);
+  return cost;
+}
+
+/// The IK solution for `goal` a joint-space path should end in: solved from the current
+/// posture, the start posture and fixed pseudo-random seeds; of those that converge, the one
+/// of least postureCost.
+std::optional<Eigen::VectorXd> SimArm::Impl::freeGoal(const Eigen::Isometry3d& goal) const {
+  std::vector<Eigen::VectorXd> seeds{qDes, posture};
+  Eigen::VectorXd home(kDof);
+  for (int i = 0; i < kDof; ++i) home[i] = kHome[std::size_t(i)];
+  seeds.push_back(home);
+  std::uint32_t state = 12345; // fixed seeds: a plan depends only on the scene
+  for (int s = 0; s < 24; ++s) {
+    Eigen::VectorXd q0(kDof);
+    for (int i = 0; i < kDof; ++i) {
+      state = state * 1664525u + 1013904223u;
+      const double u = double(state >> 8) / double(1u << 24);
+      q0[i] = chain->lower()[i] + (0.15 + 0.7 * u) * (chain->upper()[i] - chain->lower()[i]);
+    }
+    seeds.push_back(q0);
+  }
+  std::optional<Eigen::VectorXd> best;
+  double bestCost = 1e9;
+  for (const auto& seed : seeds) {
+    const auto ik = chain->inverse(goal, seed, seed, 400, true);
+    if (ik.positionError > 0.002 || ik.angleError > 0.02) continue;
+    const double cost = postureCost(ik.q);
+    if (cost < bestCost) {
+      bestCost = cost;
+      best = ik.q;
+    }
+  }
+  return best;
+}
+
+MotionResult SimArm::Impl::execute(const std::vector<Eigen::VectorXd>& path, double duration, double maxSeconds,
+                                   const Eigen::Isometry3d& goal) {
+  MotionResult r;
+  const double t0 = world.time();
+  const int n = int(path.size()) - 1;
   // Execute: the impedance controller tracks the interpolated joint targets.
   const int steps = std::max(1, int(duration / World::kTimeStep));
   int blockedSteps = 0;
   // Under Cartesian impedance the tracking error is the wrench the arm applies: a motion is
   // blocked once that exceeds the force or torque limit, as a wrist sensor would tell.
   double blockedDistance = kBlockedDistance, blockedAngle = kBlockedAngle;
-  if (d->gains.control == ArmGains::Control::Cartesian) {
-    const double s = d->gains.stiffnessScale;
-    blockedDistance = std::min(kBlockedDistance, d->gains.maxHeldForce / (s * d->gains.translationalStiffness));
-    blockedAngle = std::min(kBlockedAngle, d->gains.maxHeldTorque / (s * d->gains.rotationalStiffness));
+  if (gains.control == ArmGains::Control::Cartesian) {
+    const double s = gains.stiffnessScale;
+    blockedDistance = std::min(kBlockedDistance, gains.maxHeldForce / (s * gains.translationalStiffness));
+    blockedAngle = std::min(kBlockedAngle, gains.maxHeldTorque / (s * gains.rotationalStiffness));
   }
-  const double tare = d->assistForce; // the held-force limit counts what this motion adds
+  const double tare = assistForce; // the held-force limit counts what this motion adds
   for (int s = 1; s <= steps; ++s) {
     const double u = double(s) / steps * n;
     const int k = std::min(n - 1, int(u));
     const double f = u - k;
     const Eigen::VectorXd next = (1 - f) * path[std::size_t(k)] + f * path[std::size_t(k + 1)];
-    d->qDesVel = (next - d->qDes) / World::kTimeStep;
-    d->qDes = next;
-    d->world.step();
-    if (d->world.time() - t0 > maxSeconds) {
+    qDesVel = (next - qDes) / World::kTimeStep;
+    qDes = next;
+    world.step();
+    if (world.time() - t0 > maxSeconds) {
       r.note = "time limit reached";
       break;
     }
     // A motion that something resists is stopped where it is, as a compliant arm with a
     // force limit would: the tracking error stands for the force the impedance builds up.
-    const Eigen::Isometry3d want = d->tcp(d->qDes), have = d->tcp(d->q());
+    const Eigen::Isometry3d want = tcp(qDes), have = tcp(q());
     const bool strained = (want.translation() - have.translation()).norm() > blockedDistance ||
                           Eigen::AngleAxisd(want.linear() * have.linear().transpose()).angle() > blockedAngle;
     blockedSteps = strained ? blockedSteps + 1 : 0;
-    if (blockedSteps * World::kTimeStep > 0.1 || d->assistForce - tare > d->gains.maxHeldForce) {
-      d->qDes = d->q();
+    if (blockedSteps * World::kTimeStep > 0.1 || assistForce - tare > gains.maxHeldForce) {
+      qDes = q();
       break;
     }
   }
-  d->qDesVel.setZero();
-  d->settle(std::min(0.6, std::max(0.0, maxSeconds - (d->world.time() - t0))));
-  const Eigen::Isometry3d end = d->tcp(d->q());
+  qDesVel.setZero();
+  settle(std::min(0.6, std::max(0.0, maxSeconds - (world.time() - t0))));
+  const Eigen::Isometry3d end = tcp(q());
   const double posErr = (end.translation() - goal.translation()).norm();
   const double angErr = Eigen::AngleAxisd(goal.linear() * end.linear().transpose()).angle();
   r.reached = posErr < 0.01 && angErr < 0.06;
@@ -331,8 +393,54 @@ MotionResult SimArm::moveTo(const Pose& target, double maxSeconds) {
     r.note = "blocked " + std::to_string(int(posErr * 1000)) + " mm / " +
              std::to_string(int(angErr * 180 / M_PI)) + " deg short of the target";
   }
-  r.seconds = d->world.time() - t0;
+  r.seconds = world.time() - t0;
   return r;
+}
+
+double SimArm::Impl::lineDuration(const Eigen::Isometry3d& goal) const {
+  const Eigen::Isometry3d start = tcp(q());
+  const double dist = (goal.translation() - start.translation()).norm();
+  const double ang = Eigen::AngleAxisd(goal.linear() * start.linear().transpose()).angle();
+  return std::max({0.2, dist / gains.maxLinearSpeed, ang / gains.maxAngularSpeed});
+}
+
+MotionResult SimArm::moveTo(const Pose& target, double maxSeconds) {
+  const Eigen::Isometry3d goal = toIsometry(target);
+  MotionResult r;
+  const auto path = d->linePath(goal, r.note);
+  if (path.empty()) return r;
+  return d->execute(path, d->lineDuration(goal), maxSeconds, goal);
+}
+
+MotionResult SimArm::moveFree(const Pose& target, double maxSeconds) {
+  const Eigen::Isometry3d goal = toIsometry(target);
+  std::string why;
+  const auto line = d->linePath(goal, why);
+  const auto q1 = d->freeGoal(goal);
+  // The straight line, unless it ends in a posture much poorer than a joint-space path's.
+  if (!line.empty() && (!q1 || d->postureCost(line.back()) <= d->postureCost(*q1) + 0.5))
+    return d->execute(line, d->lineDuration(goal), maxSeconds, goal);
+  if (!q1) {
+    MotionResult r;
+    r.note = "the target is out of reach (" + why + ", and no joint-space solution)";
+    return r;
+  }
+  // The new posture is the one later straight lines keep to in the null space.
+  d->posture = *q1;
+  const double span = (*q1 - d->qDes).cwiseAbs().maxCoeff();
+  const int n = std::max(1, int(std::ceil(span / 0.02)));
+  std::vector<Eigen::VectorXd> path;
+  double length = 0, turn = 0; // of the tool's path, which sets the pace as on a straight line
+  for (int k = 0; k <= n; ++k) {
+    path.push_back(d->qDes + (*q1 - d->qDes) * (double(k) / n));
+    if (k == 0) continue;
+    const Eigen::Isometry3d a = d->tcp(path[std::size_t(k - 1)]), b = d->tcp(path[std::size_t(k)]);
+    length += (b.translation() - a.translation()).norm();
+    turn += Eigen::AngleAxisd(b.linear() * a.linear().transpose()).angle();
+  }
+  const double duration = std::max({0.3, span / d->gains.maxJointSpeed, length / d->gains.maxLinearSpeed,
+                                    turn / d->gains.maxAngularSpeed});
+  return d->execute(path, duration, maxSeconds, goal);
 }
 
 void SimArm::setGripper(bool closed) {

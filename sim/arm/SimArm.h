@@ -26,6 +26,7 @@ struct ArmGains {
   double maxHeldTorque = 6;      ///< N m: ...or when the arm twists against more than this (Cartesian)
   double maxLinearSpeed = 0.2;   ///< m/s along a Cartesian path
   double maxAngularSpeed = 1.0;  ///< rad/s along a Cartesian path
+  double maxJointSpeed = 0.8;    ///< rad/s of the fastest joint on a joint-space path
 };
 
 class SimArm : public Arm {
@@ -37,6 +38,9 @@ public:
   std::string name() const override { return "sim-arm7"; }
   Pose endEffector() const override;
   MotionResult moveTo(const Pose& target, double maxSeconds) override;
+  /// The straight line when IK follows it; else a joint-space path to the IK solution (from
+  /// several seeds) nearest the current posture that leaves the wrist the most range.
+  MotionResult moveFree(const Pose& target, double maxSeconds) override;
   void setGripper(bool closed) override;
   bool holding() const override;
   void holdHere() override;
