@@ -46,4 +46,32 @@ inline std::optional<QString> readGrounderServerOptions(const QCommandLineParser
   return std::nullopt;
 }
 
+/// The model files and thresholds of grounder "torchscript" (each path defaults to the
+/// environment variable named in its help).
+inline void addTorchScriptOptions(QCommandLineParser& p) {
+  p.addOptions({{"sam-encoder", "SAM image encoder TorchScript file of --grounder torchscript ($ADARPG_SAM_ENCODER).", "FILE"},
+                {"sam-decoder", "SAM prompt decoder TorchScript file ($ADARPG_SAM_DECODER).", "FILE"},
+                {"grounding-dino", "GroundingDINO TorchScript file ($ADARPG_GROUNDING_DINO).", "FILE"},
+                {"bert-vocab", "BERT-base-uncased vocab.txt of GroundingDINO ($ADARPG_BERT_VOCAB).", "FILE"},
+                {"box-threshold", "GroundingDINO box threshold.", "P", "0.35"},
+                {"text-threshold", "GroundingDINO text threshold.", "P", "0.25"},
+                {"torch-threads", "libtorch intra-op threads of the TorchScript models (0: unchanged).", "N", "0"}});
+}
+
+/// Reads those options into `c`; a usage error message when one is malformed.
+inline std::optional<QString> readTorchScriptOptions(const QCommandLineParser& p, TorchScriptChoice& c) {
+  bool okB = false, okT = false, okN = false;
+  c.samEncoder = p.value("sam-encoder").toStdString();
+  c.samDecoder = p.value("sam-decoder").toStdString();
+  c.groundingDino = p.value("grounding-dino").toStdString();
+  c.bertVocab = p.value("bert-vocab").toStdString();
+  c.boxThreshold = p.value("box-threshold").toDouble(&okB);
+  c.textThreshold = p.value("text-threshold").toDouble(&okT);
+  c.threads = p.value("torch-threads").toInt(&okN);
+  if (!okB || !okT || !(c.boxThreshold >= 0 && c.boxThreshold < 1) || !(c.textThreshold >= 0 && c.textThreshold < 1))
+    return QString("--box-threshold and --text-threshold must be numbers in [0, 1)");
+  if (!okN || c.threads < 0) return QString("--torch-threads must be a non-negative integer");
+  return std::nullopt;
+}
+
 } // namespace adarpg::cli

@@ -64,6 +64,7 @@ int runEpisode(const QStringList& args) {
                 {"llm-max-tokens", "Longest reply, in tokens.", "N", "2048"},
                 {"json", "Print one JSON object on stdout."}});
   addGrounderServerOptions(p);
+  addTorchScriptOptions(p);
   if (auto done = parseCommand(p, args)) return *done;
   try {
     bool okSeed = false;
@@ -73,6 +74,7 @@ int runEpisode(const QStringList& args) {
     choice.reasoner = p.value("reasoner").toStdString();
     choice.grounder = p.value("grounder").toStdString();
     if (auto bad = readGrounderServerOptions(p, choice.server)) return usageError(*bad);
+    if (auto bad = readTorchScriptOptions(p, choice.torchscript)) return usageError(*bad);
     choice.variant = parseVariant(p.value("variant").toStdString());
     choice.affordanceWeights = p.value("affordance-weights").toStdString();
     choice.python = p.value("python").toStdString();

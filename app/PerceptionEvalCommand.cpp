@@ -166,6 +166,7 @@ int runPerceptionEval(const QStringList& args) {
                 {"dump", "Write an overlay PNG of every scene into this folder (and, for the embedded backend, its part proposals).", "DIR"},
                 {"json", "Print one JSON object on stdout."}});
   addGrounderServerOptions(p);
+  addTorchScriptOptions(p);
   if (auto done = parseCommand(p, args)) return *done;
   bool ok1 = false, ok2 = false, ok3 = false;
   const int scenes = p.value("scenes").toInt(&ok1);
@@ -180,6 +181,8 @@ int runPerceptionEval(const QStringList& args) {
     BackendChoice choice;
     choice.grounder = p.value("grounder").toStdString();
     if (auto bad = readGrounderServerOptions(p, choice.server)) return usageError(*bad);
+    if (auto bad = readTorchScriptOptions(p, choice.torchscript)) return usageError(*bad);
+    if (choice.torchscript.threads == 0) choice.torchscript.threads = threads;
     const PerceptionBackends backends = makePerception(choice);
     const QString dump = p.value("dump");
     if (!dump.isEmpty() && !QDir().mkpath(dump)) throw Error("eval", "cannot create " + dump.toStdString());

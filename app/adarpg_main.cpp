@@ -17,7 +17,8 @@ namespace {
 const char* kUsage =
     "usage: adarpg <command> [options]\n"
     "commands:\n"
-    "  episode --task T --seed S [--variant no-affordance] [--reasoner offline|openai] [--grounder oracle|embedded|http]\n"
+    "  episode --task T --seed S [--variant no-affordance] [--reasoner offline|openai] [--grounder oracle|embedded|http|torchscript]\n"
+    "          [--sam-encoder F --sam-decoder F --grounding-dino F --bert-vocab F]\n"
     "          [--llm-base-url URL] [--llm-model M] [--llm-mode live|record|replay] [--llm-store DIR]\n"
     "          [--policy-file F] [--out DIR] [--json]\n"
     "  policy check FILE [--json]\n"
@@ -27,7 +28,7 @@ const char* kUsage =
     "  bench --tasks all|T1,T2 --episodes N [--workers K] [--variant V] [--repeats R] [--shard i/n]\n"
     "        [--timeout S] [--out FILE] [--report DIR] [--json]\n"
     "  bench merge FILE... [--out FILE] [--report DIR] [--json]\n"
-    "  perception eval [--tasks all|T1,T2] [--scenes N] [--grounder embedded|oracle|http [--grounder-url URL]] [--dump DIR] [--json]\n"
+    "  perception eval [--tasks all|T1,T2] [--scenes N] [--grounder embedded|oracle|http|torchscript] [--dump DIR] [--json]\n"
     "  affordance generate --out DIR [--seed S] [--whole-object] [--json]\n"
     "  affordance train [--epochs N] [--out FILE] [--seed S] [--whole-object] [--data DIR] [--json]\n"
     "  affordance eval [--weights FILE] [--baseline-weights FILE] [--scenes N] [--json]\n"

@@ -12,6 +12,13 @@ add_library(adarpg_core STATIC
   perception/PartLexicon.h perception/PartLexicon.cpp
   perception/EmbeddedPerception.h perception/EmbeddedPerception.cpp
   perception/HttpPerception.h perception/HttpPerception.cpp
+  perception/WordPiece.h perception/WordPiece.cpp
+  perception/GroundingText.h perception/GroundingText.cpp
+  perception/ModelInputs.h perception/ModelInputs.cpp
+  perception/TorchScriptPerception.h
+  perception/TorchModelFile.h perception/TorchModelFile.cpp
+  perception/SamSegmenter.cpp
+  perception/GroundingDinoGrounder.cpp
   affordance/AffordanceModel.h
   reasoning/Reasoner.h
   reasoning/OfflineReasoner.h reasoning/OfflineReasoner.cpp
@@ -39,7 +46,8 @@ add_library(adarpg_core STATIC
 target_include_directories(adarpg_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(adarpg_core
   PUBLIC Qt6::Core Eigen3::Eigen
-  PRIVATE adarpg_affordance Qt6::Gui PkgConfig::PCL nlohmann_json::nlohmann_json CURL::libcurl opencv_core opencv_imgproc)
+  PRIVATE adarpg_affordance Qt6::Gui PkgConfig::PCL nlohmann_json::nlohmann_json CURL::libcurl opencv_core opencv_imgproc
+          ${TORCH_LIBRARIES})
 # The policy sandbox runner, the embedded policies and the prompts ship inside the binary.
 set(ADARPG_TASKS bottle pen pressure_cooker coffee_machine window door lamp microwave safe)
 set(ADARPG_POLICY_FILES "")

@@ -51,4 +51,7 @@ add_dependencies(test_cli adarpg)
 adarpg_add_test(test_embedded_perception SOURCES test_embedded_perception.cpp LIBS adarpg_sim)
 adarpg_add_test(test_http_perception SOURCES test_http_perception.cpp
                 LIBS adarpg_core adarpg_loopback_llm Qt6::Gui nlohmann_json::nlohmann_json)
+# The TorchScript backends against stand-in modules built by the test (bench/ToyTorchModels).
+adarpg_add_test(test_torchscript_perception SOURCES test_torchscript_perception.cpp
+                LIBS adarpg_core adarpg_toy_torchscript)
 adarpg_add_test(test_affordance SOURCES test_affordance.cpp LIBS adarpg_affordance adarpg_core)

@@ -4,6 +4,7 @@
 #include "perception/EmbeddedPerception.h"
 #include "perception/HttpPerception.h"
 #include "perception/OraclePerception.h"
+#include "perception/TorchScriptPerception.h"
 #include "reasoning/OfflineReasoner.h"
 #include "reasoning/OpenAiReasoner.h"
 
@@ -55,7 +56,26 @@ PerceptionBackends makePerception(const BackendChoice& c) {
     p.grounder = std::make_shared<HttpGrounder>(client);
     p.segmenter = std::make_shared<HttpSegmenter>(client);
   } else if (c.grounder == "torchscript") {
-    throw Error("config", "grounder '" + c.grounder + "' is not available in this build yet; use --grounder embedded or oracle");
+    auto path = [](const std::string& given, const char* env) {
+      return given.empty() ? qEnvironmentVariable(env).toStdString() : given;
+    };
+    const TorchScriptChoice& t = c.torchscript;
+    GroundingDinoConfig dino;
+    dino.modelPath = path(t.groundingDino, "ADARPG_GROUNDING_DINO");
+    dino.vocabPath = path(t.bertVocab, "ADARPG_BERT_VOCAB");
+    dino.boxThreshold = t.boxThreshold;
+    dino.textThreshold = t.textThreshold;
+    dino.threads = t.threads;
+    SamConfig sam;
+    sam.encoderPath = path(t.samEncoder, "ADARPG_SAM_ENCODER");
+    sam.decoderPath = path(t.samDecoder, "ADARPG_SAM_DECODER");
+    sam.threads = t.threads;
+    try {
+      p.grounder = std::make_shared<GroundingDinoGrounder>(dino);
+      p.segmenter = std::make_shared<SamSegmenter>(sam);
+    } catch (const Error& e) {
+      throw Error("config", "grounder 'torchscript': " + std::string(e.what()));
+    }
   } else {
     throw Error("config", "unknown grounder '" + c.grounder + "' (embedded, oracle, torchscript, http)");
   }

@@ -27,6 +27,18 @@ struct GrounderServerChoice {
   int maxRetries = 2;
 };
 
+/// The model files of grounder "torchscript" (see core/perception/TORCHSCRIPT.md). An empty
+/// path is read from the environment variable named beside it when the backends are made.
+struct TorchScriptChoice {
+  std::string samEncoder;    ///< $ADARPG_SAM_ENCODER
+  std::string samDecoder;    ///< $ADARPG_SAM_DECODER
+  std::string groundingDino; ///< $ADARPG_GROUNDING_DINO
+  std::string bertVocab;     ///< $ADARPG_BERT_VOCAB
+  double boxThreshold = 0.35;
+  double textThreshold = 0.25;
+  int threads = 0;           ///< torch intra-op threads; 0 leaves the process setting alone
+};
+
 struct BackendChoice {
   std::string reasoner = "offline";
   std::string grounder = "oracle";
@@ -34,6 +46,7 @@ struct BackendChoice {
   std::string python; ///< interpreter for the policy sandbox; empty: python3 on PATH
   LlmChoice llm;      ///< used by reasoner "openai"
   GrounderServerChoice server; ///< used by grounder "http"
+  TorchScriptChoice torchscript; ///< used by grounder "torchscript"
   /// Part affordance weights for variants full and no-prompt; empty: the embedded ones.
   std::string affordanceWeights;
 };

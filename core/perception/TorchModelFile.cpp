@@ -1,0 +1,98 @@
+#include "perception/TorchModelFile.h"
+#include "common/Error.h"
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <filesystem>
+#include <functional>
+#include <string_view>
+
+namespace adarpg::torchscript {
+namespace {
+
+std::string firstLine(const std::string& s) {
+  const auto nl = s.find('\n');
+  return nl == std::string::npos ? s : s.substr(0, nl);
+}
+
+} // namespace
+
+torch::jit::Module loadModule(const std::string& path, const std::string& what, const std::string& flag) {
+  if (path.empty()) throw Error("config", "the " + what + " TorchScript file is not set (" + flag + " FILE)");
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw Error("config", "the " + what + " TorchScript file does not exist: " + path);
+  try {
+    torch::jit::Module m = torch::jit::load(path, torch::kCPU);
+    m.eval();
+    return m;
+  } catch (const c10::Error& e) {
+    throw Error("config", "the " + what + " file " + path + " is not a loadable TorchScript module: " +
+                              firstLine(e.what_without_backtrace()));
+  } catch (const std::exception& e) {
+    throw Error("config", "the " + what + " file " + path + " is not a loadable TorchScript module: " + firstLine(e.what()));
+  }
+}
+
+std::vector<at::Tensor> outputTensors(const c10::IValue& out, const std::vector<std::string>& keys,
+                                      const std::string& what, const std::string& stage) {
+  std::vector<at::Tensor> t;
+  auto take = [&](const c10::IValue& v, const std::string& where) {
+    if (!v.isTensor()) throw Error(stage, "the " + what + " returned " + where + " that is not a tensor (" + v.tagKind() + ")");
+    t.push_back(v.toTensor());
+  };
+  if (out.isTensor()) {
+    t.push_back(out.toTensor());
+  } else if (out.isTuple()) {
+    for (const auto& v : out.toTupleRef().elements()) take(v, "a tuple element");
+  } else if (out.isList()) {
+    for (const auto& v : out.toListRef()) take(v, "a list element");
+  } else if (out.isGenericDict()) {
+    const auto d = out.toGenericDict();
+    for (const auto& k : keys) {
+      if (!d.contains(k)) throw Error(stage, "the " + what + " returned a dict without '" + k + "'");
+      take(d.at(k), "'" + k + "'");
+    }
+  } else {
+    throw Error(stage, "the " + what + " returned " + out.tagKind() + ", expected tensors");
+  }
+  return t;
+}
+
+std::string shapeText(c10::IntArrayRef shape) {
+  std::string s;
+  for (std::size_t i = 0; i < shape.size(); ++i) {
+    if (i) s += 'x';
+    s += shape[i] < 0 ? std::string("K") : std::to_string(shape[i]);
+  }
+  return s.empty() ? "scalar" : s;
+}
+
+void expectShape(const at::Tensor& t, const std::vector<std::int64_t>& expected, const std::string& what,
+                 const std::string& stage) {
+  bool ok = t.dim() == std::int64_t(expected.size());
+  for (std::size_t i = 0; ok && i < expected.size(); ++i) ok = expected[i] < 0 || t.size(std::int64_t(i)) == expected[i];
+  if (!ok)
+    throw Error(stage, "the " + what + " returned a " + shapeText(t.sizes()) + " tensor; expected " + shapeText(expected));
+}
+
+at::Tensor resizedRgb(const Frame& frame, const ResizedSize& size, const std::string& stage) {
+  if (frame.width <= 0 || frame.height <= 0 || frame.rgb.size() != std::size_t(frame.width) * frame.height * 3)
+    throw Error(stage, "the frame's RGB buffer does not match its size " + std::to_string(frame.width) + "x" +
+                           std::to_string(frame.height));
+  const cv::Mat src(frame.height, frame.width, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb.data()));
+  cv::Mat dst;
+  if (size.width == frame.width && size.height == frame.height) dst = src;
+  else cv::resize(src, dst, cv::Size(size.width, size.height), 0, 0, cv::INTER_LINEAR);
+  if (!dst.isContinuous()) dst = dst.clone();
+  // HWC bytes -> CHW floats; the copy owns its memory, dst may go.
+  return torch::from_blob(dst.data, {size.height, size.width, 3}, torch::kUInt8).permute({2, 0, 1}).to(torch::kFloat32);
+}
+
+std::size_t frameKey(const Frame& f) {
+  return std::hash<std::string_view>()(std::string_view(reinterpret_cast<const char*>(f.rgb.data()), f.rgb.size())) ^
+         (std::size_t(f.width) << 20) ^ std::size_t(f.height);
+}
+
+} // namespace adarpg::torchscript
