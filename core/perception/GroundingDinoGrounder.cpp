@@ -63,9 +63,9 @@ std::vector<Box> GroundingDinoGrounder::ground(const Frame& frame, const std::st
 
   // Image: official inference resize, 0-1 values, ImageNet mean/std; a batch of one needs no padding.
   const ResizedSize r = groundingDinoResize(frame.width, frame.height, d.config.shortSide, d.config.maxSide);
-  const at::Tensor mean = torch::tensor({0.485f, 0.456f, 0.406f}).view({3, 1, 1});
-  const at::Tensor stdev = torch::tensor({0.229f, 0.224f, 0.225f}).view({3, 1, 1});
-  const at::Tensor image = ((resizedRgb(frame, r, "ground") / 255.0f - mean) / stdev).unsqueeze(0).contiguous();
+  const at::Tensor image = torch::empty({1, 3, r.height, r.width});
+  writeNormalisedChw(frame, r, {0.485f * 255, 0.456f * 255, 0.406f * 255}, {0.229f * 255, 0.224f * 255, 0.225f * 255},
+                     image.data_ptr<float>(), r.width, r.height, "ground");
 
   // Text: the caption's tokens with the phrase-wise masks of the official export.
   const GroundingTextInputs txt = groundingTextInputs(*d.tokenizer, groundingCaption(text));

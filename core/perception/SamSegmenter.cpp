@@ -33,11 +33,9 @@ struct SamSegmenter::Impl {
   // The encoder's input: resize the longest side to 1024, normalise the 0-255 values with
   // SAM's pixel mean/std, and pad with zeros at the bottom and right.
   at::Tensor encoderInput(const Frame& frame, const ResizedSize& r) const {
-    const at::Tensor mean = torch::tensor({123.675f, 116.28f, 103.53f}).view({3, 1, 1});
-    const at::Tensor stdev = torch::tensor({58.395f, 57.12f, 57.375f}).view({3, 1, 1});
-    const at::Tensor img = (resizedRgb(frame, r, "segment") - mean) / stdev;
     at::Tensor in = torch::zeros({1, 3, kSamSide, kSamSide});
-    in[0].slice(1, 0, r.height).slice(2, 0, r.width).copy_(img);
+    writeNormalisedChw(frame, r, {123.675f, 116.28f, 103.53f}, {58.395f, 57.12f, 57.375f}, in.data_ptr<float>(), kSamSide,
+                       kSamSide, "segment");
     return in;
   }
 };
@@ -121,12 +119,14 @@ Mask SamSegmenter::segment(const Frame& frame, const Box& box) {
   const std::int64_t k = out[0].size(1);
   expectShape(out[1], {1, k}, d.decoderName() + " iou_predictions", "segment");
   if (k < 1) throw Error("segment", "the " + d.decoderName() + " returned no mask");
-  const at::Tensor iou = out[1][0].to(torch::kFloat32);
+  const at::Tensor iou = out[1][0].to(torch::kFloat32).contiguous();
   const std::int64_t best = iou.argmax().item<std::int64_t>();
-  const at::Tensor bits = out[0][0][best].gt(0.0).to(torch::kUInt8).contiguous();
+  const at::Tensor logits = out[0][0][best].to(torch::kFloat32).contiguous();
+  const float* l = logits.data_ptr<float>();
   Mask m;
   m.width = frame.width, m.height = frame.height;
-  m.data.assign(bits.data_ptr<std::uint8_t>(), bits.data_ptr<std::uint8_t>() + bits.numel());
+  m.data.resize(std::size_t(logits.numel()));
+  for (std::size_t i = 0; i < m.data.size(); ++i) m.data[i] = l[i] > 0.0f ? 1 : 0;
   m.score = iou[best].item<double>();
   t.postprocessMs = msSince(t0);
   d.times = t;

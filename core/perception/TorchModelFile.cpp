@@ -77,17 +77,31 @@ void expectShape(const at::Tensor& t, const std::vector<std::int64_t>& expected,
     throw Error(stage, "the " + what + " returned a " + shapeText(t.sizes()) + " tensor; expected " + shapeText(expected));
 }
 
-at::Tensor resizedRgb(const Frame& frame, const ResizedSize& size, const std::string& stage) {
+void writeNormalisedChw(const Frame& frame, const ResizedSize& size, const std::array<float, 3>& mean,
+                        const std::array<float, 3>& stdev, float* dst, int dstWidth, int dstHeight, const std::string& stage) {
   if (frame.width <= 0 || frame.height <= 0 || frame.rgb.size() != std::size_t(frame.width) * frame.height * 3)
     throw Error(stage, "the frame's RGB buffer does not match its size " + std::to_string(frame.width) + "x" +
                            std::to_string(frame.height));
+  if (size.width > dstWidth || size.height > dstHeight)
+    throw Error(stage, "the resized image does not fit the model input");
   const cv::Mat src(frame.height, frame.width, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb.data()));
-  cv::Mat dst;
-  if (size.width == frame.width && size.height == frame.height) dst = src;
-  else cv::resize(src, dst, cv::Size(size.width, size.height), 0, 0, cv::INTER_LINEAR);
-  if (!dst.isContinuous()) dst = dst.clone();
-  // HWC bytes -> CHW floats; the copy owns its memory, dst may go.
-  return torch::from_blob(dst.data, {size.height, size.width, 3}, torch::kUInt8).permute({2, 0, 1}).to(torch::kFloat32);
+  cv::Mat resized;
+  if (size.width == frame.width && size.height == frame.height) resized = src;
+  else cv::resize(src, resized, cv::Size(size.width, size.height), 0, 0, cv::INTER_LINEAR);
+  const float scale[3] = {1 / stdev[0], 1 / stdev[1], 1 / stdev[2]};
+  const float offset[3] = {-mean[0] / stdev[0], -mean[1] / stdev[1], -mean[2] / stdev[2]};
+  const std::size_t plane = std::size_t(dstWidth) * dstHeight;
+  for (int v = 0; v < size.height; ++v) {
+    const std::uint8_t* row = resized.ptr<std::uint8_t>(v);
+    float* r = dst + std::size_t(v) * dstWidth;
+    float* g = r + plane;
+    float* b = g + plane;
+    for (int u = 0; u < size.width; ++u) {
+      r[u] = row[3 * u] * scale[0] + offset[0];
+      g[u] = row[3 * u + 1] * scale[1] + offset[1];
+      b[u] = row[3 * u + 2] * scale[2] + offset[2];
+    }
+  }
 }
 
 std::size_t frameKey(const Frame& f) {

@@ -7,6 +7,7 @@
 #include <ATen/Parallel.h>
 #include <torch/script.h>
 
+#include <array>
 #include <chrono>
 #include <string>
 #include <vector>
@@ -31,9 +32,13 @@ std::string shapeText(c10::IntArrayRef shape);
 void expectShape(const at::Tensor& t, const std::vector<std::int64_t>& expected, const std::string& what,
                  const std::string& stage);
 
-/// The frame's RGB resized to `size` (bilinear), as a 3 x h x w float tensor of 0-255 values.
+/// The frame's RGB resized to `size` (bilinear) and normalised per channel, (v - mean) / std
+/// on 0-255 values, written as planar CHW floats into `dst`, a 3 x dstHeight x dstWidth
+/// buffer whose other pixels (the padding) are left as they are. Done in one pass in plain
+/// C++: elementwise torch ops on the interleaved image are an order of magnitude slower.
 /// Throws Error(stage, ...) when the frame's buffer does not match its size.
-at::Tensor resizedRgb(const Frame& frame, const ResizedSize& size, const std::string& stage);
+void writeNormalisedChw(const Frame& frame, const ResizedSize& size, const std::array<float, 3>& mean,
+                        const std::array<float, 3>& stdev, float* dst, int dstWidth, int dstHeight, const std::string& stage);
 
 /// A hash of the frame's pixels, to know a frame seen before.
 std::size_t frameKey(const Frame& frame);
