@@ -9,7 +9,8 @@
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
-#include <QFile>
+#include <QDir>
+#include <QSaveFile>
 #include <QTemporaryDir>
 
 #include <nlohmann/json.hpp>
@@ -65,14 +66,22 @@ int main(int argc, char** argv) {
                 {"runs", "Timed runs of each stage (medians are reported).", "N", "20"},
                 {"width", "Frame width.", "W", "640"},
                 {"height", "Frame height.", "H", "480"},
+                {"write-models", "Only write the stand-in model files and their vocab.txt into DIR (for trying the "
+                                 "--grounder torchscript wiring end to end), then exit.", "DIR"},
                 {"json", "Print one JSON object on stdout."}});
   p.process(app);
   const int threads = std::max(1, p.value("threads").toInt());
   const int runs = std::max(1, p.value("runs").toInt());
   const int w = std::max(16, p.value("width").toInt()), h = std::max(16, p.value("height").toInt());
 
-  QTemporaryDir dir;
-  if (!dir.isValid()) {
+  QTemporaryDir tmp;
+  const bool writeOnly = p.isSet("write-models");
+  const QDir dir(writeOnly ? p.value("write-models") : tmp.path());
+  if (writeOnly && !QDir().mkpath(dir.path())) {
+    std::cerr << "adarpg-torchscript-bench: cannot create " << dir.path().toStdString() << "\n";
+    return 1;
+  }
+  if (!writeOnly && !tmp.isValid()) {
     std::cerr << "adarpg-torchscript-bench: no temporary folder\n";
     return 1;
   }
@@ -81,13 +90,22 @@ int main(int argc, char** argv) {
   const std::string dino = dir.filePath("groundingdino.pt").toStdString();
   const std::string vocab = dir.filePath("vocab.txt").toStdString();
   {
-    QFile f(QString::fromStdString(vocab));
+    QSaveFile f(QString::fromStdString(vocab));
     if (!f.open(QIODevice::WriteOnly)) return 1;
     f.write("[PAD]\n[UNK]\n[CLS]\n[SEP]\n.\n,\nthe\nupper\nmovable\nlid\nhandle\nnot\nfixed\non\npot\nbody\n");
+    if (!f.commit()) {
+      std::cerr << "adarpg-torchscript-bench: cannot write " << vocab << "\n";
+      return 1;
+    }
   }
   toy::saveSamEncoder(encoder);
   toy::saveSamDecoder(decoder);
   toy::saveGroundingDino(dino, 16, {{0, {{9, 2.0f}, {10, 1.0f}}, 0.5f, 0.5f, 0.3f, 0.4f}, {1, {{10, 0.5f}}, 0.4f, 0.6f, 0.2f, 0.2f}});
+  if (writeOnly) {
+    std::cout << "stand-in models (not SAM or GroundingDINO) in " << dir.absolutePath().toStdString() << ":\n  --sam-encoder "
+              << encoder << " --sam-decoder " << decoder << " --grounding-dino " << dino << " --bert-vocab " << vocab << "\n";
+    return 0;
+  }
 
   GroundingDinoConfig gc;
   gc.modelPath = dino, gc.vocabPath = vocab, gc.threads = threads;

@@ -62,6 +62,13 @@ private Q_SLOTS:
     const Run unavailable = adarpg({"episode", "--grounder", "torchscript"});
     QVERIFY(unavailable.status != 0);
     QVERIFY(unavailable.err.contains("torchscript"));
+    // The TorchScript backend names the model file it cannot read, and checks its thresholds.
+    const Run noModel = adarpg({"episode", "--grounder", "torchscript", "--bert-vocab", "/nonexistent/vocab.txt"});
+    QVERIFY(noModel.status != 0);
+    QVERIFY2(noModel.err.contains("/nonexistent/vocab.txt"), noModel.err.constData());
+    const Run badThreshold = adarpg({"episode", "--grounder", "torchscript", "--box-threshold", "1.5"});
+    QCOMPARE(badThreshold.status, 2);
+    QVERIFY(badThreshold.err.contains("--box-threshold"));
   }
 
   void policyCheckReportsTheLine() {
