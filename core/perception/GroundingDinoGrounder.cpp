@@ -39,7 +39,6 @@ GroundingDinoGrounder::GroundingDinoGrounder(GroundingDinoConfig config) : impl_
   if (d.config.vocabPath.empty()) throw Error("config", "the BERT vocabulary of GroundingDINO is not set (--bert-vocab FILE)");
   d.tokenizer = WordPieceTokenizer::fromFile(d.config.vocabPath);
   d.model = loadModule(d.config.modelPath, "GroundingDINO", "--grounding-dino");
-  if (d.config.threads > 0) at::set_num_threads(d.config.threads);
 }
 
 GroundingDinoGrounder::~GroundingDinoGrounder() = default;
@@ -57,6 +56,7 @@ std::vector<Box> GroundingDinoGrounder::ground(const Frame& frame, const std::st
   Impl& d = *impl_;
   std::lock_guard<std::mutex> lock(d.mutex);
   torch::NoGradGuard noGrad;
+  useThreads(d.config.threads);
   TorchStageTimes t;
   auto t0 = std::chrono::steady_clock::now();
   if (frame.width <= 0 || frame.height <= 0) throw Error("ground", "the frame is empty");

@@ -44,7 +44,6 @@ SamSegmenter::SamSegmenter(SamConfig config) : impl_(std::make_unique<Impl>()) {
   impl_->config = std::move(config);
   impl_->encoder = loadModule(impl_->config.encoderPath, "SAM image encoder", "--sam-encoder");
   impl_->decoder = loadModule(impl_->config.decoderPath, "SAM prompt decoder", "--sam-decoder");
-  if (impl_->config.threads > 0) at::set_num_threads(impl_->config.threads);
 }
 
 SamSegmenter::~SamSegmenter() = default;
@@ -62,6 +61,7 @@ Mask SamSegmenter::segment(const Frame& frame, const Box& box) {
   Impl& d = *impl_;
   std::lock_guard<std::mutex> lock(d.mutex);
   torch::NoGradGuard noGrad;
+  useThreads(d.config.threads);
   TorchStageTimes t;
   auto t0 = std::chrono::steady_clock::now();
   if (!(box.x1 > box.x0 && box.y1 > box.y0)) throw Error("segment", "the prompt box is empty");

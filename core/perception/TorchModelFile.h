@@ -40,6 +40,12 @@ void expectShape(const at::Tensor& t, const std::vector<std::int64_t>& expected,
 void writeNormalisedChw(const Frame& frame, const ResizedSize& size, const std::array<float, 3>& mean,
                         const std::array<float, 3>& stdev, float* dst, int dstWidth, int dstHeight, const std::string& stage);
 
+/// Sets torch's intra-op threads to `n` (0: leaves them) on the calling thread: with an
+/// OpenMP build the setting belongs to the thread, and stages run on worker threads.
+inline void useThreads(int n) {
+  if (n > 0 && at::get_num_threads() != n) at::set_num_threads(n);
+}
+
 /// A hash of the frame's pixels, to know a frame seen before.
 std::size_t frameKey(const Frame& frame);
 
