@@ -8,6 +8,7 @@
 #include "RecordFolderReaction.h"
 #include "SettingsKeys.h"
 #include "SimScene.h"
+#include "TimedApplication.h"
 #include "VtkView.h"
 #include "WindowScreenshot.h"
 #include "common/Error.h"
@@ -90,7 +91,7 @@ int main(int argc, char** argv) {
   }
   // Must precede QApplication: GL views (VTK bridge) need a 3.2 core context with depth.
   adarpg::widgets::VtkView::setDefaultSurfaceFormat();
-  QApplication app(argc, argv);
+  adarpg::widgets::TimedApplication app(argc, argv);
   nameApplication();
   QCommandLineParser p;
   describeOptions(p);
@@ -151,6 +152,7 @@ int main(int argc, char** argv) {
     window.reportError(QStringLiteral("settings"), settingsError);
   }
   adarpg::widgets::EventLoopProbe probe(window.session());
+  app.setTiming(p.isSet("report-timing"));
   if (p.isSet("report-timing"))
     QTimer::singleShot(0, &window, [&] {
       // The first turn of the event loop after show(): the window is drawn and takes input.
@@ -190,8 +192,11 @@ int main(int argc, char** argv) {
                        (!p.isSet("run") || session.record().verdict.has_value());
       bool ok = ran;
       if (p.isSet("screenshot")) ok = saveScreenshot(window, p.value("screenshot")) && ok;
-      if (p.isSet("report-timing"))
-        std::cerr << QJsonDocument(probe.report()).toJson(QJsonDocument::Compact).toStdString() << "\n";
+      if (p.isSet("report-timing")) {
+        QJsonObject r = probe.report();
+        r.insert("slowest_events", app.slowestEvents());
+        std::cerr << QJsonDocument(r).toJson(QJsonDocument::Compact).toStdString() << "\n";
+      }
       if (p.isSet("quit")) QCoreApplication::exit(ran ? (ok ? 0 : 1) : 3);
     });
     QTimer::singleShot(0, &window, [&] {

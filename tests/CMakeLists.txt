@@ -29,6 +29,8 @@ adarpg_add_test(test_console SOURCES test_console.cpp LIBS adarpg_widgets adarpg
 adarpg_add_test(test_console_gl SOURCES test_console_gl.cpp LIBS adarpg_widgets adarpg_sim
                 LABELS gl ENV "QT_QPA_PLATFORM=xcb" SERIAL) # its window-timing checks fail beside other suites
 set_tests_properties(test_console_gl PROPERTIES SKIP_RETURN_CODE 77)
+adarpg_add_test(test_camera_depth SOURCES test_camera_depth.cpp LIBS adarpg_widgets)
+adarpg_add_test(test_training_dialog SOURCES test_training_dialog.cpp LIBS adarpg_widgets adarpg_affordance)
 adarpg_add_test(test_benchmark_panel SOURCES test_benchmark_panel.cpp LIBS adarpg_widgets)
 adarpg_add_test(test_stage_rerun SOURCES test_stage_rerun.cpp LIBS adarpg_widgets)
 adarpg_add_test(test_translations SOURCES test_translations.cpp LIBS adarpg_widgets)

@@ -2,44 +2,218 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN">
 <context>
+    <name>adarpg::widgets::AffordanceTrainingDialog</name>
+    <message>
+        <location filename="../widgets/AffordanceTrainingDialog.cpp" line="108"/>
+        <location filename="../widgets/AffordanceTrainingDialog.cpp" line="228"/>
+        <source>Weights file</source>
+        <translation>权重文件</translation>
+    </message>
+    <message>
+        <location filename="../widgets/AffordanceTrainingDialog.cpp" line="109"/>
+        <source>Weights (*.pt);;All files (*)</source>
+        <translation>权重 (*.pt);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/AffordanceTrainingDialog.cpp" line="113"/>
+        <location filename="../widgets/AffordanceTrainingDialog.cpp" line="228"/>
+        <source>Part set folder</source>
+        <translation>部件集文件夹</translation>
+    </message>
+    <message>
+        <location filename="../widgets/AffordanceTrainingDialog.cpp" line="130"/>
+        <source>training on %1 clouds, %2 steps</source>
+        <translation>在 %1 个点云上训练，共 %2 步</translation>
+    </message>
+    <message>
+        <location filename="../widgets/AffordanceTrainingDialog.cpp" line="135"/>
+        <source>step %1 of %2, loss %3</source>
+        <translation>第 %1/%2 步，损失 %3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/AffordanceTrainingDialog.cpp" line="139"/>
+        <source>epoch %1 of %2 done, mean loss %3</source>
+        <translation>第 %1/%2 轮完成，平均损失 %3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/AffordanceTrainingDialog.cpp" line="143"/>
+        <source>trained in %1 s; weights written to %2</source>
+        <translation>训练用时 %1 秒；权重已写入 %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/AffordanceTrainingDialog.cpp" line="147"/>
+        <source>cancelled; the weights file was left as it was</source>
+        <translation>已取消；权重文件保持原样</translation>
+    </message>
+    <message>
+        <location filename="../widgets/AffordanceTrainingDialog.cpp" line="150"/>
+        <source>failed: %1</source>
+        <translation>失败：%1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/AffordanceTrainingDialog.cpp" line="160"/>
+        <source>not started</source>
+        <translation>未开始</translation>
+    </message>
+    <message>
+        <location filename="../widgets/AffordanceTrainingDialog.cpp" line="206"/>
+        <source>cancelling at the trainer&apos;s next report…</source>
+        <translation>将在训练器下一次报告时取消…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/AffordanceTrainingDialog.cpp" line="227"/>
+        <source>Train affordance model</source>
+        <translation>训练可供性模型</translation>
+    </message>
+    <message>
+        <location filename="../widgets/AffordanceTrainingDialog.cpp" line="228"/>
+        <source>Views per part</source>
+        <translation>每个部件的视角数</translation>
+    </message>
+    <message>
+        <location filename="../widgets/AffordanceTrainingDialog.cpp" line="229"/>
+        <source>Whole-object baseline</source>
+        <translation>整体物体基线</translation>
+    </message>
+    <message>
+        <location filename="../widgets/AffordanceTrainingDialog.cpp" line="229"/>
+        <source>Epochs</source>
+        <translation>轮数</translation>
+    </message>
+    <message>
+        <location filename="../widgets/AffordanceTrainingDialog.cpp" line="229"/>
+        <source>Batch</source>
+        <translation>批大小</translation>
+    </message>
+    <message>
+        <location filename="../widgets/AffordanceTrainingDialog.cpp" line="230"/>
+        <source>Points per cloud</source>
+        <translation>每个点云的点数</translation>
+    </message>
+    <message>
+        <location filename="../widgets/AffordanceTrainingDialog.cpp" line="230"/>
+        <source>Learning rate</source>
+        <translation>学习率</translation>
+    </message>
+    <message>
+        <location filename="../widgets/AffordanceTrainingDialog.cpp" line="230"/>
+        <source>Seed</source>
+        <translation>种子</translation>
+    </message>
+    <message>
+        <location filename="../widgets/AffordanceTrainingDialog.cpp" line="230"/>
+        <source>Threads</source>
+        <translation>线程数</translation>
+    </message>
+    <message>
+        <location filename="../widgets/AffordanceTrainingDialog.cpp" line="234"/>
+        <source>empty: generate the part set (as &apos;adarpg affordance generate&apos;)</source>
+        <translation>留空：生成部件集（同 &apos;adarpg affordance generate&apos;）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/AffordanceTrainingDialog.cpp" line="235"/>
+        <source>Replaced only when training finishes; a cancelled run leaves it as it was.</source>
+        <translation>仅在训练完成时替换；取消的训练不会改动它。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/AffordanceTrainingDialog.cpp" line="236"/>
+        <source>train on parts on their object bodies</source>
+        <translation>在带物体本体的部件上训练</translation>
+    </message>
+    <message>
+        <location filename="../widgets/AffordanceTrainingDialog.cpp" line="237"/>
+        <location filename="../widgets/AffordanceTrainingDialog.cpp" line="238"/>
+        <source>Browse…</source>
+        <translation>浏览…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/AffordanceTrainingDialog.cpp" line="239"/>
+        <source>&amp;Start</source>
+        <translation>开始(&amp;S)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/AffordanceTrainingDialog.cpp" line="240"/>
+        <source>&amp;Cancel training</source>
+        <translation>取消训练(&amp;C)</translation>
+    </message>
+</context>
+<context>
+    <name>adarpg::widgets::AffordanceTrainingJob</name>
+    <message>
+        <location filename="../widgets/AffordanceTrainingJob.cpp" line="55"/>
+        <source>a training is already running</source>
+        <translation>已有训练在运行</translation>
+    </message>
+    <message>
+        <location filename="../widgets/AffordanceTrainingJob.cpp" line="56"/>
+        <source>no weights file was given</source>
+        <translation>未指定权重文件</translation>
+    </message>
+    <message>
+        <location filename="../widgets/AffordanceTrainingJob.cpp" line="59"/>
+        <source>epochs, batch and threads must be positive, views not negative and the learning rate above 0</source>
+        <translation>轮数、批大小和线程数必须为正，视角数不能为负，学习率必须大于 0</translation>
+    </message>
+    <message>
+        <location filename="../widgets/AffordanceTrainingJob.cpp" line="99"/>
+        <source>reading the part set %1</source>
+        <translation>正在读取部件集 %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/AffordanceTrainingJob.cpp" line="103"/>
+        <source>generating the part set (%1 views a part)</source>
+        <translation>正在生成部件集（每个部件 %1 个视角）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/AffordanceTrainingJob.cpp" line="116"/>
+        <source>training</source>
+        <translation>训练中</translation>
+    </message>
+    <message>
+        <location filename="../widgets/AffordanceTrainingJob.cpp" line="147"/>
+        <source>cannot move the trained weights into place at %1</source>
+        <translation>无法将训练好的权重移动到 %1</translation>
+    </message>
+</context>
+<context>
     <name>adarpg::widgets::AffordanceView</name>
     <message>
-        <location filename="../widgets/AffordanceView.cpp" line="170"/>
+        <location filename="../widgets/AffordanceView.cpp" line="205"/>
         <source>threshold %1</source>
         <translation>阈值 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/AffordanceView.cpp" line="171"/>
+        <location filename="../widgets/AffordanceView.cpp" line="206"/>
         <source>affordance</source>
         <translation>可供性</translation>
     </message>
     <message>
-        <location filename="../widgets/AffordanceView.cpp" line="306"/>
+        <location filename="../widgets/AffordanceView.cpp" line="361"/>
         <source>point %1 at %2 m (not scored yet)</source>
         <translation>点 %1，位于 %2 m（尚未评分）</translation>
     </message>
     <message>
-        <location filename="../widgets/AffordanceView.cpp" line="308"/>
+        <location filename="../widgets/AffordanceView.cpp" line="363"/>
         <source>point %1: score %2 at %3 m, %4 the threshold</source>
         <translation>点 %1：得分 %2，位于 %3 m，%4阈值</translation>
     </message>
     <message>
-        <location filename="../widgets/AffordanceView.cpp" line="311"/>
+        <location filename="../widgets/AffordanceView.cpp" line="366"/>
         <source>above</source>
         <translation>高于</translation>
     </message>
     <message>
-        <location filename="../widgets/AffordanceView.cpp" line="311"/>
+        <location filename="../widgets/AffordanceView.cpp" line="366"/>
         <source>below</source>
         <translation>低于</translation>
     </message>
     <message>
-        <location filename="../widgets/AffordanceView.cpp" line="330"/>
+        <location filename="../widgets/AffordanceView.cpp" line="378"/>
         <source>No part cloud yet: it appears after the lift stage.</source>
         <translation>尚无部件点云：它在提升阶段之后出现。</translation>
     </message>
     <message>
-        <location filename="../widgets/AffordanceView.cpp" line="333"/>
+        <location filename="../widgets/AffordanceView.cpp" line="381"/>
         <source>%1 part points, %2 scene points. Drag to orbit, Shift+drag to pan, wheel to zoom, click a point to read its score.</source>
         <translation>%1 个部件点，%2 个场景点。拖动旋转，Shift+拖动平移，滚轮缩放，单击一个点查看其得分。</translation>
     </message>
@@ -127,13 +301,51 @@
     </message>
 </context>
 <context>
+    <name>adarpg::widgets::CameraPanel</name>
+    <message>
+        <location filename="../widgets/CameraPanel.cpp" line="51"/>
+        <source>RGB</source>
+        <translation>RGB</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CameraPanel.cpp" line="52"/>
+        <source>Show the colour image (1)</source>
+        <translation>显示彩色图像 (1)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CameraPanel.cpp" line="53"/>
+        <source>Depth</source>
+        <translation>深度</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CameraPanel.cpp" line="54"/>
+        <source>Show the depth image, colour-mapped; a grey checkerboard marks pixels without depth (2)</source>
+        <translation>显示伪彩色深度图像；灰色棋盘格表示没有深度的像素 (2)</translation>
+    </message>
+</context>
+<context>
     <name>adarpg::widgets::CameraView</name>
     <message>
-        <location filename="../widgets/CameraView.cpp" line="161"/>
+        <location filename="../widgets/CameraView.cpp" line="187"/>
         <source>No camera image yet.
 Start a new episode and step through the capture stage.</source>
         <translation>尚无相机图像。
 请开始新回合并单步通过采集阶段。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CameraView.cpp" line="218"/>
+        <source>No depth in this frame</source>
+        <translation>此帧没有深度</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CameraView.cpp" line="225"/>
+        <source>%1 m</source>
+        <translation>%1 米</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CameraView.cpp" line="226"/>
+        <source>no depth</source>
+        <translation>无深度</translation>
     </message>
 </context>
 <context>
@@ -369,150 +581,193 @@ Start a new episode and step through the capture stage.</source>
     </message>
 </context>
 <context>
+    <name>adarpg::widgets::LossChart</name>
+    <message>
+        <location filename="../widgets/LossChart.cpp" line="49"/>
+        <source>step loss</source>
+        <translation>单步损失</translation>
+    </message>
+    <message>
+        <location filename="../widgets/LossChart.cpp" line="50"/>
+        <source>epoch mean</source>
+        <translation>轮次均值</translation>
+    </message>
+    <message>
+        <location filename="../widgets/LossChart.cpp" line="51"/>
+        <source>optimiser step</source>
+        <translation>优化步</translation>
+    </message>
+    <message>
+        <location filename="../widgets/LossChart.cpp" line="52"/>
+        <source>BCE loss</source>
+        <translation>BCE 损失</translation>
+    </message>
+</context>
+<context>
     <name>adarpg::widgets::MainWindow</name>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="185"/>
+        <location filename="../widgets/MainWindow.cpp" line="192"/>
         <source>AdaRPG Console</source>
         <translation>AdaRPG 控制台</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="190"/>
+        <location filename="../widgets/MainWindow.cpp" line="197"/>
         <source>&amp;Episode</source>
         <translation>回合(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="193"/>
+        <location filename="../widgets/MainWindow.cpp" line="202"/>
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="191"/>
+        <location filename="../widgets/MainWindow.cpp" line="198"/>
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="202"/>
+        <location filename="../widgets/MainWindow.cpp" line="211"/>
         <source>Log</source>
         <translation>日志</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="115"/>
+        <location filename="../widgets/MainWindow.cpp" line="118"/>
         <source>Choose a task and a seed, then start a new episode.</source>
         <translation>选择任务和种子，然后开始新回合。</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="186"/>
+        <location filename="../widgets/MainWindow.cpp" line="193"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="192"/>
+        <location filename="../widgets/MainWindow.cpp" line="199"/>
+        <source>&amp;Tools</source>
+        <translation>工具(&amp;T)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="200"/>
+        <source>&amp;Train affordance model…</source>
+        <translation>训练可供性模型(&amp;T)…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="201"/>
         <source>&amp;Help</source>
         <translation>帮助(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="194"/>
+        <location filename="../widgets/MainWindow.cpp" line="203"/>
         <source>&amp;Keyboard shortcuts</source>
         <translation>键盘快捷键(&amp;K)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="196"/>
+        <location filename="../widgets/MainWindow.cpp" line="205"/>
         <source>Camera</source>
         <translation>相机</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="197"/>
+        <location filename="../widgets/MainWindow.cpp" line="206"/>
         <source>Reasoning</source>
         <translation>推理</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="198"/>
+        <location filename="../widgets/MainWindow.cpp" line="207"/>
         <source>Affordance 3D</source>
         <translation>三维可供性</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="199"/>
+        <location filename="../widgets/MainWindow.cpp" line="208"/>
         <source>Policy editor</source>
         <translation>策略编辑器</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="200"/>
+        <location filename="../widgets/MainWindow.cpp" line="209"/>
         <source>Scene</source>
         <translation>场景</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="201"/>
+        <location filename="../widgets/MainWindow.cpp" line="210"/>
         <source>Timeline</source>
         <translation>时间线</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="216"/>
+        <location filename="../widgets/MainWindow.cpp" line="219"/>
+        <source>train</source>
+        <translation>训练</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="219"/>
+        <source>affordance weights written to %1</source>
+        <translation>可供性权重已写入 %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="238"/>
         <source>episode</source>
         <translation>回合</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="216"/>
+        <location filename="../widgets/MainWindow.cpp" line="238"/>
         <source>started %1, seed %2: &quot;%3&quot;</source>
         <translation>已开始 %1，种子 %2：“%3”</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="224"/>
+        <location filename="../widgets/MainWindow.cpp" line="246"/>
         <source>Running %1…</source>
         <translation>正在运行 %1…</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="227"/>
+        <location filename="../widgets/MainWindow.cpp" line="249"/>
         <source>Finished %1</source>
         <translation>已完成 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="240"/>
+        <location filename="../widgets/MainWindow.cpp" line="262"/>
         <source>settings</source>
         <translation>设置</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="240"/>
+        <location filename="../widgets/MainWindow.cpp" line="262"/>
         <source>new episodes use the new settings</source>
         <translation>新回合将使用新的设置</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="248"/>
-        <location filename="../widgets/MainWindow.cpp" line="251"/>
+        <location filename="../widgets/MainWindow.cpp" line="270"/>
+        <location filename="../widgets/MainWindow.cpp" line="273"/>
         <source>record</source>
         <translation>记录</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="248"/>
+        <location filename="../widgets/MainWindow.cpp" line="270"/>
         <source>opened %1</source>
         <translation>已打开 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="251"/>
+        <location filename="../widgets/MainWindow.cpp" line="273"/>
         <source>saved %1</source>
         <translation>已保存 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="291"/>
+        <location filename="../widgets/MainWindow.cpp" line="313"/>
         <source>Error in %1: %2</source>
         <translation>%1 出错：%2</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="255"/>
+        <location filename="../widgets/MainWindow.cpp" line="277"/>
         <source>judge</source>
         <translation>判定</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="255"/>
+        <location filename="../widgets/MainWindow.cpp" line="277"/>
         <source>the simulator judges the episode a %1</source>
         <translation>仿真器判定本回合为%1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="256"/>
+        <location filename="../widgets/MainWindow.cpp" line="278"/>
         <source>success</source>
         <translation>成功</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="256"/>
+        <location filename="../widgets/MainWindow.cpp" line="278"/>
         <source>failure</source>
         <translation>失败</translation>
     </message>
@@ -640,12 +895,12 @@ Start a new episode and step through the capture stage.</source>
 <context>
     <name>adarpg::widgets::SceneView</name>
     <message>
-        <location filename="../widgets/SceneView.cpp" line="155"/>
+        <location filename="../widgets/SceneView.cpp" line="164"/>
         <source>No scene yet: start a new episode.</source>
         <translation>尚无场景：请开始新回合。</translation>
     </message>
     <message>
-        <location filename="../widgets/SceneView.cpp" line="157"/>
+        <location filename="../widgets/SceneView.cpp" line="166"/>
         <source>Simulated time %1 s, %2 shapes. Drag to orbit, Shift+drag to pan, wheel to zoom.</source>
         <translation>仿真时间 %1 秒，%2 个形状。拖动旋转，Shift+拖动平移，滚轮缩放。</translation>
     </message>
@@ -904,27 +1159,27 @@ Start a new episode and step through the capture stage.</source>
 <context>
     <name>adarpg::widgets::VtkView</name>
     <message>
-        <location filename="../widgets/VtkView.cpp" line="141"/>
+        <location filename="../widgets/VtkView.cpp" line="216"/>
         <source>3D views need OpenGL 3.2, which the &quot;%1&quot; window-system platform does not provide.</source>
         <translation>三维视图需要 OpenGL 3.2，而“%1”窗口系统平台不提供。</translation>
     </message>
     <message>
-        <location filename="../widgets/VtkView.cpp" line="145"/>
+        <location filename="../widgets/VtkView.cpp" line="220"/>
         <source>No OpenGL context could be created on this display.</source>
         <translation>无法在此显示器上创建 OpenGL 上下文。</translation>
     </message>
     <message>
-        <location filename="../widgets/VtkView.cpp" line="150"/>
+        <location filename="../widgets/VtkView.cpp" line="225"/>
         <source>The OpenGL context could not be made current on this display.</source>
         <translation>无法在此显示器上激活 OpenGL 上下文。</translation>
     </message>
     <message>
-        <location filename="../widgets/VtkView.cpp" line="154"/>
+        <location filename="../widgets/VtkView.cpp" line="229"/>
         <source>OpenGL %1.%2 was found; 3D views need 3.2 or later.</source>
         <translation>检测到 OpenGL %1.%2；三维视图需要 3.2 或更高版本。</translation>
     </message>
     <message>
-        <location filename="../widgets/VtkView.cpp" line="182"/>
+        <location filename="../widgets/VtkView.cpp" line="271"/>
         <source>3D view unavailable: %1</source>
         <translation>三维视图不可用：%1</translation>
     </message>
@@ -932,7 +1187,7 @@ Start a new episode and step through the capture stage.</source>
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/console_main.cpp" line="37"/>
+        <location filename="../app/console_main.cpp" line="38"/>
         <source>Operator console for adaptive articulated-object manipulation.
 Backends come from File &gt; Settings (default: reasoner offline, grounder oracle,
 variant no-affordance).</source>
@@ -941,37 +1196,37 @@ variant no-affordance).</source>
 变体 no-affordance）。</translation>
     </message>
     <message>
-        <location filename="../app/console_main.cpp" line="44"/>
+        <location filename="../app/console_main.cpp" line="45"/>
         <source>Start an episode of this task at launch.</source>
         <translation>启动时开始此任务的回合。</translation>
     </message>
     <message>
-        <location filename="../app/console_main.cpp" line="45"/>
+        <location filename="../app/console_main.cpp" line="46"/>
         <source>Seed of that episode (default 0).</source>
         <translation>该回合的种子（默认 0）。</translation>
     </message>
     <message>
-        <location filename="../app/console_main.cpp" line="46"/>
+        <location filename="../app/console_main.cpp" line="47"/>
         <source>Run the episode to the end at launch.</source>
         <translation>启动时将回合运行到结束。</translation>
     </message>
     <message>
-        <location filename="../app/console_main.cpp" line="47"/>
+        <location filename="../app/console_main.cpp" line="48"/>
         <source>Once the episode is idle, save the window as a PNG.</source>
         <translation>回合空闲后，将窗口保存为 PNG。</translation>
     </message>
     <message>
-        <location filename="../app/console_main.cpp" line="48"/>
+        <location filename="../app/console_main.cpp" line="49"/>
         <source>Quit after that (exit status 3 if the episode could not run).</source>
         <translation>随后退出（回合无法运行时退出状态为 3）。</translation>
     </message>
     <message>
-        <location filename="../app/console_main.cpp" line="49"/>
+        <location filename="../app/console_main.cpp" line="50"/>
         <source>User interface language, e.g. en or zh_CN (default: the system&apos;s).</source>
         <translation>用户界面语言，例如 en 或 zh_CN（默认：系统语言）。</translation>
     </message>
     <message>
-        <location filename="../app/console_main.cpp" line="58"/>
+        <location filename="../app/console_main.cpp" line="59"/>
         <source>Episode record folder to open (adarpg episode --out DIR, or File &gt; Save).</source>
         <translation>要打开的回合记录文件夹（adarpg episode --out DIR，或“文件 &gt; 保存”）。</translation>
     </message>

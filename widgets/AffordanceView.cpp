@@ -4,6 +4,7 @@
 
 #include <QEvent>
 #include <QLabel>
+#include <QPointer>
 #include <QVBoxLayout>
 
 #include <vtkActor.h>
@@ -77,6 +78,8 @@ std::string frameKey(const Frame& f) {
 
 } // namespace
 
+/// The render thread's side of the view: touched only inside VtkView::change(), except for
+/// the construction below (before the view's thread sees any of it).
 struct AffordanceView::Pipeline {
   vtkNew<vtkPolyData> part;
   vtkNew<vtkFloatArray> scores;
@@ -90,13 +93,39 @@ struct AffordanceView::Pipeline {
   vtkNew<vtkActor> gripperActor;
   vtkNew<vtkScalarBarActor> bar;
   vtkNew<vtkPointPicker> picker;
-  std::vector<Eigen::Vector3f> points; // for describePoint without touching VTK
-  std::vector<float> values;
-  std::string sceneKey;
   bool cameraPlaced = false;
-  bool hasGrasp = false;
   int scenePoints = 0;
+  bool haveCentroid = false;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
 };
+
+struct AffordanceView::Heatmap {
+  vtkNew<vtkLookupTable> lut;
+};
+
+namespace {
+
+/// Heatmap: blue (0, not actionable) through green to red (1, most actionable).
+void buildHeatmap(vtkLookupTable* lut) {
+  lut->SetHueRange(0.667, 0.0);
+  lut->SetTableRange(0, 1);
+  lut->SetNumberOfTableValues(256);
+  lut->Build();
+}
+
+/// The scene points of `f` (every kSceneStride-th pixel with depth): how many there are.
+int countScenePoints(const Frame& f) {
+  if (!(f.K.fx > 0) || f.depth.size() != static_cast<std::size_t>(f.width) * f.height) return 0;
+  int n = 0;
+  for (int v = 0; v < f.height; v += kSceneStride)
+    for (int u = 0; u < f.width; u += kSceneStride) {
+      const float z = f.depth[static_cast<std::size_t>(v) * f.width + u];
+      n += std::isfinite(z) && z > 0;
+    }
+  return n;
+}
+
+} // namespace
 
 AffordanceView::AffordanceView(QWidget* parent) : QWidget(parent), d(std::make_unique<Pipeline>()) {
   setObjectName(QStringLiteral("affordanceView"));
@@ -110,11 +139,9 @@ AffordanceView::AffordanceView(QWidget* parent) : QWidget(parent), d(std::make_u
   info_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   layout->addWidget(info_);
 
-  // Heatmap: blue (0, not actionable) through green to red (1, most actionable).
-  d->lut->SetHueRange(0.667, 0.0);
-  d->lut->SetTableRange(0, 1);
-  d->lut->SetNumberOfTableValues(256);
-  d->lut->Build();
+  buildHeatmap(d->lut);
+  heat_ = std::make_unique<Heatmap>();
+  buildHeatmap(heat_->lut);
   d->scores->SetName("affordance");
   d->partMapper->SetInputData(d->part);
   d->partMapper->SetLookupTable(d->lut);
@@ -146,147 +173,175 @@ AffordanceView::AffordanceView(QWidget* parent) : QWidget(parent), d(std::make_u
   d->bar->GetLabelTextProperty()->SetFontSize(12);
   d->bar->GetAnnotationTextProperty()->SetFontSize(12);
   d->bar->GetAnnotationTextProperty()->SetColor(1.0, 0.85, 0.2);
+  d->bar->VisibilityOff();
 
   d->picker->SetTolerance(0.01);
   d->picker->PickFromListOn();
   d->picker->AddPickList(d->partActor);
 
-  if (vtkRenderer* r = view_->renderer()) {
-    r->AddActor(d->sceneActor);
-    r->AddActor(d->partActor);
-    r->AddActor(d->gripperActor);
-    r->AddViewProp(d->bar);
-  }
-  view_->setClickHandler([this](int x, int y) { pickAt(x, y); });
+  view_->change([p = d.get()](vtkRenderer* r) {
+    r->AddActor(p->sceneActor);
+    r->AddActor(p->partActor);
+    r->AddActor(p->gripperActor);
+    r->AddViewProp(p->bar);
+  });
+  // A click picks on the render thread; the point is selected on the GUI thread.
+  QPointer<AffordanceView> self(this);
+  view_->setClickHandler([self, p = d.get()](vtkRenderer* r, int x, int y) {
+    if (!p->picker->Pick(x, y, 0, r) || p->picker->GetPointId() < 0) return;
+    const int id = static_cast<int>(p->picker->GetPointId());
+    QMetaObject::invokeMethod(self.data(), [self, id] { if (self) self->selectPoint(id); }, Qt::QueuedConnection);
+  });
   setThreshold(threshold_);
   updateInfo();
 }
 
-AffordanceView::~AffordanceView() = default;
+AffordanceView::~AffordanceView() {
+  view_->shutdown(); // its changes refer to d
+}
 
 void AffordanceView::setThreshold(double threshold) {
   threshold_ = threshold;
-  d->lut->ResetAnnotations();
-  d->lut->SetAnnotation(threshold, tr("threshold %1").arg(threshold, 0, 'f', 2).toStdString());
-  d->bar->SetTitle(tr("affordance").toStdString().c_str());
+  const std::string note = tr("threshold %1").arg(threshold, 0, 'f', 2).toStdString();
+  const std::string title = tr("affordance").toStdString();
+  view_->change([p = d.get(), threshold, note, title](vtkRenderer*) {
+    p->lut->ResetAnnotations();
+    p->lut->SetAnnotation(threshold, note);
+    p->bar->SetTitle(title.c_str());
+  });
   view_->render();
 }
 
 void AffordanceView::showRecord(const EpisodeRecord& r) {
   // The scene: every finite depth pixel, in its own colour, dimmed so the part stands out.
+  // Built on the render thread from a copy of the frame: the GUI thread only counts it.
   const Frame& f = r.frame;
   const std::string key = frameKey(f);
-  if (key != d->sceneKey) {
-    d->sceneKey = key;
-    vtkNew<vtkPoints> pts;
-    vtkNew<vtkUnsignedCharArray> rgb;
-    rgb->SetNumberOfComponents(3);
-    const bool haveRgb = f.rgb.size() >= static_cast<std::size_t>(f.width) * f.height * 3;
-    if (f.K.fx > 0 && f.depth.size() == static_cast<std::size_t>(f.width) * f.height)
-      for (int v = 0; v < f.height; v += kSceneStride)
-        for (int u = 0; u < f.width; u += kSceneStride) {
-          const std::size_t i = static_cast<std::size_t>(v) * f.width + u;
-          const float z = f.depth[i];
-          if (!std::isfinite(z) || z <= 0) continue;
-          const Eigen::Vector3d p = backProjectPixel(f, u, v, z);
-          pts->InsertNextPoint(p.x(), p.y(), p.z());
-          const unsigned char c[3] = {
-              static_cast<unsigned char>((haveRgb ? f.rgb[3 * i] : 160) * 0.45),
-              static_cast<unsigned char>((haveRgb ? f.rgb[3 * i + 1] : 160) * 0.45),
-              static_cast<unsigned char>((haveRgb ? f.rgb[3 * i + 2] : 160) * 0.45)};
-          rgb->InsertNextTypedTuple(c);
-        }
-    d->scene->Initialize();
-    d->scene->SetPoints(pts);
-    d->scene->GetPointData()->SetScalars(rgb);
-    setVertices(d->scene, pts->GetNumberOfPoints());
-    d->scenePoints = static_cast<int>(pts->GetNumberOfPoints());
-    d->cameraPlaced = false; // a new scene: look at it from the capture camera again
+  bool changed = false;
+  if (key != sceneKey_) {
+    sceneKey_ = key;
+    scenePoints_ = countScenePoints(f);
+    changed = true;
+    view_->change([p = d.get(), f](vtkRenderer*) {
+      vtkNew<vtkPoints> pts;
+      vtkNew<vtkUnsignedCharArray> rgb;
+      rgb->SetNumberOfComponents(3);
+      const bool haveRgb = f.rgb.size() >= static_cast<std::size_t>(f.width) * f.height * 3;
+      if (f.K.fx > 0 && f.depth.size() == static_cast<std::size_t>(f.width) * f.height)
+        for (int v = 0; v < f.height; v += kSceneStride)
+          for (int u = 0; u < f.width; u += kSceneStride) {
+            const std::size_t i = static_cast<std::size_t>(v) * f.width + u;
+            const float z = f.depth[i];
+            if (!std::isfinite(z) || z <= 0) continue;
+            const Eigen::Vector3d q = backProjectPixel(f, u, v, z);
+            pts->InsertNextPoint(q.x(), q.y(), q.z());
+            const unsigned char c[3] = {
+                static_cast<unsigned char>((haveRgb ? f.rgb[3 * i] : 160) * 0.45),
+                static_cast<unsigned char>((haveRgb ? f.rgb[3 * i + 1] : 160) * 0.45),
+                static_cast<unsigned char>((haveRgb ? f.rgb[3 * i + 2] : 160) * 0.45)};
+            rgb->InsertNextTypedTuple(c);
+          }
+      p->scene->Initialize();
+      p->scene->SetPoints(pts);
+      p->scene->GetPointData()->SetScalars(rgb);
+      setVertices(p->scene, pts->GetNumberOfPoints());
+      p->scenePoints = static_cast<int>(pts->GetNumberOfPoints());
+      p->cameraPlaced = false; // a new scene: look at it from the capture camera again
+    });
   }
   std::optional<Pose> grasp;
   if (r.grasp) grasp = r.grasp->pose;
-  showPart(r.cloud, r.scores, grasp);
+  changed = updatePart(r.cloud, r.scores, grasp) || changed;
+  if (!changed) return; // a later stage with the same artifacts: nothing to draw again
 
-  if (!d->cameraPlaced && d->scenePoints > 0) {
-    if (vtkRenderer* ren = view_->renderer()) {
-      // Start from the capture camera's viewpoint, halfway to what it looks at.
-      const Eigen::Vector3d eye = f.T_world_cam.translation();
-      Eigen::Vector3d focus = eye + f.T_world_cam.linear().col(2) * 0.8;
-      if (!d->points.empty()) {
-        Eigen::Vector3f c = Eigen::Vector3f::Zero();
-        for (const auto& p : d->points) c += p;
-        focus = (c / float(d->points.size())).cast<double>();
-      }
-      const Eigen::Vector3d from = focus + (eye - focus) * 0.6;
-      const Eigen::Vector3d up = -f.T_world_cam.linear().col(1);
-      vtkCamera* cam = ren->GetActiveCamera();
-      cam->SetPosition(from.data());
-      cam->SetFocalPoint(focus.data());
-      cam->SetViewUp(up.data());
-      cam->SetViewAngle(45);
-      ren->ResetCameraClippingRange();
-      d->cameraPlaced = !d->points.empty(); // re-aim once the part is known
-    }
-  }
+  view_->change([p = d.get(), T = f.T_world_cam](vtkRenderer* ren) {
+    if (p->cameraPlaced || p->scenePoints == 0) return;
+    // Start from the capture camera's viewpoint, halfway to what it looks at.
+    const Eigen::Vector3d eye = T.translation();
+    const Eigen::Vector3d focus = p->haveCentroid ? p->centroid : Eigen::Vector3d(eye + T.linear().col(2) * 0.8);
+    const Eigen::Vector3d from = focus + (eye - focus) * 0.6;
+    const Eigen::Vector3d up = -T.linear().col(1);
+    vtkCamera* cam = ren->GetActiveCamera();
+    cam->SetPosition(from.data());
+    cam->SetFocalPoint(focus.data());
+    cam->SetViewUp(up.data());
+    cam->SetViewAngle(45);
+    ren->ResetCameraClippingRange();
+    p->cameraPlaced = p->haveCentroid; // re-aim once the part is known
+  });
   view_->render();
 }
 
 void AffordanceView::showPart(const PartCloud& cloud, const std::vector<float>& scores,
                               const std::optional<Pose>& grasp) {
+  if (updatePart(cloud, scores, grasp)) view_->render();
+}
+
+bool AffordanceView::updatePart(const PartCloud& cloud, const std::vector<float>& scores,
+                                const std::optional<Pose>& grasp) {
   std::ostringstream k;
   k << cloud.size() << ':' << scores.size() << ':' << (grasp ? Eigen::Vector3d(grasp->position) : Eigen::Vector3d::Zero()).transpose();
   if (!cloud.points.empty()) k << ':' << cloud.points.front().transpose() << ':' << cloud.points.back().transpose();
   if (!scores.empty()) k << ':' << scores.front() << ':' << scores.back();
-  if (k.str() == shownKey_) return;
+  if (k.str() == shownKey_) return false;
   shownKey_ = k.str();
 
-  const auto n = static_cast<vtkIdType>(cloud.size());
-  vtkNew<vtkPoints> pts;
-  pts->SetDataTypeToFloat();
-  pts->SetNumberOfPoints(n);
-  for (vtkIdType i = 0; i < n; ++i) pts->SetPoint(i, cloud.points[i].data());
-  d->part->Initialize();
-  d->part->SetPoints(pts);
-  setVertices(d->part, n);
-  const bool scored = scores.size() == cloud.size() && n > 0;
-  d->scores->SetNumberOfValues(scored ? n : 0);
-  for (vtkIdType i = 0; scored && i < n; ++i) d->scores->SetValue(i, scores[i]);
-  d->scores->Modified();
-  if (scored) {
-    d->part->GetPointData()->SetScalars(d->scores);
-    d->partMapper->ScalarVisibilityOn();
-  } else {
-    // Lifted but not yet scored: a neutral colour, not a misleading heatmap.
-    d->partMapper->ScalarVisibilityOff();
-    d->partActor->GetProperty()->SetColor(0.85, 0.85, 0.85);
-  }
-  d->points = cloud.points;
-  d->values = scored ? scores : std::vector<float>{};
-  d->bar->SetVisibility(scored);
-
-  d->hasGrasp = grasp.has_value();
-  d->gripperActor->SetVisibility(d->hasGrasp);
-  if (grasp) {
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.linear() = grasp->orientation.normalized().toRotationMatrix();
-    T.translation() = grasp->position;
-    vtkNew<vtkMatrix4x4> m;
-    for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < 4; ++j) m->SetElement(i, j, T.matrix()(i, j));
-    d->gripperActor->SetUserMatrix(m);
-  }
-  if (selected_ >= n) selected_ = -1;
-  if (vtkRenderer* r = view_->renderer(); r && !d->cameraPlaced && n > 0 && d->scenePoints == 0) {
-    r->ResetCamera(); // a part shown on its own (measurements): frame it
-    d->cameraPlaced = true;
-  }
+  const bool scored = scores.size() == cloud.size() && !cloud.points.empty();
+  points_ = cloud.points;
+  values_ = scored ? scores : std::vector<float>{};
+  hasGrasp_ = grasp.has_value();
+  if (selected_ >= static_cast<int>(points_.size())) selected_ = -1;
   updateInfo();
-  view_->render();
+
+  view_->change([p = d.get(), points = cloud.points, values = values_, grasp, alone = scenePoints_ == 0](vtkRenderer* r) {
+    const auto n = static_cast<vtkIdType>(points.size());
+    vtkNew<vtkPoints> pts;
+    pts->SetDataTypeToFloat();
+    pts->SetNumberOfPoints(n);
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (vtkIdType i = 0; i < n; ++i) {
+      pts->SetPoint(i, points[std::size_t(i)].data());
+      sum += points[std::size_t(i)].cast<double>();
+    }
+    p->haveCentroid = n > 0;
+    if (n > 0) p->centroid = sum / double(n);
+    p->part->Initialize();
+    p->part->SetPoints(pts);
+    setVertices(p->part, n);
+    const bool scored = !values.empty();
+    p->scores->SetNumberOfValues(scored ? n : 0);
+    for (vtkIdType i = 0; scored && i < n; ++i) p->scores->SetValue(i, values[std::size_t(i)]);
+    p->scores->Modified();
+    if (scored) {
+      p->part->GetPointData()->SetScalars(p->scores);
+      p->partMapper->ScalarVisibilityOn();
+    } else {
+      // Lifted but not yet scored: a neutral colour, not a misleading heatmap.
+      p->partMapper->ScalarVisibilityOff();
+      p->partActor->GetProperty()->SetColor(0.85, 0.85, 0.85);
+    }
+    p->bar->SetVisibility(scored);
+    p->gripperActor->SetVisibility(grasp.has_value());
+    if (grasp) {
+      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+      T.linear() = grasp->orientation.normalized().toRotationMatrix();
+      T.translation() = grasp->position;
+      vtkNew<vtkMatrix4x4> m;
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) m->SetElement(i, j, T.matrix()(i, j));
+      p->gripperActor->SetUserMatrix(m);
+    }
+    if (!p->cameraPlaced && n > 0 && alone && p->scenePoints == 0) {
+      r->ResetCamera(); // a part shown on its own (measurements): frame it
+      p->cameraPlaced = true;
+    }
+  });
+  return true;
 }
 
 QColor AffordanceView::heatColour(double score) const {
   double rgb[3];
-  d->lut->GetColor(score, rgb);
+  heat_->lut->GetColor(score, rgb);
   return QColor::fromRgbF(rgb[0], rgb[1], rgb[2]);
 }
 
@@ -295,16 +350,16 @@ QRect AffordanceView::cloudArea() const {
   return {v.left(), v.top(), static_cast<int>(v.width() * kCloudAreaRight), v.height()};
 }
 
-int AffordanceView::partPointCount() const { return static_cast<int>(d->points.size()); }
-int AffordanceView::scenePointCount() const { return d->scenePoints; }
-bool AffordanceView::hasGrasp() const { return d->hasGrasp; }
+int AffordanceView::partPointCount() const { return static_cast<int>(points_.size()); }
+int AffordanceView::scenePointCount() const { return scenePoints_; }
+bool AffordanceView::hasGrasp() const { return hasGrasp_; }
 
 QString AffordanceView::describePoint(int index) const {
   if (index < 0 || index >= partPointCount()) return {};
-  const Eigen::Vector3f& p = d->points[static_cast<std::size_t>(index)];
+  const Eigen::Vector3f& p = points_[static_cast<std::size_t>(index)];
   const QString at = QStringLiteral("(%1, %2, %3)").arg(p.x(), 0, 'f', 3).arg(p.y(), 0, 'f', 3).arg(p.z(), 0, 'f', 3);
-  if (d->values.empty()) return tr("point %1 at %2 m (not scored yet)").arg(index).arg(at);
-  const float s = d->values[static_cast<std::size_t>(index)];
+  if (values_.empty()) return tr("point %1 at %2 m (not scored yet)").arg(index).arg(at);
+  const float s = values_[static_cast<std::size_t>(index)];
   return tr("point %1: score %2 at %3 m, %4 the threshold")
       .arg(index)
       .arg(s, 0, 'f', 3)
@@ -315,18 +370,11 @@ void AffordanceView::selectPoint(int index) {
   selected_ = index >= 0 && index < partPointCount() ? index : -1;
   updateInfo();
   if (selected_ >= 0)
-    Q_EMIT pointPicked(selected_, d->values.empty() ? -1.0 : d->values[static_cast<std::size_t>(selected_)]);
-}
-
-void AffordanceView::pickAt(int x, int y) {
-  vtkRenderer* r = view_->renderer();
-  if (!r || d->points.empty()) return;
-  if (d->picker->Pick(x, y, 0, r) && d->picker->GetPointId() >= 0)
-    selectPoint(static_cast<int>(d->picker->GetPointId()));
+    Q_EMIT pointPicked(selected_, values_.empty() ? -1.0 : values_[static_cast<std::size_t>(selected_)]);
 }
 
 void AffordanceView::updateInfo() {
-  if (d->points.empty()) {
+  if (points_.empty()) {
     info_->setText(tr("No part cloud yet: it appears after the lift stage."));
     return;
   }

@@ -52,11 +52,19 @@ protected:
   void changeEvent(QEvent* event) override;
 
 private:
-  void pickAt(int x, int y);
   void updateInfo();
+  /// Sends the part to the render thread when it differs from what is shown; true if so.
+  bool updatePart(const PartCloud& cloud, const std::vector<float>& scores, const std::optional<Pose>& grasp);
 
-  struct Pipeline;
+  struct Pipeline; ///< VTK objects, used on the view's render thread
   std::unique_ptr<Pipeline> d;
+  struct Heatmap;                   ///< a copy of the colour bar's table, for heatColour() here
+  std::unique_ptr<Heatmap> heat_;
+  std::vector<Eigen::Vector3f> points_;  ///< the part shown, for describePoint()
+  std::vector<float> values_;
+  int scenePoints_ = 0;
+  bool hasGrasp_ = false;
+  std::string sceneKey_;
   VtkView* view_ = nullptr;
   QLabel* info_ = nullptr;
   double threshold_ = 0.5;

@@ -5,9 +5,6 @@
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
-#include <QOpenGLContext>
-#include <QOpenGLFunctions>
-#include <QOpenGLWidget>
 #include <QTest>
 
 #include <vtkCamera.h>
@@ -41,28 +38,18 @@ QJsonObject benchAffordanceView(int points, int frames) {
   Pose grasp;
   grasp.position = {0.53, 0.0, 0.2};
   view.showPart(cloud, scores, grasp);
-  view.view()->renderNow(); // first frame uploads the buffers: not counted
+  // The GL window inside is exposed (and its context made) after the top-level window; the
+  // first frame uploads the buffers and is not counted.
+  if (!QTest::qWaitFor([&] { return view.view()->renderNow(); }, 10000))
+    return {{"error", "the 3D view was never exposed"}};
 
-  auto* gl = view.view()->findChild<QOpenGLWidget*>();
-  QString rendererName;
-  if (gl) {
-    gl->makeCurrent();
-    rendererName = QString::fromLatin1(
-        reinterpret_cast<const char*>(gl->context()->functions()->glGetString(GL_RENDERER)));
-    gl->doneCurrent();
-  }
+  const QString rendererName = view.view()->glRendererName();
   std::vector<double> ms;
   for (int f = 0; f < frames; ++f) {
-    view.view()->renderer()->GetActiveCamera()->Azimuth(2.0);
+    view.view()->change([](vtkRenderer* r) { r->GetActiveCamera()->Azimuth(2.0); });
     QElapsedTimer t;
     t.start();
-    view.view()->renderNow();
-    if (gl) {
-      // repaint() returns once paintGL has queued its commands; wait for the GPU too.
-      gl->makeCurrent();
-      gl->context()->functions()->glFinish();
-      gl->doneCurrent();
-    }
+    view.view()->renderNow(); // renders, waits for the GL to finish (glFinish) and shows it
     ms.push_back(t.nsecsElapsed() / 1e6);
     QCoreApplication::processEvents();
   }

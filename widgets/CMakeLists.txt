@@ -4,7 +4,9 @@ add_library(adarpg_widgets STATIC
   SettingsKeys.h
   EpisodeWorker.h EpisodeWorker.cpp
   EpisodeSession.h EpisodeSession.cpp
+  DepthColouring.h DepthColouring.cpp
   CameraView.h CameraView.cpp
+  CameraPanel.h CameraPanel.cpp
   PythonHighlighter.h PythonHighlighter.cpp
   PolicyEditor.h PolicyEditor.cpp
   DescriptionPanel.h DescriptionPanel.cpp
@@ -30,8 +32,12 @@ add_library(adarpg_widgets STATIC
   SettingsDialog.h SettingsDialog.cpp
   SettingsReaction.h SettingsReaction.cpp
   EventLoopProbe.h EventLoopProbe.cpp
+  TimedApplication.h TimedApplication.cpp
   BenchmarkPanel.h BenchmarkPanel.cpp
   BenchmarkReaction.h BenchmarkReaction.cpp
+  LossChart.h LossChart.cpp
+  AffordanceTrainingJob.h AffordanceTrainingJob.cpp
+  AffordanceTrainingDialog.h AffordanceTrainingDialog.cpp
   MainWindow.h MainWindow.cpp
 )
 target_include_directories(adarpg_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -41,7 +47,9 @@ find_package(Qt6 REQUIRED COMPONENTS OpenGL OpenGLWidgets Test Concurrent Charts
 set(ADARPG_WIDGETS_VTK VTK::CommonCore VTK::CommonDataModel VTK::CommonColor VTK::FiltersCore
   VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingUI
   VTK::RenderingAnnotation VTK::RenderingFreeType VTK::InteractionStyle)
-target_link_libraries(adarpg_widgets PUBLIC adarpg_core Qt6::Widgets Qt6::OpenGLWidgets PRIVATE Qt6::Test Qt6::Concurrent Qt6::Charts ${ADARPG_WIDGETS_VTK})
+# adarpg_affordance: the console trains the part affordance model as 'adarpg affordance train' does.
+target_link_libraries(adarpg_widgets PUBLIC adarpg_core Qt6::Widgets Qt6::OpenGLWidgets PRIVATE adarpg_affordance Qt6::Test Qt6::Concurrent Qt6::Charts ${ADARPG_WIDGETS_VTK}
+  opencv_core opencv_imgproc) # the depth colour map; only these modules (PLATFORM.md item 3)
 vtk_module_autoinit(TARGETS adarpg_widgets MODULES ${ADARPG_WIDGETS_VTK})
 
 # English is the source language; Simplified Chinese ships as an embedded .qm (":/i18n").

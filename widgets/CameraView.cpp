@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace adarpg::widgets {
 namespace {
@@ -51,6 +52,8 @@ CameraView::CameraView(QWidget* parent) : QWidget(parent) {
 
 void CameraView::clear() {
   image_ = {};
+  depth_ = {};
+  depthM_.clear();
   maskOverlay_ = {};
   boxes_.clear();
   update();
@@ -60,12 +63,35 @@ void CameraView::showRecord(const EpisodeRecord& r) {
   const QSize before = image_.size();
   image_ = frameImage(r.frame);
   if (image_.size() != before) resetView();
+  if (image_.isNull()) {
+    depth_ = {};
+    depthM_.clear();
+  } else if (r.frame.depth != depthM_ || depth_.image.isNull()) {
+    // Stages after capture keep the frame: colour its depth once per frame, not per stage.
+    depthM_ = r.frame.depth;
+    depth_ = colourDepth(depthM_, r.frame.width, r.frame.height);
+  }
   maskOverlay_ = image_.isNull() ? QImage() : toOverlay(r.mask, image_.width(), image_.height());
   boxes_ = image_.isNull() ? std::vector<Box>{} : r.boxes;
   update();
 }
 
 QColor CameraView::maskColour() { return kMaskColour; }
+
+void CameraView::setChannel(Channel channel) {
+  if (channel == channel_) return;
+  channel_ = channel;
+  update();
+  Q_EMIT channelChanged(channel);
+}
+
+float CameraView::depthAt(const QPointF& pixel) const {
+  const int u = static_cast<int>(std::floor(pixel.x())), v = static_cast<int>(std::floor(pixel.y()));
+  if (depth_.image.isNull() || u < 0 || v < 0 || u >= depth_.image.width() || v >= depth_.image.height())
+    return std::numeric_limits<float>::quiet_NaN();
+  const float d = depthM_[static_cast<std::size_t>(v) * depth_.image.width() + u];
+  return DepthColouring::isValid(d) ? d : std::numeric_limits<float>::quiet_NaN();
+}
 
 QString CameraView::boxLabel(int i) const {
   if (i < 0 || i >= boxCount()) return {};
@@ -164,15 +190,58 @@ void CameraView::paintEvent(QPaintEvent*) {
   const QRectF target = imageRect();
   p.setClipRect(rect());
   p.setRenderHint(QPainter::SmoothPixmapTransform);
-  p.drawImage(target, image_);
+  const bool depth = channel_ == Channel::Depth;
+  if (depth && !depth_.image.isNull()) {
+    // Depth pixels are measurements: no smoothing between them (nor across the checkerboard).
+    p.setRenderHint(QPainter::SmoothPixmapTransform, false);
+    p.drawImage(target, depth_.image);
+    p.setRenderHint(QPainter::SmoothPixmapTransform);
+  } else {
+    p.drawImage(target, image_);
+  }
   if (!maskOverlay_.isNull()) p.drawImage(target, maskOverlay_);
 
   drawBoxes(p, target);
+  if (depth) drawDepthScale(p);
   if (drag_ == Drag::Box) {
     p.setPen(QPen(Qt::white, 1.5, Qt::DashLine));
     p.setBrush(Qt::NoBrush);
     p.drawRect(QRectF(dragStart_, dragNow_).normalized());
   }
+}
+
+void CameraView::drawDepthScale(QPainter& p) const {
+  // The scale stands at the right edge of the view, outside the zoom: near at the bottom.
+  p.setRenderHint(QPainter::Antialiasing, false);
+  const QFontMetrics fm(font());
+  if (depth_.image.isNull() || depth_.valid == 0) {
+    const QString text = tr("No depth in this frame");
+    const QRect tag(8, 8, fm.horizontalAdvance(text) + 12, fm.height() + 6);
+    p.fillRect(tag, QColor(0, 0, 0, 170));
+    p.setPen(Qt::white);
+    p.drawText(tag, Qt::AlignCenter, text);
+    return;
+  }
+  const QString farText = tr("%1 m").arg(depth_.farM, 0, 'f', 2), nearText = tr("%1 m").arg(depth_.nearM, 0, 'f', 2);
+  const QString missingText = tr("no depth");
+  const int textW = std::max({fm.horizontalAdvance(farText), fm.horizontalAdvance(nearText), fm.horizontalAdvance(missingText)});
+  const int barW = 14, barH = std::max(40, std::min(height() - 3 * fm.height() - 40, 240));
+  const QRect panel(width() - barW - textW - 26, 10, barW + textW + 18, barH + 2 * fm.height() + 22);
+  p.fillRect(panel, QColor(0, 0, 0, 170));
+  const QRect bar(panel.left() + 6, panel.top() + fm.height() / 2 + 6, barW, barH);
+  p.drawImage(bar, DepthColouring::scaleBar(barW, barH));
+  p.setPen(Qt::white);
+  p.drawText(QPoint(bar.right() + 6, bar.top() + fm.ascent() / 2), farText);
+  p.drawText(QPoint(bar.right() + 6, bar.bottom() + fm.ascent() / 2), nearText);
+  // The swatch of pixels without a reading, drawn as they are drawn in the image.
+  const QRect swatch(bar.left(), bar.bottom() + fm.height() / 2 + 6, barW, fm.height());
+  for (int y = 0; y < swatch.height(); y += DepthColouring::kMissingTile)
+    for (int x = 0; x < swatch.width(); x += DepthColouring::kMissingTile)
+      p.fillRect(QRect(swatch.left() + x, swatch.top() + y, std::min(DepthColouring::kMissingTile, swatch.width() - x),
+                       std::min(DepthColouring::kMissingTile, swatch.height() - y)),
+                 ((x + y) / DepthColouring::kMissingTile) & 1 ? DepthColouring::missingLight()
+                                                               : DepthColouring::missingDark());
+  p.drawText(QPoint(swatch.right() + 6, swatch.top() + fm.ascent()), missingText);
 }
 
 void CameraView::drawBoxes(QPainter& p, const QRectF& target) const {

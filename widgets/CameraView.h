@@ -1,8 +1,11 @@
 #pragma once
-/// The captured RGB frame, scaled to fit, with the grounded boxes (phrase and score) and the
-/// segmentation mask drawn over it. Plain QPainter, so it works on every platform plugin.
+/// The captured frame, scaled to fit: its RGB image or its depth image (colour-mapped, with a
+/// scale, pixels without depth drawn as a checkerboard), with the grounded boxes (phrase and
+/// score) and the segmentation mask drawn over either. Plain QPainter, so it works on every
+/// platform plugin.
 /// The wheel zooms about the cursor, a right- or middle-button drag pans, a double click fits
 /// the image again; a left-button drag draws a box that replaces the grounded one (boxDrawn).
+#include "DepthColouring.h"
 #include "episode/Episode.h"
 
 #include <QImage>
@@ -17,11 +20,21 @@ class CameraView : public QWidget {
 public:
   explicit CameraView(QWidget* parent = nullptr);
 
+  /// Which image of the frame is drawn under the overlays.
+  enum class Channel { Rgb, Depth };
+  void setChannel(Channel channel);
+  Channel channel() const { return channel_; }
+
   /// Shows the frame, boxes and mask of `record` (each may be absent).
   void showRecord(const EpisodeRecord& record);
   void clear();
 
   bool hasImage() const { return !image_.isNull(); }
+  bool hasDepth() const { return !depth_.image.isNull(); }
+  /// The colour-mapped depth of the shown frame (its image is null without depth).
+  const DepthColouring& depth() const { return depth_; }
+  /// The depth under image pixel `p` in metres: NaN where the frame has no reading there.
+  float depthAt(const QPointF& imagePixel) const;
   bool hasMask() const { return !maskOverlay_.isNull(); }
   int boxCount() const { return static_cast<int>(boxes_.size()); }
   /// "phrase score" as drawn on box `i`.
@@ -45,6 +58,7 @@ public:
   QSize minimumSizeHint() const override { return {160, 120}; }
 
 Q_SIGNALS:
+  void channelChanged(adarpg::widgets::CameraView::Channel channel);
   /// The operator drew `box` (image pixels, clipped to the image, phrase "operator").
   void boxDrawn(const adarpg::Box& box);
 
@@ -59,13 +73,17 @@ protected:
 private:
   QRectF fittedRect() const;
   void drawBoxes(QPainter& p, const QRectF& target) const;
+  void drawDepthScale(QPainter& p) const;
 
   double zoom_ = 1.0;
   QPointF pan_;
   enum class Drag { None, Box, Pan } drag_ = Drag::None;
   QPointF dragStart_, dragNow_; ///< widget coordinates
 
+  Channel channel_ = Channel::Rgb;
   QImage image_;
+  DepthColouring depth_;
+  std::vector<float> depthM_; ///< the frame's depth, for depthAt()
   QImage maskOverlay_;
   std::vector<Box> boxes_;
 };

@@ -1,7 +1,9 @@
 #include "MainWindow.h"
 
+#include "AffordanceTrainingDialog.h"
 #include "AffordanceView.h"
 #include "BenchmarkReaction.h"
+#include "CameraPanel.h"
 #include "CameraView.h"
 #include "DescriptionPanel.h"
 #include "EpisodeSession.h"
@@ -77,7 +79,8 @@ MainWindow::MainWindow(ConsoleSetup setup, QWidget* parent) : QMainWindow(parent
   toolBar_ = new EpisodeToolBar(setup.tasks, this);
   addToolBar(Qt::TopToolBarArea, toolBar_);
 
-  camera_ = new CameraView(this);
+  cameraPanel_ = new CameraPanel(this);
+  camera_ = cameraPanel_->view();
   reasoning_ = new ReasoningPanel(this);
   affordance_ = new AffordanceView(this);
   affordance_->setThreshold(threshold);
@@ -123,7 +126,7 @@ MainWindow::~MainWindow() {
 
 void MainWindow::buildDocks() {
   const std::map<Dock, QWidget*> content = {
-      {Dock::Camera, camera_},   {Dock::Reasoning, reasoning_}, {Dock::Affordance, affordance_},
+      {Dock::Camera, cameraPanel_},   {Dock::Reasoning, reasoning_}, {Dock::Affordance, affordance_},
       {Dock::Policy, policy_},   {Dock::Scene, scene_},         {Dock::Timeline, timeline_},
       {Dock::Log, log_}};
   for (const DockInfo& info : kDocks) {
@@ -172,6 +175,10 @@ void MainWindow::buildMenus() {
   languageMenu_ = new LanguageMenu(this);
   viewMenu_->addMenu(languageMenu_);
 
+  toolsMenu_ = menuBar()->addMenu(QString());
+  train_ = toolsMenu_->addAction(QString(), this, [this] { showTrainingDialog(); });
+  train_->setObjectName(QStringLiteral("actionTrainAffordance"));
+
   helpMenu_ = menuBar()->addMenu(QString());
   shortcuts_ = helpMenu_->addAction(QString(), this, [this] {
     ShortcutsDialog dialog(this, this);
@@ -189,6 +196,8 @@ void MainWindow::retranslate() {
   benchmark_->retranslate();
   episodeMenu_->setTitle(tr("&Episode"));
   viewMenu_->setTitle(tr("&View"));
+  toolsMenu_->setTitle(tr("&Tools"));
+  train_->setText(tr("&Train affordance model…"));
   helpMenu_->setTitle(tr("&Help"));
   quit_->setText(tr("&Quit"));
   shortcuts_->setText(tr("&Keyboard shortcuts"));
@@ -200,6 +209,19 @@ void MainWindow::retranslate() {
   dock(Dock::Scene)->setWindowTitle(tr("Scene"));
   dock(Dock::Timeline)->setWindowTitle(tr("Timeline"));
   dock(Dock::Log)->setWindowTitle(tr("Log"));
+}
+
+AffordanceTrainingDialog* MainWindow::showTrainingDialog() {
+  if (!training_) {
+    training_ = new AffordanceTrainingDialog(this);
+    connect(training_, &AffordanceTrainingDialog::errorOccurred, this, &MainWindow::reportError);
+    connect(training_, &AffordanceTrainingDialog::trained, this, [this](const QString& file) {
+      log_->appendInfo(tr("train"), tr("affordance weights written to %1").arg(file));
+    });
+  }
+  training_->show();
+  training_->raise();
+  return training_;
 }
 
 void MainWindow::changeEvent(QEvent* event) {

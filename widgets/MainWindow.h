@@ -14,8 +14,10 @@ class QMenu;
 
 namespace adarpg::widgets {
 
+class AffordanceTrainingDialog;
 class AffordanceView;
 class BenchmarkReaction;
+class CameraPanel;
 class CameraView;
 class EpisodeSession;
 class EpisodeStatusBar;
@@ -59,6 +61,10 @@ public:
   SettingsReaction* settingsReaction() const { return settings_; }
   /// File > Open benchmark result and its window.
   BenchmarkReaction* benchmark() const { return benchmark_; }
+  /// Tools > Train affordance model: the dialog, made on first use (null before).
+  AffordanceTrainingDialog* trainingDialog() const { return training_; }
+  /// Shows the training dialog (making it on first use).
+  AffordanceTrainingDialog* showTrainingDialog();
   /// A failure from a loop, a worker or start-up: into the log, which comes forward; never a
   /// dialog.
   void reportError(const QString& stage, const QString& message);
@@ -86,6 +92,7 @@ private:
   void saveSettings() const;
 
   EpisodeSession* session_ = nullptr;
+  CameraPanel* cameraPanel_ = nullptr;
   CameraView* camera_ = nullptr;
   ReasoningPanel* reasoning_ = nullptr;
   AffordanceView* affordance_ = nullptr;
@@ -103,6 +110,9 @@ private:
   QMenu* fileMenu_ = nullptr;
   QMenu* episodeMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
+  QMenu* toolsMenu_ = nullptr;
+  QAction* train_ = nullptr;
+  AffordanceTrainingDialog* training_ = nullptr;
   QMenu* helpMenu_ = nullptr;
   LanguageMenu* languageMenu_ = nullptr;
   QAction* quit_ = nullptr;

@@ -85,9 +85,9 @@ std::string layoutKey(const SceneSnapshot& s) {
 
 } // namespace
 
+/// The render thread's side of the view: touched only inside VtkView::change().
 struct SceneView::Actors {
   std::vector<vtkSmartPointer<vtkActor>> actors;
-  std::string key;
   bool cameraPlaced = false;
 };
 
@@ -97,6 +97,9 @@ SceneView::SceneView(QWidget* parent) : QWidget(parent), d(std::make_unique<Acto
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(2);
   view_ = new VtkView(this);
+  // The world moves at the episode's pace; 15 frames a second show it and leave the cores
+  // to the simulation.
+  view_->setMaxFrameRate(15);
   layout->addWidget(view_, 1);
   info_ = new QLabel(this);
   info_->setObjectName(QStringLiteral("sceneInfo"));
@@ -104,13 +107,16 @@ SceneView::SceneView(QWidget* parent) : QWidget(parent), d(std::make_unique<Acto
   updateInfo();
 }
 
-SceneView::~SceneView() = default;
+SceneView::~SceneView() {
+  view_->shutdown(); // its changes refer to d
+}
 
 void SceneView::clear() {
-  if (vtkRenderer* r = view_->renderer())
-    for (auto& a : d->actors) r->RemoveActor(a);
-  d->actors.clear();
-  d->key.clear();
+  view_->change([a = d.get()](vtkRenderer* r) {
+    for (auto& actor : a->actors) r->RemoveActor(actor);
+    a->actors.clear();
+  });
+  key_.clear();
   shapeCount_ = 0;
   time_ = 0;
   updateInfo();
@@ -120,32 +126,35 @@ void SceneView::clear() {
 void SceneView::showSnapshot(const SceneSnapshot& snap) {
   ++updates_;
   time_ = snap.time;
-  vtkRenderer* r = view_->renderer();
   const std::string key = layoutKey(snap);
-  if (key != d->key) {
-    if (r)
-      for (auto& a : d->actors) r->RemoveActor(a);
-    d->actors.clear();
-    d->key = key;
-    for (const auto& p : snap.shapes) {
-      d->actors.push_back(makeActor(p));
-      if (r) r->AddActor(d->actors.back());
-    }
+  const bool rebuild = key != key_;
+  if (rebuild) {
+    key_ = key;
     shapeCount_ = static_cast<int>(snap.shapes.size());
-    d->cameraPlaced = false;
   }
-  for (std::size_t i = 0; i < snap.shapes.size(); ++i) setPose(d->actors[i], snap.shapes[i]);
-  if (r && !d->cameraPlaced && !snap.shapes.empty()) {
-    // A three-quarter view from the front, z up, the whole workspace in sight.
-    vtkCamera* cam = r->GetActiveCamera();
-    cam->SetFocalPoint(0.45, 0.0, 0.25);
-    cam->SetPosition(1.75, -1.05, 1.05);
-    cam->SetViewUp(0, 0, 1);
-    cam->SetViewAngle(35);
+  // The actors are made, posed and drawn on the render thread.
+  view_->change([a = d.get(), snap, rebuild](vtkRenderer* r) {
+    if (rebuild) {
+      for (auto& actor : a->actors) r->RemoveActor(actor);
+      a->actors.clear();
+      for (const auto& p : snap.shapes) {
+        a->actors.push_back(makeActor(p));
+        r->AddActor(a->actors.back());
+      }
+      a->cameraPlaced = false;
+    }
+    for (std::size_t i = 0; i < snap.shapes.size() && i < a->actors.size(); ++i) setPose(a->actors[i], snap.shapes[i]);
+    if (!a->cameraPlaced && !snap.shapes.empty()) {
+      // A three-quarter view from the front, z up, the whole workspace in sight.
+      vtkCamera* cam = r->GetActiveCamera();
+      cam->SetFocalPoint(0.45, 0.0, 0.25);
+      cam->SetPosition(1.75, -1.05, 1.05);
+      cam->SetViewUp(0, 0, 1);
+      cam->SetViewAngle(35);
+      a->cameraPlaced = true;
+    }
     r->ResetCameraClippingRange();
-    d->cameraPlaced = true;
-  }
-  if (r) r->ResetCameraClippingRange();
+  });
   updateInfo();
   view_->render();
 }

@@ -7,6 +7,7 @@
 #include <QWidget>
 
 #include <memory>
+#include <string>
 
 class QLabel;
 
@@ -41,6 +42,7 @@ private:
   std::unique_ptr<Actors> d;
   VtkView* view_ = nullptr;
   QLabel* info_ = nullptr;
+  std::string key_; ///< the shapes on screen: rebuilt when this changes, else only moved
   int shapeCount_ = 0;
   int updates_ = 0;
   double time_ = 0;

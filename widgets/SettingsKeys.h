@@ -31,6 +31,10 @@ inline constexpr char kSuccessFraction[] = "skills/successFraction";
 inline constexpr char kTranslationStepM[] = "skills/translationStepMetres";
 inline constexpr char kRotationStepDeg[] = "skills/rotationStepDegrees";
 
+// Tools > Train affordance model: the last run's weights file and part set folder.
+inline constexpr char kTrainingWeightsFile[] = "training/weightsFile";
+inline constexpr char kTrainingDataDir[] = "training/dataDir";
+
 /// "en" or "zh_CN", chosen in the Language menu; --language overrides it for one run.
 inline constexpr char kLanguage[] = "ui/language";
 

@@ -1,5 +1,7 @@
 #include "WindowScreenshot.h"
 
+#include "VtkView.h"
+
 #include <QCoreApplication>
 #include <QEvent>
 #include <QPixmap>
@@ -12,6 +14,10 @@ QImage grabWindow(QWidget& window) {
   // Let pending layout requests run first, so the picture shows the final layout.
   QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
   QCoreApplication::processEvents();
+  // The 3D views draw on their own threads: have each draw what it holds now, so the
+  // picture shows the current scene rather than the frame before the last change.
+  for (VtkView* view : window.findChildren<VtkView*>())
+    if (view->hasGl() && view->isVisible()) view->renderNow();
   return window.grab().toImage();
 }
 

@@ -7,8 +7,8 @@ class QWidget;
 
 namespace adarpg::widgets {
 
-/// Lets pending layout requests run, then grabs `window` (QOpenGLWidget children render
-/// into the picture).
+/// Lets pending layout requests run, has every visible 3D view draw its current scene, then
+/// grabs `window`.
 QImage grabWindow(QWidget& window);
 
 /// Saves grabWindow(window) as a PNG at `path`, atomically. On failure returns false and
