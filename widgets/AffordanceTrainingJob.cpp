@@ -1,5 +1,7 @@
 #include "AffordanceTrainingJob.h"
 
+#include "ThreadPriority.h"
+
 #include "affordance/AffordanceTraining.h"
 #include "affordance/PartDataset.h"
 #include "affordance/PartLibrary.h"
@@ -67,7 +69,7 @@ bool AffordanceTrainingJob::start(const TrainingRequest& request) {
   thread_ = QThread::create([this, request, shared = shared_] { run(request, shared); });
   thread_->setObjectName(QStringLiteral("affordance-training"));
   connect(thread_, &QThread::finished, this, &AffordanceTrainingJob::end);
-  thread_->start(QThread::LowPriority); // the window and the episode come first
+  thread_->start();
   return true;
 }
 
@@ -91,6 +93,7 @@ void AffordanceTrainingJob::run(TrainingRequest rq, std::shared_ptr<Shared> shar
     QFile::remove(partial);
     QFile::remove(partialCsv);
   };
+  yieldToGuiThread(kLongJobNice); // the window and the episode come first
   try {
     setComputeThreads(rq.threads);
     std::vector<LabelledPart> parts;

@@ -32,6 +32,7 @@ add_library(adarpg_widgets STATIC
   SettingsDialog.h SettingsDialog.cpp
   SettingsReaction.h SettingsReaction.cpp
   EventLoopProbe.h EventLoopProbe.cpp
+  ThreadPriority.h ThreadPriority.cpp
   TimedApplication.h TimedApplication.cpp
   BenchmarkPanel.h BenchmarkPanel.cpp
   BenchmarkReaction.h BenchmarkReaction.cpp

@@ -1,6 +1,7 @@
 #include "EpisodeSession.h"
 
 #include "StageRerun.h"
+#include "ThreadPriority.h"
 
 #include <QThread>
 
@@ -48,6 +49,8 @@ EpisodeSession::EpisodeSession(EnvironmentFactory factory, Backends backends, Ep
   connect(worker_, &EpisodeWorker::errorOccurred, this, &EpisodeSession::errorOccurred);
   connect(worker_, &EpisodeWorker::message, this, &EpisodeSession::message);
   connect(worker_, &EpisodeWorker::sceneChanged, this, &EpisodeSession::sceneChanged);
+  // Runs on the new thread: the simulation, its camera and the policy sandbox yield to the GUI.
+  connect(thread_, &QThread::started, thread_, [] { yieldToGuiThread(kBackgroundNice); }, Qt::DirectConnection);
   thread_->start();
 }
 

@@ -1,5 +1,7 @@
 #include "VtkView.h"
 
+#include "ThreadPriority.h"
+
 #include <QEvent>
 #include <QGuiApplication>
 #include <QLabel>
@@ -124,6 +126,8 @@ private:
   }
 
   void start() {
+    // Before the context: its rasteriser threads (llvmpipe) inherit this thread's priority.
+    yieldToGuiThread(kBackgroundNice);
     ctx_ = std::make_unique<QOpenGLContext>();
     ctx_->setFormat(QSurfaceFormat::defaultFormat());
     if (!ctx_->create() || !ctx_->makeCurrent(surface_.get())) {
