@@ -43,7 +43,7 @@ add_library(adarpg_widgets STATIC
 )
 target_include_directories(adarpg_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Qt6 REQUIRED COMPONENTS OpenGL OpenGLWidgets Test Concurrent Charts)
-# The 3D views draw through VTK's generic OpenGL window inside a QOpenGLWidget; VTK's own Qt
+# The 3D views draw through VTK's generic OpenGL window into a framebuffer object on a render thread; VTK's own Qt
 # module (Qt 5) is never linked. The modules are found, by name, in the top-level CMakeLists.
 set(ADARPG_WIDGETS_VTK VTK::CommonCore VTK::CommonDataModel VTK::CommonColor VTK::FiltersCore
   VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingUI

@@ -39,7 +39,8 @@ namespace adarpg::widgets {
 class VtkView::RenderThread {
 public:
   using Change = std::function<void(vtkRenderer*)>;
-  using Delivery = std::function<void(const QImage&)>;
+  /// The frame and its number: frames are numbered in the order they were drawn.
+  using Delivery = std::function<void(const QImage&, quint64)>;
 
   /// `surface` is made on the GUI thread (as Qt requires) and used only here.
   explicit RenderThread(std::unique_ptr<QOffscreenSurface> surface) : surface_(std::move(surface)) {
@@ -120,7 +121,10 @@ private:
         deliver = deliver_;
       }
       for (auto& c : changes) c(renderer_);
-      if (want && deliver) deliver(frame(size, logical, dpr));
+      if (want && deliver) {
+        const QImage image = frame(size, logical, dpr);
+        deliver(image, ++drawn_);
+      }
     }
     finish();
   }
@@ -201,6 +205,7 @@ private:
   vtkNew<vtkRenderer> renderer_;
   bool initialised_ = false;
   bool failed_ = false;
+  quint64 drawn_ = 0;
 
   std::mutex m_;
   std::condition_variable cv_;
@@ -311,15 +316,18 @@ void VtkView::requestFrame() {
   sinceFrame_.restart();
   const double dpr = devicePixelRatioF();
   QPointer<VtkView> self(this);
-  thread_->requestFrame(size() * dpr, size(), dpr, [self](const QImage& image) {
+  thread_->requestFrame(size() * dpr, size(), dpr, [self](const QImage& image, quint64 number) {
     // From the render thread: shown by the GUI thread, unless the view has gone meanwhile.
     QMetaObject::invokeMethod(
-        self.data(), [self, image] { if (self) self->showFrame(image); }, Qt::QueuedConnection);
+        self.data(), [self, image, number] { if (self) self->showFrame(image, number); }, Qt::QueuedConnection);
   });
 }
 
-void VtkView::showFrame(const QImage& image) {
-  if (image.isNull()) return;
+void VtkView::showFrame(const QImage& image, quint64 number) {
+  // A frame delivered late (queued while a newer one was drawn for renderNow()) is older
+  // than what is shown: never go back to it.
+  if (image.isNull() || number <= shownNumber_) return;
+  shownNumber_ = number;
   frame_ = image;
   ++frames_;
   update();
@@ -327,14 +335,15 @@ void VtkView::showFrame(const QImage& image) {
 
 bool VtkView::renderNow() {
   if (!thread_ || thread_->failed()) return false;
-  auto done = std::make_shared<std::promise<QImage>>();
+  auto done = std::make_shared<std::promise<std::pair<QImage, quint64>>>();
   auto result = done->get_future();
   dirty_ = false;
   sinceFrame_.restart();
   const double dpr = devicePixelRatioF();
-  thread_->requestFrame(size() * dpr, size(), dpr, [done](const QImage& image) { done->set_value(image); });
-  const QImage image = result.get();
-  showFrame(image);
+  thread_->requestFrame(size() * dpr, size(), dpr,
+                        [done](const QImage& image, quint64 number) { done->set_value({image, number}); });
+  const auto [image, number] = result.get();
+  showFrame(image, number);
   return !image.isNull();
 }
 

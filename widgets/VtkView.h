@@ -83,7 +83,7 @@ protected:
 private:
   class RenderThread;
   void requestFrame();
-  void showFrame(const QImage& image);
+  void showFrame(const QImage& image, quint64 number);
   void interact(int vtkEvent, QPointF pos, Qt::KeyboardModifiers mods);
 
   std::shared_ptr<RenderThread> thread_;
@@ -92,6 +92,7 @@ private:
   QString reason_;
   QImage frame_;
   int frames_ = 0;
+  quint64 shownNumber_ = 0; ///< number of the frame shown (frames are numbered as drawn)
   QTimer* throttle_ = nullptr;
   QElapsedTimer sinceFrame_;
   int minFrameMs_ = 33;

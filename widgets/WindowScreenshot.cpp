@@ -8,16 +8,30 @@
 #include <QSaveFile>
 #include <QWidget>
 
+#include <utility>
+#include <vector>
+
 namespace adarpg::widgets {
 
 QImage grabWindow(QWidget& window) {
-  // Let pending layout requests run first, so the picture shows the final layout.
-  QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
-  QCoreApplication::processEvents();
-  // The 3D views draw on their own threads: have each draw what it holds now, so the
-  // picture shows the current scene rather than the frame before the last change.
-  for (VtkView* view : window.findChildren<VtkView*>())
-    if (view->hasGl() && view->isVisible()) view->renderNow();
+  const auto settle = [] {
+    // Let pending layout requests run first, so the picture shows the final layout.
+    QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
+    QCoreApplication::processEvents();
+  };
+  // The 3D views draw on their own threads: have each draw what it holds now, at its size, so
+  // the picture shows the current scene rather than the frame before the last change. Events
+  // that arrived while they drew may move the layout again; then they draw once more.
+  for (int round = 0; round < 3; ++round) {
+    settle();
+    std::vector<std::pair<VtkView*, QSize>> drawn;
+    for (VtkView* view : window.findChildren<VtkView*>())
+      if (view->hasGl() && view->isVisible() && view->renderNow()) drawn.emplace_back(view, view->size());
+    settle();
+    bool moved = false;
+    for (const auto& [view, size] : drawn) moved = moved || view->size() != size;
+    if (!moved) break;
+  }
   return window.grab().toImage();
 }
 
