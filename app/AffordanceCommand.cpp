@@ -177,13 +177,15 @@ int runAffordanceBench(const QStringList& args) {
                 {"threads", "Compute threads (libtorch and OpenBLAS).", "N", "2"},
                 {"runs", "Timed runs (after one warm-up).", "N", "10"},
                 {"batch", "Clouds per training step.", "N", "8"},
+                {"train-steps", "Timed training steps (after one warm-up); 0 times inference only.", "N", "3"},
                 {"json", "Print one JSON object on stdout."}});
   if (auto done = parseCommand(p, args)) return *done;
-  bool ok1 = false, ok2 = false, ok3 = false, ok4 = false;
+  bool ok1 = false, ok2 = false, ok3 = false, ok4 = false, ok5 = false;
   const int points = p.value("points").toInt(&ok1), threads = p.value("threads").toInt(&ok2), runs = p.value("runs").toInt(&ok3),
-            batch = p.value("batch").toInt(&ok4);
+            batch = p.value("batch").toInt(&ok4), trainSteps = p.value("train-steps").toInt(&ok5);
   if (!ok1 || !ok2 || !ok3 || !ok4 || points < 1 || threads < 1 || runs < 1 || batch < 1)
     return usageError("--points, --threads, --runs and --batch must be positive integers");
+  if (!ok5 || trainSteps < 0) return usageError("--train-steps must be a non-negative integer");
   try {
     const std::string threadLine = setComputeThreads(threads);
     PartLibraryOptions lo;
@@ -209,20 +211,25 @@ int runAffordanceBench(const QStringList& args) {
     }
     const std::vector<std::vector<Eigen::Vector3f>> bc(std::size_t(batch), cloud);
     const std::vector<std::vector<std::uint8_t>> bl(std::size_t(batch), labels);
-    net.trainStep(bc, bl, 1e-4f);
     std::vector<double> train;
-    for (int r = 0; r < std::max(1, runs / 3); ++r) {
+    if (trainSteps > 0) net.trainStep(bc, bl, 1e-4f);
+    for (int r = 0; r < trainSteps; ++r) {
       const auto t0 = clock::now();
       net.trainStep(bc, bl, 1e-4f);
       train.push_back(ms(t0));
     }
     std::sort(infer.begin(), infer.end());
     std::sort(train.begin(), train.end());
-    const double inferMs = infer[infer.size() / 2], stepMs = train[train.size() / 2];
-    const nlohmann::json out{{"points", points},          {"threads", threadLine},   {"parameters", net.parameterCount()},
-                             {"inference_ms_median", inferMs}, {"inference_ms_min", infer.front()},
-                             {"train_step_ms_median", stepMs}, {"batch", batch},
-                             {"train_clouds_per_s", 1000.0 * batch / stepMs}};
+    const double inferMs = infer[infer.size() / 2];
+    nlohmann::json out{{"points", points},          {"threads", threadLine},   {"parameters", net.parameterCount()},
+                       {"inference_ms_median", inferMs}, {"inference_ms_min", infer.front()}, {"runs", runs}};
+    if (!train.empty()) {
+      const double stepMs = train[train.size() / 2];
+      out["train_step_ms_median"] = stepMs;
+      out["train_steps"] = trainSteps;
+      out["batch"] = batch;
+      out["train_clouds_per_s"] = 1000.0 * batch / stepMs;
+    }
     if (p.isSet("json")) std::cout << out.dump() << std::endl;
     else std::cout << out.dump(2) << "\n";
     return 0;

@@ -52,3 +52,4 @@ adarpg_add_test(test_embedded_perception SOURCES test_embedded_perception.cpp LI
 adarpg_add_test(test_http_perception SOURCES test_http_perception.cpp
                 LIBS adarpg_core adarpg_loopback_llm Qt6::Gui nlohmann_json::nlohmann_json)
 adarpg_add_test(test_affordance SOURCES test_affordance.cpp LIBS adarpg_affordance adarpg_core)
+adarpg_add_test(test_set_abstraction SOURCES test_set_abstraction.cpp LIBS adarpg_affordance ${TORCH_LIBRARIES})

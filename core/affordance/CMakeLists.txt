@@ -9,6 +9,7 @@ add_library(adarpg_affordance STATIC
   PartShapes.h PartShapes.cpp
   PartLibrary.h PartLibrary.cpp
   PointNet2.h PointNet2.cpp
+  SetAbstraction.h SetAbstraction.cpp
   PartDataset.h PartDataset.cpp
   AffordanceTraining.h AffordanceTraining.cpp
   PointNetAffordance.h PointNetAffordance.cpp

@@ -1,5 +1,6 @@
 #include "affordance/PointNet2.h"
 #include "affordance/PointOps.h"
+#include "affordance/SetAbstraction.h"
 #include "common/Error.h"
 #include <Eigen/Geometry>
 
@@ -7,6 +8,7 @@
 #include <QFile>
 #include <QFileInfo>
 #include <torch/torch.h>
+#include <ATen/Parallel.h>
 
 #include <dlfcn.h>
 #include <algorithm>
@@ -34,9 +36,16 @@ struct EigenLinearFn : torch::autograd::Function<EigenLinearFn> {
     auto wc = w.contiguous();
     const std::int64_t rows = x2.size(0);
     auto y = torch::empty({rows, out});
-    Map Y(y.data_ptr<float>(), rows, out);
-    Y.noalias() = CMap(x2.data_ptr<float>(), rows, in) * CMap(wc.data_ptr<float>(), out, in).transpose();
-    Y.rowwise() += Eigen::Map<const Eigen::RowVectorXf>(b.contiguous().data_ptr<float>(), out);
+    auto bc = b.contiguous();
+    const float *xp = x2.data_ptr<float>(), *wp = wc.data_ptr<float>(), *bp = bc.data_ptr<float>();
+    float* yp = y.data_ptr<float>();
+    // Blocks of rows on the intra-op threads, each product single-threaded (Eigen's own
+    // threads stay at 1, see setComputeThreads): a row's result does not depend on the split.
+    at::parallel_for(0, rows, 256, [&](std::int64_t r0, std::int64_t r1) {
+      Map Y(yp + r0 * out, r1 - r0, out);
+      Y.noalias() = CMap(xp + r0 * in, r1 - r0, in) * CMap(wp, out, in).transpose();
+      Y.rowwise() += Eigen::Map<const Eigen::RowVectorXf>(bp, out);
+    });
     ctx->save_for_backward({x2, wc});
     auto shape = x.sizes().vec();
     shape.back() = out;
@@ -147,16 +156,19 @@ Geometry buildGeometry(const torch::Tensor& xyz0, const PointNet2Config& cfg) {
     const std::int64_t N = prev.size(1), S = cfg.centres[l], K = cfg.neighbours;
     auto next = torch::empty({B, S, 3});
     auto groups = torch::empty({B * S * K}, torch::kLong);
-    for (std::int64_t b = 0; b < B; ++b) {
-      const float* p = prev[b].data_ptr<float>();
-      const auto centres = pointops::furthestPointSample(p, N, S);
-      float* c = next[b].data_ptr<float>();
-      for (std::int64_t s = 0; s < S; ++s)
-        for (int k = 0; k < 3; ++k) c[3 * s + k] = p[3 * centres[s] + k];
-      const auto grp = pointops::ballQuery(p, N, c, S, cfg.radii[l], int(K));
-      std::int64_t* gi = groups.data_ptr<std::int64_t>() + b * S * K;
-      for (std::int64_t j = 0; j < S * K; ++j) gi[j] = grp[j] + b * N;
-    }
+    // Clouds of a batch are independent: one per intra-op thread.
+    at::parallel_for(0, B, 1, [&](std::int64_t b0, std::int64_t b1) {
+      for (std::int64_t b = b0; b < b1; ++b) {
+        const float* p = prev[b].data_ptr<float>();
+        const auto centres = pointops::furthestPointSample(p, N, S);
+        float* c = next[b].data_ptr<float>();
+        for (std::int64_t s = 0; s < S; ++s)
+          for (int k = 0; k < 3; ++k) c[3 * s + k] = p[3 * centres[s] + k];
+        const auto grp = pointops::ballQuery(p, N, c, S, cfg.radii[l], int(K));
+        std::int64_t* gi = groups.data_ptr<std::int64_t>() + b * S * K;
+        for (std::int64_t j = 0; j < S * K; ++j) gi[j] = grp[j] + b * N;
+      }
+    });
     g.xyz.push_back(next);
     g.groups.push_back(groups);
   }
@@ -166,20 +178,22 @@ Geometry buildGeometry(const torch::Tensor& xyz0, const PointNet2Config& cfg) {
     const std::int64_t N = fine.size(1), S = coarse.size(1);
     auto idx = torch::empty({B * N * 3}, torch::kLong);
     auto w = torch::empty({B, N, 3});
-    for (std::int64_t b = 0; b < B; ++b) {
-      const auto nn = pointops::threeNearest(fine[b].data_ptr<float>(), N, coarse[b].data_ptr<float>(), S);
-      std::int64_t* ip = idx.data_ptr<std::int64_t>() + b * N * 3;
-      float* wp = w[b].data_ptr<float>();
-      for (std::int64_t i = 0; i < N; ++i) {
-        float sum = 0;
-        for (int k = 0; k < 3; ++k) {
-          ip[3 * i + k] = nn.index[3 * i + k] + b * S;
-          wp[3 * i + k] = 1.0f / (std::sqrt(nn.dist2[3 * i + k]) + 1e-8f);
-          sum += wp[3 * i + k];
+    at::parallel_for(0, B, 1, [&](std::int64_t b0, std::int64_t b1) {
+      for (std::int64_t b = b0; b < b1; ++b) {
+        const auto nn = pointops::threeNearest(fine[b].data_ptr<float>(), N, coarse[b].data_ptr<float>(), S);
+        std::int64_t* ip = idx.data_ptr<std::int64_t>() + b * N * 3;
+        float* wp = w[b].data_ptr<float>();
+        for (std::int64_t i = 0; i < N; ++i) {
+          float sum = 0;
+          for (int k = 0; k < 3; ++k) {
+            ip[3 * i + k] = nn.index[3 * i + k] + b * S;
+            wp[3 * i + k] = 1.0f / (std::sqrt(nn.dist2[3 * i + k]) + 1e-8f);
+            sum += wp[3 * i + k];
+          }
+          for (int k = 0; k < 3; ++k) wp[3 * i + k] /= sum;
         }
-        for (int k = 0; k < 3; ++k) wp[3 * i + k] /= sum;
       }
-    }
+    });
     g.nnIndex.push_back(idx);
     g.nnWeight.push_back(w);
   }
@@ -196,11 +210,11 @@ torch::Tensor forward(Net& net, const Geometry& g, const PointNet2Config& cfg) {
   std::vector<torch::Tensor> feats{g.xyz[0]};
   for (std::size_t l = 0; l < cfg.centres.size(); ++l) {
     const std::int64_t S = cfg.centres[l];
-    auto gx = rows(g.xyz[l], g.groups[l]).view({B, S, K, 3});
-    gx = (gx - g.xyz[l + 1].unsqueeze(2)) / cfg.radii[l];
-    auto gf = rows(feats[l], g.groups[l]).view({B, S, K, feats[l].size(-1)});
-    auto h = net->saMlp[l]->forward(torch::cat({gx, gf}, -1));
-    feats.push_back(std::get<0>(h.max(2)));
+    const auto& fc = net->saMlp[l]->layers;
+    auto pooled = detail::setAbstraction(g.xyz[l].reshape({-1, 3}), feats[l].reshape({-1, feats[l].size(-1)}),
+                                         g.xyz[l + 1].reshape({-1, 3}), g.groups[l], K, cfg.radii[l], fc[0]->weight,
+                                         fc[0]->bias, fc[1]->weight, fc[1]->bias, fc[2]->weight, fc[2]->bias);
+    feats.push_back(pooled.view({B, S, pooled.size(-1)}));
   }
   torch::Tensor up = feats.back();
   for (int l = int(cfg.centres.size()) - 1; l >= 0; --l) {
@@ -234,15 +248,30 @@ struct PointNet2::Impl {
 std::string setComputeThreads(int threads) {
   threads = std::max(1, threads);
   at::set_num_threads(threads);
-  Eigen::setNbThreads(threads); // the layers' products (OpenMP)
+  // One forward pass has no independent operators to overlap: an inter-op pool would only
+  // add threads competing with the intra-op ones. It can be set once, before first use.
+  static const bool interopSet = [] {
+    try {
+      at::set_num_interop_threads(1);
+      return true;
+    } catch (const c10::Error&) {
+      return false;
+    }
+  }();
+  // The work is split on the intra-op threads (at::parallel_for over centres or rows) and
+  // every product runs single-threaded inside: Eigen's own OpenMP threads on top of those
+  // would oversubscribe the cores (two threads ran slower than one) and make sums depend
+  // on the thread count.
+  Eigen::setNbThreads(1);
   std::string blas = "OpenBLAS not loaded";
   using SetFn = void (*)(int);
   if (auto* f = reinterpret_cast<SetFn>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) {
     f(threads);
     blas = "OpenBLAS threads " + std::to_string(threads);
   }
-  return "torch intra-op threads " + std::to_string(at::get_num_threads()) + ", Eigen threads " +
-         std::to_string(Eigen::nbThreads()) + ", " + blas;
+  return "torch intra-op threads " + std::to_string(at::get_num_threads()) + ", inter-op threads " +
+         (interopSet ? std::to_string(at::get_num_interop_threads()) : std::string("already started")) +
+         ", Eigen threads per product " + std::to_string(Eigen::nbThreads()) + ", " + blas;
 }
 
 std::vector<std::int64_t> resampleIndices(std::size_t n, std::size_t target, std::uint64_t seed) {

@@ -14,7 +14,8 @@
 ///   SA4   16 centres, r 0.8, 32 neighbours, MLP 131 -> 128, 128, 128
 ///   FP4 256 -> 128, 128;  FP3 192 -> 128, 128;  FP2 160 -> 128, 64;  FP1 67 -> 64, 64
 ///   head 64 -> 32 -> 1, sigmoid; trained with binary cross-entropy.
-/// The layers' matrix products run in Eigen (see PointNet2.cpp for why).
+/// The layers' matrix products run in Eigen (see PointNet2.cpp for why); each set-abstraction
+/// level is one fused operation (SetAbstraction.h).
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>
@@ -29,8 +30,10 @@ struct PointNet2Config {
   int neighbours = 32;
 };
 
-/// Sets libtorch's intra-op threads and OpenBLAS's threads (when OpenBLAS is the BLAS
-/// loaded); returns a line saying what was set, for progress and benchmark output.
+/// Sets libtorch's intra-op threads (the network splits its work over them), one inter-op
+/// thread, single-threaded Eigen products inside those splits, and OpenBLAS's threads (when
+/// OpenBLAS is the BLAS loaded); returns a line saying what was set, for progress and
+/// benchmark output.
 std::string setComputeThreads(int threads);
 
 /// Indices that bring a cloud of n points to exactly `target` points in a shuffled order:

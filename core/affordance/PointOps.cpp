@@ -112,7 +112,12 @@ std::vector<std::int64_t> ballQuery(const float* xyz, std::int64_t n, const floa
   std::vector<std::int64_t> out(std::size_t(m) * k);
   const UniformGrid grid(xyz, n, std::max(radius, 1e-6f));
   const float r2 = radius * radius;
+  // Centres are independent: split over the OpenMP threads (the network's intra-op threads),
+  // each row written by one thread, so the result does not depend on their number.
+#pragma omp parallel if (m >= 128)
+  {
   std::vector<std::int64_t> found;
+#pragma omp for schedule(static)
   for (std::int64_t c = 0; c < m; ++c) {
     const float* p = centres + 3 * c;
     const auto cc = grid.cellOf(p);
@@ -138,6 +143,7 @@ std::vector<std::int64_t> ballQuery(const float* xyz, std::int64_t n, const floa
     std::int64_t* row = out.data() + c * k;
     for (int j = 0; j < k; ++j) row[j] = j < int(found.size()) ? found[j] : found[0];
   }
+  }
   return out;
 }
 
@@ -148,6 +154,7 @@ ThreeNN threeNearest(const float* queries, std::int64_t q, const float* known, s
   r.dist2.resize(std::size_t(q) * 3);
   const UniformGrid grid(known, n, cellForCount(known, n, 4.0));
   const float cell = grid.cell();
+#pragma omp parallel for schedule(static) if (q >= 256)
   for (std::int64_t i = 0; i < q; ++i) {
     const float* p = queries + 3 * i;
     float bd[3] = {std::numeric_limits<float>::max(), std::numeric_limits<float>::max(), std::numeric_limits<float>::max()};
