@@ -7,6 +7,7 @@
 #include "SimScene.h"
 #include "affordance/AffordanceTraining.h"
 #include "affordance/Annotation.h"
+#include "affordance/PartDataset.h"
 #include "affordance/PointNet2.h"
 #include "affordance/PointNetAffordance.h"
 #include "common/Error.h"
@@ -15,10 +16,12 @@
 
 #include <QCryptographicHash>
 #include <QFile>
+#include <QSaveFile>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 #include <iostream>
 
 namespace adarpg::cli {
@@ -108,6 +111,9 @@ int runAffordanceEval(const QStringList& args) {
                 {"scenes", "Scenes (seeds) per task.", "N", "10"},
                 {"first-seed", "First seed.", "S", "1000"},
                 {"threads", "Compute threads.", "N", "2"},
+                {"dump", "Also write the test parts (DIR/TASK: the dataset format, plus scores.json with both models' per-point scores) to DIR.", "DIR"},
+                {"data", "Instead: per-category F1 on a part set written by 'affordance generate' (the part model on part-only "
+                         "sets, the baseline on whole-object sets, scored on the part's points).", "DIR"},
                 {"json", "Print one JSON object on stdout."}});
   if (auto done = parseCommand(p, args)) return *done;
   bool ok1 = false, ok2 = false, ok3 = false;
@@ -120,6 +126,25 @@ int runAffordanceEval(const QStringList& args) {
     const std::string threadLine = setComputeThreads(threads);
     PointNetAffordance partModel(p.value("weights").toStdString());
     PointNetAffordance wholeModel(p.value("baseline-weights").toStdString());
+    if (p.isSet("data")) {
+      const std::vector<LabelledPart> set = loadDataset(p.value("data").toStdString());
+      std::map<std::string, F1Counts> per;
+      std::map<std::string, int> count;
+      bool wholeSet = false;
+      for (const auto& lp : set) {
+        wholeSet = wholeSet || !lp.partMask.empty();
+        PointNetAffordance& m = lp.partMask.empty() ? partModel : wholeModel;
+        per[lp.category].add(m.score(lp.cloud), lp.labels, 0.5f, lp.partMask.empty() ? nullptr : &lp.partMask);
+        ++count[lp.category];
+      }
+      nlohmann::json cats = nlohmann::json::object();
+      for (const auto& [c, f] : per) cats[c] = {{"f1", f.f1()}, {"samples", count[c]}, {"tp", f.tp}, {"fp", f.fp}, {"fn", f.fn}};
+      const nlohmann::json out{{"data", p.value("data").toStdString()}, {"categories", cats},
+                               {"weights", describeWeights((wholeSet ? wholeModel : partModel).weightsFile())}, {"threshold", 0.5}};
+      if (p.isSet("json")) std::cout << out.dump() << std::endl;
+      else std::cout << out.dump(2) << "\n";
+      return 0;
+    }
     nlohmann::json tasks = nlohmann::json::object(), missing = nlohmann::json::array();
     const auto& simulated = sim::simulatedTasks();
     double scoreMs = 0;
@@ -129,18 +154,27 @@ int runAffordanceEval(const QStringList& args) {
         missing.push_back(task);
         continue;
       }
+      std::vector<LabelledPart> dumped;
+      nlohmann::json dumpedScores = nlohmann::json::array();
       F1Counts part, whole;
       std::size_t points = 0, positives = 0;
       int parts = 0;
       for (int s = 0; s < scenes; ++s) {
         for (const TestPart& t : testParts(task, std::uint64_t(firstSeed + s))) {
           const auto t0 = std::chrono::steady_clock::now();
-          part.add(partModel.score(t.part.cloud), t.part.labels);
+          const std::vector<float> scores = partModel.score(t.part.cloud);
+          part.add(scores, t.part.labels);
           scoreMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
           ++scored;
           std::vector<std::uint8_t> wholeLabels(t.whole.size(), 0);
           std::copy(t.part.labels.begin(), t.part.labels.end(), wholeLabels.begin());
-          whole.add(wholeModel.score(t.whole), wholeLabels, 0.5f, &t.wholeMask);
+          const std::vector<float> wholeScores = wholeModel.score(t.whole);
+          whole.add(wholeScores, wholeLabels, 0.5f, &t.wholeMask);
+          if (p.isSet("dump")) {
+            dumped.push_back(t.part);
+            dumpedScores.push_back({{"source", t.part.source}, {"part", scores},
+                                    {"whole_object", std::vector<float>(wholeScores.begin(), wholeScores.begin() + std::ptrdiff_t(t.part.cloud.size()))}});
+          }
           points += t.part.cloud.size();
           positives += std::size_t(std::count(t.part.labels.begin(), t.part.labels.end(), std::uint8_t(1)));
           ++parts;
@@ -148,6 +182,14 @@ int runAffordanceEval(const QStringList& args) {
         std::cerr << "\r" << task << ": scene " << s + 1 << "/" << scenes << std::flush;
       }
       std::cerr << "\n";
+      if (p.isSet("dump")) {
+        const std::string dir = p.value("dump").toStdString() + "/" + task;
+        saveDataset(dir, dumped, "adarpg affordance eval test parts of " + task);
+        const std::string text = dumpedScores.dump();
+        QSaveFile f(QString::fromStdString(dir + "/scores.json"));
+        if (!f.open(QIODevice::WriteOnly) || f.write(text.data(), qint64(text.size())) != qint64(text.size()) || !f.commit())
+          throw Error("eval", "cannot write '" + dir + "/scores.json'");
+      }
       tasks[task] = {{"part_f1", part.f1()}, {"whole_object_f1", whole.f1()}, {"points", points}, {"positives", positives}, {"parts", parts}};
     }
     const nlohmann::json out{{"tasks", tasks},

@@ -32,14 +32,21 @@ Annotation annotate(const LabelledPart& part, const AnnotationParams& params) {
 
   // Centroid of the surface points (all points when none lie in the band, e.g. a view that
   // missed the surface), refined toward the box centre; both projected onto the plane.
+  // A whole-object cloud is annotated on the part's own points only, so that its labels are
+  // the ones the part alone would get (object-body points near the plane move no centre).
+  const bool masked = !part.partMask.empty();
+  if (masked && part.partMask.size() != pts.size())
+    throw Error("annotate", "part '" + part.source + "': the part mask and the cloud differ in number");
+  auto onPart = [&](std::size_t i) { return !masked || part.partMask[i] != 0; };
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   std::size_t count = 0;
-  for (const auto& p : pts)
-    if (std::abs(part.surface.distance(p)) <= a.band) { sum += p.cast<double>(); ++count; }
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    if (onPart(i) && std::abs(part.surface.distance(pts[i])) <= a.band) { sum += pts[i].cast<double>(); ++count; }
   if (count == 0) {
-    for (const auto& p : pts) sum += p.cast<double>();
-    count = pts.size();
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      if (onPart(i)) { sum += pts[i].cast<double>(); ++count; }
   }
+  if (count == 0) throw Error("annotate", "part '" + part.source + "': the part mask marks no point");
   const Eigen::Vector3f centroid = (sum / double(count)).cast<float>();
   const Eigen::Vector3f boxCentre = part.box.pose * part.box.local.center();
   Eigen::Vector3f c = (1 - params.boxWeight) * centroid + params.boxWeight * boxCentre;
@@ -49,7 +56,7 @@ Annotation annotate(const LabelledPart& part, const AnnotationParams& params) {
   a.labels.assign(pts.size(), 0);
   for (std::size_t i = 0; i < pts.size(); ++i) {
     const float d = part.surface.distance(pts[i]);
-    if (std::abs(d) > a.band) continue;
+    if (!onPart(i) || std::abs(d) > a.band) continue;
     const Eigen::Vector3f inPlane = (pts[i] - d * n) - c;
     if (inPlane.norm() <= a.radius) {
       a.labels[i] = 1;

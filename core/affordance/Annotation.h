@@ -27,8 +27,10 @@ struct Annotation {
   std::size_t positives = 0;
 };
 
-/// Labels `part.cloud`. Throws adarpg::Error("annotate", ...) for an empty cloud, a
-/// degenerate box or a surface normal that is not a unit vector.
+/// Labels `part.cloud`; with a part mask (whole-object clouds) only the part's own points
+/// take part and can be labelled, so the labels equal those of the part cloud alone. Throws adarpg::Error("annotate", ...) for an empty cloud, a
+/// degenerate box, a surface normal that is not a unit vector or a part mask of another size
+/// or with no point on the part.
 Annotation annotate(const LabelledPart& part, const AnnotationParams& params = {});
 
 /// annotate() and store the labels in `part`.

@@ -60,15 +60,16 @@ struct Sampled {
   std::vector<std::uint8_t> isPart;
 };
 
-/// Visible side from `eye`: dense surface samples through a z-buffer (one point per pixel,
-/// 1.5 mm pixels at the part's distance), depth noise along the ray, dropout, then 2 mm
-/// voxels (PCL) as the simulator's back-projection does.
+/// Visible side from `eye`: dense surface samples through a z-buffer (one point per pixel
+/// of a camera with focal length `focal` pixels, so the pixel footprint grows with the
+/// distance as in the simulator's camera), depth noise along the ray, dropout, then
+/// optional voxels (PCL).
 Sampled depthView(const std::vector<PartPrimitive>& prims, std::size_t nPart, const Eigen::Isometry3f& T,
-                  const Vec& eye, const Vec& target, float voxel, std::mt19937_64& g) {
+                  const Vec& eye, const Vec& target, float focal, float voxel, std::mt19937_64& g) {
   const float area = surfaceArea(prims);
   const float dist = (eye - target).norm();
-  const float pixel = 0.0015f;                           // metres at the part's distance
-  const float f = dist / pixel;                          // focal length in those pixels
+  const float f = focal;
+  const float pixel = dist / f;                          // metres at the part's distance
   const std::size_t count = std::size_t(std::clamp(3.0f * area / (pixel * pixel), 2000.0f, 250000.0f));
   std::vector<Vec> p, n;
   std::vector<int> prim;
@@ -162,12 +163,16 @@ LabelledPart toPart(const PartShape& s, const Eigen::Isometry3f& T, const Eigen:
   const Vec face(box.center().x(), box.center().y(), box.max().z());
   lp.surface.offset = lp.surface.normal.dot(T * face);
   if (lp.cloud.points.empty()) return lp;
+  if (wholeObject) lp.partMask = std::move(sm.isPart);
+  // A view that saw only the object body has nothing to label; the caller drops it.
+  if (wholeObject && std::find(lp.partMask.begin(), lp.partMask.end(), std::uint8_t(1)) == lp.partMask.end()) return lp;
   annotateInPlace(lp);
-  if (wholeObject) {
-    lp.partMask = std::move(sm.isPart);
-    for (std::size_t i = 0; i < lp.labels.size(); ++i) lp.labels[i] &= lp.partMask[i];
-  }
   return lp;
+}
+
+std::size_t partPoints(const LabelledPart& lp) {
+  if (lp.labels.empty()) return 0; // not annotated: nothing of the part was seen
+  return lp.partMask.empty() ? lp.cloud.size() : std::size_t(std::count(lp.partMask.begin(), lp.partMask.end(), std::uint8_t(1)));
 }
 
 } // namespace
@@ -193,14 +198,15 @@ std::vector<LabelledPart> generatePartLibrary(const PartLibraryOptions& o) {
       const Eigen::Isometry3f T = mountPose(s, g);
       const Vec centre = T * box.center();
       const Vec eye = viewpoint(s, T, centre, g);
-      LabelledPart lp = toPart(s, T, box, depthView(prims, s.parts.size(), T, eye, centre, o.voxelSize, g), o.wholeObject,
-                               base + ":view=" + std::to_string(v));
-      if (lp.cloud.size() >= 16) out.push_back(std::move(lp)); // a view that saw (almost) nothing is no sample
+      LabelledPart lp = toPart(s, T, box, depthView(prims, s.parts.size(), T, eye, centre, o.focalPixels, o.voxelSize, g),
+                               o.wholeObject, base + ":view=" + std::to_string(v));
+      if (partPoints(lp) >= 16) out.push_back(std::move(lp)); // a view that saw (almost) nothing of the part is no sample
     }
     for (int v = 0; v < o.fullPerPart; ++v) {
       const Eigen::Isometry3f T = mountPose(s, g);
-      out.push_back(toPart(s, T, box, fullSurface(prims, s.parts.size(), T, g), o.wholeObject,
-                           base + ":full=" + std::to_string(v)));
+      LabelledPart lp = toPart(s, T, box, fullSurface(prims, s.parts.size(), T, g), o.wholeObject,
+                               base + ":full=" + std::to_string(v));
+      if (partPoints(lp) >= 16) out.push_back(std::move(lp));
     }
   }
   return out;

@@ -1,8 +1,9 @@
 #pragma once
 /// The part library D_pa: procedurally generated part point clouds of the paper's eleven
 /// training categories (124 parts), with no object around them, each sampled as
-/// single depth-camera views (the visible side from a random viewpoint, depth noise,
-/// dropout, 2 mm voxels like the simulator's back-projection) and as full surfaces, and
+/// single depth-camera views (the visible side from a random viewpoint through a camera of
+/// the simulator's focal length, depth noise, dropout, no voxels, like the simulator's
+/// back-projection) and as full surfaces, and
 /// labelled by the annotation algorithm from the part's affordance-surface plane.
 #include "affordance/LabelledPart.h"
 
@@ -18,7 +19,13 @@ struct PartLibraryOptions {
   /// The VAT-MART-style baseline's data: the same parts on a procedurally generated object
   /// body; labels stay on the part (partMask says which points are the part's).
   bool wholeObject = false;
-  float voxelSize = 0.002f;   ///< metres, as PartCloudParams::voxelSize
+  /// Voxel size of the views, metres; 0 (the default) keeps one point per pixel, as
+  /// PartCloudParams::voxelSize does by default.
+  float voxelSize = 0.0f;
+  /// Focal length of the views' camera in pixels: the simulator's (640 x 480, 45 degree
+  /// vertical field of view: 240 / tan(22.5 deg)), so a part at a given distance gets the
+  /// point density the simulator's back-projection gives it.
+  float focalPixels = 579.4f;
 };
 
 /// Every sample of the library, annotated (LabelledPart::labels filled). Reproducible:

@@ -113,7 +113,8 @@ void toasterLever(Rng& r, PartShape& s) {
   s.parts.push_back(box({0, 0, h / 2}, {w / 2, l / 2, h / 2}));
 }
 void penCap(Rng& r, PartShape& s) {
-  const float R = r.u(0.004f, 0.009f), H = r.u(0.03f, 0.06f);
+  // Slim ballpoint caps to stubby marker caps (height 2 to 12 radii).
+  const float R = r.u(0.004f, 0.013f), H = r.u(0.03f, 0.06f);
   s.parts.push_back(cyl({0, 0, H / 2}, R, H / 2));
   if (r.coin(0.7f)) s.parts.push_back(box({R + 0.0015f, 0, 0.6f * H}, {0.0015f, r.u(0.002f, 0.003f), 0.35f * H}));
   if (r.coin(0.4f)) s.parts.push_back(sphere({0, 0, H}, 0.9f * R));
