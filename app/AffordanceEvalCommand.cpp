@@ -8,6 +8,7 @@
 #include "affordance/AffordanceTraining.h"
 #include "affordance/Annotation.h"
 #include "affordance/PartDataset.h"
+#include "affordance/PartPieces.h"
 #include "affordance/PointNet2.h"
 #include "affordance/PointNetAffordance.h"
 #include "common/Error.h"
@@ -44,9 +45,10 @@ Mask maskOf(const Frame& f, const std::vector<std::int32_t>& ids) {
   return m;
 }
 
-/// A test part: the part cloud cropped with its ground-truth mask, labelled by the
-/// annotation algorithm from the object's declared surface; and the whole-object cloud
-/// (the part's points first, then the rest of the object) for the baseline.
+/// A test part: the part cloud cropped with its ground-truth mask (one per piece of a link
+/// in several pieces), labelled by the annotation algorithm from the object's declared
+/// surface; and the whole-object cloud (the part's points first, then the rest of the
+/// object) for the baseline.
 struct TestPart {
   LabelledPart part;
   PartCloud whole;
@@ -68,35 +70,52 @@ std::vector<TestPart> testParts(const std::string& task, std::uint64_t seed) {
       if (l.id != id && !prefix.empty() && l.name.rfind(prefix, 0) == 0) body.push_back(l.id);
     const Mask pm = maskOf(f, {id});
     if (pm.count() < 20) continue; // declared but (nearly) hidden from this camera
-    TestPart t;
+    LabelledPart link;
     try {
-      t.part.cloud = backProject(f, pm);
+      link.cloud = backProject(f, pm);
     } catch (const Error&) {
       continue; // no depth on the part
     }
     const sim::PartGeometry g = scene.object().partGeometry(fp.link);
-    t.part.category = task;
-    t.part.kind = fp.kind;
-    t.part.source = "sim:" + task + ":seed=" + std::to_string(seed) + ":" + fp.link;
-    t.part.box.pose = g.T_world_link.cast<float>();
-    t.part.box.local = g.localBox.cast<float>();
-    t.part.surface.normal = g.worldNormal().cast<float>();
-    t.part.surface.offset = float(g.worldOffset());
-    annotateInPlace(t.part);
-    t.whole = t.part.cloud;
-    t.wholeMask.assign(t.part.cloud.size(), 1);
+    link.category = task;
+    link.kind = fp.kind;
+    link.source = "sim:" + task + ":seed=" + std::to_string(seed) + ":" + fp.link;
+    link.box.pose = g.T_world_link.cast<float>();
+    link.box.local = g.localBox.cast<float>();
+    link.surface.normal = g.worldNormal().cast<float>();
+    link.surface.offset = float(g.worldOffset());
+    PartCloud bodyCloud;
     const Mask bm = maskOf(f, body);
     if (bm.count() > 0) {
       try {
-        const PartCloud b = backProject(f, bm);
-        t.whole.points.insert(t.whole.points.end(), b.points.begin(), b.points.end());
-        t.whole.normals.insert(t.whole.normals.end(), b.normals.begin(), b.normals.end());
-        t.wholeMask.resize(t.whole.size(), 0);
+        bodyCloud = backProject(f, bm);
       } catch (const Error&) {
         // no depth on the body: the baseline sees the part alone
       }
     }
-    out.push_back(std::move(t));
+    // A link of several disjoint pieces (a pot's two fixed handles) is one test part per
+    // piece; for the baseline the other pieces belong to the object around it. Only pieces
+    // of at least a fifth of the points count: a strip of a knob's top seen past its own
+    // fin is occlusion, not a second part.
+    std::vector<int> pieceOf;
+    std::vector<LabelledPart> pieces = splitIntoPieces(link, 0.01f, std::max<std::size_t>(20, link.cloud.size() / 5), &pieceOf);
+    for (std::size_t k = 0; k < pieces.size(); ++k) {
+      TestPart t;
+      t.part = std::move(pieces[k]);
+      annotateInPlace(t.part);
+      t.whole = t.part.cloud;
+      t.wholeMask.assign(t.part.cloud.size(), 1);
+      if (pieces.size() > 1)
+        for (std::size_t i = 0; i < link.cloud.size(); ++i)
+          if (pieceOf[i] != int(k)) {
+            t.whole.points.push_back(link.cloud.points[i]);
+            t.whole.normals.push_back(link.cloud.normals[i]);
+          }
+      t.whole.points.insert(t.whole.points.end(), bodyCloud.points.begin(), bodyCloud.points.end());
+      t.whole.normals.insert(t.whole.normals.end(), bodyCloud.normals.begin(), bodyCloud.normals.end());
+      t.wholeMask.resize(t.whole.size(), 0);
+      out.push_back(std::move(t));
+    }
   }
   return out;
 }

@@ -5,6 +5,7 @@
 #include "affordance/Annotation.h"
 #include "affordance/PartDataset.h"
 #include "affordance/PartLibrary.h"
+#include "affordance/PartPieces.h"
 #include "affordance/PointNet2.h"
 #include "affordance/PointNetAffordance.h"
 #include "affordance/PointOps.h"
@@ -182,6 +183,49 @@ private Q_SLOTS:
     for (std::size_t i = 0; i < part.cloud.size(); ++i)
       if (b.labels[i]) QVERIFY(part.cloud.points[i].z() < 0.006f);
     QVERIFY(b.positives > 0);
+  }
+
+  void aLinkInTwoPiecesIsAnnotatedPerPiece() {
+    // Two 4 cm boxes 20 cm apart in one link (a pot's fixed handles): one centre for the link
+    // falls between them, so each piece must get its own.
+    LabelledPart link = boxPart();
+    link.cloud.points.clear();
+    for (float dx : {-0.1f, 0.1f})
+      for (const auto& p : boxSurface()) link.cloud.points.push_back(p + Eigen::Vector3f(dx, 0, 0));
+    link.cloud.normals.assign(link.cloud.points.size(), Eigen::Vector3f::UnitZ());
+    link.box.local = Eigen::AlignedBox3f(Eigen::Vector3f(-0.12f, -0.02f, 0), Eigen::Vector3f(0.12f, 0.02f, 0.02f));
+    std::vector<int> pieceOf;
+    const auto pieces = splitIntoPieces(link, 0.01f, 20, &pieceOf);
+    QCOMPARE(int(pieces.size()), 2);
+    QCOMPARE(pieceOf.size(), link.cloud.size());
+    QVERIFY(std::find(pieceOf.begin(), pieceOf.end(), -1) == pieceOf.end());
+    for (std::size_t k = 0; k < 2; ++k) {
+      const Annotation a = annotate(pieces[k]);
+      const float x = k == 0 ? -0.1f : 0.1f; // pieces in the order of their first point
+      QVERIFY2(std::abs(a.centre.x() - x) < 2e-3f, "a piece's centre is not on the piece");
+      QVERIFY(a.positives > 0);
+      QVERIFY(pieces[k].box.local.max().z() == link.box.local.max().z()); // the declared face stays
+    }
+    // One piece comes back whole.
+    const auto one = splitIntoPieces(boxPart());
+    QCOMPARE(int(one.size()), 1);
+    QCOMPARE(one.front().cloud.points, boxPart().cloud.points);
+  }
+
+  void annotationUsesOnlyThePartMask() {
+    LabelledPart p = boxPart();
+    const std::size_t n = p.cloud.size();
+    const Annotation alone = annotate(p);
+    // A body plate beside the part, at the height of its surface: masked out, it changes nothing.
+    for (float a = 0.03f; a < 0.1f; a += 0.002f) p.cloud.points.emplace_back(a, 0, 0.02f);
+    p.partMask.assign(n, 1);
+    p.partMask.resize(p.cloud.size(), 0);
+    const Annotation masked = annotate(p);
+    QVERIFY((masked.centre - alone.centre).norm() < 1e-6f);
+    QCOMPARE(std::vector<std::uint8_t>(masked.labels.begin(), masked.labels.begin() + std::ptrdiff_t(n)), alone.labels);
+    for (std::size_t i = n; i < p.cloud.size(); ++i) QVERIFY(!masked.labels[i]);
+    p.partMask.pop_back();
+    QVERIFY(errorOf([&] { annotate(p); }).contains("mask"));
   }
 
   void annotationRejectsBadInput() {

@@ -2,10 +2,13 @@
 # Torch headers stay inside this library's .cpp files; users see plain headers.
 # PLY reading and writing (pcl_io lists no Qt or VTK in its pkg-config file).
 pkg_check_modules(PCL_IO REQUIRED IMPORTED_TARGET pcl_io)
+# Euclidean clusters for parts in several pieces (pcl_segmentation's pkg-config lists no Qt).
+pkg_check_modules(PCL_SEGMENTATION REQUIRED IMPORTED_TARGET pcl_segmentation)
 add_library(adarpg_affordance STATIC
   LabelledPart.h
   PointOps.h PointOps.cpp
   Annotation.h Annotation.cpp
+  PartPieces.h PartPieces.cpp
   PartShapes.h PartShapes.cpp
   PartLibrary.h PartLibrary.cpp
   PointNet2.h PointNet2.cpp
@@ -19,7 +22,7 @@ find_package(OpenMP REQUIRED)
 target_include_directories(adarpg_affordance PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(adarpg_affordance
   PUBLIC Qt6::Core Eigen3::Eigen
-  PRIVATE OpenMP::OpenMP_CXX Qt6::Gui PkgConfig::PCL PkgConfig::PCL_IO nlohmann_json::nlohmann_json ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS})
+  PRIVATE OpenMP::OpenMP_CXX Qt6::Gui PkgConfig::PCL PkgConfig::PCL_IO PkgConfig::PCL_SEGMENTATION nlohmann_json::nlohmann_json ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS})
 # Default weights, trained by `adarpg affordance train` and committed, ship inside the
 # binary. Before they exist the model reports the missing resource by name.
 set(ADARPG_WEIGHT_FILES "")
