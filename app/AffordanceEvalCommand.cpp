@@ -7,6 +7,8 @@
 #include "SimScene.h"
 #include "affordance/AffordanceTraining.h"
 #include "affordance/Annotation.h"
+#include "affordance/PartDataset.h"
+#include "affordance/PartPieces.h"
 #include "affordance/PointNet2.h"
 #include "affordance/PointNetAffordance.h"
 #include "common/Error.h"
@@ -15,10 +17,12 @@
 
 #include <QCryptographicHash>
 #include <QFile>
+#include <QSaveFile>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 #include <iostream>
 
 namespace adarpg::cli {
@@ -41,9 +45,10 @@ Mask maskOf(const Frame& f, const std::vector<std::int32_t>& ids) {
   return m;
 }
 
-/// A test part: the part cloud cropped with its ground-truth mask, labelled by the
-/// annotation algorithm from the object's declared surface; and the whole-object cloud
-/// (the part's points first, then the rest of the object) for the baseline.
+/// A test part: the part cloud cropped with its ground-truth mask (one per piece of a link
+/// in several pieces), labelled by the annotation algorithm from the object's declared
+/// surface; and the whole-object cloud (the part's points first, then the rest of the
+/// object) for the baseline.
 struct TestPart {
   LabelledPart part;
   PartCloud whole;
@@ -65,35 +70,52 @@ std::vector<TestPart> testParts(const std::string& task, std::uint64_t seed) {
       if (l.id != id && !prefix.empty() && l.name.rfind(prefix, 0) == 0) body.push_back(l.id);
     const Mask pm = maskOf(f, {id});
     if (pm.count() < 20) continue; // declared but (nearly) hidden from this camera
-    TestPart t;
+    LabelledPart link;
     try {
-      t.part.cloud = backProject(f, pm);
+      link.cloud = backProject(f, pm);
     } catch (const Error&) {
       continue; // no depth on the part
     }
     const sim::PartGeometry g = scene.object().partGeometry(fp.link);
-    t.part.category = task;
-    t.part.kind = fp.kind;
-    t.part.source = "sim:" + task + ":seed=" + std::to_string(seed) + ":" + fp.link;
-    t.part.box.pose = g.T_world_link.cast<float>();
-    t.part.box.local = g.localBox.cast<float>();
-    t.part.surface.normal = g.worldNormal().cast<float>();
-    t.part.surface.offset = float(g.worldOffset());
-    annotateInPlace(t.part);
-    t.whole = t.part.cloud;
-    t.wholeMask.assign(t.part.cloud.size(), 1);
+    link.category = task;
+    link.kind = fp.kind;
+    link.source = "sim:" + task + ":seed=" + std::to_string(seed) + ":" + fp.link;
+    link.box.pose = g.T_world_link.cast<float>();
+    link.box.local = g.localBox.cast<float>();
+    link.surface.normal = g.worldNormal().cast<float>();
+    link.surface.offset = float(g.worldOffset());
+    PartCloud bodyCloud;
     const Mask bm = maskOf(f, body);
     if (bm.count() > 0) {
       try {
-        const PartCloud b = backProject(f, bm);
-        t.whole.points.insert(t.whole.points.end(), b.points.begin(), b.points.end());
-        t.whole.normals.insert(t.whole.normals.end(), b.normals.begin(), b.normals.end());
-        t.wholeMask.resize(t.whole.size(), 0);
+        bodyCloud = backProject(f, bm);
       } catch (const Error&) {
         // no depth on the body: the baseline sees the part alone
       }
     }
-    out.push_back(std::move(t));
+    // A link of several disjoint pieces (a pot's two fixed handles) is one test part per
+    // piece; for the baseline the other pieces belong to the object around it. Only pieces
+    // of at least a fifth of the points count: a strip of a knob's top seen past its own
+    // fin is occlusion, not a second part.
+    std::vector<int> pieceOf;
+    std::vector<LabelledPart> pieces = splitIntoPieces(link, 0.01f, std::max<std::size_t>(20, link.cloud.size() / 5), &pieceOf);
+    for (std::size_t k = 0; k < pieces.size(); ++k) {
+      TestPart t;
+      t.part = std::move(pieces[k]);
+      annotateInPlace(t.part);
+      t.whole = t.part.cloud;
+      t.wholeMask.assign(t.part.cloud.size(), 1);
+      if (pieces.size() > 1)
+        for (std::size_t i = 0; i < link.cloud.size(); ++i)
+          if (pieceOf[i] != int(k)) {
+            t.whole.points.push_back(link.cloud.points[i]);
+            t.whole.normals.push_back(link.cloud.normals[i]);
+          }
+      t.whole.points.insert(t.whole.points.end(), bodyCloud.points.begin(), bodyCloud.points.end());
+      t.whole.normals.insert(t.whole.normals.end(), bodyCloud.normals.begin(), bodyCloud.normals.end());
+      t.wholeMask.resize(t.whole.size(), 0);
+      out.push_back(std::move(t));
+    }
   }
   return out;
 }
@@ -108,6 +130,9 @@ int runAffordanceEval(const QStringList& args) {
                 {"scenes", "Scenes (seeds) per task.", "N", "10"},
                 {"first-seed", "First seed.", "S", "1000"},
                 {"threads", "Compute threads.", "N", "2"},
+                {"dump", "Also write the test parts (DIR/TASK: the dataset format, plus scores.json with both models' per-point scores) to DIR.", "DIR"},
+                {"data", "Instead: per-category F1 on a part set written by 'affordance generate' (the part model on part-only "
+                         "sets, the baseline on whole-object sets, scored on the part's points).", "DIR"},
                 {"json", "Print one JSON object on stdout."}});
   if (auto done = parseCommand(p, args)) return *done;
   bool ok1 = false, ok2 = false, ok3 = false;
@@ -120,6 +145,25 @@ int runAffordanceEval(const QStringList& args) {
     const std::string threadLine = setComputeThreads(threads);
     PointNetAffordance partModel(p.value("weights").toStdString());
     PointNetAffordance wholeModel(p.value("baseline-weights").toStdString());
+    if (p.isSet("data")) {
+      const std::vector<LabelledPart> set = loadDataset(p.value("data").toStdString());
+      std::map<std::string, F1Counts> per;
+      std::map<std::string, int> count;
+      bool wholeSet = false;
+      for (const auto& lp : set) {
+        wholeSet = wholeSet || !lp.partMask.empty();
+        PointNetAffordance& m = lp.partMask.empty() ? partModel : wholeModel;
+        per[lp.category].add(m.score(lp.cloud), lp.labels, 0.5f, lp.partMask.empty() ? nullptr : &lp.partMask);
+        ++count[lp.category];
+      }
+      nlohmann::json cats = nlohmann::json::object();
+      for (const auto& [c, f] : per) cats[c] = {{"f1", f.f1()}, {"samples", count[c]}, {"tp", f.tp}, {"fp", f.fp}, {"fn", f.fn}};
+      const nlohmann::json out{{"data", p.value("data").toStdString()}, {"categories", cats},
+                               {"weights", describeWeights((wholeSet ? wholeModel : partModel).weightsFile())}, {"threshold", 0.5}};
+      if (p.isSet("json")) std::cout << out.dump() << std::endl;
+      else std::cout << out.dump(2) << "\n";
+      return 0;
+    }
     nlohmann::json tasks = nlohmann::json::object(), missing = nlohmann::json::array();
     const auto& simulated = sim::simulatedTasks();
     double scoreMs = 0;
@@ -129,18 +173,27 @@ int runAffordanceEval(const QStringList& args) {
         missing.push_back(task);
         continue;
       }
+      std::vector<LabelledPart> dumped;
+      nlohmann::json dumpedScores = nlohmann::json::array();
       F1Counts part, whole;
       std::size_t points = 0, positives = 0;
       int parts = 0;
       for (int s = 0; s < scenes; ++s) {
         for (const TestPart& t : testParts(task, std::uint64_t(firstSeed + s))) {
           const auto t0 = std::chrono::steady_clock::now();
-          part.add(partModel.score(t.part.cloud), t.part.labels);
+          const std::vector<float> scores = partModel.score(t.part.cloud);
+          part.add(scores, t.part.labels);
           scoreMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
           ++scored;
           std::vector<std::uint8_t> wholeLabels(t.whole.size(), 0);
           std::copy(t.part.labels.begin(), t.part.labels.end(), wholeLabels.begin());
-          whole.add(wholeModel.score(t.whole), wholeLabels, 0.5f, &t.wholeMask);
+          const std::vector<float> wholeScores = wholeModel.score(t.whole);
+          whole.add(wholeScores, wholeLabels, 0.5f, &t.wholeMask);
+          if (p.isSet("dump")) {
+            dumped.push_back(t.part);
+            dumpedScores.push_back({{"source", t.part.source}, {"part", scores},
+                                    {"whole_object", std::vector<float>(wholeScores.begin(), wholeScores.begin() + std::ptrdiff_t(t.part.cloud.size()))}});
+          }
           points += t.part.cloud.size();
           positives += std::size_t(std::count(t.part.labels.begin(), t.part.labels.end(), std::uint8_t(1)));
           ++parts;
@@ -148,6 +201,14 @@ int runAffordanceEval(const QStringList& args) {
         std::cerr << "\r" << task << ": scene " << s + 1 << "/" << scenes << std::flush;
       }
       std::cerr << "\n";
+      if (p.isSet("dump")) {
+        const std::string dir = p.value("dump").toStdString() + "/" + task;
+        saveDataset(dir, dumped, "adarpg affordance eval test parts of " + task);
+        const std::string text = dumpedScores.dump();
+        QSaveFile f(QString::fromStdString(dir + "/scores.json"));
+        if (!f.open(QIODevice::WriteOnly) || f.write(text.data(), qint64(text.size())) != qint64(text.size()) || !f.commit())
+          throw Error("eval", "cannot write '" + dir + "/scores.json'");
+      }
       tasks[task] = {{"part_f1", part.f1()}, {"whole_object_f1", whole.f1()}, {"points", points}, {"positives", positives}, {"parts", parts}};
     }
     const nlohmann::json out{{"tasks", tasks},
