@@ -25,9 +25,15 @@ qt_add_resources(adarpg_sim "adarpg_sim_resources"
     ${CMAKE_SOURCE_DIR}/resources/objects/lamp.json
     ${CMAKE_SOURCE_DIR}/resources/objects/door.json
     ${CMAKE_SOURCE_DIR}/resources/objects/window.json
+    ${CMAKE_SOURCE_DIR}/resources/objects/microwave.json
+    ${CMAKE_SOURCE_DIR}/resources/objects/safe.json
+    ${CMAKE_SOURCE_DIR}/resources/objects/coffee_machine.json
     ${CMAKE_SOURCE_DIR}/resources/sim_policies/bottle_naive.py
     ${CMAKE_SOURCE_DIR}/resources/sim_policies/pressure_cooker_naive.py
     ${CMAKE_SOURCE_DIR}/resources/sim_policies/pen_naive.py
     ${CMAKE_SOURCE_DIR}/resources/sim_policies/lamp_naive.py
     ${CMAKE_SOURCE_DIR}/resources/sim_policies/door_naive.py
-    ${CMAKE_SOURCE_DIR}/resources/sim_policies/window_naive.py)
+    ${CMAKE_SOURCE_DIR}/resources/sim_policies/window_naive.py
+    ${CMAKE_SOURCE_DIR}/resources/sim_policies/microwave_naive.py
+    ${CMAKE_SOURCE_DIR}/resources/sim_policies/safe_naive.py
+    ${CMAKE_SOURCE_DIR}/resources/sim_policies/coffee_machine_naive.py)

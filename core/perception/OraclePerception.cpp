@@ -28,7 +28,8 @@ std::vector<Box> OracleGrounder::ground(const Frame& frame, const std::string& t
   if (!frame.hasGroundTruth())
     throw Error("ground", "the oracle grounder needs simulator link ids, and this frame has none");
   const std::string t = lower(text);
-  // The earliest-mentioned declared part wins: "the cap, not the body" means the cap.
+  // The earliest-mentioned declared part wins: "the cap, not the body" means the cap; of
+  // names found at the same place the longest: "the door handle" is the handle, not the door.
   const LinkLabel* best = nullptr;
   std::size_t bestPos = std::string::npos;
   for (const auto& l : frame.labels) {
@@ -36,7 +37,7 @@ std::vector<Box> OracleGrounder::ground(const Frame& frame, const std::string& t
     std::string part = lower(partOf(l.name));
     std::replace(part.begin(), part.end(), '_', ' ');
     auto pos = t.find(part);
-    if (pos != std::string::npos && pos < bestPos) {
+    if (pos != std::string::npos && (pos < bestPos || (pos == bestPos && part.size() > lower(partOf(best->name)).size()))) {
       bestPos = pos;
       best = &l;
     }
@@ -74,8 +75,12 @@ Mask OracleSegmenter::segment(const Frame& frame, const Box& box) {
   m.height = frame.height;
   m.data.assign(static_cast<std::size_t>(frame.width) * frame.height, 0);
   if (votes.empty()) return m;
+  // The link the box was grounded on, when its phrase names one inside the box (a thin
+  // diagonal handle covers less of its box than the table behind it); else the majority.
   auto target = std::max_element(votes.begin(), votes.end(),
                                  [](auto& a, auto& b) { return a.second < b.second; })->first;
+  for (const auto& l : frame.labels)
+    if (!box.phrase.empty() && partOf(l.name) == box.phrase && votes.count(l.id)) target = l.id;
   for (int v = y0; v < y1; ++v)
     for (int u = x0; u < x1; ++u) {
       auto i = static_cast<std::size_t>(v) * frame.width + u;

@@ -1,5 +1,5 @@
 # Adaptive portafilter removal: turn the handle until the bayonet releases, then take the
-# portafilter out, by pulling or by sliding it, whichever the feedback shows to work.
+# portafilter out, down, by pulling or by sliding it, whichever the feedback shows to work.
 MAX_ACTIONS = 60
 
 
@@ -12,20 +12,22 @@ def grasp_handle():
 
 
 def take_out():
-    # Pull, else slide down or up along the fingers; returns (moved, actions used).
-    for way in range(3):
-        if way == 0:
-            ok = pull_part()
-        else:
-            ok = move_part(positive=(way == 1))
-        if ok:
+    # Push down along the approach (the handle is held from above), else pull, else slide it
+    # either way along the fingers; returns (moved, actions used).
+    for way in range(4):
+        if try_way(way):
             for _ in range(3):
-                if way == 0:
-                    pull_part()
-                else:
-                    move_part(positive=(way == 1))
+                try_way(way)
             return True, way + 4
-    return False, 3
+    return False, 4
+
+
+def try_way(way):
+    if way == 0:
+        return push_part()
+    if way == 1:
+        return pull_part()
+    return move_part(positive=(way == 2))
 
 
 grasped, actions = grasp_handle()

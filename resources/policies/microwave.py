@@ -25,7 +25,7 @@ def try_door():
     if not (grasp_part("the door handle") or grasp_part("the door handle")):
         log("could not grasp the door handle")
         return 0
-    moved = open_door(5)
+    moved = open_door(8)
     if moved == 0:
         release_part()
     return moved

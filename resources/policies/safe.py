@@ -25,7 +25,7 @@ def try_handle():
     if not (grasp_part("the handle") or grasp_part("the handle")):
         log("could not grasp the handle")
         return 0
-    moved = open_door(5)
+    moved = open_door(8)
     if moved == 0:
         release_part()
     return moved
