@@ -34,6 +34,7 @@ add_library(adarpg_widgets STATIC
   EventLoopProbe.h EventLoopProbe.cpp
   ThreadPriority.h ThreadPriority.cpp
   TimedApplication.h TimedApplication.cpp
+  ThreadCpuTime.h
   BenchmarkPanel.h BenchmarkPanel.cpp
   BenchmarkReaction.h BenchmarkReaction.cpp
   LossChart.h LossChart.cpp

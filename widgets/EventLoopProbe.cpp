@@ -1,20 +1,9 @@
 #include "EventLoopProbe.h"
 
 #include "EpisodeSession.h"
-
-#include <ctime>
+#include "ThreadCpuTime.h"
 
 namespace adarpg::widgets {
-namespace {
-
-/// CPU time of the calling thread, in milliseconds.
-double threadCpuMs() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
-}
-
-} // namespace
 
 EventLoopProbe::EventLoopProbe(EpisodeSession& session, QObject* parent) : QObject(parent), session_(session) {
   timer_.setInterval(5);

@@ -1,4 +1,5 @@
 #include "TimedApplication.h"
+#include "ThreadCpuTime.h"
 
 #include <QEvent>
 #include <QJsonObject>
@@ -6,18 +7,8 @@
 #include <QThread>
 
 #include <algorithm>
-#include <ctime>
 
 namespace adarpg::widgets {
-namespace {
-
-double threadCpuMs() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
-}
-
-} // namespace
 
 TimedApplication::TimedApplication(int& argc, char** argv) : QApplication(argc, argv) {}
 
