@@ -31,14 +31,15 @@ std::vector<Box> OracleGrounder::ground(const Frame& frame, const std::string& t
   // The earliest-mentioned declared part wins: "the cap, not the body" means the cap; of
   // names found at the same place the longest: "the door handle" is the handle, not the door.
   const LinkLabel* best = nullptr;
-  std::size_t bestPos = std::string::npos;
+  std::size_t bestPos = std::string::npos, bestLength = 0;
   for (const auto& l : frame.labels) {
     if (l.name.rfind("arm/", 0) == 0) continue; // the robot is never the target
     std::string part = lower(partOf(l.name));
     std::replace(part.begin(), part.end(), '_', ' ');
     auto pos = t.find(part);
-    if (pos != std::string::npos && (pos < bestPos || (pos == bestPos && part.size() > lower(partOf(best->name)).size()))) {
+    if (pos != std::string::npos && (pos < bestPos || (pos == bestPos && part.size() > bestLength))) {
       bestPos = pos;
+      bestLength = part.size();
       best = &l;
     }
   }

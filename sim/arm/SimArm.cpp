@@ -416,9 +416,12 @@ MotionResult SimArm::moveFree(const Pose& target, double maxSeconds) {
   const Eigen::Isometry3d goal = toIsometry(target);
   std::string why;
   const auto line = d->linePath(goal, why);
+  // The straight line, unless it ends in a posture much poorer than a joint-space path's. No
+  // cost is below 0, so a line ending at a cost of 0.5 or less needs no other solutions.
+  const double lineCost = line.empty() ? 0.0 : d->postureCost(line.back());
+  if (!line.empty() && lineCost <= 0.5) return d->execute(line, d->lineDuration(goal), maxSeconds, goal);
   const auto q1 = d->freeGoal(goal);
-  // The straight line, unless it ends in a posture much poorer than a joint-space path's.
-  if (!line.empty() && (!q1 || d->postureCost(line.back()) <= d->postureCost(*q1) + 0.5))
+  if (!line.empty() && (!q1 || lineCost <= d->postureCost(*q1) + 0.5))
     return d->execute(line, d->lineDuration(goal), maxSeconds, goal);
   if (!q1) {
     MotionResult r;
