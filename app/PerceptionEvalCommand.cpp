@@ -118,11 +118,11 @@ void dumpRegions(const QString& dir, const std::string& name, const Frame& f, co
     }
   // Beside it, every region's measured attributes and its score for the description.
   const PartQuery q = parsePartQuery(text);
-  QByteArray table = "id pixels x0 y0 x1 y1 r g b zmin zmax extent elongation verticality radial score\n";
+  QByteArray table = "id pixels x0 y0 x1 y1 r g b zmin zmax extent elongation verticality radial standoff score\n";
   for (const auto& r : map.regions)
-    table += QString::asprintf("%d %zu %d %d %d %d %.3f %.3f %.3f %.3f %.3f %.3f %.2f %.2f %.3f %.3f\n", r.id, r.pixels, r.x0, r.y0,
+    table += QString::asprintf("%d %zu %d %d %d %d %.3f %.3f %.3f %.3f %.3f %.3f %.2f %.2f %.3f %.3f %.3f\n", r.id, r.pixels, r.x0, r.y0,
                                r.x1, r.y1, r.meanRgb.x(), r.meanRgb.y(), r.meanRgb.z(), r.zMin, r.zMax, r.extent,
-                               r.elongation, r.verticality, r.radial, scorePartRegion(q, r, map))
+                               r.elongation, r.verticality, r.radial, r.standoff, scorePartRegion(q, r, map))
                  .toUtf8();
   QSaveFile tableOut(dir + "/" + QString::fromStdString(name) + "_regions.txt");
   if (!tableOut.open(QIODevice::WriteOnly) || tableOut.write(table) != table.size() || !tableOut.commit())
@@ -163,6 +163,7 @@ int runPerceptionEval(const QStringList& args) {
                 {"grounder", "embedded, oracle, torchscript or http.", "G", "embedded"},
                 {"threads", "Worker threads for OpenCV and libtorch.", "N",
                  QString::number(std::max(1u, std::thread::hardware_concurrency()))},
+                {"prompt", "A part description to use instead of the offline reasoner's (the IoU is still taken against the task's first functional part).", "TEXT"},
                 {"dump", "Write an overlay PNG of every scene into this folder (and, for the embedded backend, its part proposals).", "DIR"},
                 {"json", "Print one JSON object on stdout."}});
   addGrounderServerOptions(p);
@@ -200,7 +201,8 @@ int runPerceptionEval(const QStringList& args) {
         if (parts.empty()) throw Error("eval", "task '" + task + "' declares no functional part");
         const Mask truth = truthMask(f, parts.front().link);
         if (truth.count() == 0) throw Error("eval", task + " seed " + std::to_string(s) + ": the target part is not visible");
-        const std::string text = reasoner.describePart(f, scene.instruction()).text;
+        const std::string text =
+            p.isSet("prompt") ? p.value("prompt").toStdString() : reasoner.describePart(f, scene.instruction()).text;
         const Outcome described = perceive(backends, f, text);
         const Outcome generic = perceive(backends, f, kGenericPrompt);
         const double iou = maskIou(described.mask, truth), giou = maskIou(generic.mask, truth);

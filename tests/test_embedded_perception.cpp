@@ -84,11 +84,11 @@ private Q_SLOTS:
     }
     described /= scenes, generic /= scenes;
     qInfo("%s: IoU %.3f, generic prompt %.3f", qPrintable(task), described, generic);
-    // Known shortfall: the part lexicon and region proposals were built for the tabletop
-    // objects; the objects that face the arm (door, window, microwave, coffee machine) are
-    // below the mark. An unexpected pass fails the suite so that this list is kept true.
-    for (const char* row : {"coffee_machine", "window", "door", "microwave"})
-      QEXPECT_FAIL(row, "embedded grounding not yet fitted to the front-facing objects", Abort);
+    // Known shortfall on these seeds: the window's knob seeds (the fixed description says
+    // "lever") and the coffee machine's cavity wall (a body face seen through a gap) win over
+    // the part. An unexpected pass fails the suite so that this list is kept true.
+    for (const char* row : {"coffee_machine", "window"})
+      QEXPECT_FAIL(row, "described part loses to a body face on some seeds", Abort);
     QVERIFY2(described >= 0.8, qPrintable(QString("mean IoU %1").arg(described)));
     QVERIFY2(generic < described - 0.3, qPrintable(QString("generic prompt IoU %1").arg(generic)));
   }
@@ -116,6 +116,30 @@ private Q_SLOTS:
     qInfo("pot handle prompt on the pot's handles in %d of %d scenes", onPotHandles, compared);
     QVERIFY2(2 * onPotHandles > compared, "the pot handle prompt finds the pot's handles in most scenes");
     QVERIFY2(compared >= 3, "enough scenes show both kinds of handle");
+  }
+
+  // A grey handle on a door of the same grey is a part of its own that stands out of the
+  // door, and its box takes its rose or base plate with it.
+  void handleStandsOutOfTheDoor() {
+    for (std::uint64_t s = 3000; s < 3004; ++s) {
+      std::string target;
+      const Frame f = render("door", s, nullptr, &target);
+      const Mask truth = linkMask(f, target);
+      const PartRegionMap map = proposePartRegions(f);
+      // The region holding most of the handle, and the share of the handle its assembly covers.
+      std::vector<std::size_t> onHandle(map.regions.size(), 0);
+      for (std::size_t i = 0; i < truth.data.size(); ++i)
+        if (truth.data[i] && map.label[i] >= 0) ++onHandle[std::size_t(map.label[i])];
+      const auto best = std::max_element(onHandle.begin(), onHandle.end()) - onHandle.begin();
+      const PartRegion& handle = map.regions[std::size_t(best)];
+      QVERIFY2(handle.id != map.bodyRegion, qPrintable(QString("seed %1: the handle is merged into the door").arg(s)));
+      QVERIFY2(handle.standoff > 0.01f && handle.standoff < 0.1f,
+               qPrintable(QString("seed %1: handle standoff %2 m").arg(s).arg(handle.standoff)));
+      std::size_t covered = 0;
+      for (int piece : handle.assembly) covered += onHandle[std::size_t(piece)];
+      QVERIFY2(double(covered) >= 0.9 * double(truth.count()),
+               qPrintable(QString("seed %1: the assembly covers %2 of %3 handle pixels").arg(s).arg(covered).arg(truth.count())));
+    }
   }
 
   // Link ids are ground truth: the embedded backend must give the same mask without them.

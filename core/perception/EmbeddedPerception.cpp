@@ -61,11 +61,20 @@ std::vector<Box> EmbeddedGrounder::ground(const Frame& frame, const std::string&
   std::vector<std::pair<double, const PartRegion*>> scored;
   for (const auto& r : map->regions) scored.emplace_back(scorePartRegion(q, r, *map), &r);
   std::sort(scored.begin(), scored.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  // A part one grasps on a surface is all of what stands out there with the best piece: the
+  // box takes the whole assembly (a lever with its stem and base plate).
+  const bool mounted = std::count(q.positive.begin(), q.positive.end(), PartCue::Mounted) > 0;
   std::vector<Box> out;
   for (std::size_t k = 0; k < scored.size(); ++k) {
     const PartRegion& r = *scored[k].second;
+    PixelBox pb{r.x0, r.y0, r.x1, r.y1};
+    if (mounted)
+      for (int piece : r.assembly) {
+        const PartRegion& p = map->regions[std::size_t(piece)];
+        pb = unite(pb, PixelBox{p.x0, p.y0, p.x1, p.y1});
+      }
     Box b;
-    b.x0 = r.x0, b.y0 = r.y0, b.x1 = r.x1, b.y1 = r.y1;
+    b.x0 = pb.x0, b.y0 = pb.y0, b.x1 = pb.x1, b.y1 = pb.y1;
     const double next = k + 1 < scored.size() ? scored[k + 1].first : scored[k].first - 2.0;
     b.score = confidence(scored[k].first, next);
     b.phrase = q.head.empty() ? "object part" : q.head;

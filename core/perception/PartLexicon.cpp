@@ -18,10 +18,11 @@ const std::map<std::string, Cues>& lexicon() {
       {"highest", {C::Top}}, {"above", {C::Top}}, {"over", {C::Top}}, {"atop", {C::Top}},
       {"bottom", {C::Bottom}}, {"lower", {C::Bottom}}, {"lowest", {C::Bottom}}, {"below", {C::Bottom}},
       {"under", {C::Bottom}}, {"underneath", {C::Bottom}}, {"beneath", {C::Bottom}}, {"base", {C::Bottom}},
-      {"handle", {C::Elongated}}, {"lever", {C::Elongated}}, {"bar", {C::Elongated}}, {"stick", {C::Elongated}},
-      {"grip", {C::Elongated}}, {"wand", {C::Elongated}}, {"rod", {C::Elongated}}, {"stem", {C::Elongated}},
-      {"knob", {C::Compact}}, {"cap", {C::Compact}}, {"button", {C::Compact, C::Small}}, {"switch", {C::Compact, C::Small}},
-      {"dial", {C::Compact}}, {"plug", {C::Compact}}, {"stopper", {C::Compact}}, {"round", {C::Compact}},
+      {"handle", {C::Elongated, C::Mounted}}, {"lever", {C::Elongated, C::Mounted}},
+      {"bar", {C::Elongated, C::Mounted}}, {"stick", {C::Elongated}}, {"grip", {C::Elongated, C::Mounted}},
+      {"wand", {C::Elongated}}, {"rod", {C::Elongated}}, {"stem", {C::Elongated}},
+      {"knob", {C::Compact, C::Mounted}}, {"cap", {C::Compact}}, {"button", {C::Compact, C::Small}}, {"switch", {C::Compact, C::Small}},
+      {"dial", {C::Compact, C::Mounted}}, {"plug", {C::Compact}}, {"stopper", {C::Compact}}, {"round", {C::Compact}},
       {"circular", {C::Compact}},
       {"small", {C::Small}}, {"little", {C::Small}}, {"tiny", {C::Small}}, {"short", {C::Small}},
       {"narrow", {C::Small}}, {"thin", {C::Small}},
@@ -45,6 +46,7 @@ const std::set<std::string>& partNouns() {
                                           "drawer", "portafilter"};
   return s;
 }
+const std::set<std::string> kLargeParts = {"door", "drawer", "lid"};
 const std::set<std::string> kNegators = {"not", "ignore", "except", "instead", "excluding", "avoid", "never", "nor"};
 const std::set<std::string> kPrepositions = {"of", "on", "at", "in", "to", "from", "with", "near", "beside", "behind",
                                              "than", "below", "under", "beneath", "underneath", "above", "over",
@@ -147,6 +149,7 @@ double cueScore(PartCue c, const PartRegion& r, const PartRegionMap& map) {
   case PartCue::Large: return clamp01(frac / 0.3);
   case PartCue::Body: return r.id == map.bodyRegion ? 1.0 : 0.0;
   case PartCue::Protruding: return map.objectRadius > 0 ? clamp01(r.radial / map.objectRadius) : 0.0;
+  case PartCue::Mounted: return clamp01(r.standoff / 0.025);
   case PartCue::Vertical: return r.verticality;
   case PartCue::Horizontal: return 1.0 - r.verticality;
   default: return colourMatches(c, r.meanRgb) ? 1.0 : 0.0;
@@ -159,6 +162,7 @@ double weight(PartCue c) {
   case PartCue::Elongated: case PartCue::Compact: case PartCue::Body: return 1.0;
   case PartCue::Small: case PartCue::Large: case PartCue::Protruding: return 0.7;
   case PartCue::Vertical: case PartCue::Horizontal: return 0.5;
+  case PartCue::Mounted: return 1.0;
   default: return 1.5; // colour words are the most specific thing a description says
   }
 }
@@ -167,7 +171,7 @@ double weight(PartCue c) {
 
 const char* toString(PartCue c) {
   static const char* names[] = {"top", "bottom", "elongated", "compact", "small", "large", "body",
-                                "protruding", "vertical", "horizontal", "red", "orange", "yellow",
+                                "protruding", "vertical", "horizontal", "mounted", "red", "orange", "yellow",
                                 "green", "blue", "purple", "white", "black", "grey", "dark", "bright"};
   return names[static_cast<int>(c)];
 }
@@ -194,7 +198,7 @@ PartQuery parsePartQuery(const std::string& description) {
     addCues(q.head, false, false, q);
     for (std::size_t i = head; i-- > 0 && !kDeterminers.count(t[i]) && !isClauseEnd(t[i]);)
       if (!partNouns().count(t[i])) addCues(t[i], false, false, q); // "the upper lid handle"
-    bool negated = false, reference = false, mounted = false;
+    bool negated = false, reference = false, mounted = false, onBody = false;
     for (std::size_t i = head + 1; i < t.size() && !isSentenceEnd(t[i]); ++i) {
       const std::string& w = t[i];
       if (isClauseEnd(w)) { negated = reference = mounted = false; continue; }
@@ -213,9 +217,13 @@ PartQuery parsePartQuery(const std::string& description) {
           std::count(lexicon().at(w).begin(), lexicon().at(w).end(), PartCue::Body) > 0) {
         q.positive.insert(q.positive.end(), 2, PartCue::Protruding);
         mounted = false;
+        onBody = true;
       }
       addCues(w, false, reference, q);
     }
+    // It stands out of the body's side (radially), which the camera may see in profile: its
+    // standoff toward the camera from the surface around it says nothing then.
+    if (onBody) q.positive.erase(std::remove(q.positive.begin(), q.positive.end(), PartCue::Mounted), q.positive.end());
   }
   // A cue both wanted and ruled out ("the handle, not the fixed handles") decides nothing.
   std::set<PartCue> pos(q.positive.begin(), q.positive.end());
@@ -236,6 +244,8 @@ double scorePartRegion(const PartQuery& q, const PartRegion& r, const PartRegion
   // parts at all.
   if (!q.head.empty() && r.id != map.bodyRegion) s += 0.3;
   if (double(r.pixels) < std::max(40.0, 0.005 * double(total))) s -= 2.0;
+  // A hand-sized part is no longer than about 30 cm.
+  if (!q.head.empty() && !kLargeParts.count(q.head)) s -= 2.0 * clamp01((r.extent - 0.3) / 0.15);
   return s;
 }
 

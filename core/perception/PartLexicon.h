@@ -11,6 +11,10 @@
 /// After a preposition (of, on, below, than ...) only height words count: "below the round
 /// knob" says "lower", not "round". A body word after "on" or "to" ("the handle on the pot
 /// body") says the target is mounted on the body's outside: protruding, counted twice.
+/// A part one grasps on a surface (handle, knob, lever, bar, dial, grip) stands in front of
+/// that surface (`PartRegion::standoff`), unless it is said to be on the body (it stands out of
+/// the body's side then, which the camera may see in profile). Every part noun but door, drawer and lid names a
+/// hand-sized part: a region much longer than a hand (an edge strip of a door) is none.
 #include "perception/PartRegions.h"
 
 #include <string>
@@ -19,7 +23,7 @@
 namespace adarpg {
 
 enum class PartCue {
-  Top, Bottom, Elongated, Compact, Small, Large, Body, Protruding, Vertical, Horizontal,
+  Top, Bottom, Elongated, Compact, Small, Large, Body, Protruding, Vertical, Horizontal, Mounted,
   Red, Orange, Yellow, Green, Blue, Purple, White, Black, Grey, Dark, Bright
 };
 const char* toString(PartCue c);

@@ -133,6 +133,103 @@ float chromaAngle(Eigen::Vector3f a, Eigen::Vector3f b, float na, float nb) {
   return std::acos(std::clamp(c, -1.f, 1.f));
 }
 
+constexpr float kAssemblyStandoff = 0.01f; // a region this far out of its host may have pieces
+constexpr float kAssemblyReach = 0.10f;    // ... and not farther out (then it is a part of its own)
+constexpr float kPieceStandoff = 0.0015f;  // a piece stands at least this far out of that host (a 4 mm rose
+                                           // seen partly by its rim: a median of about 2 mm), no
+                                           // farther than the region, between it and the surface
+constexpr float kPieceExtent = 0.12f;      // and is small, no larger than the region itself
+constexpr float kPieceGrey = 0.25f;        // and of its finish: both grey (saturation below this)...
+constexpr float kPieceChromaDeg = 3.f;     // ... or of one hue
+
+bool sameFinish(const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
+  if (saturation(a) < kPieceGrey && saturation(b) < kPieceGrey) return true;
+  return chromaAngle(a, b, 1.f, 1.f) * 180.f / float(M_PI) <= kPieceChromaDeg;
+}
+
+/// A region's standoff: the median distance of its points in front of the plane of the
+/// neighbour that surrounds it most (within a few pixels of its outline), toward the camera.
+/// A handle on a door stands 2-6 cm in front of the door; a face of the door itself, or a
+/// strip along its edge, stands at about zero or behind its neighbour.
+void measureStandoff(const Frame& f, const PixelGeometry& g, PartRegionMap& out) {
+  constexpr int kRing = 4;
+  const int nr = int(out.regions.size());
+  // Each region's camera-frame points, and which regions touch.
+  std::vector<std::vector<Eigen::Vector3f>> points(static_cast<std::size_t>(nr));
+  std::vector<std::vector<std::uint8_t>> touches(static_cast<std::size_t>(nr), std::vector<std::uint8_t>(std::size_t(nr), 0));
+  for (int v = 0; v < f.height; ++v)
+    for (int u = 0; u < f.width; ++u) {
+      const std::size_t i = std::size_t(v) * f.width + u;
+      const int l = out.label[i];
+      if (l < 0) continue;
+      points[std::size_t(l)].push_back(g.cam[i]);
+      for (std::size_t j : {u + 1 < f.width ? i + 1 : i, v + 1 < f.height ? i + f.width : i}) {
+        const int m = out.label[j];
+        if (m >= 0 && m != l) touches[std::size_t(l)][std::size_t(m)] = touches[std::size_t(m)][std::size_t(l)] = 1;
+      }
+    }
+  // Median signed distance of a region's points in front of a plane.
+  auto medianAbove = [&](int region, const Eigen::Vector3f& c, const Eigen::Vector3f& nrm) {
+    const auto& P = points[std::size_t(region)];
+    std::vector<float> d(P.size());
+    for (std::size_t k = 0; k < P.size(); ++k) d[k] = nrm.dot(P[k] - c);
+    std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
+    return d.empty() ? 0.f : d[d.size() / 2];
+  };
+  for (auto& R : out.regions) {
+    R.assembly = {R.id};
+    const int u0 = std::max(0, R.x0 - kRing), v0 = std::max(0, R.y0 - kRing);
+    const int u1 = std::min(f.width, R.x1 + kRing), v1 = std::min(f.height, R.y1 + kRing);
+    cv::Mat inside(v1 - v0, u1 - u0, CV_8U, cv::Scalar(0));
+    for (int v = v0; v < v1; ++v)
+      for (int u = u0; u < u1; ++u)
+        if (out.label[std::size_t(v) * f.width + u] == R.id) inside.at<std::uint8_t>(v - v0, u - u0) = 1;
+    cv::Mat ring;
+    cv::dilate(inside, ring, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * kRing + 1, 2 * kRing + 1)));
+    std::vector<std::size_t> count(std::size_t(nr), 0);
+    for (int v = v0; v < v1; ++v)
+      for (int u = u0; u < u1; ++u) {
+        const int l = out.label[std::size_t(v) * f.width + u];
+        if (ring.at<std::uint8_t>(v - v0, u - u0) && l >= 0 && l != R.id) ++count[std::size_t(l)];
+      }
+    const auto host = std::max_element(count.begin(), count.end());
+    if (host == count.end() || *host < 10) continue;
+    const int hostId = int(host - count.begin());
+    std::vector<Eigen::Vector3f> hostPts;
+    for (int v = v0; v < v1; ++v)
+      for (int u = u0; u < u1; ++u) {
+        const std::size_t i = std::size_t(v) * f.width + u;
+        if (out.label[i] == hostId && ring.at<std::uint8_t>(v - v0, u - u0)) hostPts.push_back(g.cam[i]);
+      }
+    Eigen::Vector3f c = Eigen::Vector3f::Zero();
+    for (const auto& p : hostPts) c += p;
+    c /= float(hostPts.size());
+    Eigen::Matrix3f C = Eigen::Matrix3f::Zero();
+    for (const auto& p : hostPts) C += (p - c) * (p - c).transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3f> es(C);
+    if (es.eigenvalues()(1) < 1e-10f) continue; // the ring is a line: no plane to stand on
+    Eigen::Vector3f nrm = es.eigenvectors().col(0);
+    if (nrm.dot(-c) < 0) nrm = -nrm; // toward the camera (the camera frame's origin)
+    R.standoff = medianAbove(R.id, c, nrm);
+    R.host = hostId;
+    if (R.standoff < kAssemblyStandoff || R.standoff > kAssemblyReach || R.id == out.bodyRegion) continue;
+    // The assembly: small pieces touching it that stand in front of the same surface.
+    std::vector<std::uint8_t> in(std::size_t(nr), 0);
+    in[std::size_t(R.id)] = 1;
+    for (std::size_t k = 0; k < R.assembly.size(); ++k)
+      for (int o = 0; o < nr; ++o) {
+        const PartRegion& O = out.regions[std::size_t(o)];
+        if (in[std::size_t(o)] || !touches[std::size_t(R.assembly[k])][std::size_t(o)] || o == hostId || o == out.bodyRegion ||
+            O.extent > kPieceExtent || O.pixels > R.pixels || !sameFinish(R.meanRgb, O.meanRgb))
+          continue;
+        const float above = medianAbove(o, c, nrm);
+        if (above < kPieceStandoff || above > R.standoff + kPieceStandoff) continue;
+        in[std::size_t(o)] = 1;
+        R.assembly.push_back(o);
+      }
+  }
+}
+
 } // namespace
 
 PartRegionMap proposePartRegions(const Frame& f, const PartRegionParams& prm) {
@@ -252,6 +349,10 @@ PartRegionMap proposePartRegions(const Frame& f, const PartRegionParams& prm) {
   const float mergeLim = prm.mergeAngleDeg * float(M_PI) / 180.f;
   for (const auto& [key, b] : borders) {
     if (b.pairs < 3 || b.jumps * 2 > b.pairs) continue; // an occluding contour separates parts
+    // A part meets what it is mounted on at a concave seam, whatever their colours (a grey
+    // handle on a grey door): such facets stay apart here; 2b joins a part's own pieces.
+    const std::size_t judged = b.convex + b.concave + b.smooth;
+    if (judged >= 3 && double(b.concave) > prm.concaveShare * double(judged)) continue;
     const Eigen::Vector3f a = fs[key.first].rgb / float(fs[key.first].n), c = fs[key.second].rgb / float(fs[key.second].n);
     if (colourAngle(a, c) < mergeLim && ratio(a.sum(), c.sum()) < prm.mergeBrightness) uf.unite(key.first, key.second);
   }
@@ -370,6 +471,7 @@ PartRegionMap proposePartRegions(const Frame& f, const PartRegionParams& prm) {
     for (const auto& p : P) out.objectRadius = std::max(out.objectRadius, (p.head<2>() - axis).norm());
     if (R.pixels > biggest) biggest = R.pixels, out.bodyRegion = r;
   }
+  measureStandoff(f, g, out);
   return out;
 }
 

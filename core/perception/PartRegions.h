@@ -25,6 +25,11 @@ struct PartRegion {
   float elongation = 1;                  ///< longest / second principal extent (>= 1)
   float verticality = 0;                 ///< |z| of the longest principal axis, 0..1
   float radial = 0;                      ///< horizontal distance of the centroid from the object's axis, metres
+  float standoff = 0;                    ///< how far it stands in front of the surface around it (toward the camera), metres
+  int host = -1;                         ///< the region whose surface that is (-1: none measured)
+  /// The pieces that stand out of the host's surface with it and touch it (a lever, its
+  /// stem and its base plate): itself first. Only itself when it stands on nothing.
+  std::vector<int> assembly;
 };
 
 /// The object and its candidate parts in one frame.
