@@ -148,7 +148,7 @@ bool sameFinish(const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
 }
 
 /// A region's standoff: the median distance of its points in front of the plane of the
-/// neighbour that surrounds it most (within a few pixels of its outline), toward the camera.
+/// larger neighbour that surrounds it most (within a few pixels of its outline), toward the camera.
 /// A handle on a door stands 2-6 cm in front of the door; a face of the door itself, or a
 /// strip along its edge, stands at about zero or behind its neighbour.
 void measureStandoff(const Frame& f, const PixelGeometry& g, PartRegionMap& out) {
@@ -190,7 +190,9 @@ void measureStandoff(const Frame& f, const PixelGeometry& g, PartRegionMap& out)
     for (int v = v0; v < v1; ++v)
       for (int u = u0; u < u1; ++u) {
         const int l = out.label[std::size_t(v) * f.width + u];
-        if (ring.at<std::uint8_t>(v - v0, u - u0) && l >= 0 && l != R.id) ++count[std::size_t(l)];
+        // A part is mounted on something larger than itself (a knob's base plate is no host).
+        if (ring.at<std::uint8_t>(v - v0, u - u0) && l >= 0 && l != R.id && out.regions[std::size_t(l)].pixels > R.pixels)
+          ++count[std::size_t(l)];
       }
     const auto host = std::max_element(count.begin(), count.end());
     if (host == count.end() || *host < 10) continue;
