@@ -14,11 +14,11 @@ namespace {
 std::string mm(double m) { return std::to_string(int(std::lround(m * 1000))) + " mm"; }
 std::string deg(double r) { return std::to_string(int(std::lround(r * 180 / M_PI))) + " deg"; }
 
-/// Signed turn about the gripper axis from `start` to `now`, positive in `angle`'s sense.
-double turnedSince(const Pose& start, const Pose& now, double angle) {
-  const Eigen::AngleAxisd rel(start.orientation.conjugate() * now.orientation);
-  return rel.angle() * rel.axis().z() * (angle > 0 ? 1 : -1);
-}
+// A rotation's screw axis is measured once the hand has turned this far (rad) ...
+constexpr double kMinScrewAngle = 2.0 * M_PI / 180;
+// ... and followed when it lies this far (m) from the tool point, or tilts this far (rad)
+// from the gripper axis; an axis farther than the last is no part's joint.
+constexpr double kMinPivotOffset = 0.01, kMinAxisTilt = 0.1, kMaxPivotOffset = 0.4;
 
 Pose offset(const Pose& p, const Eigen::Vector3d& worldDelta) {
   Pose q = p;
@@ -188,24 +188,76 @@ bool PrimitiveSkills::translate(const Eigen::Vector3d& localDir, std::string& no
   return moved >= p_.successFraction * p_.translationStep;
 }
 
+// A rotation starts about the gripper's own axis through the tool point. A held part on a
+// joint of its own (a portafilter or a lever turning about a hinge beside the grasp, a handle
+// grasped at a slant to its axis) lets the hand turn only about that joint: once the hand has
+// turned a little, the screw axis of its measured motion is that joint's axis, and the
+// remaining increments turn the hand about it, so the arm follows the part's arc instead of
+// holding the tool point still against it. Progress is the turn about the axis followed.
 bool PrimitiveSkills::rotate(double angle, std::string& note) {
   const Pose start = arm_.endEffector();
+  const double sense = angle > 0 ? 1 : -1;
   const int n = std::max(1, int(std::ceil(std::abs(angle) / p_.angleIncrement)));
+  const double increment = std::abs(angle) / n;
+  Eigen::Vector3d axis = start.axis(2), pivot = start.position;
+  bool remote = false; // following a screw axis measured from the hand's motion
+  const auto turnedAbout = [&](const Pose& now) {
+    const Eigen::AngleAxisd rel(now.orientation * start.orientation.conjugate()); // world frame
+    return rel.angle() * rel.axis().dot(axis) * sense;
+  };
+  // Adopts the screw axis of the motion from `start` to `now` when the turn is large enough to
+  // measure it, goes the commanded way, and is not simply the gripper's own axis.
+  const auto followPart = [&](const Pose& now) {
+    const Eigen::Matrix3d R = (now.orientation * start.orientation.conjugate()).toRotationMatrix();
+    const Eigen::AngleAxisd rel(R);
+    if (rel.angle() < kMinScrewAngle || sense * rel.axis().dot(start.axis(2)) < std::cos(M_PI / 3)) return false;
+    // (I - R) u = p - p0 has the pivot offsets u along the axis as its null space: the least-
+    // norm solution is the offset of the axis from the start's tool point.
+    const Eigen::Matrix3d A = Eigen::Matrix3d::Identity() - R;
+    const Eigen::Vector3d u = A.jacobiSvd(Eigen::ComputeFullU | Eigen::ComputeFullV)
+                                  .setThreshold(0.1)
+                                  .solve(now.position - start.position);
+    const Eigen::Vector3d a = rel.axis() * sense;
+    if (u.norm() > kMaxPivotOffset) return false;
+    if (u.norm() < kMinPivotOffset && std::acos(std::clamp(a.dot(start.axis(2)), -1.0, 1.0)) < kMinAxisTilt)
+      return false; // turning about its own axis already (a cap, a knob)
+    axis = a;
+    pivot = start.position + u;
+    remote = true;
+    return true;
+  };
   MotionResult m;
+  bool retried = false;
   for (int k = 1; k <= n; ++k) {
-    Pose target = arm_.endEffector(); // position follows where the part lets the hand go
-    target.orientation = start.orientation * Eigen::AngleAxisd(k * angle / n, Eigen::Vector3d::UnitZ());
+    const Pose here = arm_.endEffector(); // position follows where the part lets the hand go
+    if (!remote) followPart(here);
+    Pose target = here;
+    if (remote) {
+      const Eigen::AngleAxisd turn(sense * (k * increment - turnedAbout(here)), axis);
+      target.orientation = turn * here.orientation;
+      target.position = pivot + turn * (here.position - pivot);
+    } else {
+      target.orientation = start.orientation * Eigen::AngleAxisd(k * angle / n, Eigen::Vector3d::UnitZ());
+    }
     m = arm_.moveTo(target, p_.motionSeconds / n);
     // A turn may lag half an increment, less than a part turns in the fingers before it slips.
-    if (m.reached && turnedSince(start, arm_.endEffector(), angle) < (k - 0.5) * std::abs(angle) / n) {
+    if (m.reached && turnedAbout(arm_.endEffector()) < (k - 0.5) * increment) {
       m.reached = false;
       m.note = "blocked: the turn stopped following the command";
     }
+    // Held against the arc of a remote axis the first increments may stall: measured, the
+    // axis is followed from here on, once.
+    if (!m.reached && !remote && !retried && followPart(arm_.endEffector())) {
+      retried = true;
+      --k;
+      continue;
+    }
     if (!m.reached) break;
   }
-  const double turned = turnedSince(start, arm_.endEffector(), angle);
+  const double turned = turnedAbout(arm_.endEffector());
   if (!m.reached) arm_.holdHere();
-  note = "turned " + deg(turned) + " of " + deg(std::abs(angle)) + (m.reached ? "" : "; " + m.note);
+  note = "turned " + deg(turned) + " of " + deg(std::abs(angle)) + (remote ? " about the part's axis" : "") +
+         (m.reached ? "" : "; " + m.note);
   return turned >= p_.successFraction * std::abs(angle);
 }
 
