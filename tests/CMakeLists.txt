@@ -32,6 +32,7 @@ set_tests_properties(test_console_gl PROPERTIES SKIP_RETURN_CODE 77)
 adarpg_add_test(test_camera_depth SOURCES test_camera_depth.cpp LIBS adarpg_widgets)
 adarpg_add_test(test_training_dialog SOURCES test_training_dialog.cpp LIBS adarpg_widgets adarpg_affordance)
 adarpg_add_test(test_benchmark_panel SOURCES test_benchmark_panel.cpp LIBS adarpg_widgets)
+add_dependencies(test_benchmark_panel adarpg) # Run benchmark starts the adarpg binary beside the test
 adarpg_add_test(test_stage_rerun SOURCES test_stage_rerun.cpp LIBS adarpg_widgets)
 adarpg_add_test(test_translations SOURCES test_translations.cpp LIBS adarpg_widgets)
 

@@ -37,6 +37,8 @@ add_library(adarpg_widgets STATIC
   ThreadCpuTime.h
   BenchmarkPanel.h BenchmarkPanel.cpp
   BenchmarkReaction.h BenchmarkReaction.cpp
+  BenchmarkRunJob.h BenchmarkRunJob.cpp
+  BenchmarkRunDialog.h BenchmarkRunDialog.cpp
   LossChart.h LossChart.cpp
   AffordanceTrainingJob.h AffordanceTrainingJob.cpp
   AffordanceTrainingDialog.h AffordanceTrainingDialog.cpp

@@ -3,6 +3,7 @@
 #include "AffordanceTrainingDialog.h"
 #include "AffordanceView.h"
 #include "BenchmarkReaction.h"
+#include "BenchmarkRunDialog.h"
 #include "CameraPanel.h"
 #include "CameraView.h"
 #include "DescriptionPanel.h"
@@ -76,6 +77,7 @@ MainWindow::MainWindow(ConsoleSetup setup, QWidget* parent) : QMainWindow(parent
   const double threshold = setup.config.skills.scoreThreshold;
   session_ = new EpisodeSession(std::move(setup.environment), setup.backends, setup.config, this);
 
+  tasks_ = setup.tasks;
   toolBar_ = new EpisodeToolBar(setup.tasks, this);
   addToolBar(Qt::TopToolBarArea, toolBar_);
 
@@ -178,6 +180,8 @@ void MainWindow::buildMenus() {
   toolsMenu_ = menuBar()->addMenu(QString());
   train_ = toolsMenu_->addAction(QString(), this, [this] { showTrainingDialog(); });
   train_->setObjectName(QStringLiteral("actionTrainAffordance"));
+  runBenchmark_ = toolsMenu_->addAction(QString(), this, [this] { showBenchmarkRunDialog(); });
+  runBenchmark_->setObjectName(QStringLiteral("actionRunBenchmark"));
 
   helpMenu_ = menuBar()->addMenu(QString());
   shortcuts_ = helpMenu_->addAction(QString(), this, [this] {
@@ -198,6 +202,7 @@ void MainWindow::retranslate() {
   viewMenu_->setTitle(tr("&View"));
   toolsMenu_->setTitle(tr("&Tools"));
   train_->setText(tr("&Train affordance model…"));
+  runBenchmark_->setText(tr("Run &benchmark…"));
   helpMenu_->setTitle(tr("&Help"));
   quit_->setText(tr("&Quit"));
   shortcuts_->setText(tr("&Keyboard shortcuts"));
@@ -222,6 +227,17 @@ AffordanceTrainingDialog* MainWindow::showTrainingDialog() {
   training_->show();
   training_->raise();
   return training_;
+}
+
+BenchmarkRunDialog* MainWindow::showBenchmarkRunDialog() {
+  if (!benchmarkRun_) {
+    benchmarkRun_ = new BenchmarkRunDialog(tasks_, this);
+    connect(benchmarkRun_, &BenchmarkRunDialog::errorOccurred, this, &MainWindow::reportError);
+    connect(benchmarkRun_, &BenchmarkRunDialog::message, log_, &LogPanel::appendInfo);
+  }
+  benchmarkRun_->show();
+  benchmarkRun_->raise();
+  return benchmarkRun_;
 }
 
 void MainWindow::changeEvent(QEvent* event) {

@@ -17,6 +17,7 @@ namespace adarpg::widgets {
 class AffordanceTrainingDialog;
 class AffordanceView;
 class BenchmarkReaction;
+class BenchmarkRunDialog;
 class CameraPanel;
 class CameraView;
 class EpisodeSession;
@@ -65,6 +66,10 @@ public:
   AffordanceTrainingDialog* trainingDialog() const { return training_; }
   /// Shows the training dialog (making it on first use).
   AffordanceTrainingDialog* showTrainingDialog();
+  /// Tools > Run benchmark: the dialog, made on first use (null before).
+  BenchmarkRunDialog* benchmarkRunDialog() const { return benchmarkRun_; }
+  /// Shows the benchmark dialog (making it on first use).
+  BenchmarkRunDialog* showBenchmarkRunDialog();
   /// A failure from a loop, a worker or start-up: into the log, which comes forward; never a
   /// dialog.
   void reportError(const QString& stage, const QString& message);
@@ -113,6 +118,9 @@ private:
   QMenu* toolsMenu_ = nullptr;
   QAction* train_ = nullptr;
   AffordanceTrainingDialog* training_ = nullptr;
+  QAction* runBenchmark_ = nullptr;
+  BenchmarkRunDialog* benchmarkRun_ = nullptr;
+  QStringList tasks_; ///< the tasks the toolbar offers; the benchmark dialog offers them too
   QMenu* helpMenu_ = nullptr;
   LanguageMenu* languageMenu_ = nullptr;
   QAction* quit_ = nullptr;

@@ -30,6 +30,7 @@ struct Running {
   std::size_t job = 0;
   QElapsedTimer clock;
   bool timedOut = false;
+  bool cancelled = false; ///< killed because the whole run was cancelled: no outcome
 };
 
 double seconds(const timeval& t) { return double(t.tv_sec) + double(t.tv_usec) / 1e6; }
@@ -80,9 +81,13 @@ WorkerPoolResult runWorkerPool(const std::vector<BenchJob>& jobs, const WorkerPo
   std::vector<std::unique_ptr<Running>> running;
   std::size_t next = 0;
   int done = 0;
+  std::vector<bool> finished(jobs.size(), false);
+  bool stopping = false;
   QEventLoop loop;
 
   auto finish = [&](Running& r, bool started) {
+    if (r.cancelled) return; // an episode cut short by a cancel has no outcome
+    finished[r.job] = true;
     const BenchJob& job = jobs[r.job];
     BenchOutcome& out = result.outcomes[r.job];
     out.task = job.task;
@@ -113,7 +118,7 @@ WorkerPoolResult runWorkerPool(const std::vector<BenchJob>& jobs, const WorkerPo
   };
 
   std::function<void()> fill = [&]() {
-    while (next < jobs.size() && int(running.size()) < std::max(1, o.workers)) {
+    while (!stopping && next < jobs.size() && int(running.size()) < std::max(1, o.workers)) {
       auto r = std::make_unique<Running>();
       r->job = next++;
       r->process = std::make_unique<QProcess>();
@@ -131,7 +136,7 @@ WorkerPoolResult runWorkerPool(const std::vector<BenchJob>& jobs, const WorkerPo
           running.erase(std::remove_if(running.begin(), running.end(), [raw](const auto& x) { return x.get() == raw; }),
                         running.end());
           fill();
-          if (running.empty() && next >= jobs.size()) loop.quit();
+          if (running.empty() && (stopping || next >= jobs.size())) loop.quit();
         });
       });
       QObject::connect(p, &QProcess::errorOccurred, &loop, [&, raw](QProcess::ProcessError e) {
@@ -141,7 +146,7 @@ WorkerPoolResult runWorkerPool(const std::vector<BenchJob>& jobs, const WorkerPo
           running.erase(std::remove_if(running.begin(), running.end(), [raw](const auto& x) { return x.get() == raw; }),
                         running.end());
           fill();
-          if (running.empty() && next >= jobs.size()) loop.quit();
+          if (running.empty() && (stopping || next >= jobs.size())) loop.quit();
         });
       });
       r->clock.start();
@@ -152,6 +157,19 @@ WorkerPoolResult runWorkerPool(const std::vector<BenchJob>& jobs, const WorkerPo
 
   QTimer watchdog;
   QObject::connect(&watchdog, &QTimer::timeout, &loop, [&]() {
+    if (!stopping && o.cancelled && o.cancelled()) {
+      stopping = true;
+      result.cancelled = true;
+      for (auto& r : running) {
+        if (r->process->state() == QProcess::NotRunning) continue;
+        r->cancelled = true;
+        const qint64 pid = r->process->processId();
+        if (pid > 0) ::kill(-pid_t(pid), SIGKILL); // the whole group: the sandbox too
+        r->process->kill();
+      }
+      if (running.empty()) loop.quit();
+      return;
+    }
     for (auto& r : running)
       if (!r->timedOut && r->process->state() != QProcess::NotRunning &&
           double(r->clock.elapsed()) / 1000.0 > o.timeoutS) {
@@ -167,6 +185,12 @@ WorkerPoolResult runWorkerPool(const std::vector<BenchJob>& jobs, const WorkerPo
     loop.exec();
   }
   watchdog.stop();
+  if (result.cancelled) { // keep the finished episodes only, still in job order
+    std::vector<BenchOutcome> kept;
+    for (std::size_t i = 0; i < jobs.size(); ++i)
+      if (finished[i]) kept.push_back(std::move(result.outcomes[i]));
+    result.outcomes = std::move(kept);
+  }
 
   rusage after{};
   getrusage(RUSAGE_CHILDREN, &after);

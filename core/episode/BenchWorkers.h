@@ -21,10 +21,15 @@ struct WorkerPoolOptions {
   double timeoutS = 300;
   /// Called after each episode, with how many are done of how many.
   std::function<void(const BenchOutcome&, int done, int total)> progress;
+  /// Asked every 100 ms while workers run (console: the Cancel button). Once it returns true,
+  /// the running workers are killed with their children, no further episode starts, and the
+  /// result holds only the episodes that had finished.
+  std::function<bool()> cancelled;
 };
 
 struct WorkerPoolResult {
-  std::vector<BenchOutcome> outcomes;            ///< in job order
+  std::vector<BenchOutcome> outcomes;            ///< in job order; only finished ones when cancelled
+  bool cancelled = false;                        ///< stopped by options.cancelled before the end
   std::map<std::string, std::string> backends;   ///< from the first episode record that names them
   double cpuS = 0;                               ///< user + system of the reaped workers
   double peakRssMb = 0;                          ///< largest resident set of any worker
