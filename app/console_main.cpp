@@ -151,6 +151,9 @@ int main(int argc, char** argv) {
     std::cerr << "adarpg-console: " << settingsError.toStdString() << "\n";
     window.reportError(QStringLiteral("settings"), settingsError);
   }
+  // Model files named in the settings but missing, even those the chosen backends do not use.
+  for (const QString& problem : adarpg::widgets::unreadableModelFiles(adarpg::widgets::backendChoiceFrom(stored)))
+    window.reportError(QStringLiteral("settings"), problem);
   adarpg::widgets::EventLoopProbe probe(window.session());
   app.setTiming(p.isSet("report-timing"));
   if (p.isSet("report-timing"))

@@ -433,6 +433,63 @@ private Q_SLOTS:
     QVERIFY(QApplication::activeModalWidget() == nullptr);
   }
 
+  void modelFilesAreSettingsAndAMissingOneIsLogged() {
+    // Every model file field round-trips through the dialog and QSettings.
+    BackendChoice choice;
+    choice.variant = Variant::Full;
+    choice.server.url = "http://gpu-box:8000";
+    choice.torchscript.samEncoder = "/models/sam_encoder.pt";
+    choice.torchscript.samDecoder = "/models/sam_decoder.pt";
+    choice.torchscript.groundingDino = "/models/gdino.pt";
+    choice.torchscript.bertVocab = "/models/vocab.txt";
+    choice.torchscript.boxThreshold = 0.4;
+    choice.torchscript.textThreshold = 0.3;
+    choice.affordanceWeights = "/nonexistent/part_affordance.pt";
+    SettingsDialog dialog;
+    dialog.setValues(choice, {});
+    const BackendChoice back = dialog.choice();
+    QCOMPARE(back.variant, Variant::Full);
+    QCOMPARE(back.server.url, choice.server.url);
+    QCOMPARE(back.torchscript.samEncoder, choice.torchscript.samEncoder);
+    QCOMPARE(back.torchscript.samDecoder, choice.torchscript.samDecoder);
+    QCOMPARE(back.torchscript.groundingDino, choice.torchscript.groundingDino);
+    QCOMPARE(back.torchscript.bertVocab, choice.torchscript.bertVocab);
+    QCOMPARE(back.torchscript.boxThreshold, 0.4);
+    QCOMPARE(back.torchscript.textThreshold, 0.3);
+    QCOMPARE(back.affordanceWeights, choice.affordanceWeights);
+
+    // Variant full with weights that are not there: the log names the file, the choice is
+    // stored, the backends in use stay.
+    QVERIFY(!window_->settingsReaction()->apply(back, dialog.params({})));
+    QVERIFY2(logText().contains("Part affordance weights file /nonexistent/part_affordance.pt does not exist"),
+             qPrintable(logText()));
+    QVERIFY2(logText().contains("/models/sam_decoder.pt does not exist"), qPrintable(logText()));
+    QSettings s;
+    const BackendChoice stored = backendChoiceFrom(s);
+    QCOMPARE(stored.affordanceWeights, choice.affordanceWeights);
+    QCOMPARE(stored.torchscript.groundingDino, choice.torchscript.groundingDino);
+    QCOMPARE(stored.torchscript.boxThreshold, 0.4);
+    QCOMPARE(stored.variant, Variant::Full);
+    QVERIFY(find<EpisodeStatusBar>("statusBar")->backendsText().contains("variant: no-affordance"));
+
+    // Files that exist are not reported; backends that do not use a missing file still apply.
+    QTemporaryDir dir;
+    const QString encoder = dir.filePath(QStringLiteral("sam_encoder.pt"));
+    QFile f(encoder);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("x");
+    f.close();
+    BackendChoice other;
+    other.torchscript.samEncoder = encoder.toStdString();
+    other.torchscript.samDecoder = dir.filePath(QStringLiteral("missing_decoder.pt")).toStdString();
+    const QStringList problems = unreadableModelFiles(other);
+    QCOMPARE(problems.size(), 1);
+    QVERIFY2(problems[0].contains("SAM decoder") && problems[0].contains("missing_decoder.pt"), qPrintable(problems[0]));
+    QVERIFY(window_->settingsReaction()->apply(other, {}));
+    QCOMPARE(QString::fromStdString(backendChoiceFrom(QSettings()).torchscript.samEncoder), encoder);
+    QVERIFY(QApplication::activeModalWidget() == nullptr);
+  }
+
   void theApiKeyIsNeverStored() {
     const QByteArray key = "sk-test-never-on-disk-1234";
     qputenv("OPENAI_API_KEY", key);

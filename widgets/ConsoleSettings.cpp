@@ -2,6 +2,8 @@
 
 #include "SettingsKeys.h"
 
+#include <QCoreApplication>
+#include <QFileInfo>
 #include <QSettings>
 
 #include <cmath>
@@ -26,6 +28,19 @@ BackendChoice backendChoiceFrom(const QSettings& s) {
   c.reasoner = str(s, settings::kReasoner, c.reasoner);
   c.grounder = str(s, settings::kGrounder, c.grounder);
   c.python = str(s, settings::kPython, c.python);
+  try {
+    c.variant = parseVariant(str(s, settings::kVariant, toString(c.variant)));
+  } catch (const std::exception&) {
+    // An unknown stored variant (an older or newer build) keeps the default.
+  }
+  c.server.url = str(s, settings::kGrounderUrl, c.server.url);
+  c.torchscript.samEncoder = str(s, settings::kSamEncoder, c.torchscript.samEncoder);
+  c.torchscript.samDecoder = str(s, settings::kSamDecoder, c.torchscript.samDecoder);
+  c.torchscript.groundingDino = str(s, settings::kGroundingDino, c.torchscript.groundingDino);
+  c.torchscript.bertVocab = str(s, settings::kBertVocab, c.torchscript.bertVocab);
+  c.torchscript.boxThreshold = num(s, settings::kBoxThreshold, c.torchscript.boxThreshold);
+  c.torchscript.textThreshold = num(s, settings::kTextThreshold, c.torchscript.textThreshold);
+  c.affordanceWeights = str(s, settings::kAffordanceWeights, c.affordanceWeights);
   c.llm.baseUrl = str(s, settings::kLlmBaseUrl, c.llm.baseUrl);
   c.llm.model = str(s, settings::kLlmModel, c.llm.model);
   c.llm.timeoutS = num(s, settings::kLlmTimeoutS, c.llm.timeoutS);
@@ -48,6 +63,15 @@ void store(QSettings& s, const BackendChoice& c, const SkillParams& p) {
   s.setValue(settings::kReasoner, q(c.reasoner));
   s.setValue(settings::kGrounder, q(c.grounder));
   s.setValue(settings::kPython, q(c.python));
+  s.setValue(settings::kVariant, QString::fromUtf8(toString(c.variant)));
+  s.setValue(settings::kGrounderUrl, q(c.server.url));
+  s.setValue(settings::kSamEncoder, q(c.torchscript.samEncoder));
+  s.setValue(settings::kSamDecoder, q(c.torchscript.samDecoder));
+  s.setValue(settings::kGroundingDino, q(c.torchscript.groundingDino));
+  s.setValue(settings::kBertVocab, q(c.torchscript.bertVocab));
+  s.setValue(settings::kBoxThreshold, c.torchscript.boxThreshold);
+  s.setValue(settings::kTextThreshold, c.torchscript.textThreshold);
+  s.setValue(settings::kAffordanceWeights, q(c.affordanceWeights));
   s.setValue(settings::kLlmBaseUrl, q(c.llm.baseUrl));
   s.setValue(settings::kLlmModel, q(c.llm.model));
   s.setValue(settings::kLlmTimeoutS, c.llm.timeoutS);
@@ -58,6 +82,29 @@ void store(QSettings& s, const BackendChoice& c, const SkillParams& p) {
   s.setValue(settings::kSuccessFraction, p.successFraction);
   s.setValue(settings::kTranslationStepM, p.translationStep);
   s.setValue(settings::kRotationStepDeg, p.rotationStep * 180 / M_PI);
+}
+
+QStringList unreadableModelFiles(const BackendChoice& c) {
+  const std::pair<const char*, const std::string*> files[] = {
+      {QT_TRANSLATE_NOOP("adarpg::widgets::SettingsDialog", "SAM encoder"), &c.torchscript.samEncoder},
+      {QT_TRANSLATE_NOOP("adarpg::widgets::SettingsDialog", "SAM decoder"), &c.torchscript.samDecoder},
+      {QT_TRANSLATE_NOOP("adarpg::widgets::SettingsDialog", "GroundingDINO"), &c.torchscript.groundingDino},
+      {QT_TRANSLATE_NOOP("adarpg::widgets::SettingsDialog", "BERT vocabulary"), &c.torchscript.bertVocab},
+      {QT_TRANSLATE_NOOP("adarpg::widgets::SettingsDialog", "Part affordance weights"), &c.affordanceWeights},
+  };
+  QStringList problems;
+  for (const auto& [what, path] : files) {
+    if (path->empty()) continue; // the environment variable or the embedded file
+    const QString p = QString::fromStdString(*path);
+    const QFileInfo info(p);
+    const QString name = QCoreApplication::translate("adarpg::widgets::SettingsDialog", what);
+    if (!info.exists())
+      problems << QCoreApplication::translate("adarpg::widgets::SettingsDialog", "%1 file %2 does not exist").arg(name, p);
+    else if (!info.isFile() || !info.isReadable())
+      problems << QCoreApplication::translate("adarpg::widgets::SettingsDialog", "%1 file %2 is not a readable file")
+                      .arg(name, p);
+  }
+  return problems;
 }
 
 } // namespace adarpg::widgets

@@ -58,6 +58,36 @@ SettingsDialog::SettingsDialog(QWidget* parent) : QDialog(parent) {
   bf->addRow(tr("Reasoner"), reasoner_);
   bf->addRow(tr("Grounder and segmenter"), grounder_);
   bf->addRow(tr("Policy sandbox interpreter"), row);
+  variant_ = combo(QStringLiteral("variantCombo"), {"no-affordance", "full", "no-prompt"}, backends);
+  variant_->setToolTip(tr("full and no-prompt score the part with the affordance model; no-affordance grasps "
+                          "the part's centre"));
+  bf->addRow(tr("Variant"), variant_);
+  grounderUrl_ = new QLineEdit(backends);
+  grounderUrl_->setObjectName(QStringLiteral("grounderUrlEdit"));
+  grounderUrl_->setPlaceholderText(tr("$ADARPG_GROUNDER_URL"));
+  bf->addRow(tr("Grounded-SAM server (grounder http)"), grounderUrl_);
+
+  auto* models = new QGroupBox(tr("Model files (grounder torchscript; variants full and no-prompt)"), this);
+  auto* mf = new QFormLayout(models);
+  samEncoder_ = pathField(QStringLiteral("samEncoderEdit"), false, models, &row);
+  samEncoder_->setPlaceholderText(QStringLiteral("$ADARPG_SAM_ENCODER"));
+  mf->addRow(tr("SAM encoder"), row);
+  samDecoder_ = pathField(QStringLiteral("samDecoderEdit"), false, models, &row);
+  samDecoder_->setPlaceholderText(QStringLiteral("$ADARPG_SAM_DECODER"));
+  mf->addRow(tr("SAM decoder"), row);
+  groundingDino_ = pathField(QStringLiteral("groundingDinoEdit"), false, models, &row);
+  groundingDino_->setPlaceholderText(QStringLiteral("$ADARPG_GROUNDING_DINO"));
+  mf->addRow(tr("GroundingDINO"), row);
+  bertVocab_ = pathField(QStringLiteral("bertVocabEdit"), false, models, &row);
+  bertVocab_->setPlaceholderText(QStringLiteral("$ADARPG_BERT_VOCAB"));
+  mf->addRow(tr("BERT vocabulary"), row);
+  boxThreshold_ = spin(QStringLiteral("boxThresholdSpin"), 0, 1, 0.05, 2, QString(), models);
+  textThreshold_ = spin(QStringLiteral("textThresholdSpin"), 0, 1, 0.05, 2, QString(), models);
+  mf->addRow(tr("Box threshold"), boxThreshold_);
+  mf->addRow(tr("Text threshold"), textThreshold_);
+  affordanceWeights_ = pathField(QStringLiteral("affordanceWeightsEdit"), false, models, &row);
+  affordanceWeights_->setPlaceholderText(tr("the embedded weights"));
+  mf->addRow(tr("Part affordance weights"), row);
 
   auto* llm = new QGroupBox(tr("Language model (reasoner openai)"), this);
   auto* lf = new QFormLayout(llm);
@@ -96,10 +126,20 @@ SettingsDialog::SettingsDialog(QWidget* parent) : QDialog(parent) {
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
   connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+  // Two columns: the dialog has more rows than fit a laptop screen's height in one.
+  auto* columns = new QHBoxLayout;
+  auto* left = new QVBoxLayout;
+  left->addWidget(backends);
+  left->addWidget(models);
+  left->addStretch(1);
+  auto* right = new QVBoxLayout;
+  right->addWidget(llm);
+  right->addWidget(skills);
+  right->addStretch(1);
+  columns->addLayout(left);
+  columns->addLayout(right);
   auto* layout = new QVBoxLayout(this);
-  layout->addWidget(backends);
-  layout->addWidget(llm);
-  layout->addWidget(skills);
+  layout->addLayout(columns);
   layout->addWidget(new QLabel(tr("New episodes use these settings; the open one keeps its own."), this));
   layout->addWidget(buttons);
   setValues({}, {});
@@ -134,6 +174,15 @@ void SettingsDialog::setValues(const BackendChoice& c, const SkillParams& p) {
   select(reasoner_, c.reasoner);
   select(grounder_, c.grounder);
   python_->setText(QString::fromStdString(c.python));
+  select(variant_, toString(c.variant));
+  grounderUrl_->setText(QString::fromStdString(c.server.url));
+  samEncoder_->setText(QString::fromStdString(c.torchscript.samEncoder));
+  samDecoder_->setText(QString::fromStdString(c.torchscript.samDecoder));
+  groundingDino_->setText(QString::fromStdString(c.torchscript.groundingDino));
+  bertVocab_->setText(QString::fromStdString(c.torchscript.bertVocab));
+  boxThreshold_->setValue(c.torchscript.boxThreshold);
+  textThreshold_->setValue(c.torchscript.textThreshold);
+  affordanceWeights_->setText(QString::fromStdString(c.affordanceWeights));
   baseUrl_->setText(QString::fromStdString(c.llm.baseUrl));
   model_->setText(QString::fromStdString(c.llm.model));
   timeout_->setValue(c.llm.timeoutS);
@@ -151,6 +200,15 @@ BackendChoice SettingsDialog::choice() const {
   c.reasoner = reasoner_->currentText().toStdString();
   c.grounder = grounder_->currentText().toStdString();
   c.python = python_->text().trimmed().toStdString();
+  c.variant = parseVariant(variant_->currentText().toStdString()); // the combo lists only valid names
+  c.server.url = grounderUrl_->text().trimmed().toStdString();
+  c.torchscript.samEncoder = samEncoder_->text().trimmed().toStdString();
+  c.torchscript.samDecoder = samDecoder_->text().trimmed().toStdString();
+  c.torchscript.groundingDino = groundingDino_->text().trimmed().toStdString();
+  c.torchscript.bertVocab = bertVocab_->text().trimmed().toStdString();
+  c.torchscript.boxThreshold = boxThreshold_->value();
+  c.torchscript.textThreshold = textThreshold_->value();
+  c.affordanceWeights = affordanceWeights_->text().trimmed().toStdString();
   c.llm.baseUrl = baseUrl_->text().trimmed().toStdString();
   c.llm.model = model_->text().trimmed().toStdString();
   c.llm.timeoutS = timeout_->value();

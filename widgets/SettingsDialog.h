@@ -1,5 +1,6 @@
 #pragma once
-/// The settings dialog: backends, the language model's endpoint and files, skill thresholds
+/// The settings dialog: backends and variant, the language model's endpoint and files, the
+/// model files of the TorchScript perception and the part affordance weights, skill thresholds
 /// and step sizes. It edits values only; SettingsReaction stores and applies them. There is
 /// no field for the API key: it is read from OPENAI_API_KEY, and the dialog says whether
 /// that is set.
@@ -31,7 +32,16 @@ private:
 
   QComboBox* reasoner_ = nullptr;
   QComboBox* grounder_ = nullptr;
+  QComboBox* variant_ = nullptr;
+  QLineEdit* grounderUrl_ = nullptr;
   QLineEdit* python_ = nullptr;
+  QLineEdit* samEncoder_ = nullptr;
+  QLineEdit* samDecoder_ = nullptr;
+  QLineEdit* groundingDino_ = nullptr;
+  QLineEdit* bertVocab_ = nullptr;
+  QDoubleSpinBox* boxThreshold_ = nullptr;
+  QDoubleSpinBox* textThreshold_ = nullptr;
+  QLineEdit* affordanceWeights_ = nullptr;
   QLineEdit* baseUrl_ = nullptr;
   QLineEdit* model_ = nullptr;
   QDoubleSpinBox* timeout_ = nullptr;

@@ -19,6 +19,17 @@ inline constexpr char kLastSeed[] = "episode/lastSeed";
 inline constexpr char kReasoner[] = "backends/reasoner";       ///< offline | openai
 inline constexpr char kGrounder[] = "backends/grounder";       ///< oracle | embedded | ...
 inline constexpr char kPython[] = "backends/python";           ///< sandbox interpreter; empty: python3
+inline constexpr char kVariant[] = "backends/variant";         ///< full | no-prompt | no-affordance
+inline constexpr char kGrounderUrl[] = "grounder/serverUrl";   ///< grounder http; empty: $ADARPG_GROUNDER_URL
+// Model files (TorchScriptChoice; an empty path falls back to the environment variable named in
+// core/episode/BackendFactory.h) and the part affordance weights (empty: the embedded ones).
+inline constexpr char kSamEncoder[] = "models/samEncoder";
+inline constexpr char kSamDecoder[] = "models/samDecoder";
+inline constexpr char kGroundingDino[] = "models/groundingDino";
+inline constexpr char kBertVocab[] = "models/bertVocab";
+inline constexpr char kBoxThreshold[] = "models/boxThreshold";
+inline constexpr char kTextThreshold[] = "models/textThreshold";
+inline constexpr char kAffordanceWeights[] = "models/affordanceWeights";
 inline constexpr char kLlmBaseUrl[] = "llm/baseUrl";           ///< empty: $OPENAI_BASE_URL or OpenAI
 inline constexpr char kLlmModel[] = "llm/model";
 inline constexpr char kLlmTimeoutS[] = "llm/timeoutSeconds";

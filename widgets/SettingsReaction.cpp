@@ -31,6 +31,9 @@ void SettingsReaction::retranslate() { action_->setText(tr("S&ettings…")); }
 bool SettingsReaction::apply(const BackendChoice& choice, const SkillParams& params) {
   QSettings s;
   store(s, choice, params); // kept even when a backend fails: the operator's choice stands
+  // A named model file that is missing is said at once, whether or not these backends use it.
+  for (const QString& problem : unreadableModelFiles(choice))
+    Q_EMIT errorOccurred(QStringLiteral("settings"), tr("%1; the setting is kept").arg(problem));
   EpisodeConfig config = session_.config();
   config.skills = params;
   Backends backends;
