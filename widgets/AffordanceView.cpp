@@ -212,9 +212,12 @@ void AffordanceView::setThreshold(double threshold) {
   view_->render();
 }
 
-void AffordanceView::showRecord(const EpisodeRecord& r) {
+void AffordanceView::showRecord(const EpisodeRecord& r) { showRecord(std::make_shared<const EpisodeRecord>(r)); }
+
+void AffordanceView::showRecord(std::shared_ptr<const EpisodeRecord> shared) {
   // The scene: every finite depth pixel, in its own colour, dimmed so the part stands out.
-  // Built on the render thread from a copy of the frame: the GUI thread only counts it.
+  // Built on the render thread from the shared (immutable) record: the GUI thread only counts it.
+  const EpisodeRecord& r = *shared;
   const Frame& f = r.frame;
   const std::string key = frameKey(f);
   bool changed = false;
@@ -222,7 +225,8 @@ void AffordanceView::showRecord(const EpisodeRecord& r) {
     sceneKey_ = key;
     scenePoints_ = countScenePoints(f);
     changed = true;
-    view_->change([p = d.get(), f](vtkRenderer*) {
+    view_->change([p = d.get(), shared](vtkRenderer*) {
+      const Frame& f = shared->frame;
       vtkNew<vtkPoints> pts;
       vtkNew<vtkUnsignedCharArray> rgb;
       rgb->SetNumberOfComponents(3);

@@ -24,6 +24,8 @@ public:
 
   /// Shows the record's part cloud, scores, grasp and scene (each may be absent).
   void showRecord(const EpisodeRecord& record);
+  /// The same for a shared record: the render thread reads the frame from it, nothing is copied.
+  void showRecord(std::shared_ptr<const EpisodeRecord> record);
   /// Shows a part cloud directly (measurements, tests); `scores` may be empty.
   void showPart(const PartCloud& cloud, const std::vector<float>& scores, const std::optional<Pose>& grasp);
   /// The score a point needs to count for the grasp; marked on the colour bar.

@@ -5,6 +5,7 @@ add_library(adarpg_widgets STATIC
   EpisodeWorker.h EpisodeWorker.cpp
   EpisodeSession.h EpisodeSession.cpp
   DepthColouring.h DepthColouring.cpp
+  RecordView.h RecordView.cpp
   CameraView.h CameraView.cpp
   CameraPanel.h CameraPanel.cpp
   PythonHighlighter.h PythonHighlighter.cpp

@@ -11,36 +11,9 @@
 namespace adarpg::widgets {
 namespace {
 
-const QColor kMaskColour(0, 190, 255, 110);
 const QColor kBoxColour(255, 214, 0);
 constexpr double kMinZoom = 1.0, kMaxZoom = 16.0;
 constexpr double kMinBoxPixels = 3.0; // smaller drags are clicks, not boxes
-
-QImage frameImage(const Frame& f) {
-  const auto bytes = static_cast<std::size_t>(f.width) * f.height * 3;
-  if (f.width <= 0 || f.height <= 0 || f.rgb.size() < bytes) return {};
-  // copy(): the record's buffer is not ours to keep.
-  return QImage(f.rgb.data(), f.width, f.height, f.width * 3, QImage::Format_RGB888).copy();
-}
-
-QImage toOverlay(const Mask& m, int width, int height) {
-  if (m.width != width || m.height != height || m.data.size() != static_cast<std::size_t>(width) * height)
-    return {};
-  QImage out(width, height, QImage::Format_ARGB32_Premultiplied);
-  out.fill(Qt::transparent);
-  const QRgb c = qPremultiply(kMaskColour.rgba());
-  bool any = false;
-  for (int v = 0; v < height; ++v) {
-    auto* line = reinterpret_cast<QRgb*>(out.scanLine(v));
-    const std::uint8_t* src = m.data.data() + static_cast<std::size_t>(v) * width;
-    for (int u = 0; u < width; ++u)
-      if (src[u]) {
-        line[u] = c;
-        any = true;
-      }
-  }
-  return any ? out : QImage();
-}
 
 } // namespace
 
@@ -53,30 +26,27 @@ CameraView::CameraView(QWidget* parent) : QWidget(parent) {
 void CameraView::clear() {
   image_ = {};
   depth_ = {};
-  depthM_.clear();
+  record_.reset();
   maskOverlay_ = {};
   boxes_.clear();
   update();
 }
 
-void CameraView::showRecord(const EpisodeRecord& r) {
+void CameraView::showRecord(const EpisodeRecord& r) { showView(*makeRecordView(r)); }
+
+void CameraView::showView(const RecordView& view) {
   const QSize before = image_.size();
-  image_ = frameImage(r.frame);
+  // Reference counts only: the images were converted where the view was made.
+  image_ = view.rgb;
   if (image_.size() != before) resetView();
-  if (image_.isNull()) {
-    depth_ = {};
-    depthM_.clear();
-  } else if (r.frame.depth != depthM_ || depth_.image.isNull()) {
-    // Stages after capture keep the frame: colour its depth once per frame, not per stage.
-    depthM_ = r.frame.depth;
-    depth_ = colourDepth(depthM_, r.frame.width, r.frame.height);
-  }
-  maskOverlay_ = image_.isNull() ? QImage() : toOverlay(r.mask, image_.width(), image_.height());
-  boxes_ = image_.isNull() ? std::vector<Box>{} : r.boxes;
+  record_ = view.record;
+  depth_ = image_.isNull() ? DepthColouring{} : view.depth;
+  maskOverlay_ = image_.isNull() ? QImage() : view.maskOverlay;
+  boxes_ = image_.isNull() || !record_ ? std::vector<Box>{} : record_->boxes;
   update();
 }
 
-QColor CameraView::maskColour() { return kMaskColour; }
+QColor CameraView::maskColour() { return maskOverlayColour(); }
 
 void CameraView::setChannel(Channel channel) {
   if (channel == channel_) return;
@@ -87,9 +57,10 @@ void CameraView::setChannel(Channel channel) {
 
 float CameraView::depthAt(const QPointF& pixel) const {
   const int u = static_cast<int>(std::floor(pixel.x())), v = static_cast<int>(std::floor(pixel.y()));
-  if (depth_.image.isNull() || u < 0 || v < 0 || u >= depth_.image.width() || v >= depth_.image.height())
+  if (depth_.image.isNull() || !record_ || u < 0 || v < 0 || u >= depth_.image.width() ||
+      v >= depth_.image.height())
     return std::numeric_limits<float>::quiet_NaN();
-  const float d = depthM_[static_cast<std::size_t>(v) * depth_.image.width() + u];
+  const float d = record_->frame.depth[static_cast<std::size_t>(v) * depth_.image.width() + u];
   return DepthColouring::isValid(d) ? d : std::numeric_limits<float>::quiet_NaN();
 }
 

@@ -6,11 +6,13 @@
 /// The wheel zooms about the cursor, a right- or middle-button drag pans, a double click fits
 /// the image again; a left-button drag draws a box that replaces the grounded one (boxDrawn).
 #include "DepthColouring.h"
+#include "RecordView.h"
 #include "episode/Episode.h"
 
 #include <QImage>
 #include <QWidget>
 
+#include <memory>
 #include <vector>
 
 namespace adarpg::widgets {
@@ -25,8 +27,10 @@ public:
   void setChannel(Channel channel);
   Channel channel() const { return channel_; }
 
-  /// Shows the frame, boxes and mask of `record` (each may be absent).
+  /// Shows the frame, boxes and mask of `record` (each may be absent), converting them here.
   void showRecord(const EpisodeRecord& record);
+  /// Shows a prepared view: no conversion and no copy on this thread.
+  void showView(const RecordView& view);
   void clear();
 
   bool hasImage() const { return !image_.isNull(); }
@@ -83,7 +87,7 @@ private:
   Channel channel_ = Channel::Rgb;
   QImage image_;
   DepthColouring depth_;
-  std::vector<float> depthM_; ///< the frame's depth, for depthAt()
+  std::shared_ptr<const EpisodeRecord> record_; ///< the shown record: its depth, for depthAt()
   QImage maskOverlay_;
   std::vector<Box> boxes_;
 };

@@ -11,7 +11,7 @@ namespace adarpg::widgets {
 
 EpisodeSession::EpisodeSession(EnvironmentFactory factory, Backends backends, EpisodeConfig config,
                                QObject* parent)
-    : QObject(parent), config_(config) {
+    : QObject(parent), config_(config), view_(makeRecordView(EpisodeRecord{})) {
   registerEpisodeMetaTypes();
   thread_ = new QThread(this);
   thread_->setObjectName(QStringLiteral("episode"));
@@ -24,26 +24,26 @@ EpisodeSession::EpisodeSession(EnvironmentFactory factory, Backends backends, Ep
   connect(worker_, &EpisodeWorker::episodeClosed, this, [this] {
     hasEpisode_ = false;
     loaded_ = false;
-    adopt(EpisodeRecord{}, Stage::Capture);
-    Q_EMIT recordChanged(record_, next_);
+    adopt(makeRecordView(EpisodeRecord{}), Stage::Capture);
+    Q_EMIT recordChanged(record(), next_);
   });
-  connect(worker_, &EpisodeWorker::episodeStarted, this, [this](const EpisodeRecord& r, Stage next) {
+  connect(worker_, &EpisodeWorker::episodeStarted, this, [this](const SharedRecordView& v, Stage next) {
     hasEpisode_ = true;
     loaded_ = false;
-    adopt(r, next);
-    Q_EMIT episodeStarted(record_);
-    Q_EMIT recordChanged(record_, next_);
+    adopt(v, next);
+    Q_EMIT episodeStarted(record());
+    Q_EMIT recordChanged(record(), next_);
   });
   connect(worker_, &EpisodeWorker::stageStarted, this, &EpisodeSession::stageStarted);
-  connect(worker_, &EpisodeWorker::stageFinished, this, [this](Stage stage, const EpisodeRecord& r, Stage next) {
-    adopt(r, next);
-    Q_EMIT recordChanged(record_, next_);
-    Q_EMIT stageFinished(stage, record_);
-    if (stage == Stage::Judge) Q_EMIT episodeFinished(record_);
+  connect(worker_, &EpisodeWorker::stageFinished, this, [this](Stage stage, const SharedRecordView& v, Stage next) {
+    adopt(v, next);
+    Q_EMIT recordChanged(record(), next_);
+    Q_EMIT stageFinished(stage, record());
+    if (stage == Stage::Judge) Q_EMIT episodeFinished(record());
   });
-  connect(worker_, &EpisodeWorker::recordEdited, this, [this](const EpisodeRecord& r, Stage next) {
-    adopt(r, next);
-    Q_EMIT recordChanged(record_, next_);
+  connect(worker_, &EpisodeWorker::recordEdited, this, [this](const SharedRecordView& v, Stage next) {
+    adopt(v, next);
+    Q_EMIT recordChanged(record(), next_);
   });
   connect(worker_, &EpisodeWorker::skillEvent, this, &EpisodeSession::skillEvent);
   connect(worker_, &EpisodeWorker::errorOccurred, this, &EpisodeSession::errorOccurred);
@@ -70,8 +70,8 @@ void EpisodeSession::finishRequest() {
   if (pending_ > 0 && --pending_ == 0) Q_EMIT busyChanged(false);
 }
 
-void EpisodeSession::adopt(const EpisodeRecord& record, Stage next) {
-  record_ = record;
+void EpisodeSession::adopt(SharedRecordView view, Stage next) {
+  view_ = view ? std::move(view) : makeRecordView(EpisodeRecord{});
   next_ = next;
 }
 
@@ -104,7 +104,7 @@ void EpisodeSession::setPolicyCode(const QString& code) {
 namespace adarpg::widgets {
 
 void EpisodeSession::rerun(const EpisodeConfig& config) {
-  post([w = worker_, rec = record_, config] { w->rerun(rec, config); });
+  post([w = worker_, v = view_, config] { w->rerun(*v->record, config); });
 }
 
 void EpisodeSession::rerunFrom(Stage from) {
@@ -113,7 +113,7 @@ void EpisodeSession::rerunFrom(Stage from) {
     return;
   }
   try {
-    rerun(rerunFromStage(record_, from, config_));
+    rerun(rerunFromStage(record(), from, config_));
   } catch (const std::exception& e) {
     Q_EMIT errorOccurred(QStringLiteral("edit"), QString::fromUtf8(e.what()));
   }
@@ -125,7 +125,7 @@ void EpisodeSession::rerunWith(const EpisodeEdit& edit) {
     return;
   }
   try {
-    rerun(rerunConfig(record_, edit, config_));
+    rerun(rerunConfig(record(), edit, config_));
   } catch (const std::exception& e) {
     Q_EMIT errorOccurred(QStringLiteral("edit"), QString::fromUtf8(e.what()));
   }
@@ -144,8 +144,8 @@ void EpisodeSession::showLoaded(const EpisodeRecord& record) {
   post([w = worker_] { w->close(); });
   hasEpisode_ = false;
   loaded_ = true;
-  adopt(record, Stage::Done);
-  Q_EMIT recordChanged(record_, next_);
+  adopt(makeRecordView(record), Stage::Done);
+  Q_EMIT recordChanged(this->record(), next_);
 }
 
 } // namespace adarpg::widgets

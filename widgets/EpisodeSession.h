@@ -26,7 +26,9 @@ public:
   /// A live episode or a loaded record: something to show, save and re-run.
   bool hasRecord() const { return hasEpisode_ || loaded_; }
   /// The latest record the worker reported (empty before the first episode).
-  const EpisodeRecord& record() const { return record_; }
+  const EpisodeRecord& record() const { return *view_->record; }
+  /// The latest record with its images prepared for the panels (never null).
+  const SharedRecordView& view() const { return view_; }
   /// The template new episodes start from (skill parameters, variant).
   const EpisodeConfig& config() const { return config_; }
   /// The stage the next step runs.
@@ -71,7 +73,7 @@ private:
   template <class F> void post(F&& call);
   void rerun(const EpisodeConfig& config);
   void finishRequest();
-  void adopt(const EpisodeRecord& record, Stage next);
+  void adopt(SharedRecordView view, Stage next);
 
   QThread* thread_ = nullptr;
   EpisodeWorker* worker_ = nullptr;
@@ -79,7 +81,7 @@ private:
   bool hasEpisode_ = false;
   bool loaded_ = false;
   EpisodeConfig config_; ///< the template every episode starts from
-  EpisodeRecord record_;
+  SharedRecordView view_; ///< shared with the worker's thread, which made it; never modified
   Stage next_ = Stage::Capture;
 };
 

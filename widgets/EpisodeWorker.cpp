@@ -9,6 +9,7 @@ void registerEpisodeMetaTypes() {
   qRegisterMetaType<adarpg::SkillEvent>("adarpg::SkillEvent");
   qRegisterMetaType<adarpg::Stage>("adarpg::Stage");
   qRegisterMetaType<adarpg::SceneSnapshot>("adarpg::SceneSnapshot");
+  qRegisterMetaType<adarpg::widgets::SharedRecordView>("adarpg::widgets::SharedRecordView");
 }
 
 EpisodeWorker::EpisodeWorker(EnvironmentFactory factory, Backends backends, EpisodeConfig config)
@@ -66,7 +67,7 @@ bool EpisodeWorker::open(const QString& task, quint64 seed, EpisodeConfig cfg) {
     env_->addStepObserver([this] {
       if (sinceScene_.elapsed() >= 1000 / kSceneRateHz) publishScene();
     });
-    Q_EMIT episodeStarted(episode_->record(), episode_->next());
+    Q_EMIT episodeStarted(shareRecord(), episode_->next());
     publishScene();
     return true;
   } catch (const std::exception& e) {
@@ -83,6 +84,11 @@ void EpisodeWorker::publishScene() {
   if (!env_) return;
   SceneSnapshot snap = env_->sceneSnapshot();
   if (!snap.empty()) Q_EMIT sceneChanged(snap);
+}
+
+SharedRecordView EpisodeWorker::shareRecord() {
+  lastView_ = makeRecordView(episode_->record(), lastView_.get());
+  return lastView_;
 }
 
 bool EpisodeWorker::haveEpisode() {
@@ -102,7 +108,7 @@ bool EpisodeWorker::runOneStage() {
     episode_->step(); // records its own stage failures; anything escaping is reported here
   } catch (const std::exception& e) {
     Q_EMIT errorOccurred(QString::fromUtf8(toString(stage)), tr("unexpected failure: %1").arg(e.what()));
-    Q_EMIT stageFinished(stage, rec, episode_->next());
+    Q_EMIT stageFinished(stage, shareRecord(), episode_->next());
     return false;
   }
   if (stage == Stage::Execute)
@@ -110,7 +116,7 @@ bool EpisodeWorker::runOneStage() {
       Q_EMIT message(QStringLiteral("policy"), QString::fromStdString(rec.policyLog[i]));
   if (!rec.error.empty() && (rec.error != errorBefore || rec.errorStage != errorStageBefore))
     Q_EMIT errorOccurred(QString::fromStdString(rec.errorStage), QString::fromStdString(rec.error));
-  Q_EMIT stageFinished(stage, rec, episode_->next());
+  Q_EMIT stageFinished(stage, shareRecord(), episode_->next());
   publishScene();
   return !episode_->finished();
 }
@@ -144,7 +150,7 @@ void EpisodeWorker::setDescription(const QString& text) {
     try {
       episode_->setDescription(text.toStdString());
       Q_EMIT message(QStringLiteral("edit"), tr("description replaced; the next step grounds it"));
-      Q_EMIT recordEdited(episode_->record(), episode_->next());
+      Q_EMIT recordEdited(shareRecord(), episode_->next());
     } catch (const std::exception& e) {
       Q_EMIT errorOccurred(QStringLiteral("edit"), QString::fromUtf8(e.what()));
     }
@@ -157,7 +163,7 @@ void EpisodeWorker::setPolicyCode(const QString& code) {
     try {
       episode_->setPolicyCode(code.toStdString());
       Q_EMIT message(QStringLiteral("edit"), tr("policy code replaced; it runs at the execute stage"));
-      Q_EMIT recordEdited(episode_->record(), episode_->next());
+      Q_EMIT recordEdited(shareRecord(), episode_->next());
     } catch (const std::exception& e) {
       Q_EMIT errorOccurred(QStringLiteral("edit"), QString::fromUtf8(e.what()));
     }
@@ -183,7 +189,7 @@ void EpisodeWorker::setBox(const Box& box) {
       episode_->setBox(box);
       replaced = true;
       Q_EMIT message(QStringLiteral("edit"), tr("box replaced by the operator's; segmenting it again"));
-      Q_EMIT recordEdited(episode_->record(), episode_->next());
+      Q_EMIT recordEdited(shareRecord(), episode_->next());
     } catch (const std::exception& e) {
       Q_EMIT errorOccurred(QStringLiteral("edit"), QString::fromUtf8(e.what()));
     }

@@ -2,6 +2,7 @@
 /// The episode's own thread of work: it owns the Environment and the Episode and runs every
 /// stage there. Rendering contexts (EGL) belong to the thread that made them, so the scene is
 /// created, captured from and destroyed on this object's thread only.
+#include "RecordView.h"
 #include "episode/Episode.h"
 
 #include <QElapsedTimer>
@@ -63,12 +64,14 @@ public Q_SLOTS:
 Q_SIGNALS:
   /// The previous episode and its scene are gone (emitted by start() before building anew).
   void episodeClosed();
-  void episodeStarted(const adarpg::EpisodeRecord& record, adarpg::Stage next);
+  /// Records travel as prepared views (RecordView): copied and converted on this thread, so
+  /// the GUI thread only takes a reference.
+  void episodeStarted(const adarpg::widgets::SharedRecordView& view, adarpg::Stage next);
   void stageStarted(adarpg::Stage stage);
   /// After each stage, with a copy of the whole record and the stage that runs next.
-  void stageFinished(adarpg::Stage stage, const adarpg::EpisodeRecord& record, adarpg::Stage next);
+  void stageFinished(adarpg::Stage stage, const adarpg::widgets::SharedRecordView& view, adarpg::Stage next);
   /// After an operator edit changed the record.
-  void recordEdited(const adarpg::EpisodeRecord& record, adarpg::Stage next);
+  void recordEdited(const adarpg::widgets::SharedRecordView& view, adarpg::Stage next);
   /// Each skill call while the policy executes.
   void skillEvent(const adarpg::SkillEvent& event);
   /// A failure, with the stage (or "episode"/"edit") it belongs to.
@@ -93,6 +96,8 @@ private:
   void runStages();
   void publishScene();
   bool haveEpisode();
+  /// The view of the current record, reusing the last view's images where they still apply.
+  SharedRecordView shareRecord();
 
   EnvironmentFactory factory_;
   Backends backends_;
@@ -104,6 +109,7 @@ private:
   void beginRequest() { cancel_ = false; pause_ = false; }
   std::atomic<bool> closing_{false}, cancel_{false}, pause_{false};
   QElapsedTimer sinceScene_;
+  SharedRecordView lastView_; ///< touched on this object's thread only
 };
 
 } // namespace adarpg::widgets

@@ -331,9 +331,11 @@ void MainWindow::reportError(const QString& stage, const QString& message) {
 
 void MainWindow::showRecord(const EpisodeRecord& r, Stage next) {
   const bool have = session_->hasRecord();
-  camera_->showRecord(r);
+  // The images come converted and the record shared (RecordView, made on the episode thread):
+  // the camera and the affordance view take references, not copies.
+  camera_->showView(*session_->view());
   reasoning_->showRecord(r);
-  affordance_->showRecord(r);
+  affordance_->showRecord(session_->view()->record);
   policy_->showRecord(r);
   timeline_->stages()->showRecord(r, next, have);
   timeline_->skillCalls()->showRecord(r);
