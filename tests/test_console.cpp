@@ -8,6 +8,9 @@
 #include "PythonHighlighter.h"
 #include "ConsoleSettings.h"
 #include "RecordFolderReaction.h"
+#include "BenchmarkRunDialog.h"
+#include "BenchmarkRunJob.h"
+#include "PolicyPanel.h"
 #include "SettingsDialog.h"
 #include "SettingsReaction.h"
 #include "SceneView.h"
@@ -29,6 +32,7 @@
 #include <QSpinBox>
 #include <QStandardPaths>
 #include <QApplication>
+#include <QComboBox>
 #include <QFile>
 #include <QFileInfo>
 #include <QLineEdit>
@@ -488,6 +492,46 @@ private Q_SLOTS:
     QVERIFY(window_->settingsReaction()->apply(other, {}));
     QCOMPARE(QString::fromStdString(backendChoiceFrom(QSettings()).torchscript.samEncoder), encoder);
     QVERIFY(QApplication::activeModalWidget() == nullptr);
+  }
+
+  void runBenchmarkOpensItsDialogFromTheToolsMenu() {
+    QVERIFY(window_->benchmarkRunDialog() == nullptr); // made on first use
+    QAction* run = find<QAction>("actionRunBenchmark");
+    QCOMPARE(run->shortcut(), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_B));
+    run->trigger();
+    BenchmarkRunDialog* dialog = window_->benchmarkRunDialog();
+    QVERIFY(dialog && dialog->isVisible());
+    QVERIFY(!dialog->isModal()); // the console stays usable while a benchmark runs
+    // It offers the tasks the toolbar offers, every one checked.
+    QCOMPARE(int(dialog->request().settings.tasks.size()), window_->findChild<QComboBox*>("taskCombo")->count());
+    ShortcutsDialog shortcuts(window_.get());
+    QCOMPARE(shortcuts.keysOf(QStringLiteral("Run benchmark…")),
+             QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_B).toString(QKeySequence::NativeText));
+  }
+
+  void revertPutsTheGeneratedCodeBackUndoably() {
+    PolicyPanel panel;
+    auto* revert = panel.findChild<QPushButton*>("revertCodeButton");
+    QVERIFY(revert && !revert->isEnabled()); // nothing generated yet
+    EpisodeRecord r;
+    r.code.code = "grasp_part()\n";
+    r.codeSource = "offline";
+    panel.showRecord(r);
+    QVERIFY(!revert->isEnabled()); // the editor holds the generated code
+    panel.editor()->setPlainText(QStringLiteral("pull_part()\n"));
+    QVERIFY(revert->isEnabled());
+    revert->click();
+    QCOMPARE(panel.editor()->toPlainText(), QStringLiteral("grasp_part()\n"));
+    QVERIFY(!revert->isEnabled());
+    panel.editor()->undo();
+    QCOMPARE(panel.editor()->toPlainText(), QStringLiteral("pull_part()\n"));
+    // A re-run with the operator's code keeps the generated code to revert to.
+    r.code.code = "pull_part()\n";
+    r.codeSource = "operator";
+    panel.showRecord(r);
+    QCOMPARE(panel.generatedCode(), QStringLiteral("grasp_part()\n"));
+    panel.revertToGenerated();
+    QCOMPARE(panel.editor()->toPlainText(), QStringLiteral("grasp_part()\n"));
   }
 
   void theApiKeyIsNeverStored() {

@@ -140,37 +140,37 @@
 <context>
     <name>adarpg::widgets::AffordanceTrainingJob</name>
     <message>
-        <location filename="../widgets/AffordanceTrainingJob.cpp" line="55"/>
+        <location filename="../widgets/AffordanceTrainingJob.cpp" line="57"/>
         <source>a training is already running</source>
         <translation>已有训练在运行</translation>
     </message>
     <message>
-        <location filename="../widgets/AffordanceTrainingJob.cpp" line="56"/>
+        <location filename="../widgets/AffordanceTrainingJob.cpp" line="58"/>
         <source>no weights file was given</source>
         <translation>未指定权重文件</translation>
     </message>
     <message>
-        <location filename="../widgets/AffordanceTrainingJob.cpp" line="59"/>
+        <location filename="../widgets/AffordanceTrainingJob.cpp" line="61"/>
         <source>epochs, batch and threads must be positive, views not negative and the learning rate above 0</source>
         <translation>轮数、批大小和线程数必须为正，视角数不能为负，学习率必须大于 0</translation>
     </message>
     <message>
-        <location filename="../widgets/AffordanceTrainingJob.cpp" line="99"/>
+        <location filename="../widgets/AffordanceTrainingJob.cpp" line="102"/>
         <source>reading the part set %1</source>
         <translation>正在读取部件集 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/AffordanceTrainingJob.cpp" line="103"/>
+        <location filename="../widgets/AffordanceTrainingJob.cpp" line="106"/>
         <source>generating the part set (%1 views a part)</source>
         <translation>正在生成部件集（每个部件 %1 个视角）</translation>
     </message>
     <message>
-        <location filename="../widgets/AffordanceTrainingJob.cpp" line="116"/>
+        <location filename="../widgets/AffordanceTrainingJob.cpp" line="119"/>
         <source>training</source>
         <translation>训练中</translation>
     </message>
     <message>
-        <location filename="../widgets/AffordanceTrainingJob.cpp" line="147"/>
+        <location filename="../widgets/AffordanceTrainingJob.cpp" line="150"/>
         <source>cannot move the trained weights into place at %1</source>
         <translation>无法将训练好的权重移动到 %1</translation>
     </message>
@@ -188,32 +188,32 @@
         <translation>可供性</translation>
     </message>
     <message>
-        <location filename="../widgets/AffordanceView.cpp" line="361"/>
+        <location filename="../widgets/AffordanceView.cpp" line="365"/>
         <source>point %1 at %2 m (not scored yet)</source>
         <translation>点 %1，位于 %2 m（尚未评分）</translation>
     </message>
     <message>
-        <location filename="../widgets/AffordanceView.cpp" line="363"/>
+        <location filename="../widgets/AffordanceView.cpp" line="367"/>
         <source>point %1: score %2 at %3 m, %4 the threshold</source>
         <translation>点 %1：得分 %2，位于 %3 m，%4阈值</translation>
     </message>
     <message>
-        <location filename="../widgets/AffordanceView.cpp" line="366"/>
+        <location filename="../widgets/AffordanceView.cpp" line="370"/>
         <source>above</source>
         <translation>高于</translation>
     </message>
     <message>
-        <location filename="../widgets/AffordanceView.cpp" line="366"/>
+        <location filename="../widgets/AffordanceView.cpp" line="370"/>
         <source>below</source>
         <translation>低于</translation>
     </message>
     <message>
-        <location filename="../widgets/AffordanceView.cpp" line="378"/>
+        <location filename="../widgets/AffordanceView.cpp" line="382"/>
         <source>No part cloud yet: it appears after the lift stage.</source>
         <translation>尚无部件点云：它在提升阶段之后出现。</translation>
     </message>
     <message>
-        <location filename="../widgets/AffordanceView.cpp" line="381"/>
+        <location filename="../widgets/AffordanceView.cpp" line="385"/>
         <source>%1 part points, %2 scene points. Drag to orbit, Shift+drag to pan, wheel to zoom, click a point to read its score.</source>
         <translation>%1 个部件点，%2 个场景点。拖动旋转，Shift+拖动平移，滚轮缩放，单击一个点查看其得分。</translation>
     </message>
@@ -301,6 +301,178 @@
     </message>
 </context>
 <context>
+    <name>adarpg::widgets::BenchmarkRunDialog</name>
+    <message>
+        <location filename="../widgets/BenchmarkRunDialog.cpp" line="88"/>
+        <source>Save benchmark result</source>
+        <translation>保存基准测试结果</translation>
+    </message>
+    <message>
+        <location filename="../widgets/BenchmarkRunDialog.cpp" line="89"/>
+        <source>Benchmark results (*.json);;All files (*)</source>
+        <translation>基准测试结果 (*.json);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/BenchmarkRunDialog.cpp" line="104"/>
+        <source>%1 of %2 episodes done; last: %3 seed %4, %5</source>
+        <translation>已完成 %1/%2 个回合；最近一个：%3 种子 %4，%5</translation>
+    </message>
+    <message>
+        <location filename="../widgets/BenchmarkRunDialog.cpp" line="109"/>
+        <source>success</source>
+        <translation>成功</translation>
+    </message>
+    <message>
+        <location filename="../widgets/BenchmarkRunDialog.cpp" line="109"/>
+        <location filename="../widgets/BenchmarkRunDialog.cpp" line="128"/>
+        <source>failed: %1</source>
+        <translation>失败：%1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/BenchmarkRunDialog.cpp" line="115"/>
+        <source>finished: %1 episodes in %2 s</source>
+        <translation>已完成：%1 个回合，用时 %2 秒</translation>
+    </message>
+    <message>
+        <location filename="../widgets/BenchmarkRunDialog.cpp" line="121"/>
+        <source>cancelled: the workers were stopped; the table is partial, %1 of %2 episodes</source>
+        <translation>已取消：工作进程已停止；表格为部分结果，%1/%2 个回合</translation>
+    </message>
+    <message>
+        <location filename="../widgets/BenchmarkRunDialog.cpp" line="135"/>
+        <source>not started</source>
+        <translation>未开始</translation>
+    </message>
+    <message>
+        <location filename="../widgets/BenchmarkRunDialog.cpp" line="168"/>
+        <source>failed: no task is checked</source>
+        <translation>失败：未勾选任何任务</translation>
+    </message>
+    <message>
+        <location filename="../widgets/BenchmarkRunDialog.cpp" line="169"/>
+        <source>no task is checked</source>
+        <translation>未勾选任何任务</translation>
+    </message>
+    <message>
+        <location filename="../widgets/BenchmarkRunDialog.cpp" line="175"/>
+        <source>running %1 episodes on %2 workers…</source>
+        <translation>正在用 %2 个工作进程运行 %1 个回合…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/BenchmarkRunDialog.cpp" line="182"/>
+        <source>cancelling: stopping the workers…</source>
+        <translation>正在取消：停止工作进程…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/BenchmarkRunDialog.cpp" line="189"/>
+        <source>running (%1 of %2 episodes)</source>
+        <translation>运行中（%1/%2 个回合）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/BenchmarkRunDialog.cpp" line="190"/>
+        <source>partial result, cancelled (%1 of %2 episodes)</source>
+        <translation>部分结果，已取消（%1/%2 个回合）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/BenchmarkRunDialog.cpp" line="191"/>
+        <source>finished (%1 episodes)</source>
+        <translation>已完成（%1 个回合）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/BenchmarkRunDialog.cpp" line="199"/>
+        <source>cannot write %1: %2</source>
+        <translation>无法写入 %1：%2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/BenchmarkRunDialog.cpp" line="203"/>
+        <source>partial result (%1 of %2 episodes) saved to %3</source>
+        <translation>部分结果（%1/%2 个回合）已保存到 %3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/BenchmarkRunDialog.cpp" line="207"/>
+        <source>result saved to %1</source>
+        <translation>结果已保存到 %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/BenchmarkRunDialog.cpp" line="228"/>
+        <source>Run benchmark</source>
+        <translation>运行基准测试</translation>
+    </message>
+    <message>
+        <location filename="../widgets/BenchmarkRunDialog.cpp" line="229"/>
+        <source>Tasks</source>
+        <translation>任务</translation>
+    </message>
+    <message>
+        <location filename="../widgets/BenchmarkRunDialog.cpp" line="229"/>
+        <source>Episodes per task</source>
+        <translation>每个任务的回合数</translation>
+    </message>
+    <message>
+        <location filename="../widgets/BenchmarkRunDialog.cpp" line="229"/>
+        <source>Workers</source>
+        <translation>工作进程数</translation>
+    </message>
+    <message>
+        <location filename="../widgets/BenchmarkRunDialog.cpp" line="229"/>
+        <source>Variant</source>
+        <translation>变体</translation>
+    </message>
+    <message>
+        <location filename="../widgets/BenchmarkRunDialog.cpp" line="229"/>
+        <source>Grounder</source>
+        <translation>定位器</translation>
+    </message>
+    <message>
+        <location filename="../widgets/BenchmarkRunDialog.cpp" line="230"/>
+        <source>Timeout per episode (s)</source>
+        <translation>每回合超时（秒）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/BenchmarkRunDialog.cpp" line="234"/>
+        <source>Episode processes at a time (adarpg bench --workers)</source>
+        <translation>同时运行的回合进程数（adarpg bench --workers）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/BenchmarkRunDialog.cpp" line="235"/>
+        <source>&amp;Run</source>
+        <translation>运行(&amp;R)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/BenchmarkRunDialog.cpp" line="236"/>
+        <source>&amp;Cancel</source>
+        <translation>取消(&amp;C)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/BenchmarkRunDialog.cpp" line="237"/>
+        <source>&amp;Save result…</source>
+        <translation>保存结果(&amp;S)…</translation>
+    </message>
+</context>
+<context>
+    <name>adarpg::widgets::BenchmarkRunJob</name>
+    <message>
+        <location filename="../widgets/BenchmarkRunJob.cpp" line="44"/>
+        <source>a benchmark is already running</source>
+        <translation>已有基准测试在运行</translation>
+    </message>
+    <message>
+        <location filename="../widgets/BenchmarkRunJob.cpp" line="46"/>
+        <source>the number of workers must be positive</source>
+        <translation>工作进程数必须为正</translation>
+    </message>
+    <message>
+        <location filename="../widgets/BenchmarkRunJob.cpp" line="48"/>
+        <source>the adarpg binary that runs the episodes was not found: %1</source>
+        <translation>未找到运行回合的 adarpg 程序：%1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/BenchmarkRunJob.cpp" line="137"/>
+        <source>every episode failed the same way: %1</source>
+        <translation>所有回合以同样方式失败：%1</translation>
+    </message>
+</context>
+<context>
     <name>adarpg::widgets::CameraPanel</name>
     <message>
         <location filename="../widgets/CameraPanel.cpp" line="51"/>
@@ -326,24 +498,24 @@
 <context>
     <name>adarpg::widgets::CameraView</name>
     <message>
-        <location filename="../widgets/CameraView.cpp" line="187"/>
+        <location filename="../widgets/CameraView.cpp" line="158"/>
         <source>No camera image yet.
 Start a new episode and step through the capture stage.</source>
         <translation>尚无相机图像。
 请开始新回合并单步通过采集阶段。</translation>
     </message>
     <message>
-        <location filename="../widgets/CameraView.cpp" line="218"/>
+        <location filename="../widgets/CameraView.cpp" line="189"/>
         <source>No depth in this frame</source>
         <translation>此帧没有深度</translation>
     </message>
     <message>
-        <location filename="../widgets/CameraView.cpp" line="225"/>
+        <location filename="../widgets/CameraView.cpp" line="196"/>
         <source>%1 m</source>
         <translation>%1 米</translation>
     </message>
     <message>
-        <location filename="../widgets/CameraView.cpp" line="226"/>
+        <location filename="../widgets/CameraView.cpp" line="197"/>
         <source>no depth</source>
         <translation>无深度</translation>
     </message>
@@ -379,8 +551,8 @@ Start a new episode and step through the capture stage.</source>
 <context>
     <name>adarpg::widgets::EpisodeSession</name>
     <message>
-        <location filename="../widgets/EpisodeSession.cpp" line="109"/>
-        <location filename="../widgets/EpisodeSession.cpp" line="121"/>
+        <location filename="../widgets/EpisodeSession.cpp" line="112"/>
+        <location filename="../widgets/EpisodeSession.cpp" line="124"/>
         <source>there is no episode to re-run</source>
         <translation>没有可重新运行的回合</translation>
     </message>
@@ -509,52 +681,52 @@ Start a new episode and step through the capture stage.</source>
 <context>
     <name>adarpg::widgets::EpisodeWorker</name>
     <message>
-        <location filename="../widgets/EpisodeWorker.cpp" line="37"/>
+        <location filename="../widgets/EpisodeWorker.cpp" line="38"/>
         <source>re-running %1, seed %2 in a fresh scene</source>
         <translation>正在全新场景中重新运行 %1，种子 %2</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeWorker.cpp" line="76"/>
+        <location filename="../widgets/EpisodeWorker.cpp" line="77"/>
         <source>could not start a %1 episode (seed %2): %3</source>
         <translation>无法开始 %1 回合（种子 %2）：%3</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeWorker.cpp" line="90"/>
+        <location filename="../widgets/EpisodeWorker.cpp" line="96"/>
         <source>no episode is open; start a new episode first</source>
         <translation>没有打开的回合；请先开始新回合</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeWorker.cpp" line="104"/>
+        <location filename="../widgets/EpisodeWorker.cpp" line="110"/>
         <source>unexpected failure: %1</source>
         <translation>意外故障：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeWorker.cpp" line="122"/>
+        <location filename="../widgets/EpisodeWorker.cpp" line="128"/>
         <source>the episode has finished; start a new one</source>
         <translation>回合已结束；请开始新回合</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeWorker.cpp" line="139"/>
+        <location filename="../widgets/EpisodeWorker.cpp" line="145"/>
         <source>stopped by the operator</source>
         <translation>已被操作员停止</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeWorker.cpp" line="139"/>
+        <location filename="../widgets/EpisodeWorker.cpp" line="145"/>
         <source>paused by the operator</source>
         <translation>已被操作员暂停</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeWorker.cpp" line="146"/>
+        <location filename="../widgets/EpisodeWorker.cpp" line="152"/>
         <source>description replaced; the next step grounds it</source>
         <translation>描述已替换；下一步将重新定位</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeWorker.cpp" line="159"/>
+        <location filename="../widgets/EpisodeWorker.cpp" line="165"/>
         <source>policy code replaced; it runs at the execute stage</source>
         <translation>策略代码已替换；将在执行阶段运行</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeWorker.cpp" line="185"/>
+        <location filename="../widgets/EpisodeWorker.cpp" line="191"/>
         <source>box replaced by the operator&apos;s; segmenting it again</source>
         <translation>边界框已替换为操作员绘制的框；正在重新分割</translation>
     </message>
@@ -606,168 +778,173 @@ Start a new episode and step through the capture stage.</source>
 <context>
     <name>adarpg::widgets::MainWindow</name>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="192"/>
+        <location filename="../widgets/MainWindow.cpp" line="197"/>
         <source>AdaRPG Console</source>
         <translation>AdaRPG 控制台</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="197"/>
+        <location filename="../widgets/MainWindow.cpp" line="202"/>
         <source>&amp;Episode</source>
         <translation>回合(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="202"/>
+        <location filename="../widgets/MainWindow.cpp" line="208"/>
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="198"/>
+        <location filename="../widgets/MainWindow.cpp" line="203"/>
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="211"/>
+        <location filename="../widgets/MainWindow.cpp" line="217"/>
         <source>Log</source>
         <translation>日志</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="118"/>
+        <location filename="../widgets/MainWindow.cpp" line="120"/>
         <source>Choose a task and a seed, then start a new episode.</source>
         <translation>选择任务和种子，然后开始新回合。</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="193"/>
+        <location filename="../widgets/MainWindow.cpp" line="198"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="199"/>
+        <location filename="../widgets/MainWindow.cpp" line="204"/>
         <source>&amp;Tools</source>
         <translation>工具(&amp;T)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="200"/>
+        <location filename="../widgets/MainWindow.cpp" line="205"/>
         <source>&amp;Train affordance model…</source>
         <translation>训练可供性模型(&amp;T)…</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="201"/>
+        <location filename="../widgets/MainWindow.cpp" line="206"/>
+        <source>Run &amp;benchmark…</source>
+        <translation>运行基准测试(&amp;B)…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="207"/>
         <source>&amp;Help</source>
         <translation>帮助(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="203"/>
+        <location filename="../widgets/MainWindow.cpp" line="209"/>
         <source>&amp;Keyboard shortcuts</source>
         <translation>键盘快捷键(&amp;K)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="205"/>
+        <location filename="../widgets/MainWindow.cpp" line="211"/>
         <source>Camera</source>
         <translation>相机</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="206"/>
+        <location filename="../widgets/MainWindow.cpp" line="212"/>
         <source>Reasoning</source>
         <translation>推理</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="207"/>
+        <location filename="../widgets/MainWindow.cpp" line="213"/>
         <source>Affordance 3D</source>
         <translation>三维可供性</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="208"/>
+        <location filename="../widgets/MainWindow.cpp" line="214"/>
         <source>Policy editor</source>
         <translation>策略编辑器</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="209"/>
+        <location filename="../widgets/MainWindow.cpp" line="215"/>
         <source>Scene</source>
         <translation>场景</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="210"/>
+        <location filename="../widgets/MainWindow.cpp" line="216"/>
         <source>Timeline</source>
         <translation>时间线</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="219"/>
+        <location filename="../widgets/MainWindow.cpp" line="225"/>
         <source>train</source>
         <translation>训练</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="219"/>
+        <location filename="../widgets/MainWindow.cpp" line="225"/>
         <source>affordance weights written to %1</source>
         <translation>可供性权重已写入 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="238"/>
+        <location filename="../widgets/MainWindow.cpp" line="255"/>
         <source>episode</source>
         <translation>回合</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="238"/>
+        <location filename="../widgets/MainWindow.cpp" line="255"/>
         <source>started %1, seed %2: &quot;%3&quot;</source>
         <translation>已开始 %1，种子 %2：“%3”</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="246"/>
+        <location filename="../widgets/MainWindow.cpp" line="263"/>
         <source>Running %1…</source>
         <translation>正在运行 %1…</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="249"/>
+        <location filename="../widgets/MainWindow.cpp" line="266"/>
         <source>Finished %1</source>
         <translation>已完成 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="262"/>
+        <location filename="../widgets/MainWindow.cpp" line="279"/>
         <source>settings</source>
         <translation>设置</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="262"/>
+        <location filename="../widgets/MainWindow.cpp" line="279"/>
         <source>new episodes use the new settings</source>
         <translation>新回合将使用新的设置</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="270"/>
-        <location filename="../widgets/MainWindow.cpp" line="273"/>
+        <location filename="../widgets/MainWindow.cpp" line="287"/>
+        <location filename="../widgets/MainWindow.cpp" line="290"/>
         <source>record</source>
         <translation>记录</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="270"/>
+        <location filename="../widgets/MainWindow.cpp" line="287"/>
         <source>opened %1</source>
         <translation>已打开 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="273"/>
+        <location filename="../widgets/MainWindow.cpp" line="290"/>
         <source>saved %1</source>
         <translation>已保存 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="313"/>
+        <location filename="../widgets/MainWindow.cpp" line="330"/>
         <source>Error in %1: %2</source>
         <translation>%1 出错：%2</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="277"/>
+        <location filename="../widgets/MainWindow.cpp" line="294"/>
         <source>judge</source>
         <translation>判定</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="277"/>
+        <location filename="../widgets/MainWindow.cpp" line="294"/>
         <source>the simulator judges the episode a %1</source>
         <translation>仿真器判定本回合为%1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="278"/>
+        <location filename="../widgets/MainWindow.cpp" line="295"/>
         <source>success</source>
         <translation>成功</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="278"/>
+        <location filename="../widgets/MainWindow.cpp" line="295"/>
         <source>failure</source>
         <translation>失败</translation>
     </message>
@@ -783,32 +960,42 @@ Start a new episode and step through the capture stage.</source>
 <context>
     <name>adarpg::widgets::PolicyPanel</name>
     <message>
-        <location filename="../widgets/PolicyPanel.cpp" line="15"/>
+        <location filename="../widgets/PolicyPanel.cpp" line="16"/>
         <source>Apply code</source>
         <translation>应用代码</translation>
     </message>
     <message>
-        <location filename="../widgets/PolicyPanel.cpp" line="17"/>
+        <location filename="../widgets/PolicyPanel.cpp" line="18"/>
         <source>Run this code at the execute stage instead of the generated plan</source>
         <translation>在执行阶段运行此代码，而非生成的规划</translation>
     </message>
     <message>
-        <location filename="../widgets/PolicyPanel.cpp" line="36"/>
+        <location filename="../widgets/PolicyPanel.cpp" line="21"/>
+        <source>Revert to generated</source>
+        <translation>恢复为生成的代码</translation>
+    </message>
+    <message>
+        <location filename="../widgets/PolicyPanel.cpp" line="23"/>
+        <source>Put the code the reasoner wrote back in the editor (Ctrl+Z undoes it)</source>
+        <translation>将推理器编写的代码放回编辑器（Ctrl+Z 可撤销）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/PolicyPanel.cpp" line="47"/>
         <source>From a policy file</source>
         <translation>来自策略文件</translation>
     </message>
     <message>
-        <location filename="../widgets/PolicyPanel.cpp" line="37"/>
+        <location filename="../widgets/PolicyPanel.cpp" line="48"/>
         <source>Edited by the operator</source>
         <translation>由操作员编辑</translation>
     </message>
     <message>
-        <location filename="../widgets/PolicyPanel.cpp" line="40"/>
+        <location filename="../widgets/PolicyPanel.cpp" line="51"/>
         <source>Written by the %1 reasoner</source>
         <translation>由 %1 推理器编写</translation>
     </message>
     <message>
-        <location filename="../widgets/PolicyPanel.cpp" line="41"/>
+        <location filename="../widgets/PolicyPanel.cpp" line="52"/>
         <source>unknown</source>
         <translation>未知</translation>
     </message>
@@ -939,108 +1126,188 @@ Start a new episode and step through the capture stage.</source>
     </message>
     <message>
         <location filename="../widgets/SettingsDialog.cpp" line="62"/>
+        <source>full and no-prompt score the part with the affordance model; no-affordance grasps the part&apos;s centre</source>
+        <translation>full 与 no-prompt 用可供性模型为部件评分；no-affordance 抓取部件中心</translation>
+    </message>
+    <message>
+        <location filename="../widgets/SettingsDialog.cpp" line="64"/>
+        <source>Variant</source>
+        <translation>变体</translation>
+    </message>
+    <message>
+        <location filename="../widgets/SettingsDialog.cpp" line="67"/>
+        <source>$ADARPG_GROUNDER_URL</source>
+        <translation>$ADARPG_GROUNDER_URL</translation>
+    </message>
+    <message>
+        <location filename="../widgets/SettingsDialog.cpp" line="68"/>
+        <source>Grounded-SAM server (grounder http)</source>
+        <translation>Grounded-SAM 服务器（定位器 http）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/SettingsDialog.cpp" line="70"/>
+        <source>Model files (grounder torchscript; variants full and no-prompt)</source>
+        <translation>模型文件（定位器 torchscript；变体 full 与 no-prompt）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/SettingsDialog.cpp" line="86"/>
+        <source>Box threshold</source>
+        <translation>框阈值</translation>
+    </message>
+    <message>
+        <location filename="../widgets/SettingsDialog.cpp" line="87"/>
+        <source>Text threshold</source>
+        <translation>文本阈值</translation>
+    </message>
+    <message>
+        <location filename="../widgets/SettingsDialog.cpp" line="89"/>
+        <source>the embedded weights</source>
+        <translation>内嵌权重</translation>
+    </message>
+    <message>
+        <location filename="../widgets/SettingsDialog.cpp" line="92"/>
         <source>Language model (reasoner openai)</source>
         <translation>语言模型（推理器 openai）</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="66"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="96"/>
         <source>$OPENAI_BASE_URL, else https://api.openai.com/v1</source>
         <translation>$OPENAI_BASE_URL，否则为 https://api.openai.com/v1</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="69"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="99"/>
         <source> s</source>
         <translation> 秒</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="72"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="102"/>
         <source>Endpoint</source>
         <translation>端点</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="73"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="103"/>
         <source>Model</source>
         <translation>模型</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="74"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="104"/>
         <source>Timeout per attempt</source>
         <translation>每次尝试的超时</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="75"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="105"/>
         <source>Replies</source>
         <translation>回复</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="76"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="106"/>
         <source>Reply store folder</source>
         <translation>回复存储文件夹</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="78"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="108"/>
         <source>the embedded prompts</source>
         <translation>内置提示词</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="79"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="109"/>
         <source>Prompt folder</source>
         <translation>提示词文件夹</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="83"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="113"/>
         <source>API key</source>
         <translation>API 密钥</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="85"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="115"/>
         <source>Skills</source>
         <translation>技能</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="89"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="119"/>
         <source> cm</source>
         <translation> 厘米</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="90"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="120"/>
         <source>°</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="91"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="121"/>
         <source>Affordance score threshold</source>
         <translation>可供性得分阈值</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="92"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="122"/>
         <source>Fraction of a step that counts as success</source>
         <translation>计为成功所需的步长比例</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="93"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="123"/>
         <source>Push, pull and move step</source>
         <translation>推、拉与移动步长</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="94"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="124"/>
         <source>Rotation step</source>
         <translation>旋转步长</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="103"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="143"/>
         <source>New episodes use these settings; the open one keeps its own.</source>
         <translation>新回合使用这些设置；已打开的回合保留其自身设置。</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="129"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="169"/>
         <source>OPENAI_API_KEY is not set in the environment (needed for remote servers only)</source>
         <translation>环境中未设置 OPENAI_API_KEY（仅远程服务器需要）</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="130"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="170"/>
         <source>OPENAI_API_KEY is set in the environment; it is never stored</source>
         <translation>环境中已设置 OPENAI_API_KEY；它从不被保存</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ConsoleSettings.cpp" line="89"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="74"/>
+        <source>SAM encoder</source>
+        <translation>SAM 编码器</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ConsoleSettings.cpp" line="90"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="77"/>
+        <source>SAM decoder</source>
+        <translation>SAM 解码器</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ConsoleSettings.cpp" line="91"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="80"/>
+        <source>GroundingDINO</source>
+        <translation>GroundingDINO</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ConsoleSettings.cpp" line="92"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="83"/>
+        <source>BERT vocabulary</source>
+        <translation>BERT 词表</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ConsoleSettings.cpp" line="93"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="90"/>
+        <source>Part affordance weights</source>
+        <translation>部件可供性权重</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ConsoleSettings.cpp" line="102"/>
+        <source>%1 file %2 does not exist</source>
+        <translation>%1 文件 %2 不存在</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ConsoleSettings.cpp" line="104"/>
+        <source>%1 file %2 is not a readable file</source>
+        <translation>%1 文件 %2 不是可读文件</translation>
     </message>
 </context>
 <context>
@@ -1051,12 +1318,17 @@ Start a new episode and step through the capture stage.</source>
         <translation>设置(&amp;E)…</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsReaction.cpp" line="41"/>
+        <location filename="../widgets/SettingsReaction.cpp" line="36"/>
+        <source>%1; the setting is kept</source>
+        <translation>%1；该设置已保留</translation>
+    </message>
+    <message>
+        <location filename="../widgets/SettingsReaction.cpp" line="44"/>
         <source>%1: %2; new episodes keep the backends they had</source>
         <translation>%1：%2；新回合沿用原有后端</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsReaction.cpp" line="46"/>
+        <location filename="../widgets/SettingsReaction.cpp" line="49"/>
         <source>%1; new episodes keep the backends they had</source>
         <translation>%1；新回合沿用原有后端</translation>
     </message>
@@ -1159,27 +1431,27 @@ Start a new episode and step through the capture stage.</source>
 <context>
     <name>adarpg::widgets::VtkView</name>
     <message>
-        <location filename="../widgets/VtkView.cpp" line="216"/>
+        <location filename="../widgets/VtkView.cpp" line="234"/>
         <source>3D views need OpenGL 3.2, which the &quot;%1&quot; window-system platform does not provide.</source>
         <translation>三维视图需要 OpenGL 3.2，而“%1”窗口系统平台不提供。</translation>
     </message>
     <message>
-        <location filename="../widgets/VtkView.cpp" line="220"/>
+        <location filename="../widgets/VtkView.cpp" line="238"/>
         <source>No OpenGL context could be created on this display.</source>
         <translation>无法在此显示器上创建 OpenGL 上下文。</translation>
     </message>
     <message>
-        <location filename="../widgets/VtkView.cpp" line="225"/>
+        <location filename="../widgets/VtkView.cpp" line="243"/>
         <source>The OpenGL context could not be made current on this display.</source>
         <translation>无法在此显示器上激活 OpenGL 上下文。</translation>
     </message>
     <message>
-        <location filename="../widgets/VtkView.cpp" line="229"/>
+        <location filename="../widgets/VtkView.cpp" line="247"/>
         <source>OpenGL %1.%2 was found; 3D views need 3.2 or later.</source>
         <translation>检测到 OpenGL %1.%2；三维视图需要 3.2 或更高版本。</translation>
     </message>
     <message>
-        <location filename="../widgets/VtkView.cpp" line="271"/>
+        <location filename="../widgets/VtkView.cpp" line="289"/>
         <source>3D view unavailable: %1</source>
         <translation>三维视图不可用：%1</translation>
     </message>

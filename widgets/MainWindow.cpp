@@ -182,6 +182,7 @@ void MainWindow::buildMenus() {
   train_->setObjectName(QStringLiteral("actionTrainAffordance"));
   runBenchmark_ = toolsMenu_->addAction(QString(), this, [this] { showBenchmarkRunDialog(); });
   runBenchmark_->setObjectName(QStringLiteral("actionRunBenchmark"));
+  runBenchmark_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_B)); // beside Ctrl+B, open a result
 
   helpMenu_ = menuBar()->addMenu(QString());
   shortcuts_ = helpMenu_->addAction(QString(), this, [this] {

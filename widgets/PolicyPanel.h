@@ -1,6 +1,7 @@
 #pragma once
-/// The policy panel: the code the reasoner wrote, editable, and a button that makes the edited
-/// code the one the execute stage runs.
+/// The policy panel: the code the reasoner wrote, editable, a button that makes the edited
+/// code the one the execute stage runs, and one that puts the generated code back in the editor
+/// (an edit like any other: Ctrl+Z takes it back).
 #include "episode/Episode.h"
 
 #include <QWidget>
@@ -21,6 +22,10 @@ public:
   void showRecord(const EpisodeRecord& record);
   void setApplyEnabled(bool enabled);
   PolicyEditor* editor() const { return editor_; }
+  /// The latest code the reasoner (or a policy file) gave, which Revert restores; empty before any.
+  QString generatedCode() const { return QString::fromStdString(generated_); }
+  /// Replaces the editor's text with generatedCode(), undoably.
+  void revertToGenerated();
 
 Q_SIGNALS:
   void applyRequested(const QString& code);
@@ -29,7 +34,10 @@ private:
   PolicyEditor* editor_ = nullptr;
   QLabel* origin_ = nullptr;
   QPushButton* apply_ = nullptr;
+  QPushButton* revert_ = nullptr;
   std::string shown_;
+  std::string generated_;
+  void updateRevert();
 };
 
 } // namespace adarpg::widgets
