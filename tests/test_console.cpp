@@ -8,6 +8,9 @@
 #include "PythonHighlighter.h"
 #include "ConsoleSettings.h"
 #include "RecordFolderReaction.h"
+#include "BenchmarkRunDialog.h"
+#include "BenchmarkRunJob.h"
+#include "PolicyPanel.h"
 #include "SettingsDialog.h"
 #include "SettingsReaction.h"
 #include "SceneView.h"
@@ -29,6 +32,7 @@
 #include <QSpinBox>
 #include <QStandardPaths>
 #include <QApplication>
+#include <QComboBox>
 #include <QFile>
 #include <QFileInfo>
 #include <QLineEdit>
@@ -431,6 +435,103 @@ private Q_SLOTS:
     QCOMPARE(QSettings().value(settings::kGrounder).toString(), QStringLiteral("torchscript"));
     QVERIFY(find<EpisodeStatusBar>("statusBar")->backendsText().contains("grounder: embedded"));
     QVERIFY(QApplication::activeModalWidget() == nullptr);
+  }
+
+  void modelFilesAreSettingsAndAMissingOneIsLogged() {
+    // Every model file field round-trips through the dialog and QSettings.
+    BackendChoice choice;
+    choice.variant = Variant::Full;
+    choice.server.url = "http://gpu-box:8000";
+    choice.torchscript.samEncoder = "/models/sam_encoder.pt";
+    choice.torchscript.samDecoder = "/models/sam_decoder.pt";
+    choice.torchscript.groundingDino = "/models/gdino.pt";
+    choice.torchscript.bertVocab = "/models/vocab.txt";
+    choice.torchscript.boxThreshold = 0.4;
+    choice.torchscript.textThreshold = 0.3;
+    choice.affordanceWeights = "/nonexistent/part_affordance.pt";
+    SettingsDialog dialog;
+    dialog.setValues(choice, {});
+    const BackendChoice back = dialog.choice();
+    QCOMPARE(back.variant, Variant::Full);
+    QCOMPARE(back.server.url, choice.server.url);
+    QCOMPARE(back.torchscript.samEncoder, choice.torchscript.samEncoder);
+    QCOMPARE(back.torchscript.samDecoder, choice.torchscript.samDecoder);
+    QCOMPARE(back.torchscript.groundingDino, choice.torchscript.groundingDino);
+    QCOMPARE(back.torchscript.bertVocab, choice.torchscript.bertVocab);
+    QCOMPARE(back.torchscript.boxThreshold, 0.4);
+    QCOMPARE(back.torchscript.textThreshold, 0.3);
+    QCOMPARE(back.affordanceWeights, choice.affordanceWeights);
+
+    // Variant full with weights that are not there: the log names the file, the choice is
+    // stored, the backends in use stay.
+    QVERIFY(!window_->settingsReaction()->apply(back, dialog.params({})));
+    QVERIFY2(logText().contains("Part affordance weights file /nonexistent/part_affordance.pt does not exist"),
+             qPrintable(logText()));
+    QVERIFY2(logText().contains("/models/sam_decoder.pt does not exist"), qPrintable(logText()));
+    QSettings s;
+    const BackendChoice stored = backendChoiceFrom(s);
+    QCOMPARE(stored.affordanceWeights, choice.affordanceWeights);
+    QCOMPARE(stored.torchscript.groundingDino, choice.torchscript.groundingDino);
+    QCOMPARE(stored.torchscript.boxThreshold, 0.4);
+    QCOMPARE(stored.variant, Variant::Full);
+    QVERIFY(find<EpisodeStatusBar>("statusBar")->backendsText().contains("variant: no-affordance"));
+
+    // Files that exist are not reported; backends that do not use a missing file still apply.
+    QTemporaryDir dir;
+    const QString encoder = dir.filePath(QStringLiteral("sam_encoder.pt"));
+    QFile f(encoder);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("x");
+    f.close();
+    BackendChoice other;
+    other.torchscript.samEncoder = encoder.toStdString();
+    other.torchscript.samDecoder = dir.filePath(QStringLiteral("missing_decoder.pt")).toStdString();
+    const QStringList problems = unreadableModelFiles(other);
+    QCOMPARE(problems.size(), 1);
+    QVERIFY2(problems[0].contains("SAM decoder") && problems[0].contains("missing_decoder.pt"), qPrintable(problems[0]));
+    QVERIFY(window_->settingsReaction()->apply(other, {}));
+    QCOMPARE(QString::fromStdString(backendChoiceFrom(QSettings()).torchscript.samEncoder), encoder);
+    QVERIFY(QApplication::activeModalWidget() == nullptr);
+  }
+
+  void runBenchmarkOpensItsDialogFromTheToolsMenu() {
+    QVERIFY(window_->benchmarkRunDialog() == nullptr); // made on first use
+    QAction* run = find<QAction>("actionRunBenchmark");
+    QCOMPARE(run->shortcut(), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_B));
+    run->trigger();
+    BenchmarkRunDialog* dialog = window_->benchmarkRunDialog();
+    QVERIFY(dialog && dialog->isVisible());
+    QVERIFY(!dialog->isModal()); // the console stays usable while a benchmark runs
+    // It offers the tasks the toolbar offers, every one checked.
+    QCOMPARE(int(dialog->request().settings.tasks.size()), window_->findChild<QComboBox*>("taskCombo")->count());
+    ShortcutsDialog shortcuts(window_.get());
+    QCOMPARE(shortcuts.keysOf(QStringLiteral("Run benchmark…")),
+             QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_B).toString(QKeySequence::NativeText));
+  }
+
+  void revertPutsTheGeneratedCodeBackUndoably() {
+    PolicyPanel panel;
+    auto* revert = panel.findChild<QPushButton*>("revertCodeButton");
+    QVERIFY(revert && !revert->isEnabled()); // nothing generated yet
+    EpisodeRecord r;
+    r.code.code = "grasp_part()\n";
+    r.codeSource = "offline";
+    panel.showRecord(r);
+    QVERIFY(!revert->isEnabled()); // the editor holds the generated code
+    panel.editor()->setPlainText(QStringLiteral("pull_part()\n"));
+    QVERIFY(revert->isEnabled());
+    revert->click();
+    QCOMPARE(panel.editor()->toPlainText(), QStringLiteral("grasp_part()\n"));
+    QVERIFY(!revert->isEnabled());
+    panel.editor()->undo();
+    QCOMPARE(panel.editor()->toPlainText(), QStringLiteral("pull_part()\n"));
+    // A re-run with the operator's code keeps the generated code to revert to.
+    r.code.code = "pull_part()\n";
+    r.codeSource = "operator";
+    panel.showRecord(r);
+    QCOMPARE(panel.generatedCode(), QStringLiteral("grasp_part()\n"));
+    panel.revertToGenerated();
+    QCOMPARE(panel.editor()->toPlainText(), QStringLiteral("grasp_part()\n"));
   }
 
   void theApiKeyIsNeverStored() {

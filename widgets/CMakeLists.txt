@@ -5,6 +5,7 @@ add_library(adarpg_widgets STATIC
   EpisodeWorker.h EpisodeWorker.cpp
   EpisodeSession.h EpisodeSession.cpp
   DepthColouring.h DepthColouring.cpp
+  RecordView.h RecordView.cpp
   CameraView.h CameraView.cpp
   CameraPanel.h CameraPanel.cpp
   PythonHighlighter.h PythonHighlighter.cpp
@@ -37,6 +38,8 @@ add_library(adarpg_widgets STATIC
   ThreadCpuTime.h
   BenchmarkPanel.h BenchmarkPanel.cpp
   BenchmarkReaction.h BenchmarkReaction.cpp
+  BenchmarkRunJob.h BenchmarkRunJob.cpp
+  BenchmarkRunDialog.h BenchmarkRunDialog.cpp
   LossChart.h LossChart.cpp
   AffordanceTrainingJob.h AffordanceTrainingJob.cpp
   AffordanceTrainingDialog.h AffordanceTrainingDialog.cpp
