@@ -3,6 +3,7 @@ add_library(adarpg_sim STATIC
   physics/World.h physics/World.cpp physics/UrdfPose.h
   arm/KinematicChain.h arm/KinematicChain.cpp
   arm/SimArm.h arm/SimArm.cpp
+  arm/NullSpace.h arm/NullSpace.cpp
   objects/ArticulatedObject.h
   objects/Expression.h objects/Expression.cpp
   objects/DeclaredObject.h objects/DeclaredObject.cpp

@@ -1,10 +1,14 @@
 // The simulated arm: its kinematic model agrees with the physics, and it reaches what it is
 // commanded to under its compliant controller.
 #include "SimScene.h"
+#include "arm/KinematicChain.h"
+#include "arm/NullSpace.h"
 #include "objects/DeclaredObject.h"
 #include "physics/World.h"
 
 #include <QtTest>
+#include <array>
+#include <memory>
 
 using namespace adarpg;
 using namespace adarpg::sim;
@@ -76,6 +80,65 @@ private Q_SLOTS:
     QVERIFY2(soft > 0.006 && soft < 0.014, std::to_string(soft).c_str()); // 10 mm expected
     QVERIFY2(stiff > 0.0015 && stiff < 0.0035, std::to_string(stiff).c_str()); // 2.5 mm expected
     QVERIFY(joint < soft);
+  }
+
+  // The posture pull goes through the dynamically consistent projector: from rest, a joint
+  // torque N tau moves the elbow but not the tool (so a held handle feels none of it), where
+  // the static projector I - J^T (J^+)^T lets the same torque move the tool.
+  void nullSpaceTorqueLeavesTheToolAtRest() {
+    World world;
+    QFile f(":/robots/arm7.urdf");
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const auto model = World::parseUrdf(f.readAll().toStdString(), "arm7.urdf");
+    Body& arm = world.addUrdf("arm", *model, Eigen::Isometry3d::Identity(), true, kGroupArm);
+    Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();
+    tool.translation().z() = 0.1034;
+    const KinematicChain chain(*model, "hand", tool);
+    std::vector<int> links;
+    for (const auto& n : chain.jointNames()) links.push_back(arm.joint(n));
+    const std::array<double, 7> pose = {0.3, -0.4, 0.2, -2.0, 0.3, 1.9, 0.4};
+    Eigen::VectorXd q(7);
+    for (int i = 0; i < 7; ++i) q[i] = pose[std::size_t(i)];
+    const auto rest = [&] {
+      for (int i = 0; i < 7; ++i) arm.mb->setJointPos(links[std::size_t(i)], btScalar(q[i]));
+      for (int i = 0; i < arm.mb->getNumLinks(); ++i) arm.mb->setJointVel(i, 0);
+      for (const char* finger : {"finger_joint1", "finger_joint2"}) arm.mb->setJointPos(arm.joint(finger), 0.02);
+    };
+    auto torque = std::make_shared<Eigen::VectorXd>(Eigen::VectorXd::Zero(7));
+    world.addPreStepHook([&arm, &world, &links, torque] {
+      const btVector3 g = world.bullet().getGravity();
+      for (int i = 0; i < arm.mb->getNumLinks(); ++i) arm.mb->addLinkForce(i, -g * arm.mb->getLinkMass(i));
+      for (int i = 0; i < 7; ++i) arm.mb->addJointTorque(links[std::size_t(i)], btScalar((*torque)[i]));
+    });
+    rest();
+    world.step(); // Bullet factorises the mass matrix at this posture
+    const Eigen::MatrixXd Minv = inverseMassMatrix(*arm.mb, links);
+    QCOMPARE(int(Minv.rows()), 7);
+    QVERIFY(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Minv).eigenvalues().minCoeff() > 0);
+    const Eigen::MatrixXd J = chain.jacobian(q);
+    const auto toolSpeed = [&](const Eigen::MatrixXd& N) {
+      Eigen::VectorXd tau0(7);
+      tau0 << 5, -5, 5, -5, 3, -3, 2; // N m, a posture pull of the size the controller makes
+      *torque = N * tau0;
+      rest();
+      world.step();
+      Eigen::VectorXd qd(7), qNow(7);
+      for (int i = 0; i < 7; ++i) {
+        qd[i] = arm.mb->getJointVel(links[std::size_t(i)]);
+        qNow[i] = arm.mb->getJointPos(links[std::size_t(i)]);
+      }
+      const Eigen::Matrix<double, 6, 1> v = chain.jacobian(qNow) * qd;
+      return std::make_pair(v.head<3>().norm() + 0.1 * v.tail<3>().norm(), qd.norm());
+    };
+    const Eigen::MatrixXd JJt = J * J.transpose() + 1e-4 * Eigen::MatrixXd::Identity(6, 6);
+    const Eigen::MatrixXd staticN = Eigen::MatrixXd::Identity(7, 7) - J.transpose() * (J.transpose() * JJt.inverse()).transpose();
+    const auto [dcTool, dcJoints] = toolSpeed(dynamicallyConsistentNullSpace(J, Minv));
+    const auto [staticTool, staticJoints] = toolSpeed(staticN);
+    qInfo("after one step of a null-space torque: tool %.2e m/s (dynamically consistent) vs %.2e m/s (static); "
+          "joints %.2e vs %.2e rad/s", dcTool, staticTool, dcJoints, staticJoints);
+    QVERIFY2(dcJoints > 1e-4, "the null-space torque must move the joints at all");
+    QVERIFY2(staticTool > 1e-5, "the static projector is expected to move the tool");
+    QVERIFY2(dcTool < 0.2 * staticTool, std::to_string(dcTool).c_str());
   }
 };
 

@@ -1,5 +1,6 @@
 #include "arm/SimArm.h"
 #include "arm/KinematicChain.h"
+#include "arm/NullSpace.h"
 #include "common/Error.h"
 #include "physics/World.h"
 
@@ -126,14 +127,25 @@ struct SimArm::Impl {
     wrench.tail<3>() = kr * e.tail<3>() + dr * velErr.tail<3>();
     Eigen::VectorXd tau = J.transpose() * wrench;
     // The redundant joint follows the IK posture without disturbing the tool: the pull is
-    // projected through I - J^T (J^+)^T (damped pseudo-inverse).
-    const Eigen::Matrix<double, 6, 6> JJt = J * J.transpose() + 1e-4 * Eigen::Matrix<double, 6, 6>::Identity();
-    const Eigen::MatrixXd Jpinv = J.transpose() * JJt.inverse();
-    const Eigen::MatrixXd N = Eigen::MatrixXd::Identity(kDof, kDof) - J.transpose() * Jpinv.transpose();
+    // projected through the dynamically consistent N = I - J^T (J M^-1 J^T)^-1 J M^-1, so it
+    // accelerates the tool by nothing and a held part feels none of it. (The static projector
+    // I - J^T (J^+)^T ignores the mass matrix: its torques still accelerate the tool, which a
+    // held part then resists.)
     const double kn = gains.stiffnessScale * gains.nullSpaceStiffness;
-    tau += N * (kn * (qDes - qn) - 2 * std::sqrt(kn * 0.1) * v);
+    tau += nullSpaceProjector(J) * (kn * (qDes - qn) - 2 * std::sqrt(kn * 0.1) * v);
     return tau;
   }
+
+  /// The dynamically consistent projector at the current posture. Before the first step
+  /// Bullet has no factorisation yet, and the static projector (M = I) stands in.
+  Eigen::MatrixXd nullSpaceProjector(const Eigen::MatrixXd& J) const {
+    Eigen::MatrixXd Minv;
+    if (world.time() > 0) Minv = inverseMassMatrix(*arm->mb, armJointLinks());
+    if (Minv.size() == 0) Minv = Eigen::MatrixXd::Identity(kDof, kDof);
+    return dynamicallyConsistentNullSpace(J, Minv);
+  }
+
+  std::vector<int> armJointLinks() const { return {jointLink.begin(), jointLink.end()}; }
 
   void checkAssist() {
     if (!assist) return;
@@ -291,6 +303,19 @@ std::vector<Eigen::VectorXd> SimArm::Impl::linePath(const Eigen::Isometry3d& goa
     w.linear() = qa.slerp(s, qb).toRotationMatrix();
     w.translation() = (1 - s) * start.translation() + s * goal.translation();
     auto ik = chain->inverse(w, path.back(), posture);
+    // The damped, posture-pulled solve can stall a few millimetres short where the arm is
+    // poorly conditioned or a joint sits on its limit (a door swinging the hand round); the
+    // solve with its exact refinement then lands on the waypoint, unless that takes a jump
+    // in the joints too large for the controller: under Cartesian impedance a jump in the
+    // null space only moves the elbow (the tool target is the waypoint's either way, and the
+    // posture pull is compliant), under joint impedance it would swing the tool.
+    const double maxJump = gains.control == ArmGains::Control::Cartesian ? 1.0 : 0.2;
+    if (ik.positionError > 0.003 || ik.angleError > 0.03) {
+      auto exact = chain->inverse(w, path.back(), posture, 200, true);
+      if (exact.positionError <= 0.003 && exact.angleError <= 0.03 &&
+          (exact.q - path.back()).cwiseAbs().maxCoeff() < maxJump)
+        ik = exact;
+    }
     if (ik.positionError > 0.003 || ik.angleError > 0.03) {
       why = "no inverse-kinematics solution at " + std::to_string(int(100 * s)) + "% of the path";
       return {};
