@@ -59,23 +59,4 @@ while grasped and opened == 0 and actions < MAX_ACTIONS:
         actions += 1 + used
         failures = 0
 
-# Once the sash has moved it stays unlocked. A swing that stops part-way (the hand at the end
-# of its reach as the handle comes round) is taken up again from a fresh grasp of the handle
-# where it is now, as long as each new grasp gains ground.
-STEPS = 12
-regrasps = 0
-while grasped and 0 < opened < STEPS and regrasps < 3 and actions < MAX_ACTIONS:
-    release_part()
-    grasped, used = grasp_handle()
-    actions += 1 + used
-    regrasps += 1
-    if not grasped:
-        break
-    more, used = open_sash(STEPS - opened)
-    actions += used
-    opened += more
-    log(f"grasped again; the sash moved {more} more steps")
-    if more == 0:
-        break
-
 log(f"done: opened steps={opened}, rotations={rotations}, actions={actions}")
