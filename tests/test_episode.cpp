@@ -37,6 +37,25 @@ private Q_SLOTS:
       QVERIFY2(QFile::exists(dir.filePath(f)), f);
   }
 
+  // Door seed 5: pulling it open bends the wrist toward its limit, where the damped tracking
+  // IK stalls a few millimetres short of each waypoint; without the exactly refined fallback
+  // every pull stopped with "no inverse-kinematics solution" and the door at 0.29 rad.
+  void doorWhosePullNeedsTheExactIkOpens() {
+    sim::SimScene scene("door", 5);
+    QFile f(":/policies/door.py");
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    BackendChoice choice; // oracle grounding, as sim-check runs it
+    EpisodeConfig cfg;
+    cfg.seed = 5;
+    cfg.variant = choice.variant;
+    cfg.policyCode = f.readAll().toStdString();
+    Episode ep(scene, makeBackends(choice), cfg);
+    ep.runToEnd();
+    const EpisodeRecord& r = ep.record();
+    QVERIFY2(r.verdict.has_value(), (r.errorStage + ": " + r.error).c_str());
+    QVERIFY2(r.success(), r.verdict->mechanism.c_str());
+  }
+
   void givenCodeRunsInsteadOfThePlan() {
     sim::SimScene scene("bottle", 1);
     EpisodeConfig cfg;
