@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -100,6 +101,8 @@ int runAffordanceTrain(const QStringList& args) {
                 {"batch", "Clouds per optimiser step.", "N", "8"},
                 {"points", "Points per cloud per step.", "N", "2048"},
                 {"lr", "Adam learning rate.", "LR", "0.001"},
+                {"pos-weight", "Weight of the positive points in the BCE loss: 'balanced' (sqrt(negatives/positives) of the "
+                               "training set, the same rule for the part model and the baseline) or a number (1: plain BCE).", "W", "balanced"},
                 {"threads", "Compute threads (libtorch and OpenBLAS); 1 makes runs repeat bit for bit.", "N", "1"},
                 {"json", "Print one JSON object on stdout."}});
   if (auto done = parseCommand(p, args)) return *done;
@@ -117,6 +120,12 @@ int runAffordanceTrain(const QStringList& args) {
     if (!b) return usageError("--epochs, --batch, --points, --lr, --threads and --views must be numbers");
   if (o.epochs < 1 || o.batch < 1 || threads < 1 || views < 0 || !(o.learningRate > 0))
     return usageError("--epochs, --batch, --threads must be positive, --lr > 0");
+  if (p.value("pos-weight") != "balanced") {
+    bool okw = false;
+    o.positiveWeight = p.value("pos-weight").toFloat(&okw);
+    if (!okw || !(o.positiveWeight > 0) || !std::isfinite(o.positiveWeight))
+      return usageError("--pos-weight must be 'balanced' or a positive number");
+  }
   o.seed = seed;
   o.checkpoint = p.value("out").toStdString();
   const QFileInfo outInfo(QString::fromStdString(o.checkpoint));
@@ -144,13 +153,14 @@ int runAffordanceTrain(const QStringList& args) {
     std::cerr << summary(parts) << "\n";
     PointNet2 net(PointNet2Config{}, seed);
     o.note = "adarpg affordance train: " + dataNote + " batch=" + std::to_string(o.batch) + " points=" +
-             std::to_string(o.points) + " lr=" + p.value("lr").toStdString() + " seed=" + std::to_string(seed);
+             std::to_string(o.points) + " lr=" + p.value("lr").toStdString() + " pos-weight=" + p.value("pos-weight").toStdString() +
+             " seed=" + std::to_string(seed);
     const TrainingResult r = trainAffordance(net, parts, o);
     writeLossPlot(png, r.stepLoss, r.epochLoss,
                   QString("BCE loss, %1 (%2 epochs)").arg(p.isSet("whole-object") ? "whole-object baseline" : "part model").arg(o.epochs));
     if (p.isSet("json")) {
       std::cout << nlohmann::json{{"weights", o.checkpoint}, {"parameters", net.parameterCount()}, {"samples", parts.size()},
-                                  {"epochs", o.epochs}, {"steps", r.stepLoss.size()}, {"final_epoch_loss", r.epochLoss.back()},
+                                  {"epochs", o.epochs}, {"positive_weight", r.positiveWeight}, {"steps", r.stepLoss.size()}, {"final_epoch_loss", r.epochLoss.back()},
                                   {"seconds", r.seconds}, {"loss_csv", o.lossCsv}, {"loss_png", png.toStdString()},
                                   {"threads", threadLine}}
                        .dump()

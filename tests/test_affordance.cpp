@@ -17,6 +17,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -384,6 +386,72 @@ private Q_SLOTS:
     QCOMPARE(a.stepLoss, b.stepLoss);
     QVERIFY(QFile::exists(dir.filePath("a.pt")) && QFile::exists(dir.filePath("a.csv")));
     QVERIFY(a.epochLoss.back() < a.epochLoss.front());
+  }
+
+  void frontPartsAreRolledAboutTheirNormal() {
+    // A handle on a vertical face may hang down (a window's lever) or lie across (a door's):
+    // the long axis of its labelled grip face takes both directions across the library.
+    PartLibraryOptions o;
+    o.viewsPerPart = 0;
+    o.fullPerPart = 1;
+    int vertical = 0, horizontal = 0, handles = 0;
+    for (const auto& lp : generatePartLibrary(o)) {
+      if ((lp.kind != "bar_handle" && lp.kind != "lever_handle") || std::abs(lp.surface.normal.z()) > 0.1f) continue;
+      Eigen::Vector3f mean = Eigen::Vector3f::Zero();
+      std::vector<Eigen::Vector3f> face;
+      for (std::size_t i = 0; i < lp.labels.size(); ++i)
+        if (lp.labels[i]) face.push_back(lp.cloud.points[i]);
+      QVERIFY(face.size() > 10);
+      for (const auto& p : face) mean += p / float(face.size());
+      Eigen::Matrix3f cov = Eigen::Matrix3f::Zero();
+      for (const auto& p : face) cov += (p - mean) * (p - mean).transpose();
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3f> es(cov);
+      const float up = std::abs(es.eigenvectors().col(2).z()); // the largest eigenvalue's axis
+      ++handles;
+      vertical += up > 0.8f;
+      horizontal += up < 0.3f;
+    }
+    QVERIFY(handles >= 10);
+    QVERIFY2(vertical >= 2 && horizontal >= 2,
+             qPrintable(QString("%1 vertical, %2 horizontal of %3").arg(vertical).arg(horizontal).arg(handles)));
+  }
+
+  void balancedPositiveWeight() {
+    LabelledPart a, b;
+    a.labels = {1, 0, 0, 0};
+    b.labels = {0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 0};
+    // 3 positives, 13 negatives
+    QCOMPARE(adarpg::balancedPositiveWeight({a, b}), float(std::sqrt(13.0 / 3.0)));
+    LabelledPart none;
+    none.labels = {0, 0};
+    QCOMPARE(adarpg::balancedPositiveWeight({none}), 1.0f);
+  }
+
+  void positiveWeightChangesTheLoss() {
+    PartLibraryOptions o;
+    o.viewsPerPart = 0;
+    auto parts = generatePartLibrary(o);
+    parts.resize(2);
+    QTemporaryDir dir;
+    auto run = [&](float w) {
+      PointNet2 net(PointNet2Config{}, 2);
+      TrainingOptions t;
+      t.epochs = 1;
+      t.batch = 2;
+      t.points = 1024;
+      t.positiveWeight = w;
+      t.checkpoint = dir.filePath("w.pt").toStdString();
+      return trainAffordance(net, parts, t);
+    };
+    const TrainingResult plain = run(1.0f), balanced = run(0.0f), heavy = run(5.0f);
+    QCOMPARE(plain.positiveWeight, 1.0f);
+    QCOMPARE(balanced.positiveWeight, adarpg::balancedPositiveWeight(parts));
+    QVERIFY(balanced.positiveWeight > 1.0f); // positives are the minority
+    QVERIFY(heavy.stepLoss.front() > plain.stepLoss.front()); // same net and batch, positives count 5 times
+    QVERIFY(errorOf([&] { run(-1.0f); }).contains("positive weight"));
+    PointNet2 net;
+    std::vector<Eigen::Vector3f> c = sphereCloud(1100, 4);
+    QVERIFY(errorOf([&] { net.trainStep({c}, {std::vector<std::uint8_t>(c.size(), 0)}, 1e-3f, 0.0f); }).contains("positive weight"));
   }
 
   void f1Counts() {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <numeric>
 #include <random>
 #include <sstream>
@@ -29,6 +30,16 @@ double F1Counts::f1() const {
   return den == 0 ? 1.0 : 2.0 * double(tp) / den;
 }
 
+float balancedPositiveWeight(const std::vector<LabelledPart>& parts) {
+  std::size_t pos = 0, all = 0;
+  for (const auto& p : parts) {
+    pos += std::size_t(std::count(p.labels.begin(), p.labels.end(), std::uint8_t(1)));
+    all += p.labels.size();
+  }
+  if (pos == 0 || pos == all) return 1.0f;
+  return float(std::sqrt(double(all - pos) / double(pos)));
+}
+
 TrainingResult trainAffordance(PointNet2& net, const std::vector<LabelledPart>& parts, const TrainingOptions& o) {
   if (parts.empty()) throw Error("train", "the training set is empty");
   if (o.epochs < 1 || o.batch < 1 || o.points < net.config().centres[0])
@@ -49,7 +60,10 @@ TrainingResult trainAffordance(PointNet2& net, const std::vector<LabelledPart>& 
       throw Error("train", "cannot write the loss curve '" + o.lossCsv + "'");
   };
 
+  if (o.positiveWeight < 0 || !std::isfinite(o.positiveWeight)) throw Error("train", "the positive weight must not be negative");
   TrainingResult r;
+  r.positiveWeight = o.positiveWeight > 0 ? o.positiveWeight : balancedPositiveWeight(parts);
+  if (o.progress) o.progress("positive weight " + std::to_string(r.positiveWeight));
   const auto t0 = std::chrono::steady_clock::now();
   std::mt19937_64 g(o.seed * 2654435761ull + 11);
   std::vector<std::size_t> order(parts.size());
@@ -75,7 +89,7 @@ TrainingResult trainAffordance(PointNet2& net, const std::vector<LabelledPart>& 
         clouds.push_back(std::move(c));
         labels.push_back(std::move(l));
       }
-      const float loss = net.trainStep(clouds, labels, lr);
+      const float loss = net.trainStep(clouds, labels, lr, r.positiveWeight);
       r.stepLoss.push_back(loss);
       sum += loss;
       csv << e + 1 << ',' << ++step << ',' << loss << '\n';

@@ -18,6 +18,10 @@ struct TrainingOptions {
   int points = 2048;            ///< every cloud is resampled to this many points per step
   float learningRate = 1e-3f;   ///< Adam; halved for the last third of the epochs
   std::uint64_t seed = 1;       ///< initial weights, shuffling and resampling
+  /// Weight of the positive points' BCE terms; 0 (the default): balancedPositiveWeight() of
+  /// the training set, so that the part model and the whole-object baseline (0.6% positives)
+  /// handle their class imbalance by the same rule; 1: plain BCE.
+  float positiveWeight = 0.0f;
   std::string checkpoint;       ///< weights written (atomically) after every epoch; required
   std::string lossCsv;          ///< "epoch,step,loss" per step plus one "epoch,mean" line per epoch
   std::string note;             ///< stored with the weights
@@ -25,10 +29,16 @@ struct TrainingOptions {
 };
 
 struct TrainingResult {
+  float positiveWeight = 1.0f;   ///< the weight the positive terms had
   std::vector<float> stepLoss;   ///< every optimiser step, in order
   std::vector<float> epochLoss;  ///< mean per epoch
   double seconds = 0;
 };
+
+/// sqrt(negatives / positives) over every label of `parts` (1 when either class is absent):
+/// halfway, on a log scale, between plain BCE and full class balancing. Full balancing moves
+/// the 0.5 threshold to the base rate and over-segments; F1 is best at a threshold below 0.5.
+float balancedPositiveWeight(const std::vector<LabelledPart>& parts);
 
 /// Trains `net` on `parts` (each with labels; clouds of any size, resampled). Throws
 /// adarpg::Error("train", ...) for an empty set, a part without labels or an unwritable file.

@@ -20,11 +20,15 @@ constexpr float kPi = 3.14159265f;
 float uni(std::mt19937_64& g, float a, float b) { return std::uniform_real_distribution<float>(a, b)(g); }
 
 /// Where the part is mounted: upright (surface up) or on a vertical face (surface toward
-/// the horizontal), turned by a random yaw.
+/// the horizontal), turned by a random yaw. A part on a vertical face is also rolled about
+/// its surface normal by a random angle: a lever or bar may hang down (a window's lever),
+/// stand upright or lie across (a door's lever).
 Eigen::Isometry3f mountPose(const PartShape& s, std::mt19937_64& g) {
   Eigen::Isometry3f T = Eigen::Isometry3f::Identity();
   Eigen::Matrix3f R = Eigen::AngleAxisf(uni(g, -kPi, kPi), Vec::UnitZ()).toRotationMatrix();
-  if (s.facesFront) R = R * Eigen::AngleAxisf(kPi / 2, Vec::UnitY()).toRotationMatrix();
+  if (s.facesFront)
+    R = R * Eigen::AngleAxisf(kPi / 2, Vec::UnitY()).toRotationMatrix() *
+        Eigen::AngleAxisf(uni(g, -kPi, kPi), Vec::UnitZ()).toRotationMatrix();
   T.linear() = R;
   T.translation() = Vec(uni(g, 0.4f, 0.6f), uni(g, -0.1f, 0.1f), uni(g, 0.05f, 0.4f));
   return T;

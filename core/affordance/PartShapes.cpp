@@ -75,10 +75,25 @@ void arcHandle(Rng& r, PartShape& s) {
 }
 void leverHandle(Rng& r, PartShape& s) {
   const float rose = r.u(0.015f, 0.03f), roseH = r.u(0.005f, 0.012f);
-  const float neck = r.u(0.02f, 0.05f), L = r.u(0.08f, 0.14f), t = r.u(0.01f, 0.02f);
+  const float neck = r.u(0.02f, 0.05f), L = r.u(0.07f, 0.14f), t = r.u(0.01f, 0.024f);
   s.parts.push_back(cyl({0, 0, roseH / 2}, rose, roseH / 2));
   s.parts.push_back(cyl({0, 0, roseH + neck / 2}, 0.4f * rose, neck / 2));
-  s.parts.push_back(box({0, L / 2 - 0.4f * rose, roseH + neck + t / 2}, {t, L / 2, t / 2}));
+  // A lever from its pivot (door and window levers), or a T grip centred on the spindle.
+  const float along = r.coin(0.3f) ? 0.0f : L / 2 - 0.4f * rose;
+  s.parts.push_back(box({0, along, roseH + neck + t / 2}, {t / 2 + r.u(0.0f, 0.004f), L / 2, t / 2}));
+}
+
+/// Puts a front-mounted knob on a spindle standing off its mounting face (door and window
+/// knobs), sometimes with a back plate: the part's primitives move out by the spindle length.
+void onSpindle(Rng& r, PartShape& s, float knobRadius) {
+  const float len = r.u(0.01f, 0.035f), rad = std::min(r.u(0.005f, 0.009f), 0.6f * knobRadius);
+  for (auto& p : s.parts) p.pose.translation().z() += len;
+  s.parts.push_back(cyl({0, 0, len / 2}, rad, len / 2));
+  if (r.coin()) {
+    const float t = r.u(0.003f, 0.006f);
+    if (r.coin()) s.parts.push_back(cyl({0, 0, t / 2}, r.u(1.3f, 1.8f) * rad + 0.004f, t / 2));
+    else s.parts.push_back(box({0, 0, t / 2}, {r.u(0.012f, 0.03f), r.u(0.01f, 0.02f), t / 2}));
+  }
 }
 void button(Rng& r, PartShape& s) {
   const float h = r.u(0.004f, 0.012f);
@@ -138,9 +153,11 @@ void addBody(Rng& r, PartShape& s) {
 
 void makeKind(Rng& r, PartShape& s) {
   const std::string& k = s.kind;
-  if (k == "round_cap" || k == "round_knob") roundCap(r, s, r.u(0.01f, 0.03f), r.u(0.01f, 0.035f));
-  else if (k == "fluted_cap" || k == "fluted_knob") flutedCap(r, s, r.u(0.01f, 0.03f), r.u(0.012f, 0.035f));
-  else if (k == "winged_knob") wingedKnob(r, s, r.u(0.01f, 0.025f), r.u(0.015f, 0.035f));
+  const bool knob = k == "round_knob" || k == "fluted_knob" || k == "winged_knob";
+  const float radius = r.u(0.01f, k == "winged_knob" ? 0.025f : 0.03f);
+  if (k == "round_cap" || k == "round_knob") roundCap(r, s, radius, r.u(0.01f, 0.035f));
+  else if (k == "fluted_cap" || k == "fluted_knob") flutedCap(r, s, radius, r.u(0.012f, 0.035f));
+  else if (k == "winged_knob") wingedKnob(r, s, radius, r.u(0.015f, 0.035f));
   else if (k == "bar_handle") barHandle(r, s, r.coin(s.facesFront ? 0.8f : 0.4f));
   else if (k == "arc_handle") arcHandle(r, s);
   else if (k == "lever_handle") leverHandle(r, s);
@@ -151,6 +168,7 @@ void makeKind(Rng& r, PartShape& s) {
   else if (k == "lever") faucetLever(r, s);
   else if (k == "toaster_lever") toasterLever(r, s);
   else if (k == "pen_cap") penCap(r, s);
+  if (knob && s.facesFront && r.coin(0.6f)) onSpindle(r, s, radius);
 }
 
 struct KindChoice {

@@ -13,6 +13,7 @@
 #include <dlfcn.h>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <numeric>
 #include <random>
 #include <sstream>
@@ -263,6 +264,10 @@ std::string setComputeThreads(int threads) {
   // would oversubscribe the cores (two threads ran slower than one) and make sums depend
   // on the thread count.
   Eigen::setNbThreads(1);
+  // Read by libgomp when it loads (the executables set PASSIVE first, app/OpenMpWaitPolicy.cpp).
+  const char* policy = std::getenv("OMP_WAIT_POLICY");
+  const char* spin = std::getenv("GOMP_SPINCOUNT");
+  const std::string waitPolicy = policy ? std::string(policy) : spin ? "GOMP_SPINCOUNT=" + std::string(spin) : std::string("default (spinning)");
   std::string blas = "OpenBLAS not loaded";
   using SetFn = void (*)(int);
   if (auto* f = reinterpret_cast<SetFn>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) {
@@ -271,7 +276,8 @@ std::string setComputeThreads(int threads) {
   }
   return "torch intra-op threads " + std::to_string(at::get_num_threads()) + ", inter-op threads " +
          (interopSet ? std::to_string(at::get_num_interop_threads()) : std::string("already started")) +
-         ", Eigen threads per product " + std::to_string(Eigen::nbThreads()) + ", " + blas;
+         ", Eigen threads per product " + std::to_string(Eigen::nbThreads()) + ", " + blas + ", OpenMP wait policy " +
+         waitPolicy;
 }
 
 std::vector<std::int64_t> resampleIndices(std::size_t n, std::size_t target, std::uint64_t seed) {
@@ -323,14 +329,19 @@ std::vector<std::vector<float>> PointNet2::predict(const std::vector<std::vector
 }
 
 float PointNet2::trainStep(const std::vector<std::vector<Eigen::Vector3f>>& clouds,
-                           const std::vector<std::vector<std::uint8_t>>& labels, float learningRate) {
+                           const std::vector<std::vector<std::uint8_t>>& labels, float learningRate,
+                           float positiveWeight) {
+  if (!(positiveWeight > 0) || !std::isfinite(positiveWeight))
+    throw Error("affordance", "the positive weight must be a positive number");
   d->net->train();
   if (!d->opt) d->opt = std::make_unique<torch::optim::Adam>(d->net->parameters(), torch::optim::AdamOptions(learningRate));
   for (auto& group : d->opt->param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(learningRate);
   const auto xyz = normalisedBatch(clouds, d->cfg.centres[0]);
   const auto y = labelTensor(labels, xyz.size(1));
   d->opt->zero_grad();
-  auto loss = torch::binary_cross_entropy_with_logits(forward(d->net, buildGeometry(xyz, d->cfg), d->cfg), y);
+  const c10::optional<torch::Tensor> pw =
+      positiveWeight == 1.0f ? c10::optional<torch::Tensor>() : c10::optional<torch::Tensor>(torch::full({1}, positiveWeight));
+  auto loss = torch::binary_cross_entropy_with_logits(forward(d->net, buildGeometry(xyz, d->cfg), d->cfg), y, {}, pw);
   loss.backward();
   d->opt->step();
   return loss.item<float>();

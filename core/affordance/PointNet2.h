@@ -56,9 +56,11 @@ public:
   /// otherwise. Inference mode (no gradients).
   std::vector<std::vector<float>> predict(const std::vector<std::vector<Eigen::Vector3f>>& clouds);
 
-  /// One optimiser step on a batch with its 0/1 labels; returns the mean BCE loss.
+  /// One optimiser step on a batch with its 0/1 labels; returns the mean BCE loss, in which
+  /// the positive points' terms count `positiveWeight` times (1: plain BCE).
   float trainStep(const std::vector<std::vector<Eigen::Vector3f>>& clouds,
-                  const std::vector<std::vector<std::uint8_t>>& labels, float learningRate);
+                  const std::vector<std::vector<std::uint8_t>>& labels, float learningRate,
+                  float positiveWeight = 1.0f);
   /// Mean BCE loss on a batch without updating.
   float evalLoss(const std::vector<std::vector<Eigen::Vector3f>>& clouds,
                  const std::vector<std::vector<std::uint8_t>>& labels);
