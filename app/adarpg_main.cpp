@@ -5,6 +5,7 @@
 #include "ReplayCommand.h"
 #include "SimCheckCommand.h"
 #include "PerceptionEvalCommand.h"
+#include "OpenMpWaitPolicy.h"
 
 #include <QCoreApplication>
 #include <QGuiApplication>
@@ -38,6 +39,7 @@ const char* kUsage =
 } // namespace
 
 int main(int argc, char** argv) {
+  adarpg::cli::ensurePassiveOpenMpWaiting(argv);
   // `bench --report` draws its chart with QPainter, which needs a GUI application; the
   // offscreen platform needs no display.
   // `affordance train` plots its loss curve the same way.

@@ -264,7 +264,7 @@ std::string setComputeThreads(int threads) {
   // would oversubscribe the cores (two threads ran slower than one) and make sums depend
   // on the thread count.
   Eigen::setNbThreads(1);
-  // Read by libgomp when it loads (the executables set PASSIVE first, app/OpenMpWaitPolicy.cpp).
+  // Read by libgomp when it loads (`adarpg` sets PASSIVE when neither is set, app/OpenMpWaitPolicy.cpp).
   const char* policy = std::getenv("OMP_WAIT_POLICY");
   const char* spin = std::getenv("GOMP_SPINCOUNT");
   const std::string waitPolicy = policy ? std::string(policy) : spin ? "GOMP_SPINCOUNT=" + std::string(spin) : std::string("default (spinning)");
