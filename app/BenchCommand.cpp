@@ -53,7 +53,7 @@ std::string treeHash(const QString& root, int* files = nullptr) {
 void addHashes(std::map<std::string, std::string>& b) {
   b["prompts_sha256"] = treeHash(":/prompts");
   b["policies_sha256"] = treeHash(":/policies"); // the offline reasoner's code
-  const std::string weights = treeHash(":/models");
+  const std::string weights = treeHash(":/weights"); // the affordance models
   b["weights_sha256"] = weights.empty() ? "none (no weights embedded in this build)" : weights;
 }
 
@@ -133,9 +133,9 @@ int runBench(const QStringList& argsIn) {
   p.addOptions({{"tasks", "all (every simulated task) or T1,T2,...", "LIST", "all"},
                 {"episodes", "Episodes per task: seeds 0..N-1.", "N", "20"},
                 {"workers", "Worker processes at a time (default: the core count).", "K", QString::number(cores)},
-                {"variant", "full, no-prompt or no-affordance.", "V", "no-affordance"},
+                {"variant", "full, no-prompt or no-affordance.", "V", "full"},
                 {"reasoner", "offline or openai (passed to every worker).", "R", "offline"},
-                {"grounder", "embedded, oracle, torchscript or http.", "G", "oracle"},
+                {"grounder", "embedded, oracle, torchscript or http.", "G", "embedded"},
                 {"policy-file", "Every worker runs this policy instead of generating one.", "F"},
                 {"repeats", "Split the seeds into R groups; std is over their rates.", "R", "1"},
                 {"shard", "Run only shard i of n (episodes whose index mod n is i).", "i/n"},

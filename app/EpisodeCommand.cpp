@@ -46,10 +46,10 @@ int runEpisode(const QStringList& args) {
   p.setApplicationDescription("Run one episode headless and print its record.");
   p.addOptions({{"task", "Task name.", "T", "bottle"},
                 {"seed", "Seed of the scene.", "S", "0"},
-                {"variant", "full, no-prompt or no-affordance.", "V", "no-affordance"},
+                {"variant", "full, no-prompt or no-affordance.", "V", "full"},
                 {"affordance-weights", "Part affordance weights for full and no-prompt (default: the embedded ones).", "FILE"},
                 {"reasoner", "offline or openai.", "R", "offline"},
-                {"grounder", "embedded, oracle, torchscript or http.", "G", "oracle"},
+                {"grounder", "embedded, oracle, torchscript or http.", "G", "embedded"},
                 {"policy-file", "Run this Python policy instead of generating one.", "F"},
                 {"out", "Write the episode record folder here.", "DIR"},
                 {"python", "Interpreter for the policy sandbox.", "PATH"},

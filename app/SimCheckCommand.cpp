@@ -42,6 +42,8 @@ int runSimCheck(const QStringList& args) {
   if (kind != "oracle" && kind != "naive") return usageError("--policy must be oracle or naive");
   try {
     BackendChoice choice; // oracle grounding, uniform affordance: perception is not under test
+    choice.grounder = "oracle";
+    choice.variant = Variant::NoAffordance;
     Backends backends = makeBackends(choice);
     EpisodeConfig cfg;
     cfg.variant = choice.variant;

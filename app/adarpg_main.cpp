@@ -18,7 +18,7 @@ namespace {
 const char* kUsage =
     "usage: adarpg <command> [options]\n"
     "commands:\n"
-    "  episode --task T --seed S [--variant no-affordance] [--reasoner offline|openai] [--grounder oracle|embedded|http|torchscript]\n"
+    "  episode --task T --seed S [--variant full|no-prompt|no-affordance] [--reasoner offline|openai] [--grounder embedded|oracle|http|torchscript]\n"
     "          [--sam-encoder F --sam-decoder F --grounding-dino F --bert-vocab F]\n"
     "          [--llm-base-url URL] [--llm-model M] [--llm-mode live|record|replay] [--llm-store DIR]\n"
     "          [--policy-file F] [--out DIR] [--json]\n"

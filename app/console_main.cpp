@@ -37,8 +37,8 @@ bool saveScreenshot(QWidget& window, const QString& path) {
 void describeOptions(QCommandLineParser& p) {
   p.setApplicationDescription(QCoreApplication::translate(
       "main", "Operator console for adaptive articulated-object manipulation.\n"
-              "Backends come from File > Settings (default: reasoner offline, grounder oracle,\n"
-              "variant no-affordance)."));
+              "Backends come from File > Settings (default: reasoner offline, grounder embedded,\n"
+              "variant full)."));
   p.addHelpOption();
   p.addVersionOption();
   p.addOptions({
@@ -120,7 +120,7 @@ int main(int argc, char** argv) {
 
   adarpg::widgets::ConsoleSetup setup;
   // The backends of the settings dialog; where they cannot be made, the built-in ones (offline
-  // reasoner, oracle grounder, no-affordance), and the log says so: the settings are kept.
+  // reasoner, embedded grounder, variant full), and the log says so: the settings are kept.
   const QSettings stored;
   adarpg::BackendChoice choice = adarpg::widgets::backendChoiceFrom(stored);
   QString settingsError;

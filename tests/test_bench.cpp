@@ -116,7 +116,7 @@ private Q_SLOTS:
     QVERIFY_THROWS_EXCEPTION(Error, mergeBenchResults({shard(0, 2, wins)}));                    // shard 1 missing
     QVERIFY_THROWS_EXCEPTION(Error, mergeBenchResults({shard(0, 2, wins), shard(0, 2, wins)})); // twice
     BenchResult other = shard(1, 2, wins);
-    other.settings.variant = "full";
+    other.settings.variant = "no-prompt";
     QVERIFY_THROWS_EXCEPTION(Error, mergeBenchResults({shard(0, 2, wins), other}));
     QVERIFY_THROWS_EXCEPTION(Error, benchResultFromJson("{\"not\": \"a result\"", "broken.json"));
   }

@@ -46,7 +46,7 @@ private Q_SLOTS:
       QVERIFY2(j.contains(key), key);
     QCOMPARE(j["task"].toString(), QString("bottle"));
     QCOMPARE(j["seed"].toInt(), 3);
-    QCOMPARE(j["backends"].toObject()["grounder"].toString(), QString("oracle"));
+    QCOMPARE(j["backends"].toObject()["grounder"].toString(), QString("embedded-geometric"));
     QCOMPARE(j["stages"].toArray().size(), 9);
     QVERIFY(QFile::exists(dir.filePath("ep/manifest.json")));
   }

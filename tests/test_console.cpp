@@ -50,7 +50,11 @@ constexpr int kStageTimeoutMs = 120000; // a stage may take tens of seconds on a
 
 ConsoleSetup simSetup() {
   ConsoleSetup s;
+  // Oracle grounding and uniform scores: link names as box phrases and one heatmap colour,
+  // which the checks below read; the console's own defaults are the embedded backends.
   BackendChoice choice;
+  choice.grounder = "oracle";
+  choice.variant = Variant::NoAffordance;
   s.backends = makeBackends(choice);
   s.config.variant = choice.variant;
   s.environment = [](const std::string& task, std::uint64_t seed) -> std::unique_ptr<Environment> {
@@ -464,6 +468,7 @@ private Q_SLOTS:
 
     // Variant full with weights that are not there: the log names the file, the choice is
     // stored, the backends in use stay.
+    const QString inUse = find<EpisodeStatusBar>("statusBar")->backendsText();
     QVERIFY(!window_->settingsReaction()->apply(back, dialog.params({})));
     QVERIFY2(logText().contains("Part affordance weights file /nonexistent/part_affordance.pt does not exist"),
              qPrintable(logText()));
@@ -474,7 +479,7 @@ private Q_SLOTS:
     QCOMPARE(stored.torchscript.groundingDino, choice.torchscript.groundingDino);
     QCOMPARE(stored.torchscript.boxThreshold, 0.4);
     QCOMPARE(stored.variant, Variant::Full);
-    QVERIFY(find<EpisodeStatusBar>("statusBar")->backendsText().contains("variant: no-affordance"));
+    QCOMPARE(find<EpisodeStatusBar>("statusBar")->backendsText(), inUse);
 
     // Files that exist are not reported; backends that do not use a missing file still apply.
     QTemporaryDir dir;

@@ -36,7 +36,11 @@ constexpr int kSkipped = 77;            // ctest's SKIP_RETURN_CODE for this tes
 
 ConsoleSetup simSetup() {
   ConsoleSetup s;
+  // Oracle grounding and uniform scores: link names as box phrases and one heatmap colour,
+  // which the checks below read; the console's own defaults are the embedded backends.
   BackendChoice choice;
+  choice.grounder = "oracle";
+  choice.variant = Variant::NoAffordance;
   s.backends = makeBackends(choice);
   s.config.variant = choice.variant;
   s.environment = [](const std::string& task, std::uint64_t seed) -> std::unique_ptr<Environment> {

@@ -28,7 +28,7 @@ private Q_SLOTS:
     QVERIFY(r.verdict.has_value());
     QVERIFY2(r.success(), episodeJson(r, 1).c_str());
     // The stand-ins say what they are.
-    QCOMPARE(QString::fromStdString(r.backends.at("grounder")), QString("oracle"));
+    QCOMPARE(QString::fromStdString(r.backends.at("grounder")), QString("embedded-geometric"));
     QCOMPARE(QString::fromStdString(r.backends.at("reasoner")), QString("offline"));
 
     QTemporaryDir dir;
@@ -44,7 +44,9 @@ private Q_SLOTS:
     sim::SimScene scene("door", 5);
     QFile f(":/policies/door.py");
     QVERIFY(f.open(QIODevice::ReadOnly));
-    BackendChoice choice; // oracle grounding, as sim-check runs it
+    BackendChoice choice; // oracle grounding, uniform affordance, as sim-check runs it
+    choice.grounder = "oracle";
+    choice.variant = Variant::NoAffordance;
     EpisodeConfig cfg;
     cfg.seed = 5;
     cfg.variant = choice.variant;

@@ -21,10 +21,18 @@ namespace {
 // A short policy keeps the tests quick: one grasp and one turn, then let go.
 const char* kShortPolicy = "grasp_part()\nrotate_part(clockwise=False)\nrelease_part()\n";
 
+// Oracle grounding: these tests are about records and re-runs, and read the link names the
+// oracle gives as phrases.
+Backends oracleBackends() {
+  BackendChoice c;
+  c.grounder = "oracle";
+  return makeBackends(c);
+}
+
 EpisodeRecord runEpisode(const std::string& task, std::uint64_t seed, EpisodeConfig cfg) {
   sim::SimScene scene(task, seed);
   cfg.seed = seed;
-  Episode ep(scene, makeBackends({}), cfg);
+  Episode ep(scene, oracleBackends(), cfg);
   ep.runToEnd();
   return ep.record();
 }
@@ -155,7 +163,7 @@ private Q_SLOTS:
     EpisodeConfig cfg;
     cfg.seed = 2;
     cfg.policyCode = kShortPolicy;
-    Episode ep(scene, makeBackends({}), cfg);
+    Episode ep(scene, oracleBackends(), cfg);
     QVERIFY_THROWS_EXCEPTION(Error, ep.setBox(Box{}));        // nothing grounded yet
     stepUntil(ep, Stage::Plan);
     const Box grounded = ep.record().boxes.front();

@@ -1461,11 +1461,11 @@ Start a new episode and step through the capture stage.</source>
     <message>
         <location filename="../app/console_main.cpp" line="38"/>
         <source>Operator console for adaptive articulated-object manipulation.
-Backends come from File &gt; Settings (default: reasoner offline, grounder oracle,
-variant no-affordance).</source>
+Backends come from File &gt; Settings (default: reasoner offline, grounder embedded,
+variant full).</source>
         <translation>用于自适应铰接物体操作的操作员控制台。
-后端来自“文件 &gt; 设置”（默认：推理器 offline，定位器 oracle，
-变体 no-affordance）。</translation>
+后端来自“文件 &gt; 设置”（默认：推理器 offline，定位器 embedded，
+变体 full）。</translation>
     </message>
     <message>
         <location filename="../app/console_main.cpp" line="45"/>

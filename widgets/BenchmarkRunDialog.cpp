@@ -45,10 +45,10 @@ BenchmarkRunDialog::BenchmarkRunDialog(const QStringList& tasks, QWidget* parent
   workers_->setValue(std::max(1, QThread::idealThreadCount()));
   variant_ = new QComboBox(this);
   variant_->setObjectName(QStringLiteral("benchmarkVariant"));
-  variant_->addItems({QStringLiteral("no-affordance"), QStringLiteral("full"), QStringLiteral("no-prompt")});
+  variant_->addItems({QStringLiteral("full"), QStringLiteral("no-prompt"), QStringLiteral("no-affordance")});
   grounder_ = new QComboBox(this);
   grounder_->setObjectName(QStringLiteral("benchmarkGrounder"));
-  grounder_->addItems({QStringLiteral("oracle"), QStringLiteral("embedded"), QStringLiteral("torchscript"),
+  grounder_->addItems({QStringLiteral("embedded"), QStringLiteral("oracle"), QStringLiteral("torchscript"),
                        QStringLiteral("http")});
   timeout_ = new QDoubleSpinBox(this);
   timeout_->setObjectName(QStringLiteral("benchmarkTimeout"));

@@ -51,14 +51,14 @@ SettingsDialog::SettingsDialog(QWidget* parent) : QDialog(parent) {
   auto* backends = new QGroupBox(tr("Backends"), this);
   auto* bf = new QFormLayout(backends);
   reasoner_ = combo(QStringLiteral("reasonerCombo"), {"offline", "openai"}, backends);
-  grounder_ = combo(QStringLiteral("grounderCombo"), {"oracle", "embedded", "torchscript", "http"}, backends);
+  grounder_ = combo(QStringLiteral("grounderCombo"), {"embedded", "oracle", "torchscript", "http"}, backends);
   QWidget* row = nullptr;
   python_ = pathField(QStringLiteral("pythonEdit"), false, backends, &row);
   python_->setPlaceholderText(tr("python3 on PATH"));
   bf->addRow(tr("Reasoner"), reasoner_);
   bf->addRow(tr("Grounder and segmenter"), grounder_);
   bf->addRow(tr("Policy sandbox interpreter"), row);
-  variant_ = combo(QStringLiteral("variantCombo"), {"no-affordance", "full", "no-prompt"}, backends);
+  variant_ = combo(QStringLiteral("variantCombo"), {"full", "no-prompt", "no-affordance"}, backends);
   variant_->setToolTip(tr("full and no-prompt score the part with the affordance model; no-affordance grasps "
                           "the part's centre"));
   bf->addRow(tr("Variant"), variant_);

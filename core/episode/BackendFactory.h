@@ -41,8 +41,8 @@ struct TorchScriptChoice {
 
 struct BackendChoice {
   std::string reasoner = "offline";
-  std::string grounder = "oracle";
-  Variant variant = Variant::NoAffordance;
+  std::string grounder = "embedded";
+  Variant variant = Variant::Full;
   std::string python; ///< interpreter for the policy sandbox; empty: python3 on PATH
   LlmChoice llm;      ///< used by reasoner "openai"
   GrounderServerChoice server; ///< used by grounder "http"

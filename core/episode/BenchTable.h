@@ -14,9 +14,9 @@ struct BenchSettings {
   std::vector<std::string> tasks;
   int episodes = 0;            ///< per task: seeds 0..episodes-1
   int repeats = 1;             ///< seeds split into this many contiguous groups; std is over them
-  std::string variant = "no-affordance";
+  std::string variant = "full";
   std::string reasoner = "offline";
-  std::string grounder = "oracle";
+  std::string grounder = "embedded";
   std::string policyFileSha256; ///< given policy code, empty when the reasoner writes it
   double timeoutS = 300;       ///< per episode
   int shardIndex = 0, shardCount = 1;

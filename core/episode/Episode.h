@@ -42,7 +42,7 @@ struct Backends {
 
 struct EpisodeConfig {
   std::uint64_t seed = 0;
-  Variant variant = Variant::NoAffordance;
+  Variant variant = Variant::Full;
   std::optional<std::string> policyCode; ///< given code replaces the reasoner's (--policy-file)
   std::string policyCodeSource = "file"; ///< how given code is labelled in the record
   /// Artifacts given in place of a stage's output (an operator's edit, or a recorded one when
