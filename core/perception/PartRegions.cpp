@@ -133,6 +133,21 @@ float chromaAngle(Eigen::Vector3f a, Eigen::Vector3f b, float na, float nb) {
   return std::acos(std::clamp(c, -1.f, 1.f));
 }
 
+/// Mean and principal axes (eigenvalues ascending) of a point set.
+struct PrincipalAxes {
+  Eigen::Vector3f mean = Eigen::Vector3f::Zero();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3f> axes;
+};
+PrincipalAxes principalAxes(const std::vector<Eigen::Vector3f>& P) {
+  PrincipalAxes a;
+  for (const auto& p : P) a.mean += p;
+  a.mean /= float(std::max<std::size_t>(1, P.size()));
+  Eigen::Matrix3f C = Eigen::Matrix3f::Zero();
+  for (const auto& p : P) C += (p - a.mean) * (p - a.mean).transpose();
+  a.axes.compute(C / float(std::max<std::size_t>(1, P.size())));
+  return a;
+}
+
 constexpr float kAssemblyStandoff = 0.01f; // a region this far out of its host may have pieces
 constexpr float kAssemblyReach = 0.10f;    // ... and not farther out (then it is a part of its own)
 constexpr float kPieceStandoff = 0.0015f;  // a piece stands at least this far out of that host (a 4 mm rose
@@ -151,18 +166,19 @@ bool sameFinish(const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
 /// larger neighbour that surrounds it most (within a few pixels of its outline), toward the camera.
 /// A handle on a door stands 2-6 cm in front of the door; a face of the door itself, or a
 /// strip along its edge, stands at about zero or behind its neighbour.
-void measureStandoff(const Frame& f, const PixelGeometry& g, PartRegionMap& out) {
+/// `points`: each region's world points, as step 3 of proposePartRegions gathered them.
+void measureStandoff(const Frame& f, const PixelGeometry& g, const std::vector<std::vector<Eigen::Vector3f>>& points,
+                     PartRegionMap& out) {
   constexpr int kRing = 4;
   const int nr = int(out.regions.size());
-  // Each region's camera-frame points, and which regions touch.
-  std::vector<std::vector<Eigen::Vector3f>> points(static_cast<std::size_t>(nr));
+  const Eigen::Vector3f eye = f.T_world_cam.translation().cast<float>();
+  // Which regions touch.
   std::vector<std::vector<std::uint8_t>> touches(static_cast<std::size_t>(nr), std::vector<std::uint8_t>(std::size_t(nr), 0));
   for (int v = 0; v < f.height; ++v)
     for (int u = 0; u < f.width; ++u) {
       const std::size_t i = std::size_t(v) * f.width + u;
       const int l = out.label[i];
       if (l < 0) continue;
-      points[std::size_t(l)].push_back(g.cam[i]);
       for (std::size_t j : {u + 1 < f.width ? i + 1 : i, v + 1 < f.height ? i + f.width : i}) {
         const int m = out.label[j];
         if (m >= 0 && m != l) touches[std::size_t(l)][std::size_t(m)] = touches[std::size_t(m)][std::size_t(l)] = 1;
@@ -201,17 +217,13 @@ void measureStandoff(const Frame& f, const PixelGeometry& g, PartRegionMap& out)
     for (int v = v0; v < v1; ++v)
       for (int u = u0; u < u1; ++u) {
         const std::size_t i = std::size_t(v) * f.width + u;
-        if (out.label[i] == hostId && ring.at<std::uint8_t>(v - v0, u - u0)) hostPts.push_back(g.cam[i]);
+        if (out.label[i] == hostId && ring.at<std::uint8_t>(v - v0, u - u0)) hostPts.push_back(g.world[i]);
       }
-    Eigen::Vector3f c = Eigen::Vector3f::Zero();
-    for (const auto& p : hostPts) c += p;
-    c /= float(hostPts.size());
-    Eigen::Matrix3f C = Eigen::Matrix3f::Zero();
-    for (const auto& p : hostPts) C += (p - c) * (p - c).transpose();
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3f> es(C);
-    if (es.eigenvalues()(1) < 1e-10f) continue; // the ring is a line: no plane to stand on
-    Eigen::Vector3f nrm = es.eigenvectors().col(0);
-    if (nrm.dot(-c) < 0) nrm = -nrm; // toward the camera (the camera frame's origin)
+    const PrincipalAxes plane = principalAxes(hostPts);
+    const Eigen::Vector3f c = plane.mean;
+    if (plane.axes.eigenvalues()(1) * float(hostPts.size()) < 1e-10f) continue; // the ring is a line: no plane to stand on
+    Eigen::Vector3f nrm = plane.axes.eigenvectors().col(0);
+    if (nrm.dot(eye - c) < 0) nrm = -nrm; // toward the camera
     R.standoff = medianAbove(R.id, c, nrm);
     R.host = hostId;
     if (R.standoff < kAssemblyStandoff || R.standoff > kAssemblyReach || R.id == out.bodyRegion) continue;
@@ -452,18 +464,14 @@ PartRegionMap proposePartRegions(const Frame& f, const PartRegionParams& prm) {
     auto& R = out.regions[std::size_t(r)];
     auto& P = pts[std::size_t(r)];
     R.meanRgb /= float(R.pixels);
-    Eigen::Vector3f c = Eigen::Vector3f::Zero();
-    for (const auto& p : P) c += p;
-    c /= float(P.size());
+    const PrincipalAxes pa = principalAxes(P);
+    const Eigen::Vector3f& c = pa.mean;
     R.centroid = c;
     std::vector<float> z(P.size());
     for (std::size_t k = 0; k < P.size(); ++k) z[k] = P[k].z();
     std::sort(z.begin(), z.end());
     R.zMin = z.front(), R.zMax = z.back(), R.zMedian = z[z.size() / 2], R.zTop = z[(z.size() * 95) / 100];
-    Eigen::Matrix3f C = Eigen::Matrix3f::Zero();
-    for (const auto& p : P) C += (p - c) * (p - c).transpose();
-    C /= float(P.size());
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3f> es(C);
+    const auto& es = pa.axes;
     const Eigen::Vector3f ev = es.eigenvalues().cwiseMax(0.f); // ascending
     // A uniform bar of length L has variance L^2 / 12 along it.
     R.extent = std::sqrt(12.f * ev(2));
@@ -473,7 +481,7 @@ PartRegionMap proposePartRegions(const Frame& f, const PartRegionParams& prm) {
     for (const auto& p : P) out.objectRadius = std::max(out.objectRadius, (p.head<2>() - axis).norm());
     if (R.pixels > biggest) biggest = R.pixels, out.bodyRegion = r;
   }
-  measureStandoff(f, g, out);
+  measureStandoff(f, g, pts, out);
   return out;
 }
 
