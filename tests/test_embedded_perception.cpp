@@ -84,11 +84,6 @@ private Q_SLOTS:
     }
     described /= scenes, generic /= scenes;
     qInfo("%s: IoU %.3f, generic prompt %.3f", qPrintable(task), described, generic);
-    // Known shortfall on these seeds: the window's knob seeds (the fixed description says
-    // "lever") and the coffee machine's cavity wall (a body face seen through a gap) win over
-    // the part. An unexpected pass fails the suite so that this list is kept true.
-    for (const char* row : {"coffee_machine", "window"})
-      QEXPECT_FAIL(row, "described part loses to a body face on some seeds", Abort);
     QVERIFY2(described >= 0.8, qPrintable(QString("mean IoU %1").arg(described)));
     QVERIFY2(generic < described - 0.3, qPrintable(QString("generic prompt IoU %1").arg(generic)));
   }

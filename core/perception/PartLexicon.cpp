@@ -246,6 +246,8 @@ double scorePartRegion(const PartQuery& q, const PartRegion& r, const PartRegion
   if (double(r.pixels) < std::max(40.0, 0.005 * double(total))) s -= 2.0;
   // A hand-sized part is no longer than about 30 cm.
   if (!q.head.empty() && !kLargeParts.count(q.head)) s -= 2.0 * clamp01((r.extent - 0.3) / 0.15);
+  // ... and stands clear of the table: what rests on it is a body, a base or a tray.
+  if (!q.head.empty() && !kLargeParts.count(q.head)) s -= 1.5 * (1.0 - clamp01((r.zLow - 0.005) / 0.01));
   return s;
 }
 

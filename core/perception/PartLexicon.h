@@ -14,7 +14,8 @@
 /// A part one grasps on a surface (handle, knob, lever, bar, dial, grip) stands in front of
 /// that surface (`PartRegion::standoff`), unless it is said to be on the body (it stands out of
 /// the body's side then, which the camera may see in profile). Every part noun but door, drawer and lid names a
-/// hand-sized part: a region much longer than a hand (an edge strip of a door) is none.
+/// hand-sized part: a region much longer than a hand (an edge strip of a door) is none, and none
+/// rests on the table (a drip tray or a base does).
 #include "perception/PartRegions.h"
 
 #include <string>

@@ -315,6 +315,35 @@ PartRegionMap proposePartRegions(const Frame& f, const PartRegionParams& prm) {
       }
       facetOf[i] = l - 1;
     }
+  // The watershed follows colour only: beside a silhouette of similar hue (a red handle over a
+  // red drip tray) it hands the far surface's edge pixels to the near facet. An edge pixel
+  // joins a facet whose interior lies next to it without a depth jump, the commonest such one.
+  const std::vector<int> watershedFacet = facetOf;
+  for (int v = 0; v < f.height; ++v)
+    for (int u = 0; u < f.width; ++u) {
+      const std::size_t i = std::size_t(v) * f.width + u;
+      if (watershedFacet[i] < 0 || interior.data[i]) continue;
+      std::map<int, int> continuous;
+      int behind = 0, before = 0; // interior pixels across a depth jump, nearer and farther
+      for (int dv = -2; dv <= 2; ++dv)
+        for (int du = -2; du <= 2; ++du) {
+          const int uu = u + du, vv = v + dv;
+          if (uu < 0 || vv < 0 || uu >= f.width || vv >= f.height) continue;
+          const std::size_t j = std::size_t(vv) * f.width + uu;
+          if (!interior.data[j]) continue;
+          if (!jump(i, j)) ++continuous[facets.at<int>(vv, uu) - 1];
+          else ++(g.cam[i].z() > g.cam[j].z() ? behind : before);
+        }
+      // Far side of a silhouette with no facet of its own in reach (the table just above its
+      // clearance beside a handle): a stray pixel of what lies behind, in no part.
+      if (continuous.empty()) {
+        if (behind > 0 && before == 0) facetOf[i] = -1;
+        continue;
+      }
+      if (continuous.count(watershedFacet[i])) continue;
+      facetOf[i] = std::max_element(continuous.begin(), continuous.end(),
+                                    [](const auto& a, const auto& b) { return a.second < b.second; })->first;
+    }
 
   // 2. Facets of one colour that touch without a depth jump are one part.
   const int nf = nFacets - 1;
@@ -370,18 +399,25 @@ PartRegionMap proposePartRegions(const Frame& f, const PartRegionParams& prm) {
     const Eigen::Vector3f a = fs[key.first].rgb / float(fs[key.first].n), c = fs[key.second].rgb / float(fs[key.second].n);
     if (colourAngle(a, c) < mergeLim && ratio(a.sum(), c.sum()) < prm.mergeBrightness) uf.unite(key.first, key.second);
   }
-  // Slivers left by the edge detector join the neighbour they border most.
+  // Slivers left by the edge detector join the neighbour they border most without a depth
+  // jump (a speck of a tray's side face beside a handle in front of it is the tray's); only a
+  // sliver that touches every neighbour across a jump goes by the whole border.
   std::vector<std::size_t> groupSize(static_cast<std::size_t>(nf), 0);
   for (int k = 0; k < nf; ++k) groupSize[uf.find(k)] += fs[k].n;
-  std::map<int, std::pair<std::size_t, int>> bestNeighbour; // small group -> (border, neighbour)
+  std::map<std::pair<int, int>, Border> groupBorder;
   for (const auto& [key, b] : borders) {
     const int ga = uf.find(key.first), gb = uf.find(key.second);
-    if (ga == gb) continue;
-    for (auto [s, o] : {std::pair{ga, gb}, std::pair{gb, ga}})
-      if (groupSize[s] < std::size_t(prm.minRegionPixels) && b.pairs > bestNeighbour[s].first) bestNeighbour[s] = {b.pairs, o};
+    if (ga != gb) groupBorder[std::minmax(ga, gb)].add(b);
   }
+  using Reach = std::pair<std::size_t, std::size_t>; // (border without a jump, whole border)
+  std::map<int, std::pair<Reach, int>> bestNeighbour;  // small group -> (reach, neighbour)
+  for (const auto& [key, b] : groupBorder)
+    for (auto [s, o] : {std::pair{key.first, key.second}, std::pair{key.second, key.first}}) {
+      const Reach reach{b.pairs - b.jumps, b.pairs};
+      if (groupSize[s] < std::size_t(prm.minRegionPixels) && reach > bestNeighbour[s].first) bestNeighbour[s] = {reach, o};
+    }
   for (const auto& [s, nb] : bestNeighbour)
-    if (nb.first > 0) uf.unite(s, nb.second);
+    if (nb.first.second > 0) uf.unite(s, nb.second);
 
   // 2b. Faces of one part: groups of one chromaticity whose common border is convex or
   // smooth, never concave and no occluding contour, are one part seen from two sides (the
@@ -471,6 +507,7 @@ PartRegionMap proposePartRegions(const Frame& f, const PartRegionParams& prm) {
     for (std::size_t k = 0; k < P.size(); ++k) z[k] = P[k].z();
     std::sort(z.begin(), z.end());
     R.zMin = z.front(), R.zMax = z.back(), R.zMedian = z[z.size() / 2], R.zTop = z[(z.size() * 95) / 100];
+    R.zLow = z[z.size() / 100];
     const auto& es = pa.axes;
     const Eigen::Vector3f ev = es.eigenvalues().cwiseMax(0.f); // ascending
     // A uniform bar of length L has variance L^2 / 12 along it.

@@ -21,6 +21,7 @@ struct PartRegion {
   Eigen::Vector3f centroid{0, 0, 0};     ///< world frame, metres
   float zMin = 0, zMax = 0, zMedian = 0; ///< world heights (table top is z = 0)
   float zTop = 0;                        ///< 95th percentile height: the top, without stray edge pixels
+  float zLow = 0;                        ///< 1st percentile height: the bottom, without stray edge pixels
   float extent = 0;                      ///< longest principal extent, metres
   float elongation = 1;                  ///< longest / second principal extent (>= 1)
   float verticality = 0;                 ///< |z| of the longest principal axis, 0..1

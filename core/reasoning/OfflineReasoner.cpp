@@ -43,7 +43,7 @@ const Answer kAnswers[] = {
      "switch"},
     {"window", "window",
      "A window stands in front of the robot arm. The functional part is the handle of the window, the "
-     "short lever at the edge of the sash, not the frame or the glass. It has to be turned before the "
+     "short lever or knob at the edge of the sash, not the frame or the glass. It has to be turned before the "
      "sash can be swung open.",
      "window handle"},
     {"bottle", "bottle",
