@@ -6,12 +6,12 @@
 #include "common/Error.h"
 #include "episode/BenchTable.h"
 #include "episode/BenchWorkers.h"
+#include "episode/ContentHashes.h"
 #include "episode/Episode.h"
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
 #include <QCryptographicHash>
-#include <QDirIterator>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
@@ -30,31 +30,6 @@ QByteArray readFile(const QString& path, const char* what) {
   if (!f.open(QIODevice::ReadOnly))
     throw Error("config", std::string("cannot read ") + what + " " + path.toStdString() + ": " + f.errorString().toStdString());
   return f.readAll();
-}
-
-/// SHA-256 over every file under `root` (a resource folder), names included; empty if none.
-std::string treeHash(const QString& root, int* files = nullptr) {
-  QStringList paths;
-  QDirIterator it(root, QDir::Files, QDirIterator::Subdirectories);
-  while (it.hasNext()) paths << it.next();
-  paths.sort();
-  if (files) *files = int(paths.size());
-  if (paths.isEmpty()) return {};
-  QCryptographicHash h(QCryptographicHash::Sha256);
-  for (const QString& p : paths) {
-    h.addData(p.toUtf8());
-    QFile f(p);
-    if (f.open(QIODevice::ReadOnly)) h.addData(f.readAll());
-  }
-  return h.result().toHex().toStdString();
-}
-
-/// The content hashes that say which weights and prompts a run used.
-void addHashes(std::map<std::string, std::string>& b) {
-  b["prompts_sha256"] = treeHash(":/prompts");
-  b["policies_sha256"] = treeHash(":/policies"); // the offline reasoner's code
-  const std::string weights = treeHash(":/weights"); // the affordance models
-  b["weights_sha256"] = weights.empty() ? "none (no weights embedded in this build)" : weights;
 }
 
 std::vector<std::string> parseTasks(const QString& arg) {
@@ -197,7 +172,7 @@ int runBench(const QStringList& argsIn) {
     r.settings = s;
     r.outcomes = std::move(pool.outcomes);
     r.backends = std::move(pool.backends);
-    addHashes(r.backends);
+    addContentHashes(r.backends);
     r.workers = workers;
     r.wallS = double(clock.nsecsElapsed()) / 1e9;
     r.cpuS = pool.cpuS;

@@ -41,6 +41,7 @@ add_library(adarpg_core STATIC
   episode/EpisodeRerun.h episode/EpisodeRerun.cpp
   episode/BenchTable.h episode/BenchTable.cpp
   episode/BenchWorkers.h episode/BenchWorkers.cpp
+  episode/ContentHashes.h episode/ContentHashes.cpp
   episode/BackendFactory.h episode/BackendFactory.cpp
 )
 target_include_directories(adarpg_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -7,6 +7,7 @@
 #include "BenchmarkReaction.h"
 #include "BenchmarkRunDialog.h"
 #include "BenchmarkRunJob.h"
+#include "episode/ContentHashes.h"
 
 #include <QComboBox>
 #include <QDir>
@@ -47,6 +48,7 @@ QString writeResult(const QTemporaryDir& dir) {
   r.settings.repeats = 2;
   r.workers = 2;
   r.wallS = 12.5;
+  r.backends = {{"grounder", "oracle"}, {"reasoner", "offline"}, {"weights_sha256", "ab12cd"}};
   int i = 0;
   for (std::uint64_t s = 0; s < 4; ++s) r.outcomes.push_back(outcome("bottle", s, i++, s != 2, 3.0 + s));
   for (std::uint64_t s = 0; s < 4; ++s) r.outcomes.push_back(outcome("pen", s, i++, s == 0, 2.0));
@@ -98,6 +100,8 @@ private Q_SLOTS:
     QVERIFY(t->item(0, BenchmarkPanel::FailuresColumn)->text().contains("cap not lifted"));
     QCOMPARE(t->item(1, BenchmarkPanel::RateColumn)->text(), QStringLiteral("0.250"));
     QCOMPARE(panel.barValues(), QList<double>({0.75, 0.25}));
+    // The configuration the file names, in full, as `adarpg bench --json` wrote it.
+    QCOMPARE(panel.configurationText(), QStringLiteral("grounder: oracle\nreasoner: offline\nweights_sha256: ab12cd"));
     panel.resize(700, 500);
     panel.show();
     QVERIFY(QTest::qWaitForWindowExposed(&panel));
@@ -151,6 +155,19 @@ private Q_SLOTS:
     QCOMPARE(dialog.job()->result().outcomes.size(), std::size_t(1));
     QCOMPARE(dialog.job()->result().outcomes[0].seed, std::uint64_t(0));
     QVERIFY(!dialog.job()->result().backends.empty()); // read from the worker's record
+    // The exact configuration, as `adarpg bench` gives it: every stage's backend and the
+    // hashes of the embedded prompts, policies and weights.
+    const auto& backends = dialog.job()->result().backends;
+    QCOMPARE(backends.at("grounder"), std::string("oracle"));
+    const std::string prompts = resourceTreeHash(":/prompts");
+    QVERIFY(prompts.size() == 64);
+    QCOMPARE(backends.at("prompts_sha256"), prompts);
+    QCOMPARE(backends.at("policies_sha256"), resourceTreeHash(":/policies"));
+    QVERIFY(backends.count("weights_sha256"));
+    const QString shown = dialog.panel()->configurationText();
+    QVERIFY2(shown.contains(QStringLiteral("prompts_sha256: %1").arg(QString::fromStdString(prompts))) &&
+                 shown.contains("grounder: oracle"),
+             qPrintable(shown));
     QVERIFY(dialog.findChild<QLabel*>("benchmarkOrigin")->text().contains("partial"));
     QVERIFY(dialog.statusText().contains("partial"));
     QCOMPARE(dialog.panel()->table()->rowCount(), 1);
@@ -165,6 +182,7 @@ private Q_SLOTS:
     const BenchResult back = benchResultFromJson(f.readAll().toStdString(), path.toStdString());
     QCOMPARE(back.outcomes.size(), std::size_t(1));
     QCOMPARE(back.settings.episodes, 2);
+    QCOMPARE(back.backends.at("prompts_sha256"), prompts);
   }
 
   void aConfigurationEveryWorkerRefusesIsAnError() {

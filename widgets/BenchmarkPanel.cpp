@@ -8,6 +8,7 @@
 #include <QChart>
 #include <QChartView>
 #include <QFile>
+#include <QFontDatabase>
 #include <QHeaderView>
 #include <QLabel>
 #include <QSplitter>
@@ -24,6 +25,11 @@ BenchmarkPanel::BenchmarkPanel(QWidget* parent) : QWidget(parent) {
   origin_ = new QLabel(this);
   origin_->setObjectName(QStringLiteral("benchmarkOrigin"));
   origin_->setWordWrap(true);
+  configuration_ = new QLabel(this);
+  configuration_->setObjectName(QStringLiteral("benchmarkConfiguration"));
+  configuration_->setWordWrap(true);
+  configuration_->setTextInteractionFlags(Qt::TextSelectableByMouse); // hashes are copied into notes
+  configuration_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
   table_ = new QTableWidget(0, 7, this);
   table_->setObjectName(QStringLiteral("benchmarkTable"));
   table_->setHorizontalHeaderLabels({tr("Task"), tr("Episodes"), tr("Successes"), tr("Success rate"),
@@ -45,6 +51,7 @@ BenchmarkPanel::BenchmarkPanel(QWidget* parent) : QWidget(parent) {
   split->addWidget(view);
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(origin_);
+  layout->addWidget(configuration_);
   layout->addWidget(split, 1);
 }
 
@@ -56,6 +63,14 @@ void BenchmarkPanel::showResult(const BenchResult& r, const QString& origin) {
                        .arg(r.workers)
                        .arg(r.wallS, 0, 'f', 1)
                        .arg(QString::fromStdString(r.settings.variant)));
+  // Everything the result says it ran with, in full: the backend of every stage as the
+  // workers reported it, the prompt, policy and weights hashes, a policy file's hash.
+  QStringList config;
+  for (const auto& [key, value] : r.backends)
+    config << QStringLiteral("%1: %2").arg(QString::fromStdString(key), QString::fromStdString(value));
+  if (!r.settings.policyFileSha256.empty())
+    config << QStringLiteral("policy_file_sha256: %1").arg(QString::fromStdString(r.settings.policyFileSha256));
+  configuration_->setText(config.isEmpty() ? tr("The result names no configuration.") : config.join(QLatin1Char('\n')));
   table_->setRowCount(0);
   chart_->removeAllSeries();
   for (QAbstractAxis* a : chart_->axes()) {
@@ -110,6 +125,8 @@ bool BenchmarkPanel::load(const QString& path, QString* error) {
     return false;
   }
 }
+
+QString BenchmarkPanel::configurationText() const { return configuration_->text(); }
 
 QList<double> BenchmarkPanel::barValues() const {
   QList<double> v;

@@ -1,7 +1,8 @@
 #pragma once
 /// A benchmark result (`adarpg bench --json`, or its merged shards) as a table per task
 /// (episodes, successes, success rate with its spread over repeats, median wall time,
-/// failure reasons) beside a bar chart of the success rates (Qt Charts).
+/// failure reasons) beside a bar chart of the success rates (Qt Charts), under the exact
+/// configuration the result names: the backend of every stage and the content hashes.
 #include "episode/BenchTable.h"
 
 #include <QString>
@@ -28,11 +29,14 @@ public:
   bool load(const QString& path, QString* error);
 
   QTableWidget* table() const { return table_; }
+  /// The configuration as shown, one "key: value" line each (for tests).
+  QString configurationText() const;
   /// The success rate of each task's bar, in table order (for tests).
   QList<double> barValues() const;
 
 private:
   QLabel* origin_ = nullptr;
+  QLabel* configuration_ = nullptr;
   QTableWidget* table_ = nullptr;
   QChart* chart_ = nullptr;
   QBarSet* rates_ = nullptr;

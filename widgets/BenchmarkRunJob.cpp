@@ -4,6 +4,7 @@
 
 #include "common/Error.h"
 #include "episode/BenchWorkers.h"
+#include "episode/ContentHashes.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -121,6 +122,7 @@ void BenchmarkRunJob::end(std::shared_ptr<Shared> shared) {
   WorkerPoolResult& pool = shared->pool;
   result_.outcomes = std::move(pool.outcomes); // job order, as `adarpg bench` writes them
   result_.backends = std::move(pool.backends);
+  addContentHashes(result_.backends); // the same keys `adarpg bench` adds
   result_.cpuS = pool.cpuS;
   result_.peakRssMbPerWorker = pool.peakRssMb;
   result_.wallS = double(clock_.nsecsElapsed()) / 1e9;
