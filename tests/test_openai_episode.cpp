@@ -67,8 +67,10 @@ nlohmann::json comparable(const EpisodeRecord& r) {
   j["backends"].erase("policy");
   j.erase("policy_source");
   for (auto& c : j["primitive_calls"]) c.erase("ms");
-  for (auto& x : j["exchanges"])
+  for (auto& x : j["exchanges"]) {
     if (x.value("stage", "") != "ground") x.erase("backend");
+    x.erase("latency_ms");
+  }
   return j;
 }
 
@@ -107,6 +109,22 @@ private Q_SLOTS:
       QCOMPARE(reqs[0].headers.at("authorization"), std::string("Bearer ") + kKey);
       QVERIFY(reqs[0].body.contains("data:image/png;base64,"));
       QVERIFY(!reqs[1].body.contains("image_url"));
+      // Who answered and what it cost, from the reply's model and usage fields.
+      int withUsage = 0;
+      for (const TextExchange& x : r.exchanges) {
+        if (x.stage != "describe" && x.stage != "plan") continue;
+        ++withUsage;
+        QCOMPARE(x.model, std::string("gpt-4o-2024-08-06"));
+        QCOMPARE(x.promptTokens, 1200);
+        QCOMPARE(x.completionTokens, 300);
+        QVERIFY(x.latencyMs >= 0);
+      }
+      QCOMPARE(withUsage, 2);
+      const nlohmann::json j = nlohmann::json::parse(episodeJson(r));
+      QCOMPARE(j["exchanges"][0].value("prompt_tokens", -1), 1200);
+      const EpisodeRecord back = episodeFromJson(episodeJson(r)); // a record folder keeps them
+      QCOMPARE(back.exchanges.front().completionTokens, 300);
+      QCOMPARE(back.exchanges.front().model, std::string("gpt-4o-2024-08-06"));
       recorded = comparable(r);
     }
 

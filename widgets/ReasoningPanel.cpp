@@ -18,6 +18,15 @@ double msOf(const EpisodeRecord& r, Stage s) {
   return ms;
 }
 
+/// The latest exchange of `stage` with the reasoner, or null when it made none.
+const TextExchange* reasonerExchange(const EpisodeRecord& r, const char* stage) {
+  const auto reasoner = r.backends.find("reasoner");
+  const TextExchange* found = nullptr;
+  for (const auto& x : r.exchanges)
+    if (x.stage == stage && (reasoner == r.backends.end() || x.backend == reasoner->second)) found = &x;
+  return found;
+}
+
 QString backendOf(const EpisodeRecord& r, const char* stage) {
   const auto it = r.backends.find(stage);
   return it == r.backends.end() ? QStringLiteral("-") : QString::fromStdString(it->second);
@@ -56,6 +65,7 @@ void ReasoningPanel::showRecord(const EpisodeRecord& r) {
   shown_.timings = r.timings;
   shown_.groundingPrompt = r.groundingPrompt;
   shown_.codeSource = r.codeSource;
+  shown_.exchanges = r.exchanges;
   description_->showRecord(r);
   retranslate();
 }
@@ -70,10 +80,27 @@ void ReasoningPanel::retranslate() {
     const double v = msOf(r, s);
     return v < 0 ? tr("not run") : tr("%1 ms").arg(v, 0, 'f', 1);
   };
-  // The record keeps the backend names and stage times; token counts are not recorded.
-  summary_->setText(tr("<b>Reasoner</b> %1 &mdash; describe %2, plan %3<br><b>Grounder</b> %4 &mdash; %5"
-                       "<br><b>Code from</b> %6")
-                        .arg(backendOf(r, "reasoner").toHtmlEscaped(), ms(Stage::Describe), ms(Stage::Plan),
+  // Who answered a reasoning stage, and what it cost: the model's own name, the tokens the
+  // server counted and the time to its answer. The offline reasoner counts no tokens.
+  const auto answer = [&](Stage s) -> QString {
+    const TextExchange* x = reasonerExchange(r, toString(s));
+    if (!x) return msOf(r, s) < 0 ? tr("not run") : tr("%1 (no reasoner call)").arg(ms(s));
+    QString who = QString::fromStdString(x->backend).toHtmlEscaped();
+    if (!x->model.empty()) who += tr(" (model %1)").arg(QString::fromStdString(x->model).toHtmlEscaped());
+    QString tokens;
+    if (x->promptTokens >= 0 || x->completionTokens >= 0) {
+      const auto n = [](int v) { return v < 0 ? QStringLiteral("?") : QString::number(v); };
+      tokens = tr("%1 prompt + %2 completion tokens").arg(n(x->promptTokens), n(x->completionTokens));
+    } else {
+      tokens = x->backend == "offline" ? tr("offline, no tokens") : tr("no token counts in the reply");
+    }
+    const QString latency = x->latencyMs >= 0 ? tr("answer in %1 ms").arg(x->latencyMs, 0, 'f', 0)
+                                              : tr("stage %1").arg(ms(s));
+    return tr("%1: %2, %3").arg(who, tokens, latency);
+  };
+  summary_->setText(tr("<b>Describe</b> %1<br><b>Plan</b> %2<br><b>Grounder</b> %3 &mdash; %4"
+                       "<br><b>Code from</b> %5")
+                        .arg(answer(Stage::Describe), answer(Stage::Plan),
                              backendOf(r, "grounder").toHtmlEscaped(), ms(Stage::Ground),
                              r.codeSource.empty() ? QStringLiteral("-")
                                                   : QString::fromStdString(r.codeSource).toHtmlEscaped()));
@@ -81,6 +108,8 @@ void ReasoningPanel::retranslate() {
   if (!r.instruction.empty()) sent += tr("Instruction: %1").arg(QString::fromStdString(r.instruction));
   if (!r.groundingPrompt.empty())
     sent += QStringLiteral("\n") + tr("Sent to the grounder: %1").arg(QString::fromStdString(r.groundingPrompt));
+  if (const TextExchange* x = reasonerExchange(r, toString(Stage::Describe)))
+    sent += QStringLiteral("\n") + tr("Sent to the reasoner (describe):\n%1").arg(QString::fromStdString(x->sent));
   sent_->setPlainText(sent);
 }
 

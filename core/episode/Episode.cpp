@@ -65,6 +65,14 @@ void Episode::exchange(Stage s, const std::string& backend, std::string sent, st
   rec_.exchanges.push_back({toString(s), backend, std::move(sent), std::move(received)});
 }
 
+void Episode::addUsage(const ReasonerExchange& x) {
+  TextExchange& e = rec_.exchanges.back();
+  e.model = x.model;
+  e.promptTokens = x.promptTokens;
+  e.completionTokens = x.completionTokens;
+  e.latencyMs = x.latencyMs;
+}
+
 Episode::Episode(Environment& env, Backends backends, EpisodeConfig config)
     : env_(env), be_(std::move(backends)), cfg_(std::move(config)) {
   if (!be_.reasoner || !be_.grounder || !be_.segmenter || !be_.affordance || !be_.policy)
@@ -243,6 +251,7 @@ void Episode::runStage(Stage s) {
       // A backend that sends no text (offline) is given the instruction and answers the description.
       exchange(s, be_.reasoner->name(), x.sent.empty() ? rec_.instruction : x.sent,
                x.received.empty() ? rec_.description.text : x.received);
+      addUsage(x);
     }
     if (rec_.description.text.empty()) throw Error("describe", "the reasoner returned an empty part description");
     break;
@@ -286,6 +295,7 @@ void Episode::runStage(Stage s) {
       const ReasonerExchange x = be_.reasoner->lastExchange();
       exchange(s, be_.reasoner->name(), x.sent.empty() ? rec_.instruction + "\n" + rec_.description.text : x.sent,
                x.received.empty() ? rec_.code.code : x.received);
+      addUsage(x);
     }
     break;
   case Stage::Execute: {

@@ -63,6 +63,10 @@ struct StageTiming {
 /// The texts a stage sent to its backend and received back (prompts and replies).
 struct TextExchange {
   std::string stage, backend, sent, received;
+  std::string model;         ///< a language model's own name for itself; empty otherwise
+  int promptTokens = -1;     ///< a language model's token counts; -1 when none were reported
+  int completionTokens = -1;
+  double latencyMs = -1;     ///< request to reply; -1 when the backend did not measure it
 };
 
 /// A part named by the policy mid-episode (grasp_part("the door handle")): grounded afresh
@@ -146,6 +150,8 @@ private:
   void beginEdit(Stage edited, const char* what);
   std::string givenBy(Stage s) const;
   void exchange(Stage s, const std::string& backend, std::string sent, std::string received);
+  /// The reasoner's model, token counts and latency, on the exchange just recorded.
+  void addUsage(const ReasonerExchange& x);
 
   Environment& env_;
   Backends be_;

@@ -79,7 +79,15 @@ json toJson(const EpisodeRecord& r) {
   j["part_groundings"] = parts;
   json ex = json::array();
   for (const auto& x : r.exchanges)
-    ex.push_back({{"stage", x.stage}, {"backend", x.backend}, {"sent", x.sent}, {"received", x.received}});
+  {
+    json e = {{"stage", x.stage}, {"backend", x.backend}, {"sent", x.sent}, {"received", x.received}};
+    // Only what a backend reported: an offline reasoner has no model, tokens or latency.
+    if (!x.model.empty()) e["model"] = x.model;
+    if (x.promptTokens >= 0) e["prompt_tokens"] = x.promptTokens;
+    if (x.completionTokens >= 0) e["completion_tokens"] = x.completionTokens;
+    if (x.latencyMs >= 0) e["latency_ms"] = x.latencyMs;
+    ex.push_back(e);
+  }
   j["exchanges"] = ex;
   j["policy_log"] = r.policyLog;
   j["error"] = r.error.empty() ? json(nullptr) : json(r.errorStage + ": " + r.error);
@@ -248,7 +256,14 @@ EpisodeRecord episodeFromJson(const std::string& text, const std::string& origin
       }
     if (j.contains("exchanges") && j.at("exchanges").is_array())
       for (const auto& x : j.at("exchanges"))
-        r.exchanges.push_back({rd.str(x, "stage"), rd.str(x, "backend"), rd.str(x, "sent"), rd.str(x, "received")});
+      {
+        TextExchange e{rd.str(x, "stage"), rd.str(x, "backend"), rd.str(x, "sent"), rd.str(x, "received")};
+        e.model = rd.str(x, "model");
+        e.promptTokens = int(rd.num(x, "prompt_tokens", -1));
+        e.completionTokens = int(rd.num(x, "completion_tokens", -1));
+        e.latencyMs = rd.num(x, "latency_ms", -1);
+        r.exchanges.push_back(e);
+      }
     if (j.contains("policy_log") && j.at("policy_log").is_array())
       for (const auto& l : j.at("policy_log")) r.policyLog.push_back(l.is_string() ? l.get<std::string>() : l.dump());
     const std::string error = rd.str(j, "error");

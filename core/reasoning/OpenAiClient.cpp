@@ -276,6 +276,13 @@ ChatReply OpenAiClient::interpret(const std::string& body, const std::string& st
                        std::to_string(s_.maxTokens) + "); raise --llm-max-tokens");
   if (reply.finishReason == "content_filter")
     throw LlmError(stage, LlmFailure::Refusal, "the server's content filter stopped the reply (finish_reason: content_filter)");
+  if (j.contains("usage") && j["usage"].is_object()) { // optional: some local servers send none
+    const json& u = j["usage"];
+    if (u.contains("prompt_tokens") && u["prompt_tokens"].is_number_integer())
+      reply.promptTokens = u["prompt_tokens"].get<int>();
+    if (u.contains("completion_tokens") && u["completion_tokens"].is_number_integer())
+      reply.completionTokens = u["completion_tokens"].get<int>();
+  }
   reply.content = message.contains("content") ? contentText(message["content"]) : std::string();
   if (reply.content.find_first_not_of(" \t\r\n") == std::string::npos)
     throw LlmError(stage, LlmFailure::Malformed, "the reply has no text (finish_reason: " +

@@ -37,6 +37,8 @@ struct ChatReply {
   std::string content;           ///< the assistant's text
   std::string model;             ///< the model the server says answered
   std::string finishReason;
+  int promptTokens = -1;         ///< the reply's usage.prompt_tokens; -1 when it gives none
+  int completionTokens = -1;     ///< usage.completion_tokens; -1 when it gives none
 };
 
 class OpenAiClient {

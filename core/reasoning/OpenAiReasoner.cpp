@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <sstream>
 
 namespace adarpg {
@@ -77,9 +78,18 @@ std::string OpenAiReasoner::name() const {
 
 ChatReply OpenAiReasoner::ask(const ChatRequest& request) {
   const std::string body = client_.requestBody(request);
-  lastSent_ = "[system]\n" + request.system + "\n[user]\n" + request.user;
-  if (!request.imagePng.empty()) lastSent_ += "\n[image: " + std::to_string(request.imagePng.size()) + " bytes PNG]";
-  lastReply_.clear();
+  last_ = ReasonerExchange{};
+  last_.sent = "[system]\n" + request.system + "\n[user]\n" + request.user;
+  if (!request.imagePng.empty()) last_.sent += "\n[image: " + std::to_string(request.imagePng.size()) + " bytes PNG]";
+  const auto started = std::chrono::steady_clock::now();
+  // What the operator reads beside the answer: who answered, at what cost in tokens and time.
+  const auto keep = [&](const ChatReply& reply) {
+    last_.received = reply.content;
+    last_.model = reply.model;
+    last_.promptTokens = reply.promptTokens;
+    last_.completionTokens = reply.completionTokens;
+    last_.latencyMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+  };
   if (cfg_.mode == LlmMode::Replay) {
     const std::string key = ResponseStore::keyOf(body);
     const auto stored = store_->load(key, request.stage);
@@ -89,7 +99,7 @@ ChatReply OpenAiReasoner::ask(const ChatRequest& request) {
                          key.substr(0, 12) + "...); record it first with --llm-mode record, with the same model, "
                          "prompts, task and seed");
     ChatReply reply = client_.interpret(*stored, request.stage);
-    lastReply_ = reply.content;
+    keep(reply);
     return reply;
   }
   const std::string raw = client_.send(body, request.stage);
@@ -104,7 +114,7 @@ ChatReply OpenAiReasoner::ask(const ChatRequest& request) {
     throw;
   }
   if (store_) store_->save(ResponseStore::keyOf(body), body, raw, request.stage);
-  lastReply_ = reply.content;
+  keep(reply);
   return reply;
 }
 

@@ -33,8 +33,8 @@ public:
   void setCancel(std::function<bool()> cancelled) override { client_.setCancel(std::move(cancelled)); }
 
   /// The text of the last reply (for showing the model's own words next to what was used).
-  const std::string& lastReply() const { return lastReply_; }
-  ReasonerExchange lastExchange() const override { return {lastSent_, lastReply_}; }
+  const std::string& lastReply() const { return last_.received; }
+  ReasonerExchange lastExchange() const override { return last_; }
 
 private:
   ChatReply ask(const ChatRequest& request);
@@ -43,8 +43,7 @@ private:
   PromptSet prompts_;
   OpenAiClient client_;
   std::optional<ResponseStore> store_;
-  std::string lastReply_;
-  std::string lastSent_;
+  ReasonerExchange last_;
 };
 
 /// Splits a description reply ("PART: ...", "DESCRIPTION: ...") into its parts; a reply

@@ -19,6 +19,10 @@ struct PolicyCode {
 struct ReasonerExchange {
   std::string sent;     ///< system and user prompt; an image appears only by its size
   std::string received; ///< the reply as the backend received it
+  std::string model;    ///< the model the server says answered; empty when none did
+  int promptTokens = -1;     ///< tokens the server counted; -1 when it reported none
+  int completionTokens = -1;
+  double latencyMs = -1;     ///< from sending the request to the parsed reply; -1 when not measured
 };
 
 class Reasoner {
