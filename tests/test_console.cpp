@@ -1,6 +1,7 @@
 // Tier 2: the console's main window offscreen, driven through its actions as an operator would.
 #include "AffordanceView.h"
 #include "CameraView.h"
+#include "EpisodeMoment.h"
 #include "EpisodeSession.h"
 #include "EpisodeStatusBar.h"
 #include "MainWindow.h"
@@ -11,6 +12,7 @@
 #include "BenchmarkRunDialog.h"
 #include "BenchmarkRunJob.h"
 #include "PolicyPanel.h"
+#include "ReasoningPanel.h"
 #include "SettingsDialog.h"
 #include "SettingsReaction.h"
 #include "SceneView.h"
@@ -100,7 +102,15 @@ class TestConsole : public QObject {
     } else {
       stepAction->trigger();
     }
-    return QTest::qWaitFor([&] { return !window_->session().busy(); }, kStageTimeoutMs);
+    // At the execute stage every step runs one skill call: step until the policy has finished.
+    for (;;) {
+      if (!QTest::qWaitFor([&] { return !window_->session().busy() || window_->session().waitingCall(); },
+                           kStageTimeoutMs))
+        return false;
+      if (!window_->session().waitingCall()) return true;
+      if (!stepAction->isEnabled()) return false;
+      stepAction->trigger();
+    }
   }
 
 private Q_SLOTS:
@@ -155,6 +165,8 @@ private Q_SLOTS:
 
     QVERIFY(step(Stage::Describe));
     QVERIFY2(description->toPlainText().contains("cap"), qPrintable(description->toPlainText()));
+    const QString summary = find<ReasoningPanel>("reasoningPanel")->summaryText();
+    QVERIFY2(summary.contains("offline: offline, no tokens"), qPrintable(summary));
 
     QVERIFY(step(Stage::Ground));
     QVERIFY(camera->boxCount() > 0);
@@ -622,11 +634,240 @@ private Q_SLOTS:
     QCoreApplication::processEvents();
     QCOMPARE(find<QDockWidget>("cameraDock")->windowTitle(), QString::fromUtf8("相机"));
     QCOMPARE(find<QAction>("actionStep")->text(), QString::fromUtf8("单步"));
+    // The policy panel's buttons and the empty editor's hint follow too.
+    QCOMPARE(find<QPushButton>("applyCodeButton")->text(), QString::fromUtf8("应用代码"));
+    QVERIFY2(!find<QPushButton>("revertCodeButton")->text().contains("Revert"),
+             qPrintable(find<QPushButton>("revertCodeButton")->text()));
+    QVERIFY2(!find<PolicyEditor>("policyEditor")->placeholderText().contains("policy code"),
+             qPrintable(find<PolicyEditor>("policyEditor")->placeholderText()));
     QCOMPARE(QSettings().value(settings::kLanguage).toString(), QStringLiteral("zh_CN"));
     find<QAction>("actionLanguageEnglish")->trigger();
     QCoreApplication::processEvents();
     QCOMPARE(find<QDockWidget>("cameraDock")->windowTitle(), QStringLiteral("Camera"));
     QCOMPARE(find<QAction>("actionStep")->text(), QStringLiteral("Step"));
+    QCOMPARE(find<QPushButton>("applyCodeButton")->text(), QStringLiteral("Apply code"));
+  }
+
+  // A language model's answer shows its model, token counts and latency; a stage whose
+  // backend reported none says so rather than showing a number.
+  void reasoningPanelShowsTokensAndLatency() {
+    EpisodeRecord r;
+    r.backends = {{"reasoner", "openai:gpt-4o"}, {"grounder", "oracle"}};
+    r.timings = {{Stage::Describe, 900.0}, {Stage::Plan, 1500.0}};
+    TextExchange describe{"describe", "openai:gpt-4o", "[system]\nDescribe the part", "The cap."};
+    describe.model = "gpt-4o-2024-08-06";
+    describe.promptTokens = 1200;
+    describe.completionTokens = 30;
+    describe.latencyMs = 873;
+    TextExchange plan{"plan", "openai:gpt-4o", "[system]\nWrite code", "rotate_part()"};
+    r.exchanges = {describe, plan};
+    auto* panel = find<ReasoningPanel>("reasoningPanel");
+    panel->showRecord(r);
+    const QString summary = panel->summaryText();
+    QVERIFY2(summary.contains("openai:gpt-4o (model gpt-4o-2024-08-06): 1200 prompt + 30 completion tokens, "
+                              "answer in 873 ms"),
+             qPrintable(summary));
+    QVERIFY2(summary.contains("no token counts in the reply, stage 1500.0 ms"), qPrintable(summary));
+    QVERIFY(find<QPlainTextEdit>("promptSentView")->toPlainText().contains("Describe the part"));
+  }
+
+  // Clicking a finished stage or a skill call shows the image, mask and cloud of that moment.
+  void clickingAStageOrACallShowsThatMoment() {
+    QVERIFY(startBottle(3));
+    QSignalSpy finished(&window_->session(), &EpisodeSession::episodeFinished);
+    find<QAction>("actionRun")->trigger();
+    QVERIFY(finished.wait(kStageTimeoutMs) || finished.count() > 0);
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->session().busy(), kStageTimeoutMs);
+    auto* camera = find<CameraView>("cameraView");
+    auto* affordance = window_->affordanceView();
+    QVERIFY(camera->hasMask() && affordance->hasGrasp());
+    const auto click = [](QTreeWidget* list, int row) {
+      QTreeWidgetItem* item = list->topLevelItem(row);
+      list->scrollToItem(item); // the call list follows the latest call
+      QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, list->visualItemRect(item).center());
+    };
+    const auto row = [](Stage s) { return static_cast<int>(s); };
+    click(stages(), row(Stage::Capture));
+    QVERIFY(camera->hasImage());
+    QVERIFY(!camera->hasMask());
+    QCOMPARE(camera->boxCount(), 0);
+    QCOMPARE(affordance->partPointCount(), 0);
+    QVERIFY(find<QLabel>("momentLabel")->text().contains("after the capture stage"));
+    click(stages(), row(Stage::Segment));
+    QVERIFY(camera->hasMask() && camera->boxCount() > 0);
+    QCOMPARE(affordance->partPointCount(), 0);
+    click(stages(), row(Stage::Lift));
+    QCOMPARE(affordance->partPointCount(), static_cast<int>(window_->session().record().cloud.size()));
+    QVERIFY(!affordance->hasGrasp());
+
+    auto* calls = find<SkillCallsPanel>("skillCallList");
+    QVERIFY(calls->topLevelItemCount() > 0);
+    const SkillEvent& first = window_->session().record().skillEvents.front();
+    click(calls, 0);
+    const QString text = find<QLabel>("momentLabel")->text();
+    QVERIFY2(text.startsWith(QStringLiteral("Call 1, line %1: %2(").arg(first.call.line).arg(QString::fromStdString(first.call.name))) &&
+                 text.contains(first.result ? "returned True" : "returned False"),
+             qPrintable(text));
+    QCOMPARE(affordance->hasGrasp(), first.grasp.has_value());
+    QVERIFY(camera->hasMask());
+    QCOMPARE(find<PolicyEditor>("policyEditor")->executingLine(), first.call.line);
+  }
+
+  // A call after a part named mid-policy shows that part's grounding; stages clear in order.
+  void momentsPickTheArtifactsOfTheirTime() {
+    EpisodeRecord r;
+    r.frame.width = 2;
+    r.frame.height = 1;
+    r.frame.rgb = {1, 2, 3, 4, 5, 6};
+    r.boxes = {Box{}};
+    r.cloud.points = {Eigen::Vector3f(0, 0, 0)};
+    r.scores = {0.5f};
+    r.code.code = "grasp_part('the handle')";
+    r.verdict = Verdict{};
+    SkillEvent a, b, c;
+    a.call.name = "grasp_part";
+    a.call.line = 1;
+    b.call.name = "grasp_part";
+    b.call.part = "the handle";
+    b.call.line = 2;
+    b.result = true;
+    GraspChoice g;
+    g.selected = 7;
+    b.grasp = g;
+    c.call.name = "rotate_part";
+    c.call.line = 3;
+    c.note = "turned 0.3 rad";
+    r.skillEvents = {a, b, c};
+    PartGrounding handle;
+    handle.text = "the handle";
+    handle.line = 2;
+    handle.boxes = {Box{}, Box{}};
+    handle.cloud.points = {Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(1, 0, 0), Eigen::Vector3f(0, 1, 0)};
+    handle.scores = {0.1f, 0.2f, 0.9f};
+    r.partGroundings = {handle};
+
+    const EpisodeMoment first = momentAtCall(r, 0);
+    QCOMPARE(first.partGrounding, -1);
+    QCOMPARE(first.record.cloud.size(), std::size_t(1));
+    QVERIFY(!first.record.grasp.has_value());
+    QCOMPARE(first.record.skillEvents.size(), std::size_t(1));
+    const EpisodeMoment third = momentAtCall(r, 2);
+    QCOMPARE(third.partGrounding, 0);
+    QCOMPARE(third.record.cloud.size(), std::size_t(3));
+    QCOMPARE(third.record.boxes.size(), std::size_t(2));
+    QCOMPARE(third.record.frame.rgb, r.frame.rgb); // the grounding kept no image: the capture's
+    QVERIFY(third.record.grasp && third.record.grasp->selected == 7);
+    QVERIFY(!third.record.verdict);
+    const QString text = describeCall(r, third, 2);
+    QVERIFY2(text.contains("Call 3, line 3: rotate_part(clockwise=True) returned False") &&
+                 text.contains("turned 0.3 rad") && text.contains("\"the handle\" grounded at line 2"),
+             qPrintable(text));
+    QVERIFY_THROWS_EXCEPTION(std::out_of_range, momentAtCall(r, 3));
+
+    const EpisodeMoment grounded = momentAfterStage(r, Stage::Ground);
+    QCOMPARE(grounded.record.boxes.size(), std::size_t(1));
+    QVERIFY(grounded.record.cloud.size() == 0 && grounded.record.scores.empty() && grounded.record.code.code.empty());
+    QVERIFY(grounded.record.skillEvents.empty() && !grounded.record.verdict);
+    const EpisodeMoment lifted = momentAfterStage(r, Stage::Lift);
+    QCOMPARE(lifted.record.cloud.size(), std::size_t(1));
+    QVERIFY(lifted.record.scores.empty());
+    QVERIFY(momentAfterStage(r, Stage::Judge).record.verdict.has_value());
+  }
+
+  // At the execute stage Space runs one skill call: the policy waits before each call, the
+  // editor marks the waiting call's line, and the skill-call list grows by one per key.
+  void spaceStepsOneSkillCallAtATime() {
+    QVERIFY(startBottle(2));
+    for (Stage s : {Stage::Capture, Stage::Describe, Stage::Ground, Stage::Segment, Stage::Lift, Stage::Afford,
+                    Stage::Plan})
+      QVERIFY(step(s));
+    auto* editor = find<PolicyEditor>("policyEditor");
+    editor->setPlainText(QStringLiteral("grasp_part()\nlog('between')\nrotate_part(clockwise=False)\n"
+                                        "rotate_part(clockwise=False)\npull_part()\n"));
+    QTest::mouseClick(find<QPushButton>("applyCodeButton"), Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->session().busy(), kStageTimeoutMs);
+    auto* calls = find<SkillCallsPanel>("skillCallList");
+    QAction* stepAction = find<QAction>("actionStep");
+    const auto press = [&] {
+      stages()->setFocus();
+      QTest::keyClick(stages(), Qt::Key_Space);
+    };
+    const auto waitingAt = [&](int line) {
+      return QTest::qWaitFor([&] {
+        const auto& w = window_->session().waitingCall();
+        return w && w->line == line;
+      }, kStageTimeoutMs);
+    };
+    press(); // starts the policy, which stops before its first call
+    QVERIFY(waitingAt(1));
+    QCOMPARE(window_->session().waitingCall()->skill, QStringLiteral("grasp_part"));
+    QCOMPARE(editor->executingLine(), 1);
+    QVERIFY(stepAction->isEnabled()); // busy, yet Step takes the waiting call
+    QTest::qWait(300);
+    QCOMPARE(calls->topLevelItemCount(), 0); // nothing runs without a step
+    const std::vector<std::pair<int, int>> expected = {{3, 1}, {4, 2}, {5, 3}}; // next line, calls done
+    for (const auto& [line, done] : expected) {
+      press();
+      QVERIFY2(waitingAt(line), qPrintable(QString::number(line)));
+      QCOMPARE(calls->topLevelItemCount(), done);
+      QCOMPARE(editor->executingLine(), line);
+      QCOMPARE(window_->session().next(), Stage::Execute);
+    }
+    press(); // the last call, then the policy ends
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->session().busy(), kStageTimeoutMs);
+    QCOMPARE(window_->session().next(), Stage::Judge);
+    QCOMPARE(calls->topLevelItemCount(), 4);
+    QVERIFY(!window_->session().waitingCall());
+    QVERIFY(window_->session().record().policy.ok());
+    QVERIFY(step(Stage::Judge));
+  }
+
+  // F5 while a call waits runs the rest of the policy and the judge without further steps.
+  void runReleasesAWaitingCall() {
+    QVERIFY(startBottle(3));
+    for (Stage s : {Stage::Capture, Stage::Describe, Stage::Ground, Stage::Segment, Stage::Lift, Stage::Afford,
+                    Stage::Plan})
+      QVERIFY(step(s));
+    find<QAction>("actionStep")->trigger();
+    QVERIFY(QTest::qWaitFor([&] { return window_->session().waitingCall().has_value(); }, kStageTimeoutMs));
+    QSignalSpy finished(&window_->session(), &EpisodeSession::episodeFinished);
+    QTest::keyClick(window_.get(), Qt::Key_F5);
+    QVERIFY(finished.wait(kStageTimeoutMs) || finished.count() > 0);
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->session().busy(), kStageTimeoutMs);
+    QCOMPARE(window_->session().next(), Stage::Done);
+    QVERIFY(!window_->session().record().skillEvents.empty());
+  }
+
+  // A traceback and a sandbox refusal mark their line in the editor, with the message as the
+  // line's tooltip and in the log; editing the code takes the marks away.
+  void policyErrorsAreMarkedAtTheirLine() {
+    QVERIFY(startBottle(2));
+    for (Stage s : {Stage::Capture, Stage::Describe, Stage::Ground, Stage::Segment, Stage::Lift, Stage::Afford,
+                    Stage::Plan})
+      QVERIFY(step(s));
+    auto* editor = find<PolicyEditor>("policyEditor");
+    editor->setPlainText(QStringLiteral("rotate_part(clockwise=False)\nx = 2\ny = x / (x - 2)\npull_part()\n"));
+    QTest::mouseClick(find<QPushButton>("applyCodeButton"), Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->session().busy(), kStageTimeoutMs);
+    QVERIFY(editor->errorLines().isEmpty());
+    QVERIFY(step(Stage::Execute));
+    QCOMPARE(editor->errorLines(), QList<int>({3}));
+    QVERIFY2(editor->errorMessage(3).contains("ZeroDivision"), qPrintable(editor->errorMessage(3)));
+    const QTextBlock third = editor->document()->findBlockByNumber(2);
+    const int y = editor->cursorRect(QTextCursor(third)).center().y();
+    QCOMPARE(editor->errorMessageAt(y), editor->errorMessage(3)); // what the tooltip shows there
+    QVERIFY(editor->errorMessageAt(y - editor->fontMetrics().height()).isEmpty()); // line 2 is fine
+    QVERIFY2(logText().contains("line 3") && logText().contains("ZeroDivision"), qPrintable(logText()));
+    editor->moveCursor(QTextCursor::End);
+    QTest::keyClicks(editor, "#");
+    QVERIFY(editor->errorLines().isEmpty());
+
+    // A refusal before anything runs: the sandbox's allow-list, at line 2, on a re-run.
+    editor->setPlainText(QStringLiteral("rotate_part(clockwise=False)\nimport os\n"));
+    QTest::mouseClick(find<QPushButton>("applyCodeButton"), Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->session().busy(), kStageTimeoutMs);
+    QTRY_COMPARE_WITH_TIMEOUT(editor->errorLines(), QList<int>({2}), kStageTimeoutMs);
+    QVERIFY2(!editor->errorMessage(2).isEmpty(), "no message for the refused line");
   }
 
   void highlighterColoursSkillCalls() {

@@ -20,6 +20,7 @@
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTest>
+#include <QTextBlock>
 
 #include <cmath>
 #include <cstdio>
@@ -202,26 +203,41 @@ private Q_SLOTS:
     QCOMPARE(again.inputs.at("segment"), std::string("recorded"));
   }
 
-  // Space steps every stage, drawn as it goes: grey part cloud after lift, heatmap after afford.
+  // Space steps every stage, and every skill call of the execute stage, drawn as it goes:
+  // grey part cloud after lift, heatmap after afford, the waiting call's line marked.
   void keyboardStepsToJudge() {
     window_->startEpisode(QStringLiteral("bottle"), 2);
     QVERIFY(idle());
     auto* stages = find<StageListPanel>("stageList");
-    int steps = 0;
-    while (window_->session().next() != Stage::Done && steps < 20) {
+    auto* editor = find<PolicyEditor>("policyEditor");
+    int steps = 0, callSteps = 0;
+    while (window_->session().next() != Stage::Done && steps < 80) {
       const Stage s = window_->session().next();
+      const bool atCall = window_->session().waitingCall().has_value();
       stages->setFocus();
       QTest::keyClick(stages, Qt::Key_Space);
       QVERIFY2(window_->session().busy() || window_->session().next() != s, toString(s)); // the key was taken
-      QVERIFY(idle());
+      QVERIFY(QTest::qWaitFor([&] { return !window_->session().busy() || window_->session().waitingCall(); },
+                              kStageTimeoutMs));
+      if (const auto& w = window_->session().waitingCall()) {
+        QCOMPARE(editor->executingLine(), w->line);
+        QVERIFY2(editor->document()->findBlockByNumber(w->line - 1).text().contains(w->skill), qPrintable(w->skill));
+      }
       ++steps;
+      if (atCall) {
+        ++callSteps;
+        continue;
+      }
       if (s == Stage::Lift) {
         QCOMPARE(heatPixels(grabWindow(*window_), 1.0), 0); // lifted, not scored: no heatmap yet
       } else if (s == Stage::Afford) {
         QVERIFY(heatPixels(grabWindow(*window_), 1.0) > 30);
       }
     }
-    QCOMPARE(steps, static_cast<int>(allStages().size()));
+    // One key per stage and one more per skill call (the first key of execute starts the policy).
+    QCOMPARE(callSteps, static_cast<int>(window_->session().record().skillEvents.size()));
+    QVERIFY(callSteps > 0);
+    QCOMPARE(steps, static_cast<int>(allStages().size()) + callSteps);
     QCOMPARE(stages->statusOf(Stage::Judge), QStringLiteral("done"));
     QVERIFY(window_->session().record().verdict.has_value());
   }

@@ -221,58 +221,63 @@
 <context>
     <name>adarpg::widgets::BenchmarkPanel</name>
     <message>
-        <location filename="../widgets/BenchmarkPanel.cpp" line="29"/>
+        <location filename="../widgets/BenchmarkPanel.cpp" line="35"/>
         <source>Task</source>
         <translation>任务</translation>
     </message>
     <message>
-        <location filename="../widgets/BenchmarkPanel.cpp" line="29"/>
+        <location filename="../widgets/BenchmarkPanel.cpp" line="35"/>
         <source>Episodes</source>
         <translation>回合数</translation>
     </message>
     <message>
-        <location filename="../widgets/BenchmarkPanel.cpp" line="29"/>
+        <location filename="../widgets/BenchmarkPanel.cpp" line="35"/>
         <source>Successes</source>
         <translation>成功数</translation>
     </message>
     <message>
-        <location filename="../widgets/BenchmarkPanel.cpp" line="29"/>
+        <location filename="../widgets/BenchmarkPanel.cpp" line="35"/>
         <source>Success rate</source>
         <translation>成功率</translation>
     </message>
     <message>
-        <location filename="../widgets/BenchmarkPanel.cpp" line="30"/>
+        <location filename="../widgets/BenchmarkPanel.cpp" line="36"/>
         <source>Std over repeats</source>
         <translation>重复组间标准差</translation>
     </message>
     <message>
-        <location filename="../widgets/BenchmarkPanel.cpp" line="30"/>
+        <location filename="../widgets/BenchmarkPanel.cpp" line="36"/>
         <source>Median wall (s)</source>
         <translation>墙钟时间中位数（秒）</translation>
     </message>
     <message>
-        <location filename="../widgets/BenchmarkPanel.cpp" line="30"/>
+        <location filename="../widgets/BenchmarkPanel.cpp" line="36"/>
         <source>Failures</source>
         <translation>失败</translation>
     </message>
     <message>
-        <location filename="../widgets/BenchmarkPanel.cpp" line="36"/>
+        <location filename="../widgets/BenchmarkPanel.cpp" line="42"/>
         <source>Success rate per task</source>
         <translation>各任务成功率</translation>
     </message>
     <message>
-        <location filename="../widgets/BenchmarkPanel.cpp" line="53"/>
+        <location filename="../widgets/BenchmarkPanel.cpp" line="60"/>
         <source>%1: %2 episodes per task, %3 workers, %4 s wall, variant %5</source>
         <translation>%1：每个任务 %2 个回合，%3 个工作进程，墙钟 %4 秒，变体 %5</translation>
     </message>
     <message>
-        <location filename="../widgets/BenchmarkPanel.cpp" line="66"/>
-        <location filename="../widgets/BenchmarkPanel.cpp" line="91"/>
+        <location filename="../widgets/BenchmarkPanel.cpp" line="73"/>
+        <source>The result names no configuration.</source>
+        <translation>该结果未注明配置。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/BenchmarkPanel.cpp" line="81"/>
+        <location filename="../widgets/BenchmarkPanel.cpp" line="106"/>
         <source>success rate</source>
         <translation>成功率</translation>
     </message>
     <message>
-        <location filename="../widgets/BenchmarkPanel.cpp" line="101"/>
+        <location filename="../widgets/BenchmarkPanel.cpp" line="116"/>
         <source>cannot read %1: %2</source>
         <translation>无法读取 %1：%2</translation>
     </message>
@@ -452,22 +457,22 @@
 <context>
     <name>adarpg::widgets::BenchmarkRunJob</name>
     <message>
-        <location filename="../widgets/BenchmarkRunJob.cpp" line="44"/>
+        <location filename="../widgets/BenchmarkRunJob.cpp" line="45"/>
         <source>a benchmark is already running</source>
         <translation>已有基准测试在运行</translation>
     </message>
     <message>
-        <location filename="../widgets/BenchmarkRunJob.cpp" line="46"/>
+        <location filename="../widgets/BenchmarkRunJob.cpp" line="47"/>
         <source>the number of workers must be positive</source>
         <translation>工作进程数必须为正</translation>
     </message>
     <message>
-        <location filename="../widgets/BenchmarkRunJob.cpp" line="48"/>
+        <location filename="../widgets/BenchmarkRunJob.cpp" line="49"/>
         <source>the adarpg binary that runs the episodes was not found: %1</source>
         <translation>未找到运行回合的 adarpg 程序：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/BenchmarkRunJob.cpp" line="137"/>
+        <location filename="../widgets/BenchmarkRunJob.cpp" line="139"/>
         <source>every episode failed the same way: %1</source>
         <translation>所有回合以同样方式失败：%1</translation>
     </message>
@@ -549,10 +554,33 @@ Start a new episode and step through the capture stage.</source>
     </message>
 </context>
 <context>
+    <name>adarpg::widgets::EpisodeMoment</name>
+    <message>
+        <location filename="../widgets/EpisodeMoment.cpp" line="78"/>
+        <source>Call %1, line %2: %3 returned %4 in %5 ms</source>
+        <translation>第 %1 次调用，第 %2 行：%3 返回 %4，用时 %5 毫秒</translation>
+    </message>
+    <message>
+        <location filename="../widgets/EpisodeMoment.cpp" line="86"/>
+        <source>Showing the part &quot;%1&quot; grounded at line %2%3</source>
+        <translation>显示第 %2 行定位的部件“%1”%3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/EpisodeMoment.cpp" line="89"/>
+        <source>: %1</source>
+        <translation>：%1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/EpisodeMoment.cpp" line="91"/>
+        <source>Showing the episode&apos;s capture, mask and cloud</source>
+        <translation>显示本回合的采集图像、掩码和点云</translation>
+    </message>
+</context>
+<context>
     <name>adarpg::widgets::EpisodeSession</name>
     <message>
-        <location filename="../widgets/EpisodeSession.cpp" line="112"/>
-        <location filename="../widgets/EpisodeSession.cpp" line="124"/>
+        <location filename="../widgets/EpisodeSession.cpp" line="156"/>
+        <location filename="../widgets/EpisodeSession.cpp" line="168"/>
         <source>there is no episode to re-run</source>
         <translation>没有可重新运行的回合</translation>
     </message>
@@ -633,11 +661,6 @@ Start a new episode and step through the capture stage.</source>
         <translation>单步</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeToolBar.cpp" line="68"/>
-        <source>Run the next stage (Space or F10)</source>
-        <translation>运行下一阶段（空格或 F10）</translation>
-    </message>
-    <message>
         <location filename="../widgets/EpisodeToolBar.cpp" line="71"/>
         <source>Pause</source>
         <translation>暂停</translation>
@@ -673,6 +696,11 @@ Start a new episode and step through the capture stage.</source>
         <translation>运行</translation>
     </message>
     <message>
+        <location filename="../widgets/EpisodeToolBar.cpp" line="68"/>
+        <source>Run the next stage, or the next skill call while the policy executes (Space or F10)</source>
+        <translation>运行下一阶段；策略执行时运行下一次技能调用（空格或 F10）</translation>
+    </message>
+    <message>
         <location filename="../widgets/EpisodeToolBar.cpp" line="70"/>
         <source>Run the remaining stages (F5)</source>
         <translation>运行其余阶段（F5）</translation>
@@ -681,52 +709,52 @@ Start a new episode and step through the capture stage.</source>
 <context>
     <name>adarpg::widgets::EpisodeWorker</name>
     <message>
-        <location filename="../widgets/EpisodeWorker.cpp" line="38"/>
+        <location filename="../widgets/EpisodeWorker.cpp" line="42"/>
         <source>re-running %1, seed %2 in a fresh scene</source>
         <translation>正在全新场景中重新运行 %1，种子 %2</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeWorker.cpp" line="77"/>
+        <location filename="../widgets/EpisodeWorker.cpp" line="88"/>
         <source>could not start a %1 episode (seed %2): %3</source>
         <translation>无法开始 %1 回合（种子 %2）：%3</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeWorker.cpp" line="96"/>
+        <location filename="../widgets/EpisodeWorker.cpp" line="107"/>
         <source>no episode is open; start a new episode first</source>
         <translation>没有打开的回合；请先开始新回合</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeWorker.cpp" line="110"/>
+        <location filename="../widgets/EpisodeWorker.cpp" line="121"/>
         <source>unexpected failure: %1</source>
         <translation>意外故障：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeWorker.cpp" line="128"/>
+        <location filename="../widgets/EpisodeWorker.cpp" line="139"/>
         <source>the episode has finished; start a new one</source>
         <translation>回合已结束；请开始新回合</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeWorker.cpp" line="145"/>
+        <location filename="../widgets/EpisodeWorker.cpp" line="156"/>
         <source>stopped by the operator</source>
         <translation>已被操作员停止</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeWorker.cpp" line="145"/>
+        <location filename="../widgets/EpisodeWorker.cpp" line="156"/>
         <source>paused by the operator</source>
         <translation>已被操作员暂停</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeWorker.cpp" line="152"/>
+        <location filename="../widgets/EpisodeWorker.cpp" line="163"/>
         <source>description replaced; the next step grounds it</source>
         <translation>描述已替换；下一步将重新定位</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeWorker.cpp" line="165"/>
+        <location filename="../widgets/EpisodeWorker.cpp" line="176"/>
         <source>policy code replaced; it runs at the execute stage</source>
         <translation>策略代码已替换；将在执行阶段运行</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeWorker.cpp" line="191"/>
+        <location filename="../widgets/EpisodeWorker.cpp" line="202"/>
         <source>box replaced by the operator&apos;s; segmenting it again</source>
         <translation>边界框已替换为操作员绘制的框；正在重新分割</translation>
     </message>
@@ -778,173 +806,188 @@ Start a new episode and step through the capture stage.</source>
 <context>
     <name>adarpg::widgets::MainWindow</name>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="197"/>
+        <location filename="../widgets/MainWindow.cpp" line="202"/>
         <source>AdaRPG Console</source>
         <translation>AdaRPG 控制台</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="202"/>
+        <location filename="../widgets/MainWindow.cpp" line="207"/>
         <source>&amp;Episode</source>
         <translation>回合(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="208"/>
+        <location filename="../widgets/MainWindow.cpp" line="213"/>
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="203"/>
+        <location filename="../widgets/MainWindow.cpp" line="208"/>
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="217"/>
+        <location filename="../widgets/MainWindow.cpp" line="222"/>
         <source>Log</source>
         <translation>日志</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="120"/>
+        <location filename="../widgets/MainWindow.cpp" line="125"/>
         <source>Choose a task and a seed, then start a new episode.</source>
         <translation>选择任务和种子，然后开始新回合。</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="198"/>
+        <location filename="../widgets/MainWindow.cpp" line="203"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="204"/>
+        <location filename="../widgets/MainWindow.cpp" line="209"/>
         <source>&amp;Tools</source>
         <translation>工具(&amp;T)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="205"/>
+        <location filename="../widgets/MainWindow.cpp" line="210"/>
         <source>&amp;Train affordance model…</source>
         <translation>训练可供性模型(&amp;T)…</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="206"/>
+        <location filename="../widgets/MainWindow.cpp" line="211"/>
         <source>Run &amp;benchmark…</source>
         <translation>运行基准测试(&amp;B)…</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="207"/>
+        <location filename="../widgets/MainWindow.cpp" line="212"/>
         <source>&amp;Help</source>
         <translation>帮助(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="209"/>
+        <location filename="../widgets/MainWindow.cpp" line="214"/>
         <source>&amp;Keyboard shortcuts</source>
         <translation>键盘快捷键(&amp;K)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="211"/>
+        <location filename="../widgets/MainWindow.cpp" line="216"/>
         <source>Camera</source>
         <translation>相机</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="212"/>
+        <location filename="../widgets/MainWindow.cpp" line="217"/>
         <source>Reasoning</source>
         <translation>推理</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="213"/>
+        <location filename="../widgets/MainWindow.cpp" line="218"/>
         <source>Affordance 3D</source>
         <translation>三维可供性</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="214"/>
+        <location filename="../widgets/MainWindow.cpp" line="219"/>
         <source>Policy editor</source>
         <translation>策略编辑器</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="215"/>
+        <location filename="../widgets/MainWindow.cpp" line="220"/>
         <source>Scene</source>
         <translation>场景</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="216"/>
+        <location filename="../widgets/MainWindow.cpp" line="221"/>
         <source>Timeline</source>
         <translation>时间线</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="225"/>
+        <location filename="../widgets/MainWindow.cpp" line="230"/>
         <source>train</source>
         <translation>训练</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="225"/>
+        <location filename="../widgets/MainWindow.cpp" line="230"/>
         <source>affordance weights written to %1</source>
         <translation>可供性权重已写入 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="255"/>
+        <location filename="../widgets/MainWindow.cpp" line="260"/>
         <source>episode</source>
         <translation>回合</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="255"/>
+        <location filename="../widgets/MainWindow.cpp" line="260"/>
         <source>started %1, seed %2: &quot;%3&quot;</source>
         <translation>已开始 %1，种子 %2：“%3”</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="263"/>
+        <location filename="../widgets/MainWindow.cpp" line="268"/>
         <source>Running %1…</source>
         <translation>正在运行 %1…</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="266"/>
+        <location filename="../widgets/MainWindow.cpp" line="271"/>
         <source>Finished %1</source>
         <translation>已完成 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="279"/>
+        <location filename="../widgets/MainWindow.cpp" line="276"/>
+        <source>line %1: %2</source>
+        <translation>第 %1 行：%2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="288"/>
+        <source>Line %1: %2 waits. Step (Space) runs it, Run (F5) runs the rest.</source>
+        <translation>第 %1 行：%2 等待中。单步（空格）运行它，运行（F5）运行其余部分。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="299"/>
         <source>settings</source>
         <translation>设置</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="279"/>
+        <location filename="../widgets/MainWindow.cpp" line="299"/>
         <source>new episodes use the new settings</source>
         <translation>新回合将使用新的设置</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="287"/>
-        <location filename="../widgets/MainWindow.cpp" line="290"/>
+        <location filename="../widgets/MainWindow.cpp" line="307"/>
+        <location filename="../widgets/MainWindow.cpp" line="310"/>
         <source>record</source>
         <translation>记录</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="287"/>
+        <location filename="../widgets/MainWindow.cpp" line="307"/>
         <source>opened %1</source>
         <translation>已打开 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="290"/>
+        <location filename="../widgets/MainWindow.cpp" line="310"/>
         <source>saved %1</source>
         <translation>已保存 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="330"/>
+        <location filename="../widgets/MainWindow.cpp" line="350"/>
         <source>Error in %1: %2</source>
         <translation>%1 出错：%2</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="294"/>
+        <location filename="../widgets/MainWindow.cpp" line="367"/>
+        <source>Showing the episode after the %1 stage (a new stage or a click on a skill call shows another moment)</source>
+        <translation>显示 %1 阶段之后的回合（新的阶段或点击技能调用会显示另一时刻）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="314"/>
         <source>judge</source>
         <translation>判定</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="294"/>
+        <location filename="../widgets/MainWindow.cpp" line="314"/>
         <source>the simulator judges the episode a %1</source>
         <translation>仿真器判定本回合为%1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="295"/>
+        <location filename="../widgets/MainWindow.cpp" line="315"/>
         <source>success</source>
         <translation>成功</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="295"/>
+        <location filename="../widgets/MainWindow.cpp" line="315"/>
         <source>failure</source>
         <translation>失败</translation>
     </message>
@@ -952,7 +995,7 @@ Start a new episode and step through the capture stage.</source>
 <context>
     <name>adarpg::widgets::PolicyEditor</name>
     <message>
-        <location filename="../widgets/PolicyEditor.cpp" line="36"/>
+        <location filename="../widgets/PolicyEditor.cpp" line="65"/>
         <source>The policy code appears here after the plan stage.</source>
         <translation>规划阶段之后，策略代码显示在这里。</translation>
     </message>
@@ -960,42 +1003,42 @@ Start a new episode and step through the capture stage.</source>
 <context>
     <name>adarpg::widgets::PolicyPanel</name>
     <message>
-        <location filename="../widgets/PolicyPanel.cpp" line="16"/>
+        <location filename="../widgets/PolicyPanel.cpp" line="39"/>
         <source>Apply code</source>
         <translation>应用代码</translation>
     </message>
     <message>
-        <location filename="../widgets/PolicyPanel.cpp" line="18"/>
+        <location filename="../widgets/PolicyPanel.cpp" line="40"/>
         <source>Run this code at the execute stage instead of the generated plan</source>
         <translation>在执行阶段运行此代码，而非生成的规划</translation>
     </message>
     <message>
-        <location filename="../widgets/PolicyPanel.cpp" line="21"/>
+        <location filename="../widgets/PolicyPanel.cpp" line="41"/>
         <source>Revert to generated</source>
         <translation>恢复为生成的代码</translation>
     </message>
     <message>
-        <location filename="../widgets/PolicyPanel.cpp" line="23"/>
+        <location filename="../widgets/PolicyPanel.cpp" line="42"/>
         <source>Put the code the reasoner wrote back in the editor (Ctrl+Z undoes it)</source>
         <translation>将推理器编写的代码放回编辑器（Ctrl+Z 可撤销）</translation>
     </message>
     <message>
-        <location filename="../widgets/PolicyPanel.cpp" line="47"/>
+        <location filename="../widgets/PolicyPanel.cpp" line="44"/>
         <source>From a policy file</source>
         <translation>来自策略文件</translation>
     </message>
     <message>
-        <location filename="../widgets/PolicyPanel.cpp" line="48"/>
+        <location filename="../widgets/PolicyPanel.cpp" line="45"/>
         <source>Edited by the operator</source>
         <translation>由操作员编辑</translation>
     </message>
     <message>
-        <location filename="../widgets/PolicyPanel.cpp" line="51"/>
+        <location filename="../widgets/PolicyPanel.cpp" line="47"/>
         <source>Written by the %1 reasoner</source>
         <translation>由 %1 推理器编写</translation>
     </message>
     <message>
-        <location filename="../widgets/PolicyPanel.cpp" line="52"/>
+        <location filename="../widgets/PolicyPanel.cpp" line="48"/>
         <source>unknown</source>
         <translation>未知</translation>
     </message>
@@ -1003,37 +1046,85 @@ Start a new episode and step through the capture stage.</source>
 <context>
     <name>adarpg::widgets::ReasoningPanel</name>
     <message>
-        <location filename="../widgets/ReasoningPanel.cpp" line="66"/>
+        <location filename="../widgets/ReasoningPanel.cpp" line="76"/>
         <source>Instruction and grounding prompt</source>
         <translation>指令与定位提示</translation>
     </message>
     <message>
-        <location filename="../widgets/ReasoningPanel.cpp" line="67"/>
+        <location filename="../widgets/ReasoningPanel.cpp" line="77"/>
         <source>Part description (edit, then apply to ground it again)</source>
         <translation>部件描述（编辑后应用以重新定位）</translation>
     </message>
     <message>
-        <location filename="../widgets/ReasoningPanel.cpp" line="71"/>
+        <location filename="../widgets/ReasoningPanel.cpp" line="81"/>
+        <location filename="../widgets/ReasoningPanel.cpp" line="87"/>
         <source>not run</source>
         <translation>未运行</translation>
     </message>
     <message>
-        <location filename="../widgets/ReasoningPanel.cpp" line="71"/>
+        <location filename="../widgets/ReasoningPanel.cpp" line="81"/>
         <source>%1 ms</source>
         <translation>%1 毫秒</translation>
     </message>
     <message>
-        <location filename="../widgets/ReasoningPanel.cpp" line="74"/>
-        <source>&lt;b&gt;Reasoner&lt;/b&gt; %1 &amp;mdash; describe %2, plan %3&lt;br&gt;&lt;b&gt;Grounder&lt;/b&gt; %4 &amp;mdash; %5&lt;br&gt;&lt;b&gt;Code from&lt;/b&gt; %6</source>
-        <translation>&lt;b&gt;推理器&lt;/b&gt; %1 &amp;mdash; 描述 %2，规划 %3&lt;br&gt;&lt;b&gt;定位器&lt;/b&gt; %4 &amp;mdash; %5&lt;br&gt;&lt;b&gt;代码来源&lt;/b&gt; %6</translation>
+        <location filename="../widgets/ReasoningPanel.cpp" line="87"/>
+        <source>%1 (no reasoner call)</source>
+        <translation>%1（未调用推理器）</translation>
     </message>
     <message>
-        <location filename="../widgets/ReasoningPanel.cpp" line="81"/>
+        <location filename="../widgets/ReasoningPanel.cpp" line="89"/>
+        <source> (model %1)</source>
+        <translation>（模型 %1）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ReasoningPanel.cpp" line="93"/>
+        <source>%1 prompt + %2 completion tokens</source>
+        <translation>%1 个提示词元 + %2 个补全词元</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ReasoningPanel.cpp" line="95"/>
+        <source>offline, no tokens</source>
+        <translation>离线，无词元</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ReasoningPanel.cpp" line="95"/>
+        <source>no token counts in the reply</source>
+        <translation>回复中没有词元计数</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ReasoningPanel.cpp" line="97"/>
+        <source>answer in %1 ms</source>
+        <translation>%1 毫秒内回答</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ReasoningPanel.cpp" line="98"/>
+        <source>stage %1</source>
+        <translation>阶段 %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ReasoningPanel.cpp" line="99"/>
+        <source>%1: %2, %3</source>
+        <translation>%1：%2，%3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ReasoningPanel.cpp" line="101"/>
+        <source>&lt;b&gt;Describe&lt;/b&gt; %1&lt;br&gt;&lt;b&gt;Plan&lt;/b&gt; %2&lt;br&gt;&lt;b&gt;Grounder&lt;/b&gt; %3 &amp;mdash; %4&lt;br&gt;&lt;b&gt;Code from&lt;/b&gt; %5</source>
+        <translation>&lt;b&gt;描述&lt;/b&gt; %1&lt;br&gt;&lt;b&gt;规划&lt;/b&gt; %2&lt;br&gt;&lt;b&gt;定位器&lt;/b&gt; %3 &amp;mdash; %4&lt;br&gt;&lt;b&gt;代码来源&lt;/b&gt; %5</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ReasoningPanel.cpp" line="112"/>
+        <source>Sent to the reasoner (describe):
+%1</source>
+        <translation>发送给推理器（描述）：
+%1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ReasoningPanel.cpp" line="108"/>
         <source>Instruction: %1</source>
         <translation>指令：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/ReasoningPanel.cpp" line="83"/>
+        <location filename="../widgets/ReasoningPanel.cpp" line="110"/>
         <source>Sent to the grounder: %1</source>
         <translation>发送给定位器：%1</translation>
     </message>

@@ -23,6 +23,7 @@ add_library(adarpg_widgets STATIC
   AffordanceViewBench.h AffordanceViewBench.cpp
   ReasoningPanel.h ReasoningPanel.cpp
   TimelinePanel.h TimelinePanel.cpp
+  EpisodeMoment.h EpisodeMoment.cpp
   LanguageMenu.h LanguageMenu.cpp
   ShortcutsDialog.h ShortcutsDialog.cpp
   StageRerun.h StageRerun.cpp

@@ -34,8 +34,20 @@ EpisodeSession::EpisodeSession(EnvironmentFactory factory, Backends backends, Ep
     Q_EMIT episodeStarted(record());
     Q_EMIT recordChanged(record(), next_);
   });
-  connect(worker_, &EpisodeWorker::stageStarted, this, &EpisodeSession::stageStarted);
+  connect(worker_, &EpisodeWorker::stageStarted, this, [this](Stage stage) {
+    executing_ = stage == Stage::Execute;
+    Q_EMIT stageStarted(stage);
+  });
+  connect(worker_, &EpisodeWorker::callWaiting, this, [this](int line, const QString& skill) {
+    waiting_ = WaitingCall{line, skill};
+    Q_EMIT callWaitingChanged(line, skill);
+  });
   connect(worker_, &EpisodeWorker::stageFinished, this, [this](Stage stage, const SharedRecordView& v, Stage next) {
+    if (stage == Stage::Execute) {
+      executing_ = false;
+      worker_->stepGate()->setStepping(false);
+      clearWaiting();
+    }
     adopt(v, next);
     Q_EMIT recordChanged(record(), next_);
     Q_EMIT stageFinished(stage, record());
@@ -75,15 +87,40 @@ void EpisodeSession::adopt(SharedRecordView view, Stage next) {
   next_ = next;
 }
 
+void EpisodeSession::clearWaiting() {
+  if (!waiting_) return;
+  waiting_.reset();
+  Q_EMIT callWaitingChanged(0, QString());
+}
+
+void EpisodeSession::freeRun() {
+  worker_->stepGate()->setStepping(false);
+  clearWaiting();
+}
+
 void EpisodeSession::start(const QString& task, quint64 seed) {
+  freeRun();
   post([w = worker_, task, seed] { w->start(task, seed); });
 }
 
 void EpisodeSession::step() {
+  if (waiting_) {
+    // The policy waits inside the running execute stage: the worker's queue is blocked
+    // behind it, so the call is let go here, through the thread-safe gate.
+    waiting_.reset();
+    worker_->stepGate()->step();
+    Q_EMIT callWaitingChanged(0, QString());
+    return;
+  }
+  if (busy()) return; // a step is taken only between stages or at a waiting call
+  StepGate& gate = *worker_->stepGate();
+  gate.reset();
+  gate.setStepping(next_ == Stage::Execute);
   post([w = worker_] { w->step(); });
 }
 
 void EpisodeSession::runToEnd() {
+  freeRun();
   post([w = worker_] { w->runToEnd(); });
 }
 
@@ -91,9 +128,15 @@ void EpisodeSession::setDescription(const QString& text) {
   post([w = worker_, text] { w->setDescription(text); });
 }
 
-void EpisodeSession::stop() { worker_->requestCancel(); }
+void EpisodeSession::stop() {
+  worker_->requestCancel(); // a waiting call sees it within the gate's 50 ms poll
+  clearWaiting();
+}
 
-void EpisodeSession::pause() { worker_->requestPause(); }
+void EpisodeSession::pause() {
+  worker_->requestPause();
+  if (executing_) worker_->stepGate()->setStepping(true);
+}
 
 void EpisodeSession::setPolicyCode(const QString& code) {
   post([w = worker_, code] { w->setPolicyCode(code); });
@@ -104,6 +147,7 @@ void EpisodeSession::setPolicyCode(const QString& code) {
 namespace adarpg::widgets {
 
 void EpisodeSession::rerun(const EpisodeConfig& config) {
+  freeRun();
   post([w = worker_, v = view_, config] { w->rerun(*v->record, config); });
 }
 

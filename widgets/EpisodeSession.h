@@ -6,6 +6,8 @@
 
 #include <QObject>
 
+#include <optional>
+
 class QThread;
 
 namespace adarpg::widgets {
@@ -33,10 +35,19 @@ public:
   const EpisodeConfig& config() const { return config_; }
   /// The stage the next step runs.
   Stage next() const { return next_; }
+  /// A skill call the policy made in step mode that waits for step() (or runToEnd()).
+  struct WaitingCall {
+    int line = 0;
+    QString skill;
+  };
+  const std::optional<WaitingCall>& waitingCall() const { return waiting_; }
 
 public Q_SLOTS:
   void start(const QString& task, quint64 seed);
+  /// Runs the next stage; at the execute stage, one skill call: the first step starts the
+  /// policy, which waits before its first call, and each later one lets the waiting call go.
   void step();
+  /// Runs the remaining stages; a waiting skill call and all later ones go without stepping.
   void runToEnd();
   void setDescription(const QString& text);
   void setPolicyCode(const QString& code);
@@ -53,6 +64,8 @@ public Q_SLOTS:
   void showLoaded(const adarpg::EpisodeRecord& record);
   /// Take effect at once (not queued): cancel the running stage / end a run after it.
   void stop();
+  /// Ends a run after the running stage; while the policy executes it also holds the next
+  /// skill call, which then waits for step() as in step mode.
   void pause();
 
 Q_SIGNALS:
@@ -65,6 +78,8 @@ Q_SIGNALS:
   /// The judge has run: the episode is over.
   void episodeFinished(const adarpg::EpisodeRecord& record);
   void skillEvent(const adarpg::SkillEvent& event);
+  /// A skill call waits for the operator (waitingCall()); or, with `line` 0, none waits now.
+  void callWaitingChanged(int line, const QString& skill);
   void errorOccurred(const QString& stage, const QString& message);
   void message(const QString& stage, const QString& text);
   void sceneChanged(const adarpg::SceneSnapshot& snapshot);
@@ -74,6 +89,9 @@ private:
   void rerun(const EpisodeConfig& config);
   void finishRequest();
   void adopt(SharedRecordView view, Stage next);
+  /// Step mode off (a waiting call goes) and the waiting call forgotten.
+  void freeRun();
+  void clearWaiting();
 
   QThread* thread_ = nullptr;
   EpisodeWorker* worker_ = nullptr;
@@ -83,6 +101,8 @@ private:
   EpisodeConfig config_; ///< the template every episode starts from
   SharedRecordView view_; ///< shared with the worker's thread, which made it; never modified
   Stage next_ = Stage::Capture;
+  bool executing_ = false; ///< the execute stage has started and not finished
+  std::optional<WaitingCall> waiting_;
 };
 
 } // namespace adarpg::widgets

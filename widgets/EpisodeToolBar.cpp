@@ -65,7 +65,7 @@ void EpisodeToolBar::retranslate() {
   newEpisode_->setText(tr("New episode"));
   newEpisode_->setToolTip(tr("Build the scene of the chosen task and seed (%1)").arg(keys(newEpisode_)));
   step_->setText(tr("Step"));
-  step_->setToolTip(tr("Run the next stage (Space or F10)"));
+  step_->setToolTip(tr("Run the next stage, or the next skill call while the policy executes (Space or F10)"));
   run_->setText(tr("Run"));
   run_->setToolTip(tr("Run the remaining stages (F5)"));
   pause_->setText(tr("Pause"));
@@ -86,13 +86,13 @@ void EpisodeToolBar::setChoice(const QString& task, quint64 seed) {
   seed_->setValue(static_cast<int>(std::min<quint64>(seed, static_cast<quint64>(seed_->maximum()))));
 }
 
-void EpisodeToolBar::updateState(bool busy, bool haveEpisode, bool finished) {
+void EpisodeToolBar::updateState(bool busy, bool haveEpisode, bool finished, bool callWaiting) {
   newEpisode_->setEnabled(!busy && task_->count() > 0);
   reset_->setEnabled(!busy && task_->count() > 0);
   task_->setEnabled(!busy);
   seed_->setEnabled(!busy);
-  step_->setEnabled(!busy && haveEpisode && !finished);
-  run_->setEnabled(!busy && haveEpisode && !finished);
+  step_->setEnabled((!busy && haveEpisode && !finished) || callWaiting);
+  run_->setEnabled((!busy && haveEpisode && !finished) || callWaiting);
   pause_->setEnabled(busy && haveEpisode);
   stop_->setEnabled(busy && haveEpisode);
 }

@@ -30,8 +30,8 @@ public:
   void setChoice(const QString& task, quint64 seed);
 
   /// Enables the actions that fit the state: nothing while busy; Step and Run only with an
-  /// open, unfinished episode.
-  void updateState(bool busy, bool haveEpisode, bool finished);
+  /// open, unfinished episode, or while a skill call waits in step mode (`callWaiting`).
+  void updateState(bool busy, bool haveEpisode, bool finished, bool callWaiting = false);
 
 protected:
   void changeEvent(QEvent* event) override;

@@ -15,6 +15,10 @@ void registerEpisodeMetaTypes() {
 EpisodeWorker::EpisodeWorker(EnvironmentFactory factory, Backends backends, EpisodeConfig config)
     : factory_(std::move(factory)), backends_(std::move(backends)), config_(std::move(config)) {
   registerEpisodeMetaTypes();
+  // Called on this thread, inside the policy run, as a call starts to wait.
+  gate_->setWaitingObserver([this](const SkillCall& c) {
+    Q_EMIT callWaiting(c.line, QString::fromStdString(c.name));
+  });
 }
 
 EpisodeWorker::~EpisodeWorker() {
@@ -55,7 +59,14 @@ bool EpisodeWorker::open(const QString& task, quint64 seed, EpisodeConfig cfg) {
     if (!factory_) throw std::runtime_error("no environment factory was given to the console");
     env_ = factory_(task.toStdString(), seed);
     if (!env_) throw std::runtime_error("the environment factory returned no scene");
-    episode_ = std::make_unique<Episode>(*env_, backends_, std::move(cfg));
+    // A runner of this episode's own passes the gate: the configured one may be shared.
+    Backends backends = backends_;
+    if (backends.policy) {
+      auto runner = std::make_shared<PolicyRunner>(*backends.policy);
+      runner->setStepGate(gate_);
+      backends.policy = std::move(runner);
+    }
+    episode_ = std::make_unique<Episode>(*env_, std::move(backends), std::move(cfg));
     episode_->setSkillObserver([this](const SkillEvent& e) {
       Q_EMIT skillEvent(e);
       publishScene(); // the pose each skill call ended in, however fast the simulation runs

@@ -4,6 +4,7 @@
 /// created, captured from and destroyed on this object's thread only.
 #include "RecordView.h"
 #include "episode/Episode.h"
+#include "policy/StepGate.h"
 
 #include <QElapsedTimer>
 #include <QMetaType>
@@ -40,6 +41,9 @@ public:
   void requestCancel() { cancel_ = true; }
   /// Thread-safe. Ends a run-to-end after the running stage. Cleared by the next request.
   void requestPause() { pause_ = true; }
+  /// Thread-safe. The gate every skill call of this worker's episodes passes (step mode of the
+  /// execute stage: EpisodeSession turns stepping on and lets calls go from the GUI thread).
+  const std::shared_ptr<StepGate>& stepGate() const { return gate_; }
 
 public Q_SLOTS:
   /// Replaces the current episode with a new one (the old scene is destroyed first).
@@ -74,6 +78,8 @@ Q_SIGNALS:
   void recordEdited(const adarpg::widgets::SharedRecordView& view, adarpg::Stage next);
   /// Each skill call while the policy executes.
   void skillEvent(const adarpg::SkillEvent& event);
+  /// In step mode: the policy's next skill call, at 1-based `line`, waits for the operator.
+  void callWaiting(int line, const QString& skill);
   /// A failure, with the stage (or "episode"/"edit") it belongs to.
   void errorOccurred(const QString& stage, const QString& message);
   /// A line worth logging that is not a failure (the policy's own log lines).
@@ -110,6 +116,7 @@ private:
   std::atomic<bool> closing_{false}, cancel_{false}, pause_{false};
   QElapsedTimer sinceScene_;
   SharedRecordView lastView_; ///< touched on this object's thread only
+  std::shared_ptr<StepGate> gate_ = std::make_shared<StepGate>();
 };
 
 } // namespace adarpg::widgets

@@ -7,6 +7,7 @@
 #include "CameraPanel.h"
 #include "CameraView.h"
 #include "DescriptionPanel.h"
+#include "EpisodeMoment.h"
 #include "EpisodeSession.h"
 #include "EpisodeStatusBar.h"
 #include "EpisodeToolBar.h"
@@ -106,9 +107,13 @@ MainWindow::MainWindow(ConsoleSetup setup, QWidget* parent) : QMainWindow(parent
   connect(reasoning_->description(), &DescriptionPanel::applyRequested, this, &MainWindow::applyDescription);
   connect(policy_, &PolicyPanel::applyRequested, this, &MainWindow::applyCode);
   connect(camera_, &CameraView::boxDrawn, this, &MainWindow::applyBox);
-  connect(timeline_, &TimelinePanel::stageActivated, this, [this](Stage s) { dock(dockOf(s))->raise(); });
-  connect(timeline_, &TimelinePanel::skillCallActivated, this, [this](int, int line) {
+  connect(timeline_, &TimelinePanel::stageActivated, this, [this](Stage s) {
+    showStageMoment(s);
+    dock(dockOf(s))->raise();
+  });
+  connect(timeline_, &TimelinePanel::skillCallActivated, this, [this](int index, int line) {
     policy_->editor()->markExecutingLine(line);
+    showCallMoment(index);
     dock(Dock::Policy)->raise();
   });
   connectSession();
@@ -262,12 +267,27 @@ void MainWindow::connectSession() {
     if (s == Stage::Execute) timeline_->skillCalls()->clear();
     statusBar_->showMessage(tr("Running %1…").arg(QString::fromUtf8(toString(s))));
   });
-  connect(session_, &EpisodeSession::stageFinished, this, [this](Stage s, const EpisodeRecord&) {
+  connect(session_, &EpisodeSession::stageFinished, this, [this](Stage s, const EpisodeRecord& r) {
     statusBar_->showMessage(tr("Finished %1").arg(QString::fromUtf8(toString(s))), 4000);
+    // The stage's error names the first issue; the others, marked in the editor too, go here.
+    if (s == Stage::Execute && !r.policy.ok())
+      for (std::size_t i = 1; i < r.policy.issues.size(); ++i)
+        log_->appendError(QStringLiteral("policy"), r.policy.issues[i].line > 0
+                                                        ? tr("line %1: %2")
+                                                              .arg(r.policy.issues[i].line)
+                                                              .arg(QString::fromStdString(r.policy.issues[i].message))
+                                                        : QString::fromStdString(r.policy.issues[i].message));
   });
   connect(session_, &EpisodeSession::skillEvent, this, [this](const SkillEvent& e) {
     timeline_->skillCalls()->append(e);
     policy_->editor()->markExecutingLine(e.call.line);
+  });
+  connect(session_, &EpisodeSession::callWaitingChanged, this, [this](int line, const QString& skill) {
+    if (line > 0) {
+      policy_->editor()->markExecutingLine(line);
+      statusBar_->showMessage(tr("Line %1: %2 waits. Step (Space) runs it, Run (F5) runs the rest.").arg(line).arg(skill));
+    }
+    updateActions();
   });
   connect(session_, &EpisodeSession::errorOccurred, this, &MainWindow::reportError);
   connect(folders_, &RecordFolderReaction::errorOccurred, this, &MainWindow::reportError);
@@ -330,8 +350,35 @@ void MainWindow::reportError(const QString& stage, const QString& message) {
   statusBar_->showMessage(tr("Error in %1: %2").arg(stage, message), 10000);
 }
 
+void MainWindow::showMoment(const EpisodeMoment& moment, const QString& text) {
+  // Converted here, on a click: a moment is looked at, not streamed.
+  const SharedRecordView view = makeRecordView(moment.record);
+  camera_->showView(*view);
+  affordance_->showRecord(view->record);
+  timeline_->showMoment(text);
+}
+
+void MainWindow::showStageMoment(Stage s) {
+  if (!session_->hasRecord()) return;
+  const EpisodeRecord& r = session_->record();
+  bool ran = false;
+  for (const StageTiming& t : r.timings) ran = ran || t.stage == s;
+  if (!ran) return; // nothing of it to show yet
+  showMoment(momentAfterStage(r, s), tr("Showing the episode after the %1 stage (a new stage or a click on a skill "
+                                        "call shows another moment)")
+                                         .arg(QString::fromUtf8(toString(s))));
+}
+
+void MainWindow::showCallMoment(int index) {
+  const EpisodeRecord& r = session_->record();
+  if (index < 0 || index >= static_cast<int>(r.skillEvents.size())) return;
+  const EpisodeMoment m = momentAtCall(r, index);
+  showMoment(m, describeCall(r, m, index));
+}
+
 void MainWindow::showRecord(const EpisodeRecord& r, Stage next) {
   const bool have = session_->hasRecord();
+  timeline_->showMoment(QString()); // the live record replaces a moment looked back at
   // The images come converted and the record shared (RecordView, made on the episode thread):
   // the camera and the affordance view take references, not copies.
   camera_->showView(*session_->view());
@@ -348,7 +395,7 @@ void MainWindow::showRecord(const EpisodeRecord& r, Stage next) {
 void MainWindow::updateActions() {
   const bool busy = session_->busy(), have = session_->hasEpisode();
   const bool finished = session_->next() == Stage::Done;
-  toolBar_->updateState(busy, have, finished);
+  toolBar_->updateState(busy, have, finished, session_->waitingCall().has_value());
   // A finished or loaded episode takes edits too: they re-run it (applyCode()).
   reasoning_->description()->setApplyEnabled(!busy && session_->hasRecord());
   policy_->setApplyEnabled(!busy && session_->hasRecord());

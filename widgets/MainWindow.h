@@ -21,6 +21,7 @@ class BenchmarkRunDialog;
 class CameraPanel;
 class CameraView;
 class EpisodeSession;
+struct EpisodeMoment;
 class EpisodeStatusBar;
 class EpisodeToolBar;
 class LanguageMenu;
@@ -83,6 +84,10 @@ private:
   void buildMenus();
   void connectSession();
   void showRecord(const EpisodeRecord& record, Stage next);
+  /// The camera and affordance views at a clicked stage or skill call (EpisodeMoment.h).
+  void showMoment(const EpisodeMoment& moment, const QString& text);
+  void showStageMoment(Stage s);
+  void showCallMoment(int index);
   /// Applies edited code or description: to the live episode while its stage is still ahead,
   /// otherwise by re-running the episode with the edit in a fresh scene.
   void applyCode(const QString& code);

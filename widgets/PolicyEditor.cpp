@@ -2,11 +2,13 @@
 #include "PythonHighlighter.h"
 
 #include <QFontDatabase>
+#include <QHelpEvent>
 #include <QKeyEvent>
 #include <QPaintEvent>
 #include <QPainter>
 #include <QScrollBar>
 #include <QTextBlock>
+#include <QToolTip>
 
 namespace adarpg::widgets {
 namespace {
@@ -21,6 +23,16 @@ public:
 
 protected:
   void paintEvent(QPaintEvent* event) override { editor_->paintGutter(event); }
+  bool event(QEvent* e) override {
+    if (e->type() == QEvent::ToolTip) {
+      auto* help = static_cast<QHelpEvent*>(e);
+      const QString message = editor_->errorMessageAt(help->pos().y());
+      if (message.isEmpty()) QToolTip::hideText();
+      else QToolTip::showText(help->globalPos(), message, this);
+      return true;
+    }
+    return QWidget::event(e);
+  }
 
 private:
   PolicyEditor* editor_;
@@ -33,16 +45,29 @@ PolicyEditor::PolicyEditor(QWidget* parent) : QPlainTextEdit(parent) {
   setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
   setLineWrapMode(QPlainTextEdit::NoWrap);
   setTabStopDistance(kIndent * fontMetrics().horizontalAdvance(QLatin1Char(' ')));
-  setPlaceholderText(tr("The policy code appears here after the plan stage."));
   gutter_ = new Gutter(this);
   highlighter_ = new PythonHighlighter(document());
 
   connect(this, &QPlainTextEdit::blockCountChanged, this, &PolicyEditor::updateGutterWidth);
   connect(this, &QPlainTextEdit::updateRequest, this, &PolicyEditor::updateGutter);
   connect(this, &QPlainTextEdit::cursorPositionChanged, this, &PolicyEditor::updateSelections);
-  connect(this, &QPlainTextEdit::textChanged, this, &PolicyEditor::updateSelections);
+  connect(this, &QPlainTextEdit::textChanged, this, [this] {
+    // An edit may move the lines the marks name; re-highlighting (no edit) also signals here.
+    if (!errors_.isEmpty() && toPlainText() != errorsFor_) errors_.clear();
+    updateSelections();
+  });
   updateGutterWidth();
   updateSelections();
+  retranslate();
+}
+
+void PolicyEditor::retranslate() {
+  setPlaceholderText(tr("The policy code appears here after the plan stage."));
+}
+
+void PolicyEditor::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) retranslate();
+  QPlainTextEdit::changeEvent(event);
 }
 
 int PolicyEditor::gutterWidth() const {
@@ -76,6 +101,39 @@ void PolicyEditor::keyPressEvent(QKeyEvent* event) {
   QPlainTextEdit::keyPressEvent(event);
 }
 
+void PolicyEditor::setErrorMarks(const std::vector<PolicyIssue>& issues) {
+  errors_.clear();
+  errorsFor_ = toPlainText();
+  for (const PolicyIssue& i : issues) {
+    if (i.line <= 0 || i.line > blockCount()) continue;
+    QString& m = errors_[i.line];
+    m += (m.isEmpty() ? QString() : QStringLiteral("\n")) + QString::fromStdString(i.message);
+  }
+  updateSelections();
+  if (!errors_.isEmpty()) { // bring the first one into view, as for the executing line
+    const QTextBlock b = document()->findBlockByNumber(errors_.firstKey() - 1);
+    const QRectF g = blockBoundingGeometry(b).translated(contentOffset());
+    if (g.top() < 0 || g.bottom() > viewport()->height())
+      verticalScrollBar()->setValue(std::max(0, b.firstLineNumber() - 3));
+  }
+}
+
+QString PolicyEditor::errorMessageAt(int y) const {
+  const QTextBlock b = cursorForPosition(QPoint(0, y)).block();
+  return b.isValid() ? errors_.value(b.blockNumber() + 1) : QString();
+}
+
+bool PolicyEditor::viewportEvent(QEvent* event) {
+  if (event->type() == QEvent::ToolTip) {
+    auto* help = static_cast<QHelpEvent*>(event);
+    const QString message = errorMessageAt(help->pos().y());
+    if (message.isEmpty()) QToolTip::hideText();
+    else QToolTip::showText(help->globalPos(), message, viewport());
+    return true;
+  }
+  return QPlainTextEdit::viewportEvent(event);
+}
+
 void PolicyEditor::paintGutter(QPaintEvent* event) {
   QPainter p(gutter_);
   p.fillRect(event->rect(), palette().color(QPalette::AlternateBase));
@@ -87,9 +145,12 @@ void PolicyEditor::paintGutter(QPaintEvent* event) {
   while (block.isValid() && top <= event->rect().bottom()) {
     if (block.isVisible() && bottom >= event->rect().top()) {
       QFont f = font();
-      f.setBold(number == current || number == executingLine_);
+      const bool error = errors_.contains(number);
+      f.setBold(number == current || number == executingLine_ || error);
       p.setFont(f);
-      p.setPen(number == executingLine_ ? QColor(0xc0, 0x39, 0x00) : palette().color(QPalette::PlaceholderText));
+      p.setPen(error                      ? QColor(0xd0, 0x00, 0x00)
+               : number == executingLine_ ? QColor(0xc0, 0x39, 0x00)
+                                          : palette().color(QPalette::PlaceholderText));
       p.drawText(0, top, gutter_->width() - 6, fontMetrics().height(), Qt::AlignRight, QString::number(number));
     }
     block = block.next();
@@ -136,6 +197,15 @@ void PolicyEditor::updateSelections() {
       exec.cursor = QTextCursor(b);
       selections << exec;
     }
+  }
+  for (auto it = errors_.cbegin(); it != errors_.cend(); ++it) {
+    const QTextBlock b = document()->findBlockByNumber(it.key() - 1);
+    if (!b.isValid()) continue;
+    QTextEdit::ExtraSelection error;
+    error.format.setBackground(QColor(255, 200, 200));
+    error.format.setProperty(QTextFormat::FullWidthSelection, true);
+    error.cursor = QTextCursor(b);
+    selections << error;
   }
   setExtraSelections(selections);
   gutter_->update();

@@ -1,6 +1,7 @@
 #include "PolicyPanel.h"
 #include "PolicyEditor.h"
 
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
@@ -13,14 +14,12 @@ PolicyPanel::PolicyPanel(QWidget* parent) : QWidget(parent) {
   editor_ = new PolicyEditor(this);
   origin_ = new QLabel(this);
   origin_->setObjectName(QStringLiteral("policyOriginLabel"));
-  apply_ = new QPushButton(tr("Apply code"), this);
+  apply_ = new QPushButton(this);
   apply_->setObjectName(QStringLiteral("applyCodeButton"));
-  apply_->setToolTip(tr("Run this code at the execute stage instead of the generated plan"));
   apply_->setEnabled(false);
   connect(apply_, &QPushButton::clicked, this, [this] { Q_EMIT applyRequested(editor_->toPlainText()); });
-  revert_ = new QPushButton(tr("Revert to generated"), this);
+  revert_ = new QPushButton(this);
   revert_->setObjectName(QStringLiteral("revertCodeButton"));
-  revert_->setToolTip(tr("Put the code the reasoner wrote back in the editor (Ctrl+Z undoes it)"));
   revert_->setEnabled(false);
   connect(revert_, &QPushButton::clicked, this, &PolicyPanel::revertToGenerated);
   connect(editor_, &QPlainTextEdit::textChanged, this, &PolicyPanel::updateRevert);
@@ -33,6 +32,25 @@ PolicyPanel::PolicyPanel(QWidget* parent) : QWidget(parent) {
   layout->setContentsMargins(4, 4, 4, 4);
   layout->addWidget(editor_, 1);
   layout->addLayout(bottom);
+  retranslate();
+}
+
+void PolicyPanel::retranslate() {
+  apply_->setText(tr("Apply code"));
+  apply_->setToolTip(tr("Run this code at the execute stage instead of the generated plan"));
+  revert_->setText(tr("Revert to generated"));
+  revert_->setToolTip(tr("Put the code the reasoner wrote back in the editor (Ctrl+Z undoes it)"));
+  if (shown_.empty()) origin_->clear();
+  else if (codeSource_ == "file") origin_->setText(tr("From a policy file"));
+  else if (codeSource_ == "operator") origin_->setText(tr("Edited by the operator"));
+  else
+    origin_->setText(tr("Written by the %1 reasoner")
+                         .arg(policyBackend_.empty() ? tr("unknown") : QString::fromStdString(policyBackend_)));
+}
+
+void PolicyPanel::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) retranslate();
+  QWidget::changeEvent(event);
 }
 
 void PolicyPanel::showRecord(const EpisodeRecord& r) {
@@ -43,15 +61,17 @@ void PolicyPanel::showRecord(const EpisodeRecord& r) {
     editor_->setPlainText(QString::fromStdString(shown_));
   }
   updateRevert();
-  if (r.code.code.empty()) origin_->clear();
-  else if (r.codeSource == "file") origin_->setText(tr("From a policy file"));
-  else if (r.codeSource == "operator") origin_->setText(tr("Edited by the operator"));
-  else {
-    const auto it = r.backends.find("policy");
-    origin_->setText(tr("Written by the %1 reasoner")
-                         .arg(it == r.backends.end() ? tr("unknown") : QString::fromStdString(it->second)));
-  }
+  codeSource_ = r.codeSource;
+  const auto it = r.backends.find("policy");
+  policyBackend_ = it == r.backends.end() ? std::string() : it->second;
+  retranslate();
   if (r.skillEvents.empty()) editor_->markExecutingLine(0);
+  // The lines the run blamed, while the editor holds the code that ran (an edit clears them).
+  if (editor_->toPlainText() == QString::fromStdString(shown_)) {
+    bool ran = false;
+    for (const StageTiming& t : r.timings) ran = ran || t.stage == Stage::Execute;
+    editor_->setErrorMarks(ran && !r.policy.ok() ? r.policy.issues : std::vector<PolicyIssue>{});
+  }
 }
 
 void PolicyPanel::setApplyEnabled(bool enabled) { apply_->setEnabled(enabled); }

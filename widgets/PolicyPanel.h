@@ -1,7 +1,7 @@
 #pragma once
 /// The policy panel: the code the reasoner wrote, editable, a button that makes the edited
 /// code the one the execute stage runs, and one that puts the generated code back in the editor
-/// (an edit like any other: Ctrl+Z takes it back).
+/// (an edit like any other: Ctrl+Z takes it back). The lines a failed run blamed are marked.
 #include "episode/Episode.h"
 
 #include <QWidget>
@@ -30,13 +30,18 @@ public:
 Q_SIGNALS:
   void applyRequested(const QString& code);
 
+protected:
+  void changeEvent(QEvent* event) override;
+
 private:
+  void retranslate();
   PolicyEditor* editor_ = nullptr;
   QLabel* origin_ = nullptr;
   QPushButton* apply_ = nullptr;
   QPushButton* revert_ = nullptr;
   std::string shown_;
   std::string generated_;
+  std::string codeSource_, policyBackend_; ///< of the record shown, for the origin label
   void updateRevert();
 };
 

@@ -3,6 +3,7 @@
 #include "SkillCallsPanel.h"
 #include "StageListPanel.h"
 
+#include <QLabel>
 #include <QSplitter>
 #include <QVBoxLayout>
 
@@ -20,6 +21,12 @@ TimelinePanel::TimelinePanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(split);
+  moment_ = new QLabel(this);
+  moment_->setObjectName(QStringLiteral("momentLabel"));
+  moment_->setWordWrap(true);
+  moment_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  moment_->hide();
+  layout->addWidget(moment_);
 
   connect(stages_, &QTreeWidget::itemClicked, this, [this](QTreeWidgetItem* item) {
     const int i = stages_->indexOfTopLevelItem(item);
@@ -30,5 +37,12 @@ TimelinePanel::TimelinePanel(QWidget* parent) : QWidget(parent) {
     if (i >= 0) Q_EMIT skillCallActivated(i, item->text(SkillCallsPanel::LineColumn).toInt());
   });
 }
+
+void TimelinePanel::showMoment(const QString& text) {
+  moment_->setText(text);
+  moment_->setVisible(!text.isEmpty());
+}
+
+QString TimelinePanel::momentText() const { return moment_->text(); }
 
 } // namespace adarpg::widgets

@@ -5,6 +5,8 @@
 
 #include <QWidget>
 
+class QLabel;
+
 namespace adarpg::widgets {
 
 class SkillCallsPanel;
@@ -16,6 +18,9 @@ public:
   explicit TimelinePanel(QWidget* parent = nullptr);
   StageListPanel* stages() const { return stages_; }
   SkillCallsPanel* skillCalls() const { return calls_; }
+  /// Says which moment the views show (a clicked stage or call); empty: the live episode.
+  void showMoment(const QString& text);
+  QString momentText() const;
 
 Q_SIGNALS:
   /// The operator clicked a stage: show what it produced.
@@ -26,6 +31,7 @@ Q_SIGNALS:
 private:
   StageListPanel* stages_ = nullptr;
   SkillCallsPanel* calls_ = nullptr;
+  QLabel* moment_ = nullptr;
 };
 
 } // namespace adarpg::widgets
