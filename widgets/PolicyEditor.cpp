@@ -1,6 +1,8 @@
 #include "PolicyEditor.h"
 #include "PythonHighlighter.h"
 
+#include <algorithm>
+
 #include <QFontDatabase>
 #include <QHelpEvent>
 #include <QKeyEvent>
@@ -102,6 +104,8 @@ void PolicyEditor::keyPressEvent(QKeyEvent* event) {
 }
 
 void PolicyEditor::setErrorMarks(const std::vector<PolicyIssue>& issues) {
+  const bool anyLine = std::any_of(issues.begin(), issues.end(), [](const PolicyIssue& i) { return i.line > 0; });
+  if (!anyLine && errors_.isEmpty()) return; // every stage shows the record: no repaint for nothing
   errors_.clear();
   errorsFor_ = toPlainText();
   for (const PolicyIssue& i : issues) {
