@@ -838,6 +838,24 @@ private Q_SLOTS:
     QVERIFY(!window_->session().record().skillEvents.empty());
   }
 
+  // Stop at a waiting call cancels the policy there: nothing more runs, and judging still works.
+  void stopCancelsAWaitingCall() {
+    QVERIFY(startBottle(3));
+    for (Stage s : {Stage::Capture, Stage::Describe, Stage::Ground, Stage::Segment, Stage::Lift, Stage::Afford,
+                    Stage::Plan})
+      QVERIFY(step(s));
+    find<QAction>("actionStep")->trigger();
+    QVERIFY(QTest::qWaitFor([&] { return window_->session().waitingCall().has_value(); }, kStageTimeoutMs));
+    QVERIFY(find<QAction>("actionStop")->isEnabled());
+    find<QAction>("actionStop")->trigger();
+    QVERIFY(!window_->session().waitingCall());
+    QVERIFY(QTest::qWaitFor([&] { return !window_->session().busy(); }, kStageTimeoutMs));
+    QCOMPARE(window_->session().next(), Stage::Judge);
+    QVERIFY(window_->session().record().skillEvents.empty()); // the waiting first call never ran
+    QCOMPARE(window_->session().record().policy.status, PolicyResult::Status::Cancelled);
+    QVERIFY(step(Stage::Judge));
+  }
+
   // A traceback and a sandbox refusal mark their line in the editor, with the message as the
   // line's tooltip and in the log; editing the code takes the marks away.
   void policyErrorsAreMarkedAtTheirLine() {
