@@ -838,6 +838,28 @@ private Q_SLOTS:
     QVERIFY(!window_->session().record().skillEvents.empty());
   }
 
+  // Pause (F6) while the policy runs freely holds its next skill call; F5 runs the rest.
+  void pauseWhileExecutingHoldsTheNextCall() {
+    QVERIFY(startBottle(3));
+    int callsSeen = 0;
+    connect(&window_->session(), &EpisodeSession::skillEvent, this, [&] { ++callsSeen; });
+    find<QAction>("actionRun")->trigger();
+    QVERIFY(QTest::qWaitFor([&] { return callsSeen > 0; }, kStageTimeoutMs));
+    QTest::keyClick(window_.get(), Qt::Key_F6);
+    QVERIFY(QTest::qWaitFor([&] { return window_->session().waitingCall().has_value(); }, kStageTimeoutMs));
+    const int held = callsSeen;
+    QTest::qWait(500);
+    QCOMPARE(callsSeen, held); // nothing runs while the call waits
+    QCOMPARE(window_->session().next(), Stage::Execute);
+    QCOMPARE(find<PolicyEditor>("policyEditor")->executingLine(), window_->session().waitingCall()->line);
+    QSignalSpy finished(&window_->session(), &EpisodeSession::episodeFinished);
+    QTest::keyClick(window_.get(), Qt::Key_F5);
+    QVERIFY(finished.wait(kStageTimeoutMs) || finished.count() > 0);
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->session().busy(), kStageTimeoutMs);
+    QCOMPARE(window_->session().next(), Stage::Done);
+    QVERIFY(callsSeen > held);
+  }
+
   // Stop at a waiting call cancels the policy there: nothing more runs, and judging still works.
   void stopCancelsAWaitingCall() {
     QVERIFY(startBottle(3));
