@@ -14,6 +14,11 @@ private Q_SLOTS:
                    QStringLiteral(":/i18n")));
     QCOMPARE(t.translate("adarpg::widgets::EpisodeToolBar", "Step"), QString::fromUtf8("单步"));
     QCOMPARE(t.translate("adarpg::widgets::MainWindow", "AdaRPG Console"), QString::fromUtf8("AdaRPG 控制台"));
+    // Texts made outside a QObject (the timeline's look-back) and the reasoning panel's costs.
+    QCOMPARE(t.translate("adarpg::widgets::EpisodeMoment", "Call %1, line %2: %3 returned %4 in %5 ms"),
+             QString::fromUtf8("第 %1 次调用，第 %2 行：%3 返回 %4，用时 %5 毫秒"));
+    QCOMPARE(t.translate("adarpg::widgets::ReasoningPanel", "offline, no tokens"), QString::fromUtf8("离线，无词元"));
+    QCOMPARE(t.translate("adarpg::widgets::PolicyPanel", "Revert to generated").isEmpty(), false);
   }
 
   void catalogueHasNoUnfinishedEntries() {
