@@ -28,49 +28,70 @@ Pose offset(const Pose& p, const Eigen::Vector3d& worldDelta) {
 
 } // namespace
 
-GraspChoice chooseGrasp(const PartCloud& cloud, const std::vector<float>& scores,
-                        const SkillParams& params, const Pose& current) {
-  if (cloud.size() == 0) throw Error("afford", "the part cloud is empty: no grasp can be chosen");
-  if (scores.size() != cloud.size())
-    throw Error("afford", "affordance gave " + std::to_string(scores.size()) + " scores for " +
-                              std::to_string(cloud.size()) + " points");
+namespace {
+
+// The points the paper's rule selects: those scoring above the threshold, or the best-scoring
+// tenth when none does.
+std::vector<std::size_t> selectPoints(const std::vector<float>& scores, double threshold) {
   std::vector<std::size_t> sel;
   for (std::size_t i = 0; i < scores.size(); ++i)
-    if (scores[i] >= params.scoreThreshold) sel.push_back(i);
-  if (sel.empty()) { // nothing above the threshold: take the best-scoring tenth
+    if (scores[i] >= threshold) sel.push_back(i);
+  if (sel.empty()) {
     std::vector<std::size_t> idx(scores.size());
     for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
     std::sort(idx.begin(), idx.end(), [&](auto a, auto b) { return scores[a] > scores[b]; });
     sel.assign(idx.begin(), idx.begin() + std::max<std::ptrdiff_t>(1, std::ptrdiff_t(idx.size() / 10)));
   }
+  return sel;
+}
+
+// Dominant normals: the normal that most selected points agree with (within 20 degrees),
+// averaged over its supporters, then the same among the normals more than 45 degrees from
+// every mode found so far (another face of the part), while a mode keeps a tenth of the
+// points. A mean over all normals would tilt toward the sides.
+std::vector<Eigen::Vector3d> normalModes(const PartCloud& cloud, const std::vector<std::size_t>& sel,
+                                         std::size_t maxModes) {
+  const std::size_t stride = std::max<std::size_t>(1, sel.size() / 400);
+  const float cosTol = float(std::cos(20.0 * M_PI / 180)), cosApart = float(std::cos(45.0 * M_PI / 180));
+  std::vector<Eigen::Vector3d> modes;
+  std::size_t firstSupport = 0;
+  while (modes.size() < maxModes) {
+    const auto free = [&](const Eigen::Vector3f& n) {
+      for (const auto& m : modes)
+        if (n.dot(m.cast<float>()) > cosApart) return false;
+      return true;
+    };
+    std::size_t bestSupport = 0;
+    Eigen::Vector3d bestNormal = Eigen::Vector3d::UnitZ();
+    for (std::size_t a = 0; a < sel.size(); a += stride) {
+      const Eigen::Vector3f& na = cloud.normals[sel[a]];
+      if (!free(na)) continue;
+      std::size_t support = 0;
+      Eigen::Vector3f sum = Eigen::Vector3f::Zero();
+      for (std::size_t b = 0; b < sel.size(); b += stride) {
+        const Eigen::Vector3f& nb = cloud.normals[sel[b]];
+        if (free(nb) && na.dot(nb) > cosTol) { ++support; sum += nb; }
+      }
+      if (support > bestSupport) { bestSupport = support; bestNormal = sum.normalized().cast<double>(); }
+    }
+    if (modes.empty()) firstSupport = bestSupport;
+    else if (bestSupport == 0 || bestSupport * 10 < (sel.size() + stride - 1) / stride) break;
+    modes.push_back(bestNormal);
+    if (firstSupport == 0) break; // no normals at all: the default approach from above
+  }
+  return modes;
+}
+
+// Approach against the normal. A parallel gripper closes across the part's narrowest extent
+// seen along the approach (a bar's width, not its length); for a round part any closing
+// direction does, so the finger axis stays as close to the current one as it can and the
+// wrist twists no more than it must.
+GraspChoice orientGrasp(const PartCloud& cloud, const std::vector<std::size_t>& sel, const Eigen::Vector3d& point,
+                        const Eigen::Vector3d& normal, const SkillParams& params, const Pose& current) {
   GraspChoice g;
   g.selected = sel.size();
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (auto i : sel) mean += cloud.points[i].cast<double>();
-  g.point = mean / double(sel.size());
-
-  // Dominant normal: the normal that most selected points agree with (within 20 degrees),
-  // averaged over its supporters. A mean over all normals would tilt toward the sides.
-  const std::size_t stride = std::max<std::size_t>(1, sel.size() / 400);
-  const float cosTol = float(std::cos(20.0 * M_PI / 180));
-  std::size_t bestSupport = 0;
-  Eigen::Vector3d bestNormal = Eigen::Vector3d::UnitZ();
-  for (std::size_t a = 0; a < sel.size(); a += stride) {
-    const Eigen::Vector3f& na = cloud.normals[sel[a]];
-    std::size_t support = 0;
-    Eigen::Vector3f sum = Eigen::Vector3f::Zero();
-    for (std::size_t b = 0; b < sel.size(); b += stride) {
-      const Eigen::Vector3f& nb = cloud.normals[sel[b]];
-      if (na.dot(nb) > cosTol) { ++support; sum += nb; }
-    }
-    if (support > bestSupport) { bestSupport = support; bestNormal = sum.normalized().cast<double>(); }
-  }
-  g.normal = bestNormal;
-
-  // Approach against the normal. A parallel gripper closes across the part's narrowest extent
-  // seen along the approach (a bar's width, not its length); for a round part any closing
-  // direction does, so the finger axis stays as close to the current one as it can and the
-  // wrist twists no more than it must.
+  g.point = point;
+  g.normal = normal;
   const Eigen::Vector3d z = -g.normal;
   Eigen::Vector3d y = current.axis(1) - current.axis(1).dot(z) * z;
   if (y.norm() < 1e-3) y = current.axis(0) - current.axis(0).dot(z) * z;
@@ -97,6 +118,29 @@ GraspChoice chooseGrasp(const PartCloud& cloud, const std::vector<float>& scores
   return g;
 }
 
+} // namespace
+
+std::vector<GraspChoice> graspCandidates(const PartCloud& cloud, const std::vector<float>& scores,
+                                         const SkillParams& params, const Pose& current, std::size_t maxCount) {
+  if (cloud.size() == 0) throw Error("afford", "the part cloud is empty: no grasp can be chosen");
+  if (scores.size() != cloud.size())
+    throw Error("afford", "affordance gave " + std::to_string(scores.size()) + " scores for " +
+                              std::to_string(cloud.size()) + " points");
+  const std::vector<std::size_t> sel = selectPoints(scores, params.scoreThreshold);
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (auto i : sel) mean += cloud.points[i].cast<double>();
+  mean /= double(sel.size());
+  std::vector<GraspChoice> out;
+  for (const auto& n : normalModes(cloud, sel, std::max<std::size_t>(1, maxCount)))
+    out.push_back(orientGrasp(cloud, sel, mean, n, params, current));
+  return out;
+}
+
+GraspChoice chooseGrasp(const PartCloud& cloud, const std::vector<float>& scores,
+                        const SkillParams& params, const Pose& current) {
+  return graspCandidates(cloud, scores, params, current, 1).front();
+}
+
 PrimitiveSkills::PrimitiveSkills(Arm& arm, Locator locate, SkillParams params)
     : arm_(arm), locate_(std::move(locate)), p_(params) {}
 
@@ -114,25 +158,41 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
     note = e.stage() + ": " + e.what();
     return false;
   }
-  GraspChoice g;
+  std::vector<GraspChoice> candidates;
   try {
-    g = chooseGrasp(located.cloud, located.scores, p_, arm_.endEffector());
+    candidates = graspCandidates(located.cloud, located.scores, p_, arm_.endEffector());
   } catch (const Error& e) {
     note = e.what();
     return false;
   }
-  lastGrasp_ = g;
-  chosen = g;
-  const Pose pre = offset(g.pose, -p_.approachDistance * g.pose.axis(2));
-  if (!inWorkspace(pre.position) || !inWorkspace(g.pose.position)) {
-    note = "grasp pose outside the workspace";
-    return false;
-  }
-  arm_.setGripper(!grasp); // open to grasp, closed to touch
-  auto m = arm_.moveFree(pre, p_.motionSeconds);
-  if (!m.reached) {
-    note = "pre-grasp not reached: " + m.note;
+  // The most supported normal first; another face of the part only when the arm cannot reach
+  // the pre-grasp in front of this one (out of reach, or blocked on the way).
+  GraspChoice g;
+  Pose pre;
+  MotionResult m;
+  std::string misses, face;
+  for (std::size_t c = 0; c < candidates.size(); ++c) {
+    g = candidates[c];
+    lastGrasp_ = g;
+    chosen = g;
+    pre = offset(g.pose, -p_.approachDistance * g.pose.axis(2));
+    if (!inWorkspace(pre.position) || !inWorkspace(g.pose.position)) {
+      m.reached = false;
+      m.note = "grasp pose outside the workspace";
+    } else {
+      arm_.setGripper(!grasp); // open to grasp, closed to touch
+      m = arm_.moveFree(pre, p_.motionSeconds);
+    }
+    if (m.reached) {
+      if (c > 0) face = " (approached along normal " + std::to_string(c + 1) + " of " + std::to_string(candidates.size()) +
+                        " after: " + misses + ")";
+      break;
+    }
     arm_.holdHere();
+    misses += (c == 0 ? "" : "; normal " + std::to_string(c + 1) + ": ") + m.note;
+  }
+  if (!m.reached) {
+    note = "pre-grasp not reached: " + misses;
     return false;
   }
   m = arm_.moveTo(g.pose, p_.motionSeconds);
@@ -140,15 +200,15 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
     // A touch succeeds when the fingers got to the surface (reached, or stopped by contact there).
     const double gap = (arm_.endEffector().position - g.pose.position).norm();
     arm_.holdHere();
-    note = "touched, " + mm(gap) + " from the target";
+    note = "touched, " + mm(gap) + " from the target" + face;
     return m.reached || gap < 0.02;
   }
   arm_.setGripper(true);
   if (arm_.holding()) {
-    note = "holding the part";
+    note = "holding the part" + face;
     return true;
   }
-  note = "the fingers closed on nothing" + (m.reached ? std::string() : " (" + m.note + ")");
+  note = "the fingers closed on nothing" + (m.reached ? std::string() : " (" + m.note + ")") + face;
   arm_.setGripper(false);
   arm_.moveTo(pre, p_.motionSeconds);
   return false;

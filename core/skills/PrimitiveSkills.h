@@ -44,8 +44,15 @@ struct GraspChoice {
   std::size_t selected = 0;    ///< points above the threshold
 };
 /// Throws adarpg::Error("afford", ...) for an empty cloud or a score count that does not match.
+/// The first of graspCandidates().
 GraspChoice chooseGrasp(const PartCloud& cloud, const std::vector<float>& scores,
                         const SkillParams& params, const Pose& current);
+/// The paper's grasp at the mean of the selected points, approached against each of up to
+/// `maxCount` dominant normals (faces more than 45 degrees apart, each held by at least a tenth
+/// of the points), most supported first: a part seen from above shows its top face most, yet a
+/// handle on a door may be reachable only from the front. Throws as chooseGrasp().
+std::vector<GraspChoice> graspCandidates(const PartCloud& cloud, const std::vector<float>& scores,
+                                         const SkillParams& params, const Pose& current, std::size_t maxCount = 3);
 
 /// One executed skill, for the episode record.
 struct SkillEvent {

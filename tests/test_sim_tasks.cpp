@@ -1,0 +1,79 @@
+// Seeds of the simulated tasks that once failed with the oracle policy and oracle perception,
+// run as sim-check runs them, and the skill-level choices that made them open.
+#include "SimScene.h"
+#include "episode/BackendFactory.h"
+#include "skills/PrimitiveSkills.h"
+
+#include <QFile>
+#include <QtTest>
+
+using namespace adarpg;
+
+namespace {
+
+// One episode of `task` at `seed` with the task's oracle policy, oracle grounding and a
+// uniform affordance, as `adarpg sim-check --policy oracle` runs it.
+EpisodeRecord runOracle(const std::string& task, std::uint64_t seed) {
+  sim::SimScene scene(task, seed);
+  QFile f(QString(":/policies/%1.py").arg(QString::fromStdString(task)));
+  if (!f.open(QIODevice::ReadOnly)) qFatal("no oracle policy for %s", task.c_str());
+  BackendChoice choice;
+  choice.grounder = "oracle";
+  choice.variant = Variant::NoAffordance;
+  EpisodeConfig cfg;
+  cfg.seed = seed;
+  cfg.variant = choice.variant;
+  cfg.policyCode = f.readAll().toStdString();
+  Episode ep(scene, makeBackends(choice), cfg);
+  ep.runToEnd();
+  return ep.record();
+}
+
+std::string calls(const EpisodeRecord& r) {
+  std::string s = r.verdict ? r.verdict->mechanism : r.errorStage + ": " + r.error;
+  for (const auto& e : r.skillEvents) s += "\n  " + e.call.name + ": " + (e.result ? "ok" : "fail") + " " + e.note;
+  return s;
+}
+
+} // namespace
+
+class TestSimTasks : public QObject {
+  Q_OBJECT
+private Q_SLOTS:
+  // A part seen from above shows its top face most; the next face is offered too.
+  void graspCandidatesOfferEachFace() {
+    PartCloud cloud;
+    for (int i = 0; i < 300; ++i) { // top face, 3 x 10 cm
+      cloud.points.emplace_back(0.6f + 0.0001f * float(i % 30), -0.05f + 0.0033f * float(i / 30), 0.62f);
+      cloud.normals.emplace_back(0, 0, 1);
+    }
+    for (int i = 0; i < 200; ++i) { // front face, 2 x 10 cm
+      cloud.points.emplace_back(0.6f, -0.05f + 0.005f * float(i / 10), 0.60f + 0.002f * float(i % 10));
+      cloud.normals.emplace_back(-1, 0, 0);
+    }
+    const std::vector<float> scores(cloud.size(), 1.0f);
+    const auto c = graspCandidates(cloud, scores, SkillParams{}, Pose{});
+    QCOMPARE(int(c.size()), 2);
+    QVERIFY(c[0].normal.isApprox(Eigen::Vector3d::UnitZ(), 1e-6));
+    QVERIFY(c[1].normal.isApprox(-Eigen::Vector3d::UnitX(), 1e-6));
+    QVERIFY(c[1].pose.axis(2).isApprox(Eigen::Vector3d::UnitX(), 1e-6)); // approaches against it
+    QVERIFY(c[0].point.isApprox(c[1].point));                              // the same grasp point
+    QVERIFY(chooseGrasp(cloud, scores, SkillParams{}, Pose{}).normal.isApprox(c[0].normal));
+    // A face held by fewer than a tenth of the points is no candidate.
+    cloud.points.resize(320);
+    cloud.normals.resize(320);
+    QCOMPARE(int(graspCandidates(cloud, std::vector<float>(320, 1.0f), SkillParams{}, Pose{}).size()), 1);
+  }
+
+  // Safe seed 1 (unlocked, a rod handle): the rod's top face and the top faces of its
+  // standoffs outnumber its front, and the hand pointing down at it is out of reach; the
+  // policy then turned the knob, which locked the safe for good.
+  void safeWhoseHandleIsOutOfReachFromAboveOpens() {
+    const EpisodeRecord r = runOracle("safe", 1);
+    QVERIFY2(r.verdict.has_value(), calls(r).c_str());
+    QVERIFY2(r.success(), calls(r).c_str());
+  }
+};
+
+QTEST_GUILESS_MAIN(TestSimTasks)
+#include "test_sim_tasks.moc"
