@@ -73,6 +73,15 @@ private Q_SLOTS:
     QVERIFY2(r.verdict.has_value(), calls(r).c_str());
     QVERIFY2(r.success(), calls(r).c_str());
   }
+
+  // Microwave seed 12 (locked): the touch on the release button stopped 21 mm short, the
+  // palm across the fingers resting on the door handle beside the button, so the button was
+  // never pressed. Turned a quarter turn, the hand reaches it and the door opens.
+  void microwaveButtonBesideTheHandleIsPressed() {
+    const EpisodeRecord r = runOracle("microwave", 12);
+    QVERIFY2(r.verdict.has_value(), calls(r).c_str());
+    QVERIFY2(r.success(), calls(r).c_str());
+  }
 };
 
 QTEST_GUILESS_MAIN(TestSimTasks)

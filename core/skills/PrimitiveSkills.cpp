@@ -19,6 +19,8 @@ constexpr double kMinScrewAngle = 2.0 * M_PI / 180;
 // ... and followed when it lies this far (m) from the tool point, or tilts this far (rad)
 // from the gripper axis; an axis farther than the last is no part's joint.
 constexpr double kMinPivotOffset = 0.01, kMinAxisTilt = 0.1, kMaxPivotOffset = 0.4;
+// A touch whose fingers stop this far (m) from the target did not reach the surface.
+constexpr double kTouchGap = 0.02;
 
 Pose offset(const Pose& p, const Eigen::Vector3d& worldDelta) {
   Pose q = p;
@@ -198,10 +200,29 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
   m = arm_.moveTo(g.pose, p_.motionSeconds);
   if (!grasp) {
     // A touch succeeds when the fingers got to the surface (reached, or stopped by contact there).
-    const double gap = (arm_.endEffector().position - g.pose.position).norm();
+    double gap = (arm_.endEffector().position - g.pose.position).norm();
     arm_.holdHere();
-    note = "touched, " + mm(gap) + " from the target" + face;
-    return m.reached || gap < 0.02;
+    std::string turned;
+    if (!m.reached && gap >= kTouchGap) {
+      // Stopped short: the palm, four times as wide across the fingers as along them, may rest
+      // on a neighbouring part (a door handle beside a button). Back off, turn the hand a
+      // quarter turn about the approach axis and touch again, once.
+      const double first = gap;
+      Pose turnedPose = g.pose;
+      turnedPose.orientation = g.pose.orientation * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ());
+      const Pose turnedPre = offset(turnedPose, -p_.approachDistance * turnedPose.axis(2));
+      arm_.moveTo(pre, p_.motionSeconds);
+      if (arm_.moveFree(turnedPre, p_.motionSeconds).reached) {
+        m = arm_.moveTo(turnedPose, p_.motionSeconds);
+        gap = (arm_.endEffector().position - turnedPose.position).norm();
+        arm_.holdHere();
+        turned = " after the hand turned a quarter turn (" + mm(first) + " short before)";
+      } else {
+        turned = " (" + mm(first) + " short; the hand could not turn a quarter turn to try again)";
+      }
+    }
+    note = "touched, " + mm(gap) + " from the target" + turned + face;
+    return m.reached || gap < kTouchGap;
   }
   arm_.setGripper(true);
   if (arm_.holding()) {
