@@ -82,6 +82,15 @@ private Q_SLOTS:
     QVERIFY2(r.verdict.has_value(), calls(r).c_str());
     QVERIFY2(r.success(), calls(r).c_str());
   }
+
+  // Door seed 6: with the lever held turned 60 degrees the pulls stopped at 0.22 rad, the
+  // wrist out of roll as the hand followed the door round. The latch stays free once it has
+  // given, so the policy turns the lever back before it pulls on, and the door opens.
+  void doorPulledWithTheLeverTurnedBackOpens() {
+    const EpisodeRecord r = runOracle("door", 6);
+    QVERIFY2(r.verdict.has_value(), calls(r).c_str());
+    QVERIFY2(r.success(), calls(r).c_str());
+  }
 };
 
 QTEST_GUILESS_MAIN(TestSimTasks)

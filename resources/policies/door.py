@@ -32,6 +32,15 @@ def open_door(steps):
     return moved, used
 
 
+def turn_back(turns):
+    # Once the latch is free it stays free: turning the handle back to where it started gives
+    # the wrist back the roll it will need as the hand follows the door round.
+    back = 0
+    while back < turns and rotate_part(clockwise=not clockwise):
+        back += 1
+    return back
+
+
 grasped, actions = grasp_handle()
 clockwise = random() < 0.5
 rotations = 0
@@ -49,8 +58,14 @@ while grasped and opened == 0 and actions < MAX_ACTIONS:
             clockwise = not clockwise
             log(f"the handle does not turn; trying clockwise={clockwise}")
     if (not turned and rotations > 0) or random() < min(1.0, 0.3 * rotations):
-        opened, used = open_door(8)
+        opened, used = open_door(1)
         actions += used
+        if opened:
+            log(f"after {rotations} turns the door gives; turning the handle back")
+            back = turn_back(rotations)
+            more, used = open_door(8)
+            opened += more
+            actions += back + used
         log(f"after {rotations} turns the door moved {opened} steps")
     if opened == 0 and failures >= 3:
         log("the handle seems lost; grasping again")
