@@ -21,6 +21,7 @@ adarpg_add_test(test_bottle_mechanism SOURCES test_bottle_mechanism.cpp LIBS ada
 adarpg_add_test(test_coffee_mechanism SOURCES test_coffee_mechanism.cpp LIBS adarpg_sim)
 adarpg_add_test(test_sim_arm SOURCES test_sim_arm.cpp LIBS adarpg_sim PkgConfig::BULLET)
 adarpg_add_test(test_geometry SOURCES test_geometry.cpp LIBS adarpg_core)
+adarpg_add_test(test_grasp_choice SOURCES test_grasp_choice.cpp LIBS adarpg_core)
 adarpg_add_test(test_episode SOURCES test_episode.cpp LIBS adarpg_sim)
 adarpg_add_test(test_episode_record SOURCES test_episode_record.cpp LIBS adarpg_sim Qt6::Gui)
 adarpg_add_test(test_bench SOURCES test_bench.cpp LIBS adarpg_core)

@@ -19,6 +19,8 @@ constexpr double kMinScrewAngle = 2.0 * M_PI / 180;
 // ... and followed when it lies this far (m) from the tool point, or tilts this far (rad)
 // from the gripper axis; an axis farther than the last is no part's joint.
 constexpr double kMinPivotOffset = 0.01, kMinAxisTilt = 0.1, kMaxPivotOffset = 0.4;
+// A grasp's footprint (m) is at least a fingertip's half-width across the approach.
+constexpr double kMinFootprint = 0.01;
 
 Pose offset(const Pose& p, const Eigen::Vector3d& worldDelta) {
   Pose q = p;
@@ -66,6 +68,33 @@ GraspChoice chooseGrasp(const PartCloud& cloud, const std::vector<float>& scores
     if (support > bestSupport) { bestSupport = support; bestNormal = sum.normalized().cast<double>(); }
   }
   g.normal = bestNormal;
+
+  // Depth along the approach: the high points lie on the affordance surface itself (a cap's
+  // top, a lever's front face), so their mean is the surface, and fingertips sent 5 mm past it
+  // pinch a rim or a fin. The depth comes instead from the part's body under the selected
+  // region: every point of the cloud whose footprint across the approach lies within the
+  // selected points' footprint (at least a finger's half-width), averaged along the approach.
+  // Never shallower than the selected points; with every point selected (uniform scores) it is
+  // their mean, as before.
+  {
+    const Eigen::Vector3d zApproach = -g.normal;
+    auto across = [&](const Eigen::Vector3d& d) { return (d - d.dot(zApproach) * zApproach).norm(); };
+    double footprint = kMinFootprint;
+    double selDepth = 0;
+    for (auto i : sel) {
+      const Eigen::Vector3d d = cloud.points[i].cast<double>() - g.point;
+      footprint = std::max(footprint, across(d));
+      selDepth += d.dot(zApproach);
+    }
+    selDepth /= double(sel.size()); // zero up to rounding: g.point is their mean
+    double bodyDepth = 0;
+    std::size_t under = 0;
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      const Eigen::Vector3d d = cloud.points[i].cast<double>() - g.point;
+      if (across(d) <= footprint) { bodyDepth += d.dot(zApproach); ++under; }
+    }
+    if (under > 0) g.point += std::max(0.0, bodyDepth / double(under) - selDepth) * zApproach;
+  }
 
   // Approach against the normal. A parallel gripper closes across the part's narrowest extent
   // seen along the approach (a bar's width, not its length); for a round part any closing

@@ -36,10 +36,14 @@ struct LocatedPart {
 };
 
 /// The grasp pose the paper prescribes: the mean of the points scoring above the threshold,
-/// approached against the dominant surface normal of those points.
+/// approached against the dominant surface normal of those points. The depth along the
+/// approach is taken from the part's body under the selected region (the mean depth of every
+/// point within the selected points' footprint), not from the scored surface alone, so the
+/// fingers close around the part instead of skimming its face; with uniform scores the point
+/// is the mean of the whole cloud.
 struct GraspChoice {
   Pose pose;                   ///< fingertip-centre pose at the grasp
-  Eigen::Vector3d point;       ///< mean of the selected points
+  Eigen::Vector3d point;       ///< mean of the selected points, moved in to the body's mean depth
   Eigen::Vector3d normal;      ///< outward surface normal the approach follows
   std::size_t selected = 0;    ///< points above the threshold
 };

@@ -1,0 +1,114 @@
+// The affordance-selected grasp (chooseGrasp) on synthetic part clouds with known geometry:
+// where the selected points put the grasp, how deep it reaches, and its errors.
+#include "common/Error.h"
+#include "skills/PrimitiveSkills.h"
+
+#include <QtTest>
+#include <cmath>
+
+using namespace adarpg;
+
+namespace {
+
+/// A cap: a cylinder of radius r and height h standing on z = 0, seen from above: its top
+/// disk (normals +z) and its side (normals radial). `top` marks which points are on the disk.
+PartCloud cap(double r, double h, std::vector<bool>& top) {
+  PartCloud c;
+  top.clear();
+  for (int i = 0; i <= 20; ++i)
+    for (int j = 0; j <= 20; ++j) {
+      const double x = -r + 2 * r * i / 20.0, y = -r + 2 * r * j / 20.0;
+      if (x * x + y * y > r * r) continue;
+      c.points.emplace_back(float(x), float(y), float(h));
+      c.normals.emplace_back(0.f, 0.f, 1.f);
+      top.push_back(true);
+    }
+  for (int k = 0; k < 36; ++k)
+    for (int m = 0; m < 10; ++m) {
+      const double a = k * M_PI / 18, z = h * m / 10.0;
+      c.points.emplace_back(float(r * std::cos(a)), float(r * std::sin(a)), float(z));
+      c.normals.emplace_back(float(std::cos(a)), float(std::sin(a)), 0.f);
+      top.push_back(false);
+    }
+  return c;
+}
+
+Pose lookingDown() {
+  Pose p;
+  p.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
+  return p;
+}
+
+} // namespace
+
+class TestGraspChoice : public QObject {
+  Q_OBJECT
+private Q_SLOTS:
+  void scoredTopGraspsAroundTheBody() {
+    std::vector<bool> top;
+    const PartCloud c = cap(0.02, 0.03, top);
+    std::vector<float> s(c.size());
+    std::size_t nTop = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      s[i] = top[i] ? 0.9f : 0.1f;
+      nTop += top[i];
+    }
+    const GraspChoice g = chooseGrasp(c, s, SkillParams{}, lookingDown());
+    QCOMPARE(g.selected, nTop);
+    QVERIFY(g.normal.z() > 0.99); // approach from above, against the top's normal
+    QVERIFY(std::hypot(g.point.x(), g.point.y()) < 1e-3);
+    // The top disk alone would put the grasp at z = h; the body under it is the whole cap, so
+    // the grasp goes in below the top, between the top and the cap's mid-height.
+    QVERIFY2(g.point.z() < 0.03 - 0.005, qPrintable(QString::number(g.point.z())));
+    QVERIFY(g.point.z() > 0.0);
+    QVERIFY(g.pose.position.z() < g.point.z()); // fingertip centre past the grasp point
+  }
+
+  void uniformScoresTakeTheWholeMean() {
+    std::vector<bool> top;
+    const PartCloud c = cap(0.02, 0.03, top);
+    const std::vector<float> s(c.size(), 1.0f);
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const auto& p : c.points) mean += p.cast<double>();
+    mean /= double(c.size());
+    const GraspChoice g = chooseGrasp(c, s, SkillParams{}, lookingDown());
+    QCOMPARE(g.selected, c.size());
+    QVERIFY((g.point - mean).norm() < 1e-6);
+  }
+
+  void pointsOutsideTheFootprintDoNotDeepen() {
+    // A front plate 5 cm to the side, far below the cap's top, must not pull the grasp down.
+    std::vector<bool> top;
+    PartCloud c = cap(0.02, 0.03, top);
+    std::vector<float> s(c.size(), 0.1f);
+    for (std::size_t i = 0; i < s.size(); ++i) s[i] = top[i] ? 0.9f : 0.1f;
+    const GraspChoice alone = chooseGrasp(c, s, SkillParams{}, lookingDown());
+    for (int i = 0; i < 200; ++i) {
+      c.points.emplace_back(0.08f + 0.0001f * i, 0.f, -0.2f);
+      c.normals.emplace_back(0.f, 0.f, 1.f);
+      s.push_back(0.1f);
+    }
+    const GraspChoice g = chooseGrasp(c, s, SkillParams{}, lookingDown());
+    QVERIFY(std::abs(g.point.z() - alone.point.z()) < 1e-6);
+  }
+
+  void nothingAboveTheThresholdTakesTheBestTenth() {
+    std::vector<bool> top;
+    const PartCloud c = cap(0.02, 0.03, top);
+    std::vector<float> s(c.size());
+    for (std::size_t i = 0; i < s.size(); ++i) s[i] = 0.4f * float(i) / float(s.size());
+    const GraspChoice g = chooseGrasp(c, s, SkillParams{}, lookingDown());
+    QCOMPARE(g.selected, c.size() / 10);
+  }
+
+  void errors() {
+    const Pose p = lookingDown();
+    QVERIFY_THROWS_EXCEPTION(Error, chooseGrasp(PartCloud{}, {}, SkillParams{}, p));
+    std::vector<bool> top;
+    const PartCloud c = cap(0.02, 0.03, top);
+    QVERIFY_THROWS_EXCEPTION(Error, chooseGrasp(c, std::vector<float>(3, 1.f), SkillParams{}, p));
+  }
+};
+
+QTEST_GUILESS_MAIN(TestGraspChoice)
+#include "test_grasp_choice.moc"
