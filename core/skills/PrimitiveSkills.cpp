@@ -21,6 +21,8 @@ constexpr double kMinScrewAngle = 2.0 * M_PI / 180;
 constexpr double kMinPivotOffset = 0.01, kMinAxisTilt = 0.1, kMaxPivotOffset = 0.4;
 // A touch whose fingers stop this far (m) from the target did not reach the surface.
 constexpr double kTouchGap = 0.02;
+// A grasp's footprint (m) is at least a fingertip's half-width across the approach.
+constexpr double kMinFootprint = 0.01;
 
 Pose offset(const Pose& p, const Eigen::Vector3d& worldDelta) {
   Pose q = p;
@@ -84,6 +86,34 @@ std::vector<Eigen::Vector3d> normalModes(const PartCloud& cloud, const std::vect
   return modes;
 }
 
+// Depth along the approach: the high points lie on the affordance surface itself (a cap's
+// top, a lever's front face), so their mean is the surface, and fingertips sent 5 mm past it
+// pinch a rim or a fin. The depth comes instead from the part's body under the selected
+// region: every point of the cloud whose footprint across the approach lies within the
+// selected points' footprint (at least a finger's half-width), averaged along the approach.
+// Never shallower than the selected points; with every point selected (uniform scores) it is
+// their mean, as before.
+Eigen::Vector3d bodyDepthPoint(const PartCloud& cloud, const std::vector<std::size_t>& sel, const Eigen::Vector3d& mean,
+                               const Eigen::Vector3d& normal) {
+  const Eigen::Vector3d zApproach = -normal;
+  auto across = [&](const Eigen::Vector3d& d) { return (d - d.dot(zApproach) * zApproach).norm(); };
+  double footprint = kMinFootprint;
+  double selDepth = 0;
+  for (auto i : sel) {
+    const Eigen::Vector3d d = cloud.points[i].cast<double>() - mean;
+    footprint = std::max(footprint, across(d));
+    selDepth += d.dot(zApproach);
+  }
+  selDepth /= double(sel.size()); // zero up to rounding: `mean` is their mean
+  double bodyDepth = 0;
+  std::size_t under = 0;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const Eigen::Vector3d d = cloud.points[i].cast<double>() - mean;
+    if (across(d) <= footprint) { bodyDepth += d.dot(zApproach); ++under; }
+  }
+  return under > 0 ? Eigen::Vector3d(mean + std::max(0.0, bodyDepth / double(under) - selDepth) * zApproach) : mean;
+}
+
 // Approach against the normal. A parallel gripper closes across the part's narrowest extent
 // seen along the approach (a bar's width, not its length); for a round part any closing
 // direction does, so the finger axis stays as close to the current one as it can and the
@@ -134,7 +164,7 @@ std::vector<GraspChoice> graspCandidates(const PartCloud& cloud, const std::vect
   mean /= double(sel.size());
   std::vector<GraspChoice> out;
   for (const auto& n : normalModes(cloud, sel, std::max<std::size_t>(1, maxCount)))
-    out.push_back(orientGrasp(cloud, sel, mean, n, params, current));
+    out.push_back(orientGrasp(cloud, sel, bodyDepthPoint(cloud, sel, mean, n), n, params, current));
   return out;
 }
 
