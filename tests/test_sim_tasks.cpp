@@ -83,6 +83,15 @@ private Q_SLOTS:
     QVERIFY2(r.success(), calls(r).c_str());
   }
 
+  // Lamp seed 14 (a rotary switch): the policy's touch stops 26 mm short either way the hand
+  // is turned. Left turned a quarter turn, the grasp that followed kept that finger axis and
+  // the wrist ran out of roll before the switch turned far enough.
+  void lampSwitchTurnsAfterAFailedTouch() {
+    const EpisodeRecord r = runOracle("lamp", 14);
+    QVERIFY2(r.verdict.has_value(), calls(r).c_str());
+    QVERIFY2(r.success(), calls(r).c_str());
+  }
+
   // Door seed 6: with the lever held turned 60 degrees the pulls stopped at 0.22 rad, the
   // wrist out of roll as the hand followed the door round. The latch stays free once it has
   // given, so the policy turns the lever back before it pulls on, and the door opens.

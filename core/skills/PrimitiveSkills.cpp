@@ -217,7 +217,21 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
         gap = (arm_.endEffector().position - turnedPose.position).norm();
         arm_.holdHere();
         turned = " after the hand turned a quarter turn (" + mm(first) + " short before)";
+        if (!m.reached && gap >= kTouchGap) {
+          // No better turned: the hand goes back to the first approach, so the skills after
+          // this one (a grasp that keeps the finger axis of a round part) start as before.
+          arm_.moveTo(turnedPre, p_.motionSeconds);
+          arm_.moveFree(pre, p_.motionSeconds);
+          m = arm_.moveTo(g.pose, p_.motionSeconds);
+          gap = (arm_.endEffector().position - g.pose.position).norm();
+          arm_.holdHere();
+          turned = " (" + mm(first) + " short, and no closer with the hand turned a quarter turn)";
+        }
       } else {
+        arm_.moveFree(pre, p_.motionSeconds);
+        m = arm_.moveTo(g.pose, p_.motionSeconds);
+        gap = (arm_.endEffector().position - g.pose.position).norm();
+        arm_.holdHere();
         turned = " (" + mm(first) + " short; the hand could not turn a quarter turn to try again)";
       }
     }
