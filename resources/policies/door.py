@@ -32,15 +32,6 @@ def open_door(steps):
     return moved, used
 
 
-def turn_back(turns):
-    # Once the latch is free it stays free: turning the handle back to where it started gives
-    # the wrist back the roll it will need as the hand follows the door round.
-    back = 0
-    while back < turns and rotate_part(clockwise=not clockwise):
-        back += 1
-    return back
-
-
 grasped, actions = grasp_handle()
 clockwise = random() < 0.5
 rotations = 0
@@ -61,8 +52,10 @@ while grasped and opened == 0 and actions < MAX_ACTIONS:
         opened, used = open_door(1)
         actions += used
         if opened:
-            log(f"after {rotations} turns the door gives; turning the handle back")
-            back = turn_back(rotations)
+            # The latch stays free: turned back, the handle leaves the wrist roll for the swing.
+            back = 0
+            while back < rotations and rotate_part(clockwise=not clockwise):
+                back += 1
             more, used = open_door(8)
             opened += more
             actions += back + used
