@@ -89,6 +89,19 @@ class TestConsole : public QObject {
     return QTest::qWaitFor([&] { return !window_->session().busy() && window_->session().hasEpisode(); },
                            kStageTimeoutMs);
   }
+  // Steps from capture through plan, each stage in turn.
+  bool stepThroughPlan() {
+    for (Stage s : {Stage::Capture, Stage::Describe, Stage::Ground, Stage::Segment, Stage::Lift, Stage::Afford,
+                    Stage::Plan})
+      if (!step(s)) return false;
+    return true;
+  }
+  // Puts `code` in the policy editor, applies it and waits until the session is idle again.
+  bool applyCode(const QString& code) {
+    find<PolicyEditor>("policyEditor")->setPlainText(code);
+    QTest::mouseClick(find<QPushButton>("applyCodeButton"), Qt::LeftButton);
+    return QTest::qWaitFor([&] { return !window_->session().busy(); }, kStageTimeoutMs);
+  }
   // Presses Step (or its shortcut) and waits for that stage to finish.
   bool step(Stage expected, bool byKey = false) {
     if (window_->session().next() != expected) return false;
@@ -293,13 +306,9 @@ private Q_SLOTS:
 
   void editedCodeIsWhatExecutes() {
     QVERIFY(startBottle(2));
-    for (Stage s : {Stage::Capture, Stage::Describe, Stage::Ground, Stage::Segment, Stage::Lift, Stage::Afford,
-                    Stage::Plan})
-      QVERIFY(step(s));
+    QVERIFY(stepThroughPlan());
     auto* editor = find<PolicyEditor>("policyEditor");
-    editor->setPlainText(QStringLiteral("# operator's code\nlog('hello from the operator')\nrotate_part(clockwise=False)\n"));
-    QTest::mouseClick(find<QPushButton>("applyCodeButton"), Qt::LeftButton);
-    QTRY_VERIFY_WITH_TIMEOUT(!window_->session().busy(), kStageTimeoutMs);
+    QVERIFY(applyCode(QStringLiteral("# operator's code\nlog('hello from the operator')\nrotate_part(clockwise=False)\n")));
     QVERIFY(step(Stage::Execute));
     auto* calls = find<SkillCallsPanel>("skillCallList");
     QCOMPARE(calls->topLevelItemCount(), 1);
@@ -778,14 +787,10 @@ private Q_SLOTS:
   // editor marks the waiting call's line, and the skill-call list grows by one per key.
   void spaceStepsOneSkillCallAtATime() {
     QVERIFY(startBottle(2));
-    for (Stage s : {Stage::Capture, Stage::Describe, Stage::Ground, Stage::Segment, Stage::Lift, Stage::Afford,
-                    Stage::Plan})
-      QVERIFY(step(s));
+    QVERIFY(stepThroughPlan());
     auto* editor = find<PolicyEditor>("policyEditor");
-    editor->setPlainText(QStringLiteral("grasp_part()\nlog('between')\nrotate_part(clockwise=False)\n"
-                                        "rotate_part(clockwise=False)\npull_part()\n"));
-    QTest::mouseClick(find<QPushButton>("applyCodeButton"), Qt::LeftButton);
-    QTRY_VERIFY_WITH_TIMEOUT(!window_->session().busy(), kStageTimeoutMs);
+    QVERIFY(applyCode(QStringLiteral("grasp_part()\nlog('between')\nrotate_part(clockwise=False)\n"
+                                        "rotate_part(clockwise=False)\npull_part()\n")));
     auto* calls = find<SkillCallsPanel>("skillCallList");
     QAction* stepAction = find<QAction>("actionStep");
     const auto press = [&] {
@@ -825,9 +830,7 @@ private Q_SLOTS:
   // F5 while a call waits runs the rest of the policy and the judge without further steps.
   void runReleasesAWaitingCall() {
     QVERIFY(startBottle(3));
-    for (Stage s : {Stage::Capture, Stage::Describe, Stage::Ground, Stage::Segment, Stage::Lift, Stage::Afford,
-                    Stage::Plan})
-      QVERIFY(step(s));
+    QVERIFY(stepThroughPlan());
     find<QAction>("actionStep")->trigger();
     QVERIFY(QTest::qWaitFor([&] { return window_->session().waitingCall().has_value(); }, kStageTimeoutMs));
     QSignalSpy finished(&window_->session(), &EpisodeSession::episodeFinished);
@@ -863,9 +866,7 @@ private Q_SLOTS:
   // Stop at a waiting call cancels the policy there: nothing more runs, and judging still works.
   void stopCancelsAWaitingCall() {
     QVERIFY(startBottle(3));
-    for (Stage s : {Stage::Capture, Stage::Describe, Stage::Ground, Stage::Segment, Stage::Lift, Stage::Afford,
-                    Stage::Plan})
-      QVERIFY(step(s));
+    QVERIFY(stepThroughPlan());
     find<QAction>("actionStep")->trigger();
     QVERIFY(QTest::qWaitFor([&] { return window_->session().waitingCall().has_value(); }, kStageTimeoutMs));
     QVERIFY(find<QAction>("actionStop")->isEnabled());
@@ -882,13 +883,9 @@ private Q_SLOTS:
   // line's tooltip and in the log; editing the code takes the marks away.
   void policyErrorsAreMarkedAtTheirLine() {
     QVERIFY(startBottle(2));
-    for (Stage s : {Stage::Capture, Stage::Describe, Stage::Ground, Stage::Segment, Stage::Lift, Stage::Afford,
-                    Stage::Plan})
-      QVERIFY(step(s));
+    QVERIFY(stepThroughPlan());
     auto* editor = find<PolicyEditor>("policyEditor");
-    editor->setPlainText(QStringLiteral("rotate_part(clockwise=False)\nx = 2\ny = x / (x - 2)\npull_part()\n"));
-    QTest::mouseClick(find<QPushButton>("applyCodeButton"), Qt::LeftButton);
-    QTRY_VERIFY_WITH_TIMEOUT(!window_->session().busy(), kStageTimeoutMs);
+    QVERIFY(applyCode(QStringLiteral("rotate_part(clockwise=False)\nx = 2\ny = x / (x - 2)\npull_part()\n")));
     QVERIFY(editor->errorLines().isEmpty());
     QVERIFY(step(Stage::Execute));
     QCOMPARE(editor->errorLines(), QList<int>({3}));
@@ -903,9 +900,7 @@ private Q_SLOTS:
     QVERIFY(editor->errorLines().isEmpty());
 
     // A refusal before anything runs: the sandbox's allow-list, at line 2, on a re-run.
-    editor->setPlainText(QStringLiteral("rotate_part(clockwise=False)\nimport os\n"));
-    QTest::mouseClick(find<QPushButton>("applyCodeButton"), Qt::LeftButton);
-    QTRY_VERIFY_WITH_TIMEOUT(!window_->session().busy(), kStageTimeoutMs);
+    QVERIFY(applyCode(QStringLiteral("rotate_part(clockwise=False)\nimport os\n")));
     QTRY_COMPARE_WITH_TIMEOUT(editor->errorLines(), QList<int>({2}), kStageTimeoutMs);
     QVERIFY2(!editor->errorMessage(2).isEmpty(), "no message for the refused line");
   }
