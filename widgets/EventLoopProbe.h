@@ -2,7 +2,8 @@
 /// A measurement of GUI-thread stalls while the episode works: a 5 ms timer on the GUI thread
 /// notes every wait between two of its ticks. A long wait is either the GUI thread busy with
 /// work (its own CPU time over the wait is close to the wait) or the thread starved of a core
-/// by other processes (its CPU time is small); both numbers are kept to tell them apart.
+/// by other processes (its run-queue wait is large), or blocked (on the X server, a lock);
+/// the CPU time and the run-queue wait are kept to tell them apart.
 #include <QElapsedTimer>
 #include <QJsonObject>
 #include <QObject>
@@ -18,7 +19,7 @@ public:
   explicit EventLoopProbe(EpisodeSession& session, QObject* parent = nullptr);
 
   double longestGapMs() const { return longest_; }
-  /// {longest_gap_ms, longest_gap_gui_cpu_ms, gaps_over_50ms, busy_ms}
+  /// {longest_gap_ms, longest_gap_gui_cpu_ms, longest_gap_run_queue_ms, gaps_over_50ms, busy_ms}
   QJsonObject report() const;
 
 private:
@@ -27,8 +28,8 @@ private:
   EpisodeSession& session_;
   QTimer timer_;
   QElapsedTimer clock_;
-  double last_ = 0, lastCpu_ = 0;
-  double longest_ = 0, longestCpu_ = 0, busyMs_ = 0;
+  double last_ = 0, lastCpu_ = 0, lastWait_ = 0;
+  double longest_ = 0, longestCpu_ = 0, longestWait_ = 0, busyMs_ = 0;
   int over50_ = 0;
   bool wasBusy_ = false;
 };

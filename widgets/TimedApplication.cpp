@@ -20,13 +20,13 @@ bool TimedApplication::notify(QObject* receiver, QEvent* event) {
   if (!receiver->objectName().isEmpty()) who += QLatin1Char('/') + receiver->objectName();
   QElapsedTimer t;
   t.start();
-  const double cpu0 = threadCpuMs();
+  const double cpu0 = threadCpuMs(), wait0 = threadRunQueueWaitMs();
   ++depth_;
   const bool result = QApplication::notify(receiver, event);
   --depth_;
   const double ms = t.nsecsElapsed() / 1e6;
   if (ms >= 5) {
-    slow_.push_back({ms, threadCpuMs() - cpu0, who, type});
+    slow_.push_back({ms, threadCpuMs() - cpu0, threadRunQueueWaitMs() - wait0, who, type});
     if (slow_.size() > 256) {
       std::sort(slow_.begin(), slow_.end(), [](const Slow& a, const Slow& b) { return a.ms > b.ms; });
       slow_.resize(64);
@@ -44,6 +44,7 @@ QJsonArray TimedApplication::slowestEvents(int count) const {
     const char* name = types.valueToKey(s[i].type);
     out.append(QJsonObject{{"ms", s[i].ms},
                            {"gui_cpu_ms", s[i].cpuMs},
+                           {"run_queue_ms", s[i].waitMs},
                            {"receiver", s[i].receiver},
                            {"event", name ? QString::fromLatin1(name) : QString::number(s[i].type)}});
   }

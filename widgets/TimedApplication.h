@@ -26,6 +26,7 @@ private:
   struct Slow {
     double ms;
     double cpuMs;
+    double waitMs; ///< runnable but waiting for a core
     QString receiver;
     int type;
   };
