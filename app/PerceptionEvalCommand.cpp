@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <chrono>
 #include <iostream>
+#include <map>
 #include <thread>
 
 namespace adarpg::cli {
@@ -135,6 +136,17 @@ void dumpRegions(const QString& dir, const std::string& name, const Frame& f, co
     throw Error("eval", "cannot write " + out.fileName().toStdString());
 }
 
+/// The text an offline policy names a later part by when it grounds it ("the button").
+std::string policyPartText(const sim::FunctionalPart& part) { return "the " + part.kind; }
+
+/// The functional parts a task's objects declare (the same for every seed).
+const std::vector<sim::FunctionalPart>& scene0Parts(const std::string& task) {
+  static std::map<std::string, std::vector<sim::FunctionalPart>> cache;
+  auto it = cache.find(task);
+  if (it == cache.end()) it = cache.emplace(task, sim::SimScene(task, 0).object().parts()).first;
+  return it->second;
+}
+
 std::vector<std::string> taskList(const QString& arg) {
   const auto& all = sim::simulatedTasks();
   if (arg == "all") return all;
@@ -194,6 +206,11 @@ int runPerceptionEval(const QStringList& args) {
     for (const auto& task : tasks) {
       double iouSum = 0, genericSum = 0, minIou = 1;
       nlohmann::json below = nlohmann::json::array();
+      // The parts after the first (the microwave's button, the safe's knob), grounded from the
+      // text the policy code passes to grasp_part / touch_part ("the button"), in the same view.
+      std::map<std::string, double> laterSum, laterMin;
+      std::map<std::string, int> laterSeen;
+      std::map<std::string, nlohmann::json> laterBelow;
       for (int s = firstSeed; s < firstSeed + scenes; ++s) {
         sim::SimScene scene(task, std::uint64_t(s));
         const Frame f = scene.camera().capture();
@@ -215,11 +232,43 @@ int runPerceptionEval(const QStringList& args) {
           dumpOverlay(dump, task + "_" + std::to_string(s), f, truth, described.mask);
           if (choice.grounder == "embedded") dumpRegions(dump, task + "_" + std::to_string(s), f, text);
         }
+        const std::string policy = reasoner.writePolicy(scene.instruction(), {text}).code;
+        for (std::size_t k = 1; k < parts.size(); ++k) {
+          // Only the parts the policy code grounds by that text (not the pot's fixed handles).
+          if (policy.find('"' + policyPartText(parts[k]) + '"') == std::string::npos) continue;
+          const Mask laterTruth = truthMask(f, parts[k].link);
+          if (laterTruth.count() == 0) continue; // hidden in this view: the policy looks again later
+          const std::string laterText = policyPartText(parts[k]);
+          const Mask laterMask = perceive(backends, f, laterText).mask;
+          const double laterIou = maskIou(laterMask, laterTruth);
+          const std::string& key = parts[k].link;
+          laterSum[key] += laterIou;
+          ++laterSeen[key];
+          laterMin[key] = laterMin.count(key) ? std::min(laterMin[key], laterIou) : laterIou;
+          if (laterIou < 0.85) laterBelow[key].push_back(s);
+          if (!dump.isEmpty()) {
+            const std::string name = task + "_" + std::to_string(s) + "_" + key;
+            dumpOverlay(dump, name, f, laterTruth, laterMask);
+            if (choice.grounder == "embedded") dumpRegions(dump, name, f, laterText);
+          }
+        }
         if (!p.isSet("json"))
           std::cerr << "\r" << task << " seed " << s << ": IoU " << iou << " (generic " << giou << ")      " << std::flush;
       }
       perTask[task] = {{"iou", iouSum / scenes}, {"generic_prompt_iou", genericSum / scenes}, {"scenes", scenes},
                        {"min_iou", minIou}, {"seeds_below_0_85", below}};
+      if (!laterSum.empty()) {
+        nlohmann::json later = nlohmann::json::object();
+        for (std::size_t k = 1; k < scene0Parts(task).size(); ++k) {
+          const auto& part = scene0Parts(task)[k];
+          if (!laterSum.count(part.link)) continue;
+          later[part.link] = {{"text", policyPartText(part)}, {"iou", laterSum[part.link] / laterSeen[part.link]},
+                              {"scenes", laterSeen[part.link]},
+                              {"min_iou", laterMin[part.link]},
+                              {"seeds_below_0_85", laterBelow.count(part.link) ? laterBelow[part.link] : nlohmann::json::array()}};
+        }
+        perTask[task]["later_parts"] = later;
+      }
     }
     std::sort(totals.begin(), totals.end());
     const double n = double(totals.size());
@@ -237,8 +286,14 @@ int runPerceptionEval(const QStringList& args) {
       std::cout << "grounder " << out["grounder"].get<std::string>() << ", seeds " << firstSeed << ".."
                 << firstSeed + scenes - 1 << "\n";
       for (const auto& [task, r] : perTask.items())
+      {
         std::cout << "  " << task << ": IoU " << r["iou"].get<double>() << ", generic prompt "
                   << r["generic_prompt_iou"].get<double>() << ", min " << r["min_iou"].get<double>() << "\n";
+        if (r.contains("later_parts"))
+          for (const auto& [link, l] : r["later_parts"].items())
+            std::cout << "    then " << link << " (\"" << l["text"].get<std::string>() << "\"): IoU "
+                      << l["iou"].get<double>() << ", min " << l["min_iou"].get<double>() << "\n";
+      }
       std::cout << "  ground+segment+lift: median " << timing["total_ms_median"].get<double>() << " ms, max "
                 << timing["total_ms_max"].get<double>() << " ms (" << threads << " threads)\n";
     }

@@ -240,10 +240,12 @@ double scorePartRegion(const PartQuery& q, const PartRegion& r, const PartRegion
   double s = 0;
   for (PartCue c : q.positive) s += weight(c) * cueScore(c, r, map);
   for (PartCue c : q.negative) s -= weight(c) * cueScore(c, r, map);
-  // A named part is a part, not the whole object; specks (slivers along a seam) are no
-  // parts at all.
+  // A named part is a part, not the whole object; specks (slivers along a seam: few pixels,
+  // drawn out) are no parts at all. A small round blob is: a microwave's release button,
+  // 3 cm across, covers about 700 pixels, 0.4% of the object.
   if (!q.head.empty() && r.id != map.bodyRegion) s += 0.3;
-  if (double(r.pixels) < std::max(40.0, 0.005 * double(total))) s -= 2.0;
+  const bool few = double(r.pixels) < std::max(40.0, 0.005 * double(total));
+  if (r.pixels < 40 || (few && r.elongation > 2.0)) s -= 2.0;
   // A hand-sized part is no longer than about 30 cm.
   if (!q.head.empty() && !kLargeParts.count(q.head)) s -= 2.0 * clamp01((r.extent - 0.3) / 0.15);
   // ... and stands clear of the table: what rests on it is a body, a base or a tray.
