@@ -34,7 +34,21 @@ public:
       renderer_->setView(eye, target, Eigen::Vector3d::UnitZ(), opt_.verticalFovDeg);
     }
     renderer_->setLinks(world_.visuals());
-    return renderer_->render([this](std::int32_t id) { return world_.visualPose(id); });
+    Frame f = renderer_->render([this](std::int32_t id) { return world_.visualPose(id); });
+    // The arm's links as drawn at its joint angles: the self-filter a real arm gets by drawing
+    // its URDF from the calibrated camera.
+    std::vector<char> arm;
+    for (const auto& l : f.labels)
+      if (l.id >= 0 && l.name.rfind("arm/", 0) == 0) {
+        if (std::size_t(l.id) >= arm.size()) arm.resize(std::size_t(l.id) + 1, 0);
+        arm[std::size_t(l.id)] = 1;
+      }
+    f.selfMask.assign(f.linkIds.size(), 0);
+    for (std::size_t i = 0; i < f.linkIds.size(); ++i) {
+      const std::int32_t id = f.linkIds[i];
+      f.selfMask[i] = id >= 0 && std::size_t(id) < arm.size() && arm[std::size_t(id)];
+    }
+    return f;
   }
 
 private:

@@ -88,6 +88,55 @@ private Q_SLOTS:
     QVERIFY2(generic < described - 0.3, qPrintable(QString("generic prompt IoU %1").arg(generic)));
   }
 
+  // The second part a multi-part policy grounds by its plain name ("the button" on the
+  // microwave, "the knob" on the safe): a 3 cm button is a part, not a speck.
+  void laterPartFromThePolicyText_data() {
+    QTest::addColumn<QString>("task");
+    QTest::addColumn<QString>("link");
+    QTest::addColumn<QString>("text");
+    QTest::newRow("microwave button") << "microwave" << "button" << "the button";
+    QTest::newRow("safe knob") << "safe" << "knob" << "the knob";
+  }
+  void laterPartFromThePolicyText() {
+    QFETCH(QString, task);
+    QFETCH(QString, link);
+    QFETCH(QString, text);
+    Embedded e;
+    double sum = 0;
+    int seen = 0;
+    for (std::uint64_t s = 3000; s < 3004; ++s) {
+      const Frame f = render(task.toStdString(), s);
+      const Mask truth = linkMask(f, link.toStdString());
+      if (truth.count() == 0) continue;
+      sum += iou(e.find(f, text.toStdString()), truth);
+      ++seen;
+    }
+    QVERIFY2(seen >= 3, "the part is visible in most scenes");
+    qInfo("%s: IoU %.3f over %d scenes", qPrintable(text), sum / seen, seen);
+    QVERIFY2(sum / seen >= 0.8, qPrintable(QString("mean IoU %1").arg(sum / seen)));
+  }
+
+  // The robot's own body (the frame's self-filter) is no part of the scene: an arm reaching
+  // in front of the microwave neither becomes a part nor cuts the microwave in two.
+  void robotBodyIsLeftOut() {
+    Frame f = render("microwave", 3001);
+    const Mask button = linkMask(f, "button");
+    QVERIFY(button.count() > 0);
+    // A band across the lower half of the image stands for the arm (below the button).
+    int buttonBottom = 0;
+    for (int v = 0; v < f.height; ++v)
+      for (int u = 0; u < f.width; ++u)
+        if (button.data[std::size_t(v) * f.width + u]) buttonBottom = std::max(buttonBottom, v);
+    f.selfMask.assign(std::size_t(f.width) * f.height, 0);
+    for (int v = buttonBottom + 8; v < std::min(f.height, buttonBottom + 60); ++v)
+      for (int u = 0; u < f.width; ++u) f.selfMask[std::size_t(v) * f.width + u] = 1;
+    const PartRegionMap map = proposePartRegions(f);
+    for (std::size_t i = 0; i < f.selfMask.size(); ++i)
+      if (f.selfMask[i]) QVERIFY2(map.label[i] < 0, "a robot pixel is in a part region");
+    Embedded e;
+    QVERIFY2(iou(e.find(f, "the button"), button) > 0.8, "the button is found beside the arm");
+  }
+
   // The text decides: on the pressure cooker the lid handle and the pot's handles are both
   // dark handles, told apart only by what the description says about them.
   void pressureCookerHandlesFollowTheText() {

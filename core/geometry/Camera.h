@@ -26,6 +26,10 @@ struct Frame {
   std::vector<float> depth;           ///< metres along the optical axis; NaN where nothing was hit
   std::vector<std::int32_t> linkIds;  ///< simulation only: link id per pixel, -1 for background
   std::vector<LinkLabel> labels;      ///< simulation only: what each link id is
+  /// 1 where the robot's own body is seen: its model drawn at its measured joint angles from
+  /// the calibrated camera (a self-filter, as a real arm's URDF gives it). Empty where no model
+  /// of the robot is drawn; perception leaves these pixels out of the scene.
+  std::vector<std::uint8_t> selfMask;
   Intrinsics K;
   Eigen::Isometry3d T_world_cam = Eigen::Isometry3d::Identity();
 

@@ -56,8 +56,11 @@ PixelGeometry liftPixels(const Frame& f) {
   return g;
 }
 
-/// The connected stretch of above-table pixels nearest the image centre, where the camera aims.
+/// The connected stretch of above-table pixels nearest the image centre, where the camera aims,
+/// less the robot's own body (the frame's self-filter). The stretch is connected through the
+/// robot, so an arm in front of the object does not cut it in two.
 std::vector<std::uint8_t> isolateObject(const Frame& f, const PixelGeometry& g, float clearance) {
+  const bool self = f.selfMask.size() == std::size_t(f.width) * f.height;
   cv::Mat fg(f.height, f.width, CV_8U, cv::Scalar(0));
   for (int v = 0; v < f.height; ++v)
     for (int u = 0; u < f.width; ++u) {
@@ -79,8 +82,10 @@ std::vector<std::uint8_t> isolateObject(const Frame& f, const PixelGeometry& g, 
   std::vector<std::uint8_t> obj(std::size_t(f.width) * f.height, 0);
   if (best < 0) return obj;
   for (int v = 0; v < f.height; ++v)
-    for (int u = 0; u < f.width; ++u)
-      if (labels.at<int>(v, u) == best) obj[std::size_t(v) * f.width + u] = 1;
+    for (int u = 0; u < f.width; ++u) {
+      const std::size_t i = std::size_t(v) * f.width + u;
+      if (labels.at<int>(v, u) == best && !(self && f.selfMask[i])) obj[i] = 1;
+    }
   return obj;
 }
 
