@@ -213,11 +213,13 @@ int runAffordanceBench(const QStringList& args) {
     using clock = std::chrono::steady_clock;
     auto ms = [](clock::time_point t0) { return std::chrono::duration<double, std::milli>(clock::now() - t0).count(); };
     net.predict({cloud});
-    std::vector<double> infer;
+    std::vector<double> infer, geometry, network;
     for (int r = 0; r < runs; ++r) {
       const auto t0 = clock::now();
       net.predict({cloud});
       infer.push_back(ms(t0));
+      geometry.push_back(net.lastPredictTimings().geometryMs);
+      network.push_back(net.lastPredictTimings().networkMs);
     }
     const std::vector<std::vector<Eigen::Vector3f>> bc(std::size_t(batch), cloud);
     const std::vector<std::vector<std::uint8_t>> bl(std::size_t(batch), labels);
@@ -229,10 +231,14 @@ int runAffordanceBench(const QStringList& args) {
       train.push_back(ms(t0));
     }
     std::sort(infer.begin(), infer.end());
+    std::sort(geometry.begin(), geometry.end());
+    std::sort(network.begin(), network.end());
     std::sort(train.begin(), train.end());
     const double inferMs = infer[infer.size() / 2];
     nlohmann::json out{{"points", points},          {"threads", threadLine},   {"parameters", net.parameterCount()},
-                       {"inference_ms_median", inferMs}, {"inference_ms_min", infer.front()}, {"runs", runs}};
+                       {"inference_ms_median", inferMs}, {"inference_ms_min", infer.front()}, {"runs", runs},
+                       // the two parts of an inference: sampling and grouping, then the layers
+                       {"geometry_ms_median", geometry[geometry.size() / 2]}, {"network_ms_median", network[network.size() / 2]}};
     if (!train.empty()) {
       const double stepMs = train[train.size() / 2];
       out["train_step_ms_median"] = stepMs;

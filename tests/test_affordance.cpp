@@ -365,6 +365,20 @@ private Q_SLOTS:
     QVERIFY(errorOf([&] { model.score(nan); }).contains("NaN"));
   }
 
+  void oneCloudScoresAlikeOnAnyThreadCount() {
+    // One cloud: ball query and three-nearest-neighbour search split over the threads.
+    PointNet2 net(PointNet2Config{}, 5);
+    const std::vector<std::vector<Eigen::Vector3f>> batch{sphereCloud(2048, 4)};
+    setComputeThreads(1);
+    const auto one = net.predict(batch);
+    setComputeThreads(2);
+    const auto two = net.predict(batch);
+    const auto t = net.lastPredictTimings();
+    setComputeThreads(1);
+    QCOMPARE(two, one);
+    QVERIFY(t.geometryMs > 0 && t.networkMs > 0);
+  }
+
   void trainingIsDeterministicAndLowersTheLoss() {
     PartLibraryOptions o;
     o.viewsPerPart = 0;

@@ -12,6 +12,7 @@
 
 #include <dlfcn.h>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <numeric>
@@ -22,6 +23,9 @@ namespace adarpg {
 namespace {
 
 constexpr std::int64_t kFormatVersion = 2; // 2: the narrow widths of NetImpl
+/// Smallest piece of a ball query (centres) split over threads; three-nearest-neighbour
+/// pieces are four times larger (each query costs less).
+constexpr std::int64_t kGeometryGrain = 128;
 
 /// y = x W^T + b over the last dimension, its products done by Eigen. Debian's libtorch
 /// sends matrix products to the reference (netlib) BLAS, about ten times slower than
@@ -165,9 +169,14 @@ Geometry buildGeometry(const torch::Tensor& xyz0, const PointNet2Config& cfg) {
         float* c = next[b].data_ptr<float>();
         for (std::int64_t s = 0; s < S; ++s)
           for (int k = 0; k < 3; ++k) c[3 * s + k] = p[3 * centres[s] + k];
-        const auto grp = pointops::ballQuery(p, N, c, S, cfg.radii[l], int(K));
         std::int64_t* gi = groups.data_ptr<std::int64_t>() + b * S * K;
-        for (std::int64_t j = 0; j < S * K; ++j) gi[j] = grp[j] + b * N;
+        // Each centre's group is independent of the others: with fewer clouds than
+        // threads (one cloud at inference) the centres are split over the threads; inside
+        // the per-cloud split above this runs inline as one piece.
+        at::parallel_for(0, S, kGeometryGrain, [&](std::int64_t s0, std::int64_t s1) {
+          const auto grp = pointops::ballQuery(p, N, c + 3 * s0, s1 - s0, cfg.radii[l], int(K));
+          for (std::int64_t j = 0; j < (s1 - s0) * K; ++j) gi[s0 * K + j] = grp[std::size_t(j)] + b * N;
+        });
       }
     });
     g.xyz.push_back(next);
@@ -181,18 +190,23 @@ Geometry buildGeometry(const torch::Tensor& xyz0, const PointNet2Config& cfg) {
     auto w = torch::empty({B, N, 3});
     at::parallel_for(0, B, 1, [&](std::int64_t b0, std::int64_t b1) {
       for (std::int64_t b = b0; b < b1; ++b) {
-        const auto nn = pointops::threeNearest(fine[b].data_ptr<float>(), N, coarse[b].data_ptr<float>(), S);
+        const float* fp = fine[b].data_ptr<float>();
+        const float* cp = coarse[b].data_ptr<float>();
         std::int64_t* ip = idx.data_ptr<std::int64_t>() + b * N * 3;
         float* wp = w[b].data_ptr<float>();
-        for (std::int64_t i = 0; i < N; ++i) {
-          float sum = 0;
-          for (int k = 0; k < 3; ++k) {
-            ip[3 * i + k] = nn.index[3 * i + k] + b * S;
-            wp[3 * i + k] = 1.0f / (std::sqrt(nn.dist2[3 * i + k]) + 1e-8f);
-            sum += wp[3 * i + k];
+        at::parallel_for(0, N, 4 * kGeometryGrain, [&](std::int64_t i0, std::int64_t i1) {
+          const auto nn = pointops::threeNearest(fp + 3 * i0, i1 - i0, cp, S);
+          for (std::int64_t i = i0; i < i1; ++i) {
+            const std::size_t r = std::size_t(i - i0);
+            float sum = 0;
+            for (int k = 0; k < 3; ++k) {
+              ip[3 * i + k] = nn.index[3 * r + std::size_t(k)] + b * S;
+              wp[3 * i + k] = 1.0f / (std::sqrt(nn.dist2[3 * r + std::size_t(k)]) + 1e-8f);
+              sum += wp[3 * i + k];
+            }
+            for (int k = 0; k < 3; ++k) wp[3 * i + k] /= sum;
           }
-          for (int k = 0; k < 3; ++k) wp[3 * i + k] /= sum;
-        }
+        });
       }
     });
     g.nnIndex.push_back(idx);
@@ -244,6 +258,7 @@ struct PointNet2::Impl {
   Net net;
   std::unique_ptr<torch::optim::Adam> opt;
   std::string note;
+  PredictTimings lastPredict;
 };
 
 std::string setComputeThreads(int threads) {
@@ -307,6 +322,7 @@ PointNet2::PointNet2(PointNet2&&) noexcept = default;
 PointNet2& PointNet2::operator=(PointNet2&&) noexcept = default;
 
 const PointNet2Config& PointNet2::config() const { return d->cfg; }
+PointNet2::PredictTimings PointNet2::lastPredictTimings() const { return d->lastPredict; }
 const std::string& PointNet2::note() const { return d->note; }
 
 std::int64_t PointNet2::parameterCount() const {
@@ -318,8 +334,15 @@ std::int64_t PointNet2::parameterCount() const {
 std::vector<std::vector<float>> PointNet2::predict(const std::vector<std::vector<Eigen::Vector3f>>& clouds) {
   torch::NoGradGuard ng;
   d->net->eval();
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
   const auto xyz = normalisedBatch(clouds, d->cfg.centres[0]);
-  const auto prob = torch::sigmoid(forward(d->net, buildGeometry(xyz, d->cfg), d->cfg)).contiguous();
+  const Geometry g = buildGeometry(xyz, d->cfg);
+  const auto t1 = clock::now();
+  const auto prob = torch::sigmoid(forward(d->net, g, d->cfg)).contiguous();
+  const auto t2 = clock::now();
+  d->lastPredict.geometryMs = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  d->lastPredict.networkMs = std::chrono::duration<double, std::milli>(t2 - t1).count();
   std::vector<std::vector<float>> out(clouds.size());
   for (std::size_t b = 0; b < clouds.size(); ++b) {
     const float* p = prob[std::int64_t(b)].data_ptr<float>();

@@ -56,6 +56,14 @@ public:
   /// otherwise. Inference mode (no gradients).
   std::vector<std::vector<float>> predict(const std::vector<std::vector<Eigen::Vector3f>>& clouds);
 
+  /// Wall time of the last predict(), split into the index work (furthest point sampling,
+  /// ball query, three-nearest-neighbour search) and the network's layers, for benchmarks.
+  struct PredictTimings {
+    double geometryMs = 0;
+    double networkMs = 0;
+  };
+  PredictTimings lastPredictTimings() const;
+
   /// One optimiser step on a batch with its 0/1 labels; returns the mean BCE loss, in which
   /// the positive points' terms count `positiveWeight` times (1: plain BCE).
   float trainStep(const std::vector<std::vector<Eigen::Vector3f>>& clouds,
