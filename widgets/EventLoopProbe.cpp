@@ -21,10 +21,14 @@ void EventLoopProbe::tick() {
     const double gap = now - last_;
     busyMs_ += gap;
     if (gap > 50) ++over50_;
+    // After the window's first second (its first exposes, the first repaints into a fresh
+    // shared-memory image), what an operator sees while the episode runs on.
+    if (last_ >= 1000 && gap > longestSettled_) longestSettled_ = gap;
     if (gap > longest_) {
       longest_ = gap;
       longestCpu_ = cpu - lastCpu_;
       longestWait_ = wait - lastWait_;
+      longestAt_ = last_;
     }
   }
   wasBusy_ = busy;
@@ -37,6 +41,8 @@ QJsonObject EventLoopProbe::report() const {
   return {{"longest_gap_ms", longest_},
           {"longest_gap_gui_cpu_ms", longestCpu_},
           {"longest_gap_run_queue_ms", longestWait_},
+          {"longest_gap_at_ms", longestAt_},
+          {"longest_gap_after_first_second_ms", longestSettled_},
           {"gaps_over_50ms", over50_},
           {"busy_ms", busyMs_}};
 }

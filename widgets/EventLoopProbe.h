@@ -19,7 +19,9 @@ public:
   explicit EventLoopProbe(EpisodeSession& session, QObject* parent = nullptr);
 
   double longestGapMs() const { return longest_; }
-  /// {longest_gap_ms, longest_gap_gui_cpu_ms, longest_gap_run_queue_ms, gaps_over_50ms, busy_ms}
+  /// {longest_gap_ms, longest_gap_gui_cpu_ms, longest_gap_run_queue_ms,
+  /// longest_gap_at_ms (its start, from the probe's start), longest_gap_after_first_second_ms,
+  /// gaps_over_50ms, busy_ms}
   QJsonObject report() const;
 
 private:
@@ -29,7 +31,7 @@ private:
   QTimer timer_;
   QElapsedTimer clock_;
   double last_ = 0, lastCpu_ = 0, lastWait_ = 0;
-  double longest_ = 0, longestCpu_ = 0, longestWait_ = 0, busyMs_ = 0;
+  double longest_ = 0, longestCpu_ = 0, longestWait_ = 0, longestAt_ = 0, longestSettled_ = 0, busyMs_ = 0;
   int over50_ = 0;
   bool wasBusy_ = false;
 };
