@@ -139,13 +139,20 @@ void dumpRegions(const QString& dir, const std::string& name, const Frame& f, co
 /// The text an offline policy names a later part by when it grounds it ("the button").
 std::string policyPartText(const sim::FunctionalPart& part) { return "the " + part.kind; }
 
-/// The functional parts a task's objects declare (the same for every seed).
-const std::vector<sim::FunctionalPart>& scene0Parts(const std::string& task) {
-  static std::map<std::string, std::vector<sim::FunctionalPart>> cache;
-  auto it = cache.find(task);
-  if (it == cache.end()) it = cache.emplace(task, sim::SimScene(task, 0).object().parts()).first;
-  return it->second;
-}
+/// One later part's IoU over the scenes that showed it.
+struct LaterPart {
+  std::string text;
+  double sum = 0, min = 1;
+  int seen = 0;
+  nlohmann::json below = nlohmann::json::array();
+  void add(double iou, int seed) {
+    sum += iou, min = std::min(min, iou), ++seen;
+    if (iou < 0.85) below.push_back(seed);
+  }
+  nlohmann::json json() const {
+    return {{"text", text}, {"iou", sum / seen}, {"scenes", seen}, {"min_iou", min}, {"seeds_below_0_85", below}};
+  }
+};
 
 std::vector<std::string> taskList(const QString& arg) {
   const auto& all = sim::simulatedTasks();
@@ -208,9 +215,7 @@ int runPerceptionEval(const QStringList& args) {
       nlohmann::json below = nlohmann::json::array();
       // The parts after the first (the microwave's button, the safe's knob), grounded from the
       // text the policy code passes to grasp_part / touch_part ("the button"), in the same view.
-      std::map<std::string, double> laterSum, laterMin;
-      std::map<std::string, int> laterSeen;
-      std::map<std::string, nlohmann::json> laterBelow;
+      std::map<std::string, LaterPart> later; // by link
       for (int s = firstSeed; s < firstSeed + scenes; ++s) {
         sim::SimScene scene(task, std::uint64_t(s));
         const Frame f = scene.camera().capture();
@@ -234,20 +239,17 @@ int runPerceptionEval(const QStringList& args) {
         }
         const std::string policy = reasoner.writePolicy(scene.instruction(), {text}).code;
         for (std::size_t k = 1; k < parts.size(); ++k) {
+          const std::string laterText = policyPartText(parts[k]);
           // Only the parts the policy code grounds by that text (not the pot's fixed handles).
-          if (policy.find('"' + policyPartText(parts[k]) + '"') == std::string::npos) continue;
+          if (policy.find('"' + laterText + '"') == std::string::npos) continue;
           const Mask laterTruth = truthMask(f, parts[k].link);
           if (laterTruth.count() == 0) continue; // hidden in this view: the policy looks again later
-          const std::string laterText = policyPartText(parts[k]);
           const Mask laterMask = perceive(backends, f, laterText).mask;
-          const double laterIou = maskIou(laterMask, laterTruth);
-          const std::string& key = parts[k].link;
-          laterSum[key] += laterIou;
-          ++laterSeen[key];
-          laterMin[key] = laterMin.count(key) ? std::min(laterMin[key], laterIou) : laterIou;
-          if (laterIou < 0.85) laterBelow[key].push_back(s);
+          LaterPart& l = later[parts[k].link];
+          l.text = laterText;
+          l.add(maskIou(laterMask, laterTruth), s);
           if (!dump.isEmpty()) {
-            const std::string name = task + "_" + std::to_string(s) + "_" + key;
+            const std::string name = task + "_" + std::to_string(s) + "_" + parts[k].link;
             dumpOverlay(dump, name, f, laterTruth, laterMask);
             if (choice.grounder == "embedded") dumpRegions(dump, name, f, laterText);
           }
@@ -257,17 +259,10 @@ int runPerceptionEval(const QStringList& args) {
       }
       perTask[task] = {{"iou", iouSum / scenes}, {"generic_prompt_iou", genericSum / scenes}, {"scenes", scenes},
                        {"min_iou", minIou}, {"seeds_below_0_85", below}};
-      if (!laterSum.empty()) {
-        nlohmann::json later = nlohmann::json::object();
-        for (std::size_t k = 1; k < scene0Parts(task).size(); ++k) {
-          const auto& part = scene0Parts(task)[k];
-          if (!laterSum.count(part.link)) continue;
-          later[part.link] = {{"text", policyPartText(part)}, {"iou", laterSum[part.link] / laterSeen[part.link]},
-                              {"scenes", laterSeen[part.link]},
-                              {"min_iou", laterMin[part.link]},
-                              {"seeds_below_0_85", laterBelow.count(part.link) ? laterBelow[part.link] : nlohmann::json::array()}};
-        }
-        perTask[task]["later_parts"] = later;
+      if (!later.empty()) {
+        nlohmann::json out = nlohmann::json::object();
+        for (const auto& [link, l] : later) out[link] = l.json();
+        perTask[task]["later_parts"] = out;
       }
     }
     std::sort(totals.begin(), totals.end());
@@ -285,8 +280,7 @@ int runPerceptionEval(const QStringList& args) {
       std::cerr << "\n";
       std::cout << "grounder " << out["grounder"].get<std::string>() << ", seeds " << firstSeed << ".."
                 << firstSeed + scenes - 1 << "\n";
-      for (const auto& [task, r] : perTask.items())
-      {
+      for (const auto& [task, r] : perTask.items()) {
         std::cout << "  " << task << ": IoU " << r["iou"].get<double>() << ", generic prompt "
                   << r["generic_prompt_iou"].get<double>() << ", min " << r["min_iou"].get<double>() << "\n";
         if (r.contains("later_parts"))
