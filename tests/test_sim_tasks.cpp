@@ -65,38 +65,31 @@ private Q_SLOTS:
     QCOMPARE(int(graspCandidates(cloud, std::vector<float>(320, 1.0f), SkillParams{}, Pose{}).size()), 1);
   }
 
-  // Safe seed 1 (unlocked, a rod handle): the rod's top face and the top faces of its
-  // standoffs outnumber its front, and the hand pointing down at it is out of reach; the
-  // policy then turned the knob, which locked the safe for good.
-  void safeWhoseHandleIsOutOfReachFromAboveOpens() {
-    const EpisodeRecord r = runOracle("safe", 1);
-    QVERIFY2(r.verdict.has_value(), calls(r).c_str());
-    QVERIFY2(r.success(), calls(r).c_str());
+  // Seeds the oracle policy once lost, each to a cause since mended; each must open.
+  void oracleOpensTheSeed_data() {
+    QTest::addColumn<QString>("task");
+    QTest::addColumn<int>("seed");
+    // Safe seed 1 (unlocked, a rod handle): the rod's top face and the top faces of its
+    // standoffs outnumber its front, and the hand pointing down at it is out of reach; the
+    // policy then turned the knob, which locked the safe for good.
+    QTest::newRow("safe handle out of reach from above") << "safe" << 1;
+    // Microwave seed 12 (locked): the touch on the release button stopped 21 mm short, the
+    // palm across the fingers resting on the door handle beside the button, so the button was
+    // never pressed. Turned a quarter turn, the hand reaches it and the door opens.
+    QTest::newRow("microwave button beside the handle") << "microwave" << 12;
+    // Lamp seed 14 (a rotary switch): the policy's touch stops 26 mm short either way the hand
+    // is turned. Left turned a quarter turn, the grasp that followed kept that finger axis and
+    // the wrist ran out of roll before the switch turned far enough.
+    QTest::newRow("lamp switch after a failed touch") << "lamp" << 14;
+    // Door seed 6: with the lever held turned 60 degrees the pulls stopped at 0.22 rad, the
+    // wrist out of roll as the hand followed the door round. The latch stays free once it has
+    // given, so the policy turns the lever back before it pulls on, and the door opens.
+    QTest::newRow("door pulled with the lever turned back") << "door" << 6;
   }
-
-  // Microwave seed 12 (locked): the touch on the release button stopped 21 mm short, the
-  // palm across the fingers resting on the door handle beside the button, so the button was
-  // never pressed. Turned a quarter turn, the hand reaches it and the door opens.
-  void microwaveButtonBesideTheHandleIsPressed() {
-    const EpisodeRecord r = runOracle("microwave", 12);
-    QVERIFY2(r.verdict.has_value(), calls(r).c_str());
-    QVERIFY2(r.success(), calls(r).c_str());
-  }
-
-  // Lamp seed 14 (a rotary switch): the policy's touch stops 26 mm short either way the hand
-  // is turned. Left turned a quarter turn, the grasp that followed kept that finger axis and
-  // the wrist ran out of roll before the switch turned far enough.
-  void lampSwitchTurnsAfterAFailedTouch() {
-    const EpisodeRecord r = runOracle("lamp", 14);
-    QVERIFY2(r.verdict.has_value(), calls(r).c_str());
-    QVERIFY2(r.success(), calls(r).c_str());
-  }
-
-  // Door seed 6: with the lever held turned 60 degrees the pulls stopped at 0.22 rad, the
-  // wrist out of roll as the hand followed the door round. The latch stays free once it has
-  // given, so the policy turns the lever back before it pulls on, and the door opens.
-  void doorPulledWithTheLeverTurnedBackOpens() {
-    const EpisodeRecord r = runOracle("door", 6);
+  void oracleOpensTheSeed() {
+    QFETCH(QString, task);
+    QFETCH(int, seed);
+    const EpisodeRecord r = runOracle(task.toStdString(), std::uint64_t(seed));
     QVERIFY2(r.verdict.has_value(), calls(r).c_str());
     QVERIFY2(r.success(), calls(r).c_str());
   }
