@@ -92,10 +92,12 @@ private Q_SLOTS:
     tick.start(10);
     dialog.startTraining();
     QVERIFY(dialog.job()->running());
-    // After the first epoch a checkpoint has been written (beside the weights file).
-    QVERIFY(QTest::qWaitFor([&] { return epochs.count() > 0; }, kTimeoutMs));
-    QVERIFY(steps.count() > 0);
-    QVERIFY(dialog.chart()->stepPoints() > 0 && dialog.chart()->epochPoints() > 0); // the live plot
+    // After the first epoch the live plot shows it and a checkpoint has been written (beside the
+    // weights file). The spies count on the job's thread, the dialog hears the same signals
+    // queued, so the wait is for what the operator sees: the plot's epoch point.
+    QVERIFY(QTest::qWaitFor([&] { return dialog.chart()->epochPoints() > 0; }, kTimeoutMs));
+    QVERIFY(epochs.count() > 0 && steps.count() > 0);
+    QVERIFY(dialog.chart()->stepPoints() > 0);
     QVERIFY(QFile::exists(AffordanceTrainingJob::partialPath(weights)));
     QCOMPARE(readAll(weights), previous);
     dialog.cancelTraining();
