@@ -85,6 +85,11 @@ private Q_SLOTS:
     // wrist out of roll as the hand followed the door round. The latch stays free once it has
     // given, so the policy turns the lever back before it pulls on, and the door opens.
     QTest::newRow("door pulled with the lever turned back") << "door" << 6;
+    // Door seed 10: standing 0.74-0.80 m out, the door's pulls stopped at 0.28 rad with the
+    // wrist's pitch (joint 6) at 3.68-3.71 of its 3.75 rad limit, the hand unable to turn on
+    // with the door, which then resisted every increment (61-84 N in the grasp). Placed 8 cm
+    // nearer, the whole swing to pi/7 lies in the arm's range.
+    QTest::newRow("door swing within the wrist's range") << "door" << 10;
   }
   void oracleOpensTheSeed() {
     QFETCH(QString, task);
