@@ -64,6 +64,24 @@ private Q_SLOTS:
     QVERIFY(g.pose.position.z() < g.point.z()); // fingertip centre past the grasp point
   }
 
+  void sideScoresStillApproachTheTop() {
+    // High scores on a band of the cap's side 10-20 mm below its 30 mm top (false positives a
+    // part model gives): the band's own normals point sideways all round, but the surface
+    // around it is mostly the top, so the hand still comes from above, not into the side.
+    std::vector<bool> top;
+    const PartCloud c = cap(0.02, 0.03, top);
+    std::vector<float> s(c.size(), 0.1f);
+    std::size_t band = 0;
+    for (std::size_t i = 0; i < s.size(); ++i)
+      if (!top[i] && c.points[i].z() >= 0.01f && c.points[i].z() <= 0.02f) {
+        s[i] = 0.9f;
+        ++band;
+      }
+    const GraspChoice g = chooseGrasp(c, s, SkillParams{}, lookingDown());
+    QCOMPARE(g.selected, band);
+    QVERIFY2(g.normal.z() > 0.99, qPrintable(QStringLiteral("normal %1 %2 %3").arg(g.normal.x()).arg(g.normal.y()).arg(g.normal.z())));
+  }
+
   void uniformScoresTakeTheWholeMean() {
     std::vector<bool> top;
     const PartCloud c = cap(0.02, 0.03, top);

@@ -162,8 +162,18 @@ std::vector<GraspChoice> graspCandidates(const PartCloud& cloud, const std::vect
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (auto i : sel) mean += cloud.points[i].cast<double>();
   mean /= double(sel.size());
+  // The approach is against the part's surface where the selected points lie: the normals of
+  // every part point within the selected points' reach of their mean, not of the selected
+  // points alone. High scores that spill onto a knob's or a switch's side then still leave
+  // the face the hand meets (its top) the most supported one, and with every point selected
+  // (uniform scores) it is the whole part, as before.
+  double reach2 = 0;
+  for (auto i : sel) reach2 = std::max(reach2, (cloud.points[i].cast<double>() - mean).squaredNorm());
+  std::vector<std::size_t> around;
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    if ((cloud.points[i].cast<double>() - mean).squaredNorm() <= reach2) around.push_back(i);
   std::vector<GraspChoice> out;
-  for (const auto& n : normalModes(cloud, sel, std::max<std::size_t>(1, maxCount)))
+  for (const auto& n : normalModes(cloud, around, std::max<std::size_t>(1, maxCount)))
     out.push_back(orientGrasp(cloud, sel, bodyDepthPoint(cloud, sel, mean, n), n, params, current));
   return out;
 }
