@@ -20,8 +20,10 @@
 #include <QJsonDocument>
 #include <QSettings>
 #include <QTimer>
+#include <QWindow>
 
 #include <algorithm>
+#include <functional>
 #include <iostream>
 #include <memory>
 
@@ -33,6 +35,35 @@ bool saveScreenshot(QWidget& window, const QString& path) {
   std::cerr << "adarpg-console: " << error.toStdString() << "\n";
   return false;
 }
+
+// Runs `work` once the window is on screen (its first expose), so what the command line asks
+// for at launch starts on a drawn window, as an operator would start it, and the first
+// exposes are start-up, not stalls of a running episode.
+class FirstExpose : public QObject {
+public:
+  FirstExpose(QWidget& window, std::function<void()> work) : QObject(&window), work_(std::move(work)) {
+    if (QWindow* handle = window.windowHandle(); handle && !handle->isExposed()) {
+      handle->installEventFilter(this);
+      return;
+    }
+    start();
+  }
+
+protected:
+  bool eventFilter(QObject* watched, QEvent* event) override {
+    if (event->type() == QEvent::Expose && static_cast<QWindow*>(watched)->isExposed()) {
+      watched->removeEventFilter(this);
+      start();
+    }
+    return false;
+  }
+
+private:
+  void start() {
+    QTimer::singleShot(0, this, [this] { work_(); });
+  }
+  std::function<void()> work_;
+};
 
 void describeOptions(QCommandLineParser& p) {
   p.setApplicationDescription(QCoreApplication::translate(
@@ -202,7 +233,7 @@ int main(int argc, char** argv) {
       }
       if (p.isSet("quit")) QCoreApplication::exit(ran ? (ok ? 0 : 1) : 3);
     });
-    QTimer::singleShot(0, &window, [&] {
+    new FirstExpose(window, [&] {
       if (!scripted) {
         // Nothing to run: report on the window as it opened.
         if (p.isSet("screenshot") && !saveScreenshot(window, p.value("screenshot")) && p.isSet("quit"))
