@@ -112,6 +112,7 @@ int runBench(const QStringList& argsIn) {
                 {"reasoner", "offline or openai (passed to every worker).", "R", "offline"},
                 {"grounder", "embedded, oracle, torchscript or http.", "G", "embedded"},
                 {"policy-file", "Every worker runs this policy instead of generating one.", "F"},
+                {"affordance-weights", "Part affordance weights every worker loads (default: the embedded ones).", "F"},
                 {"repeats", "Split the seeds into R groups; std is over their rates.", "R", "1"},
                 {"shard", "Run only shard i of n (episodes whose index mod n is i).", "i/n"},
                 {"timeout", "Seconds an episode may take before its worker is killed.", "S", "300"},
@@ -148,6 +149,12 @@ int runBench(const QStringList& argsIn) {
       s.policyFileSha256 = QCryptographicHash::hash(code, QCryptographicHash::Sha256).toHex().toStdString();
       extra << "--policy-file" << QFileInfo(p.value("policy-file")).absoluteFilePath();
     }
+    std::string weightsSha256; // of --affordance-weights, which then stands for the embedded ones
+    if (p.isSet("affordance-weights")) {
+      const QByteArray weights = readFile(p.value("affordance-weights"), "affordance weights file");
+      weightsSha256 = QCryptographicHash::hash(weights, QCryptographicHash::Sha256).toHex().toStdString();
+      extra << "--affordance-weights" << QFileInfo(p.value("affordance-weights")).absoluteFilePath();
+    }
     const std::vector<BenchJob> jobs = benchJobs(s);
 
     WorkerPoolOptions o;
@@ -173,6 +180,7 @@ int runBench(const QStringList& argsIn) {
     r.outcomes = std::move(pool.outcomes);
     r.backends = std::move(pool.backends);
     addContentHashes(r.backends);
+    if (!weightsSha256.empty()) r.backends["weights_sha256"] = weightsSha256;
     r.workers = workers;
     r.wallS = double(clock.nsecsElapsed()) / 1e9;
     r.cpuS = pool.cpuS;

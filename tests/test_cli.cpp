@@ -1,5 +1,6 @@
 // The command-line contract of DESIGN.md, through the real `adarpg` binary: one JSON object
 // on stdout with --json, errors on stderr with a non-zero status.
+#include <QCryptographicHash>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -69,6 +70,26 @@ private Q_SLOTS:
     const Run badThreshold = adarpg({"episode", "--grounder", "torchscript", "--box-threshold", "1.5"});
     QCOMPARE(badThreshold.status, 2);
     QVERIFY(badThreshold.err.contains("--box-threshold"));
+  }
+
+  void benchLoadsTheAffordanceWeightsItIsGiven() {
+    const Run missing = adarpg({"bench", "--tasks", "bottle", "--episodes", "1", "--affordance-weights",
+                                "/nonexistent/weights.pt", "--json"});
+    QCOMPARE(missing.status, 2);
+    QVERIFY2(missing.err.contains("/nonexistent/weights.pt"), missing.err.constData());
+    // Every worker loads the file, and the table names its hash, not the embedded weights'.
+    QTemporaryDir dir;
+    const QString weights = dir.filePath("mine.pt");
+    QVERIFY(QFile::copy(qEnvironmentVariable("ADARPG_SOURCE_DIR") + "/resources/weights/part_affordance.pt", weights));
+    QFile f(weights);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QString sha = QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha256).toHex();
+    const Run r = adarpg({"bench", "--tasks", "bottle", "--episodes", "1", "--workers", "1", "--affordance-weights",
+                          weights, "--json"});
+    QCOMPARE(r.status, 0);
+    const QJsonObject backends = onlyObject(r.out)["backends"].toObject();
+    QCOMPARE(backends["weights_sha256"].toString(), sha);
+    QVERIFY2(backends["affordance"].toString().contains("mine.pt"), qPrintable(backends["affordance"].toString()));
   }
 
   void policyCheckReportsTheLine() {
