@@ -144,17 +144,16 @@ int runBench(const QStringList& argsIn) {
     }
     QStringList extra = {"--variant", QString::fromStdString(s.variant), "--reasoner",
                          QString::fromStdString(s.reasoner), "--grounder", QString::fromStdString(s.grounder)};
-    if (p.isSet("policy-file")) {
-      const QByteArray code = readFile(p.value("policy-file"), "policy file");
-      s.policyFileSha256 = QCryptographicHash::hash(code, QCryptographicHash::Sha256).toHex().toStdString();
-      extra << "--policy-file" << QFileInfo(p.value("policy-file")).absoluteFilePath();
-    }
-    std::string weightsSha256; // of --affordance-weights, which then stands for the embedded ones
-    if (p.isSet("affordance-weights")) {
-      const QByteArray weights = readFile(p.value("affordance-weights"), "affordance weights file");
-      weightsSha256 = QCryptographicHash::hash(weights, QCryptographicHash::Sha256).toHex().toStdString();
-      extra << "--affordance-weights" << QFileInfo(p.value("affordance-weights")).absoluteFilePath();
-    }
+    // A file option every worker gets by its absolute path; its hash goes into the table.
+    const auto passFile = [&](const QString& option, const char* what) -> std::string {
+      if (!p.isSet(option)) return {};
+      const QByteArray content = readFile(p.value(option), what);
+      extra << "--" + option << QFileInfo(p.value(option)).absoluteFilePath();
+      return QCryptographicHash::hash(content, QCryptographicHash::Sha256).toHex().toStdString();
+    };
+    s.policyFileSha256 = passFile("policy-file", "policy file");
+    // Of --affordance-weights, which then stands for the embedded weights.
+    const std::string weightsSha256 = passFile("affordance-weights", "affordance weights file");
     const std::vector<BenchJob> jobs = benchJobs(s);
 
     WorkerPoolOptions o;
