@@ -72,11 +72,19 @@ private Q_SLOTS:
     // Safe seed 1 (unlocked, a rod handle): the rod's top face and the top faces of its
     // standoffs outnumber its front, and the hand pointing down at it is out of reach; the
     // policy then turned the knob, which locked the safe for good.
+    // Placed nearer (0.66-0.72 m), the approach from above reached its pre-grasp and stopped
+    // 89 mm short of the rod; the fingers closed on nothing, and the hand left there hid the
+    // handle from every later look. Now a grasp stopped that short comes in on the next face.
     QTest::newRow("safe handle out of reach from above") << "safe" << 1;
     // Microwave seed 12 (locked): the touch on the release button stopped 21 mm short, the
     // palm across the fingers resting on the door handle beside the button, so the button was
     // never pressed. Turned a quarter turn, the hand reaches it and the door opens.
     QTest::newRow("microwave button beside the handle") << "microwave" << 12;
+    // Microwave seed 3 (locked): the touch stopped 18 mm short, on the handle, which passed for
+    // a touch under the old 20 mm gap; and a button 14 mm proud of the panel could go in no
+    // more than the 70% of its 20 mm travel that unlocks. Now a touch 10 mm short tries the
+    // turned hand, and the button stands 20 mm proud.
+    QTest::newRow("microwave button pressed past its unlock point") << "microwave" << 3;
     // Lamp seed 14 (a rotary switch): the policy's touch stops 26 mm short either way the hand
     // is turned. Left turned a quarter turn, the grasp that followed kept that finger axis and
     // the wrist ran out of roll before the switch turned far enough.
@@ -90,6 +98,10 @@ private Q_SLOTS:
     // with the door, which then resisted every increment (61-84 N in the grasp). Placed 8 cm
     // nearer, the whole swing to pi/7 lies in the arm's range.
     QTest::newRow("door swing within the wrist's range") << "door" << 10;
+    // Window seed 15: the sash stopped at 0.35 rad, the wrist folded back near pi (joint 6),
+    // where joints 5 and 7 turn the hand about nearly one axis and it could not turn on with
+    // the sash. The free motion's posture cost now keeps the wrist out of that fold.
+    QTest::newRow("window sash with the wrist out of its fold") << "window" << 15;
   }
   void oracleOpensTheSeed() {
     QFETCH(QString, task);

@@ -35,6 +35,14 @@ public:
   /// otherwise any path the arm can take, such as a joint-space path that turns a hand
   /// pointing down into one facing a door. Arms without a planner move in a straight line.
   virtual MotionResult moveFree(const Pose& target, double maxSeconds) { return moveTo(target, maxSeconds); }
+  /// Returns to the start posture by any path, which leaves the camera's view of the object
+  /// clear (after a failed approach the arm may hide the part it is asked to find). Arms
+  /// without a known clear posture stay where they are and say so.
+  virtual MotionResult moveClear(double /*maxSeconds*/) {
+    MotionResult r;
+    r.note = "this arm has no clear posture";
+    return r;
+  }
   /// Opens or closes the gripper; returns once the fingers have stopped.
   virtual void setGripper(bool closed) = 0;
   /// True while the closed gripper holds something (both fingers in contact with it).

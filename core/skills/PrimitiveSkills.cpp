@@ -20,7 +20,12 @@ constexpr double kMinScrewAngle = 2.0 * M_PI / 180;
 // from the gripper axis; an axis farther than the last is no part's joint.
 constexpr double kMinPivotOffset = 0.01, kMinAxisTilt = 0.1, kMaxPivotOffset = 0.4;
 // A touch whose fingers stop this far (m) from the target did not reach the surface.
-constexpr double kTouchGap = 0.02;
+constexpr double kTouchGap = 0.01;
+// A return to the clear posture shorter than this (m) cannot have uncovered anything.
+constexpr double kClearMove = 0.05;
+// A grasp's last approach that stops this far (m) from the grasp pose is blocked by something
+// other than the part; another face is tried.
+constexpr double kShortApproach = 0.03;
 // A grasp's footprint (m) is at least a fingertip's half-width across the approach.
 constexpr double kMinFootprint = 0.01;
 
@@ -197,8 +202,18 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
   try {
     located = locate_(part);
   } catch (const Error& e) {
+    // The arm left where a failed approach stopped may hide the part: clear the camera's view
+    // and look once more, unless the arm was out of the view already.
     note = e.stage() + ": " + e.what();
-    return false;
+    const Eigen::Vector3d before = arm_.endEffector().position;
+    const MotionResult cleared = arm_.moveClear(p_.motionSeconds);
+    if (!cleared.reached || (arm_.endEffector().position - before).norm() < kClearMove) return false;
+    try {
+      located = locate_(part);
+    } catch (const Error& again) {
+      note += "; again with the arm out of the view: " + again.stage() + ": " + again.what();
+      return false;
+    }
   }
   std::vector<GraspChoice> candidates;
   try {
@@ -208,11 +223,13 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
     return false;
   }
   // The most supported normal first; another face of the part only when the arm cannot reach
-  // the pre-grasp in front of this one (out of reach, or blocked on the way).
+  // the pre-grasp in front of this one (out of reach, or blocked on the way), or when a grasp's
+  // last approach stops well short of the part (a rim or a neighbour in the way).
   GraspChoice g;
   Pose pre;
   MotionResult m;
   std::string misses, face;
+  bool atGrasp = false; // the last approach of a grasp already made
   for (std::size_t c = 0; c < candidates.size(); ++c) {
     g = candidates[c];
     lastGrasp_ = g;
@@ -225,19 +242,33 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
       arm_.setGripper(!grasp); // open to grasp, closed to touch
       m = arm_.moveFree(pre, p_.motionSeconds);
     }
-    if (m.reached) {
+    const std::string which = c == 0 ? "" : "; normal " + std::to_string(c + 1) + ": ";
+    if (m.reached && grasp && c + 1 < candidates.size()) {
+      const MotionResult in = arm_.moveTo(g.pose, p_.motionSeconds);
+      const double gap = (arm_.endEffector().position - g.pose.position).norm();
+      if (!in.reached && gap >= kShortApproach) {
+        arm_.holdHere();
+        arm_.moveTo(pre, p_.motionSeconds);
+        m.reached = false;
+        misses += which + "stopped " + mm(gap) + " before the grasp";
+        continue;
+      }
+      m = in;
+      atGrasp = true;
+    }
+    if (m.reached || atGrasp) {
       if (c > 0) face = " (approached along normal " + std::to_string(c + 1) + " of " + std::to_string(candidates.size()) +
                         " after: " + misses + ")";
       break;
     }
     arm_.holdHere();
-    misses += (c == 0 ? "" : "; normal " + std::to_string(c + 1) + ": ") + m.note;
+    misses += which + m.note;
   }
-  if (!m.reached) {
+  if (!m.reached && !atGrasp) {
     note = "pre-grasp not reached: " + misses;
     return false;
   }
-  m = arm_.moveTo(g.pose, p_.motionSeconds);
+  if (!atGrasp) m = arm_.moveTo(g.pose, p_.motionSeconds);
   if (!grasp) {
     // A touch succeeds when the fingers got to the surface (reached, or stopped by contact there).
     double gap = (arm_.endEffector().position - g.pose.position).norm();

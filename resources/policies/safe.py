@@ -8,10 +8,7 @@ def open_door(steps):
     moved = 0
     misses = 0
     while moved < steps and misses < 3:
-        if way == 0:
-            ok = pull_part()
-        else:
-            ok = move_part(positive=(way == 1))
+        ok = pull_part() if way == 0 else move_part(positive=(way == 1))
         if ok:
             moved += 1
             misses = 0
@@ -21,9 +18,15 @@ def open_door(steps):
     return moved
 
 
+def grasp(part):
+    if grasp_part(part) or grasp_part(part):
+        return True
+    log(f"could not grasp {part}")
+    return False
+
+
 def try_handle():
-    if not (grasp_part("the handle") or grasp_part("the handle")):
-        log("could not grasp the handle")
+    if not grasp("the handle"):
         return 0
     moved = open_door(8)
     if moved == 0:
@@ -32,22 +35,29 @@ def try_handle():
 
 
 def turn_knob():
-    # Turns until the knob stops (the end of its travel); returns the steps turned.
-    if not (grasp_part("the knob") or grasp_part("the knob")):
-        log("could not grasp the knob")
+    # Turns until the knob stops at the end of its travel; returns the steps turned. A failed turn
+    # may be a slipped grip: grasp afresh before the other way, and once before taking a stop.
+    if not grasp("the knob"):
         return 0
     clockwise = random() < 0.5
     turns = 0
-    switched = False
+    switched = regrasped = False
     while turns < 12:
         if rotate_part(clockwise=clockwise):
             turns += 1
-        elif turns == 0 and not switched:
-            clockwise = not clockwise
-            switched = True
+            regrasped = False
+            continue
+        if turns == 0 and not switched:
+            clockwise, switched = not clockwise, True
             log(f"the knob does not turn; trying clockwise={clockwise}")
+        elif not regrasped:
+            regrasped = True
+            log(f"the knob stopped after {turns} steps; grasping it again")
         else:
             break
+        release_part()
+        if not grasp("the knob"):
+            return turns
     release_part()
     return turns
 

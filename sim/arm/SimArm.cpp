@@ -229,6 +229,7 @@ struct SimArm::Impl {
   double lineDuration(const Eigen::Isometry3d& goal) const;
   std::optional<Eigen::VectorXd> freeGoal(const Eigen::Isometry3d& goal) const;
   double postureCost(const Eigen::VectorXd& qq) const;
+  MotionResult jointMotion(const Eigen::VectorXd& q1, double maxSeconds, const Eigen::Isometry3d& goal);
   MotionResult execute(const std::vector<Eigen::VectorXd>& path, double duration, double maxSeconds,
                        const Eigen::Isometry3d& goal);
 };
@@ -327,11 +328,14 @@ std::vector<Eigen::VectorXd> SimArm::Impl::linePath(const Eigen::Isometry3d& goa
 
 /// How poor a posture is to end a free motion in: the joint distance from now, plus room to
 /// every end stop, which the motions after a grasp (a pull toward the base, a turn) need; the
-/// wrist's roll most of all.
+/// wrist's roll most of all. A wrist folded back near pi (joint 6) is penalised too: there the
+/// axes of joints 5 and 7 nearly coincide, the hand cannot turn about one direction, and a held
+/// door or window that turns the hand as it swings stalls the pull a few tenths of a radian in.
 double SimArm::Impl::postureCost(const Eigen::VectorXd& qq) const {
   const Eigen::VectorXd room = (qq - chain->lower()).cwiseMin(chain->upper() - qq);
   double cost = 0.5 * (qq - q()).norm() + 2.0 * std::max(0.0, 1.5 - room[kDof - 1]);
   for (int i = 0; i < kDof - 1; ++i) cost += 4.0 * std::max(0.0, 1.0 - room[i]);
+  cost += 4.0 * std::max(0.0, 0.6 - std::abs(std::sin(qq[5])));
   return cost;
 }
 
@@ -453,22 +457,33 @@ MotionResult SimArm::moveFree(const Pose& target, double maxSeconds) {
     r.note = "the target is out of reach (" + why + ", and no joint-space solution)";
     return r;
   }
+  return d->jointMotion(*q1, maxSeconds, goal);
+}
+
+MotionResult SimArm::moveClear(double maxSeconds) {
+  Eigen::VectorXd home(kDof);
+  for (int i = 0; i < kDof; ++i) home[i] = kHome[std::size_t(i)];
+  return d->jointMotion(home, maxSeconds, d->tcp(home));
+}
+
+/// A straight line in joint space to `q1`, paced by the tool's path as a Cartesian line is.
+MotionResult SimArm::Impl::jointMotion(const Eigen::VectorXd& q1, double maxSeconds, const Eigen::Isometry3d& goal) {
   // The new posture is the one later straight lines keep to in the null space.
-  d->posture = *q1;
-  const double span = (*q1 - d->qDes).cwiseAbs().maxCoeff();
+  posture = q1;
+  const double span = (q1 - qDes).cwiseAbs().maxCoeff();
   const int n = std::max(1, int(std::ceil(span / 0.02)));
   std::vector<Eigen::VectorXd> path;
   double length = 0, turn = 0; // of the tool's path, which sets the pace as on a straight line
   for (int k = 0; k <= n; ++k) {
-    path.push_back(d->qDes + (*q1 - d->qDes) * (double(k) / n));
+    path.push_back(qDes + (q1 - qDes) * (double(k) / n));
     if (k == 0) continue;
-    const Eigen::Isometry3d a = d->tcp(path[std::size_t(k - 1)]), b = d->tcp(path[std::size_t(k)]);
+    const Eigen::Isometry3d a = tcp(path[std::size_t(k - 1)]), b = tcp(path[std::size_t(k)]);
     length += (b.translation() - a.translation()).norm();
     turn += Eigen::AngleAxisd(b.linear() * a.linear().transpose()).angle();
   }
-  const double duration = std::max({0.3, span / d->gains.maxJointSpeed, length / d->gains.maxLinearSpeed,
-                                    turn / d->gains.maxAngularSpeed});
-  return d->execute(path, duration, maxSeconds, goal);
+  const double duration =
+      std::max({0.3, span / gains.maxJointSpeed, length / gains.maxLinearSpeed, turn / gains.maxAngularSpeed});
+  return execute(path, duration, maxSeconds, goal);
 }
 
 void SimArm::setGripper(bool closed) {

@@ -41,6 +41,7 @@ public:
   /// The straight line when IK follows it; else a joint-space path to the IK solution (from
   /// several seeds) nearest the current posture that leaves the wrist the most range.
   MotionResult moveFree(const Pose& target, double maxSeconds) override;
+  MotionResult moveClear(double maxSeconds) override;
   void setGripper(bool closed) override;
   bool holding() const override;
   void holdHere() override;

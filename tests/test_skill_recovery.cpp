@@ -1,0 +1,135 @@
+// How grasp_part recovers from an approach that went wrong, against a scripted arm: the arm
+// left hiding the part is moved clear before the part is looked for again, and a grasp whose
+// last approach stops well short of the part tries the part's next face.
+#include "common/Error.h"
+#include "skills/PrimitiveSkills.h"
+
+#include <QtTest>
+#include <functional>
+
+using namespace adarpg;
+
+namespace {
+
+/// An arm that goes where it is told unless `blocker` stops it short: it returns the point the
+/// hand stops at for a motion from `from` to `to`, or nothing when the motion is free.
+class ScriptedArm : public Arm {
+public:
+  std::function<std::optional<Eigen::Vector3d>(const Eigen::Vector3d& from, const Eigen::Vector3d& to)> blocker;
+  Pose hand;
+  Pose clear; ///< the start posture's hand pose
+  bool closed = false, holds = false;
+  int clears = 0;
+  std::function<bool(const Pose&)> holdsAt; ///< whether closing the gripper here takes hold
+
+  std::string name() const override { return "scripted"; }
+  Pose endEffector() const override { return hand; }
+  MotionResult moveTo(const Pose& target, double) override {
+    MotionResult r;
+    const auto stop = blocker ? blocker(hand.position, target.position) : std::nullopt;
+    hand.orientation = target.orientation;
+    hand.position = stop ? *stop : target.position;
+    r.reached = !stop;
+    if (stop) r.note = "blocked";
+    return r;
+  }
+  MotionResult moveClear(double) override {
+    ++clears;
+    hand = clear;
+    MotionResult r;
+    r.reached = true;
+    return r;
+  }
+  void setGripper(bool c) override {
+    closed = c;
+    holds = c && holdsAt && holdsAt(hand);
+  }
+  bool holding() const override { return holds; }
+  void holdHere() override {}
+};
+
+/// A bar handle 10 cm long along y at `centre`: its front (normals -x) and its top (normals +z),
+/// the top with more points, so the grasp from above comes first.
+LocatedPart barHandle(const Eigen::Vector3d& centre) {
+  LocatedPart p;
+  p.text = "the handle";
+  for (int i = 0; i <= 20; ++i)
+    for (int j = 0; j <= 6; ++j) {
+      const double y = -0.05 + 0.1 * i / 20.0, t = -0.01 + 0.02 * j / 6.0;
+      p.cloud.points.push_back((centre + Eigen::Vector3d(t, y, 0.01)).cast<float>()); // top
+      p.cloud.normals.emplace_back(0.f, 0.f, 1.f);
+      if (j % 2 == 0) {
+        p.cloud.points.push_back((centre + Eigen::Vector3d(-0.01, y, t)).cast<float>()); // front
+        p.cloud.normals.emplace_back(-1.f, 0.f, 0.f);
+      }
+    }
+  p.scores.assign(p.cloud.size(), 1.0f);
+  return p;
+}
+
+Pose lookingDown(const Eigen::Vector3d& at) {
+  Pose p;
+  p.position = at;
+  p.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
+  return p;
+}
+
+const Eigen::Vector3d kHandle(0.6, 0.0, 0.6);
+
+} // namespace
+
+class TestSkillRecovery : public QObject {
+  Q_OBJECT
+private Q_SLOTS:
+  // A shelf 4 cm above the handle stops every approach from above 9 cm out: the grasp backs out
+  // and comes in from the front instead of closing on nothing.
+  void anApproachStoppedShortTriesTheNextFace() {
+    ScriptedArm arm;
+    arm.hand = arm.clear = lookingDown({0.4, 0.0, 0.8});
+    arm.blocker = [](const Eigen::Vector3d& from, const Eigen::Vector3d& to) -> std::optional<Eigen::Vector3d> {
+      if (from.z() > kHandle.z() + 0.04 && to.z() < kHandle.z() + 0.04 && std::abs(to.x() - kHandle.x()) < 0.03)
+        return Eigen::Vector3d(to.x(), to.y(), kHandle.z() + 0.09);
+      return std::nullopt;
+    };
+    arm.holdsAt = [](const Pose& p) { return (p.position - kHandle).norm() < 0.02; };
+    PrimitiveSkills skills(arm, [](const std::string&) { return barHandle(kHandle); });
+    QVERIFY(skills.invoke({"grasp_part", "the handle", true, 1}));
+    const SkillEvent& e = skills.events().back();
+    QVERIFY2(e.grasp && e.grasp->normal.x() < -0.9, e.note.c_str()); // from the front
+    QVERIFY2(e.note.find("normal 2") != std::string::npos && e.note.find("before the grasp") != std::string::npos,
+             e.note.c_str());
+    QCOMPARE(arm.clears, 0);
+  }
+
+  // The hand left in front of the part hides it: the part is found once the arm is clear.
+  void aHiddenPartIsSoughtAgainWithTheArmClear() {
+    ScriptedArm arm;
+    arm.clear = lookingDown({0.3, 0.0, 0.8});
+    arm.hand = lookingDown({0.55, 0.0, 0.6}); // where a failed approach left it
+    arm.holdsAt = [](const Pose& p) { return (p.position - kHandle).norm() < 0.02; };
+    int looks = 0;
+    PrimitiveSkills skills(arm, [&](const std::string&) {
+      ++looks;
+      if ((arm.hand.position - arm.clear.position).norm() > 0.05)
+        throw Error("ground", "nothing in the image matches \"the handle\"");
+      return barHandle(kHandle);
+    });
+    QVERIFY2(skills.invoke({"grasp_part", "the handle", true, 1}), skills.events().back().note.c_str());
+    QCOMPARE(arm.clears, 1);
+    QCOMPARE(looks, 2);
+
+    // Already clear, a part the camera does not see is looked for once, and the note says why.
+    looks = 0;
+    arm.hand = arm.clear;
+    PrimitiveSkills blind(arm, [&](const std::string&) -> LocatedPart {
+      ++looks;
+      throw Error("ground", "nothing in the image matches \"the handle\"");
+    });
+    QVERIFY(!blind.invoke({"grasp_part", "the handle", true, 2}));
+    QCOMPARE(looks, 1);
+    QVERIFY(blind.events().back().note.find("nothing in the image matches") != std::string::npos);
+  }
+};
+
+QTEST_GUILESS_MAIN(TestSkillRecovery)
+#include "test_skill_recovery.moc"
