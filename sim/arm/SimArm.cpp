@@ -27,6 +27,9 @@ const std::array<double, kDof> kDamping = {40, 40, 40, 40, 12, 8, 3};
 // The start posture: gripper pointing down above the table in front of the base, the wrist
 // in the middle of its range so that a held part can be turned far either way.
 const std::array<double, kDof> kHome = {0.0, -0.5, 0.0, -2.3, 0.0, 1.8, 0.0};
+
+Eigen::VectorXd homePosture() { return Eigen::Map<const Eigen::Matrix<double, kDof, 1>>(kHome.data()); }
+
 constexpr double kFingerOpen = 0.04;
 // Finger force saturates at the 70 N a Panda gripper holds continuously.
 constexpr double kFingerStiffness = 3000, kFingerDamping = 10, kFingerForce = 70;
@@ -243,10 +246,8 @@ SimArm::SimArm(World& world, const ArmGains& gains) : d(std::make_unique<Impl>(w
   for (int i = 0; i < kDof; ++i) d->jointLink[std::size_t(i)] = d->arm->joint(d->chain->jointNames()[std::size_t(i)]);
   d->fingerLink = {d->arm->joint("finger_joint1"), d->arm->joint("finger_joint2")};
   d->handLink = d->arm->link("hand");
-  for (int i = 0; i < kDof; ++i) {
-    d->posture[i] = kHome[std::size_t(i)];
-    d->arm->mb->setJointPos(d->jointLink[std::size_t(i)], btScalar(kHome[std::size_t(i)]));
-  }
+  d->posture = homePosture();
+  for (int i = 0; i < kDof; ++i) d->arm->mb->setJointPos(d->jointLink[std::size_t(i)], btScalar(kHome[std::size_t(i)]));
   for (int f : d->fingerLink) d->arm->mb->setJointPos(f, btScalar(kFingerOpen));
   // The fingers move together, as a parallel gripper's rack does: a finger that touches first
   // does not shove the hand aside while the other is still closing.
@@ -343,10 +344,7 @@ double SimArm::Impl::postureCost(const Eigen::VectorXd& qq) const {
 /// posture, the start posture and fixed pseudo-random seeds; of those that converge, the one
 /// of least postureCost.
 std::optional<Eigen::VectorXd> SimArm::Impl::freeGoal(const Eigen::Isometry3d& goal) const {
-  std::vector<Eigen::VectorXd> seeds{qDes, posture};
-  Eigen::VectorXd home(kDof);
-  for (int i = 0; i < kDof; ++i) home[i] = kHome[std::size_t(i)];
-  seeds.push_back(home);
+  std::vector<Eigen::VectorXd> seeds{qDes, posture, homePosture()};
   std::uint32_t state = 12345; // fixed seeds: a plan depends only on the scene
   for (int s = 0; s < 24; ++s) {
     Eigen::VectorXd q0(kDof);
@@ -461,8 +459,7 @@ MotionResult SimArm::moveFree(const Pose& target, double maxSeconds) {
 }
 
 MotionResult SimArm::moveClear(double maxSeconds) {
-  Eigen::VectorXd home(kDof);
-  for (int i = 0; i < kDof; ++i) home[i] = kHome[std::size_t(i)];
+  const Eigen::VectorXd home = homePosture();
   return d->jointMotion(home, maxSeconds, d->tcp(home));
 }
 
