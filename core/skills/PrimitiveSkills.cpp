@@ -229,8 +229,8 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
   Pose pre;
   MotionResult m;
   std::string misses, face;
-  bool atGrasp = false; // the last approach of a grasp already made
-  for (std::size_t c = 0; c < candidates.size(); ++c) {
+  bool approached = false; // a pre-grasp reached and the last approach made from it
+  for (std::size_t c = 0; c < candidates.size() && !approached; ++c) {
     g = candidates[c];
     lastGrasp_ = g;
     chosen = g;
@@ -243,32 +243,27 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
       m = arm_.moveFree(pre, p_.motionSeconds);
     }
     const std::string which = c == 0 ? "" : "; normal " + std::to_string(c + 1) + ": ";
-    if (m.reached && grasp && c + 1 < candidates.size()) {
-      const MotionResult in = arm_.moveTo(g.pose, p_.motionSeconds);
-      const double gap = (arm_.endEffector().position - g.pose.position).norm();
-      if (!in.reached && gap >= kShortApproach) {
-        arm_.holdHere();
-        arm_.moveTo(pre, p_.motionSeconds);
-        m.reached = false;
-        misses += which + "stopped " + mm(gap) + " before the grasp";
-        continue;
-      }
-      m = in;
-      atGrasp = true;
+    if (!m.reached) {
+      arm_.holdHere();
+      misses += which + m.note;
+      continue;
     }
-    if (m.reached || atGrasp) {
-      if (c > 0) face = " (approached along normal " + std::to_string(c + 1) + " of " + std::to_string(candidates.size()) +
-                        " after: " + misses + ")";
-      break;
+    m = arm_.moveTo(g.pose, p_.motionSeconds);
+    const double gap = (arm_.endEffector().position - g.pose.position).norm();
+    if (grasp && !m.reached && gap >= kShortApproach && c + 1 < candidates.size()) {
+      arm_.holdHere();
+      arm_.moveTo(pre, p_.motionSeconds);
+      misses += which + "stopped " + mm(gap) + " before the grasp";
+      continue;
     }
-    arm_.holdHere();
-    misses += which + m.note;
+    approached = true;
+    if (c > 0) face = " (approached along normal " + std::to_string(c + 1) + " of " + std::to_string(candidates.size()) +
+                      " after: " + misses + ")";
   }
-  if (!m.reached && !atGrasp) {
+  if (!approached) {
     note = "pre-grasp not reached: " + misses;
     return false;
   }
-  if (!atGrasp) m = arm_.moveTo(g.pose, p_.motionSeconds);
   if (!grasp) {
     // A touch succeeds when the fingers got to the surface (reached, or stopped by contact there).
     double gap = (arm_.endEffector().position - g.pose.position).norm();
