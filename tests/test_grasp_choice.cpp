@@ -82,6 +82,35 @@ private Q_SLOTS:
     QVERIFY2(g.normal.z() > 0.99, qPrintable(QStringLiteral("normal %1 %2 %3").arg(g.normal.x()).arg(g.normal.y()).arg(g.normal.z())));
   }
 
+  void edgeScoresTakeThePartsMainFace() {
+    // A block seen from the front: a 40 x 24 mm front face (normals -y, toward the camera) and
+    // a 40 x 16 mm top (normals +z). High scores on the top and the front's upper row (a part
+    // model's spill over the edge): the surface near those points is mostly the top, yet the
+    // part's main face is the front, so the hand meets the front, at the scored edge, and the
+    // top is the next face to try.
+    PartCloud c;
+    std::vector<float> s;
+    for (int i = 0; i <= 20; ++i)
+      for (int k = 0; k <= 12; ++k) {
+        c.points.emplace_back(float(-0.02 + 0.002 * i), 0.f, float(0.002 * k));
+        c.normals.emplace_back(0.f, -1.f, 0.f);
+        s.push_back(k == 12 ? 0.9f : 0.1f);
+      }
+    for (int i = 0; i <= 20; ++i)
+      for (int j = 1; j <= 8; ++j) {
+        c.points.emplace_back(float(-0.02 + 0.002 * i), float(0.002 * j), 0.024f);
+        c.normals.emplace_back(0.f, 0.f, 1.f);
+        s.push_back(0.9f);
+      }
+    Pose front;
+    front.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitX()));
+    const std::vector<GraspChoice> g = graspCandidates(c, s, SkillParams{}, front, 2);
+    QCOMPARE(g.size(), std::size_t(2));
+    QVERIFY2(g[0].normal.y() < -0.99, qPrintable(QStringLiteral("normal %1 %2 %3").arg(g[0].normal.x()).arg(g[0].normal.y()).arg(g[0].normal.z())));
+    QVERIFY(g[1].normal.z() > 0.99);
+    QVERIFY2(g[0].point.z() > 0.018, qPrintable(QString::number(g[0].point.z()))); // at the scored edge, not the face's middle
+  }
+
   void uniformScoresTakeTheWholeMean() {
     std::vector<bool> top;
     const PartCloud c = cap(0.02, 0.03, top);

@@ -54,37 +54,36 @@ std::vector<std::size_t> selectPoints(const std::vector<float>& scores, double t
   return sel;
 }
 
-// Dominant normals: the normal that most selected points agree with (within 20 degrees),
+// Dominant normals: the normal that most of the part's points agree with (within 20 degrees),
 // averaged over its supporters, then the same among the normals more than 45 degrees from
 // every mode found so far (another face of the part), while a mode keeps a tenth of the
 // points. A mean over all normals would tilt toward the sides.
-std::vector<Eigen::Vector3d> normalModes(const PartCloud& cloud, const std::vector<std::size_t>& sel,
-                                         std::size_t maxModes) {
-  const std::size_t stride = std::max<std::size_t>(1, sel.size() / 400);
+std::vector<Eigen::Vector3d> normalModes(const PartCloud& cloud, std::size_t maxModes) {
+  const std::size_t n = cloud.size(), stride = std::max<std::size_t>(1, n / 400);
   const float cosTol = float(std::cos(20.0 * M_PI / 180)), cosApart = float(std::cos(45.0 * M_PI / 180));
   std::vector<Eigen::Vector3d> modes;
   std::size_t firstSupport = 0;
   while (modes.size() < maxModes) {
-    const auto free = [&](const Eigen::Vector3f& n) {
+    const auto free = [&](const Eigen::Vector3f& v) {
       for (const auto& m : modes)
-        if (n.dot(m.cast<float>()) > cosApart) return false;
+        if (v.dot(m.cast<float>()) > cosApart) return false;
       return true;
     };
     std::size_t bestSupport = 0;
     Eigen::Vector3d bestNormal = Eigen::Vector3d::UnitZ();
-    for (std::size_t a = 0; a < sel.size(); a += stride) {
-      const Eigen::Vector3f& na = cloud.normals[sel[a]];
+    for (std::size_t a = 0; a < n; a += stride) {
+      const Eigen::Vector3f& na = cloud.normals[a];
       if (!free(na)) continue;
       std::size_t support = 0;
       Eigen::Vector3f sum = Eigen::Vector3f::Zero();
-      for (std::size_t b = 0; b < sel.size(); b += stride) {
-        const Eigen::Vector3f& nb = cloud.normals[sel[b]];
+      for (std::size_t b = 0; b < n; b += stride) {
+        const Eigen::Vector3f& nb = cloud.normals[b];
         if (free(nb) && na.dot(nb) > cosTol) { ++support; sum += nb; }
       }
       if (support > bestSupport) { bestSupport = support; bestNormal = sum.normalized().cast<double>(); }
     }
     if (modes.empty()) firstSupport = bestSupport;
-    else if (bestSupport == 0 || bestSupport * 10 < (sel.size() + stride - 1) / stride) break;
+    else if (bestSupport == 0 || bestSupport * 10 < (n + stride - 1) / stride) break;
     modes.push_back(bestNormal);
     if (firstSupport == 0) break; // no normals at all: the default approach from above
   }
@@ -167,18 +166,14 @@ std::vector<GraspChoice> graspCandidates(const PartCloud& cloud, const std::vect
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (auto i : sel) mean += cloud.points[i].cast<double>();
   mean /= double(sel.size());
-  // The approach is against the part's surface where the selected points lie: the normals of
-  // every part point within the selected points' reach of their mean, not of the selected
-  // points alone. High scores that spill onto a knob's or a switch's side then still leave
-  // the face the hand meets (its top) the most supported one, and with every point selected
-  // (uniform scores) it is the whole part, as before.
-  double reach2 = 0;
-  for (auto i : sel) reach2 = std::max(reach2, (cloud.points[i].cast<double>() - mean).squaredNorm());
-  std::vector<std::size_t> around;
-  for (std::size_t i = 0; i < cloud.size(); ++i)
-    if ((cloud.points[i].cast<double>() - mean).squaredNorm() <= reach2) around.push_back(i);
+  // The approach is against the faces of the whole part, most supported first: the selected
+  // points say where on the part the hand goes, not which way it comes. A part model's high
+  // scores spill over edges (a knob's rim, a handle's upper side, a lever's end), and their own
+  // normals, or those of the points around them, then tilt the approach 25-35 degrees off the
+  // face the hand meets, which stops the fingers short of it. With every point selected
+  // (uniform scores) this is the same rule.
   std::vector<GraspChoice> out;
-  for (const auto& n : normalModes(cloud, around, std::max<std::size_t>(1, maxCount)))
+  for (const auto& n : normalModes(cloud, std::max<std::size_t>(1, maxCount)))
     out.push_back(orientGrasp(cloud, sel, bodyDepthPoint(cloud, sel, mean, n), n, params, current));
   return out;
 }

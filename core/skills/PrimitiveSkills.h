@@ -36,7 +36,8 @@ struct LocatedPart {
 };
 
 /// The grasp pose the paper prescribes: the mean of the points scoring above the threshold,
-/// approached against the dominant surface normal of those points. The depth along the
+/// approached against a dominant surface normal of the part (its faces, most supported first:
+/// the scores place the hand, the part's faces turn it). The depth along the
 /// approach is taken from the part's body under the selected region (the mean depth of every
 /// point within the selected points' footprint), not from the scored surface alone, so the
 /// fingers close around the part instead of skimming its face; with uniform scores the point
@@ -52,8 +53,8 @@ struct GraspChoice {
 GraspChoice chooseGrasp(const PartCloud& cloud, const std::vector<float>& scores,
                         const SkillParams& params, const Pose& current);
 /// The paper's grasp at the mean of the selected points, approached against each of up to
-/// `maxCount` dominant normals (faces more than 45 degrees apart, each held by at least a tenth
-/// of the points), most supported first: a part seen from above shows its top face most, yet a
+/// `maxCount` dominant normals of the part (faces more than 45 degrees apart, each held by at
+/// least a tenth of its points), most supported first: a part seen from above shows its top face most, yet a
 /// handle on a door may be reachable only from the front. Throws as chooseGrasp().
 std::vector<GraspChoice> graspCandidates(const PartCloud& cloud, const std::vector<float>& scores,
                                          const SkillParams& params, const Pose& current, std::size_t maxCount = 3);
