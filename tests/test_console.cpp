@@ -25,6 +25,7 @@
 #include "episode/BackendFactory.h"
 
 #include <QAction>
+#include <map>
 #include <QDockWidget>
 #include <QLabel>
 #include <QSettings>
@@ -252,6 +253,24 @@ private Q_SLOTS:
     QTRY_VERIFY_WITH_TIMEOUT(!window_->session().busy(), kStageTimeoutMs);
     QVERIFY(find<EpisodeStatusBar>("statusBar")->verdictText().contains("Simulator verdict"));
     QCOMPARE(stages()->statusOf(Stage::Judge), QStringLiteral("done"));
+  }
+
+  void docksKeepTheirPlaceWhileAnEpisodeRuns() {
+    // A status line that grew with its text (the scene's time, the part cloud's counts) once
+    // widened its dock mid-episode, squeezed the log to 70 pixels and repainted every panel.
+    QCoreApplication::processEvents();
+    std::map<QString, QRect> before;
+    for (auto* d : window_->findChildren<QDockWidget*>()) before[d->objectName()] = d->geometry();
+    QVERIFY(startBottle(3));
+    QSignalSpy finished(&window_->session(), &EpisodeSession::episodeFinished);
+    QTest::keyClick(window_.get(), Qt::Key_F5);
+    QVERIFY(finished.wait(kStageTimeoutMs) || finished.count() > 0);
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->session().busy(), kStageTimeoutMs);
+    QCoreApplication::processEvents();
+    for (auto* d : window_->findChildren<QDockWidget*>()) {
+      QCOMPARE(d->geometry(), before.at(d->objectName()));
+      QVERIFY2(d->width() >= 150, qPrintable(d->objectName()));
+    }
   }
 
   void editedDescriptionChangesWhatIsGrounded() {

@@ -1,5 +1,6 @@
 #include "AffordanceView.h"
 
+#include "StatusLine.h"
 #include "VtkView.h"
 
 #include <QEvent>
@@ -134,8 +135,7 @@ AffordanceView::AffordanceView(QWidget* parent) : QWidget(parent), d(std::make_u
   layout->setSpacing(2);
   view_ = new VtkView(this);
   layout->addWidget(view_, 1);
-  info_ = new QLabel(this);
-  info_->setObjectName(QStringLiteral("affordanceInfo"));
+  info_ = new StatusLine(QStringLiteral("affordanceInfo"), 280, this);
   info_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   layout->addWidget(info_);
 
@@ -379,7 +379,7 @@ void AffordanceView::selectPoint(int index) {
 
 void AffordanceView::updateInfo() {
   if (points_.empty()) {
-    info_->setText(tr("No part cloud yet: it appears after the lift stage."));
+    info_->setLine(tr("No part cloud yet: it appears after the lift stage."));
     return;
   }
   QString text = tr("%1 part points, %2 scene points. Drag to orbit, Shift+drag to pan, wheel to zoom, "
@@ -387,7 +387,7 @@ void AffordanceView::updateInfo() {
                      .arg(partPointCount())
                      .arg(scenePointCount());
   if (selected_ >= 0) text = describePoint(selected_);
-  info_->setText(text);
+  info_->setLine(text);
 }
 
 void AffordanceView::changeEvent(QEvent* event) {

@@ -14,6 +14,8 @@ class QLabel;
 
 namespace adarpg::widgets {
 
+class StatusLine;
+
 class VtkView;
 
 class AffordanceView : public QWidget {
@@ -68,7 +70,7 @@ private:
   bool hasGrasp_ = false;
   std::string sceneKey_;
   VtkView* view_ = nullptr;
-  QLabel* info_ = nullptr;
+  StatusLine* info_ = nullptr;
   double threshold_ = 0.5;
   int selected_ = -1;
   std::string shownKey_; ///< what is on screen, so that unchanged records are not rebuilt

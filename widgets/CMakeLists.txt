@@ -19,6 +19,7 @@ add_library(adarpg_widgets STATIC
   EpisodeStatusBar.h EpisodeStatusBar.cpp
   VtkView.h VtkView.cpp
   AffordanceView.h AffordanceView.cpp
+  StatusLine.h StatusLine.cpp
   SceneView.h SceneView.cpp
   AffordanceViewBench.h AffordanceViewBench.cpp
   ReasoningPanel.h ReasoningPanel.cpp

@@ -1,5 +1,6 @@
 #include "PolicyPanel.h"
 #include "PolicyEditor.h"
+#include "StatusLine.h"
 
 #include <QEvent>
 #include <QHBoxLayout>
@@ -12,8 +13,7 @@ namespace adarpg::widgets {
 
 PolicyPanel::PolicyPanel(QWidget* parent) : QWidget(parent) {
   editor_ = new PolicyEditor(this);
-  origin_ = new QLabel(this);
-  origin_->setObjectName(QStringLiteral("policyOriginLabel"));
+  origin_ = new StatusLine(QStringLiteral("policyOriginLabel"), 160, this);
   apply_ = new QPushButton(this);
   apply_->setObjectName(QStringLiteral("applyCodeButton"));
   apply_->setEnabled(false);
@@ -40,11 +40,11 @@ void PolicyPanel::retranslate() {
   apply_->setToolTip(tr("Run this code at the execute stage instead of the generated plan"));
   revert_->setText(tr("Revert to generated"));
   revert_->setToolTip(tr("Put the code the reasoner wrote back in the editor (Ctrl+Z undoes it)"));
-  if (shown_.empty()) origin_->clear();
-  else if (codeSource_ == "file") origin_->setText(tr("From a policy file"));
-  else if (codeSource_ == "operator") origin_->setText(tr("Edited by the operator"));
+  if (shown_.empty()) origin_->setLine({});
+  else if (codeSource_ == "file") origin_->setLine(tr("From a policy file"));
+  else if (codeSource_ == "operator") origin_->setLine(tr("Edited by the operator"));
   else
-    origin_->setText(tr("Written by the %1 reasoner")
+    origin_->setLine(tr("Written by the %1 reasoner")
                          .arg(policyBackend_.empty() ? tr("unknown") : QString::fromStdString(policyBackend_)));
 }
 

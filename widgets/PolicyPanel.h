@@ -11,6 +11,8 @@ class QPushButton;
 
 namespace adarpg::widgets {
 
+class StatusLine;
+
 class PolicyEditor;
 
 class PolicyPanel : public QWidget {
@@ -36,7 +38,7 @@ protected:
 private:
   void retranslate();
   PolicyEditor* editor_ = nullptr;
-  QLabel* origin_ = nullptr;
+  StatusLine* origin_ = nullptr;
   QPushButton* apply_ = nullptr;
   QPushButton* revert_ = nullptr;
   std::string shown_;

@@ -3,6 +3,8 @@
 #include "VtkView.h"
 
 #include <QEvent>
+#include "StatusLine.h"
+
 #include <QLabel>
 #include <QVBoxLayout>
 
@@ -101,8 +103,7 @@ SceneView::SceneView(QWidget* parent) : QWidget(parent), d(std::make_unique<Acto
   // to the simulation.
   view_->setMaxFrameRate(15);
   layout->addWidget(view_, 1);
-  info_ = new QLabel(this);
-  info_->setObjectName(QStringLiteral("sceneInfo"));
+  info_ = new StatusLine(QStringLiteral("sceneInfo"), 200, this);
   layout->addWidget(info_);
   updateInfo();
 }
@@ -161,9 +162,9 @@ void SceneView::showSnapshot(const SceneSnapshot& snap) {
 
 void SceneView::updateInfo() {
   if (shapeCount_ == 0)
-    info_->setText(tr("No scene yet: start a new episode."));
+    info_->setLine(tr("No scene yet: start a new episode."));
   else
-    info_->setText(tr("Simulated time %1 s, %2 shapes. Drag to orbit, Shift+drag to pan, wheel to zoom.")
+    info_->setLine(tr("Simulated time %1 s, %2 shapes. Drag to orbit, Shift+drag to pan, wheel to zoom.")
                        .arg(time_, 0, 'f', 2)
                        .arg(shapeCount_));
 }

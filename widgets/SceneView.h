@@ -13,6 +13,8 @@ class QLabel;
 
 namespace adarpg::widgets {
 
+class StatusLine;
+
 class VtkView;
 
 class SceneView : public QWidget {
@@ -41,7 +43,7 @@ private:
   struct Actors;
   std::unique_ptr<Actors> d;
   VtkView* view_ = nullptr;
-  QLabel* info_ = nullptr;
+  StatusLine* info_ = nullptr;
   std::string key_; ///< the shapes on screen: rebuilt when this changes, else only moved
   int shapeCount_ = 0;
   int updates_ = 0;
