@@ -55,6 +55,34 @@ private Q_SLOTS:
     QVERIFY((scene.arm().endEffector().position - target.position).norm() < 0.01);
   }
 
+  // Of the turns of a grasp about its approach axis, the arm names the one that leaves its
+  // wrist roll mid-range: however far a round part's grasp comes turned, the hand arrives with
+  // its last joint near the middle of its range; a grasp across a bar turns by half turns only.
+  void roomiestRollCentresTheWrist() {
+    SimScene scene("bottle", 1);
+    const Body& arm = scene.world().body("arm");
+    Pose down = scene.arm().endEffector();
+    down.position += Eigen::Vector3d(0.05, 0.0, -0.1);
+    for (double turn : {-2.0, 0.0, 1.5}) {
+      Pose target = down;
+      target.orientation = down.orientation * Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ());
+      const Pose rolled = scene.arm().roomiestRoll(target, 0);
+      QVERIFY((rolled.position - target.position).norm() < 1e-9);
+      QVERIFY((rolled.axis(2) - target.axis(2)).norm() < 1e-6); // turned about the approach only
+      MotionResult r = scene.arm().moveFree(target, 6);
+      QVERIFY2(r.reached, r.note.c_str());
+      const double asTurned = arm.mb->getJointPos(arm.joint("joint7"));
+      r = scene.arm().moveFree(rolled, 6);
+      QVERIFY2(r.reached, r.note.c_str());
+      const double wrist = arm.mb->getJointPos(arm.joint("joint7"));
+      QVERIFY2(std::abs(wrist) < 0.6 && std::abs(wrist) <= std::abs(asTurned) + 0.05,
+               qPrintable(QStringLiteral("turn %1: wrist at %2 rad, %3 as turned").arg(turn).arg(wrist).arg(asTurned)));
+      const Pose bar = scene.arm().roomiestRoll(target, M_PI);
+      const double half = Eigen::AngleAxisd(bar.orientation * target.orientation.conjugate()).angle();
+      QVERIFY2(half < 1e-6 || std::abs(half - M_PI) < 1e-6, qPrintable(QString::number(half)));
+    }
+  }
+
   // A steady push on the hand moves the tool by about force / stiffness under Cartesian
   // impedance, and much less under the stiff joint impedance: the compliance is real, and set
   // by the gains.

@@ -1,6 +1,7 @@
 // How grasp_part recovers from an approach that went wrong, against a scripted arm: the arm
-// left hiding the part is moved clear before the part is looked for again, and a grasp whose
-// last approach stops well short of the part tries the part's next face.
+// left hiding the part is moved clear before the part is looked for again, a grasp whose last
+// approach stops well short of the part tries the part's next face, and a hand turned a long way
+// since it took hold unwinds its wrist on the next grasp of a round part.
 #include "common/Error.h"
 #include "skills/PrimitiveSkills.h"
 
@@ -21,6 +22,8 @@ public:
   bool closed = false, holds = false;
   int clears = 0;
   std::function<bool(const Pose&)> holdsAt; ///< whether closing the gripper here takes hold
+  std::function<Pose(const Pose&, double)> roll; ///< roomiestRoll(), when set
+  mutable int rolls = 0;
 
   std::string name() const override { return "scripted"; }
   Pose endEffector() const override { return hand; }
@@ -43,6 +46,10 @@ public:
   void setGripper(bool c) override {
     closed = c;
     holds = c && holdsAt && holdsAt(hand);
+  }
+  Pose roomiestRoll(const Pose& target, double symmetry) const override {
+    ++rolls;
+    return roll ? roll(target, symmetry) : target;
   }
   bool holding() const override { return holds; }
   void holdHere() override {}
@@ -74,6 +81,32 @@ Pose lookingDown(const Eigen::Vector3d& at) {
   return p;
 }
 
+/// A round knob 25 mm in radius facing the arm (normals -x) at `centre`.
+LocatedPart roundKnob(const Eigen::Vector3d& centre) {
+  LocatedPart p;
+  p.text = "the knob";
+  for (int i = -10; i <= 10; ++i)
+    for (int j = -10; j <= 10; ++j) {
+      const double y = 0.0025 * i, z = 0.0025 * j;
+      if (y * y + z * z > 0.025 * 0.025) continue;
+      p.cloud.points.push_back((centre + Eigen::Vector3d(0, y, z)).cast<float>());
+      p.cloud.normals.emplace_back(-1.f, 0.f, 0.f);
+    }
+  p.scores.assign(p.cloud.size(), 1.0f);
+  return p;
+}
+
+Pose facingForward(const Eigen::Vector3d& at) {
+  Pose p;
+  p.position = at;
+  p.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()));
+  return p;
+}
+
+double turnBetween(const Pose& a, const Pose& b) {
+  return Eigen::AngleAxisd(a.orientation * b.orientation.conjugate()).angle();
+}
+
 const Eigen::Vector3d kHandle(0.6, 0.0, 0.6);
 
 } // namespace
@@ -99,6 +132,48 @@ private Q_SLOTS:
     QVERIFY2(e.note.find("normal 2") != std::string::npos && e.note.find("before the grasp") != std::string::npos,
              e.note.c_str());
     QCOMPARE(arm.clears, 0);
+  }
+
+  // A knob turned a long way is grasped again with the wrist unwound: the arm's roll of the
+  // grasp is taken once the hand has turned more than a sixth of a turn since it took hold,
+  // not on the first grasp; where the unwound pre-grasp is blocked, the grasp as held follows.
+  void aGraspAfterALongTurnUnwindsTheWrist() {
+    const Eigen::Vector3d knob(0.6, 0.0, 0.6);
+    ScriptedArm arm;
+    arm.hand = arm.clear = facingForward({0.45, 0.0, 0.6});
+    arm.holdsAt = [&](const Pose& p) { return (p.position - knob).norm() < 0.03; };
+    const double unwound = -1.2;
+    arm.roll = [&](const Pose& t, double) {
+      Pose p = t;
+      p.orientation = t.orientation * Eigen::AngleAxisd(unwound, Eigen::Vector3d::UnitZ());
+      return p;
+    };
+    PrimitiveSkills skills(arm, [&](const std::string&) { return roundKnob(knob); });
+    QVERIFY2(skills.invoke({"grasp_part", "the knob", true, 1}), skills.events().back().note.c_str());
+    QCOMPARE(arm.rolls, 0);
+    const Pose held = arm.hand;
+
+    // Turned 90 degrees about the approach axis (two turns of the dial), let go, grasped again.
+    arm.hand.orientation = held.orientation * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ());
+    QVERIFY2(skills.invoke({"grasp_part", "the knob", true, 2}), skills.events().back().note.c_str());
+    QCOMPARE(arm.rolls, 1);
+    QVERIFY2(skills.events().back().note.find("with the wrist unwound") != std::string::npos,
+             skills.events().back().note.c_str());
+    QVERIFY(turnBetween(arm.hand, held) < M_PI / 2 - 1.0); // unwound by 1.2 rad of the 1.57
+
+    // The same, with every unwound pre-grasp blocked: the grasp as held.
+    arm.hand.orientation = arm.hand.orientation * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ());
+    const Pose turned = arm.hand;
+    bool blocked = false;
+    arm.blocker = [&](const Eigen::Vector3d& from, const Eigen::Vector3d&) -> std::optional<Eigen::Vector3d> {
+      if (arm.rolls < 2 || blocked) return std::nullopt;
+      blocked = true; // the first motion after the roll: the unwound pre-grasp
+      return from;
+    };
+    QVERIFY2(skills.invoke({"grasp_part", "the knob", true, 3}), skills.events().back().note.c_str());
+    QVERIFY2(skills.events().back().note.find("after: with the wrist unwound: blocked") != std::string::npos,
+             skills.events().back().note.c_str());
+    QVERIFY(turnBetween(arm.hand, turned) < 1e-6);
   }
 
   // The hand left in front of the part hides it: the part is found once the arm is clear.

@@ -43,6 +43,11 @@ public:
     r.note = "this arm has no clear posture";
     return r;
   }
+  /// `target` turned about its approach axis by a multiple of `symmetry`, the turn that maps
+  /// a grasp onto itself (pi for a parallel grasp across a bar; 0 for a round part, which any
+  /// turn does), into the one whose posture leaves the wrist the most room to turn either way.
+  /// Arms that do not know their joints return `target`.
+  virtual Pose roomiestRoll(const Pose& target, double /*symmetry*/) const { return target; }
   /// Opens or closes the gripper; returns once the fingers have stopped.
   virtual void setGripper(bool closed) = 0;
   /// True while the closed gripper holds something (both fingers in contact with it).

@@ -11,6 +11,8 @@
 namespace adarpg {
 namespace {
 
+constexpr double kUnwindTurn = M_PI / 3; // the hand turned this far since it last took hold
+
 std::string mm(double m) { return std::to_string(int(std::lround(m * 1000))) + " mm"; }
 std::string deg(double r) { return std::to_string(int(std::lround(r * 180 / M_PI))) + " deg"; }
 
@@ -119,9 +121,10 @@ Eigen::Vector3d bodyDepthPoint(const PartCloud& cloud, const std::vector<std::si
 }
 
 // Approach against the normal. A parallel gripper closes across the part's narrowest extent
-// seen along the approach (a bar's width, not its length); for a round part any closing
-// direction does, so the finger axis stays as close to the current one as it can and the
-// wrist twists no more than it must.
+// seen along the approach (a bar's width, not its length; symmetry half a turn); for a round
+// part any closing direction does (symmetry 0), so the finger axis stays as close to the
+// current one as it can and the wrist twists no more than it must, unless a long turn since the
+// last hold asks for the wrist to be unwound (approach()).
 GraspChoice orientGrasp(const PartCloud& cloud, const std::vector<std::size_t>& sel, const Eigen::Vector3d& point,
                         const Eigen::Vector3d& normal, const SkillParams& params, const Pose& current) {
   GraspChoice g;
@@ -145,6 +148,7 @@ GraspChoice orientGrasp(const PartCloud& cloud, const std::vector<std::size_t>& 
     Eigen::Vector3d across = minor.x() * u + minor.y() * v;
     if (across.dot(y) < 0) across = -across;
     y = across.normalized();
+    g.symmetry = M_PI;
   }
   const Eigen::Vector3d x = y.cross(z);
   Eigen::Matrix3d R;
@@ -217,6 +221,27 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
     note = e.what();
     return false;
   }
+  // A hand turned well away from how it last closed on a part (a dial turned twice, let go and
+  // grasped again) first tries each face of a round part with its wrist brought back toward the
+  // middle of its roll, which leaves it room to turn on; where that pre-grasp is not reached,
+  // the face as the hand holds it now.
+  struct Attempt {
+    GraspChoice grasp;
+    std::size_t face;
+    bool unwound;
+  };
+  const bool unwind = grasp && heldAt_ &&
+                      Eigen::AngleAxisd(arm_.endEffector().orientation * heldAt_->orientation.conjugate()).angle() > kUnwindTurn;
+  std::vector<Attempt> attempts;
+  for (std::size_t c = 0; c < candidates.size(); ++c) {
+    if (unwind && candidates[c].symmetry == 0) {
+      GraspChoice rolled = candidates[c];
+      rolled.pose = arm_.roomiestRoll(rolled.pose, rolled.symmetry);
+      if (Eigen::AngleAxisd(rolled.pose.orientation * candidates[c].pose.orientation.conjugate()).angle() > kUnwindTurn / 2)
+        attempts.push_back({rolled, c, true});
+    }
+    attempts.push_back({candidates[c], c, false});
+  }
   // The most supported normal first; another face of the part only when the arm cannot reach
   // the pre-grasp in front of this one (out of reach, or blocked on the way), or when a grasp's
   // last approach stops well short of the part (a rim or a neighbour in the way).
@@ -225,8 +250,9 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
   MotionResult m;
   std::string misses, face;
   bool approached = false; // a pre-grasp reached and the last approach made from it
-  for (std::size_t c = 0; c < candidates.size() && !approached; ++c) {
-    g = candidates[c];
+  for (std::size_t a = 0; a < attempts.size() && !approached; ++a) {
+    const std::size_t c = attempts[a].face;
+    g = attempts[a].grasp;
     lastGrasp_ = g;
     chosen = g;
     pre = offset(g.pose, -p_.approachDistance * g.pose.axis(2));
@@ -237,7 +263,10 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
       arm_.setGripper(!grasp); // open to grasp, closed to touch
       m = arm_.moveFree(pre, p_.motionSeconds);
     }
-    const std::string which = c == 0 ? "" : "; normal " + std::to_string(c + 1) + ": ";
+    std::string label = c == 0 ? std::string() : "normal " + std::to_string(c + 1);
+    if (attempts[a].unwound) label += label.empty() ? "with the wrist unwound" : " with the wrist unwound";
+    else if (a > 0 && attempts[a - 1].face == c) label += label.empty() ? "as held" : " as held";
+    const std::string which = std::string(a == 0 ? "" : "; ") + (label.empty() ? "" : label + ": ");
     if (!m.reached) {
       arm_.holdHere();
       misses += which + m.note;
@@ -245,7 +274,7 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
     }
     m = arm_.moveTo(g.pose, p_.motionSeconds);
     const double gap = (arm_.endEffector().position - g.pose.position).norm();
-    if (grasp && !m.reached && gap >= kShortApproach && c + 1 < candidates.size()) {
+    if (grasp && !m.reached && gap >= kShortApproach && a + 1 < attempts.size()) {
       arm_.holdHere();
       arm_.moveTo(pre, p_.motionSeconds);
       misses += which + "stopped " + mm(gap) + " before the grasp";
@@ -254,6 +283,8 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
     approached = true;
     if (c > 0) face = " (approached along normal " + std::to_string(c + 1) + " of " + std::to_string(candidates.size()) +
                       " after: " + misses + ")";
+    else if (attempts[a].unwound) face = " (with the wrist unwound)";
+    else if (a > 0) face = " (after: " + misses + ")";
   }
   if (!approached) {
     note = "pre-grasp not reached: " + misses;
@@ -301,6 +332,7 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
   }
   arm_.setGripper(true);
   if (arm_.holding()) {
+    heldAt_ = arm_.endEffector();
     note = "holding the part" + face;
     return true;
   }

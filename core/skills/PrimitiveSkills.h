@@ -47,6 +47,7 @@ struct GraspChoice {
   Eigen::Vector3d point;       ///< mean of the selected points, moved in to the body's mean depth
   Eigen::Vector3d normal;      ///< outward surface normal the approach follows
   std::size_t selected = 0;    ///< points above the threshold
+  double symmetry = 0;         ///< the turn about the approach that maps the grasp onto itself: pi across a bar, 0 (any) on a round part
 };
 /// Throws adarpg::Error("afford", ...) for an empty cloud or a score count that does not match.
 /// The first of graspCandidates().
@@ -97,6 +98,7 @@ private:
   std::vector<SkillEvent> events_;
   std::vector<std::string> logLines_;
   std::optional<GraspChoice> lastGrasp_;
+  std::optional<Pose> heldAt_; ///< the hand when it last closed on a part
   std::function<bool()> cancel_;
   std::function<void(const SkillEvent&)> observer_;
 };

@@ -458,6 +458,19 @@ MotionResult SimArm::moveFree(const Pose& target, double maxSeconds) {
   return d->jointMotion(*q1, maxSeconds, goal);
 }
 
+Pose SimArm::roomiestRoll(const Pose& target, double symmetry) const {
+  const auto q1 = d->freeGoal(toIsometry(target));
+  if (!q1) return target;
+  // The last joint turns the hand about the approach axis itself, so a target turned by an
+  // angle is reached by the same posture with that joint turned by the same angle.
+  const int wrist = kDof - 1;
+  double turn = 0.5 * (d->chain->lower()[wrist] + d->chain->upper()[wrist]) - (*q1)[wrist];
+  if (symmetry > 0) turn = symmetry * std::round(turn / symmetry);
+  Pose p = target;
+  p.orientation = target.orientation * Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ());
+  return p;
+}
+
 MotionResult SimArm::moveClear(double maxSeconds) {
   const Eigen::VectorXd home = homePosture();
   return d->jointMotion(home, maxSeconds, d->tcp(home));

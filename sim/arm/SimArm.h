@@ -42,6 +42,9 @@ public:
   /// several seeds) nearest the current posture that leaves the wrist the most range.
   MotionResult moveFree(const Pose& target, double maxSeconds) override;
   MotionResult moveClear(double maxSeconds) override;
+  /// The wrist's roll (the last joint, whose axis is the approach axis) nearest the middle of
+  /// its range, at the posture a free motion to `target` would end in.
+  Pose roomiestRoll(const Pose& target, double symmetry) const override;
   void setGripper(bool closed) override;
   bool holding() const override;
   void holdHere() override;
