@@ -4,7 +4,6 @@
 #include "VtkView.h"
 
 #include <QEvent>
-#include <QLabel>
 #include <QPointer>
 #include <QVBoxLayout>
 

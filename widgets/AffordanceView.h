@@ -10,12 +10,10 @@
 #include <memory>
 #include <optional>
 
-class QLabel;
 
 namespace adarpg::widgets {
 
 class StatusLine;
-
 class VtkView;
 
 class AffordanceView : public QWidget {

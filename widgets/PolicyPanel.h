@@ -6,13 +6,11 @@
 
 #include <QWidget>
 
-class QLabel;
 class QPushButton;
 
 namespace adarpg::widgets {
 
 class StatusLine;
-
 class PolicyEditor;
 
 class PolicyPanel : public QWidget {

@@ -1,11 +1,9 @@
 #include "SceneView.h"
 
+#include "StatusLine.h"
 #include "VtkView.h"
 
 #include <QEvent>
-#include "StatusLine.h"
-
-#include <QLabel>
 #include <QVBoxLayout>
 
 #include <vtkActor.h>

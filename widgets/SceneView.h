@@ -9,12 +9,9 @@
 #include <memory>
 #include <string>
 
-class QLabel;
-
 namespace adarpg::widgets {
 
 class StatusLine;
-
 class VtkView;
 
 class SceneView : public QWidget {
