@@ -10,7 +10,6 @@
 #include <memory>
 #include <optional>
 
-
 namespace adarpg::widgets {
 
 class StatusLine;
