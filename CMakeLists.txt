@@ -30,6 +30,8 @@ pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonTransforms FiltersSources RenderingCore RenderingOpenGL2
+  # URDF mesh files (sim/physics/MeshFile.cpp)
+  IOGeometry IOPLY
   # the console's 3D views (widgets/)
   CommonColor FiltersCore RenderingUI RenderingAnnotation RenderingFreeType InteractionStyle)
 # OpenCV: only these three modules (highgui links Qt5). After VTK: loaded before it, its

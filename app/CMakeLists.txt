@@ -1,4 +1,4 @@
-add_executable(adarpg adarpg_main.cpp CommandLine.h EpisodeCommand.h EpisodeCommand.cpp SimCheckCommand.h SimCheckCommand.cpp
+add_executable(adarpg adarpg_main.cpp CommandLine.h EpisodeCommand.h EpisodeCommand.cpp SimCheckCommand.h SimCheckCommand.cpp ObjectCommand.h ObjectCommand.cpp
   PerceptionEvalCommand.h PerceptionEvalCommand.cpp
   AffordanceCommand.h AffordanceCommand.cpp AffordanceEvalCommand.cpp LossPlot.h LossPlot.cpp
   ReplayCommand.h ReplayCommand.cpp BenchCommand.h BenchCommand.cpp BenchReport.h BenchReport.cpp OpenMpWaitPolicy.h OpenMpWaitPolicy.cpp)

@@ -9,6 +9,7 @@
 
 #include <QCommandLineParser>
 #include <QFile>
+#include <QFileInfo>
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -51,6 +52,7 @@ int runEpisode(const QStringList& args) {
                 {"reasoner", "offline or openai.", "R", "offline"},
                 {"grounder", "embedded, oracle, torchscript or http.", "G", "embedded"},
                 {"policy-file", "Run this Python policy instead of generating one.", "F"},
+                {"object", "Object file on disk to build instead of the task's own (its task names the episode).", "FILE"},
                 {"out", "Write the episode record folder here.", "DIR"},
                 {"python", "Interpreter for the policy sandbox.", "PATH"},
                 {"llm-base-url", "OpenAI-compatible server (default $OPENAI_BASE_URL or https://api.openai.com/v1).", "URL"},
@@ -98,13 +100,16 @@ int runEpisode(const QStringList& args) {
     cfg.variant = choice.variant;
     if (p.isSet("policy-file")) cfg.policyCode = readText(p.value("policy-file"), "policy file");
     Backends backends = makeBackends(choice);
-    sim::SimScene scene(p.value("task").toStdString(), seed);
+    sim::SceneOptions sceneOptions;
+    sceneOptions.objectFile = p.value("object").toStdString();
+    sim::SimScene scene(p.isSet("object") && !p.isSet("task") ? "" : p.value("task").toStdString(), seed, sceneOptions);
     Episode episode(scene, backends, cfg);
     episode.runToEnd();
     EpisodeRecord rec = episode.record();
     // How the episode was asked for, so `adarpg replay` can rebuild the same backends.
     rec.configuration = {{"reasoner", choice.reasoner}, {"grounder", choice.grounder}, {"variant", toString(choice.variant)}};
     if (choice.reasoner == "openai") rec.configuration["llm_model"] = choice.llm.model;
+    if (p.isSet("object")) rec.configuration["object"] = QFileInfo(p.value("object")).absoluteFilePath().toStdString();
     if (p.isSet("out")) writeEpisodeFolder(rec, p.value("out").toStdString());
     if (p.isSet("json")) std::cout << episodeJson(rec) << std::endl;
     else printHuman(rec);

@@ -77,7 +77,10 @@ int runReplay(const QStringList& args) {
     BackendChoice choice = choiceOf(recorded);
     choice.python = p.value("python").toStdString();
     const EpisodeConfig cfg = rerunConfig(recorded, {});
-    sim::SimScene scene(recorded.task, recorded.seed);
+    sim::SceneOptions sceneOptions; // a record of an object file's episode names that file
+    if (const auto it = recorded.configuration.find("object"); it != recorded.configuration.end())
+      sceneOptions.objectFile = it->second;
+    sim::SimScene scene(recorded.task, recorded.seed, sceneOptions);
     Episode episode(scene, makeBackends(choice), cfg);
     episode.runToEnd();
     EpisodeRecord rec = episode.record();

@@ -33,14 +33,22 @@ int runSimCheck(const QStringList& args) {
   p.addOptions({{"task", "Task name.", "T", "bottle"},
                 {"policy", "oracle (adaptive, reads feedback) or naive (fixed, ignores it).", "P", "oracle"},
                 {"episodes", "Seeds 0..N-1.", "N", "40"},
+                {"object", "Object file on disk to build instead of the task's own (its task picks the policy).", "FILE"},
                 {"json", "Print one JSON object on stdout."}});
   if (auto done = parseCommand(p, args)) return *done;
   bool ok = false;
   const int episodes = p.value("episodes").toInt(&ok);
-  const std::string task = p.value("task").toStdString(), kind = p.value("policy").toStdString();
+  std::string task = p.value("task").toStdString();
+  const std::string kind = p.value("policy").toStdString();
+  sim::SceneOptions sceneOptions;
+  sceneOptions.objectFile = p.value("object").toStdString();
   if (!ok || episodes < 1) return usageError("--episodes must be a positive integer");
   if (kind != "oracle" && kind != "naive") return usageError("--policy must be oracle or naive");
   try {
+    if (p.isSet("object")) {
+      const std::string fileTask = sim::SimScene(p.isSet("task") ? task : "", 0, sceneOptions).task();
+      task = fileTask;
+    }
     BackendChoice choice; // oracle grounding, uniform affordance: perception is not under test
     choice.grounder = "oracle";
     choice.variant = Variant::NoAffordance;
@@ -52,7 +60,7 @@ int runSimCheck(const QStringList& args) {
     int successes = 0;
     nlohmann::json failures = nlohmann::json::object();
     for (int s = 0; s < episodes; ++s) {
-      sim::SimScene scene(task, std::uint64_t(s));
+      sim::SimScene scene(task, std::uint64_t(s), sceneOptions);
       cfg.seed = std::uint64_t(s);
       Episode ep(scene, backends, cfg);
       ep.runToEnd();
@@ -66,6 +74,7 @@ int runSimCheck(const QStringList& args) {
     if (p.isSet("json")) {
       std::cout << nlohmann::json{{"task", task},       {"policy", kind},  {"episodes", episodes},
                                   {"successes", successes}, {"rate", rate}, {"perception", "oracle"},
+                                  {"object", sceneOptions.objectFile.empty() ? ":/objects/" + task + ".json" : sceneOptions.objectFile},
                                   {"failures", failures}}
                        .dump()
                 << std::endl;

@@ -2,6 +2,7 @@
 #include "AffordanceCommand.h"
 #include "BenchCommand.h"
 #include "EpisodeCommand.h"
+#include "ObjectCommand.h"
 #include "ReplayCommand.h"
 #include "SimCheckCommand.h"
 #include "PerceptionEvalCommand.h"
@@ -21,10 +22,12 @@ const char* kUsage =
     "  episode --task T --seed S [--variant full|no-prompt|no-affordance] [--reasoner offline|openai] [--grounder embedded|oracle|http|torchscript]\n"
     "          [--sam-encoder F --sam-decoder F --grounding-dino F --bert-vocab F]\n"
     "          [--llm-base-url URL] [--llm-model M] [--llm-mode live|record|replay] [--llm-store DIR]\n"
-    "          [--policy-file F] [--out DIR] [--json]\n"
+    "          [--object FILE] [--policy-file F] [--out DIR] [--json]\n"
     "  policy check FILE [--json]\n"
     "  policy bench [--calls N] [--runs N] [--json]\n"
-    "  sim-check --task T --policy oracle|naive --episodes N [--json]\n"
+    "  sim-check --task T --policy oracle|naive --episodes N [--object FILE] [--json]\n"
+    "  object check FILE [--seed S] [--json]\n"
+    "  object export --task T --seed S --out DIR [--json]\n"
     "  replay DIR [--out DIR2] [--json]\n"
     "  bench --tasks all|T1,T2 --episodes N [--workers K] [--variant V] [--repeats R] [--shard i/n]\n"
     "        [--timeout S] [--out FILE] [--report DIR] [--json]\n"
@@ -68,6 +71,13 @@ int main(int argc, char** argv) {
     if (sub == "eval") return adarpg::cli::runAffordanceEval(args);
     if (sub == "bench") return adarpg::cli::runAffordanceBench(args);
     std::cerr << "adarpg: unknown affordance command '" << sub.toStdString() << "' (generate, train, eval)\n";
+    return 2;
+  }
+  if (command == "object" && args.size() >= 2) {
+    const QString sub = args.takeAt(1);
+    if (sub == "check") return adarpg::cli::runObjectCheck(args);
+    if (sub == "export") return adarpg::cli::runObjectExport(args);
+    std::cerr << "adarpg: unknown object command '" << sub.toStdString() << "' (check, export)\n";
     return 2;
   }
   if (command == "policy" && args.size() >= 2 && args.at(1) == "check") {

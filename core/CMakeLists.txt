@@ -3,7 +3,9 @@ add_subdirectory(affordance)
 
 add_library(adarpg_core STATIC
   common/Error.h
+  common/AtomicFolder.h common/AtomicFolder.cpp
   geometry/Camera.h geometry/Camera.cpp
+  geometry/TriangleMesh.h geometry/MeshPolyData.h
   geometry/PartCloud.h geometry/PartCloud.cpp
   geometry/FramePng.h geometry/FramePng.cpp
   perception/Grounding.h

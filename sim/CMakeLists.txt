@@ -1,12 +1,15 @@
 add_library(adarpg_sim STATIC
   SimScene.h SimScene.cpp SceneSnapshot.cpp
+  ObjectFiles.h ObjectFiles.cpp
   physics/World.h physics/World.cpp physics/UrdfPose.h
+  physics/MeshFile.h physics/MeshFile.cpp physics/UrdfGeometry.h physics/UrdfGeometry.cpp
   arm/KinematicChain.h arm/KinematicChain.cpp
   arm/SimArm.h arm/SimArm.cpp
   arm/NullSpace.h arm/NullSpace.cpp
   objects/ArticulatedObject.h
   objects/Expression.h objects/Expression.cpp
   objects/DeclaredObject.h objects/DeclaredObject.cpp
+  objects/ObjectExport.h objects/ObjectExport.cpp
   render/Visuals.h
   render/OffscreenRenderer.h render/OffscreenRenderer.cpp
 )

@@ -1,5 +1,5 @@
 // SimScene's live picture for viewers: the drawable links of the Bullet world (the same
-// primitives the camera renders, see render/Visuals.h) posed where the physics has them now.
+// shapes the camera renders, see render/Visuals.h) posed where the physics has them now.
 #include "SimScene.h"
 
 #include "physics/World.h"
@@ -13,6 +13,7 @@ ScenePrimitive::Kind kindOf(VisualShape::Kind k) {
   case VisualShape::Kind::Box: return ScenePrimitive::Kind::Box;
   case VisualShape::Kind::Cylinder: return ScenePrimitive::Kind::Cylinder;
   case VisualShape::Kind::Sphere: return ScenePrimitive::Kind::Sphere;
+  case VisualShape::Kind::Mesh: return ScenePrimitive::Kind::Mesh;
   }
   return ScenePrimitive::Kind::Box;
 }
@@ -29,6 +30,7 @@ SceneSnapshot SimScene::sceneSnapshot() {
       ScenePrimitive p;
       p.kind = kindOf(shape.kind);
       p.size = shape.size;
+      p.mesh = shape.mesh;
       p.pose = T * shape.origin;
       p.rgb = shape.rgb;
       p.name = link.name;

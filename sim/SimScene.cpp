@@ -76,13 +76,19 @@ struct SimScene::Impl {
 
 SimScene::SimScene(const std::string& task, std::uint64_t seed, const SceneOptions& options)
     : d(std::make_unique<Impl>()), seed_(seed) {
-  const std::string description = embeddedObjectFile(task);
-  if (description.empty()) {
-    std::string known;
-    for (const auto& t : simulatedTasks()) known += (known.empty() ? "" : ", ") + t;
-    throw Error("sim", "task '" + task + "' is not simulated (available: " + known + ")");
+  if (!options.objectFile.empty()) {
+    d->object = std::make_unique<DeclaredObject>(*d->world, readObjectFile(options.objectFile), options.objectFile, seed);
+    if (!task.empty() && d->object->task() != task)
+      throw Error("sim", options.objectFile + " describes task '" + d->object->task() + "', not '" + task + "'");
+  } else {
+    const std::string description = embeddedObjectFile(task);
+    if (description.empty()) {
+      std::string known;
+      for (const auto& t : simulatedTasks()) known += (known.empty() ? "" : ", ") + t;
+      throw Error("sim", "task '" + task + "' is not simulated (available: " + known + ")");
+    }
+    d->object = std::make_unique<DeclaredObject>(*d->world, description, ":/objects/" + task + ".json", seed);
   }
-  d->object = std::make_unique<DeclaredObject>(*d->world, description, ":/objects/" + task + ".json", seed);
   d->arm = std::make_unique<SimArm>(*d->world, options.gains);
   d->camera = std::make_unique<SimCamera>(*d->world, *d->object, options);
   d->world->step(24); // let contacts settle before anything looks or moves

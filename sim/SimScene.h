@@ -17,6 +17,9 @@ struct SceneOptions {
   int width = 640, height = 480;   ///< camera resolution
   double verticalFovDeg = 45;
   ArmGains gains;
+  /// An object file on disk to build instead of the task's embedded one: a declarative object
+  /// or a sidecar naming a URDF (resources/objects/README.md). Its own task names the scene.
+  std::string objectFile;
 };
 
 /// The tasks this simulator builds (a subset of the task names in DESIGN.md for now).
@@ -24,7 +27,8 @@ const std::vector<std::string>& simulatedTasks();
 
 class SimScene : public Environment {
 public:
-  /// Builds the scene of `task` for `seed`; throws adarpg::Error for an unknown task.
+  /// Builds the scene of `task` for `seed`; throws adarpg::Error for an unknown task. With
+  /// options.objectFile, `task` may be empty and otherwise must be the file's task.
   SimScene(const std::string& task, std::uint64_t seed, const SceneOptions& options = {});
   ~SimScene() override;
 

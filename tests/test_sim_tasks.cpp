@@ -1,33 +1,15 @@
 // Seeds of the simulated tasks that once failed with the oracle policy and oracle perception,
 // run as sim-check runs them, and the skill-level choices that made them open.
-#include "SimScene.h"
-#include "episode/BackendFactory.h"
+#include "OracleEpisode.h"
 #include "skills/PrimitiveSkills.h"
 
-#include <QFile>
 #include <QtTest>
 
 using namespace adarpg;
 
 namespace {
 
-// One episode of `task` at `seed` with the task's oracle policy, oracle grounding and a
-// uniform affordance, as `adarpg sim-check --policy oracle` runs it.
-EpisodeRecord runOracle(const std::string& task, std::uint64_t seed) {
-  sim::SimScene scene(task, seed);
-  QFile f(QString(":/policies/%1.py").arg(QString::fromStdString(task)));
-  if (!f.open(QIODevice::ReadOnly)) qFatal("no oracle policy for %s", task.c_str());
-  BackendChoice choice;
-  choice.grounder = "oracle";
-  choice.variant = Variant::NoAffordance;
-  EpisodeConfig cfg;
-  cfg.seed = seed;
-  cfg.variant = choice.variant;
-  cfg.policyCode = f.readAll().toStdString();
-  Episode ep(scene, makeBackends(choice), cfg);
-  ep.runToEnd();
-  return ep.record();
-}
+using testing::runOracle;
 
 std::string calls(const EpisodeRecord& r) {
   std::string s = r.verdict ? r.verdict->mechanism : r.errorStage + ": " + r.error;

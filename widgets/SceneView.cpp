@@ -2,6 +2,7 @@
 
 #include "StatusLine.h"
 #include "VtkView.h"
+#include "geometry/MeshPolyData.h"
 
 #include <QEvent>
 #include <QVBoxLayout>
@@ -52,6 +53,9 @@ vtkSmartPointer<vtkActor> makeActor(const ScenePrimitive& p) {
     mapper->SetInputConnection(s->GetOutputPort());
     break;
   }
+  case ScenePrimitive::Kind::Mesh:
+    if (p.mesh) mapper->SetInputData(meshPolyData(*p.mesh, p.size));
+    break;
   }
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
@@ -78,6 +82,7 @@ std::string layoutKey(const SceneSnapshot& s) {
     k += p.name;
     k += char('0' + int(p.kind));
     k += std::to_string(p.size.x() + 3 * p.size.y() + 7 * p.size.z());
+    if (p.mesh) k += std::to_string(reinterpret_cast<std::uintptr_t>(p.mesh.get()));
     k += ';';
   }
   return k;

@@ -1,13 +1,12 @@
 #include "episode/EpisodeFolder.h"
+#include "common/AtomicFolder.h"
 #include "common/Error.h"
 #include "episode/EpisodeJson.h"
 
 #include <QDir>
 #include <QFile>
-#include <QFileInfo>
 #include <QImage>
 #include <QSaveFile>
-#include <QTemporaryDir>
 
 #include <algorithm>
 #include <cmath>
@@ -131,14 +130,6 @@ void writeContents(const EpisodeRecord& r, const QDir& dir) {
 }
 
 /// An existing folder is replaced only when it is empty or is itself a record.
-void checkReplaceable(const QDir& target) {
-  if (!target.exists()) return;
-  const bool empty = target.entryList(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden).isEmpty();
-  if (!empty && !target.exists("manifest.json"))
-    throw Error("record", "will not replace " + target.path().toStdString() +
-                              ": it is not empty and holds no episode record (manifest.json)");
-}
-
 } // namespace
 
 QImage overlayImage(const Frame& f, const std::vector<Box>& boxes, const Mask& mask) {
@@ -166,28 +157,7 @@ QImage overlayImage(const Frame& f, const std::vector<Box>& boxes, const Mask& m
 }
 
 void writeEpisodeFolder(const EpisodeRecord& r, const std::string& dirPath) {
-  const QFileInfo target(QDir::cleanPath(QString::fromStdString(dirPath)));
-  checkReplaceable(QDir(target.filePath()));
-  const QString parent = target.absolutePath();
-  if (!QDir().mkpath(parent)) throw Error("record", "cannot create folder " + parent.toStdString());
-  QTemporaryDir tmp(parent + "/." + target.fileName() + ".tmp-XXXXXX");
-  if (!tmp.isValid()) throw Error("record", "cannot create a temporary folder in " + parent.toStdString());
-  writeContents(r, QDir(tmp.path()));
-  QFile::setPermissions(tmp.path(), QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner |
-                                        QFileDevice::ReadGroup | QFileDevice::ExeGroup | QFileDevice::ReadOther |
-                                        QFileDevice::ExeOther);
-  const QString final = target.absoluteFilePath();
-  QString old;
-  if (QFileInfo::exists(final)) { // move the old record aside, so a reader never sees half of either
-    old = tmp.path() + ".old";
-    if (!QDir().rename(final, old)) throw Error("record", "cannot move the old record " + final.toStdString() + " aside");
-  }
-  if (!QDir().rename(tmp.path(), final)) {
-    if (!old.isEmpty()) QDir().rename(old, final);
-    throw Error("record", "cannot rename the new record to " + final.toStdString());
-  }
-  tmp.setAutoRemove(false);
-  if (!old.isEmpty()) QDir(old).removeRecursively();
+  replaceFolder(dirPath, "manifest.json", "record", [&](const QDir& dir) { writeContents(r, dir); });
 }
 
 EpisodeRecord readEpisodeFolder(const std::string& dirPath) {

@@ -1,15 +1,19 @@
 #include "objects/DeclaredObject.h"
 #include "common/Error.h"
 #include "objects/Expression.h"
+#include "physics/UrdfGeometry.h"
 #include "physics/World.h"
 
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+#include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <nlohmann/json.hpp>
 #include <urdf_model/model.h>
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -21,6 +25,12 @@ using Json = nlohmann::ordered_json;
 std::string embeddedObjectFile(const std::string& task) {
   QFile f(QString::fromStdString(":/objects/" + task + ".json"));
   if (!f.open(QIODevice::ReadOnly)) return {};
+  return f.readAll().toStdString();
+}
+
+std::string readObjectFile(const std::string& path) {
+  QFile f(QString::fromStdString(path));
+  if (!f.open(QIODevice::ReadOnly)) throw Error("object", path + ": cannot read: " + f.errorString().toStdString());
   return f.readAll().toStdString();
 }
 
@@ -96,6 +106,9 @@ struct LinkSpec {
   double lower = 0, upper = 0;
 };
 
+/// Range given to a continuous joint: free for any turn a policy can make.
+constexpr double kFreeTurn = 1e4;
+
 struct Rule {
   std::string type;   // lock, friction, spring, set
   std::string joint;  // lock, friction, spring
@@ -114,11 +127,11 @@ std::string xyzText(const Eigen::Vector3d& v) {
   return s.str();
 }
 
-/// Bounding box of a link's shapes in the link frame (only colliding shapes when asked).
-Eigen::AlignedBox3d linkBounds(const LinkSpec& l, bool collidingOnly) {
+/// Bounding box of a link's colliding shapes in the link frame.
+Eigen::AlignedBox3d collidingBounds(const LinkSpec& l) {
   Eigen::AlignedBox3d box;
   for (const auto& s : l.shapes) {
-    if (collidingOnly && !s.collide) continue;
+    if (!s.collide) continue;
     Eigen::Vector3d half = s.kind == "box" ? Eigen::Vector3d(s.size / 2)
                           : s.kind == "cylinder" ? Eigen::Vector3d(s.size.x(), s.size.x(), s.size.y() / 2)
                                                  : Eigen::Vector3d::Constant(s.size.x());
@@ -132,21 +145,9 @@ Eigen::AlignedBox3d linkBounds(const LinkSpec& l, bool collidingOnly) {
   return box;
 }
 
-/// Mass properties from the shapes: centre and size of their bounding box, with a floor on
-/// the inertia that keeps small links stable in the solver.
+/// Mass properties from the shapes: those of their bounding box.
 void massProperties(const LinkSpec& l, Eigen::Vector3d& com, Eigen::Vector3d& inertia) {
-  const Eigen::AlignedBox3d box = linkBounds(l, true);
-  if (box.isEmpty()) {
-    com.setZero();
-    inertia = Eigen::Vector3d::Constant(1e-3);
-    return;
-  }
-  const Eigen::Vector3d lo = box.min(), hi = box.max();
-  com = (lo + hi) / 2;
-  const Eigen::Vector3d d = hi - lo;
-  inertia = Eigen::Vector3d(d.y() * d.y() + d.z() * d.z(), d.x() * d.x() + d.z() * d.z(), d.x() * d.x() + d.y() * d.y()) *
-            (l.mass / 12.0);
-  inertia = inertia.cwiseMax(Eigen::Vector3d::Constant(1e-3));
+  boxInertia(collidingBounds(l), l.mass, com, inertia);
 }
 
 } // namespace
@@ -157,7 +158,9 @@ struct DeclaredObject::Impl {
   ExpressionContext ctx;
   Reader rd;
   std::string task, instruction, urdf;
-  std::vector<LinkSpec> links;
+  std::vector<LinkSpec> links; ///< from the file's links, or (without shapes) from its URDF
+  std::shared_ptr<urdf::ModelInterface> external; ///< the model a sidecar file names
+  std::string meshDir;                            ///< where that model's meshes are
   std::vector<FunctionalPart> parts;
   std::vector<Rule> rules;
   std::vector<std::string> stateNames;
@@ -178,13 +181,25 @@ struct DeclaredObject::Impl {
       : world(w), source(std::move(src)), ctx(seed * 0x9E3779B97F4A7C15ull + 1), rd(source, ctx) {}
 
   void parse(const std::string& text);
+  void readLinks(const Json& j, std::set<std::string>& names, std::set<std::string>& joints);
+  void readUrdf(const Json& j, std::set<std::string>& names, std::set<std::string>& joints);
   Shape readShape(const Json& j, const std::string& field);
   void buildUrdf();
   void installMechanism();
   void updateJointVariables();
   void applyRules();
   void projectOntoLimits();
+  /// Bounding box of a link's visual shapes in its frame.
+  Eigen::AlignedBox3d partBox(const std::string& link) const;
 };
+
+Eigen::AlignedBox3d DeclaredObject::Impl::partBox(const std::string& link) const {
+  Eigen::AlignedBox3d box;
+  const std::int32_t id = body->visualIds[std::size_t(body->link(link) + 1)];
+  if (id < 0) return box;
+  for (const auto& s : world.visuals()[std::size_t(id)].shapes) box.extend(boundsInLink(s));
+  return box;
+}
 
 void DeclaredObject::Impl::parse(const std::string& text) {
   Json j;
@@ -220,8 +235,60 @@ void DeclaredObject::Impl::parse(const std::string& text) {
   cameraOffset = rd.vec3(j, "camera", "(document)", Eigen::Vector3d(0.22, 0.10, 0.50));
   if (cameraOffset.norm() < 0.1) rd.fail("camera", "the camera must stand at least 0.1 m from what it looks at");
 
-  if (!j.contains("links") || !j["links"].is_array() || j["links"].empty()) rd.fail("links", "expected a non-empty array");
   std::set<std::string> names, joints;
+  if (j.contains("urdf")) readUrdf(j, names, joints);
+  else readLinks(j, names, joints);
+
+  static const std::set<std::string> kinds = {"handle", "knob", "cap", "lid", "button", "switch"};
+  if (!j.contains("parts") || !j["parts"].is_array() || j["parts"].empty()) rd.fail("parts", "expected a non-empty array");
+  for (std::size_t i = 0; i < j["parts"].size(); ++i) {
+    const std::string field = "parts[" + std::to_string(i) + "]";
+    FunctionalPart p{rd.str(j["parts"][i], "link", field), rd.str(j["parts"][i], "kind", field)};
+    if (!names.count(p.link)) rd.fail(field + ".link", "no link named '" + p.link + "'");
+    p.surface = rd.str(j["parts"][i], "surface", field, "+z");
+    if (surfaceAxis(p.surface).isZero())
+      rd.fail(field + ".surface", "'" + p.surface + "' is not one of +x, -x, +y, -y, +z, -z");
+    if (!kinds.count(p.kind)) rd.fail(field + ".kind", "unknown part kind '" + p.kind + "' (handle, knob, cap, lid, button, switch)");
+    parts.push_back(p);
+  }
+
+  if (j.contains("mechanism")) {
+    for (std::size_t i = 0; i < j["mechanism"].size(); ++i) {
+      const Json& mj = j["mechanism"][i];
+      const std::string field = "mechanism[" + std::to_string(i) + "]";
+      Rule r;
+      r.type = rd.str(mj, "type", field);
+      if (r.type == "lock" || r.type == "friction" || r.type == "spring") {
+        r.joint = rd.str(mj, "joint", field);
+        if (!joints.count(r.joint)) rd.fail(field + ".joint", "no joint named '" + r.joint + "'");
+      }
+      if (r.type == "lock") {
+        r.when = rd.str(mj, "while", field);
+        r.latch = mj.value("latch", false);
+      } else if (r.type == "friction") {
+        r.value = rd.num(mj, "force", field, 0.0);
+        if (r.value < 0) rd.fail(field + ".force", "must not be negative");
+      } else if (r.type == "spring") {
+        r.value = rd.num(mj, "stiffness", field, 0.0);
+        r.rest = rd.num(mj, "rest", field, 0.0);
+      } else if (r.type == "set") {
+        r.name = rd.str(mj, "name", field);
+        if (!ctx.has(r.name)) rd.fail(field + ".name", "'" + r.name + "' is not a declared state variable");
+        r.when = rd.str(mj, "when", field);
+        r.value = rd.num(mj, "value", field, 0.0);
+      } else {
+        rd.fail(field + ".type", "unknown rule '" + r.type + "' (lock, friction, spring, set)");
+      }
+      rules.push_back(r);
+    }
+  }
+  if (!j.contains("success") || !j["success"].is_object()) rd.fail("success", "expected an object with 'when', 'value', 'threshold', 'quantity'");
+  success = j["success"];
+  rd.str(success, "when", "success");
+}
+
+void DeclaredObject::Impl::readLinks(const Json& j, std::set<std::string>& names, std::set<std::string>& joints) {
+  if (!j.contains("links") || !j["links"].is_array() || j["links"].empty()) rd.fail("links", "expected a non-empty array");
   for (std::size_t i = 0; i < j["links"].size(); ++i) {
     const Json& lj = j["links"][i];
     const std::string field = "links[" + std::to_string(i) + "]";
@@ -271,53 +338,74 @@ void DeclaredObject::Impl::parse(const std::string& text) {
     }
     links.push_back(std::move(l));
   }
+}
 
-  static const std::set<std::string> kinds = {"handle", "knob", "cap", "lid", "button", "switch"};
-  if (!j.contains("parts") || !j["parts"].is_array() || j["parts"].empty()) rd.fail("parts", "expected a non-empty array");
-  for (std::size_t i = 0; i < j["parts"].size(); ++i) {
-    const std::string field = "parts[" + std::to_string(i) + "]";
-    FunctionalPart p{rd.str(j["parts"][i], "link", field), rd.str(j["parts"][i], "kind", field)};
-    if (!names.count(p.link)) rd.fail(field + ".link", "no link named '" + p.link + "'");
-    p.surface = rd.str(j["parts"][i], "surface", field, "+z");
-    if (surfaceAxis(p.surface).isZero())
-      rd.fail(field + ".surface", "'" + p.surface + "' is not one of +x, -x, +y, -y, +z, -z");
-    if (!kinds.count(p.kind)) rd.fail(field + ".kind", "unknown part kind '" + p.kind + "' (handle, knob, cap, lid, button, switch)");
-    parts.push_back(p);
-  }
-
-  if (j.contains("mechanism")) {
-    for (std::size_t i = 0; i < j["mechanism"].size(); ++i) {
-      const Json& mj = j["mechanism"][i];
-      const std::string field = "mechanism[" + std::to_string(i) + "]";
-      Rule r;
-      r.type = rd.str(mj, "type", field);
-      if (r.type == "lock" || r.type == "friction" || r.type == "spring") {
-        r.joint = rd.str(mj, "joint", field);
-        if (!joints.count(r.joint)) rd.fail(field + ".joint", "no joint named '" + r.joint + "'");
-      }
-      if (r.type == "lock") {
-        r.when = rd.str(mj, "while", field);
-        r.latch = mj.value("latch", false);
-      } else if (r.type == "friction") {
-        r.value = rd.num(mj, "force", field, 0.0);
-        if (r.value < 0) rd.fail(field + ".force", "must not be negative");
-      } else if (r.type == "spring") {
-        r.value = rd.num(mj, "stiffness", field, 0.0);
-        r.rest = rd.num(mj, "rest", field, 0.0);
-      } else if (r.type == "set") {
-        r.name = rd.str(mj, "name", field);
-        if (!ctx.has(r.name)) rd.fail(field + ".name", "'" + r.name + "' is not a declared state variable");
-        r.when = rd.str(mj, "when", field);
-        r.value = rd.num(mj, "value", field, 0.0);
-      } else {
-        rd.fail(field + ".type", "unknown rule '" + r.type + "' (lock, friction, spring, set)");
-      }
-      rules.push_back(r);
+void DeclaredObject::Impl::readUrdf(const Json& j, std::set<std::string>& names, std::set<std::string>& joints) {
+  if (j.contains("links")) rd.fail("urdf", "give the object's links or a URDF file, not both");
+  if (source.rfind(":/", 0) == 0) rd.fail("urdf", "only an object file on disk can name a URDF file");
+  const QString path = QFileInfo(QString::fromStdString(source)).dir().filePath(QString::fromStdString(rd.str(j, "urdf", "(document)")));
+  QFile f(path);
+  if (!f.open(QIODevice::ReadOnly)) rd.fail("urdf", "cannot read " + path.toStdString() + ": " + f.errorString().toStdString());
+  urdf = f.readAll().toStdString();
+  meshDir = QFileInfo(path).absolutePath().toStdString();
+  const double scale = rd.num(j, "scale", "(document)", 1.0);
+  if (!(scale > 0)) rd.fail("scale", "must be positive");
+  const double linkMass = rd.num(j, "link_mass", "(document)", 0.5);
+  if (!(linkMass > 0)) rd.fail("link_mass", "must be positive");
+  std::map<std::string, double> masses;
+  if (j.contains("masses")) {
+    if (!j["masses"].is_object()) rd.fail("masses", "expected an object of link: mass");
+    for (const auto& [link, v] : j["masses"].items()) {
+      masses[link] = rd.num(v, "masses." + link);
+      if (!(masses[link] > 0)) rd.fail("masses." + link, "must be positive");
     }
   }
-  if (!j.contains("success") || !j["success"].is_object()) rd.fail("success", "expected an object with 'when', 'value', 'threshold', 'quantity'");
-  success = j["success"];
-  rd.str(success, "when", "success");
+  try {
+    external = World::parseUrdf(withCompleteJointLimits(urdf), path.toStdString());
+    scaleModel(*external, scale);
+    fillMissingInertia(*external, meshDir, [&](const std::string& link) {
+      auto it = masses.find(link);
+      return it != masses.end() ? it->second : linkMass;
+    });
+  } catch (const Error& e) {
+    rd.fail("urdf", e.what());
+  }
+  for (const auto& [link, m] : masses)
+    if (!external->getLink(link)) rd.fail("masses." + link, "the URDF has no link '" + link + "'");
+
+  // The links in the order the world builds them: every parent before its children.
+  std::function<void(const urdf::LinkConstSharedPtr&)> visit = [&](const urdf::LinkConstSharedPtr& link) {
+    LinkSpec l;
+    l.name = link->name;
+    names.insert(l.name);
+    if (const auto& jt = link->parent_joint) {
+      l.joint = jt->name;
+      joints.insert(l.joint);
+      l.parent = link->getParent()->name;
+      const std::string jf = "urdf: joint '" + jt->name + "'";
+      switch (jt->type) {
+      case urdf::Joint::REVOLUTE: l.jointType = "revolute"; break;
+      case urdf::Joint::PRISMATIC: l.jointType = "prismatic"; break;
+      case urdf::Joint::CONTINUOUS: l.jointType = "continuous"; break;
+      case urdf::Joint::FIXED: l.jointType = "fixed"; break;
+      default: rd.fail(jf, "floating and planar joints are not simulated (revolute, continuous, prismatic, fixed)");
+      }
+      if (l.jointType == "continuous") {
+        l.lower = -kFreeTurn;
+        l.upper = kFreeTurn;
+      } else if (l.jointType != "fixed") {
+        l.lower = jt->limits->lower;
+        l.upper = jt->limits->upper;
+        if (!(l.lower <= 0 && 0 <= l.upper) || !(l.lower < l.upper))
+          rd.fail(jf, "limits [" + std::to_string(l.lower) + ", " + std::to_string(l.upper) +
+                          "] must contain 0 and be ordered; objects start at 0, closed");
+      }
+    }
+    links.push_back(std::move(l));
+    for (const auto& c : link->child_links) visit(c);
+  };
+  if (!external->getRoot()) rd.fail("urdf", "the URDF has no root link");
+  visit(external->getRoot());
 }
 
 Shape DeclaredObject::Impl::readShape(const Json& sj, const std::string& sf) {
@@ -461,9 +549,20 @@ void DeclaredObject::Impl::applyRules() {
 DeclaredObject::DeclaredObject(World& world, const std::string& json, const std::string& source, std::uint64_t seed)
     : d(std::make_unique<Impl>(world, source, seed)) {
   d->parse(json);
-  d->buildUrdf();
-  auto model = World::parseUrdf(d->urdf, source);
-  d->body = &world.addUrdf(d->task, *model, d->pose, true, kGroupObject);
+  std::shared_ptr<urdf::ModelInterface> model = d->external;
+  if (!model) {
+    d->buildUrdf();
+    model = World::parseUrdf(d->urdf, source);
+  }
+  try {
+    d->body = &world.addUrdf(d->task, *model, d->pose, true, kGroupObject, d->meshDir);
+  } catch (const Error& e) {
+    throw Error("object", source + ": " + (d->external ? "urdf: " : "links: ") + e.what());
+  }
+  for (std::size_t i = 0; i < d->parts.size(); ++i)
+    if (d->partBox(d->parts[i].link).isEmpty())
+      throw Error("object", source + ": parts[" + std::to_string(i) + "].link: link '" + d->parts[i].link +
+                                "' has no visual geometry to see or annotate");
   d->installMechanism();
   if (!d->ruleError.empty()) throw Error("object", source + ": mechanism: " + d->ruleError);
   try {
@@ -487,8 +586,7 @@ PartGeometry DeclaredObject::partGeometry(const std::string& link) const {
     if (p.link != link) continue;
     PartGeometry g;
     g.T_world_link = d->world.linkPose(*d->body, d->body->link(link));
-    for (const auto& l : d->links)
-      if (l.name == link) g.localBox = linkBounds(l, false);
+    g.localBox = d->partBox(link);
     g.surfaceNormal = surfaceAxis(p.surface);
     return g;
   }

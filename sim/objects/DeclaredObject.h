@@ -45,5 +45,7 @@ private:
 
 /// Reads resources/objects/<task>.json from the embedded resources; empty when absent.
 std::string embeddedObjectFile(const std::string& task);
+/// Reads an object file from disk; throws adarpg::Error("object", ...) naming it when it cannot.
+std::string readObjectFile(const std::string& path);
 
 } // namespace adarpg::sim

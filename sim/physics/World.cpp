@@ -1,5 +1,6 @@
 #include "physics/World.h"
 #include "common/Error.h"
+#include "physics/UrdfGeometry.h"
 #include "physics/UrdfPose.h"
 
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
@@ -8,6 +9,8 @@
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletCollision/CollisionShapes/btCompoundShape.h>
 #include <BulletCollision/CollisionShapes/btConvexHullShape.h>
+#include <BulletCollision/CollisionShapes/btShapeHull.h>
+#include <LinearMath/btConvexHullComputer.h>
 #include <BulletCollision/CollisionShapes/btSphereShape.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <LinearMath/btDefaultMotionState.h>
@@ -45,25 +48,34 @@ btQuaternion btq(const Eigen::Matrix3d& r) {
   return btQuaternion(btScalar(q.x()), btScalar(q.y()), btScalar(q.z()), btScalar(q.w()));
 }
 
-/// Kind and size of a primitive URDF geometry, in the camera's terms; nothing for a mesh.
-std::optional<VisualShape> primitiveOf(const urdf::GeometrySharedPtr& g) {
-  if (!g) return std::nullopt;
-  VisualShape s;
-  if (g->type == urdf::Geometry::BOX) {
-    const auto* b = static_cast<const urdf::Box*>(g.get());
-    s.kind = VisualShape::Kind::Box;
-    s.size = Eigen::Vector3d(b->dim.x, b->dim.y, b->dim.z);
-  } else if (g->type == urdf::Geometry::CYLINDER) {
-    const auto* cy = static_cast<const urdf::Cylinder*>(g.get());
-    s.kind = VisualShape::Kind::Cylinder;
-    s.size = Eigen::Vector3d(cy->radius, cy->length, 0);
-  } else if (g->type == urdf::Geometry::SPHERE) {
-    s.kind = VisualShape::Kind::Sphere;
-    s.size = Eigen::Vector3d(static_cast<const urdf::Sphere*>(g.get())->radius, 0, 0);
-  } else {
-    return std::nullopt;
-  }
-  return s;
+/// Collision margin of every object shape (World::addUrdf sets it on each).
+constexpr btScalar kShapeMargin = btScalar(0.001);
+
+/// Largest number of vertices a mesh's collision hull keeps: contact queries cost grows with it.
+constexpr int kMaxHullPoints = 64;
+
+/// The convex hull of a scaled mesh, its faces moved in by the collision margin (which Bullet
+/// adds back outside, so contacts lie on the mesh's own hull), reduced to at most about
+/// kMaxHullPoints vertices.
+std::unique_ptr<btCollisionShape> hullOf(const TriangleMesh& mesh, const Eigen::Vector3d& scale) {
+  std::vector<double> coords;
+  coords.reserve(mesh.vertices.size() * 3);
+  for (const auto& v : mesh.vertices)
+    for (int k = 0; k < 3; ++k) coords.push_back(double(v[k]) * scale[k]);
+  btConvexHullComputer computer;
+  computer.compute(coords.data(), int(3 * sizeof(double)), int(mesh.vertices.size()), kShapeMargin, btScalar(0.5));
+  auto hull = std::make_unique<btConvexHullShape>();
+  hull->setMargin(kShapeMargin); // before the bounding box is cached
+  for (int i = 0; i < computer.vertices.size(); ++i) hull->addPoint(computer.vertices[i], false);
+  hull->recalcLocalAabb();
+  if (hull->getNumPoints() <= kMaxHullPoints) return hull;
+  btShapeHull reduced(hull.get());
+  reduced.buildHull(0);
+  auto small = std::make_unique<btConvexHullShape>();
+  small->setMargin(kShapeMargin);
+  for (int i = 0; i < reduced.numVertices(); ++i) small->addPoint(reduced.getVertexPointer()[i], false);
+  small->recalcLocalAabb();
+  return small;
 }
 
 /// The Bullet shape of a primitive, centred on its own frame.
@@ -85,6 +97,8 @@ std::unique_ptr<btCollisionShape> collisionShapeOf(const VisualShape& p) {
   }
   case VisualShape::Kind::Sphere:
     return std::make_unique<btSphereShape>(btScalar(p.size.x()));
+  case VisualShape::Kind::Mesh:
+    return hullOf(*p.mesh, p.size);
   }
   return nullptr;
 }
@@ -172,7 +186,8 @@ std::shared_ptr<urdf::ModelInterface> World::parseUrdf(const std::string& xml, c
 }
 
 Body& World::addUrdf(const std::string& name, const urdf::ModelInterface& model,
-                     const Eigen::Isometry3d& basePose, bool fixedBase, CollisionGroup group) {
+                     const Eigen::Isometry3d& basePose, bool fixedBase, CollisionGroup group,
+                     const std::string& meshDir) {
   auto root = model.getRoot();
   if (!root) throw Error("sim", name + ": URDF has no root link");
 
@@ -257,12 +272,10 @@ Body& World::addUrdf(const std::string& name, const urdf::ModelInterface& model,
     VisualLink vis;
     for (const auto& c : l->collision_array) {
       if (!c->geometry) continue;
-      const auto prim = primitiveOf(c->geometry);
-      if (!prim)
-        throw Error("sim", name + ": link '" + l->name + "' uses mesh collision geometry, which this "
-                                  "loader does not read (use box, cylinder or sphere)");
+      const auto prim = shapeOf(c->geometry, meshDir, name + ": link '" + l->name + "' collision");
+      if (!prim) continue;
       std::unique_ptr<btCollisionShape> s = collisionShapeOf(*prim);
-      s->setMargin(btScalar(0.001));
+      s->setMargin(kShapeMargin);
       compound->addChildShape(toBullet(comToLink * toEigen(c->origin)), s.get());
       own_->shapes.push_back(std::move(s));
     }
@@ -284,8 +297,8 @@ Body& World::addUrdf(const std::string& name, const urdf::ModelInterface& model,
     own_->shapes.push_back(std::move(compound));
 
     for (const auto& v : l->visual_array) {
-      auto prim = primitiveOf(v->geometry);
-      if (!prim) continue; // meshes are drawn once the mesh loader exists; collision is unaffected
+      auto prim = shapeOf(v->geometry, meshDir, name + ": link '" + l->name + "' visual");
+      if (!prim) continue;
       prim->origin = toEigen(v->origin);
       if (v->material) prim->rgb = Eigen::Vector3f(v->material->color.r, v->material->color.g, v->material->color.b);
       vis.shapes.push_back(*prim);

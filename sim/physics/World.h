@@ -45,10 +45,12 @@ public:
   World(const World&) = delete;
   World& operator=(const World&) = delete;
 
-  /// Builds a multibody from a URDF model. Only box, cylinder and sphere geometry is
-  /// supported here; a model using anything else is refused with the link's name.
+  /// Builds a multibody from a URDF model: box, cylinder, sphere and mesh geometry (OBJ, STL,
+  /// PLY, resolved against `meshDir`; a mesh collides as its convex hull). A missing or broken
+  /// mesh is refused with the link's name.
   Body& addUrdf(const std::string& name, const urdf::ModelInterface& model,
-                const Eigen::Isometry3d& basePose, bool fixedBase, CollisionGroup group);
+                const Eigen::Isometry3d& basePose, bool fixedBase, CollisionGroup group,
+                const std::string& meshDir = {});
   /// Parses URDF text (adarpg::Error naming `source` when it does not parse).
   static std::shared_ptr<urdf::ModelInterface> parseUrdf(const std::string& xml,
                                                         const std::string& source);

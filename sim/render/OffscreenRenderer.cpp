@@ -1,5 +1,6 @@
 #include "render/OffscreenRenderer.h"
 #include "common/Error.h"
+#include "geometry/MeshPolyData.h"
 
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
@@ -21,6 +22,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkSphereSource.h>
 #include <vtkTransform.h>
+#include <vtkTrivialProducer.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <cmath>
@@ -347,7 +349,7 @@ void OffscreenRenderer::setLinks(const std::vector<VisualLink>& links) {
       throw Error("camera", "visual link '" + link.name + "' has id " + std::to_string(link.id) +
                                 ": ids must lie in 0.." + std::to_string(kMaxId));
     for (const auto& s : link.shapes) {
-      const bool ok = s.kind == VisualShape::Kind::Box
+      const bool ok = s.kind == VisualShape::Kind::Box || s.kind == VisualShape::Kind::Mesh
                           ? positive(s.size.x()) && positive(s.size.y()) && positive(s.size.z())
                       : s.kind == VisualShape::Kind::Cylinder
                           ? positive(s.size.x()) && positive(s.size.y())
@@ -355,6 +357,8 @@ void OffscreenRenderer::setLinks(const std::vector<VisualLink>& links) {
       if (!ok)
         throw Error("camera", "visual link '" + link.name + "' has a shape with a size that is "
                               "not positive");
+      if (s.kind == VisualShape::Kind::Mesh && (!s.mesh || s.mesh->triangles.empty()))
+        throw Error("camera", "visual link '" + link.name + "' has a mesh without triangles");
     }
   }
 
@@ -397,6 +401,12 @@ void OffscreenRenderer::setLinks(const std::vector<VisualLink>& links) {
         sph->SetThetaResolution(32);
         sph->SetPhiResolution(20);
         source = sph;
+        break;
+      }
+      case VisualShape::Kind::Mesh: {
+        auto producer = make<vtkTrivialProducer>();
+        producer->SetOutput(meshPolyData(*s.mesh, s.size));
+        source = producer;
         break;
       }
       }

@@ -1,0 +1,162 @@
+#include "physics/MeshFile.h"
+#include "common/Error.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCellArray.h>
+#include <vtkCommand.h>
+#include <vtkNew.h>
+#include <vtkOBJReader.h>
+#include <vtkPLYReader.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataAlgorithm.h>
+#include <vtkSTLReader.h>
+#include <vtkSmartPointer.h>
+#include <vtkTriangleFilter.h>
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <mutex>
+
+namespace adarpg::sim {
+namespace {
+
+/// vtkOBJReader reads a coordinate it cannot parse ("nan", "1.2.3") as 0 and says nothing, so
+/// the vertex lines are checked first: three finite numbers each.
+void checkObjVertices(const std::string& path) {
+  QFile f(QString::fromStdString(path));
+  if (!f.open(QIODevice::ReadOnly)) throw Error("object", path + ": cannot read: " + f.errorString().toStdString());
+  int lineNo = 0;
+  while (!f.atEnd()) {
+    const QByteArray line = f.readLine().trimmed();
+    ++lineNo;
+    if (!line.startsWith("v ") && !line.startsWith("v\t")) continue;
+    const QList<QByteArray> fields = line.simplified().split(' ');
+    bool ok = fields.size() >= 4;
+    for (int k = 1; ok && k < 4; ++k) {
+      const double x = fields[k].toDouble(&ok);
+      ok = ok && std::isfinite(x);
+    }
+    if (!ok)
+      throw Error("object", path + ": line " + std::to_string(lineNo) + ": a vertex needs three finite coordinates ('" +
+                                line.left(60).toStdString() + "')");
+  }
+}
+
+std::shared_ptr<const TriangleMesh> read(const QFileInfo& info) {
+  const std::string path = info.absoluteFilePath().toStdString();
+  const QString ext = info.suffix().toLower();
+  vtkSmartPointer<vtkPolyDataAlgorithm> reader;
+  if (ext == "obj") {
+    checkObjVertices(path);
+    auto r = vtkSmartPointer<vtkOBJReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  } else if (ext == "stl") {
+    auto r = vtkSmartPointer<vtkSTLReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  } else if (ext == "ply") {
+    auto r = vtkSmartPointer<vtkPLYReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  } else {
+    throw Error("object", path + ": mesh files are read as .obj, .stl or .ply, not '." + ext.toStdString() + "'");
+  }
+  // A reader's complaints (a malformed line, a face naming a vertex that is not there) arrive as
+  // error events; any of them refuses the file.
+  std::string complaint;
+  vtkNew<vtkCallbackCommand> onError;
+  onError->SetClientData(&complaint);
+  onError->SetCallback([](vtkObject*, unsigned long, void* clientData, void* callData) {
+    auto& text = *static_cast<std::string*>(clientData);
+    if (text.empty() && callData) text = static_cast<const char*>(callData);
+  });
+  reader->AddObserver(vtkCommand::ErrorEvent, onError);
+  reader->Update();
+  if (!complaint.empty()) {
+    while (!complaint.empty() && (complaint.back() == '\n' || complaint.back() == ' ')) complaint.pop_back();
+    const auto cut = complaint.rfind(": ");
+    throw Error("object", path + ": not a readable mesh (" + (cut == std::string::npos ? complaint : complaint.substr(cut + 2)) + ")");
+  }
+
+  vtkNew<vtkTriangleFilter> triangles; // quads and polygons become triangles; lines and points go
+  triangles->SetInputConnection(reader->GetOutputPort());
+  triangles->PassLinesOff();
+  triangles->PassVertsOff();
+  triangles->Update();
+  vtkPolyData* poly = triangles->GetOutput();
+
+  auto mesh = std::make_shared<TriangleMesh>();
+  mesh->source = path;
+  const vtkIdType n = poly->GetNumberOfPoints();
+  mesh->vertices.reserve(std::size_t(n));
+  for (vtkIdType i = 0; i < n; ++i) {
+    double p[3];
+    poly->GetPoint(i, p);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+      throw Error("object", path + ": vertex " + std::to_string(i) + " has a coordinate that is not a finite number");
+    mesh->vertices.emplace_back(float(p[0]), float(p[1]), float(p[2]));
+  }
+  vtkCellArray* polys = poly->GetPolys();
+  polys->InitTraversal();
+  vtkIdType count = 0;
+  const vtkIdType* ids = nullptr;
+  while (polys->GetNextCell(count, ids)) {
+    if (count != 3) continue;
+    for (int k = 0; k < 3; ++k)
+      if (ids[k] < 0 || ids[k] >= n) throw Error("object", path + ": a face names vertex " + std::to_string(ids[k] + 1) + " of " + std::to_string(n));
+    mesh->triangles.push_back({std::uint32_t(ids[0]), std::uint32_t(ids[1]), std::uint32_t(ids[2])});
+  }
+  if (mesh->triangles.empty())
+    throw Error("object", path + ": the mesh holds no triangles (an unreadable or empty " + ext.toStdString() + " file)");
+  return mesh;
+}
+
+} // namespace
+
+std::shared_ptr<const TriangleMesh> loadMesh(const std::string& path) {
+  const QFileInfo info(QString::fromStdString(path));
+  if (!info.isFile()) throw Error("object", path + ": no such mesh file");
+  static std::mutex mutex;
+  static std::map<std::string, std::shared_ptr<const TriangleMesh>> cache;
+  const std::string key = info.absoluteFilePath().toStdString() + "|" +
+                          std::to_string(info.lastModified().toMSecsSinceEpoch()) + "|" + std::to_string(info.size());
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    auto it = cache.find(key);
+    if (it != cache.end()) return it->second;
+  }
+  auto mesh = read(info);
+  std::lock_guard<std::mutex> lock(mutex);
+  cache[key] = mesh;
+  return mesh;
+}
+
+std::string resolveMeshPath(const std::string& filename, const std::string& urdfDir, const std::string& field) {
+  QString name = QString::fromStdString(filename);
+  QStringList candidates;
+  const QDir base(QString::fromStdString(urdfDir));
+  if (name.startsWith("file://")) name = name.mid(7);
+  if (name.startsWith("package://")) {
+    const QString rest = name.mid(10).section('/', 1); // drop the package name
+    QDir dir = base;
+    for (int up = 0; up <= 3; ++up) {
+      candidates << dir.filePath(rest);
+      if (!dir.cdUp()) break;
+    }
+  } else {
+    candidates << (QFileInfo(name).isAbsolute() ? name : base.filePath(name));
+  }
+  for (const auto& c : candidates)
+    if (QFileInfo(c).isFile()) return QDir::cleanPath(c).toStdString();
+  throw Error("object", field + ": mesh '" + filename + "' not found (looked for " +
+                            candidates.join(", ").toStdString() + ")");
+}
+
+} // namespace adarpg::sim

@@ -1,0 +1,292 @@
+// External articulated objects: a PartNet-Mobility-style URDF with OBJ meshes and a JSON
+// sidecar, loaded as is; the export of a task's object, which must behave as its source; and
+// broken folders refused naming the file and the field.
+#include "ObjectFiles.h"
+#include "OracleEpisode.h"
+#include "SimScene.h"
+#include "common/Error.h"
+#include "objects/DeclaredObject.h"
+#include "physics/World.h"
+
+#include <BulletCollision/CollisionDispatch/btCollisionObject.h>
+#include <BulletCollision/CollisionShapes/btCollisionShape.h>
+#include <QDir>
+#include <QFile>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace adarpg;
+using namespace adarpg::sim;
+
+namespace {
+
+void write(const QString& path, const std::string& text) {
+  QDir().mkpath(QFileInfo(path).absolutePath());
+  QFile f(path);
+  if (!f.open(QIODevice::WriteOnly)) qFatal("cannot write %s", qPrintable(path));
+  f.write(text.data(), qint64(text.size()));
+}
+
+/// An axis-aligned box as OBJ text with quad faces (the reader must triangulate them).
+std::string boxObj(double x, double y, double z) {
+  std::ostringstream o;
+  o << "# box\n";
+  for (int k = 0; k < 8; ++k)
+    o << "v " << ((k & 1) ? x / 2 : -x / 2) << ' ' << ((k & 2) ? y / 2 : -y / 2) << ' ' << ((k & 4) ? z / 2 : -z / 2) << "\n";
+  o << "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
+  return o.str();
+}
+
+/// A cabinet with a drawer and its handle as PartNet-Mobility writes them: y up (the base's
+/// fixed joint turns it z up), meshes under textured_objs/, one through package://, no
+/// inertial elements. Sizes are in the model's units; the sidecar scales them by 0.5.
+std::string cabinetUrdf(const std::string& handleMesh = "package://partnet/textured_objs/handle.obj",
+                        const std::string& limits = "lower=\"0\" upper=\"0.4\"") {
+  return R"(<?xml version="1.0"?>
+<robot name="partnet_cabinet">
+ <link name="base"/>
+ <link name="link_0">
+  <visual><origin xyz="0 0.3 0"/><geometry><mesh filename="textured_objs/body.obj"/></geometry></visual>
+  <collision><origin xyz="0 0.3 0"/><geometry><mesh filename="textured_objs/body.obj"/></geometry></collision>
+ </link>
+ <joint name="joint_fixed" type="fixed"><origin rpy="1.570796326794897 0 -1.570796326794897" xyz="0 0 0"/>
+  <parent link="base"/><child link="link_0"/></joint>
+ <link name="link_1">
+  <visual><origin xyz="0 0 0"/><geometry><mesh filename="textured_objs/drawer.obj"/></geometry></visual>
+  <collision><origin xyz="0 0 0"/><geometry><mesh filename="textured_objs/drawer.obj"/></geometry></collision>
+ </link>
+ <joint name="joint_0" type="prismatic"><origin xyz="0 0.3 0.42"/><axis xyz="0 0 1"/>
+  <parent link="link_0"/><child link="link_1"/><limit )" + limits + R"(/></joint>
+ <link name="link_2">
+  <visual><origin xyz="0 0 0"/><geometry><mesh filename=")" + handleMesh + R"("/></geometry></visual>
+  <collision><origin xyz="0 0 0"/><geometry><mesh filename=")" + handleMesh + R"("/></geometry></collision>
+ </link>
+ <joint name="joint_1" type="fixed"><origin xyz="0 0 0.04"/><parent link="link_1"/><child link="link_2"/></joint>
+</robot>
+)";
+}
+
+std::string cabinetSidecar(const std::string& extra = "") {
+  return R"J({
+  "task": "cabinet", "instruction": "open the drawer",
+  "urdf": "mobility.urdf", "scale": 0.5, )J" + extra + R"J(
+  "pose": {"xyz": [0.75, 0, 0], "yaw": 0}, "look_at": [-0.1, 0, 0.2], "camera": [-0.45, 0.1, 0.3],
+  "state": {"locked": 1},
+  "parts": [{"link": "link_2", "kind": "handle", "surface": "+z"}],
+  "mechanism": [{"type": "lock", "joint": "joint_0", "while": "locked == 1"}],
+  "success": {"when": "joint_0 > 0.05", "value": "joint_0", "threshold": 0.05, "quantity": "drawer travel (m)"}
+})J";
+}
+
+/// Writes the cabinet folder into `dir` and returns the sidecar's path.
+std::string writeCabinet(const QDir& dir, const std::string& urdf = cabinetUrdf(), const std::string& sidecar = cabinetSidecar()) {
+  write(dir.filePath("textured_objs/body.obj"), boxObj(0.8, 0.6, 0.8));
+  write(dir.filePath("textured_objs/drawer.obj"), boxObj(0.7, 0.2, 0.05));
+  write(dir.filePath("textured_objs/handle.obj"), boxObj(0.24, 0.04, 0.06));
+  write(dir.filePath("textured_objs/handle.dae"), "<COLLADA/>");
+  write(dir.filePath("mobility.urdf"), urdf);
+  write(dir.filePath("adarpg.json"), sidecar);
+  return dir.filePath("adarpg.json").toStdString();
+}
+
+QString refusal(const std::string& sidecarPath) {
+  World world;
+  try {
+    DeclaredObject o(world, readObjectFile(sidecarPath), sidecarPath, 0);
+  } catch (const Error& e) {
+    return QString::fromStdString(e.what());
+  }
+  return {};
+}
+
+using testing::runOracle;
+
+} // namespace
+
+class TestUrdfObjects : public QObject {
+  Q_OBJECT
+private Q_SLOTS:
+  void partNetStyleFolderLoadsAsIs() {
+    QTemporaryDir tmp;
+    const std::string sidecar = writeCabinet(QDir(tmp.path()));
+    World world;
+    DeclaredObject cabinet(world, readObjectFile(sidecar), sidecar, 0);
+    QCOMPARE(cabinet.task(), std::string("cabinet"));
+
+    // Scaled by 0.5: the handle mesh (0.24 x 0.04 x 0.06 in y-up model units) is 12 x 2 x 3 cm.
+    const PartGeometry g = cabinet.partGeometry("link_2");
+    const Eigen::Vector3d size = g.localBox.sizes();
+    QVERIFY2((size - Eigen::Vector3d(0.12, 0.02, 0.03)).norm() < 1e-6, qPrintable(QString("handle box %1 %2 %3")
+                                                                              .arg(size.x()).arg(size.y()).arg(size.z())));
+    // The fixed base joint turns the model's y up into z up: the handle's 3 cm side now spans
+    // world x (it faces the robot) and the cabinet stands on the table.
+    const Eigen::Vector3d handleInWorld = (g.T_world_link.linear() * Eigen::Vector3d(0, 0, 0.03)).cwiseAbs();
+    QVERIFY(handleInWorld.x() > 0.029);
+    Body& body = world.body("cabinet");
+    const Eigen::Vector3d bodyCentre = world.linkPose(body, body.link("link_0")) * Eigen::Vector3d(0, 0.3 * 0.5, 0);
+    QVERIFY2(std::abs(bodyCentre.z() - 0.15) < 1e-6, qPrintable(QString::number(bodyCentre.z())));
+
+    // The meshes collide as their hulls: the drawer's collider spans its scaled box.
+    btVector3 lo, hi;
+    world.collider(body, body.link("link_1"))->getCollisionShape()->getAabb(btTransform::getIdentity(), lo, hi);
+    const Eigen::Vector3d span(hi.x() - lo.x(), hi.y() - lo.y(), hi.z() - lo.z());
+    QVERIFY2((span - Eigen::Vector3d(0.35, 0.1, 0.025)).cwiseAbs().maxCoeff() < 0.004,
+             qPrintable(QString("drawer hull %1 %2 %3").arg(span.x()).arg(span.y()).arg(span.z())));
+
+    // Links without <inertial> get the default link mass; the prismatic limit is scaled.
+    QCOMPARE(double(body.mb->getLinkMass(body.link("link_1"))), 0.5);
+    const int slide = body.joint("joint_0");
+    for (int k = 0; k < 240; ++k) {
+      body.mb->addJointTorque(slide, 5.0);
+      world.step();
+    }
+    QVERIFY2(std::abs(cabinet.jointPosition("joint_0")) < 0.003, "a locked drawer stays shut");
+    QVERIFY(cabinet.locked("joint_0"));
+  }
+
+  void partNetDrawerSlidesToItsScaledLimitOnceUnlocked() {
+    QTemporaryDir tmp;
+    const std::string sidecar =
+        writeCabinet(QDir(tmp.path()), cabinetUrdf(), cabinetSidecar(R"("masses": {"link_1": 1.5},)"));
+    // The same folder with the lock rule never holding.
+    std::string text = readObjectFile(sidecar);
+    text.replace(text.find("\"locked\": 1"), 11, "\"locked\": 0");
+    World world;
+    DeclaredObject cabinet(world, text, sidecar, 0);
+    Body& body = world.body("cabinet");
+    QCOMPARE(double(body.mb->getLinkMass(body.link("link_1"))), 1.5);
+    for (int k = 0; k < 720; ++k) {
+      body.mb->addJointTorque(body.joint("joint_0"), 10.0);
+      world.step();
+    }
+    const double q = cabinet.jointPosition("joint_0");
+    QVERIFY2(std::abs(q - 0.2) < 0.005, qPrintable(QString("drawer at %1 m, limit 0.4 x 0.5 = 0.2 m").arg(q)));
+    QVERIFY(cabinet.judge().success);
+  }
+
+  void theCameraSeesTheMeshes() {
+    QTemporaryDir tmp;
+    SceneOptions options;
+    options.objectFile = writeCabinet(QDir(tmp.path()));
+    SimScene scene("", 0, options);
+    QCOMPARE(scene.task(), std::string("cabinet"));
+    const Frame f = scene.camera().capture();
+    std::int32_t handle = -1, body = -1;
+    for (const auto& l : f.labels) {
+      if (l.name == "cabinet/link_2") handle = l.id;
+      if (l.name == "cabinet/link_0") body = l.id;
+    }
+    QVERIFY(handle >= 0 && body >= 0);
+    int handlePixels = 0, bodyPixels = 0;
+    for (const auto id : f.linkIds) {
+      handlePixels += id == handle;
+      bodyPixels += id == body;
+    }
+    QVERIFY2(handlePixels > 100 && bodyPixels > 5000, qPrintable(QString("%1 handle, %2 body pixels").arg(handlePixels).arg(bodyPixels)));
+    // The live scene view gets the same meshes, shared rather than copied.
+    int meshes = 0;
+    for (const auto& p : scene.sceneSnapshot().shapes)
+      if (p.kind == ScenePrimitive::Kind::Mesh) {
+        QVERIFY(p.mesh && !p.mesh->triangles.empty());
+        ++meshes;
+      }
+    QCOMPARE(meshes, 3);
+  }
+
+  void exportedObjectBehavesAsItsSource_data() {
+    QTest::addColumn<QString>("task");
+    QTest::addColumn<int>("seed");
+    QTest::addColumn<bool>("runEpisode");
+    QTest::newRow("door seed 3 (lever, hidden direction)") << "door" << 3 << true;
+    // Geometry and mechanism only: boxes collide as hulls in the export, and the safe's knob
+    // turned against its stop slips out of the hand more often than it stalls there.
+    QTest::newRow("safe seed 5 (knob then handle)") << "safe" << 5 << false;
+  }
+  void exportedObjectBehavesAsItsSource() {
+    QFETCH(QString, task);
+    QFETCH(int, seed);
+    QFETCH(bool, runEpisode);
+    QTemporaryDir tmp;
+    const std::string dir = tmp.filePath("export").toStdString();
+    const std::string sidecar = exportTaskObject(task.toStdString(), std::uint64_t(seed), dir);
+    QVERIFY(QFile::exists(QString::fromStdString(dir) + "/mobility.urdf"));
+    QVERIFY(!QDir(QString::fromStdString(dir) + "/textured_objs").entryList({"*.obj"}).isEmpty());
+
+    const ObjectSummary source = inspectObjectFile(
+        QString("%1/resources/objects/%2.json").arg(qEnvironmentVariable("ADARPG_SOURCE_DIR"), task).toStdString(), std::uint64_t(seed));
+    // Built with another seed, the export is still the exported seed's object.
+    const ObjectSummary exported = inspectObjectFile(sidecar, std::uint64_t(seed) + 11);
+    QCOMPARE(exported.task, source.task);
+    QCOMPARE(exported.mechanism, source.mechanism);
+    QCOMPARE(exported.parts.size(), source.parts.size());
+    for (std::size_t i = 0; i < source.parts.size(); ++i) {
+      QCOMPARE(exported.parts[i].link, source.parts[i].link);
+      QVERIFY((exported.parts[i].size - source.parts[i].size).norm() < 1e-6);
+    }
+
+    if (!runEpisode) return;
+    const EpisodeRecord a = runOracle(task.toStdString(), std::uint64_t(seed), "");
+    const EpisodeRecord b = runOracle(task.toStdString(), std::uint64_t(seed), sidecar);
+    QVERIFY2(a.success(), a.verdict ? a.verdict->mechanism.c_str() : a.error.c_str());
+    QVERIFY2(b.success(), b.verdict ? b.verdict->mechanism.c_str() : b.error.c_str());
+  }
+
+  void exportReplacesOnlyAnExport() {
+    QTemporaryDir tmp;
+    const QString dir = tmp.filePath("kept");
+    write(dir + "/notes.txt", "mine");
+    QVERIFY_THROWS_EXCEPTION(Error, exportTaskObject("bottle", 0, dir.toStdString()));
+    QVERIFY(QFile::exists(dir + "/notes.txt"));
+    const QString again = tmp.filePath("again");
+    exportTaskObject("bottle", 0, again.toStdString());
+    exportTaskObject("bottle", 1, again.toStdString()); // an export is replaced whole
+    QVERIFY(QFile::exists(again + "/adarpg.json"));
+    QCOMPARE(QDir(tmp.path()).entryList(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden).size(), 2);
+  }
+
+  void brokenFoldersAreRefusedNamingFileAndField_data() {
+    QTest::addColumn<QString>("urdf");
+    QTest::addColumn<QString>("sidecar");
+    QTest::addColumn<QString>("expected");
+    const QString okUrdf = QString::fromStdString(cabinetUrdf()), okSidecar = QString::fromStdString(cabinetSidecar());
+    QTest::newRow("missing mesh") << QString::fromStdString(cabinetUrdf("textured_objs/gone.obj")) << okSidecar
+                                  << "urdf: link 'link_2' collision: mesh 'textured_objs/gone.obj' not found";
+    QTest::newRow("mesh of another kind") << QString::fromStdString(cabinetUrdf("textured_objs/handle.dae")) << okSidecar
+                                          << "handle.dae: mesh files are read as .obj, .stl or .ply";
+    QTest::newRow("malformed urdf") << "<robot name='x'><link name='a'>" << okSidecar << "urdf: ";
+    QTest::newRow("limits without 0") << QString::fromStdString(cabinetUrdf("package://p/textured_objs/handle.obj", "lower=\"0.1\" upper=\"0.4\""))
+                                      << okSidecar << "urdf: joint 'joint_0': limits [0.050000, 0.200000] must contain 0";
+    QTest::newRow("links and urdf") << okUrdf << QString(okSidecar).replace("\"scale\"", "\"links\": [], \"scale\"")
+                                    << "urdf: give the object's links or a URDF file, not both";
+    QTest::newRow("urdf file missing") << okUrdf << QString(okSidecar).replace("mobility.urdf", "other.urdf")
+                                       << "urdf: cannot read";
+    QTest::newRow("unknown link in a part") << okUrdf << QString(okSidecar).replace("\"link_2\"", "\"link_9\"")
+                                            << "parts[0].link: no link named 'link_9'";
+    QTest::newRow("part without visuals") << okUrdf << QString(okSidecar).replace("\"link_2\"", "\"base\"")
+                                          << "parts[0].link: link 'base' has no visual geometry";
+    QTest::newRow("mass of no link") << okUrdf << QString(okSidecar).replace("\"scale\"", "\"masses\": {\"lid\": 1}, \"scale\"")
+                                     << "masses.lid: the URDF has no link 'lid'";
+    QTest::newRow("negative scale") << okUrdf << QString(okSidecar).replace("0.5,", "-1,") << "scale: must be positive";
+  }
+  void brokenFoldersAreRefusedNamingFileAndField() {
+    QFETCH(QString, urdf);
+    QFETCH(QString, sidecar);
+    QFETCH(QString, expected);
+    QTemporaryDir tmp;
+    const std::string path = writeCabinet(QDir(tmp.path()), urdf.toStdString(), sidecar.toStdString());
+    const QString why = refusal(path);
+    QVERIFY2(why.startsWith(QString::fromStdString(path) + ": "), qPrintable(why));
+    QVERIFY2(why.contains(expected), qPrintable(why));
+  }
+
+  void aMeshWithANaNVertexIsRefused() {
+    QTemporaryDir tmp;
+    const std::string path = writeCabinet(QDir(tmp.path()));
+    write(tmp.filePath("textured_objs/drawer.obj"), "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
+    const QString why = refusal(path);
+    QVERIFY2(why.contains("drawer.obj: line 2: a vertex needs three finite coordinates ('v nan 0 0')"), qPrintable(why));
+  }
+};
+
+QTEST_GUILESS_MAIN(TestUrdfObjects)
+#include "test_urdf_objects.moc"
