@@ -7,6 +7,7 @@
 #include "MainWindow.h"
 #include "RecordFolderReaction.h"
 #include "SettingsKeys.h"
+#include "ObjectFiles.h"
 #include "SimScene.h"
 #include "TimedApplication.h"
 #include "VtkView.h"
@@ -75,6 +76,7 @@ void describeOptions(QCommandLineParser& p) {
   p.addOptions({
       {"task", QCoreApplication::translate("main", "Start an episode of this task at launch."), "T"},
       {"seed", QCoreApplication::translate("main", "Seed of that episode (default 0)."), "S"},
+      {"object", QCoreApplication::translate("main", "Build this object file (or URDF sidecar) for its task instead of the embedded one."), "FILE"},
       {"run", QCoreApplication::translate("main", "Run the episode to the end at launch.")},
       {"screenshot", QCoreApplication::translate("main", "Once the episode is idle, save the window as a PNG."), "FILE"},
       {"quit", QCoreApplication::translate("main", "Quit after that (exit status 3 if the episode could not run).")},
@@ -170,11 +172,26 @@ int main(int argc, char** argv) {
   }
   setup.config.variant = choice.variant;
   setup.config.skills = adarpg::widgets::skillParamsFrom(stored);
-  setup.environment = [](const std::string& task, std::uint64_t s) -> std::unique_ptr<adarpg::Environment> {
+  // --object: that file's task is built from it (checked here, so a bad file is named at once).
+  adarpg::sim::SceneOptions objectScene;
+  std::string objectTask;
+  if (p.isSet("object")) {
+    objectScene.objectFile = p.value("object").toStdString();
+    try {
+      objectTask = adarpg::sim::inspectObjectFile(objectScene.objectFile, 0).task;
+    } catch (const adarpg::Error& e) {
+      std::cerr << "adarpg-console: " << e.stage() << ": " << e.what() << "\n";
+      return 2;
+    }
+  }
+  setup.environment = [objectScene, objectTask](const std::string& task, std::uint64_t s) -> std::unique_ptr<adarpg::Environment> {
+    if (!objectTask.empty() && task == objectTask) return std::make_unique<adarpg::sim::SimScene>(task, s, objectScene);
     return std::make_unique<adarpg::sim::SimScene>(task, s);
   };
   setup.tasks.clear();
   for (const auto& t : adarpg::sim::simulatedTasks()) setup.tasks << QString::fromStdString(t);
+  if (!objectTask.empty() && !setup.tasks.contains(QString::fromStdString(objectTask)))
+    setup.tasks << QString::fromStdString(objectTask);
 
   adarpg::widgets::MainWindow window(std::move(setup));
   window.show();

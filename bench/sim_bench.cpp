@@ -25,13 +25,16 @@ int main(int argc, char** argv) {
   QCommandLineParser p;
   p.setApplicationDescription("Physics real-time factor and camera frame rate of the simulator.");
   p.addOptions({{"task", "Task.", "T", "bottle"},
+                {"object", "Object file on disk instead of the task's embedded one (e.g. an export).", "FILE"},
                 {"sim-seconds", "Simulated seconds of arm motion to time.", "S", "30"},
                 {"frames", "Camera frames to time.", "N", "60"}});
   p.addHelpOption();
   p.process(app);
   try {
-    const std::string task = p.value("task").toStdString();
-    adarpg::sim::SimScene scene(task, 0);
+    adarpg::sim::SceneOptions options;
+    options.objectFile = p.value("object").toStdString();
+    adarpg::sim::SimScene scene(p.isSet("object") && !p.isSet("task") ? "" : p.value("task").toStdString(), 0, options);
+    const std::string task = scene.task();
     auto& arm = scene.arm();
     const adarpg::Pose home = arm.endEffector();
 
@@ -57,7 +60,7 @@ int main(int argc, char** argv) {
     for (int f = 0; f < frames; ++f) scene.camera().capture();
     const double camWall = seconds(c0, Clock::now());
 
-    nlohmann::json j = {{"task", task},
+    nlohmann::json j = {{"task", task}, {"object", options.objectFile.empty() ? ":/objects/" + task + ".json" : options.objectFile},
                         {"physics", {{"simulated_s", simSeconds}, {"wall_s", wall}, {"real_time_factor", simSeconds / wall},
                                      {"step_s", adarpg::sim::World::kTimeStep}, {"motions", k}}},
                         {"camera", {{"width", 640}, {"height", 480}, {"frames", frames}, {"fps", frames / camWall},

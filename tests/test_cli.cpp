@@ -5,6 +5,8 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QFileInfo>
+#include <QFile>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -133,6 +135,38 @@ private Q_SLOTS:
     QCOMPARE(j["policy"].toString(), QString("naive"));
     QVERIFY(j["rate"].toDouble(-1) >= 0 && j["rate"].toDouble(-1) <= 1);
     QCOMPARE(j["rate"].toDouble() * 2, double(j["successes"].toInt()));
+  }
+
+  void objectExportThenCheckAndEpisode() {
+    QTemporaryDir tmp;
+    const QString dir = tmp.filePath("door2");
+    const Run exported = adarpg({"object", "export", "--task", "door", "--seed", "2", "--out", dir, "--json"});
+    QCOMPARE(exported.status, 0);
+    const QString sidecar = onlyObject(exported.out)["sidecar"].toString();
+    QVERIFY(QFile::exists(sidecar));
+
+    const Run checked = adarpg({"object", "check", sidecar, "--json"});
+    QCOMPARE(checked.status, 0);
+    const QJsonObject j = onlyObject(checked.out);
+    QCOMPARE(j["task"].toString(), QString("door"));
+    QCOMPARE(j["parts"].toArray().size(), 1);
+    QCOMPARE(j["parts"].toArray()[0].toObject()["kind"].toString(), QString("handle"));
+
+    // An episode on the exported object names it in its record, so replay rebuilds it.
+    const QString record = tmp.filePath("record");
+    const Run ep = adarpg({"episode", "--object", sidecar, "--seed", "2", "--grounder", "oracle", "--variant",
+                           "no-affordance", "--out", record, "--json"});
+    QCOMPARE(ep.status, 0);
+    QCOMPARE(onlyObject(ep.out)["configuration"].toObject()["object"].toString(), QFileInfo(sidecar).absoluteFilePath());
+    const Run replayed = adarpg({"replay", record, "--json"});
+    QVERIFY2(replayed.status == 0, replayed.err.constData());
+
+    QFile::remove(dir + "/textured_objs/original-1.obj");
+    const Run broken = adarpg({"object", "check", sidecar});
+    QCOMPARE(broken.status, 2);
+    QVERIFY2(broken.err.contains(sidecar.toUtf8() + ": urdf: ") &&
+                 broken.err.contains("link 'door' collision: mesh 'textured_objs/original-1.obj' not found"),
+             broken.err.constData());
   }
 };
 

@@ -1570,6 +1570,11 @@ variant full).</source>
     </message>
     <message>
         <location filename="../app/console_main.cpp" line="47"/>
+        <source>Build this object file (or URDF sidecar) for its task instead of the embedded one.</source>
+        <translation>用此物体文件（或 URDF 附带的描述文件）构建其任务，代替内置物体。</translation>
+    </message>
+    <message>
+        <location filename="../app/console_main.cpp" line="47"/>
         <source>Run the episode to the end at launch.</source>
         <translation>启动时将回合运行到结束。</translation>
     </message>
