@@ -10,6 +10,8 @@
 
 #include <BulletCollision/CollisionDispatch/btCollisionObject.h>
 #include <BulletCollision/CollisionShapes/btCollisionShape.h>
+#include <BulletCollision/CollisionShapes/btCompoundShape.h>
+#include <BulletCollision/CollisionShapes/btConvexShape.h>
 #include <QDir>
 #include <QFile>
 #include <QTemporaryDir>
@@ -144,6 +146,34 @@ private Q_SLOTS:
     QVERIFY(cabinet.locked("joint_0"));
   }
 
+  void meshesCollideOnTheirOwnSurface() {
+    QTemporaryDir tmp;
+    const std::string sidecar = writeCabinet(QDir(tmp.path()));
+    // The handle as an octahedron with its tips 5 cm out along each axis (scaled: 2.5 cm).
+    write(tmp.filePath("textured_objs/handle.obj"),
+          "v 0.05 0 0\nv -0.05 0 0\nv 0 0.05 0\nv 0 -0.05 0\nv 0 0 0.05\nv 0 0 -0.05\n"
+          "f 1 3 5\nf 3 2 5\nf 2 4 5\nf 4 1 5\nf 3 1 6\nf 2 3 6\nf 4 2 6\nf 1 4 6\n");
+    World world;
+    DeclaredObject cabinet(world, readObjectFile(sidecar), sidecar, 0);
+    Body& body = world.body("cabinet");
+    auto childOf = [&](const std::string& link) {
+      const auto* compound = static_cast<const btCompoundShape*>(world.collider(body, body.link(link))->getCollisionShape());
+      return static_cast<const btConvexShape*>(compound->getChildShape(0));
+    };
+    // A mesh that is a box collides as an exact box.
+    QCOMPARE(childOf("link_1")->getShapeType(), int(BOX_SHAPE_PROXYTYPE));
+    // Any other collides as its hull, margin included: its faces lie on the mesh's faces, not a
+    // margin beyond them (tips are rounded by less than the 1 mm margin).
+    const btConvexShape* hull = childOf("link_2");
+    QCOMPARE(hull->getShapeType(), int(CONVEX_HULL_SHAPE_PROXYTYPE));
+    for (const btVector3& normal : {btVector3(1, 1, 1), btVector3(-1, 1, -1), btVector3(1, -1, -1)}) {
+      const double reach = hull->localGetSupportingVertex(normal.normalized()).dot(normal.normalized());
+      QVERIFY2(std::abs(reach - 0.025 / std::sqrt(3.0)) < 1e-4, qPrintable(QString("face at %1 m, the mesh's at %2 m").arg(reach).arg(0.025 / std::sqrt(3.0))));
+    }
+    const double tip = hull->localGetSupportingVertex(btVector3(1, 0, 0)).x();
+    QVERIFY2(tip > 0.024 && tip <= 0.025 + 1e-6, qPrintable(QString("tip at %1 m").arg(tip)));
+  }
+
   void partNetDrawerSlidesToItsScaledLimitOnceUnlocked() {
     QTemporaryDir tmp;
     const std::string sidecar =
@@ -196,16 +226,12 @@ private Q_SLOTS:
   void exportedObjectBehavesAsItsSource_data() {
     QTest::addColumn<QString>("task");
     QTest::addColumn<int>("seed");
-    QTest::addColumn<bool>("runEpisode");
-    QTest::newRow("door seed 3 (lever, hidden direction)") << "door" << 3 << true;
-    // Geometry and mechanism only: boxes collide as hulls in the export, and the safe's knob
-    // turned against its stop slips out of the hand more often than it stalls there.
-    QTest::newRow("safe seed 5 (knob then handle)") << "safe" << 5 << false;
+    QTest::newRow("door seed 3 (lever, hidden direction)") << "door" << 3;
+    QTest::newRow("safe seed 5 (knob then handle)") << "safe" << 5;
   }
   void exportedObjectBehavesAsItsSource() {
     QFETCH(QString, task);
     QFETCH(int, seed);
-    QFETCH(bool, runEpisode);
     QTemporaryDir tmp;
     const std::string dir = tmp.filePath("export").toStdString();
     const std::string sidecar = exportTaskObject(task.toStdString(), std::uint64_t(seed), dir);
@@ -224,7 +250,6 @@ private Q_SLOTS:
       QVERIFY((exported.parts[i].size - source.parts[i].size).norm() < 1e-6);
     }
 
-    if (!runEpisode) return;
     const EpisodeRecord a = runOracle(task.toStdString(), std::uint64_t(seed), "");
     const EpisodeRecord b = runOracle(task.toStdString(), std::uint64_t(seed), sidecar);
     QVERIFY2(a.success(), a.verdict ? a.verdict->mechanism.c_str() : a.error.c_str());

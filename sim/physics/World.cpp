@@ -54,14 +54,28 @@ constexpr btScalar kShapeMargin = btScalar(0.001);
 /// Largest number of vertices a mesh's collision hull keeps: contact queries cost grows with it.
 constexpr int kMaxHullPoints = 64;
 
-/// The convex hull of a scaled mesh, its faces moved in by the collision margin (which Bullet
-/// adds back outside, so contacts lie on the mesh's own hull), reduced to at most about
-/// kMaxHullPoints vertices.
+/// A box shape when the mesh is an axis-aligned box (its vertices all on the corners of their
+/// bounding box): exact, and boxes get Bullet's multi-point box contacts.
+std::unique_ptr<btCollisionShape> boxOf(const std::vector<double>& coords) {
+  Eigen::AlignedBox3d b;
+  for (std::size_t i = 0; i + 2 < coords.size(); i += 3) b.extend(Eigen::Vector3d(coords[i], coords[i + 1], coords[i + 2]));
+  const double tol = 1e-6 + 1e-4 * b.sizes().maxCoeff();
+  if (!b.center().isZero(tol) || b.sizes().minCoeff() <= 2 * tol) return nullptr;
+  for (std::size_t i = 0; i + 2 < coords.size(); i += 3)
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(std::abs(coords[i + k]) - b.max()[k]) > tol) return nullptr;
+  return std::make_unique<btBoxShape>(bt(b.max()));
+}
+
+/// The collision shape of a scaled mesh: a box when it is one, otherwise its convex hull with
+/// the faces moved in by the collision margin (which Bullet adds back outside, so contacts lie
+/// on the mesh's own hull), reduced to at most about kMaxHullPoints vertices.
 std::unique_ptr<btCollisionShape> hullOf(const TriangleMesh& mesh, const Eigen::Vector3d& scale) {
   std::vector<double> coords;
   coords.reserve(mesh.vertices.size() * 3);
   for (const auto& v : mesh.vertices)
     for (int k = 0; k < 3; ++k) coords.push_back(double(v[k]) * scale[k]);
+  if (auto box = boxOf(coords)) return box;
   btConvexHullComputer computer;
   computer.compute(coords.data(), int(3 * sizeof(double)), int(mesh.vertices.size()), kShapeMargin, btScalar(0.5));
   auto hull = std::make_unique<btConvexHullShape>();
