@@ -1,8 +1,9 @@
 #pragma once
 /// An articulated object built from a declarative JSON description (resources/objects/*.json,
 /// documented in resources/objects/README.md): seeded parameters, links made of primitive
-/// shapes, joints, the functional parts, the hidden mechanism as rules over joint positions,
-/// and the success check. A new object needs a new file, not new code.
+/// shapes (or a URDF model with meshes that the file names: a sidecar), joints, the functional
+/// parts, the hidden mechanism as rules over joint positions, and the success check. A new
+/// object needs a new file, not new code.
 #include "objects/ArticulatedObject.h"
 
 #include <cstdint>
@@ -35,7 +36,7 @@ public:
   /// True while the lock rule on `joint` holds it closed.
   bool locked(const std::string& joint) const;
 
-  /// The URDF text generated for this seed (for inspection and export).
+  /// The URDF text generated for this seed, or read from the file a sidecar names.
   const std::string& urdf() const;
 
 private:
