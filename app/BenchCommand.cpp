@@ -2,6 +2,7 @@
 #include "BenchReport.h"
 #include "CommandLine.h"
 
+#include "ObjectFiles.h"
 #include "SimScene.h"
 #include "common/Error.h"
 #include "episode/BenchTable.h"
@@ -112,6 +113,7 @@ int runBench(const QStringList& argsIn) {
                 {"reasoner", "offline or openai (passed to every worker).", "R", "offline"},
                 {"grounder", "embedded, oracle, torchscript or http.", "G", "embedded"},
                 {"policy-file", "Every worker runs this policy instead of generating one.", "F"},
+                {"object", "Object file on disk every worker builds instead of the task's own; its task is the only one run.", "FILE"},
                 {"affordance-weights", "Part affordance weights every worker loads (default: the embedded ones).", "F"},
                 {"repeats", "Split the seeds into R groups; std is over their rates.", "R", "1"},
                 {"shard", "Run only shard i of n (episodes whose index mod n is i).", "i/n"},
@@ -129,7 +131,14 @@ int runBench(const QStringList& argsIn) {
     s.timeoutS = p.value("timeout").toDouble(&ok[3]);
     if (!ok[0] || !ok[1] || !ok[2] || !ok[3] || workers < 1 || !(s.timeoutS > 0))
       return usageError("--episodes, --workers, --repeats and --timeout take positive numbers");
-    s.tasks = parseTasks(p.value("tasks"));
+    if (p.isSet("object")) { // one task: the object file's own
+      const std::string task = sim::inspectObjectFile(p.value("object").toStdString(), 0).task;
+      if (p.isSet("tasks") && p.value("tasks") != QString::fromStdString(task))
+        return usageError("--object builds task '" + QString::fromStdString(task) + "'; leave --tasks out or give that");
+      s.tasks = {task};
+    } else {
+      s.tasks = parseTasks(p.value("tasks"));
+    }
     s.variant = toString(parseVariant(p.value("variant").toStdString()));
     s.reasoner = p.value("reasoner").toStdString();
     s.grounder = p.value("grounder").toStdString();
@@ -154,6 +163,7 @@ int runBench(const QStringList& argsIn) {
     s.policyFileSha256 = passFile("policy-file", "policy file");
     // Of --affordance-weights, which then stands for the embedded weights.
     const std::string weightsSha256 = passFile("affordance-weights", "affordance weights file");
+    const std::string objectSha256 = passFile("object", "object file");
     const std::vector<BenchJob> jobs = benchJobs(s);
 
     WorkerPoolOptions o;
@@ -180,6 +190,10 @@ int runBench(const QStringList& argsIn) {
     r.backends = std::move(pool.backends);
     addContentHashes(r.backends);
     if (!weightsSha256.empty()) r.backends["weights_sha256"] = weightsSha256;
+    if (!objectSha256.empty()) {
+      r.backends["object"] = QFileInfo(p.value("object")).absoluteFilePath().toStdString();
+      r.backends["object_sha256"] = objectSha256;
+    }
     r.workers = workers;
     r.wallS = double(clock.nsecsElapsed()) / 1e9;
     r.cpuS = pool.cpuS;

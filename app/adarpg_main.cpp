@@ -29,7 +29,7 @@ const char* kUsage =
     "  object check FILE [--seed S] [--json]\n"
     "  object export --task T --seed S --out DIR [--json]\n"
     "  replay DIR [--out DIR2] [--json]\n"
-    "  bench --tasks all|T1,T2 --episodes N [--workers K] [--variant V] [--repeats R] [--shard i/n]\n"
+    "  bench --tasks all|T1,T2 --episodes N [--workers K] [--variant V] [--repeats R] [--shard i/n] [--object FILE]\n"
     "        [--timeout S] [--out FILE] [--report DIR] [--json]\n"
     "  bench merge FILE... [--out FILE] [--report DIR] [--json]\n"
     "  perception eval [--tasks all|T1,T2] [--scenes N] [--grounder embedded|oracle|http|torchscript] [--dump DIR] [--json]\n"

@@ -161,6 +161,14 @@ private Q_SLOTS:
     const Run replayed = adarpg({"replay", record, "--json"});
     QVERIFY2(replayed.status == 0, replayed.err.constData());
 
+    // The benchmark runs only the object's task, and names the file in its configuration.
+    const Run bench = adarpg({"bench", "--object", sidecar, "--episodes", "1", "--workers", "1", "--grounder", "oracle",
+                              "--variant", "no-affordance", "--json"});
+    QVERIFY2(bench.status == 0, bench.err.constData());
+    const QJsonObject table = onlyObject(bench.out);
+    QCOMPARE(table["tasks"].toObject().keys(), QStringList{"door"});
+    QCOMPARE(table["backends"].toObject()["object"].toString(), QFileInfo(sidecar).absoluteFilePath());
+
     QFile::remove(dir + "/textured_objs/original-1.obj");
     const Run broken = adarpg({"object", "check", sidecar});
     QCOMPARE(broken.status, 2);
