@@ -17,6 +17,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <array>
+
 using namespace adarpg;
 using namespace adarpg::sim;
 
@@ -89,6 +91,33 @@ std::string writeCabinet(const QDir& dir, const std::string& urdf = cabinetUrdf(
   write(dir.filePath("mobility.urdf"), urdf);
   write(dir.filePath("adarpg.json"), sidecar);
   return dir.filePath("adarpg.json").toStdString();
+}
+
+/// The same box as ASCII STL (twelve triangles) and as ASCII PLY (eight vertices, six quads).
+std::string boxStl(double x, double y, double z) {
+  const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  auto corner = [&](int k) {
+    std::ostringstream v;
+    v << ((k & 1) ? x / 2 : -x / 2) << ' ' << ((k & 2) ? y / 2 : -y / 2) << ' ' << ((k & 4) ? z / 2 : -z / 2);
+    return v.str();
+  };
+  std::ostringstream o;
+  o << "solid box\n";
+  for (const auto& f : faces)
+    for (const auto& t : {std::array<int, 3>{f[0], f[1], f[2]}, std::array<int, 3>{f[0], f[2], f[3]}})
+      o << " facet normal 0 0 0\n  outer loop\n   vertex " << corner(t[0]) << "\n   vertex " << corner(t[1])
+        << "\n   vertex " << corner(t[2]) << "\n  endloop\n endfacet\n";
+  o << "endsolid box\n";
+  return o.str();
+}
+std::string boxPly(double x, double y, double z) {
+  std::ostringstream o;
+  o << "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\nproperty float y\nproperty float z\n"
+       "element face 6\nproperty list uchar int vertex_indices\nend_header\n";
+  for (int k = 0; k < 8; ++k)
+    o << ((k & 1) ? x / 2 : -x / 2) << ' ' << ((k & 2) ? y / 2 : -y / 2) << ' ' << ((k & 4) ? z / 2 : -z / 2) << "\n";
+  o << "4 0 2 3 1\n4 4 5 7 6\n4 0 1 5 4\n4 2 6 7 3\n4 0 4 6 2\n4 1 3 7 5\n";
+  return o.str();
 }
 
 QString refusal(const std::string& sidecarPath) {
@@ -172,6 +201,25 @@ private Q_SLOTS:
     }
     const double tip = hull->localGetSupportingVertex(btVector3(1, 0, 0)).x();
     QVERIFY2(tip > 0.024 && tip <= 0.025 + 1e-6, qPrintable(QString("tip at %1 m").arg(tip)));
+  }
+
+  void stlAndPlyMeshesLoadToo() {
+    QTemporaryDir tmp;
+    std::string urdf = cabinetUrdf("textured_objs/handle.stl");
+    urdf.replace(urdf.find("drawer.obj"), 10, "drawer.ply");
+    urdf.replace(urdf.find("drawer.obj"), 10, "drawer.ply");
+    const std::string sidecar = writeCabinet(QDir(tmp.path()), urdf);
+    write(tmp.filePath("textured_objs/handle.stl"), boxStl(0.24, 0.04, 0.06));
+    write(tmp.filePath("textured_objs/drawer.ply"), boxPly(0.7, 0.2, 0.05));
+    World world;
+    DeclaredObject cabinet(world, readObjectFile(sidecar), sidecar, 0);
+    QVERIFY((cabinet.partGeometry("link_2").localBox.sizes() - Eigen::Vector3d(0.12, 0.02, 0.03)).norm() < 1e-6);
+    Body& body = world.body("cabinet");
+    const auto* drawer = static_cast<const btCompoundShape*>(world.collider(body, body.link("link_1"))->getCollisionShape());
+    QCOMPARE(drawer->getChildShape(0)->getShapeType(), int(BOX_SHAPE_PROXYTYPE));
+    btVector3 lo, hi;
+    drawer->getAabb(btTransform::getIdentity(), lo, hi);
+    QVERIFY2(std::abs((hi.x() - lo.x()) - 0.35) < 0.003, qPrintable(QString::number(hi.x() - lo.x())));
   }
 
   void partNetDrawerSlidesToItsScaledLimitOnceUnlocked() {
