@@ -339,6 +339,10 @@ private Q_SLOTS:
                                           << "parts[0].link: link 'base' has no visual geometry";
     QTest::newRow("mass of no link") << okUrdf << QString(okSidecar).replace("\"scale\"", "\"masses\": {\"lid\": 1}, \"scale\"")
                                      << "masses.lid: the URDF has no link 'lid'";
+    QTest::newRow("rule on no joint") << okUrdf << QString(okSidecar).replace("\"joint\": \"joint_0\"", "\"joint\": \"joint_9\"")
+                                      << "mechanism[0].joint: no joint named 'joint_9'";
+    QTest::newRow("unknown part kind") << okUrdf << QString(okSidecar).replace("\"kind\": \"handle\"", "\"kind\": \"lever\"")
+                                       << "parts[0].kind: unknown part kind 'lever'";
     QTest::newRow("negative scale") << okUrdf << QString(okSidecar).replace("0.5,", "-1,") << "scale: must be positive";
   }
   void brokenFoldersAreRefusedNamingFileAndField() {
