@@ -21,12 +21,6 @@
 namespace adarpg::cli {
 namespace {
 
-bool readSeed(const QCommandLineParser& p, std::uint64_t& seed) {
-  bool ok = false;
-  seed = p.value("seed").toULongLong(&ok);
-  return ok;
-}
-
 std::string summary(const std::vector<LabelledPart>& parts) {
   std::map<std::string, int> per;
   std::size_t points = 0, positives = 0;

@@ -2,7 +2,6 @@
 #include "BenchReport.h"
 #include "CommandLine.h"
 
-#include "ObjectFiles.h"
 #include "SimScene.h"
 #include "common/Error.h"
 #include "episode/BenchTable.h"
@@ -131,14 +130,9 @@ int runBench(const QStringList& argsIn) {
     s.timeoutS = p.value("timeout").toDouble(&ok[3]);
     if (!ok[0] || !ok[1] || !ok[2] || !ok[3] || workers < 1 || !(s.timeoutS > 0))
       return usageError("--episodes, --workers, --repeats and --timeout take positive numbers");
-    if (p.isSet("object")) { // one task: the object file's own
-      const std::string task = sim::inspectObjectFile(p.value("object").toStdString(), 0).task;
-      if (p.isSet("tasks") && p.value("tasks") != QString::fromStdString(task))
-        return usageError("--object builds task '" + QString::fromStdString(task) + "'; leave --tasks out or give that");
-      s.tasks = {task};
-    } else {
-      s.tasks = parseTasks(p.value("tasks"));
-    }
+    std::string objectTask; // --object: one task, the object file's own
+    if (auto bad = readObjectTask(p, "tasks", objectTask)) return usageError(*bad);
+    s.tasks = objectTask.empty() ? parseTasks(p.value("tasks")) : std::vector<std::string>{objectTask};
     s.variant = toString(parseVariant(p.value("variant").toStdString()));
     s.reasoner = p.value("reasoner").toStdString();
     s.grounder = p.value("grounder").toStdString();

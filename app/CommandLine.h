@@ -3,6 +3,7 @@
 #include <QCommandLineParser>
 #include <QStringList>
 
+#include "ObjectFiles.h"
 #include "episode/BackendFactory.h"
 
 #include <iostream>
@@ -25,6 +26,25 @@ inline std::optional<int> parseCommand(QCommandLineParser& p, const QStringList&
     std::cout << p.helpText().toStdString();
     return 0;
   }
+  return std::nullopt;
+}
+
+/// Reads --seed; false when it is not a non-negative integer.
+inline bool readSeed(const QCommandLineParser& p, std::uint64_t& seed) {
+  bool ok = false;
+  seed = p.value("seed").toULongLong(&ok);
+  return ok;
+}
+
+/// With --object FILE, `task` becomes that file's task (the file is built once, so a bad one
+/// is named before any work). A usage error message when `taskOption` was given as well and
+/// names another task. Throws adarpg::Error for a file that is refused.
+inline std::optional<QString> readObjectTask(const QCommandLineParser& p, const QString& taskOption, std::string& task) {
+  if (!p.isSet("object")) return std::nullopt;
+  const std::string fileTask = sim::inspectObjectFile(p.value("object").toStdString(), 0).task;
+  if (p.isSet(taskOption) && p.value(taskOption).toStdString() != fileTask)
+    return QString("--object builds task '%1'; leave --%2 out or give that").arg(QString::fromStdString(fileTask), taskOption);
+  task = fileTask;
   return std::nullopt;
 }
 

@@ -69,9 +69,8 @@ int runEpisode(const QStringList& args) {
   addTorchScriptOptions(p);
   if (auto done = parseCommand(p, args)) return *done;
   try {
-    bool okSeed = false;
-    const qulonglong seed = p.value("seed").toULongLong(&okSeed);
-    if (!okSeed) return usageError("--seed must be a non-negative integer");
+    std::uint64_t seed = 0;
+    if (!readSeed(p, seed)) return usageError("--seed must be a non-negative integer");
     BackendChoice choice;
     choice.reasoner = p.value("reasoner").toStdString();
     choice.grounder = p.value("grounder").toStdString();
@@ -100,9 +99,11 @@ int runEpisode(const QStringList& args) {
     cfg.variant = choice.variant;
     if (p.isSet("policy-file")) cfg.policyCode = readText(p.value("policy-file"), "policy file");
     Backends backends = makeBackends(choice);
+    std::string task = p.value("task").toStdString();
+    if (auto bad = readObjectTask(p, "task", task)) return usageError(*bad);
     sim::SceneOptions sceneOptions;
     sceneOptions.objectFile = p.value("object").toStdString();
-    sim::SimScene scene(p.isSet("object") && !p.isSet("task") ? "" : p.value("task").toStdString(), seed, sceneOptions);
+    sim::SimScene scene(task, seed, sceneOptions);
     Episode episode(scene, backends, cfg);
     episode.runToEnd();
     EpisodeRecord rec = episode.record();

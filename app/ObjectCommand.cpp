@@ -10,15 +10,6 @@
 #include <iostream>
 
 namespace adarpg::cli {
-namespace {
-
-bool readSeed(const QCommandLineParser& p, std::uint64_t& seed) {
-  bool ok = false;
-  seed = p.value("seed").toULongLong(&ok);
-  return ok;
-}
-
-} // namespace
 
 int runObjectCheck(const QStringList& args) {
   QCommandLineParser p;

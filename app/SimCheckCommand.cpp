@@ -45,10 +45,7 @@ int runSimCheck(const QStringList& args) {
   if (!ok || episodes < 1) return usageError("--episodes must be a positive integer");
   if (kind != "oracle" && kind != "naive") return usageError("--policy must be oracle or naive");
   try {
-    if (p.isSet("object")) {
-      const std::string fileTask = sim::SimScene(p.isSet("task") ? task : "", 0, sceneOptions).task();
-      task = fileTask;
-    }
+    if (auto bad = readObjectTask(p, "task", task)) return usageError(*bad);
     BackendChoice choice; // oracle grounding, uniform affordance: perception is not under test
     choice.grounder = "oracle";
     choice.variant = Variant::NoAffordance;

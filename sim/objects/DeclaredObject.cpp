@@ -191,6 +191,7 @@ struct DeclaredObject::Impl {
   void projectOntoLimits();
   /// Bounding box of a link's visual shapes in its frame.
   Eigen::AlignedBox3d partBox(const std::string& link) const;
+  std::map<std::string, Eigen::AlignedBox3d> partBoxes; ///< of every declared part, built once
 };
 
 Eigen::AlignedBox3d DeclaredObject::Impl::partBox(const std::string& link) const {
@@ -560,7 +561,7 @@ DeclaredObject::DeclaredObject(World& world, const std::string& json, const std:
     throw Error("object", source + ": " + (d->external ? "urdf: " : "links: ") + e.what());
   }
   for (std::size_t i = 0; i < d->parts.size(); ++i)
-    if (d->partBox(d->parts[i].link).isEmpty())
+    if ((d->partBoxes[d->parts[i].link] = d->partBox(d->parts[i].link)).isEmpty())
       throw Error("object", source + ": parts[" + std::to_string(i) + "].link: link '" + d->parts[i].link +
                                 "' has no visual geometry to see or annotate");
   d->installMechanism();
@@ -586,7 +587,7 @@ PartGeometry DeclaredObject::partGeometry(const std::string& link) const {
     if (p.link != link) continue;
     PartGeometry g;
     g.T_world_link = d->world.linkPose(*d->body, d->body->link(link));
-    g.localBox = d->partBox(link);
+    g.localBox = d->partBoxes.at(link);
     g.surfaceNormal = surfaceAxis(p.surface);
     return g;
   }

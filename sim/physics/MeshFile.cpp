@@ -19,7 +19,6 @@
 #include <QFileInfo>
 
 #include <cmath>
-#include <cstdlib>
 #include <map>
 #include <mutex>
 
@@ -48,23 +47,23 @@ void checkObjVertices(const std::string& path) {
   }
 }
 
+template <class Reader> vtkSmartPointer<vtkPolyDataAlgorithm> readerOf(const std::string& path) {
+  auto r = vtkSmartPointer<Reader>::New();
+  r->SetFileName(path.c_str());
+  return r;
+}
+
 std::shared_ptr<const TriangleMesh> read(const QFileInfo& info) {
   const std::string path = info.absoluteFilePath().toStdString();
   const QString ext = info.suffix().toLower();
   vtkSmartPointer<vtkPolyDataAlgorithm> reader;
   if (ext == "obj") {
     checkObjVertices(path);
-    auto r = vtkSmartPointer<vtkOBJReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
+    reader = readerOf<vtkOBJReader>(path);
   } else if (ext == "stl") {
-    auto r = vtkSmartPointer<vtkSTLReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
+    reader = readerOf<vtkSTLReader>(path);
   } else if (ext == "ply") {
-    auto r = vtkSmartPointer<vtkPLYReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
+    reader = readerOf<vtkPLYReader>(path);
   } else {
     throw Error("object", path + ": mesh files are read as .obj, .stl or .ply, not '." + ext.toStdString() + "'");
   }

@@ -137,18 +137,15 @@ void fillMissingInertia(urdf::ModelInterface& model, const std::string& meshDir,
   for (auto& [name, link] : model.links_) {
     if (link->inertial) continue;
     Eigen::AlignedBox3d box;
-    const auto& elements = link->collision_array;
-    for (const auto& c : elements)
-      if (auto shape = shapeOf(c->geometry, meshDir, "link '" + name + "' collision")) {
-        shape->origin = toEigen(c->origin);
-        box.extend(boundsInLink(*shape));
-      }
-    if (elements.empty())
-      for (const auto& v : link->visual_array)
-        if (auto shape = shapeOf(v->geometry, meshDir, "link '" + name + "' visual")) {
-          shape->origin = toEigen(v->origin);
+    auto extendBy = [&](const auto& elements, const char* what) { // collisions or visuals
+      for (const auto& e : elements)
+        if (auto shape = shapeOf(e->geometry, meshDir, "link '" + name + "' " + what)) {
+          shape->origin = toEigen(e->origin);
           box.extend(boundsInLink(*shape));
         }
+    };
+    if (!link->collision_array.empty()) extendBy(link->collision_array, "collision");
+    else extendBy(link->visual_array, "visual");
     const double mass = massOf(name);
     Eigen::Vector3d com, inertia;
     boxInertia(box, mass, com, inertia);
