@@ -197,10 +197,12 @@ int runAffordanceBench(const QStringList& args) {
     const auto lib = generatePartLibrary(lo); // full-surface samples
     const LabelledPart& part = lib.front();
     const auto idx = resampleIndices(part.cloud.size(), std::size_t(points), 3);
-    std::vector<Eigen::Vector3f> cloud;
+    PartCloud cloud;
+    cloud.viewpoint = part.cloud.viewpoint;
     std::vector<std::uint8_t> labels;
     for (auto i : idx) {
-      cloud.push_back(part.cloud.points[std::size_t(i)]);
+      cloud.points.push_back(part.cloud.points[std::size_t(i)]);
+      cloud.normals.push_back(part.cloud.normals[std::size_t(i)]);
       labels.push_back(part.labels[std::size_t(i)]);
     }
     PointNet2 net;
@@ -215,7 +217,7 @@ int runAffordanceBench(const QStringList& args) {
       geometry.push_back(net.lastPredictTimings().geometryMs);
       network.push_back(net.lastPredictTimings().networkMs);
     }
-    const std::vector<std::vector<Eigen::Vector3f>> bc(std::size_t(batch), cloud);
+    const std::vector<PartCloud> bc(std::size_t(batch), cloud);
     const std::vector<std::vector<std::uint8_t>> bl(std::size_t(batch), labels);
     std::vector<double> train;
     if (trainSteps > 0) net.trainStep(bc, bl, 1e-4f);

@@ -3,7 +3,8 @@ side-by-side timing in the same run (bench/affordance_side_by_side.sh).
 
 Same layout and widths as core/affordance/PointNet2.cpp: four set-abstraction levels at
 1024/256/64/16 centres, 32 neighbours, radii 0.1/0.2/0.4/0.8 in the unit sphere, four
-feature-propagation levels, a 64 -> 32 -> 1 head. Sampling and grouping use plain torch
+feature-propagation levels, a 64 -> 32 -> 1 head, xyz, unit normals and unit view
+directions as the input features (3 + 9 channels into the first level). Sampling and grouping use plain torch
 operations (pairwise distances per level), as CPU-only PyTorch PointNet++ ports do.
 Prints one JSON object.
 """
@@ -17,8 +18,8 @@ import torch.nn as nn
 CENTRES = [1024, 256, 64, 16]
 RADII = [0.1, 0.2, 0.4, 0.8]
 K = 32
-SA = [[6, 16, 16, 32], [35, 32, 32, 64], [67, 64, 64, 128], [131, 128, 128, 128]]
-FP = [[67, 64, 64], [160, 128, 64], [192, 128, 128], [256, 128, 128]]
+SA = [[12, 16, 16, 32], [35, 32, 32, 64], [67, 64, 64, 128], [131, 128, 128, 128]]
+FP = [[73, 64, 64], [160, 128, 64], [192, 128, 128], [256, 128, 128]]
 
 
 def mlp(widths):
@@ -68,7 +69,7 @@ class Net(nn.Module):
         self.fp = nn.ModuleList(mlp(w) for w in FP)
         self.head = nn.Sequential(nn.Linear(64, 32), nn.ReLU(), nn.Linear(32, 1))
 
-    def forward(self, xyz):
+    def forward(self, xyz, features):
         with torch.no_grad():
             pts, groups = [xyz], []
             for l in range(4):
@@ -80,7 +81,7 @@ class Net(nn.Module):
                 d, i = torch.cdist(pts[l], pts[l + 1]).topk(3, largest=False)
                 w = 1.0 / (d + 1e-8)
                 nn3.append((i, w / w.sum(-1, keepdim=True)))
-        feats = [xyz]
+        feats = [torch.cat([xyz, features], -1)]
         for l in range(4):
             gx = (gather(pts[l], groups[l]) - pts[l + 1].unsqueeze(2)) / RADII[l]
             gf = gather(feats[l], groups[l])
@@ -102,25 +103,27 @@ def main():
     a = ap.parse_args()
     torch.set_num_threads(a.threads)
     torch.manual_seed(1)
-    xyz = torch.nn.functional.normalize(torch.randn(1, a.points, 3), dim=-1)
+    xyz = torch.nn.functional.normalize(torch.randn(1, a.points, 3), dim=-1)  # on the unit sphere: xyz is its own normal
+    feats = torch.cat([xyz, xyz], -1)  # normals, and one direction per point as a stand-in for the view ray
     labels = (xyz[..., 2] > 0.5).float()
     net = Net()
     times = []
     with torch.no_grad():
         net.eval()
-        net(xyz)
+        net(xyz, feats)
         for _ in range(a.runs):
             t0 = time.perf_counter()
-            net(xyz)
+            net(xyz, feats)
             times.append(1000 * (time.perf_counter() - t0))
     net.train()
     opt = torch.optim.Adam(net.parameters(), 1e-4)
     bx, by = xyz.expand(a.batch, -1, -1).contiguous(), labels.expand(a.batch, -1).contiguous()
+    bf = feats.expand(a.batch, -1, -1).contiguous()
     steps = []
     for s in range(max(1, a.runs // 3) + 1):
         t0 = time.perf_counter()
         opt.zero_grad()
-        torch.nn.functional.binary_cross_entropy_with_logits(net(bx), by).backward()
+        torch.nn.functional.binary_cross_entropy_with_logits(net(bx, bf), by).backward()
         opt.step()
         if s:  # the first step warms up
             steps.append(1000 * (time.perf_counter() - t0))

@@ -9,6 +9,7 @@
 #include "affordance/PointNet2.h"
 #include "affordance/PointNetAffordance.h"
 #include "affordance/PointOps.h"
+#include "affordance/ViewFrame.h"
 #include "common/Error.h"
 
 #include <QFile>
@@ -18,6 +19,7 @@
 #include <QtTest>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
@@ -82,6 +84,14 @@ std::vector<Eigen::Vector3f> sphereCloud(std::size_t n, std::uint64_t seed) {
     Eigen::Vector3f v(nd(g), nd(g), nd(g));
     c.push_back(0.03f * v.normalized() + Eigen::Vector3f(0.5f, 0, 0.2f));
   }
+  return c;
+}
+
+/// sphereCloud() with its outward normals, as the network takes it.
+PartCloud sphere(std::size_t n, std::uint64_t seed) {
+  PartCloud c;
+  c.points = sphereCloud(n, seed);
+  for (const auto& p : c.points) c.normals.push_back((p - Eigen::Vector3f(0.5f, 0, 0.2f)).normalized());
   return c;
 }
 
@@ -252,6 +262,9 @@ private Q_SLOTS:
       QCOMPARE(a[i].cloud.points, b[i].cloud.points);
       QCOMPARE(a[i].labels, b[i].labels);
       QVERIFY(!a[i].labels.empty());
+      // Every view knows its camera, which sees the affordance surface's side of the part.
+      QVERIFY(a[i].cloud.viewpoint.has_value());
+      QVERIFY(a[i].surface.distance(*a[i].cloud.viewpoint) > 0);
     }
     o.seed = 4;
     const auto c = generatePartLibrary(o);
@@ -276,6 +289,8 @@ private Q_SLOTS:
       QCOMPARE(back[i].partMask, parts[i].partMask);
       QVERIFY(back[i].box.pose.matrix().isApprox(parts[i].box.pose.matrix()));
       QVERIFY(back[i].surface.normal.isApprox(parts[i].surface.normal));
+      QVERIFY(parts[i].cloud.viewpoint && back[i].cloud.viewpoint);
+      QVERIFY(back[i].cloud.viewpoint->isApprox(*parts[i].cloud.viewpoint));
     }
     // Without "positives" (a user's own part) the loader runs the annotation algorithm.
     QFile j(dir.filePath("0000.json"));
@@ -308,11 +323,16 @@ private Q_SLOTS:
 
   void networkRejectsBadClouds() {
     PointNet2 net;
-    QVERIFY(errorOf([&] { net.predict({{}}); }).contains("empty"));
-    QVERIFY(errorOf([&] { net.predict({sphereCloud(500, 1)}); }).contains("fewer than the 1024"));
-    auto c = sphereCloud(1100, 1);
-    c[7].x() = std::numeric_limits<float>::quiet_NaN();
+    QVERIFY(errorOf([&] { net.predict({PartCloud{}}); }).contains("empty"));
+    QVERIFY(errorOf([&] { net.predict({sphere(500, 1)}); }).contains("fewer than the 1024"));
+    auto c = sphere(1100, 1);
+    c.points[7].x() = std::numeric_limits<float>::quiet_NaN();
     QVERIFY(errorOf([&] { net.predict({c}); }).contains("NaN"));
+    c = sphere(1100, 1);
+    c.normals[9].z() = std::numeric_limits<float>::infinity();
+    QVERIFY(errorOf([&] { net.predict({c}); }).contains("normal"));
+    c.normals.pop_back();
+    QVERIFY(errorOf([&] { net.predict({c}); }).contains("1099 normals"));
   }
 
   void weightsRoundTripAndBadFiles() {
@@ -322,7 +342,7 @@ private Q_SLOTS:
     net.save(path, "test weights");
     PointNet2 back = PointNet2::load(path);
     QCOMPARE(back.note(), std::string("test weights"));
-    const auto cloud = sphereCloud(1500, 2);
+    const auto cloud = sphere(1500, 2);
     QCOMPARE(back.predict({cloud}), net.predict({cloud}));
 
     const std::string missing = dir.filePath("none.pt").toStdString();
@@ -365,10 +385,53 @@ private Q_SLOTS:
     QVERIFY(errorOf([&] { model.score(nan); }).contains("NaN"));
   }
 
+  void viewFrameTurnsTheCameraToMinusX() {
+    PartCloud c;
+    c.points = sphereCloud(200, 3);
+    const Eigen::Vector3f centre(0.5f, 0, 0.2f);
+    for (float azimuth : {0.0f, 1.0f, 2.5f, -2.0f}) {
+      c.viewpoint = centre + Eigen::Vector3f(0.6f * std::cos(azimuth), 0.6f * std::sin(azimuth), 0.4f);
+      const Eigen::Vector3f toEye = viewRotation(c) * (*c.viewpoint - centre);
+      QVERIFY2(toEye.x() < -0.59f && std::abs(toEye.y()) < 0.01f, qPrintable(QString::number(azimuth)));
+      QVERIFY(std::abs(toEye.z() - 0.4f) < 1e-5f); // up stays up
+    }
+    c.viewpoint = centre + Eigen::Vector3f(0, 0, 0.7f); // straight above: nothing to turn by
+    QVERIFY(viewRotation(c).isIdentity());
+    c.viewpoint.reset();
+    QVERIFY(viewRotation(c).isIdentity());
+  }
+
+  void scoresFollowThePartNotTheRoom() {
+    // The same part seen from the same side, elsewhere in the room and turned with its
+    // camera about the vertical, gets the same scores; without its camera it does not.
+    QTemporaryDir dir;
+    const std::string path = dir.filePath("w.pt").toStdString();
+    PointNet2(PointNet2Config{}, 9).save(path);
+    PointNetAffordance model(path);
+    PartCloud a;
+    for (const auto& p : sphereCloud(2500, 8)) a.points.push_back(Eigen::Vector3f(0.5f, 0, 0.2f) + (p - Eigen::Vector3f(0.5f, 0, 0.2f)).cwiseProduct(Eigen::Vector3f(2.0f, 1.0f, 0.6f)));
+    a.viewpoint = Eigen::Vector3f(0.0f, 0.3f, 0.6f);
+    const Eigen::Isometry3f move = Eigen::Translation3f(0.3f, -0.4f, 0.05f) * Eigen::AngleAxisf(1.1f, Eigen::Vector3f::UnitZ());
+    PartCloud b = a;
+    for (auto& p : b.points) p = move * p;
+    b.viewpoint = move * *a.viewpoint;
+    auto worst = [&] {
+      const auto sa = model.score(a), sb = model.score(b);
+      float w = 0;
+      for (std::size_t i = 0; i < sa.size(); ++i) w = std::max(w, std::abs(sa[i] - sb[i]));
+      return w;
+    };
+    const float seen = worst();
+    QVERIFY2(seen < 1e-3f, qPrintable(QString::number(seen)));
+    a.viewpoint.reset();
+    b.viewpoint.reset();
+    QVERIFY(worst() > 1e-3f);
+  }
+
   void oneCloudScoresAlikeOnAnyThreadCount() {
     // One cloud: ball query and three-nearest-neighbour search split over the threads.
     PointNet2 net(PointNet2Config{}, 5);
-    const std::vector<std::vector<Eigen::Vector3f>> batch{sphereCloud(2048, 4)};
+    const std::vector<PartCloud> batch{sphere(2048, 4)};
     setComputeThreads(1);
     const auto one = net.predict(batch);
     setComputeThreads(2);
@@ -464,7 +527,7 @@ private Q_SLOTS:
     QVERIFY(heavy.stepLoss.front() > plain.stepLoss.front()); // same net and batch, positives count 5 times
     QVERIFY(errorOf([&] { run(-1.0f); }).contains("positive weight"));
     PointNet2 net;
-    std::vector<Eigen::Vector3f> c = sphereCloud(1100, 4);
+    const PartCloud c = sphere(1100, 4);
     QVERIFY(errorOf([&] { net.trainStep({c}, {std::vector<std::uint8_t>(c.size(), 0)}, 1e-3f, 0.0f); }).contains("positive weight"));
   }
 

@@ -80,6 +80,9 @@ private Q_SLOTS:
     QCOMPARE(r.mask.count(), base_.mask.count());
     QCOMPARE(r.cloud.size(), base_.cloud.size());
     QCOMPARE(r.scores.size(), base_.scores.size());
+    // The camera the part was seen from comes back with it: the affordance model's frame.
+    QVERIFY(base_.cloud.viewpoint && r.cloud.viewpoint);
+    QVERIFY((*r.cloud.viewpoint - *base_.cloud.viewpoint).norm() < 1e-4f);
     QCOMPARE(r.frame.K.fx, base_.frame.K.fx);
     QCOMPARE(int(r.skillEvents.size()), 3);
     for (std::size_t i = 0; i < r.skillEvents.size(); ++i) {

@@ -47,8 +47,8 @@ TrainingResult trainAffordance(PointNet2& net, const std::vector<LabelledPart>& 
                              std::to_string(net.config().centres[0]) + " centres");
   if (o.checkpoint.empty()) throw Error("train", "no checkpoint file given");
   for (const auto& p : parts)
-    if (p.labels.size() != p.cloud.size() || p.cloud.size() == 0)
-      throw Error("train", "part '" + p.source + "' has no labels or no points");
+    if (p.labels.size() != p.cloud.size() || p.cloud.size() == 0 || p.cloud.normals.size() != p.cloud.size())
+      throw Error("train", "part '" + p.source + "' has no labels, no points or no normals");
 
   std::ostringstream csv;
   csv << "epoch,step,loss\n";
@@ -75,15 +75,17 @@ TrainingResult trainAffordance(PointNet2& net, const std::vector<LabelledPart>& 
     const float lr = e >= o.epochs - std::max(1, o.epochs / 3) && o.epochs > 1 ? o.learningRate / 2 : o.learningRate;
     double sum = 0;
     for (int s = 0; s < stepsPerEpoch; ++s) {
-      std::vector<std::vector<Eigen::Vector3f>> clouds;
+      std::vector<PartCloud> clouds;
       std::vector<std::vector<std::uint8_t>> labels;
       for (std::size_t k = std::size_t(s) * o.batch; k < std::min(parts.size(), std::size_t(s + 1) * o.batch); ++k) {
         const LabelledPart& p = parts[order[k]];
         const auto idx = resampleIndices(p.cloud.size(), std::size_t(o.points), g());
-        std::vector<Eigen::Vector3f> c(idx.size());
+        PartCloud c;
+        c.viewpoint = p.cloud.viewpoint;
         std::vector<std::uint8_t> l(idx.size());
         for (std::size_t i = 0; i < idx.size(); ++i) {
-          c[i] = p.cloud.points[std::size_t(idx[i])];
+          c.points.push_back(p.cloud.points[std::size_t(idx[i])]);
+          c.normals.push_back(p.cloud.normals[std::size_t(idx[i])]);
           l[i] = p.labels[std::size_t(idx[i])];
         }
         clouds.push_back(std::move(c));

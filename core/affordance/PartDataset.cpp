@@ -1,6 +1,7 @@
 #include "affordance/PartDataset.h"
 #include "affordance/Annotation.h"
 #include "common/Error.h"
+#include "geometry/CloudNormals.h"
 
 #include <QDir>
 #include <QFile>
@@ -10,6 +11,7 @@
 #include <pcl/io/ply_io.h>
 #include <pcl/point_types.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -82,6 +84,7 @@ void saveDataset(const std::string& dirPath, const std::vector<LabelledPart>& pa
     for (int i = 0; i < 16; ++i) pose.push_back(M.data()[i]);
     j["box"] = {{"pose", pose}, {"min", vec(p.box.local.min())}, {"max", vec(p.box.local.max())}};
     j["surface"] = {{"normal", vec(p.surface.normal)}, {"offset", p.surface.offset}};
+    if (p.cloud.viewpoint) j["viewpoint"] = vec(*p.cloud.viewpoint);
     if (!p.labels.empty()) {
       json pos = json::array();
       for (std::size_t i = 0; i < p.labels.size(); ++i)
@@ -121,6 +124,7 @@ LabelledPart loadPart(const std::string& jsonPath) {
     const json& s = field(j, "surface", jsonPath);
     p.surface.normal = readVec(field(s, "normal", jsonPath), jsonPath, "surface.normal");
     p.surface.offset = field(s, "offset", jsonPath).get<float>();
+    if (j.contains("viewpoint")) p.cloud.viewpoint = readVec(j.at("viewpoint"), jsonPath, "viewpoint");
   } catch (const json::exception& e) {
     throw Error("dataset", "'" + jsonPath + "': a field has the wrong type: " + e.what());
   }
@@ -139,6 +143,9 @@ LabelledPart loadPart(const std::string& jsonPath) {
     p.cloud.normals.push_back(n.allFinite() && n.norm() > 1e-6f ? n.normalized() : Eigen::Vector3f::Zero());
     if (whole) p.partMask.push_back(c[i].label ? 1 : 0);
   }
+  // A cloud saved without normals (a sensor's bare xyz) gets them as backProject() gives them.
+  if (std::any_of(p.cloud.normals.begin(), p.cloud.normals.end(), [](const Eigen::Vector3f& n) { return n.isZero(); }))
+    estimateNormals(p.cloud);
   if (j.contains("positives")) {
     p.labels.assign(p.cloud.size(), 0);
     for (const auto& v : j["positives"]) {

@@ -6,10 +6,13 @@
 ///               "box": {"pose": [16 numbers, column-major 4x4, box frame to world],
 ///                       "min": [x,y,z], "max": [x,y,z]},           (box frame, metres)
 ///               "surface": {"normal": [x,y,z], "offset": d},        (world frame, n.x == d)
+///               "viewpoint": [x,y,z],      (optional: the camera's world position)
 ///               "positives": [point indices with r_i = 1]}         (optional)
 /// plus index.json listing the pairs. A part exported from PartNet-Mobility or captured on a
 /// sensor needs only the PLY (xyz; normals optional) and the JSON's box and surface: without
-/// "positives" the loader labels it with the annotation algorithm.
+/// "positives" the loader labels it with the annotation algorithm. Without "viewpoint" the
+/// model sees the cloud in the world's own yaw (ViewFrame.h), which a captured part should
+/// not lack.
 #include "affordance/LabelledPart.h"
 
 #include <string>

@@ -1,6 +1,7 @@
 #include "affordance/PartLibrary.h"
 #include "affordance/Annotation.h"
 #include "affordance/PartShapes.h"
+#include "geometry/CloudNormals.h"
 
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/point_types.h>
@@ -66,8 +67,8 @@ struct Sampled {
 
 /// Visible side from `eye`: dense surface samples through a z-buffer (one point per pixel
 /// of a camera with focal length `focal` pixels, so the pixel footprint grows with the
-/// distance as in the simulator's camera), depth noise along the ray, dropout, then
-/// optional voxels (PCL).
+/// distance as in the simulator's camera), depth noise along the ray, dropout, optional
+/// voxels, then normals estimated from the points (PCL), as an episode's part cloud has them.
 Sampled depthView(const std::vector<PartPrimitive>& prims, std::size_t nPart, const Eigen::Isometry3f& T,
                   const Vec& eye, const Vec& target, float focal, float voxel, std::mt19937_64& g) {
   const float area = surfaceArea(prims);
@@ -86,10 +87,9 @@ Sampled depthView(const std::vector<PartPrimitive>& prims, std::size_t nPart, co
   x.normalize();
   const Vec y = z.cross(x);
   std::unordered_map<std::int64_t, std::pair<float, std::size_t>> zbuf;
-  std::vector<Vec> wp(p.size()), wn(p.size());
+  std::vector<Vec> wp(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
     wp[i] = T * p[i];
-    wn[i] = T.linear() * n[i];
     const Vec c = wp[i] - eye;
     const float depth = c.dot(z);
     if (depth <= 0.01f) continue;
@@ -103,36 +103,33 @@ Sampled depthView(const std::vector<PartPrimitive>& prims, std::size_t nPart, co
   std::vector<std::pair<std::int64_t, std::size_t>> hits;
   for (const auto& [key, val] : zbuf) hits.push_back({key, val.second});
   std::sort(hits.begin(), hits.end()); // unordered_map order is not reproducible across builds
-  pcl::PointCloud<pcl::PointNormal>::Ptr part(new pcl::PointCloud<pcl::PointNormal>), body(new pcl::PointCloud<pcl::PointNormal>);
+  pcl::PointCloud<pcl::PointXYZ>::Ptr part(new pcl::PointCloud<pcl::PointXYZ>), body(new pcl::PointCloud<pcl::PointXYZ>);
   for (const auto& [key, i] : hits) {
     if (uni(g, 0, 1) < dropout) continue;
     Vec q = wp[i];
-    const Vec ray = (q - eye).normalized();
-    q += sigma * noise(g) * ray;
-    Vec nn = wn[i];
-    if (nn.dot(ray) > 0) nn = -nn; // toward the camera, as the back-projection orients them
-    pcl::PointNormal pt;
-    pt.x = q.x(); pt.y = q.y(); pt.z = q.z();
-    pt.normal_x = nn.x(); pt.normal_y = nn.y(); pt.normal_z = nn.z();
-    (std::size_t(prim[i]) < nPart ? part : body)->push_back(pt);
+    q += sigma * noise(g) * (q - eye).normalized();
+    (std::size_t(prim[i]) < nPart ? part : body)->push_back(pcl::PointXYZ(q.x(), q.y(), q.z()));
   }
   Sampled out;
   for (auto* cloud : {&part, &body}) {
-    pcl::PointCloud<pcl::PointNormal> filtered;
+    pcl::PointCloud<pcl::PointXYZ> filtered;
     if (voxel > 0 && !(*cloud)->empty()) {
-      pcl::VoxelGrid<pcl::PointNormal> vg;
+      pcl::VoxelGrid<pcl::PointXYZ> vg;
       vg.setInputCloud(*cloud);
       vg.setLeafSize(voxel, voxel, voxel);
       vg.filter(filtered);
     } else {
       filtered = **cloud;
     }
-    for (const auto& pt : filtered) {
-      out.points.emplace_back(pt.x, pt.y, pt.z);
-      Vec nn(pt.normal_x, pt.normal_y, pt.normal_z);
-      out.normals.push_back(nn.norm() > 1e-6f ? nn.normalized() : Vec::UnitZ());
-      out.isPart.push_back(cloud == &part);
-    }
+    // Normals as an episode's back-projection estimates them from the part's (or the
+    // body's) own points, not the shapes' exact ones: the model reads them as input.
+    PartCloud seen;
+    seen.viewpoint = eye;
+    for (const auto& pt : filtered) seen.points.emplace_back(pt.x, pt.y, pt.z);
+    estimateNormals(seen);
+    out.points.insert(out.points.end(), seen.points.begin(), seen.points.end());
+    out.normals.insert(out.normals.end(), seen.normals.begin(), seen.normals.end());
+    out.isPart.insert(out.isPart.end(), seen.points.size(), cloud == &part);
   }
   return out;
 }
@@ -204,12 +201,16 @@ std::vector<LabelledPart> generatePartLibrary(const PartLibraryOptions& o) {
       const Vec eye = viewpoint(s, T, centre, g);
       LabelledPart lp = toPart(s, T, box, depthView(prims, s.parts.size(), T, eye, centre, o.focalPixels, o.voxelSize, g),
                                o.wholeObject, base + ":view=" + std::to_string(v));
+      lp.cloud.viewpoint = eye;
       if (partPoints(lp) >= 16) out.push_back(std::move(lp)); // a view that saw (almost) nothing of the part is no sample
     }
     for (int v = 0; v < o.fullPerPart; ++v) {
       const Eigen::Isometry3f T = mountPose(s, g);
       LabelledPart lp = toPart(s, T, box, fullSurface(prims, s.parts.size(), T, g), o.wholeObject,
                                base + ":full=" + std::to_string(v));
+      // No camera took a full surface; it gets a viewpoint drawn as the views' are, where an
+      // operator would stand to use the part, so that it reaches the model in their frame.
+      lp.cloud.viewpoint = viewpoint(s, T, T * box.center(), g);
       if (partPoints(lp) >= 16) out.push_back(std::move(lp));
     }
   }

@@ -47,6 +47,7 @@ std::vector<LabelledPart> splitIntoPieces(const LabelledPart& part, float gap, s
     piece.source = part.source + ":piece=" + std::to_string(k);
     piece.box.pose = part.box.pose;
     piece.surface = part.surface;
+    piece.cloud.viewpoint = part.cloud.viewpoint;
     Eigen::AlignedBox3f extent;
     for (int i : clusters[k].indices) {
       piece.cloud.points.push_back(pts[std::size_t(i)]);

@@ -1,5 +1,6 @@
 #include "affordance/PointNet2.h"
 #include "affordance/PointOps.h"
+#include "affordance/ViewFrame.h"
 #include "affordance/SetAbstraction.h"
 #include "common/Error.h"
 #include <Eigen/Geometry>
@@ -22,7 +23,9 @@
 namespace adarpg {
 namespace {
 
-constexpr std::int64_t kFormatVersion = 2; // 2: the narrow widths of NetImpl
+// 2: the narrow widths of NetImpl; 3: inputs in the view frame (ViewFrame.h) with normals
+// and view directions as features, which earlier weights never saw.
+constexpr std::int64_t kFormatVersion = 3;
 /// Smallest piece of a ball query (centres) split over threads; three-nearest-neighbour
 /// pieces are four times larger (each query costs less).
 constexpr std::int64_t kGeometryGrain = 128;
@@ -103,10 +106,10 @@ TORCH_MODULE(Mlp);
 /// training fits a CPU budget (see PointNet2.h).
 struct NetImpl : torch::nn::Module {
   NetImpl() {
-    const int sa[4][4] = {{6, 16, 16, 32}, {35, 32, 32, 64}, {67, 64, 64, 128}, {131, 128, 128, 128}};
+    const int sa[4][4] = {{12, 16, 16, 32}, {35, 32, 32, 64}, {67, 64, 64, 128}, {131, 128, 128, 128}};
     for (int l = 0; l < 4; ++l)
       saMlp.push_back(register_module("sa" + std::to_string(l + 1), Mlp(std::vector<int>(sa[l], sa[l] + 4))));
-    const int fp[4][3] = {{67, 64, 64}, {160, 128, 64}, {192, 128, 128}, {256, 128, 128}};
+    const int fp[4][3] = {{73, 64, 64}, {160, 128, 64}, {192, 128, 128}, {256, 128, 128}};
     for (int l = 0; l < 4; ++l)
       fpMlp.push_back(register_module("fp" + std::to_string(l + 1), Mlp(std::vector<int>(fp[l], fp[l] + 3))));
     head1 = register_module("head1", Linear(64, 32));
@@ -126,30 +129,52 @@ struct Geometry {
   std::vector<torch::Tensor> nnWeight;  ///< FP l: weights [B, N_l, 3]
 };
 
-torch::Tensor normalisedBatch(const std::vector<std::vector<Eigen::Vector3f>>& clouds, int minPoints) {
+/// The network's input: per cloud its points in the view frame, centred on their
+/// bounding-box centre and scaled into the unit sphere [B, N, 3], and per point its unit
+/// normal and the unit direction toward the camera, both in that frame [B, N, 6] (the
+/// direction is 0 for a cloud without a viewpoint).
+struct Input {
+  torch::Tensor xyz, features;
+};
+
+Input normalisedBatch(const std::vector<PartCloud>& clouds, int minPoints) {
   if (clouds.empty()) throw Error("affordance", "no cloud to score");
   const std::size_t n = clouds.front().size();
   if (n == 0) throw Error("affordance", "the part cloud is empty");
   if (int(n) < minPoints)
     throw Error("affordance", "the part cloud has " + std::to_string(n) + " points, fewer than the " + std::to_string(minPoints) +
                                   " centres of the network's first sampling level");
-  auto t = torch::empty({std::int64_t(clouds.size()), std::int64_t(n), 3});
-  auto a = t.accessor<float, 3>();
+  Input in{torch::empty({std::int64_t(clouds.size()), std::int64_t(n), 3}), torch::zeros({std::int64_t(clouds.size()), std::int64_t(n), 6})};
+  auto a = in.xyz.accessor<float, 3>();
+  auto fa = in.features.accessor<float, 3>();
   for (std::size_t b = 0; b < clouds.size(); ++b) {
-    if (clouds[b].size() != n) throw Error("affordance", "clouds of one batch must have the same number of points");
+    const PartCloud& cloud = clouds[b];
+    if (cloud.size() != n) throw Error("affordance", "clouds of one batch must have the same number of points");
+    if (cloud.normals.size() != n)
+      throw Error("affordance", "the part cloud has " + std::to_string(n) + " points but " + std::to_string(cloud.normals.size()) + " normals");
+    for (std::size_t i = 0; i < n; ++i)
+      if (!cloud.points[i].allFinite() || !cloud.normals[i].allFinite())
+        throw Error("affordance", "the part cloud has a point with a NaN or infinite coordinate or normal");
+    const Eigen::Matrix3f R = viewRotation(cloud);
     Eigen::AlignedBox3f box;
-    for (const auto& p : clouds[b]) {
-      if (!p.allFinite()) throw Error("affordance", "the part cloud has a point with a NaN or infinite coordinate");
-      box.extend(p);
-    }
+    for (const auto& p : cloud.points) box.extend(R * p);
     const Eigen::Vector3f c = box.center();
     float r = 0;
-    for (const auto& p : clouds[b]) r = std::max(r, (p - c).norm());
+    for (const auto& p : cloud.points) r = std::max(r, (R * p - c).norm());
     if (r <= 0) r = 1; // every point in one place: nothing to scale
-    for (std::size_t i = 0; i < n; ++i)
-      for (int k = 0; k < 3; ++k) a[b][i][k] = (clouds[b][i][k] - c[k]) / r;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Vector3f q = (R * cloud.points[i] - c) / r, m = R * cloud.normals[i];
+      Eigen::Vector3f ray = Eigen::Vector3f::Zero();
+      if (cloud.viewpoint && (*cloud.viewpoint - cloud.points[i]).norm() > 1e-6f)
+        ray = R * (*cloud.viewpoint - cloud.points[i]).normalized();
+      for (int k = 0; k < 3; ++k) {
+        a[b][i][k] = q[k];
+        fa[b][i][k] = m[k];
+        fa[b][i][3 + k] = ray[k];
+      }
+    }
   }
-  return t;
+  return in;
 }
 
 Geometry buildGeometry(const torch::Tensor& xyz0, const PointNet2Config& cfg) {
@@ -220,9 +245,9 @@ torch::Tensor rows(const torch::Tensor& t, const torch::Tensor& idx) {
 }
 
 /// Logits [B, N].
-torch::Tensor forward(Net& net, const Geometry& g, const PointNet2Config& cfg) {
+torch::Tensor forward(Net& net, const Geometry& g, const torch::Tensor& features, const PointNet2Config& cfg) {
   const std::int64_t B = g.xyz[0].size(0), K = cfg.neighbours;
-  std::vector<torch::Tensor> feats{g.xyz[0]};
+  std::vector<torch::Tensor> feats{torch::cat({g.xyz[0], features}, -1)};
   for (std::size_t l = 0; l < cfg.centres.size(); ++l) {
     const std::int64_t S = cfg.centres[l];
     const auto& fc = net->saMlp[l]->layers;
@@ -331,15 +356,15 @@ std::int64_t PointNet2::parameterCount() const {
   return n;
 }
 
-std::vector<std::vector<float>> PointNet2::predict(const std::vector<std::vector<Eigen::Vector3f>>& clouds) {
+std::vector<std::vector<float>> PointNet2::predict(const std::vector<PartCloud>& clouds) {
   torch::NoGradGuard ng;
   d->net->eval();
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
-  const auto xyz = normalisedBatch(clouds, d->cfg.centres[0]);
-  const Geometry g = buildGeometry(xyz, d->cfg);
+  const Input in = normalisedBatch(clouds, d->cfg.centres[0]);
+  const Geometry g = buildGeometry(in.xyz, d->cfg);
   const auto t1 = clock::now();
-  const auto prob = torch::sigmoid(forward(d->net, g, d->cfg)).contiguous();
+  const auto prob = torch::sigmoid(forward(d->net, g, in.features, d->cfg)).contiguous();
   const auto t2 = clock::now();
   d->lastPredict.geometryMs = std::chrono::duration<double, std::milli>(t1 - t0).count();
   d->lastPredict.networkMs = std::chrono::duration<double, std::milli>(t2 - t1).count();
@@ -351,7 +376,7 @@ std::vector<std::vector<float>> PointNet2::predict(const std::vector<std::vector
   return out;
 }
 
-float PointNet2::trainStep(const std::vector<std::vector<Eigen::Vector3f>>& clouds,
+float PointNet2::trainStep(const std::vector<PartCloud>& clouds,
                            const std::vector<std::vector<std::uint8_t>>& labels, float learningRate,
                            float positiveWeight) {
   if (!(positiveWeight > 0) || !std::isfinite(positiveWeight))
@@ -359,24 +384,24 @@ float PointNet2::trainStep(const std::vector<std::vector<Eigen::Vector3f>>& clou
   d->net->train();
   if (!d->opt) d->opt = std::make_unique<torch::optim::Adam>(d->net->parameters(), torch::optim::AdamOptions(learningRate));
   for (auto& group : d->opt->param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(learningRate);
-  const auto xyz = normalisedBatch(clouds, d->cfg.centres[0]);
-  const auto y = labelTensor(labels, xyz.size(1));
+  const Input in = normalisedBatch(clouds, d->cfg.centres[0]);
+  const auto y = labelTensor(labels, in.xyz.size(1));
   d->opt->zero_grad();
   const c10::optional<torch::Tensor> pw =
       positiveWeight == 1.0f ? c10::optional<torch::Tensor>() : c10::optional<torch::Tensor>(torch::full({1}, positiveWeight));
-  auto loss = torch::binary_cross_entropy_with_logits(forward(d->net, buildGeometry(xyz, d->cfg), d->cfg), y, {}, pw);
+  auto loss = torch::binary_cross_entropy_with_logits(forward(d->net, buildGeometry(in.xyz, d->cfg), in.features, d->cfg), y, {}, pw);
   loss.backward();
   d->opt->step();
   return loss.item<float>();
 }
 
-float PointNet2::evalLoss(const std::vector<std::vector<Eigen::Vector3f>>& clouds,
+float PointNet2::evalLoss(const std::vector<PartCloud>& clouds,
                           const std::vector<std::vector<std::uint8_t>>& labels) {
   torch::NoGradGuard ng;
   d->net->eval();
-  const auto xyz = normalisedBatch(clouds, d->cfg.centres[0]);
-  const auto y = labelTensor(labels, xyz.size(1));
-  return torch::binary_cross_entropy_with_logits(forward(d->net, buildGeometry(xyz, d->cfg), d->cfg), y).item<float>();
+  const Input in = normalisedBatch(clouds, d->cfg.centres[0]);
+  const auto y = labelTensor(labels, in.xyz.size(1));
+  return torch::binary_cross_entropy_with_logits(forward(d->net, buildGeometry(in.xyz, d->cfg), in.features, d->cfg), y).item<float>();
 }
 
 void PointNet2::save(const std::string& path, const std::string& note) const {

@@ -6,16 +6,21 @@
 /// Architecture: where2act's single-scale-grouping layout (four set-abstraction levels at
 /// 1024/256/64/16 centres, 32 neighbours, four feature-propagation levels) with narrower
 /// layers, so that one CPU core trains it in minutes (see README, "Part affordance"):
-///   input: the cloud centred on its bounding-box centre and scaled into the unit sphere;
-///          xyz is also the input feature (3 + 3 channels into the first level)
-///   SA1 1024 centres, r 0.1, 32 neighbours, MLP   6 -> 16, 16, 32
+///   input: the cloud turned into its view frame (ViewFrame.h), centred on its
+///          bounding-box centre and scaled into the unit sphere; the input features are
+///          xyz, the unit normal and the unit direction toward the camera in that frame
+///          (where2act: xyz alone; see README, "Part affordance", for why), so 3 + 9
+///          channels into the first level
+///   SA1 1024 centres, r 0.1, 32 neighbours, MLP  12 -> 16, 16, 32
 ///   SA2  256 centres, r 0.2, 32 neighbours, MLP  35 -> 32, 32, 64
 ///   SA3   64 centres, r 0.4, 32 neighbours, MLP  67 -> 64, 64, 128
 ///   SA4   16 centres, r 0.8, 32 neighbours, MLP 131 -> 128, 128, 128
-///   FP4 256 -> 128, 128;  FP3 192 -> 128, 128;  FP2 160 -> 128, 64;  FP1 67 -> 64, 64
+///   FP4 256 -> 128, 128;  FP3 192 -> 128, 128;  FP2 160 -> 128, 64;  FP1 73 -> 64, 64
 ///   head 64 -> 32 -> 1, sigmoid; trained with binary cross-entropy.
 /// The layers' matrix products run in Eigen (see PointNet2.cpp for why); each set-abstraction
 /// level is one fused operation (SetAbstraction.h).
+#include "geometry/PartCloud.h"
+
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>
@@ -52,9 +57,10 @@ public:
   std::int64_t parameterCount() const;
 
   /// Scores of every point of each cloud (all clouds the same size, at least
-  /// config().centres[0] points, finite coordinates). Throws adarpg::Error("affordance", ...)
+  /// config().centres[0] points, finite coordinates, one finite normal per point; the
+  /// viewpoint, when set, picks the view frame). Throws adarpg::Error("affordance", ...)
   /// otherwise. Inference mode (no gradients).
-  std::vector<std::vector<float>> predict(const std::vector<std::vector<Eigen::Vector3f>>& clouds);
+  std::vector<std::vector<float>> predict(const std::vector<PartCloud>& clouds);
 
   /// Wall time of the last predict(), split into the index work (furthest point sampling,
   /// ball query, three-nearest-neighbour search) and the network's layers, for benchmarks.
@@ -66,11 +72,11 @@ public:
 
   /// One optimiser step on a batch with its 0/1 labels; returns the mean BCE loss, in which
   /// the positive points' terms count `positiveWeight` times (1: plain BCE).
-  float trainStep(const std::vector<std::vector<Eigen::Vector3f>>& clouds,
+  float trainStep(const std::vector<PartCloud>& clouds,
                   const std::vector<std::vector<std::uint8_t>>& labels, float learningRate,
                   float positiveWeight = 1.0f);
   /// Mean BCE loss on a batch without updating.
-  float evalLoss(const std::vector<std::vector<Eigen::Vector3f>>& clouds,
+  float evalLoss(const std::vector<PartCloud>& clouds,
                  const std::vector<std::vector<std::uint8_t>>& labels);
 
   /// Writes the weights and the configuration atomically (temp file, then rename).

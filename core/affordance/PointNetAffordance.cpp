@@ -2,6 +2,7 @@
 #include "affordance/PointNet2.h"
 #include "affordance/PointOps.h"
 #include "common/Error.h"
+#include "geometry/CloudNormals.h"
 
 #include <QFileInfo>
 
@@ -27,19 +28,32 @@ std::vector<float> PointNetAffordance::score(const PartCloud& cloud) {
   if (n == 0) throw Error("affordance", "the part cloud is empty");
   for (const auto& p : cloud.points)
     if (!p.allFinite()) throw Error("affordance", "the part cloud has a point with a NaN or infinite coordinate");
+  // A cloud that came without normals (a bare PLY) gets them as backProject() gives them.
+  PartCloud oriented;
+  const bool hasNormals = cloud.normals.size() == n;
+  if (!hasNormals) {
+    oriented.points = cloud.points;
+    oriented.viewpoint = cloud.viewpoint;
+    estimateNormals(oriented);
+  }
+  const PartCloud& in = hasNormals ? cloud : oriented;
   // A fixed seed: the same cloud always gets the same scores.
   const auto idx = resampleIndices(n, std::size_t(points_), 0x5eed);
-  std::vector<Eigen::Vector3f> sample(idx.size());
-  for (std::size_t i = 0; i < idx.size(); ++i) sample[i] = cloud.points[std::size_t(idx[i])];
+  PartCloud sample;
+  sample.viewpoint = in.viewpoint;
+  for (const auto i : idx) {
+    sample.points.push_back(in.points[std::size_t(i)]);
+    sample.normals.push_back(in.normals[std::size_t(i)]);
+  }
   const std::vector<float> s = net_->predict({sample}).front();
   if (n < 3) return std::vector<float>(n, s.front());
   // Copies of one point score alike (same position, same features), so the nearest scored
   // point is the point itself whenever it was sampled.
   std::vector<float> known(3 * sample.size()), queries(3 * n);
   for (std::size_t i = 0; i < sample.size(); ++i)
-    for (int k = 0; k < 3; ++k) known[3 * i + k] = sample[i][k];
+    for (int k = 0; k < 3; ++k) known[3 * i + k] = sample.points[i][k];
   for (std::size_t i = 0; i < n; ++i)
-    for (int k = 0; k < 3; ++k) queries[3 * i + k] = cloud.points[i][k];
+    for (int k = 0; k < 3; ++k) queries[3 * i + k] = in.points[i][k];
   const auto nn = pointops::threeNearest(queries.data(), std::int64_t(n), known.data(), std::int64_t(sample.size()));
   std::vector<float> out(n);
   for (std::size_t i = 0; i < n; ++i) out[i] = s[std::size_t(nn.index[3 * i])];

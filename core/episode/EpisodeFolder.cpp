@@ -55,7 +55,9 @@ QImage maskImage(const Mask& m) {
 
 std::string plyText(const PartCloud& c, const std::vector<float>& scores) {
   std::ostringstream ply;
-  ply << "ply\nformat ascii 1.0\nelement vertex " << c.size()
+  ply << "ply\nformat ascii 1.0\n";
+  if (c.viewpoint) ply << "comment viewpoint " << c.viewpoint->x() << ' ' << c.viewpoint->y() << ' ' << c.viewpoint->z() << '\n';
+  ply << "element vertex " << c.size()
       << "\nproperty float x\nproperty float y\nproperty float z\n"
          "property float nx\nproperty float ny\nproperty float nz\nproperty float score\nend_header\n";
   for (std::size_t i = 0; i < c.size(); ++i) {
@@ -75,12 +77,19 @@ void readPly(const QString& path, PartCloud& cloud, std::vector<float>& scores) 
   std::string line;
   std::size_t n = 0;
   bool header = false;
+  std::optional<Eigen::Vector3f> viewpoint;
   while (std::getline(in, line)) {
     if (line.rfind("element vertex ", 0) == 0) n = std::stoul(line.substr(15));
+    if (line.rfind("comment viewpoint ", 0) == 0) {
+      std::istringstream v(line.substr(18));
+      Eigen::Vector3f e;
+      if (v >> e.x() >> e.y() >> e.z() && e.allFinite()) viewpoint = e;
+    }
     if (line == "end_header") { header = true; break; }
   }
   if (!header) throw Error("record", path.toStdString() + " is not an ASCII PLY file");
   cloud = {};
+  cloud.viewpoint = viewpoint;
   scores.clear();
   for (std::size_t i = 0; i < n; ++i) {
     float v[7];

@@ -1,7 +1,7 @@
 #include "geometry/PartCloud.h"
 #include "common/Error.h"
+#include "geometry/CloudNormals.h"
 
-#include <pcl/features/normal_3d.h>
 #include <pcl/filters/statistical_outlier_removal.h>
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/point_cloud.h>
@@ -62,26 +62,11 @@ PartCloud backProject(const Frame& frame, const Mask& mask, const PartCloudParam
     if (sampled->size() >= 3) cloud = sampled;
   }
 
-  pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
-  ne.setInputCloud(cloud);
-  ne.setSearchMethod(pcl::search::KdTree<pcl::PointXYZ>::Ptr(new pcl::search::KdTree<pcl::PointXYZ>));
-  ne.setKSearch(static_cast<int>(std::min<std::size_t>(std::size_t(std::max(3, params.normalNeighbours)), cloud->size())));
-  const Eigen::Vector3d eye = frame.T_world_cam.translation();
-  ne.setViewPoint(float(eye.x()), float(eye.y()), float(eye.z()));
-  pcl::PointCloud<pcl::Normal> normals;
-  ne.compute(normals);
-
   PartCloud out;
+  out.viewpoint = frame.T_world_cam.translation().cast<float>();
   out.points.reserve(cloud->size());
-  out.normals.reserve(cloud->size());
-  for (std::size_t i = 0; i < cloud->size(); ++i) {
-    const auto& p = (*cloud)[i];
-    Eigen::Vector3f n(normals[i].normal_x, normals[i].normal_y, normals[i].normal_z);
-    if (!n.allFinite() || n.norm() < 1e-6f) // degenerate neighbourhood: face the camera
-      n = (eye.cast<float>() - p.getVector3fMap()).normalized();
-    out.points.push_back(p.getVector3fMap());
-    out.normals.push_back(n.normalized());
-  }
+  for (const auto& p : *cloud) out.points.push_back(p.getVector3fMap());
+  estimateNormals(out, params.normalNeighbours);
   return out;
 }
 

@@ -3,6 +3,7 @@
 #include "geometry/Camera.h"
 #include "perception/Grounding.h"
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 namespace adarpg {
@@ -10,6 +11,9 @@ namespace adarpg {
 struct PartCloud {
   std::vector<Eigen::Vector3f> points;  ///< world frame, metres
   std::vector<Eigen::Vector3f> normals; ///< unit, oriented toward the camera
+  /// World position of the camera that saw the points, when known: the affordance model
+  /// turns the cloud about the vertical so that this camera lies in one direction.
+  std::optional<Eigen::Vector3f> viewpoint;
   std::size_t size() const { return points.size(); }
 };
 
