@@ -11,6 +11,7 @@
 #include "affordance/PointOps.h"
 #include "affordance/ViewFrame.h"
 #include "common/Error.h"
+#include "geometry/CloudNormals.h"
 
 #include <QFile>
 #include <QJsonDocument>
@@ -383,6 +384,42 @@ private Q_SLOTS:
     nan.points = sphereCloud(50, 1);
     nan.points[3].y() = std::numeric_limits<float>::infinity();
     QVERIFY(errorOf([&] { model.score(nan); }).contains("NaN"));
+  }
+
+  void normalsAreEstimatedTowardTheCamera() {
+    // The top face of a box seen from above: normals up; without a camera, away from the
+    // centroid; and a part set whose PLY has no normals gets them on loading.
+    LabelledPart part = boxPart();
+    PartCloud c = part.cloud;
+    c.viewpoint = Eigen::Vector3f(0, 0, 0.5f);
+    estimateNormals(c);
+    QCOMPARE(c.normals.size(), c.points.size());
+    int up = 0, top = 0;
+    for (std::size_t i = 0; i < c.points.size(); ++i) {
+      QVERIFY(std::abs(c.normals[i].norm() - 1) < 1e-4f);
+      QVERIFY(c.normals[i].dot(*c.viewpoint - c.points[i]) >= 0); // every normal faces the camera
+      if (std::abs(c.points[i].z() - 0.02f) < 1e-6f && c.points[i].head<2>().cwiseAbs().maxCoeff() < 0.015f) {
+        ++top;
+        up += c.normals[i].z() > 0.95f;
+      }
+    }
+    QVERIFY(top > 100);
+    QCOMPARE(up, top);
+    c.viewpoint.reset();
+    estimateNormals(c);
+    const Eigen::Vector3f centroid(0, 0, 0.01f);
+    int outward = 0;
+    for (std::size_t i = 0; i < c.points.size(); ++i) outward += c.normals[i].dot(c.points[i] - centroid) > 0;
+    QVERIFY(outward > int(c.points.size()) * 95 / 100);
+
+    QTemporaryDir dir;
+    part.cloud.normals.assign(part.cloud.size(), Eigen::Vector3f::Zero());
+    part.cloud.viewpoint = Eigen::Vector3f(0, 0, 0.5f);
+    annotateInPlace(part);
+    saveDataset(dir.path().toStdString(), {part});
+    const LabelledPart back = loadPart(dir.filePath("0000.json").toStdString());
+    QCOMPARE(back.cloud.normals.size(), back.cloud.size());
+    for (std::size_t i = 0; i < back.cloud.size(); ++i) QVERIFY(!back.cloud.normals[i].isZero());
   }
 
   void viewFrameTurnsTheCameraToMinusX() {
