@@ -197,14 +197,9 @@ int runAffordanceBench(const QStringList& args) {
     const auto lib = generatePartLibrary(lo); // full-surface samples
     const LabelledPart& part = lib.front();
     const auto idx = resampleIndices(part.cloud.size(), std::size_t(points), 3);
-    PartCloud cloud;
-    cloud.viewpoint = part.cloud.viewpoint;
+    const PartCloud cloud = pickPoints(part.cloud, idx);
     std::vector<std::uint8_t> labels;
-    for (auto i : idx) {
-      cloud.points.push_back(part.cloud.points[std::size_t(i)]);
-      cloud.normals.push_back(part.cloud.normals[std::size_t(i)]);
-      labels.push_back(part.labels[std::size_t(i)]);
-    }
+    for (auto i : idx) labels.push_back(part.labels[std::size_t(i)]);
     PointNet2 net;
     using clock = std::chrono::steady_clock;
     auto ms = [](clock::time_point t0) { return std::chrono::duration<double, std::milli>(clock::now() - t0).count(); };

@@ -80,15 +80,9 @@ TrainingResult trainAffordance(PointNet2& net, const std::vector<LabelledPart>& 
       for (std::size_t k = std::size_t(s) * o.batch; k < std::min(parts.size(), std::size_t(s + 1) * o.batch); ++k) {
         const LabelledPart& p = parts[order[k]];
         const auto idx = resampleIndices(p.cloud.size(), std::size_t(o.points), g());
-        PartCloud c;
-        c.viewpoint = p.cloud.viewpoint;
         std::vector<std::uint8_t> l(idx.size());
-        for (std::size_t i = 0; i < idx.size(); ++i) {
-          c.points.push_back(p.cloud.points[std::size_t(idx[i])]);
-          c.normals.push_back(p.cloud.normals[std::size_t(idx[i])]);
-          l[i] = p.labels[std::size_t(idx[i])];
-        }
-        clouds.push_back(std::move(c));
+        for (std::size_t i = 0; i < idx.size(); ++i) l[i] = p.labels[std::size_t(idx[i])];
+        clouds.push_back(pickPoints(p.cloud, idx));
         labels.push_back(std::move(l));
       }
       const float loss = net.trainStep(clouds, labels, lr, r.positiveWeight);

@@ -156,14 +156,15 @@ Input normalisedBatch(const std::vector<PartCloud>& clouds, int minPoints) {
       if (!cloud.points[i].allFinite() || !cloud.normals[i].allFinite())
         throw Error("affordance", "the part cloud has a point with a NaN or infinite coordinate or normal");
     const Eigen::Matrix3f R = viewRotation(cloud);
+    std::vector<Eigen::Vector3f> turned(n);
     Eigen::AlignedBox3f box;
-    for (const auto& p : cloud.points) box.extend(R * p);
+    for (std::size_t i = 0; i < n; ++i) box.extend(turned[i] = R * cloud.points[i]);
     const Eigen::Vector3f c = box.center();
     float r = 0;
-    for (const auto& p : cloud.points) r = std::max(r, (R * p - c).norm());
+    for (const auto& p : turned) r = std::max(r, (p - c).norm());
     if (r <= 0) r = 1; // every point in one place: nothing to scale
     for (std::size_t i = 0; i < n; ++i) {
-      const Eigen::Vector3f q = (R * cloud.points[i] - c) / r, m = R * cloud.normals[i];
+      const Eigen::Vector3f q = (turned[i] - c) / r, m = R * cloud.normals[i];
       Eigen::Vector3f ray = Eigen::Vector3f::Zero();
       if (cloud.viewpoint && (*cloud.viewpoint - cloud.points[i]).norm() > 1e-6f)
         ray = R * (*cloud.viewpoint - cloud.points[i]).normalized();
@@ -333,6 +334,19 @@ std::vector<std::int64_t> resampleIndices(std::size_t n, std::size_t target, std
     std::shuffle(idx.begin(), idx.end(), g);
   }
   return idx;
+}
+
+PartCloud pickPoints(const PartCloud& cloud, const std::vector<std::int64_t>& indices) {
+  PartCloud out;
+  out.viewpoint = cloud.viewpoint;
+  const bool normals = cloud.normals.size() == cloud.points.size();
+  out.points.reserve(indices.size());
+  if (normals) out.normals.reserve(indices.size());
+  for (const auto i : indices) {
+    out.points.push_back(cloud.points[std::size_t(i)]);
+    if (normals) out.normals.push_back(cloud.normals[std::size_t(i)]);
+  }
+  return out;
 }
 
 PointNet2::PointNet2(const PointNet2Config& config, std::uint64_t initSeed) : d(std::make_unique<Impl>()) {

@@ -46,6 +46,10 @@ std::string setComputeThreads(int threads);
 /// Deterministic in `seed`.
 std::vector<std::int64_t> resampleIndices(std::size_t n, std::size_t target, std::uint64_t seed);
 
+/// The points of `cloud` at `indices` (repeats allowed), with their normals (when the cloud
+/// has one per point) and the cloud's viewpoint.
+PartCloud pickPoints(const PartCloud& cloud, const std::vector<std::int64_t>& indices);
+
 class PointNet2 {
 public:
   explicit PointNet2(const PointNet2Config& config = {}, std::uint64_t initSeed = 1);

@@ -39,12 +39,7 @@ std::vector<float> PointNetAffordance::score(const PartCloud& cloud) {
   const PartCloud& in = hasNormals ? cloud : oriented;
   // A fixed seed: the same cloud always gets the same scores.
   const auto idx = resampleIndices(n, std::size_t(points_), 0x5eed);
-  PartCloud sample;
-  sample.viewpoint = in.viewpoint;
-  for (const auto i : idx) {
-    sample.points.push_back(in.points[std::size_t(i)]);
-    sample.normals.push_back(in.normals[std::size_t(i)]);
-  }
+  const PartCloud sample = pickPoints(in, idx);
   const std::vector<float> s = net_->predict({sample}).front();
   if (n < 3) return std::vector<float>(n, s.front());
   // Copies of one point score alike (same position, same features), so the nearest scored
