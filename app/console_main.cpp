@@ -37,12 +37,14 @@ bool saveScreenshot(QWidget& window, const QString& path) {
   return false;
 }
 
-// Runs `work` once the window is on screen (its first expose), so what the command line asks
-// for at launch starts on a drawn window, as an operator would start it, and the first
-// exposes are start-up, not stalls of a running episode.
-class FirstExpose : public QObject {
+// Runs `work` once the window is on screen: after its first expose, and after the window
+// system has taken the paint that expose caused (QGuiApplication::sync, a round trip to the X
+// server). So what the command line asks for at launch starts on a drawn window, as an
+// operator would start it, and the first paint, whose upload the server is still copying
+// when the next repaint asks for the image back, is start-up, not a stall of a running episode.
+class FirstPaint : public QObject {
 public:
-  FirstExpose(QWidget& window, std::function<void()> work) : QObject(&window), work_(std::move(work)) {
+  FirstPaint(QWidget& window, std::function<void()> work) : QObject(&window), work_(std::move(work)) {
     if (QWindow* handle = window.windowHandle(); handle && !handle->isExposed()) {
       handle->installEventFilter(this);
       return;
@@ -61,7 +63,10 @@ protected:
 
 private:
   void start() {
-    QTimer::singleShot(0, this, [this] { work_(); });
+    QTimer::singleShot(0, this, [this] {
+      QGuiApplication::sync();
+      work_();
+    });
   }
   std::function<void()> work_;
 };
@@ -250,7 +255,9 @@ int main(int argc, char** argv) {
       }
       if (p.isSet("quit")) QCoreApplication::exit(ran ? (ok ? 0 : 1) : 3);
     });
-    new FirstExpose(window, [&] {
+    new FirstPaint(window, [&] {
+      if (p.isSet("report-timing"))
+        std::cerr << "{\"window_painted_ms\": " << sinceStart.nsecsElapsed() / 1e6 << "}\n";
       if (!scripted) {
         // Nothing to run: report on the window as it opened.
         if (p.isSet("screenshot") && !saveScreenshot(window, p.value("screenshot")) && p.isSet("quit"))
