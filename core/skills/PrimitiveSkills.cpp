@@ -28,8 +28,9 @@ constexpr double kClearMove = 0.05;
 // A grasp's last approach that stops this far (m) from the grasp pose is blocked by something
 // other than the part; another face is tried.
 constexpr double kShortApproach = 0.03;
-// A grasp's footprint (m) is at least a fingertip's half-width across the approach.
-constexpr double kMinFootprint = 0.01;
+// A fingertip's half-width (m): the fingers close from just outside the selected region, so the
+// body within this of it lies between them.
+constexpr double kFingertipHalfWidth = 0.01;
 
 Pose offset(const Pose& p, const Eigen::Vector3d& worldDelta) {
   Pose q = p;
@@ -103,13 +104,14 @@ Eigen::Vector3d bodyDepthPoint(const PartCloud& cloud, const std::vector<std::si
                                const Eigen::Vector3d& normal) {
   const Eigen::Vector3d zApproach = -normal;
   auto across = [&](const Eigen::Vector3d& d) { return (d - d.dot(zApproach) * zApproach).norm(); };
-  double footprint = kMinFootprint;
+  double footprint = 0;
   double selDepth = 0;
   for (auto i : sel) {
     const Eigen::Vector3d d = cloud.points[i].cast<double>() - mean;
     footprint = std::max(footprint, across(d));
     selDepth += d.dot(zApproach);
   }
+  footprint += kFingertipHalfWidth;
   selDepth /= double(sel.size()); // zero up to rounding: `mean` is their mean
   double bodyDepth = 0;
   std::size_t under = 0;
