@@ -165,7 +165,7 @@ int main(int argc, char** argv) {
   try {
     setup.backends = adarpg::makeBackends(choice);
   } catch (const adarpg::Error& e) {
-    settingsError = QStringLiteral("%1: %2; running with the built-in backends until the settings are changed")
+    settingsError = QCoreApplication::translate("main", "%1: %2; running with the built-in backends until the settings are changed")
                         .arg(QString::fromStdString(e.stage()), QString::fromUtf8(e.what()));
     choice = adarpg::BackendChoice{};
     try {

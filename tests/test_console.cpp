@@ -38,6 +38,7 @@
 #include <QComboBox>
 #include <QFile>
 #include <QFileInfo>
+#include <QLibraryInfo>
 #include <QLineEdit>
 #include <QWheelEvent>
 #include <QTemporaryDir>
@@ -658,8 +659,28 @@ private Q_SLOTS:
   }
 
   void languageSwitchRetranslatesTheWindow() {
+    // Texts that panels made from an episode before the switch follow it too.
+    QVERIFY(startBottle(0));
+    QVERIFY(step(Stage::Capture));
+    const QString verdictBefore = find<EpisodeStatusBar>("statusBar")->verdictText();
+    QVERIFY2(verdictBefore.contains("not judged yet"), qPrintable(verdictBefore));
+    QCOMPARE(stages()->statusOf(Stage::Capture), QStringLiteral("done"));
     find<QAction>("actionLanguageChinese")->trigger();
     QCoreApplication::processEvents();
+    QCOMPARE(stages()->topLevelItem(0)->text(StageListPanel::StageColumn), QString::fromUtf8("采集"));
+    QCOMPARE(stages()->headerItem()->text(StageListPanel::StageColumn), QString::fromUtf8("阶段"));
+    QVERIFY2(stages()->statusOf(Stage::Capture) != QStringLiteral("done"), qPrintable(stages()->statusOf(Stage::Capture)));
+    QVERIFY2(stages()->statusOf(Stage::Describe) != QStringLiteral("next"), qPrintable(stages()->statusOf(Stage::Describe)));
+    const QString verdictAfter = find<EpisodeStatusBar>("statusBar")->verdictText();
+    QVERIFY2(!verdictAfter.contains("not judged yet") && verdictAfter.contains("bottle"), qPrintable(verdictAfter));
+    QVERIFY2(!find<QPushButton>("applyDescriptionButton")->text().contains("Apply"),
+             qPrintable(find<QPushButton>("applyDescriptionButton")->text()));
+    auto* calls = find<SkillCallsPanel>("skillCallList");
+    QVERIFY2(calls->headerItem()->text(SkillCallsPanel::SkillColumn) != QStringLiteral("Skill"),
+             qPrintable(calls->headerItem()->text(SkillCallsPanel::SkillColumn)));
+    // Qt's own buttons (dialogs' Cancel) too, where Debian's catalogue of them is installed.
+    if (QFile::exists(QLibraryInfo::path(QLibraryInfo::TranslationsPath) + "/qtbase_zh_CN.qm"))
+      QCOMPARE(QCoreApplication::translate("QPlatformTheme", "Cancel"), QString::fromUtf8("取消"));
     QCOMPARE(find<QDockWidget>("cameraDock")->windowTitle(), QString::fromUtf8("相机"));
     QCOMPARE(find<QAction>("actionStep")->text(), QString::fromUtf8("单步"));
     // The policy panel's buttons and the empty editor's hint follow too.
@@ -674,6 +695,9 @@ private Q_SLOTS:
     QCOMPARE(find<QDockWidget>("cameraDock")->windowTitle(), QStringLiteral("Camera"));
     QCOMPARE(find<QAction>("actionStep")->text(), QStringLiteral("Step"));
     QCOMPARE(find<QPushButton>("applyCodeButton")->text(), QStringLiteral("Apply code"));
+    QCOMPARE(stages()->statusOf(Stage::Capture), QStringLiteral("done"));
+    QCOMPARE(stages()->topLevelItem(0)->text(StageListPanel::StageColumn), QStringLiteral("capture"));
+    QCOMPARE(find<EpisodeStatusBar>("statusBar")->verdictText(), verdictBefore);
   }
 
   // A language model's answer shows its model, token counts and latency; a stage whose

@@ -178,42 +178,42 @@
 <context>
     <name>adarpg::widgets::AffordanceView</name>
     <message>
-        <location filename="../widgets/AffordanceView.cpp" line="205"/>
+        <location filename="../widgets/AffordanceView.cpp" line="204"/>
         <source>threshold %1</source>
         <translation>阈值 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/AffordanceView.cpp" line="206"/>
+        <location filename="../widgets/AffordanceView.cpp" line="205"/>
         <source>affordance</source>
         <translation>可供性</translation>
     </message>
     <message>
-        <location filename="../widgets/AffordanceView.cpp" line="365"/>
+        <location filename="../widgets/AffordanceView.cpp" line="364"/>
         <source>point %1 at %2 m (not scored yet)</source>
         <translation>点 %1，位于 %2 m（尚未评分）</translation>
     </message>
     <message>
-        <location filename="../widgets/AffordanceView.cpp" line="367"/>
+        <location filename="../widgets/AffordanceView.cpp" line="366"/>
         <source>point %1: score %2 at %3 m, %4 the threshold</source>
         <translation>点 %1：得分 %2，位于 %3 m，%4阈值</translation>
     </message>
     <message>
-        <location filename="../widgets/AffordanceView.cpp" line="370"/>
+        <location filename="../widgets/AffordanceView.cpp" line="369"/>
         <source>above</source>
         <translation>高于</translation>
     </message>
     <message>
-        <location filename="../widgets/AffordanceView.cpp" line="370"/>
+        <location filename="../widgets/AffordanceView.cpp" line="369"/>
         <source>below</source>
         <translation>低于</translation>
     </message>
     <message>
-        <location filename="../widgets/AffordanceView.cpp" line="382"/>
+        <location filename="../widgets/AffordanceView.cpp" line="381"/>
         <source>No part cloud yet: it appears after the lift stage.</source>
         <translation>尚无部件点云：它在提升阶段之后出现。</translation>
     </message>
     <message>
-        <location filename="../widgets/AffordanceView.cpp" line="385"/>
+        <location filename="../widgets/AffordanceView.cpp" line="384"/>
         <source>%1 part points, %2 scene points. Drag to orbit, Shift+drag to pan, wheel to zoom, click a point to read its score.</source>
         <translation>%1 个部件点，%2 个场景点。拖动旋转，Shift+拖动平移，滚轮缩放，单击一个点查看其得分。</translation>
     </message>
@@ -528,27 +528,27 @@ Start a new episode and step through the capture stage.</source>
 <context>
     <name>adarpg::widgets::DescriptionPanel</name>
     <message>
-        <location filename="../widgets/DescriptionPanel.cpp" line="13"/>
+        <location filename="../widgets/DescriptionPanel.cpp" line="32"/>
         <source>The reasoner&apos;s description of the part to act on appears here after the describe stage. Edit it and apply to ground another part.</source>
         <translation>描述阶段之后，推理器对待操作部件的描述显示在这里。可编辑后应用，以定位另一个部件。</translation>
     </message>
     <message>
-        <location filename="../widgets/DescriptionPanel.cpp" line="19"/>
+        <location filename="../widgets/DescriptionPanel.cpp" line="34"/>
         <source>Apply and re-ground</source>
         <translation>应用并重新定位</translation>
     </message>
     <message>
-        <location filename="../widgets/DescriptionPanel.cpp" line="21"/>
+        <location filename="../widgets/DescriptionPanel.cpp" line="35"/>
         <source>Use this text as the grounding prompt; the next step grounds it again</source>
         <translation>将此文本用作定位提示；下一步将重新定位</translation>
     </message>
     <message>
-        <location filename="../widgets/DescriptionPanel.cpp" line="38"/>
+        <location filename="../widgets/DescriptionPanel.cpp" line="50"/>
         <source>Nothing grounded yet for this prompt.</source>
         <translation>此提示尚未定位到任何部件。</translation>
     </message>
     <message>
-        <location filename="../widgets/DescriptionPanel.cpp" line="40"/>
+        <location filename="../widgets/DescriptionPanel.cpp" line="46"/>
         <source>Grounded as &quot;%1&quot; (score %2).</source>
         <translation>定位为“%1”（得分 %2）。</translation>
     </message>
@@ -588,32 +588,32 @@ Start a new episode and step through the capture stage.</source>
 <context>
     <name>adarpg::widgets::EpisodeStatusBar</name>
     <message>
-        <location filename="../widgets/EpisodeStatusBar.cpp" line="15"/>
+        <location filename="../widgets/EpisodeStatusBar.cpp" line="16"/>
         <source>variant: %1</source>
         <translation>变体：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeStatusBar.cpp" line="50"/>
+        <location filename="../widgets/EpisodeStatusBar.cpp" line="63"/>
         <source>No episode</source>
         <translation>无回合</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeStatusBar.cpp" line="53"/>
+        <location filename="../widgets/EpisodeStatusBar.cpp" line="66"/>
         <source>%1, seed %2: not judged yet</source>
         <translation>%1，种子 %2：尚未判定</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeStatusBar.cpp" line="57"/>
+        <location filename="../widgets/EpisodeStatusBar.cpp" line="70"/>
         <source>Simulator verdict: %1, %2 %3 (needs &gt; %4)</source>
         <translation>仿真器判定：%1，%2 %3（需要 &gt; %4）</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeStatusBar.cpp" line="58"/>
+        <location filename="../widgets/EpisodeStatusBar.cpp" line="71"/>
         <source>SUCCESS</source>
         <translation>成功</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeStatusBar.cpp" line="58"/>
+        <location filename="../widgets/EpisodeStatusBar.cpp" line="71"/>
         <source>FAILURE</source>
         <translation>失败</translation>
     </message>
@@ -762,7 +762,7 @@ Start a new episode and step through the capture stage.</source>
 <context>
     <name>adarpg::widgets::LanguageMenu</name>
     <message>
-        <location filename="../widgets/LanguageMenu.cpp" line="73"/>
+        <location filename="../widgets/LanguageMenu.cpp" line="88"/>
         <source>&amp;Language</source>
         <translation>语言(&amp;L)</translation>
     </message>
@@ -995,7 +995,7 @@ Start a new episode and step through the capture stage.</source>
 <context>
     <name>adarpg::widgets::PolicyEditor</name>
     <message>
-        <location filename="../widgets/PolicyEditor.cpp" line="65"/>
+        <location filename="../widgets/PolicyEditor.cpp" line="67"/>
         <source>The policy code appears here after the plan stage.</source>
         <translation>规划阶段之后，策略代码显示在这里。</translation>
     </message>
@@ -1003,42 +1003,42 @@ Start a new episode and step through the capture stage.</source>
 <context>
     <name>adarpg::widgets::PolicyPanel</name>
     <message>
-        <location filename="../widgets/PolicyPanel.cpp" line="39"/>
+        <location filename="../widgets/PolicyPanel.cpp" line="38"/>
         <source>Apply code</source>
         <translation>应用代码</translation>
     </message>
     <message>
-        <location filename="../widgets/PolicyPanel.cpp" line="40"/>
+        <location filename="../widgets/PolicyPanel.cpp" line="39"/>
         <source>Run this code at the execute stage instead of the generated plan</source>
         <translation>在执行阶段运行此代码，而非生成的规划</translation>
     </message>
     <message>
-        <location filename="../widgets/PolicyPanel.cpp" line="41"/>
+        <location filename="../widgets/PolicyPanel.cpp" line="40"/>
         <source>Revert to generated</source>
         <translation>恢复为生成的代码</translation>
     </message>
     <message>
-        <location filename="../widgets/PolicyPanel.cpp" line="42"/>
+        <location filename="../widgets/PolicyPanel.cpp" line="41"/>
         <source>Put the code the reasoner wrote back in the editor (Ctrl+Z undoes it)</source>
         <translation>将推理器编写的代码放回编辑器（Ctrl+Z 可撤销）</translation>
     </message>
     <message>
-        <location filename="../widgets/PolicyPanel.cpp" line="44"/>
+        <location filename="../widgets/PolicyPanel.cpp" line="43"/>
         <source>From a policy file</source>
         <translation>来自策略文件</translation>
     </message>
     <message>
-        <location filename="../widgets/PolicyPanel.cpp" line="45"/>
+        <location filename="../widgets/PolicyPanel.cpp" line="44"/>
         <source>Edited by the operator</source>
         <translation>由操作员编辑</translation>
     </message>
     <message>
-        <location filename="../widgets/PolicyPanel.cpp" line="47"/>
+        <location filename="../widgets/PolicyPanel.cpp" line="46"/>
         <source>Written by the %1 reasoner</source>
         <translation>由 %1 推理器编写</translation>
     </message>
     <message>
-        <location filename="../widgets/PolicyPanel.cpp" line="48"/>
+        <location filename="../widgets/PolicyPanel.cpp" line="47"/>
         <source>unknown</source>
         <translation>未知</translation>
     </message>
@@ -1173,12 +1173,12 @@ Start a new episode and step through the capture stage.</source>
 <context>
     <name>adarpg::widgets::SceneView</name>
     <message>
-        <location filename="../widgets/SceneView.cpp" line="164"/>
+        <location filename="../widgets/SceneView.cpp" line="168"/>
         <source>No scene yet: start a new episode.</source>
         <translation>尚无场景：请开始新回合。</translation>
     </message>
     <message>
-        <location filename="../widgets/SceneView.cpp" line="166"/>
+        <location filename="../widgets/SceneView.cpp" line="170"/>
         <source>Simulated time %1 s, %2 shapes. Drag to orbit, Shift+drag to pan, wheel to zoom.</source>
         <translation>仿真时间 %1 秒，%2 个形状。拖动旋转，Shift+拖动平移，滚轮缩放。</translation>
     </message>
@@ -1445,32 +1445,32 @@ Start a new episode and step through the capture stage.</source>
 <context>
     <name>adarpg::widgets::SkillCallsPanel</name>
     <message>
-        <location filename="../widgets/SkillCallsPanel.cpp" line="12"/>
+        <location filename="../widgets/SkillCallsPanel.cpp" line="19"/>
         <source>#</source>
         <translation>#</translation>
     </message>
     <message>
-        <location filename="../widgets/SkillCallsPanel.cpp" line="12"/>
+        <location filename="../widgets/SkillCallsPanel.cpp" line="19"/>
         <source>Line</source>
         <translation>行</translation>
     </message>
     <message>
-        <location filename="../widgets/SkillCallsPanel.cpp" line="12"/>
+        <location filename="../widgets/SkillCallsPanel.cpp" line="19"/>
         <source>Skill</source>
         <translation>技能</translation>
     </message>
     <message>
-        <location filename="../widgets/SkillCallsPanel.cpp" line="12"/>
+        <location filename="../widgets/SkillCallsPanel.cpp" line="19"/>
         <source>Arguments</source>
         <translation>参数</translation>
     </message>
     <message>
-        <location filename="../widgets/SkillCallsPanel.cpp" line="12"/>
+        <location filename="../widgets/SkillCallsPanel.cpp" line="19"/>
         <source>Result</source>
         <translation>结果</translation>
     </message>
     <message>
-        <location filename="../widgets/SkillCallsPanel.cpp" line="12"/>
+        <location filename="../widgets/SkillCallsPanel.cpp" line="19"/>
         <source>Note</source>
         <translation>说明</translation>
     </message>
@@ -1478,17 +1478,17 @@ Start a new episode and step through the capture stage.</source>
 <context>
     <name>adarpg::widgets::StageListPanel</name>
     <message>
-        <location filename="../widgets/StageListPanel.cpp" line="21"/>
+        <location filename="../widgets/StageListPanel.cpp" line="66"/>
         <source>Stage</source>
         <translation>阶段</translation>
     </message>
     <message>
-        <location filename="../widgets/StageListPanel.cpp" line="21"/>
+        <location filename="../widgets/StageListPanel.cpp" line="66"/>
         <source>Status</source>
         <translation>状态</translation>
     </message>
     <message>
-        <location filename="../widgets/StageListPanel.cpp" line="21"/>
+        <location filename="../widgets/StageListPanel.cpp" line="66"/>
         <source>ms</source>
         <translation>毫秒</translation>
     </message>
@@ -1498,23 +1498,68 @@ Start a new episode and step through the capture stage.</source>
         <translation>运行中</translation>
     </message>
     <message>
-        <location filename="../widgets/StageListPanel.cpp" line="76"/>
+        <location filename="../widgets/StageListPanel.cpp" line="39"/>
+        <source>capture</source>
+        <translation>采集</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StageListPanel.cpp" line="40"/>
+        <source>describe</source>
+        <translation>描述</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StageListPanel.cpp" line="41"/>
+        <source>ground</source>
+        <translation>定位</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StageListPanel.cpp" line="42"/>
+        <source>segment</source>
+        <translation>分割</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StageListPanel.cpp" line="43"/>
+        <source>lift</source>
+        <translation>点云化</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StageListPanel.cpp" line="44"/>
+        <source>afford</source>
+        <translation>可供性</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StageListPanel.cpp" line="45"/>
+        <source>plan</source>
+        <translation>规划</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StageListPanel.cpp" line="46"/>
+        <source>execute</source>
+        <translation>执行</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StageListPanel.cpp" line="47"/>
+        <source>judge</source>
+        <translation>判定</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StageListPanel.cpp" line="56"/>
         <source>next</source>
         <translation>下一个</translation>
     </message>
     <message>
-        <location filename="../widgets/StageListPanel.cpp" line="79"/>
-        <location filename="../widgets/StageListPanel.cpp" line="89"/>
+        <location filename="../widgets/StageListPanel.cpp" line="58"/>
         <source>failed</source>
         <translation>失败</translation>
     </message>
     <message>
-        <location filename="../widgets/StageListPanel.cpp" line="83"/>
+        <location filename="../widgets/StageListPanel.cpp" line="48"/>
+        <location filename="../widgets/StageListPanel.cpp" line="59"/>
         <source>done</source>
         <translation>完成</translation>
     </message>
     <message>
-        <location filename="../widgets/StageListPanel.cpp" line="83"/>
+        <location filename="../widgets/StageListPanel.cpp" line="60"/>
         <source>skipped</source>
         <translation>跳过</translation>
     </message>
@@ -1550,7 +1595,7 @@ Start a new episode and step through the capture stage.</source>
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/console_main.cpp" line="38"/>
+        <location filename="../app/console_main.cpp" line="75"/>
         <source>Operator console for adaptive articulated-object manipulation.
 Backends come from File &gt; Settings (default: reasoner offline, grounder embedded,
 variant full).</source>
@@ -1559,44 +1604,49 @@ variant full).</source>
 变体 full）。</translation>
     </message>
     <message>
-        <location filename="../app/console_main.cpp" line="45"/>
+        <location filename="../app/console_main.cpp" line="82"/>
         <source>Start an episode of this task at launch.</source>
         <translation>启动时开始此任务的回合。</translation>
     </message>
     <message>
-        <location filename="../app/console_main.cpp" line="46"/>
+        <location filename="../app/console_main.cpp" line="83"/>
         <source>Seed of that episode (default 0).</source>
         <translation>该回合的种子（默认 0）。</translation>
     </message>
     <message>
-        <location filename="../app/console_main.cpp" line="47"/>
+        <location filename="../app/console_main.cpp" line="84"/>
         <source>Build this object file (or URDF sidecar) for its task instead of the embedded one.</source>
         <translation>用此物体文件（或 URDF 附带的描述文件）构建其任务，代替内置物体。</translation>
     </message>
     <message>
-        <location filename="../app/console_main.cpp" line="47"/>
+        <location filename="../app/console_main.cpp" line="85"/>
         <source>Run the episode to the end at launch.</source>
         <translation>启动时将回合运行到结束。</translation>
     </message>
     <message>
-        <location filename="../app/console_main.cpp" line="48"/>
+        <location filename="../app/console_main.cpp" line="86"/>
         <source>Once the episode is idle, save the window as a PNG.</source>
         <translation>回合空闲后，将窗口保存为 PNG。</translation>
     </message>
     <message>
-        <location filename="../app/console_main.cpp" line="49"/>
+        <location filename="../app/console_main.cpp" line="87"/>
         <source>Quit after that (exit status 3 if the episode could not run).</source>
         <translation>随后退出（回合无法运行时退出状态为 3）。</translation>
     </message>
     <message>
-        <location filename="../app/console_main.cpp" line="50"/>
+        <location filename="../app/console_main.cpp" line="88"/>
         <source>User interface language, e.g. en or zh_CN (default: the system&apos;s).</source>
         <translation>用户界面语言，例如 en 或 zh_CN（默认：系统语言）。</translation>
     </message>
     <message>
-        <location filename="../app/console_main.cpp" line="59"/>
+        <location filename="../app/console_main.cpp" line="97"/>
         <source>Episode record folder to open (adarpg episode --out DIR, or File &gt; Save).</source>
         <translation>要打开的回合记录文件夹（adarpg episode --out DIR，或“文件 &gt; 保存”）。</translation>
+    </message>
+    <message>
+        <location filename="../app/console_main.cpp" line="168"/>
+        <source>%1: %2; running with the built-in backends until the settings are changed</source>
+        <translation>%1：%2；在更改设置之前使用内置后端运行</translation>
     </message>
 </context>
 </TS>

@@ -1,5 +1,6 @@
 #include "DescriptionPanel.h"
 
+#include <QEvent>
 #include <QLabel>
 #include <QPlainTextEdit>
 #include <QPushButton>
@@ -10,15 +11,12 @@ namespace adarpg::widgets {
 DescriptionPanel::DescriptionPanel(QWidget* parent) : QWidget(parent) {
   edit_ = new QPlainTextEdit(this);
   edit_->setObjectName(QStringLiteral("descriptionEdit"));
-  edit_->setPlaceholderText(tr("The reasoner's description of the part to act on appears here after "
-                               "the describe stage. Edit it and apply to ground another part."));
   prompt_ = new QLabel(this);
   prompt_->setObjectName(QStringLiteral("groundingPromptLabel"));
   prompt_->setWordWrap(true);
   prompt_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  apply_ = new QPushButton(tr("Apply and re-ground"), this);
+  apply_ = new QPushButton(this);
   apply_->setObjectName(QStringLiteral("applyDescriptionButton"));
-  apply_->setToolTip(tr("Use this text as the grounding prompt; the next step grounds it again"));
   apply_->setEnabled(false);
   connect(apply_, &QPushButton::clicked, this, [this] { Q_EMIT applyRequested(edit_->toPlainText()); });
 
@@ -27,6 +25,29 @@ DescriptionPanel::DescriptionPanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(edit_, 1);
   layout->addWidget(prompt_);
   layout->addWidget(apply_, 0, Qt::AlignRight);
+  retranslate();
+}
+
+void DescriptionPanel::retranslate() {
+  edit_->setPlaceholderText(tr("The reasoner's description of the part to act on appears here after "
+                               "the describe stage. Edit it and apply to ground another part."));
+  apply_->setText(tr("Apply and re-ground"));
+  apply_->setToolTip(tr("Use this text as the grounding prompt; the next step grounds it again"));
+  showPrompt();
+}
+
+void DescriptionPanel::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) retranslate();
+  QWidget::changeEvent(event);
+}
+
+void DescriptionPanel::showPrompt() {
+  if (grounded_)
+    prompt_->setText(tr("Grounded as \"%1\" (score %2).")
+                         .arg(QString::fromStdString(grounded_->first))
+                         .arg(grounded_->second, 0, 'f', 2));
+  else
+    prompt_->setText(prompted_ ? tr("Nothing grounded yet for this prompt.") : QString());
 }
 
 void DescriptionPanel::showRecord(const EpisodeRecord& r) {
@@ -34,12 +55,10 @@ void DescriptionPanel::showRecord(const EpisodeRecord& r) {
     shown_ = r.description.text;
     edit_->setPlainText(QString::fromStdString(shown_));
   }
-  if (r.boxes.empty())
-    prompt_->setText(r.groundingPrompt.empty() ? QString() : tr("Nothing grounded yet for this prompt."));
-  else
-    prompt_->setText(tr("Grounded as \"%1\" (score %2).")
-                         .arg(QString::fromStdString(r.boxes.front().phrase))
-                         .arg(r.boxes.front().score, 0, 'f', 2));
+  prompted_ = !r.groundingPrompt.empty();
+  grounded_.reset();
+  if (!r.boxes.empty()) grounded_.emplace(r.boxes.front().phrase, r.boxes.front().score);
+  showPrompt();
 }
 
 void DescriptionPanel::setApplyEnabled(bool enabled) { apply_->setEnabled(enabled); }

@@ -5,6 +5,10 @@
 
 #include <QWidget>
 
+#include <optional>
+#include <string>
+#include <utility>
+
 class QLabel;
 class QPlainTextEdit;
 class QPushButton;
@@ -25,11 +29,20 @@ public:
 Q_SIGNALS:
   void applyRequested(const QString& text);
 
+protected:
+  void changeEvent(QEvent* event) override;
+
 private:
+  void retranslate();
+  void showPrompt();
+
   QPlainTextEdit* edit_ = nullptr;
   QLabel* prompt_ = nullptr;
   QPushButton* apply_ = nullptr;
   std::string shown_;
+  // What the prompt line says: nothing, nothing grounded yet, or the first box's phrase and score.
+  bool prompted_ = false;
+  std::optional<std::pair<std::string, double>> grounded_;
 };
 
 } // namespace adarpg::widgets

@@ -1,5 +1,6 @@
 #include "EpisodeStatusBar.h"
 
+#include <QEvent>
 #include <QLabel>
 
 namespace adarpg::widgets {
@@ -35,25 +36,37 @@ void EpisodeStatusBar::showBackends(const Backends& b, Variant variant) {
   if (b.grounder) names["grounder"] = b.grounder->name();
   if (b.segmenter) names["segmenter"] = b.segmenter->name();
   if (b.affordance) names["affordance"] = b.affordance->name();
-  backends_->setText(backendsLine(names, QString::fromUtf8(toString(variant))));
+  backendNames_ = std::move(names);
+  variant_ = QString::fromUtf8(toString(variant));
+  retranslate();
 }
 
 void EpisodeStatusBar::showRecord(const EpisodeRecord& r, bool haveEpisode) {
   if (haveEpisode && !r.backends.empty()) {
-    backends_->setText(backendsLine(r.backends, QString::fromUtf8(toString(r.variant))));
+    backendNames_ = r.backends;
+    variant_ = QString::fromUtf8(toString(r.variant));
     QStringList all;
     for (const auto& [stage, name] : r.backends)
       all << QStringLiteral("%1: %2").arg(QString::fromStdString(stage), QString::fromStdString(name));
     backends_->setToolTip(all.join(QLatin1Char('\n')));
   }
-  if (!haveEpisode) {
+  haveEpisode_ = haveEpisode;
+  task_ = r.task;
+  seed_ = r.seed;
+  judged_ = r.verdict;
+  retranslate();
+}
+
+void EpisodeStatusBar::retranslate() {
+  if (!variant_.isEmpty()) backends_->setText(backendsLine(backendNames_, variant_));
+  if (!haveEpisode_) {
     verdict_->setText(tr("No episode"));
     verdict_->setStyleSheet({});
-  } else if (!r.verdict) {
-    verdict_->setText(tr("%1, seed %2: not judged yet").arg(QString::fromStdString(r.task)).arg(r.seed));
+  } else if (!judged_) {
+    verdict_->setText(tr("%1, seed %2: not judged yet").arg(QString::fromStdString(task_)).arg(seed_));
     verdict_->setStyleSheet({});
   } else {
-    const Verdict& v = *r.verdict;
+    const Verdict& v = *judged_;
     verdict_->setText(tr("Simulator verdict: %1, %2 %3 (needs > %4)")
                           .arg(v.success ? tr("SUCCESS") : tr("FAILURE"), QString::fromStdString(v.quantity))
                           .arg(v.progress, 0, 'g', 3)
@@ -61,6 +74,11 @@ void EpisodeStatusBar::showRecord(const EpisodeRecord& r, bool haveEpisode) {
     verdict_->setStyleSheet(v.success ? QStringLiteral("color: #067d17; font-weight: bold")
                                       : QStringLiteral("color: #c00000; font-weight: bold"));
   }
+}
+
+void EpisodeStatusBar::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) retranslate();
+  QStatusBar::changeEvent(event);
 }
 
 QString EpisodeStatusBar::verdictText() const { return verdict_->text(); }

@@ -5,6 +5,11 @@
 
 #include <QStatusBar>
 
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+
 class QLabel;
 
 namespace adarpg::widgets {
@@ -21,9 +26,21 @@ public:
   QString verdictText() const;
   QString backendsText() const;
 
+protected:
+  void changeEvent(QEvent* event) override;
+
 private:
+  void retranslate();
+
   QLabel* verdict_ = nullptr;
   QLabel* backends_ = nullptr;
+  // What the labels show, kept so that a change of language can say it again.
+  bool haveEpisode_ = false;
+  std::string task_;
+  std::uint64_t seed_ = 0;
+  std::optional<Verdict> judged_;
+  std::map<std::string, std::string> backendNames_;
+  QString variant_;
 };
 
 } // namespace adarpg::widgets

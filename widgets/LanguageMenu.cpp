@@ -5,6 +5,7 @@
 #include <QActionGroup>
 #include <QCoreApplication>
 #include <QEvent>
+#include <QLibraryInfo>
 #include <QLocale>
 #include <QSettings>
 #include <QTranslator>
@@ -16,6 +17,12 @@ QTranslator*& translator() {
   static QTranslator* t = nullptr;
   return t;
 }
+// Qt's own strings (the buttons of standard dialogs, the file dialog), where Debian's
+// qt6-translations-l10n put them; without them those stay English.
+QTranslator*& qtTranslator() {
+  static QTranslator* t = nullptr;
+  return t;
+}
 QString& language() {
   static QString l = QStringLiteral("en");
   return l;
@@ -24,11 +31,12 @@ QString& language() {
 } // namespace
 
 bool installLanguage(const QLocale& locale) {
-  if (QTranslator* old = translator()) {
-    QCoreApplication::removeTranslator(old);
-    delete old;
-    translator() = nullptr;
-  }
+  for (QTranslator** slot : {&translator(), &qtTranslator()})
+    if (QTranslator* old = *slot) {
+      QCoreApplication::removeTranslator(old);
+      delete old;
+      *slot = nullptr;
+    }
   language() = QStringLiteral("en");
   if (locale.language() == QLocale::English || locale.language() == QLocale::C) {
     // Nothing installed: tell the views anyway, so a switch back to English retranslates.
@@ -40,6 +48,13 @@ bool installLanguage(const QLocale& locale) {
   if (!t->load(locale, QStringLiteral("adarpg"), QStringLiteral("_"), QStringLiteral(":/i18n"))) {
     delete t;
     return false;
+  }
+  auto* qt = new QTranslator;
+  if (qt->load(locale, QStringLiteral("qtbase"), QStringLiteral("_"), QLibraryInfo::path(QLibraryInfo::TranslationsPath))) {
+    QCoreApplication::installTranslator(qt);
+    qtTranslator() = qt;
+  } else {
+    delete qt;
   }
   QCoreApplication::installTranslator(t); // posts LanguageChange to every widget
   translator() = t;

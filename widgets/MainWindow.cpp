@@ -265,10 +265,10 @@ void MainWindow::connectSession() {
   connect(session_, &EpisodeSession::stageStarted, this, [this](Stage s) {
     timeline_->stages()->markRunning(s);
     if (s == Stage::Execute) timeline_->skillCalls()->clear();
-    statusBar_->showMessage(tr("Running %1…").arg(QString::fromUtf8(toString(s))));
+    statusBar_->showMessage(tr("Running %1…").arg(StageListPanel::title(s)));
   });
   connect(session_, &EpisodeSession::stageFinished, this, [this](Stage s, const EpisodeRecord& r) {
-    statusBar_->showMessage(tr("Finished %1").arg(QString::fromUtf8(toString(s))), 4000);
+    statusBar_->showMessage(tr("Finished %1").arg(StageListPanel::title(s)), 4000);
     // The stage's error names the first issue; the others, marked in the editor too, go here.
     if (s == Stage::Execute && !r.policy.ok())
       for (std::size_t i = 1; i < r.policy.issues.size(); ++i)
@@ -366,7 +366,7 @@ void MainWindow::showStageMoment(Stage s) {
   if (!ran) return; // nothing of it to show yet
   showMoment(momentAfterStage(r, s), tr("Showing the episode after the %1 stage (a new stage or a click on a skill "
                                         "call shows another moment)")
-                                         .arg(QString::fromUtf8(toString(s))));
+                                         .arg(StageListPanel::title(s)));
 }
 
 void MainWindow::showCallMoment(int index) {

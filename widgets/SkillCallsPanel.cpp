@@ -1,5 +1,6 @@
 #include "SkillCallsPanel.h"
 
+#include <QEvent>
 #include <QHeaderView>
 
 namespace adarpg::widgets {
@@ -9,9 +10,18 @@ SkillCallsPanel::SkillCallsPanel(QWidget* parent) : QTreeWidget(parent) {
   setRootIsDecorated(false);
   setUniformRowHeights(true);
   setAlternatingRowColors(true);
-  setHeaderLabels({tr("#"), tr("Line"), tr("Skill"), tr("Arguments"), tr("Result"), tr("Note")});
+  retranslate();
   header()->setStretchLastSection(true);
   for (int c = IndexColumn; c < NoteColumn; ++c) header()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
+}
+
+void SkillCallsPanel::retranslate() {
+  setHeaderLabels({tr("#"), tr("Line"), tr("Skill"), tr("Arguments"), tr("Result"), tr("Note")});
+}
+
+void SkillCallsPanel::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) retranslate();
+  QTreeWidget::changeEvent(event);
 }
 
 QString SkillCallsPanel::argumentsOf(const SkillCall& c) {

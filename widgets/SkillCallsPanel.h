@@ -20,6 +20,12 @@ public:
 
   /// The call's arguments as Python would write them, e.g. "clockwise=False".
   static QString argumentsOf(const SkillCall& call);
+
+protected:
+  void changeEvent(QEvent* event) override;
+
+private:
+  void retranslate();
 };
 
 } // namespace adarpg::widgets

@@ -27,8 +27,20 @@ public:
   /// The status text shown for `stage` (for tests and tooltips).
   QString statusOf(Stage stage) const;
 
+  /// The stage's name as the operator reads it, in the console's language.
+  static QString title(Stage stage);
+
+protected:
+  void changeEvent(QEvent* event) override;
+
 private:
+  enum class Status { None, Next, Running, Failed, Done, Skipped };
   QTreeWidgetItem* itemOf(Stage stage) const;
+  void setStatus(Stage stage, Status status, const QColor& colour);
+  static QString statusText(Status status);
+  void retranslate();
+
+  std::vector<Status> statuses_;
 };
 
 } // namespace adarpg::widgets
