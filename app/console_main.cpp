@@ -1,5 +1,6 @@
 // adarpg-console: the operator console. Argument parsing and wiring only.
 #include "AffordanceViewBench.h"
+#include "ConsoleIcons.h"
 #include "ConsoleSettings.h"
 #include "EpisodeSession.h"
 #include "EventLoopProbe.h"
@@ -130,6 +131,7 @@ int main(int argc, char** argv) {
   // Must precede QApplication: GL views (VTK bridge) need a 3.2 core context with depth.
   adarpg::widgets::VtkView::setDefaultSurfaceFormat();
   adarpg::widgets::TimedApplication app(argc, argv);
+  app.setWindowIcon(adarpg::widgets::applicationIcon());
   nameApplication();
   QCommandLineParser p;
   describeOptions(p);

@@ -38,6 +38,7 @@
 #include <QComboBox>
 #include <QFile>
 #include <QFileInfo>
+#include <QImageReader>
 #include <QLibraryInfo>
 #include <QLineEdit>
 #include <QWheelEvent>
@@ -656,6 +657,21 @@ private Q_SLOTS:
     QCOMPARE(window_->session().next(), Stage::Judge); // stopped before judging
     QVERIFY2(logText().contains("stopped by the operator"), qPrintable(logText()));
     QVERIFY(step(Stage::Judge)); // and the episode can still be judged
+  }
+
+  // The window and the toolbar carry the console's own icons from its resources (the style's
+  // stand in only where Qt cannot draw SVG).
+  void windowAndToolbarShowTheConsoleIcons() {
+    for (const char* name : {"adarpg-console", "new-episode", "step", "run", "pause", "stop", "reset", "rerun"})
+      QVERIFY2(QFile::exists(QStringLiteral(":/icons/%1.svg").arg(QLatin1String(name))), name);
+    for (const char* action : {"actionNewEpisode", "actionStep", "actionRun", "actionPause", "actionStop",
+                               "actionReset", "actionRerunFromStage"})
+      QVERIFY2(!find<QAction>(action)->icon().isNull(), action);
+    if (!QImageReader::supportedImageFormats().contains("svg")) QSKIP("Qt's SVG plugin (libqt6svg6) is not installed");
+    QVERIFY(!window_->windowIcon().isNull());
+    // The run arrow is drawn in the console's green, not a style's generic play icon.
+    const QImage run = find<QAction>("actionRun")->icon().pixmap(24, 24).toImage();
+    QCOMPARE(run.pixelColor(12, 12), QColor(0x06, 0x7d, 0x17));
   }
 
   void languageSwitchRetranslatesTheWindow() {

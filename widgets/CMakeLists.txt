@@ -46,6 +46,7 @@ add_library(adarpg_widgets STATIC
   AffordanceTrainingJob.h AffordanceTrainingJob.cpp
   AffordanceTrainingDialog.h AffordanceTrainingDialog.cpp
   MainWindow.h MainWindow.cpp
+  ConsoleIcons.h ConsoleIcons.cpp
 )
 target_include_directories(adarpg_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Qt6 REQUIRED COMPONENTS OpenGL OpenGLWidgets Test Concurrent Charts)
@@ -58,6 +59,10 @@ set(ADARPG_WIDGETS_VTK VTK::CommonCore VTK::CommonDataModel VTK::CommonColor VTK
 target_link_libraries(adarpg_widgets PUBLIC adarpg_core Qt6::Widgets Qt6::OpenGLWidgets PRIVATE adarpg_affordance Qt6::Test Qt6::Concurrent Qt6::Charts ${ADARPG_WIDGETS_VTK}
   opencv_core opencv_imgproc) # the depth colour map; only these modules (PLATFORM.md item 3)
 vtk_module_autoinit(TARGETS adarpg_widgets MODULES ${ADARPG_WIDGETS_VTK})
+
+# The window's and the toolbar's icons (":/icons"), drawn for this console as SVG.
+file(GLOB ADARPG_ICON_FILES ${CMAKE_SOURCE_DIR}/resources/icons/*.svg)
+qt_add_resources(adarpg_widgets "adarpg_icons" PREFIX "/" BASE ${CMAKE_SOURCE_DIR}/resources FILES ${ADARPG_ICON_FILES})
 
 # English is the source language; Simplified Chinese ships as an embedded .qm (":/i18n").
 # lupdate scans exactly SOURCES when it is given: every widget source and the console's main().

@@ -1,5 +1,7 @@
 #include "EpisodeToolBar.h"
 
+#include "ConsoleIcons.h"
+
 #include <QAction>
 #include <QComboBox>
 #include <QEvent>
@@ -29,25 +31,25 @@ EpisodeToolBar::EpisodeToolBar(const QStringList& tasks, QWidget* parent) : QToo
   seed_->setRange(0, std::numeric_limits<int>::max());
   addWidget(seed_);
 
-  const auto action = [this](QStyle::StandardPixmap icon, const char* name) {
-    QAction* a = addAction(style()->standardIcon(icon), QString());
+  const auto action = [this](const char* icon, QStyle::StandardPixmap fallback, const char* name) {
+    QAction* a = addAction(consoleIcon(QString::fromLatin1(icon), fallback, style()), QString());
     a->setObjectName(QString::fromLatin1(name));
     return a;
   };
-  newEpisode_ = action(QStyle::SP_FileIcon, "actionNewEpisode");
+  newEpisode_ = action("new-episode", QStyle::SP_FileIcon, "actionNewEpisode");
   newEpisode_->setShortcut(QKeySequence::New);
   connect(newEpisode_, &QAction::triggered, this, [this] { Q_EMIT newEpisodeRequested(task(), seed()); });
 
   addSeparator();
-  step_ = action(QStyle::SP_MediaSkipForward, "actionStep");
+  step_ = action("step", QStyle::SP_MediaSkipForward, "actionStep");
   step_->setShortcuts({QKeySequence(Qt::Key_Space), QKeySequence(Qt::Key_F10)});
-  run_ = action(QStyle::SP_MediaPlay, "actionRun");
+  run_ = action("run", QStyle::SP_MediaPlay, "actionRun");
   run_->setShortcut(Qt::Key_F5);
-  pause_ = action(QStyle::SP_MediaPause, "actionPause");
+  pause_ = action("pause", QStyle::SP_MediaPause, "actionPause");
   pause_->setShortcut(Qt::Key_F6);
-  stop_ = action(QStyle::SP_MediaStop, "actionStop");
+  stop_ = action("stop", QStyle::SP_MediaStop, "actionStop");
   stop_->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_F5));
-  reset_ = action(QStyle::SP_BrowserReload, "actionReset");
+  reset_ = action("reset", QStyle::SP_BrowserReload, "actionReset");
   reset_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
   connect(reset_, &QAction::triggered, this, [this] { Q_EMIT resetRequested(task(), seed()); });
 

@@ -4,6 +4,7 @@
 #include "AffordanceView.h"
 #include "BenchmarkReaction.h"
 #include "BenchmarkRunDialog.h"
+#include "ConsoleIcons.h"
 #include "CameraPanel.h"
 #include "CameraView.h"
 #include "DescriptionPanel.h"
@@ -92,6 +93,9 @@ MainWindow::MainWindow(ConsoleSetup setup, QWidget* parent) : QMainWindow(parent
   timeline_ = new TimelinePanel(this);
   log_ = new LogPanel(this);
   rerun_ = new RerunReaction(*session_, *timeline_->stages(), this);
+  rerun_->action()->setIcon(consoleIcon(QStringLiteral("rerun"), QStyle::SP_BrowserReload, style()));
+  toolBar_->addAction(rerun_->action());
+  setWindowIcon(applicationIcon());
   folders_ = new RecordFolderReaction(*session_, this);
   settings_ = new SettingsReaction(*session_, this);
   benchmark_ = new BenchmarkReaction(this);
