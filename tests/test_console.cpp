@@ -20,6 +20,8 @@
 #include "ShortcutsDialog.h"
 #include "VtkView.h"
 #include "SimScene.h"
+#include "NewEpisodeDialog.h"
+#include "NewEpisodeReaction.h"
 #include "SkillCallsPanel.h"
 #include "StageListPanel.h"
 #include "episode/BackendFactory.h"
@@ -539,6 +541,40 @@ private Q_SLOTS:
     QVERIFY(window_->settingsReaction()->apply(other, {}));
     QCOMPARE(QString::fromStdString(backendChoiceFrom(QSettings()).torchscript.samEncoder), encoder);
     QVERIFY(QApplication::activeModalWidget() == nullptr);
+  }
+
+  // New episode with backends: the dialog offers the backends Settings does, filled from the stored
+  // choice; its OK stores the choice and opens the episode with those backends and that variant.
+  void newEpisodeWithBackendsStartsWithTheChosenVariant() {
+    QCOMPARE(find<QAction>("actionNewEpisodeWithBackends")->shortcut(), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N));
+    NewEpisodeDialog dialog({QStringLiteral("bottle"), QStringLiteral("door")});
+    BackendChoice stored;
+    stored.grounder = "oracle";
+    stored.variant = Variant::NoPrompt;
+    dialog.setValues(QStringLiteral("door"), 7, stored);
+    QCOMPARE(dialog.task(), QStringLiteral("door"));
+    QCOMPARE(dialog.seed(), quint64(7));
+    QCOMPARE(dialog.findChild<QComboBox*>("newVariantCombo")->currentText(), QStringLiteral("no-prompt"));
+    dialog.findChild<QComboBox*>("newVariantCombo")->setCurrentText(QStringLiteral("no-affordance"));
+    const BackendChoice chosen = dialog.choice(stored);
+    QCOMPARE(chosen.grounder, std::string("oracle"));
+    QCOMPARE(chosen.variant, Variant::NoAffordance);
+
+    QVERIFY(window_->newEpisodeReaction()->start(QStringLiteral("bottle"), 5, chosen));
+    QVERIFY(QTest::qWaitFor([&] { return !window_->session().busy() && window_->session().hasEpisode(); },
+                            kStageTimeoutMs));
+    QCOMPARE(window_->session().record().seed, quint64(5));
+    QCOMPARE(find<QSpinBox>("seedSpin")->value(), 5);
+    const QString backends = find<EpisodeStatusBar>("statusBar")->backendsText();
+    QVERIFY2(backends.contains("variant: no-affordance") && backends.contains("oracle"), qPrintable(backends));
+    QCOMPARE(backendChoiceFrom(QSettings()).variant, Variant::NoAffordance);
+
+    // A backend that cannot be made starts nothing and says why.
+    BackendChoice bad = chosen;
+    bad.reasoner = "no-such-reasoner";
+    QVERIFY(!window_->newEpisodeReaction()->start(QStringLiteral("bottle"), 6, bad));
+    QCOMPARE(window_->session().record().seed, quint64(5));
+    QVERIFY2(logText().contains("no-such-reasoner"), qPrintable(logText()));
   }
 
   void runBenchmarkOpensItsDialogFromTheToolsMenu() {

@@ -621,87 +621,87 @@ Start a new episode and step through the capture stage.</source>
 <context>
     <name>adarpg::widgets::EpisodeToolBar</name>
     <message>
-        <location filename="../widgets/EpisodeToolBar.cpp" line="59"/>
+        <location filename="../widgets/EpisodeToolBar.cpp" line="61"/>
         <source>Episode</source>
         <translation>回合</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeToolBar.cpp" line="60"/>
+        <location filename="../widgets/EpisodeToolBar.cpp" line="62"/>
         <source>Task </source>
         <translation>任务 </translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeToolBar.cpp" line="61"/>
+        <location filename="../widgets/EpisodeToolBar.cpp" line="63"/>
         <source>The task of the next episode</source>
         <translation>下一回合的任务</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeToolBar.cpp" line="62"/>
+        <location filename="../widgets/EpisodeToolBar.cpp" line="64"/>
         <source>  Seed </source>
         <translation>  种子 </translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeToolBar.cpp" line="63"/>
+        <location filename="../widgets/EpisodeToolBar.cpp" line="65"/>
         <source>The seed of the next episode&apos;s scene and policy randomness</source>
         <translation>下一回合场景与策略随机性的种子</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeToolBar.cpp" line="65"/>
+        <location filename="../widgets/EpisodeToolBar.cpp" line="67"/>
         <source>New episode</source>
         <translation>新回合</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeToolBar.cpp" line="66"/>
+        <location filename="../widgets/EpisodeToolBar.cpp" line="68"/>
         <source>Build the scene of the chosen task and seed (%1)</source>
         <translation>按所选任务和种子构建场景（%1）</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeToolBar.cpp" line="67"/>
+        <location filename="../widgets/EpisodeToolBar.cpp" line="69"/>
         <source>Step</source>
         <translation>单步</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeToolBar.cpp" line="71"/>
+        <location filename="../widgets/EpisodeToolBar.cpp" line="73"/>
         <source>Pause</source>
         <translation>暂停</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeToolBar.cpp" line="72"/>
+        <location filename="../widgets/EpisodeToolBar.cpp" line="74"/>
         <source>Stop running after the current stage (%1)</source>
         <translation>在当前阶段之后停止运行（%1）</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeToolBar.cpp" line="73"/>
+        <location filename="../widgets/EpisodeToolBar.cpp" line="75"/>
         <source>Stop</source>
         <translation>停止</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeToolBar.cpp" line="74"/>
+        <location filename="../widgets/EpisodeToolBar.cpp" line="76"/>
         <source>Cancel the running stage now; Step then judges the episode (%1)</source>
         <translation>立即取消正在运行的阶段；随后单步将评判该回合（%1）</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeToolBar.cpp" line="75"/>
+        <location filename="../widgets/EpisodeToolBar.cpp" line="77"/>
         <source>Reset</source>
         <translation>重置</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeToolBar.cpp" line="76"/>
+        <location filename="../widgets/EpisodeToolBar.cpp" line="78"/>
         <source>Start the chosen task and seed again from the first stage (%1)</source>
         <translation>从第一阶段重新开始所选任务和种子（%1）</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeToolBar.cpp" line="69"/>
+        <location filename="../widgets/EpisodeToolBar.cpp" line="71"/>
         <source>Run</source>
         <translation>运行</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeToolBar.cpp" line="68"/>
+        <location filename="../widgets/EpisodeToolBar.cpp" line="70"/>
         <source>Run the next stage, or the next skill call while the policy executes (Space or F10)</source>
         <translation>运行下一阶段；策略执行时运行下一次技能调用（空格或 F10）</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeToolBar.cpp" line="70"/>
+        <location filename="../widgets/EpisodeToolBar.cpp" line="72"/>
         <source>Run the remaining stages (F5)</source>
         <translation>运行其余阶段（F5）</translation>
     </message>
@@ -806,190 +806,246 @@ Start a new episode and step through the capture stage.</source>
 <context>
     <name>adarpg::widgets::MainWindow</name>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="202"/>
+        <location filename="../widgets/MainWindow.cpp" line="209"/>
         <source>AdaRPG Console</source>
         <translation>AdaRPG 控制台</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="207"/>
+        <location filename="../widgets/MainWindow.cpp" line="215"/>
         <source>&amp;Episode</source>
         <translation>回合(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="213"/>
+        <location filename="../widgets/MainWindow.cpp" line="221"/>
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="208"/>
+        <location filename="../widgets/MainWindow.cpp" line="216"/>
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="222"/>
+        <location filename="../widgets/MainWindow.cpp" line="230"/>
         <source>Log</source>
         <translation>日志</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="125"/>
+        <location filename="../widgets/MainWindow.cpp" line="131"/>
         <source>Choose a task and a seed, then start a new episode.</source>
         <translation>选择任务和种子，然后开始新回合。</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="203"/>
+        <location filename="../widgets/MainWindow.cpp" line="210"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="209"/>
+        <location filename="../widgets/MainWindow.cpp" line="217"/>
         <source>&amp;Tools</source>
         <translation>工具(&amp;T)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="210"/>
+        <location filename="../widgets/MainWindow.cpp" line="218"/>
         <source>&amp;Train affordance model…</source>
         <translation>训练可供性模型(&amp;T)…</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="211"/>
+        <location filename="../widgets/MainWindow.cpp" line="219"/>
         <source>Run &amp;benchmark…</source>
         <translation>运行基准测试(&amp;B)…</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="212"/>
+        <location filename="../widgets/MainWindow.cpp" line="220"/>
         <source>&amp;Help</source>
         <translation>帮助(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="214"/>
+        <location filename="../widgets/MainWindow.cpp" line="222"/>
         <source>&amp;Keyboard shortcuts</source>
         <translation>键盘快捷键(&amp;K)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="216"/>
+        <location filename="../widgets/MainWindow.cpp" line="224"/>
         <source>Camera</source>
         <translation>相机</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="217"/>
+        <location filename="../widgets/MainWindow.cpp" line="225"/>
         <source>Reasoning</source>
         <translation>推理</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="218"/>
+        <location filename="../widgets/MainWindow.cpp" line="226"/>
         <source>Affordance 3D</source>
         <translation>三维可供性</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="219"/>
+        <location filename="../widgets/MainWindow.cpp" line="227"/>
         <source>Policy editor</source>
         <translation>策略编辑器</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="220"/>
+        <location filename="../widgets/MainWindow.cpp" line="228"/>
         <source>Scene</source>
         <translation>场景</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="221"/>
+        <location filename="../widgets/MainWindow.cpp" line="229"/>
         <source>Timeline</source>
         <translation>时间线</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="230"/>
+        <location filename="../widgets/MainWindow.cpp" line="238"/>
         <source>train</source>
         <translation>训练</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="230"/>
+        <location filename="../widgets/MainWindow.cpp" line="238"/>
         <source>affordance weights written to %1</source>
         <translation>可供性权重已写入 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="260"/>
+        <location filename="../widgets/MainWindow.cpp" line="268"/>
         <source>episode</source>
         <translation>回合</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="260"/>
+        <location filename="../widgets/MainWindow.cpp" line="268"/>
         <source>started %1, seed %2: &quot;%3&quot;</source>
         <translation>已开始 %1，种子 %2：“%3”</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="268"/>
+        <location filename="../widgets/MainWindow.cpp" line="276"/>
         <source>Running %1…</source>
         <translation>正在运行 %1…</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="271"/>
+        <location filename="../widgets/MainWindow.cpp" line="279"/>
         <source>Finished %1</source>
         <translation>已完成 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="276"/>
+        <location filename="../widgets/MainWindow.cpp" line="284"/>
         <source>line %1: %2</source>
         <translation>第 %1 行：%2</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="288"/>
+        <location filename="../widgets/MainWindow.cpp" line="296"/>
         <source>Line %1: %2 waits. Step (Space) runs it, Run (F5) runs the rest.</source>
         <translation>第 %1 行：%2 等待中。单步（空格）运行它，运行（F5）运行其余部分。</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="299"/>
+        <location filename="../widgets/MainWindow.cpp" line="307"/>
         <source>settings</source>
         <translation>设置</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="299"/>
+        <location filename="../widgets/MainWindow.cpp" line="307"/>
         <source>new episodes use the new settings</source>
         <translation>新回合将使用新的设置</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="307"/>
-        <location filename="../widgets/MainWindow.cpp" line="310"/>
+        <location filename="../widgets/MainWindow.cpp" line="315"/>
+        <location filename="../widgets/MainWindow.cpp" line="318"/>
         <source>record</source>
         <translation>记录</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="307"/>
+        <location filename="../widgets/MainWindow.cpp" line="315"/>
         <source>opened %1</source>
         <translation>已打开 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="310"/>
+        <location filename="../widgets/MainWindow.cpp" line="318"/>
         <source>saved %1</source>
         <translation>已保存 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="350"/>
+        <location filename="../widgets/MainWindow.cpp" line="358"/>
         <source>Error in %1: %2</source>
         <translation>%1 出错：%2</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="367"/>
+        <location filename="../widgets/MainWindow.cpp" line="375"/>
         <source>Showing the episode after the %1 stage (a new stage or a click on a skill call shows another moment)</source>
         <translation>显示 %1 阶段之后的回合（新的阶段或点击技能调用会显示另一时刻）</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="314"/>
+        <location filename="../widgets/MainWindow.cpp" line="322"/>
         <source>judge</source>
         <translation>判定</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="314"/>
+        <location filename="../widgets/MainWindow.cpp" line="322"/>
         <source>the simulator judges the episode a %1</source>
         <translation>仿真器判定本回合为%1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="315"/>
+        <location filename="../widgets/MainWindow.cpp" line="323"/>
         <source>success</source>
         <translation>成功</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="315"/>
+        <location filename="../widgets/MainWindow.cpp" line="323"/>
         <source>failure</source>
         <translation>失败</translation>
+    </message>
+</context>
+<context>
+    <name>adarpg::widgets::NewEpisodeDialog</name>
+    <message>
+        <location filename="../widgets/NewEpisodeDialog.cpp" line="18"/>
+        <source>New episode</source>
+        <translation>新回合</translation>
+    </message>
+    <message>
+        <location filename="../widgets/NewEpisodeDialog.cpp" line="26"/>
+        <source>full and no-prompt score the part with the affordance model; no-affordance grasps the part&apos;s centre</source>
+        <translation>full 与 no-prompt 用可供性模型为部件评分；no-affordance 抓取部件中心</translation>
+    </message>
+    <message>
+        <location filename="../widgets/NewEpisodeDialog.cpp" line="30"/>
+        <source>Task</source>
+        <translation>任务</translation>
+    </message>
+    <message>
+        <location filename="../widgets/NewEpisodeDialog.cpp" line="31"/>
+        <source>Seed</source>
+        <translation>种子</translation>
+    </message>
+    <message>
+        <location filename="../widgets/NewEpisodeDialog.cpp" line="32"/>
+        <source>Reasoner</source>
+        <translation>推理器</translation>
+    </message>
+    <message>
+        <location filename="../widgets/NewEpisodeDialog.cpp" line="33"/>
+        <source>Grounder and segmenter</source>
+        <translation>定位器与分割器</translation>
+    </message>
+    <message>
+        <location filename="../widgets/NewEpisodeDialog.cpp" line="34"/>
+        <source>Variant</source>
+        <translation>变体</translation>
+    </message>
+    <message>
+        <location filename="../widgets/NewEpisodeDialog.cpp" line="35"/>
+        <source>The backends chosen here become the settings for later episodes; endpoints and model files are in Settings.</source>
+        <translation>此处选择的后端将成为之后回合的设置；端点和模型文件在“设置”中。</translation>
+    </message>
+</context>
+<context>
+    <name>adarpg::widgets::NewEpisodeReaction</name>
+    <message>
+        <location filename="../widgets/NewEpisodeReaction.cpp" line="35"/>
+        <source>New episode with &amp;backends…</source>
+        <translation>选择后端新建回合(&amp;B)…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/NewEpisodeReaction.cpp" line="36"/>
+        <source>Choose the task, seed, reasoner, grounder and variant of a new episode</source>
+        <translation>为新回合选择任务、种子、推理器、定位器和变体</translation>
     </message>
 </context>
 <context>
@@ -1186,207 +1242,207 @@ Start a new episode and step through the capture stage.</source>
 <context>
     <name>adarpg::widgets::SettingsDialog</name>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="49"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="37"/>
         <source>Settings</source>
         <translation>设置</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="51"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="39"/>
         <source>Backends</source>
         <translation>后端</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="57"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="45"/>
         <source>python3 on PATH</source>
         <translation>PATH 中的 python3</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="58"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="46"/>
         <source>Reasoner</source>
         <translation>推理器</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="59"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="47"/>
         <source>Grounder and segmenter</source>
         <translation>定位器与分割器</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="60"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="48"/>
         <source>Policy sandbox interpreter</source>
         <translation>策略沙箱解释器</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="62"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="50"/>
         <source>full and no-prompt score the part with the affordance model; no-affordance grasps the part&apos;s centre</source>
         <translation>full 与 no-prompt 用可供性模型为部件评分；no-affordance 抓取部件中心</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="64"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="52"/>
         <source>Variant</source>
         <translation>变体</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="67"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="55"/>
         <source>$ADARPG_GROUNDER_URL</source>
         <translation>$ADARPG_GROUNDER_URL</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="68"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="56"/>
         <source>Grounded-SAM server (grounder http)</source>
         <translation>Grounded-SAM 服务器（定位器 http）</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="70"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="58"/>
         <source>Model files (grounder torchscript; variants full and no-prompt)</source>
         <translation>模型文件（定位器 torchscript；变体 full 与 no-prompt）</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="86"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="74"/>
         <source>Box threshold</source>
         <translation>框阈值</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="87"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="75"/>
         <source>Text threshold</source>
         <translation>文本阈值</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="89"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="77"/>
         <source>the embedded weights</source>
         <translation>内嵌权重</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="92"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="80"/>
         <source>Language model (reasoner openai)</source>
         <translation>语言模型（推理器 openai）</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="96"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="84"/>
         <source>$OPENAI_BASE_URL, else https://api.openai.com/v1</source>
         <translation>$OPENAI_BASE_URL，否则为 https://api.openai.com/v1</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="99"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="87"/>
         <source> s</source>
         <translation> 秒</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="102"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="90"/>
         <source>Endpoint</source>
         <translation>端点</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="103"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="91"/>
         <source>Model</source>
         <translation>模型</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="104"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="92"/>
         <source>Timeout per attempt</source>
         <translation>每次尝试的超时</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="105"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="93"/>
         <source>Replies</source>
         <translation>回复</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="106"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="94"/>
         <source>Reply store folder</source>
         <translation>回复存储文件夹</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="108"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="96"/>
         <source>the embedded prompts</source>
         <translation>内置提示词</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="109"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="97"/>
         <source>Prompt folder</source>
         <translation>提示词文件夹</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="113"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="101"/>
         <source>API key</source>
         <translation>API 密钥</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="115"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="103"/>
         <source>Skills</source>
         <translation>技能</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="119"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="107"/>
         <source> cm</source>
         <translation> 厘米</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="120"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="108"/>
         <source>°</source>
         <translation>°</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="121"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="109"/>
         <source>Affordance score threshold</source>
         <translation>可供性得分阈值</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="122"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="110"/>
         <source>Fraction of a step that counts as success</source>
         <translation>计为成功所需的步长比例</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="123"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="111"/>
         <source>Push, pull and move step</source>
         <translation>推、拉与移动步长</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="124"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="112"/>
         <source>Rotation step</source>
         <translation>旋转步长</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="143"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="131"/>
         <source>New episodes use these settings; the open one keeps its own.</source>
         <translation>新回合使用这些设置；已打开的回合保留其自身设置。</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="169"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="157"/>
         <source>OPENAI_API_KEY is not set in the environment (needed for remote servers only)</source>
         <translation>环境中未设置 OPENAI_API_KEY（仅远程服务器需要）</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsDialog.cpp" line="170"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="158"/>
         <source>OPENAI_API_KEY is set in the environment; it is never stored</source>
         <translation>环境中已设置 OPENAI_API_KEY；它从不被保存</translation>
     </message>
     <message>
         <location filename="../widgets/ConsoleSettings.cpp" line="89"/>
-        <location filename="../widgets/SettingsDialog.cpp" line="74"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="62"/>
         <source>SAM encoder</source>
         <translation>SAM 编码器</translation>
     </message>
     <message>
         <location filename="../widgets/ConsoleSettings.cpp" line="90"/>
-        <location filename="../widgets/SettingsDialog.cpp" line="77"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="65"/>
         <source>SAM decoder</source>
         <translation>SAM 解码器</translation>
     </message>
     <message>
         <location filename="../widgets/ConsoleSettings.cpp" line="91"/>
-        <location filename="../widgets/SettingsDialog.cpp" line="80"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="68"/>
         <source>GroundingDINO</source>
         <translation>GroundingDINO</translation>
     </message>
     <message>
         <location filename="../widgets/ConsoleSettings.cpp" line="92"/>
-        <location filename="../widgets/SettingsDialog.cpp" line="83"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="71"/>
         <source>BERT vocabulary</source>
         <translation>BERT 词表</translation>
     </message>
     <message>
         <location filename="../widgets/ConsoleSettings.cpp" line="93"/>
-        <location filename="../widgets/SettingsDialog.cpp" line="90"/>
+        <location filename="../widgets/SettingsDialog.cpp" line="78"/>
         <source>Part affordance weights</source>
         <translation>部件可供性权重</translation>
     </message>
@@ -1595,7 +1651,7 @@ Start a new episode and step through the capture stage.</source>
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/console_main.cpp" line="75"/>
+        <location filename="../app/console_main.cpp" line="76"/>
         <source>Operator console for adaptive articulated-object manipulation.
 Backends come from File &gt; Settings (default: reasoner offline, grounder embedded,
 variant full).</source>
@@ -1604,47 +1660,47 @@ variant full).</source>
 变体 full）。</translation>
     </message>
     <message>
-        <location filename="../app/console_main.cpp" line="82"/>
+        <location filename="../app/console_main.cpp" line="83"/>
         <source>Start an episode of this task at launch.</source>
         <translation>启动时开始此任务的回合。</translation>
     </message>
     <message>
-        <location filename="../app/console_main.cpp" line="83"/>
+        <location filename="../app/console_main.cpp" line="84"/>
         <source>Seed of that episode (default 0).</source>
         <translation>该回合的种子（默认 0）。</translation>
     </message>
     <message>
-        <location filename="../app/console_main.cpp" line="84"/>
+        <location filename="../app/console_main.cpp" line="85"/>
         <source>Build this object file (or URDF sidecar) for its task instead of the embedded one.</source>
         <translation>用此物体文件（或 URDF 附带的描述文件）构建其任务，代替内置物体。</translation>
     </message>
     <message>
-        <location filename="../app/console_main.cpp" line="85"/>
+        <location filename="../app/console_main.cpp" line="86"/>
         <source>Run the episode to the end at launch.</source>
         <translation>启动时将回合运行到结束。</translation>
     </message>
     <message>
-        <location filename="../app/console_main.cpp" line="86"/>
+        <location filename="../app/console_main.cpp" line="87"/>
         <source>Once the episode is idle, save the window as a PNG.</source>
         <translation>回合空闲后，将窗口保存为 PNG。</translation>
     </message>
     <message>
-        <location filename="../app/console_main.cpp" line="87"/>
+        <location filename="../app/console_main.cpp" line="88"/>
         <source>Quit after that (exit status 3 if the episode could not run).</source>
         <translation>随后退出（回合无法运行时退出状态为 3）。</translation>
     </message>
     <message>
-        <location filename="../app/console_main.cpp" line="88"/>
+        <location filename="../app/console_main.cpp" line="89"/>
         <source>User interface language, e.g. en or zh_CN (default: the system&apos;s).</source>
         <translation>用户界面语言，例如 en 或 zh_CN（默认：系统语言）。</translation>
     </message>
     <message>
-        <location filename="../app/console_main.cpp" line="97"/>
+        <location filename="../app/console_main.cpp" line="98"/>
         <source>Episode record folder to open (adarpg episode --out DIR, or File &gt; Save).</source>
         <translation>要打开的回合记录文件夹（adarpg episode --out DIR，或“文件 &gt; 保存”）。</translation>
     </message>
     <message>
-        <location filename="../app/console_main.cpp" line="168"/>
+        <location filename="../app/console_main.cpp" line="170"/>
         <source>%1: %2; running with the built-in backends until the settings are changed</source>
         <translation>%1：%2；在更改设置之前使用内置后端运行</translation>
     </message>

@@ -47,6 +47,9 @@ add_library(adarpg_widgets STATIC
   AffordanceTrainingDialog.h AffordanceTrainingDialog.cpp
   MainWindow.h MainWindow.cpp
   ConsoleIcons.h ConsoleIcons.cpp
+  ChoiceCombo.h ChoiceCombo.cpp
+  NewEpisodeDialog.h NewEpisodeDialog.cpp
+  NewEpisodeReaction.h NewEpisodeReaction.cpp
 )
 target_include_directories(adarpg_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Qt6 REQUIRED COMPONENTS OpenGL OpenGLWidgets Test Concurrent Charts)

@@ -5,6 +5,7 @@
 #include "BenchmarkReaction.h"
 #include "BenchmarkRunDialog.h"
 #include "ConsoleIcons.h"
+#include "NewEpisodeReaction.h"
 #include "CameraPanel.h"
 #include "CameraView.h"
 #include "DescriptionPanel.h"
@@ -98,6 +99,7 @@ MainWindow::MainWindow(ConsoleSetup setup, QWidget* parent) : QMainWindow(parent
   setWindowIcon(applicationIcon());
   folders_ = new RecordFolderReaction(*session_, this);
   settings_ = new SettingsReaction(*session_, this);
+  newEpisode_ = new NewEpisodeReaction(*toolBar_, *settings_, *session_, tasks_, this);
   benchmark_ = new BenchmarkReaction(this);
   buildDocks();
   buildMenus();
@@ -173,7 +175,8 @@ void MainWindow::buildMenus() {
   quit_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Q)); // not QKeySequence::Quit: empty on some platforms
 
   episodeMenu_ = menuBar()->addMenu(QString());
-  for (QAction* a : {toolBar_->newEpisodeAction(), toolBar_->resetAction()}) episodeMenu_->addAction(a);
+  for (QAction* a : {toolBar_->newEpisodeAction(), newEpisode_->action(), toolBar_->resetAction()})
+    episodeMenu_->addAction(a);
   episodeMenu_->addSeparator();
   for (QAction* a : {toolBar_->stepAction(), toolBar_->runAction(), toolBar_->pauseAction(), toolBar_->stopAction()})
     episodeMenu_->addAction(a);
@@ -207,6 +210,7 @@ void MainWindow::retranslate() {
   fileMenu_->setTitle(tr("&File"));
   folders_->retranslate();
   settings_->retranslate();
+  newEpisode_->retranslate();
   benchmark_->retranslate();
   episodeMenu_->setTitle(tr("&Episode"));
   viewMenu_->setTitle(tr("&View"));

@@ -26,6 +26,7 @@ class EpisodeStatusBar;
 class EpisodeToolBar;
 class LanguageMenu;
 class LogPanel;
+class NewEpisodeReaction;
 class PolicyPanel;
 class ReasoningPanel;
 class RecordFolderReaction;
@@ -61,6 +62,8 @@ public:
   RecordFolderReaction* recordFolders() const { return folders_; }
   /// The settings dialog's action and what applies its values.
   SettingsReaction* settingsReaction() const { return settings_; }
+  /// Episode > New episode with backends… and what its OK does.
+  NewEpisodeReaction* newEpisodeReaction() const { return newEpisode_; }
   /// File > Open benchmark result and its window.
   BenchmarkReaction* benchmark() const { return benchmark_; }
   /// Tools > Train affordance model: the dialog, made on first use (null before).
@@ -114,6 +117,7 @@ private:
   RerunReaction* rerun_ = nullptr;
   RecordFolderReaction* folders_ = nullptr;
   SettingsReaction* settings_ = nullptr;
+  NewEpisodeReaction* newEpisode_ = nullptr;
   BenchmarkReaction* benchmark_ = nullptr;
   EpisodeStatusBar* statusBar_ = nullptr;
   std::map<Dock, QDockWidget*> docks_;

@@ -1,5 +1,7 @@
 #include "SettingsDialog.h"
 
+#include "ChoiceCombo.h"
+
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
@@ -17,14 +19,6 @@
 namespace adarpg::widgets {
 namespace {
 
-QComboBox* combo(const QString& name, const QStringList& items, QWidget* parent) {
-  auto* c = new QComboBox(parent);
-  c->setObjectName(name);
-  c->addItems(items);
-  c->setEditable(false);
-  return c;
-}
-
 QDoubleSpinBox* spin(const QString& name, double lo, double hi, double step, int decimals, const QString& suffix,
                      QWidget* parent) {
   auto* s = new QDoubleSpinBox(parent);
@@ -36,12 +30,6 @@ QDoubleSpinBox* spin(const QString& name, double lo, double hi, double step, int
   return s;
 }
 
-void select(QComboBox* c, const std::string& value) {
-  const QString v = QString::fromStdString(value);
-  if (c->findText(v) < 0) c->addItem(v); // a stored value this build does not list: keep it
-  c->setCurrentText(v);
-}
-
 } // namespace
 
 SettingsDialog::SettingsDialog(QWidget* parent) : QDialog(parent) {
@@ -50,15 +38,15 @@ SettingsDialog::SettingsDialog(QWidget* parent) : QDialog(parent) {
 
   auto* backends = new QGroupBox(tr("Backends"), this);
   auto* bf = new QFormLayout(backends);
-  reasoner_ = combo(QStringLiteral("reasonerCombo"), {"offline", "openai"}, backends);
-  grounder_ = combo(QStringLiteral("grounderCombo"), {"embedded", "oracle", "torchscript", "http"}, backends);
+  reasoner_ = choiceCombo(QStringLiteral("reasonerCombo"), reasonerNames(), backends);
+  grounder_ = choiceCombo(QStringLiteral("grounderCombo"), grounderNames(), backends);
   QWidget* row = nullptr;
   python_ = pathField(QStringLiteral("pythonEdit"), false, backends, &row);
   python_->setPlaceholderText(tr("python3 on PATH"));
   bf->addRow(tr("Reasoner"), reasoner_);
   bf->addRow(tr("Grounder and segmenter"), grounder_);
   bf->addRow(tr("Policy sandbox interpreter"), row);
-  variant_ = combo(QStringLiteral("variantCombo"), {"full", "no-prompt", "no-affordance"}, backends);
+  variant_ = choiceCombo(QStringLiteral("variantCombo"), variantNames(), backends);
   variant_->setToolTip(tr("full and no-prompt score the part with the affordance model; no-affordance grasps "
                           "the part's centre"));
   bf->addRow(tr("Variant"), variant_);
@@ -97,7 +85,7 @@ SettingsDialog::SettingsDialog(QWidget* parent) : QDialog(parent) {
   model_ = new QLineEdit(llm);
   model_->setObjectName(QStringLiteral("modelEdit"));
   timeout_ = spin(QStringLiteral("timeoutSpin"), 1, 3600, 10, 0, tr(" s"), llm);
-  mode_ = combo(QStringLiteral("modeCombo"), {"live", "record", "replay"}, llm);
+  mode_ = choiceCombo(QStringLiteral("modeCombo"), {"live", "record", "replay"}, llm);
   store_ = pathField(QStringLiteral("storeEdit"), true, llm, &row);
   lf->addRow(tr("Endpoint"), baseUrl_);
   lf->addRow(tr("Model"), model_);
@@ -171,10 +159,10 @@ QString SettingsDialog::apiKeyStatus() const {
 }
 
 void SettingsDialog::setValues(const BackendChoice& c, const SkillParams& p) {
-  select(reasoner_, c.reasoner);
-  select(grounder_, c.grounder);
+  selectChoice(reasoner_, c.reasoner);
+  selectChoice(grounder_, c.grounder);
   python_->setText(QString::fromStdString(c.python));
-  select(variant_, toString(c.variant));
+  selectChoice(variant_, toString(c.variant));
   grounderUrl_->setText(QString::fromStdString(c.server.url));
   samEncoder_->setText(QString::fromStdString(c.torchscript.samEncoder));
   samDecoder_->setText(QString::fromStdString(c.torchscript.samDecoder));
@@ -186,7 +174,7 @@ void SettingsDialog::setValues(const BackendChoice& c, const SkillParams& p) {
   baseUrl_->setText(QString::fromStdString(c.llm.baseUrl));
   model_->setText(QString::fromStdString(c.llm.model));
   timeout_->setValue(c.llm.timeoutS);
-  select(mode_, c.llm.mode);
+  selectChoice(mode_, c.llm.mode);
   store_->setText(QString::fromStdString(c.llm.storeDir));
   prompts_->setText(QString::fromStdString(c.llm.promptDir));
   threshold_->setValue(p.scoreThreshold);
