@@ -6,6 +6,7 @@
 #include "EpisodeSession.h"
 #include "MainWindow.h"
 #include "PolicyEditor.h"
+#include "SettingsReaction.h"
 #include "SimScene.h"
 #include "SkillCallsPanel.h"
 #include "StageListPanel.h"
@@ -15,13 +16,16 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QProcess>
 #include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
+#include <QTemporaryDir>
 #include <QTest>
 #include <QTextBlock>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -203,7 +207,7 @@ private Q_SLOTS:
     QCOMPARE(again.inputs.at("segment"), std::string("recorded"));
   }
 
-  // Space steps every stage, and every skill call of the execute stage, drawn as it goes:
+  // Space (or F10) steps every stage, and every skill call of the execute stage, drawn as it goes:
   // grey part cloud after lift, heatmap after afford, the waiting call's line marked.
   void keyboardStepsToJudge() {
     window_->startEpisode(QStringLiteral("bottle"), 2);
@@ -215,7 +219,8 @@ private Q_SLOTS:
       const Stage s = window_->session().next();
       const bool atCall = window_->session().waitingCall().has_value();
       stages->setFocus();
-      QTest::keyClick(stages, Qt::Key_Space);
+      // Space and F10 both step (a debugger's Step Over); alternate them.
+      QTest::keyClick(stages, steps % 2 ? Qt::Key_F10 : Qt::Key_Space);
       QVERIFY2(window_->session().busy() || window_->session().next() != s, toString(s)); // the key was taken
       QVERIFY(QTest::qWaitFor([&] { return !window_->session().busy() || window_->session().waitingCall(); },
                               kStageTimeoutMs));
@@ -240,6 +245,58 @@ private Q_SLOTS:
     QCOMPARE(steps, static_cast<int>(allStages().size()) + callSteps);
     QCOMPARE(stages->statusOf(Stage::Judge), QStringLiteral("done"));
     QVERIFY(window_->session().record().verdict.has_value());
+  }
+
+  // With the console's defaults (embedded grounding, the trained part model) the bottle cap's
+  // cloud shows the model's scores: its low and its high scores in their own colours.
+  void partModelHeatmapAfterAFullEpisode() {
+    BackendChoice defaults; // embedded grounder, variant full, the embedded weights
+    QVERIFY(window_->settingsReaction()->apply(defaults, window_->session().config().skills));
+    window_->startEpisode(QStringLiteral("bottle"), 3);
+    QVERIFY(idle());
+    find<QAction>("actionRun")->trigger();
+    QVERIFY(idle());
+    const EpisodeRecord rec = window_->session().record();
+    QVERIFY(rec.verdict.has_value());
+    QCOMPARE(rec.variant, Variant::Full);
+    std::vector<float> sorted = rec.scores;
+    QVERIFY(sorted.size() > 100);
+    std::sort(sorted.begin(), sorted.end());
+    const float low = sorted[sorted.size() / 10], high = sorted[sorted.size() * 9 / 10];
+    QVERIFY2(high - low > 0.5f, qPrintable(QStringLiteral("scores %1 to %2").arg(low).arg(high)));
+    window_->affordanceView()->view()->renderNow();
+    const QImage shot = grabWindow(*window_);
+    for (float s : {low, high}) {
+      const int n = heatPixels(shot, s);
+      QVERIFY2(n > 20, qPrintable(QStringLiteral("%1 pixels of score %2").arg(n).arg(s)));
+    }
+  }
+
+  // The documented automation line: the console runs an episode at launch, saves a picture of
+  // the whole window and exits 0 (its settings in a fresh folder, so a user's cannot leak in).
+  void commandLineRunSavesAScreenshot() {
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString png = dir.filePath(QStringLiteral("shot.png"));
+    QProcess console;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("XDG_CONFIG_HOME"), dir.filePath(QStringLiteral("config")));
+    console.setProcessEnvironment(env);
+    console.start(QCoreApplication::applicationDirPath() + QStringLiteral("/adarpg-console"),
+                  {QStringLiteral("--task"), QStringLiteral("bottle"), QStringLiteral("--seed"), QStringLiteral("3"),
+                   QStringLiteral("--run"), QStringLiteral("--screenshot"), png, QStringLiteral("--quit")});
+    QVERIFY2(console.waitForFinished(kStageTimeoutMs), "the console did not exit");
+    QCOMPARE(console.exitStatus(), QProcess::NormalExit);
+    QVERIFY2(console.exitCode() == 0, console.readAllStandardError().constData());
+    const QImage shot(png);
+    QVERIFY2(!shot.isNull(), qPrintable(png));
+    QVERIFY2(shot.width() >= 800 && shot.height() >= 600,
+             qPrintable(QStringLiteral("%1x%2").arg(shot.width()).arg(shot.height())));
+    // A drawn window, not a blank image: many distinct colours.
+    std::set<QRgb> colours;
+    for (int y = 0; y < shot.height(); y += 7)
+      for (int x = 0; x < shot.width(); x += 7) colours.insert(shot.pixel(x, y));
+    QVERIFY2(colours.size() > 200, qPrintable(QString::number(colours.size())));
   }
 
   // Scores across the range come out in the colour bar's colours (synthetic cloud: the
