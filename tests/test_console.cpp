@@ -772,7 +772,8 @@ private Q_SLOTS:
                               "answer in 873 ms"),
              qPrintable(summary));
     QVERIFY2(summary.contains("no token counts in the reply, stage 1500.0 ms"), qPrintable(summary));
-    QVERIFY(find<QPlainTextEdit>("promptSentView")->toPlainText().contains("Describe the part"));
+    const QString sent = find<QPlainTextEdit>("promptSentView")->toPlainText();
+    QVERIFY2(sent.contains("Describe the part") && sent.contains("Write code"), qPrintable(sent));
   }
 
   // Clicking a finished stage or a skill call shows the image, mask and cloud of that moment.

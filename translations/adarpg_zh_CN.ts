@@ -1102,11 +1102,6 @@ Start a new episode and step through the capture stage.</source>
 <context>
     <name>adarpg::widgets::ReasoningPanel</name>
     <message>
-        <location filename="../widgets/ReasoningPanel.cpp" line="76"/>
-        <source>Instruction and grounding prompt</source>
-        <translation>指令与定位提示</translation>
-    </message>
-    <message>
         <location filename="../widgets/ReasoningPanel.cpp" line="77"/>
         <source>Part description (edit, then apply to ground it again)</source>
         <translation>部件描述（编辑后应用以重新定位）</translation>
@@ -1175,9 +1170,21 @@ Start a new episode and step through the capture stage.</source>
 %1</translation>
     </message>
     <message>
+        <location filename="../widgets/ReasoningPanel.cpp" line="115"/>
+        <source>Sent to the reasoner (plan):
+%1</source>
+        <translation>发送给推理器（规划）：
+%1</translation>
+    </message>
+    <message>
         <location filename="../widgets/ReasoningPanel.cpp" line="108"/>
         <source>Instruction: %1</source>
         <translation>指令：%1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ReasoningPanel.cpp" line="76"/>
+        <source>Instruction and prompts sent</source>
+        <translation>指令与已发送的提示</translation>
     </message>
     <message>
         <location filename="../widgets/ReasoningPanel.cpp" line="110"/>

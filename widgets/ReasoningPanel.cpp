@@ -73,7 +73,7 @@ void ReasoningPanel::showRecord(const EpisodeRecord& r) {
 QString ReasoningPanel::summaryText() const { return summary_->text(); }
 
 void ReasoningPanel::retranslate() {
-  sentTitle_->setText(tr("Instruction and grounding prompt"));
+  sentTitle_->setText(tr("Instruction and prompts sent"));
   descriptionTitle_->setText(tr("Part description (edit, then apply to ground it again)"));
   const EpisodeRecord& r = shown_;
   const auto ms = [&](Stage s) {
@@ -110,6 +110,9 @@ void ReasoningPanel::retranslate() {
     sent += QStringLiteral("\n") + tr("Sent to the grounder: %1").arg(QString::fromStdString(r.groundingPrompt));
   if (const TextExchange* x = reasonerExchange(r, toString(Stage::Describe)))
     sent += QStringLiteral("\n") + tr("Sent to the reasoner (describe):\n%1").arg(QString::fromStdString(x->sent));
+  // The plan stage's answer is the code in the policy editor; what was asked for it is here.
+  if (const TextExchange* x = reasonerExchange(r, toString(Stage::Plan)))
+    sent += QStringLiteral("\n\n") + tr("Sent to the reasoner (plan):\n%1").arg(QString::fromStdString(x->sent));
   sent_->setPlainText(sent);
 }
 
