@@ -139,6 +139,25 @@ private Q_SLOTS:
     QVERIFY(std::abs(g.point.z() - alone.point.z()) < 1e-6);
   }
 
+  void fingersCloseAcrossABarWhereverItIsScored() {
+    // A handle bar 100 mm long (x) and 16 mm wide (y), seen from above; only a small patch in
+    // its middle scores high, itself round. The fingers still close across the bar's width.
+    PartCloud c;
+    std::vector<float> s;
+    for (int i = 0; i <= 50; ++i)
+      for (int j = 0; j <= 8; ++j) {
+        const float x = -0.05f + 0.002f * i, y = -0.008f + 0.002f * j;
+        c.points.emplace_back(x, y, 0.f);
+        c.normals.emplace_back(0.f, 0.f, 1.f);
+        s.push_back(std::hypot(x, y) < 0.005f ? 0.9f : 0.1f);
+      }
+    const GraspChoice g = chooseGrasp(c, s, SkillParams{}, lookingDown());
+    QVERIFY(g.selected > 3 && g.selected < 40);
+    QCOMPARE(g.symmetry, M_PI);
+    const Eigen::Vector3d closing = g.pose.orientation * Eigen::Vector3d::UnitY();
+    QVERIFY2(std::abs(closing.y()) > 0.99, qPrintable(QString::number(closing.y())));
+  }
+
   void nothingAboveTheThresholdTakesTheBestTenth() {
     std::vector<bool> top;
     const PartCloud c = cap(0.02, 0.03, top);

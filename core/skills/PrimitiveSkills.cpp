@@ -123,7 +123,9 @@ Eigen::Vector3d bodyDepthPoint(const PartCloud& cloud, const std::vector<std::si
 }
 
 // Approach against the normal. A parallel gripper closes across the part's narrowest extent
-// seen along the approach (a bar's width, not its length; symmetry half a turn); for a round
+// seen along the approach (a bar's width, not its length; symmetry half a turn), the whole
+// part's, as its faces give the approach: a handful of selected points in a bar's middle is
+// round and would leave the fingers along the bar; for a round
 // part any closing direction does (symmetry 0), so the finger axis stays as close to the
 // current one as it can and the wrist twists no more than it must, unless a long turn since the
 // last hold asks for the wrist to be unwound (approach()).
@@ -138,9 +140,12 @@ GraspChoice orientGrasp(const PartCloud& cloud, const std::vector<std::size_t>& 
   if (y.norm() < 1e-3) y = current.axis(0) - current.axis(0).dot(z) * z;
   y.normalize();
   const Eigen::Vector3d u = y, v = z.cross(y);
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (const auto& q : cloud.points) centroid += q.cast<double>();
+  centroid /= double(cloud.size());
   Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
-  for (auto i : sel) {
-    const Eigen::Vector3d d = cloud.points[i].cast<double>() - g.point;
+  for (const auto& q : cloud.points) {
+    const Eigen::Vector3d d = q.cast<double>() - centroid;
     const Eigen::Vector2d p(d.dot(u), d.dot(v));
     cov += p * p.transpose();
   }
