@@ -129,10 +129,12 @@ Eigen::Vector3d bodyDepthPoint(const PartCloud& cloud, const std::vector<std::si
 // part any closing direction does (symmetry 0), so the finger axis stays as close to the
 // current one as it can and the wrist twists no more than it must, unless a long turn since the
 // last hold asks for the wrist to be unwound (approach()).
-GraspChoice orientGrasp(const PartCloud& cloud, const std::vector<std::size_t>& sel, const Eigen::Vector3d& point,
+// `spread` is the part's scatter matrix about its centroid (partSpread()), the same for every
+// face tried.
+GraspChoice orientGrasp(const Eigen::Matrix3d& spread, std::size_t selected, const Eigen::Vector3d& point,
                         const Eigen::Vector3d& normal, const SkillParams& params, const Pose& current) {
   GraspChoice g;
-  g.selected = sel.size();
+  g.selected = selected;
   g.point = point;
   g.normal = normal;
   const Eigen::Vector3d z = -g.normal;
@@ -140,21 +142,15 @@ GraspChoice orientGrasp(const PartCloud& cloud, const std::vector<std::size_t>& 
   if (y.norm() < 1e-3) y = current.axis(0) - current.axis(0).dot(z) * z;
   y.normalize();
   const Eigen::Vector3d u = y, v = z.cross(y);
-  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-  for (const auto& q : cloud.points) centroid += q.cast<double>();
-  centroid /= double(cloud.size());
-  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
-  for (const auto& q : cloud.points) {
-    const Eigen::Vector3d d = q.cast<double>() - centroid;
-    const Eigen::Vector2d p(d.dot(u), d.dot(v));
-    cov += p * p.transpose();
-  }
+  Eigen::Matrix<double, 3, 2> across;
+  across << u, v;
+  const Eigen::Matrix2d cov = across.transpose() * spread * across; // the spread seen along the approach
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> pca(cov);
   if (pca.eigenvalues()(0) < 0.25 * pca.eigenvalues()(1)) { // twice as long as wide: close across it
     const Eigen::Vector2d minor = pca.eigenvectors().col(0);
-    Eigen::Vector3d across = minor.x() * u + minor.y() * v;
-    if (across.dot(y) < 0) across = -across;
-    y = across.normalized();
+    Eigen::Vector3d narrow = minor.x() * u + minor.y() * v;
+    if (narrow.dot(y) < 0) narrow = -narrow;
+    y = narrow.normalized();
     g.symmetry = M_PI;
   }
   const Eigen::Vector3d x = y.cross(z);
@@ -163,6 +159,19 @@ GraspChoice orientGrasp(const PartCloud& cloud, const std::vector<std::size_t>& 
   g.pose.orientation = Eigen::Quaterniond(R);
   g.pose.position = g.point + params.graspDepth * z;
   return g;
+}
+
+// Sum of (p - centroid)(p - centroid)^T over the part's points.
+Eigen::Matrix3d partSpread(const PartCloud& cloud) {
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (const auto& q : cloud.points) centroid += q.cast<double>();
+  centroid /= double(cloud.size());
+  Eigen::Matrix3d spread = Eigen::Matrix3d::Zero();
+  for (const auto& q : cloud.points) {
+    const Eigen::Vector3d d = q.cast<double>() - centroid;
+    spread += d * d.transpose();
+  }
+  return spread;
 }
 
 } // namespace
@@ -183,9 +192,10 @@ std::vector<GraspChoice> graspCandidates(const PartCloud& cloud, const std::vect
   // normals, or those of the points around them, then tilt the approach 25-35 degrees off the
   // face the hand meets, which stops the fingers short of it. With every point selected
   // (uniform scores) this is the same rule.
+  const Eigen::Matrix3d spread = partSpread(cloud);
   std::vector<GraspChoice> out;
   for (const auto& n : normalModes(cloud, std::max<std::size_t>(1, maxCount)))
-    out.push_back(orientGrasp(cloud, sel, bodyDepthPoint(cloud, sel, mean, n), n, params, current));
+    out.push_back(orientGrasp(spread, sel.size(), bodyDepthPoint(cloud, sel, mean, n), n, params, current));
   return out;
 }
 
