@@ -98,10 +98,11 @@ int runAffordanceTrain(const QStringList& args) {
                 {"pos-weight", "Weight of the positive points in the BCE loss: 'balanced' (sqrt(negatives/positives) of the "
                                "training set, the same rule for the part model and the baseline) or a number (1: plain BCE).", "W", "balanced"},
                 {"threads", "Compute threads (libtorch and OpenBLAS); 1 makes runs repeat bit for bit.", "N", "1"},
+                {"width", "Layer width multiplier (1: the narrow default; 2: 128-d per-point features as where2act).", "W", "1"},
                 {"json", "Print one JSON object on stdout."}});
   if (auto done = parseCommand(p, args)) return *done;
   std::uint64_t seed = 0;
-  bool ok[6] = {};
+  bool ok[7] = {};
   TrainingOptions o;
   o.epochs = p.value("epochs").toInt(&ok[0]);
   o.batch = p.value("batch").toInt(&ok[1]);
@@ -109,11 +110,14 @@ int runAffordanceTrain(const QStringList& args) {
   o.learningRate = p.value("lr").toFloat(&ok[3]);
   const int threads = p.value("threads").toInt(&ok[4]);
   const int views = p.value("views").toInt(&ok[5]);
+  PointNet2Config netConfig;
+  netConfig.width = p.value("width").toInt(&ok[6]);
   if (!readSeed(p, seed)) return usageError("--seed must be a non-negative integer");
   for (bool b : ok)
-    if (!b) return usageError("--epochs, --batch, --points, --lr, --threads and --views must be numbers");
+    if (!b) return usageError("--epochs, --batch, --points, --lr, --threads, --views and --width must be numbers");
   if (o.epochs < 1 || o.batch < 1 || threads < 1 || views < 0 || !(o.learningRate > 0))
     return usageError("--epochs, --batch, --threads must be positive, --lr > 0");
+  if (netConfig.width < 1 || netConfig.width > 8) return usageError("--width must be 1 to 8");
   if (p.value("pos-weight") != "balanced") {
     bool okw = false;
     o.positiveWeight = p.value("pos-weight").toFloat(&okw);
@@ -145,8 +149,8 @@ int runAffordanceTrain(const QStringList& args) {
                  (lo.wholeObject ? " whole-object" : " part-only");
     }
     std::cerr << summary(parts) << "\n";
-    PointNet2 net(PointNet2Config{}, seed);
-    o.note = "adarpg affordance train: " + dataNote + " batch=" + std::to_string(o.batch) + " points=" +
+    PointNet2 net(netConfig, seed);
+    o.note = "adarpg affordance train: " + dataNote + " width=" + std::to_string(netConfig.width) + " batch=" + std::to_string(o.batch) + " points=" +
              std::to_string(o.points) + " lr=" + p.value("lr").toStdString() + " pos-weight=" + p.value("pos-weight").toStdString() +
              " seed=" + std::to_string(seed);
     const TrainingResult r = trainAffordance(net, parts, o);
@@ -182,11 +186,15 @@ int runAffordanceBench(const QStringList& args) {
                 {"runs", "Timed runs (after one warm-up).", "N", "10"},
                 {"batch", "Clouds per training step.", "N", "8"},
                 {"train-steps", "Timed training steps (after one warm-up); 0 times inference only.", "N", "3"},
+                {"width", "Layer width multiplier of the network timed (as 'train --width').", "W", "1"},
                 {"json", "Print one JSON object on stdout."}});
   if (auto done = parseCommand(p, args)) return *done;
-  bool ok1 = false, ok2 = false, ok3 = false, ok4 = false, ok5 = false;
+  bool ok1 = false, ok2 = false, ok3 = false, ok4 = false, ok5 = false, ok6 = false;
   const int points = p.value("points").toInt(&ok1), threads = p.value("threads").toInt(&ok2), runs = p.value("runs").toInt(&ok3),
             batch = p.value("batch").toInt(&ok4), trainSteps = p.value("train-steps").toInt(&ok5);
+  PointNet2Config netConfig;
+  netConfig.width = p.value("width").toInt(&ok6);
+  if (!ok6 || netConfig.width < 1 || netConfig.width > 8) return usageError("--width must be 1 to 8");
   if (!ok1 || !ok2 || !ok3 || !ok4 || points < 1 || threads < 1 || runs < 1 || batch < 1)
     return usageError("--points, --threads, --runs and --batch must be positive integers");
   if (!ok5 || trainSteps < 0) return usageError("--train-steps must be a non-negative integer");
@@ -200,7 +208,7 @@ int runAffordanceBench(const QStringList& args) {
     const PartCloud cloud = pickPoints(part.cloud, idx);
     std::vector<std::uint8_t> labels;
     for (auto i : idx) labels.push_back(part.labels[std::size_t(i)]);
-    PointNet2 net;
+    PointNet2 net(netConfig);
     using clock = std::chrono::steady_clock;
     auto ms = [](clock::time_point t0) { return std::chrono::duration<double, std::milli>(clock::now() - t0).count(); };
     net.predict({cloud});

@@ -345,6 +345,18 @@ private Q_SLOTS:
     QCOMPARE(back.note(), std::string("test weights"));
     const auto cloud = sphere(1500, 2);
     QCOMPARE(back.predict({cloud}), net.predict({cloud}));
+    // Wider layers are stored with the weights and come back as such.
+    PointNet2Config wide;
+    wide.width = 2;
+    PointNet2 wideNet(wide, 5);
+    QVERIFY(wideNet.parameterCount() > 3 * net.parameterCount());
+    const std::string widePath = dir.filePath("wide.pt").toStdString();
+    wideNet.save(widePath);
+    PointNet2 wideBack = PointNet2::load(widePath);
+    QCOMPARE(wideBack.config().width, 2);
+    QCOMPARE(wideBack.predict({cloud}), wideNet.predict({cloud}));
+    wide.width = 0;
+    QVERIFY(errorOf([&] { PointNet2 bad(wide); }).contains("width"));
 
     const std::string missing = dir.filePath("none.pt").toStdString();
     QVERIFY(errorOf([&] { PointNet2::load(missing); }).contains("none.pt"));

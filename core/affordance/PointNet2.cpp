@@ -102,18 +102,21 @@ struct MlpImpl : torch::nn::Module {
 };
 TORCH_MODULE(Mlp);
 
-/// Layer widths: where2act's SSG layout with every width halved or quartered so that
-/// training fits a CPU budget (see PointNet2.h).
+/// Layer widths: where2act's SSG layout with every width halved or quartered (w = 1) so that
+/// training fits a CPU budget, or those widths times w (see PointNet2.h).
 struct NetImpl : torch::nn::Module {
-  NetImpl() {
-    const int sa[4][4] = {{12, 16, 16, 32}, {35, 32, 32, 64}, {67, 64, 64, 128}, {131, 128, 128, 128}};
+  explicit NetImpl(int w = 1) {
+    const int sa[4][4] = {{12, 16 * w, 16 * w, 32 * w},
+                          {3 + 32 * w, 32 * w, 32 * w, 64 * w},
+                          {3 + 64 * w, 64 * w, 64 * w, 128 * w},
+                          {3 + 128 * w, 128 * w, 128 * w, 128 * w}};
     for (int l = 0; l < 4; ++l)
       saMlp.push_back(register_module("sa" + std::to_string(l + 1), Mlp(std::vector<int>(sa[l], sa[l] + 4))));
-    const int fp[4][3] = {{73, 64, 64}, {160, 128, 64}, {192, 128, 128}, {256, 128, 128}};
+    const int fp[4][3] = {{64 * w + 9, 64 * w, 64 * w}, {160 * w, 128 * w, 64 * w}, {192 * w, 128 * w, 128 * w}, {256 * w, 128 * w, 128 * w}};
     for (int l = 0; l < 4; ++l)
       fpMlp.push_back(register_module("fp" + std::to_string(l + 1), Mlp(std::vector<int>(fp[l], fp[l] + 3))));
-    head1 = register_module("head1", Linear(64, 32));
-    head2 = register_module("head2", Linear(32, 1));
+    head1 = register_module("head1", Linear(64 * w, 32 * w));
+    head2 = register_module("head2", Linear(32 * w, 1));
   }
   std::vector<Mlp> saMlp, fpMlp; // fpMlp[l] brings features back to level l
   Linear head1{nullptr}, head2{nullptr};
@@ -352,9 +355,10 @@ PartCloud pickPoints(const PartCloud& cloud, const std::vector<std::int64_t>& in
 PointNet2::PointNet2(const PointNet2Config& config, std::uint64_t initSeed) : d(std::make_unique<Impl>()) {
   if (config.centres.size() != 4 || config.radii.size() != 4)
     throw Error("affordance", "PointNet++ here has four set-abstraction levels");
+  if (config.width < 1 || config.width > 8) throw Error("affordance", "the layer width multiplier must be 1 to 8");
   torch::manual_seed(initSeed);
   d->cfg = config;
-  d->net = Net();
+  d->net = Net(config.width);
 }
 PointNet2::~PointNet2() = default;
 PointNet2::PointNet2(PointNet2&&) noexcept = default;
@@ -427,6 +431,7 @@ void PointNet2::save(const std::string& path, const std::string& note) const {
   cfg.push_back(float(d->cfg.neighbours));
   ar.write("adarpg_format", torch::tensor({kFormatVersion}));
   ar.write("adarpg_config", torch::tensor(cfg));
+  ar.write("adarpg_width", torch::tensor({std::int64_t(d->cfg.width)}));
   ar.write("adarpg_note", c10::IValue(note.empty() ? d->note : note));
   const QString target = QString::fromStdString(path);
   const QFileInfo fi(target);
@@ -475,6 +480,13 @@ PointNet2 PointNet2::loadBytes(const std::string& bytes, const std::string& path
     cfg.radii[i] = c[4 + i];
   }
   cfg.neighbours = int(c[8]);
+  // Files written before the width was stored have the narrow widths.
+  torch::Tensor widthT;
+  if (ar.try_read("adarpg_width", widthT)) {
+    if (widthT.numel() != 1 || widthT.item<std::int64_t>() < 1 || widthT.item<std::int64_t>() > 8)
+      throw Error("affordance", "weights file '" + path + "' has an invalid layer width multiplier");
+    cfg.width = int(widthT.item<std::int64_t>());
+  }
   PointNet2 net(cfg);
   // Module::load replaces tensors without comparing shapes: check them, so that weights of
   // other layer widths fail here, naming the file, rather than inside a forward pass.

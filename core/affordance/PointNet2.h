@@ -33,6 +33,9 @@ struct PointNet2Config {
   std::vector<int> centres{1024, 256, 64, 16};
   std::vector<float> radii{0.1f, 0.2f, 0.4f, 0.8f}; ///< in the unit-sphere-normalised cloud
   int neighbours = 32;
+  /// Multiplies every layer width above (1: the narrow widths listed; 2: where2act's 128-d
+  /// per-point features, about four times the products). Stored with the weights.
+  int width = 1;
 };
 
 /// Sets libtorch's intra-op threads (the network splits its work over them), one inter-op
