@@ -94,7 +94,7 @@ int runAffordanceTrain(const QStringList& args) {
                 {"views", "Single depth-camera views per part when generating.", "N", "4"},
                 {"batch", "Clouds per optimiser step.", "N", "8"},
                 {"points", "Points per cloud per step.", "N", "2048"},
-                {"lr", "Adam learning rate.", "LR", "0.001"},
+                {"lr", "Adam learning rate.", "LR", "0.005"},
                 {"pos-weight", "Weight of the positive points in the BCE loss: 'balanced' (sqrt(negatives/positives) of the "
                                "training set, the same rule for the part model and the baseline) or a number (1: plain BCE).", "W", "balanced"},
                 {"threads", "Compute threads (libtorch and OpenBLAS); 1 makes runs repeat bit for bit.", "N", "1"},

@@ -120,6 +120,14 @@ std::vector<TestPart> testParts(const std::string& task, std::uint64_t seed) {
   return out;
 }
 
+/// Writes the per-part scores of a dump atomically.
+void writeScores(const std::string& path, const nlohmann::json& scores) {
+  const std::string text = scores.dump();
+  QSaveFile f(QString::fromStdString(path));
+  if (!f.open(QIODevice::WriteOnly) || f.write(text.data(), qint64(text.size())) != qint64(text.size()) || !f.commit())
+    throw Error("eval", "cannot write '" + path + "'");
+}
+
 } // namespace
 
 int runAffordanceEval(const QStringList& args) {
@@ -130,7 +138,8 @@ int runAffordanceEval(const QStringList& args) {
                 {"scenes", "Scenes (seeds) per task.", "N", "10"},
                 {"first-seed", "First seed.", "S", "1000"},
                 {"threads", "Compute threads.", "N", "2"},
-                {"dump", "Also write the test parts (DIR/TASK: the dataset format, plus scores.json with both models' per-point scores) to DIR.", "DIR"},
+                {"dump", "Also write the test parts (DIR/TASK: the dataset format, plus scores.json with both models' per-point scores) to DIR; "
+                         "with --data, the set and its scores to DIR.", "DIR"},
                 {"data", "Instead: per-category F1 on a part set written by 'affordance generate' (the part model on part-only "
                          "sets, the baseline on whole-object sets, scored on the part's points).", "DIR"},
                 {"json", "Print one JSON object on stdout."}});
@@ -150,11 +159,19 @@ int runAffordanceEval(const QStringList& args) {
       std::map<std::string, F1Counts> per;
       std::map<std::string, int> count;
       bool wholeSet = false;
+      nlohmann::json dumpedScores = nlohmann::json::array();
       for (const auto& lp : set) {
         wholeSet = wholeSet || !lp.partMask.empty();
         PointNetAffordance& m = lp.partMask.empty() ? partModel : wholeModel;
-        per[lp.category].add(m.score(lp.cloud), lp.labels, 0.5f, lp.partMask.empty() ? nullptr : &lp.partMask);
+        const std::vector<float> scores = m.score(lp.cloud);
+        per[lp.category].add(scores, lp.labels, 0.5f, lp.partMask.empty() ? nullptr : &lp.partMask);
         ++count[lp.category];
+        if (p.isSet("dump")) dumpedScores.push_back({{"source", lp.source}, {"scores", scores}});
+      }
+      if (p.isSet("dump")) {
+        const std::string dir = p.value("dump").toStdString();
+        saveDataset(dir, set, "adarpg affordance eval of " + p.value("data").toStdString());
+        writeScores(dir + "/scores.json", dumpedScores);
       }
       nlohmann::json cats = nlohmann::json::object();
       for (const auto& [c, f] : per) cats[c] = {{"f1", f.f1()}, {"samples", count[c]}, {"tp", f.tp}, {"fp", f.fp}, {"fn", f.fn}};
@@ -204,10 +221,7 @@ int runAffordanceEval(const QStringList& args) {
       if (p.isSet("dump")) {
         const std::string dir = p.value("dump").toStdString() + "/" + task;
         saveDataset(dir, dumped, "adarpg affordance eval test parts of " + task);
-        const std::string text = dumpedScores.dump();
-        QSaveFile f(QString::fromStdString(dir + "/scores.json"));
-        if (!f.open(QIODevice::WriteOnly) || f.write(text.data(), qint64(text.size())) != qint64(text.size()) || !f.commit())
-          throw Error("eval", "cannot write '" + dir + "/scores.json'");
+        writeScores(dir + "/scores.json", dumpedScores);
       }
       tasks[task] = {{"part_f1", part.f1()}, {"whole_object_f1", whole.f1()}, {"points", points}, {"positives", positives}, {"parts", parts}};
     }

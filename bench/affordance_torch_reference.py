@@ -3,8 +3,8 @@ side-by-side timing in the same run (bench/affordance_side_by_side.sh).
 
 Same layout and widths as core/affordance/PointNet2.cpp: four set-abstraction levels at
 1024/256/64/16 centres, 32 neighbours, radii 0.1/0.2/0.4/0.8 in the unit sphere, four
-feature-propagation levels, a 64 -> 32 -> 1 head, xyz, unit normals and unit view
-directions as the input features (3 + 9 channels into the first level). Sampling and grouping use plain torch
+feature-propagation levels, a 64 -> 32 -> 1 head, xyz, unit normals, unit view
+directions and the part's size as the input features (3 + 10 channels into the first level). Sampling and grouping use plain torch
 operations (pairwise distances per level), as CPU-only PyTorch PointNet++ ports do.
 Prints one JSON object.
 """
@@ -18,8 +18,8 @@ import torch.nn as nn
 CENTRES = [1024, 256, 64, 16]
 RADII = [0.1, 0.2, 0.4, 0.8]
 K = 32
-SA = [[12, 16, 16, 32], [35, 32, 32, 64], [67, 64, 64, 128], [131, 128, 128, 128]]
-FP = [[73, 64, 64], [160, 128, 64], [192, 128, 128], [256, 128, 128]]
+SA = [[13, 16, 16, 32], [35, 32, 32, 64], [67, 64, 64, 128], [131, 128, 128, 128]]
+FP = [[74, 64, 64], [160, 128, 64], [192, 128, 128], [256, 128, 128]]
 
 
 def mlp(widths):
@@ -104,7 +104,8 @@ def main():
     torch.set_num_threads(a.threads)
     torch.manual_seed(1)
     xyz = torch.nn.functional.normalize(torch.randn(1, a.points, 3), dim=-1)  # on the unit sphere: xyz is its own normal
-    feats = torch.cat([xyz, xyz], -1)  # normals, and one direction per point as a stand-in for the view ray
+    # normals, one direction per point as a stand-in for the view ray, and the size
+    feats = torch.cat([xyz, xyz, torch.zeros(1, a.points, 1)], -1)
     labels = (xyz[..., 2] > 0.5).float()
     net = Net()
     times = []

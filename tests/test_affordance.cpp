@@ -452,7 +452,8 @@ private Q_SLOTS:
 
   void scoresFollowThePartNotTheRoom() {
     // The same part seen from the same side, elsewhere in the room and turned with its
-    // camera about the vertical, gets the same scores; without its camera it does not.
+    // camera about the vertical, gets the same scores; twice as large (to the trained model),
+    // or without its camera, it does not.
     QTemporaryDir dir;
     const std::string path = dir.filePath("w.pt").toStdString();
     PointNet2(PointNet2Config{}, 9).save(path);
@@ -472,6 +473,18 @@ private Q_SLOTS:
     };
     const float seen = worst();
     QVERIFY2(seen < 1e-3f, qPrintable(QString::number(seen)));
+    // The same shape twice as large, seen from twice as far, is another part to the trained
+    // model: a pen cap and a bar handle stood upright differ in size alone once scaled into
+    // the unit sphere.
+    PointNetAffordance trained;
+    PartCloud big = a;
+    const Eigen::Vector3f centre(0.5f, 0, 0.2f);
+    for (auto& p : big.points) p = centre + 2.0f * (p - centre);
+    big.viewpoint = centre + 2.0f * (*a.viewpoint - centre);
+    const auto sa = trained.score(a), sBig = trained.score(big);
+    float changed = 0;
+    for (std::size_t i = 0; i < sa.size(); ++i) changed = std::max(changed, std::abs(sa[i] - sBig[i]));
+    QVERIFY2(changed > 0.05f, qPrintable(QString::number(changed)));
     a.viewpoint.reset();
     b.viewpoint.reset();
     QVERIFY(worst() > 1e-3f);

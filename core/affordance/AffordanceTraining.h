@@ -16,7 +16,7 @@ struct TrainingOptions {
   int epochs = 8;
   int batch = 8;
   int points = 2048;            ///< every cloud is resampled to this many points per step
-  float learningRate = 1e-3f;   ///< Adam; halved for the last third of the epochs
+  float learningRate = 5e-3f;   ///< Adam; halved for the last third of the epochs
   std::uint64_t seed = 1;       ///< initial weights, shuffling and resampling
   /// Weight of the positive points' BCE terms; 0 (the default): balancedPositiveWeight() of
   /// the training set, so that the part model and the whole-object baseline (0.6% positives)

@@ -24,8 +24,14 @@ namespace adarpg {
 namespace {
 
 // 2: the narrow widths of NetImpl; 3: inputs in the view frame (ViewFrame.h) with normals
-// and view directions as features, which earlier weights never saw.
-constexpr std::int64_t kFormatVersion = 3;
+// and view directions as features, which earlier weights never saw; 4: the part's size as
+// one more feature.
+constexpr std::int64_t kFormatVersion = 4;
+/// Input features per point besides xyz: normal (3), direction toward the camera (3), size (1).
+constexpr int kFeatures = 7;
+/// The size feature is ln(radius / kSizeScale): 0 for a part whose bounding sphere (about
+/// its bounding-box centre) has a 5 cm radius.
+constexpr float kSizeScale = 0.05f;
 /// Smallest piece of a ball query (centres) split over threads; three-nearest-neighbour
 /// pieces are four times larger (each query costs less).
 constexpr std::int64_t kGeometryGrain = 128;
@@ -106,13 +112,13 @@ TORCH_MODULE(Mlp);
 /// training fits a CPU budget, or those widths times w (see PointNet2.h).
 struct NetImpl : torch::nn::Module {
   explicit NetImpl(int w = 1) {
-    const int sa[4][4] = {{12, 16 * w, 16 * w, 32 * w},
+    const int sa[4][4] = {{3 + 3 + kFeatures, 16 * w, 16 * w, 32 * w},
                           {3 + 32 * w, 32 * w, 32 * w, 64 * w},
                           {3 + 64 * w, 64 * w, 64 * w, 128 * w},
                           {3 + 128 * w, 128 * w, 128 * w, 128 * w}};
     for (int l = 0; l < 4; ++l)
       saMlp.push_back(register_module("sa" + std::to_string(l + 1), Mlp(std::vector<int>(sa[l], sa[l] + 4))));
-    const int fp[4][3] = {{64 * w + 9, 64 * w, 64 * w}, {160 * w, 128 * w, 64 * w}, {192 * w, 128 * w, 128 * w}, {256 * w, 128 * w, 128 * w}};
+    const int fp[4][3] = {{64 * w + 3 + kFeatures, 64 * w, 64 * w}, {160 * w, 128 * w, 64 * w}, {192 * w, 128 * w, 128 * w}, {256 * w, 128 * w, 128 * w}};
     for (int l = 0; l < 4; ++l)
       fpMlp.push_back(register_module("fp" + std::to_string(l + 1), Mlp(std::vector<int>(fp[l], fp[l] + 3))));
     head1 = register_module("head1", Linear(64 * w, 32 * w));
@@ -134,8 +140,10 @@ struct Geometry {
 
 /// The network's input: per cloud its points in the view frame, centred on their
 /// bounding-box centre and scaled into the unit sphere [B, N, 3], and per point its unit
-/// normal and the unit direction toward the camera, both in that frame [B, N, 6] (the
-/// direction is 0 for a cloud without a viewpoint).
+/// normal and the unit direction toward the camera, both in that frame, and the cloud's
+/// size [B, N, kFeatures] (the direction is 0 for a cloud without a viewpoint). Scaling into
+/// the unit sphere makes a pen cap and a bar handle the same cylinder; the size (the radius
+/// of that sphere in metres, on a log scale) tells them apart again.
 struct Input {
   torch::Tensor xyz, features;
 };
@@ -147,7 +155,7 @@ Input normalisedBatch(const std::vector<PartCloud>& clouds, int minPoints) {
   if (int(n) < minPoints)
     throw Error("affordance", "the part cloud has " + std::to_string(n) + " points, fewer than the " + std::to_string(minPoints) +
                                   " centres of the network's first sampling level");
-  Input in{torch::empty({std::int64_t(clouds.size()), std::int64_t(n), 3}), torch::zeros({std::int64_t(clouds.size()), std::int64_t(n), 6})};
+  Input in{torch::empty({std::int64_t(clouds.size()), std::int64_t(n), 3}), torch::zeros({std::int64_t(clouds.size()), std::int64_t(n), kFeatures})};
   auto a = in.xyz.accessor<float, 3>();
   auto fa = in.features.accessor<float, 3>();
   for (std::size_t b = 0; b < clouds.size(); ++b) {
@@ -165,6 +173,7 @@ Input normalisedBatch(const std::vector<PartCloud>& clouds, int minPoints) {
     const Eigen::Vector3f c = box.center();
     float r = 0;
     for (const auto& p : turned) r = std::max(r, (p - c).norm());
+    const float size = r > 0 ? std::log(r / kSizeScale) : 0.0f;
     if (r <= 0) r = 1; // every point in one place: nothing to scale
     for (std::size_t i = 0; i < n; ++i) {
       const Eigen::Vector3f q = (turned[i] - c) / r, m = R * cloud.normals[i];
@@ -176,6 +185,7 @@ Input normalisedBatch(const std::vector<PartCloud>& clouds, int minPoints) {
         fa[b][i][k] = m[k];
         fa[b][i][3 + k] = ray[k];
       }
+      fa[b][i][6] = size;
     }
   }
   return in;

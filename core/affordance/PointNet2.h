@@ -8,15 +8,17 @@
 /// layers, so that one CPU core trains it in minutes (see README, "Part affordance"):
 ///   input: the cloud turned into its view frame (ViewFrame.h), centred on its
 ///          bounding-box centre and scaled into the unit sphere; the input features are
-///          xyz, the unit normal and the unit direction toward the camera in that frame
-///          (where2act: xyz alone; see README, "Part affordance", for why), so 3 + 9
-///          channels into the first level
-///   SA1 1024 centres, r 0.1, 32 neighbours, MLP  12 -> 16, 16, 32
+///          xyz, the unit normal and the unit direction toward the camera in that frame,
+///          and the part's size (the log of the unit sphere's radius in metres), the same
+///          for every point (where2act: xyz alone; see README, "Part affordance", for why),
+///          so 3 + 10 channels into the first level
+///   SA1 1024 centres, r 0.1, 32 neighbours, MLP  13 -> 16, 16, 32
 ///   SA2  256 centres, r 0.2, 32 neighbours, MLP  35 -> 32, 32, 64
 ///   SA3   64 centres, r 0.4, 32 neighbours, MLP  67 -> 64, 64, 128
 ///   SA4   16 centres, r 0.8, 32 neighbours, MLP 131 -> 128, 128, 128
-///   FP4 256 -> 128, 128;  FP3 192 -> 128, 128;  FP2 160 -> 128, 64;  FP1 73 -> 64, 64
+///   FP4 256 -> 128, 128;  FP3 192 -> 128, 128;  FP2 160 -> 128, 64;  FP1 74 -> 64, 64
 ///   head 64 -> 32 -> 1, sigmoid; trained with binary cross-entropy.
+/// PointNet2Config::width multiplies every width but the input's.
 /// The layers' matrix products run in Eigen (see PointNet2.cpp for why); each set-abstraction
 /// level is one fused operation (SetAbstraction.h).
 #include "geometry/PartCloud.h"
