@@ -365,7 +365,8 @@ PartCloud pickPoints(const PartCloud& cloud, const std::vector<std::int64_t>& in
 PointNet2::PointNet2(const PointNet2Config& config, std::uint64_t initSeed) : d(std::make_unique<Impl>()) {
   if (config.centres.size() != 4 || config.radii.size() != 4)
     throw Error("affordance", "PointNet++ here has four set-abstraction levels");
-  if (config.width < 1 || config.width > 8) throw Error("affordance", "the layer width multiplier must be 1 to 8");
+  if (config.width < 1 || config.width > PointNet2Config::kMaxWidth)
+    throw Error("affordance", "the layer width multiplier must be 1 to " + std::to_string(PointNet2Config::kMaxWidth));
   torch::manual_seed(initSeed);
   d->cfg = config;
   d->net = Net(config.width);
@@ -493,7 +494,7 @@ PointNet2 PointNet2::loadBytes(const std::string& bytes, const std::string& path
   // Files written before the width was stored have the narrow widths.
   torch::Tensor widthT;
   if (ar.try_read("adarpg_width", widthT)) {
-    if (widthT.numel() != 1 || widthT.item<std::int64_t>() < 1 || widthT.item<std::int64_t>() > 8)
+    if (widthT.numel() != 1 || widthT.item<std::int64_t>() < 1 || widthT.item<std::int64_t>() > PointNet2Config::kMaxWidth)
       throw Error("affordance", "weights file '" + path + "' has an invalid layer width multiplier");
     cfg.width = int(widthT.item<std::int64_t>());
   }

@@ -38,6 +38,7 @@ struct PointNet2Config {
   /// Multiplies every layer width above (1: the narrow widths listed; 2: where2act's 128-d
   /// per-point features, about four times the products). Stored with the weights.
   int width = 1;
+  static constexpr int kMaxWidth = 8;
 };
 
 /// Sets libtorch's intra-op threads (the network splits its work over them), one inter-op
