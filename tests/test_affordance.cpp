@@ -6,6 +6,7 @@
 #include "affordance/PartDataset.h"
 #include "affordance/PartLibrary.h"
 #include "affordance/PartPieces.h"
+#include "affordance/PartShapes.h"
 #include "affordance/PointNet2.h"
 #include "affordance/PointNetAffordance.h"
 #include "affordance/PointOps.h"
@@ -270,6 +271,29 @@ private Q_SLOTS:
     o.seed = 4;
     const auto c = generatePartLibrary(o);
     QVERIFY(c.size() != a.size() || c.front().cloud.points != a.front().cloud.points);
+  }
+
+  void libraryHasPotLugsAndOblongRoses() {
+    // A pot is carried by the lugs on its wall as often as by its lid; window and door levers
+    // sit on round roses or oblong plates. The pot's counts stay the paper's (15 in all).
+    const auto shapes = makePartShapes(1);
+    int pots = 0, lugs = 0, levers = 0, oblong = 0;
+    for (const auto& s : shapes) {
+      pots += s.category == "Pot";
+      if (s.kind == "side_lug") {
+        ++lugs;
+        QCOMPARE(s.category, std::string("Pot"));
+        QCOMPARE(s.parts.front().type, PartPrimitive::Box);
+        QVERIFY(!s.body.empty());
+      }
+      if (s.kind == "lever_handle") {
+        ++levers;
+        oblong += s.parts.front().type == PartPrimitive::Box;
+      }
+    }
+    QCOMPARE(pots, 15);
+    QCOMPARE(lugs, 3);
+    QVERIFY(oblong > 0 && oblong < levers);
   }
 
   void partSetRoundTripAndBadFiles() {
@@ -553,6 +577,14 @@ private Q_SLOTS:
     QVERIFY(handles >= 10);
     QVERIFY2(vertical >= 2 && horizontal >= 2,
              qPrintable(QString("%1 vertical, %2 horizontal of %3").arg(vertical).arg(horizontal).arg(handles)));
+  }
+
+  void learningRateFallsByAHalfCosine() {
+    QCOMPARE(scheduledLearningRate(0.01f, 0, 100), 0.01f);
+    QVERIFY(std::abs(scheduledLearningRate(0.01f, 99, 100) - 0.0005f) < 1e-7f);
+    QVERIFY(std::abs(scheduledLearningRate(0.01f, 50, 101) - 0.00525f) < 1e-6f); // halfway: the middle of the two
+    for (int k = 1; k < 100; ++k) QVERIFY(scheduledLearningRate(0.01f, k, 100) < scheduledLearningRate(0.01f, k - 1, 100));
+    QCOMPARE(scheduledLearningRate(0.01f, 0, 1), 0.01f); // one step: the base rate
   }
 
   void balancedPositiveWeight() {

@@ -40,6 +40,12 @@ float balancedPositiveWeight(const std::vector<LabelledPart>& parts) {
   return float(std::sqrt(double(all - pos) / double(pos)));
 }
 
+float scheduledLearningRate(float base, int step, int total) {
+  constexpr float kFloor = 0.05f;
+  const double t = total > 1 ? std::clamp(double(step) / double(total - 1), 0.0, 1.0) : 0.0;
+  return base * float(kFloor + (1 - kFloor) * 0.5 * (1 + std::cos(M_PI * t)));
+}
+
 TrainingResult trainAffordance(PointNet2& net, const std::vector<LabelledPart>& parts, const TrainingOptions& o) {
   if (parts.empty()) throw Error("train", "the training set is empty");
   if (o.epochs < 1 || o.batch < 1 || o.points < net.config().centres[0])
@@ -72,7 +78,6 @@ TrainingResult trainAffordance(PointNet2& net, const std::vector<LabelledPart>& 
   int step = 0;
   for (int e = 0; e < o.epochs; ++e) {
     std::shuffle(order.begin(), order.end(), g);
-    const float lr = e >= o.epochs - std::max(1, o.epochs / 3) && o.epochs > 1 ? o.learningRate / 2 : o.learningRate;
     double sum = 0;
     for (int s = 0; s < stepsPerEpoch; ++s) {
       std::vector<PartCloud> clouds;
@@ -85,6 +90,7 @@ TrainingResult trainAffordance(PointNet2& net, const std::vector<LabelledPart>& 
         clouds.push_back(pickPoints(p.cloud, idx));
         labels.push_back(std::move(l));
       }
+      const float lr = scheduledLearningRate(o.learningRate, step, stepsPerEpoch * o.epochs);
       const float loss = net.trainStep(clouds, labels, lr, r.positiveWeight);
       r.stepLoss.push_back(loss);
       sum += loss;
@@ -93,7 +99,7 @@ TrainingResult trainAffordance(PointNet2& net, const std::vector<LabelledPart>& 
         const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         std::ostringstream line;
         line << "epoch " << e + 1 << "/" << o.epochs << " step " << s + 1 << "/" << stepsPerEpoch << " loss " << loss
-             << " (" << int(el) << " s, " << el / step << " s/step)";
+             << " lr " << lr << " (" << int(el) << " s, " << el / step << " s/step)";
         o.progress(line.str());
       }
     }

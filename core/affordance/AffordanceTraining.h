@@ -16,7 +16,7 @@ struct TrainingOptions {
   int epochs = 8;
   int batch = 8;
   int points = 2048;            ///< every cloud is resampled to this many points per step
-  float learningRate = 5e-3f;   ///< Adam; halved for the last third of the epochs
+  float learningRate = 5e-3f;   ///< Adam's starting rate; see scheduledLearningRate()
   std::uint64_t seed = 1;       ///< initial weights, shuffling and resampling
   /// Weight of the positive points' BCE terms; 0 (the default): balancedPositiveWeight() of
   /// the training set, so that the part model and the whole-object baseline (0.6% positives)
@@ -39,6 +39,11 @@ struct TrainingResult {
 /// halfway, on a log scale, between plain BCE and full class balancing. Full balancing moves
 /// the 0.5 threshold to the base rate and over-segments; F1 is best at a threshold below 0.5.
 float balancedPositiveWeight(const std::vector<LabelledPart>& parts);
+
+/// The rate of optimiser step `step` (0-based) of `total`: a half cosine from `base` at the
+/// first step down to base / 20 at the last, so that the last epochs settle what the first
+/// ones found instead of jumping around it at the full rate.
+float scheduledLearningRate(float base, int step, int total);
 
 /// Trains `net` on `parts` (each with labels; clouds of any size, resampled). Throws
 /// adarpg::Error("train", ...) for an empty set, a part without labels or an unwritable file.

@@ -76,7 +76,9 @@ void arcHandle(Rng& r, PartShape& s) {
 void leverHandle(Rng& r, PartShape& s) {
   const float rose = r.u(0.015f, 0.03f), roseH = r.u(0.005f, 0.012f);
   const float neck = r.u(0.02f, 0.05f), L = r.u(0.07f, 0.14f), t = r.u(0.01f, 0.024f);
-  s.parts.push_back(cyl({0, 0, roseH / 2}, rose, roseH / 2));
+  // A round rose, or the oblong escutcheon plate of many window and door levers, long along the lever.
+  if (r.coin()) s.parts.push_back(cyl({0, 0, roseH / 2}, rose, roseH / 2));
+  else s.parts.push_back(box({0, 0, roseH / 2}, {r.u(0.6f, 0.9f) * rose, r.u(1.2f, 1.8f) * rose, roseH / 2}));
   s.parts.push_back(cyl({0, 0, roseH + neck / 2}, 0.4f * rose, neck / 2));
   // A lever from its pivot (door and window levers), or a T grip centred on the spindle.
   const float along = r.coin(0.3f) ? 0.0f : L / 2 - 0.4f * rose;
@@ -94,6 +96,13 @@ void onSpindle(Rng& r, PartShape& s, float knobRadius) {
     if (r.coin()) s.parts.push_back(cyl({0, 0, t / 2}, r.u(1.3f, 1.8f) * rad + 0.004f, t / 2));
     else s.parts.push_back(box({0, 0, t / 2}, {r.u(0.012f, 0.03f), r.u(0.01f, 0.02f), t / 2}));
   }
+}
+/// A pot's side handle: a flat lug standing out from the pot's wall (along +x), gripped from
+/// above; square-ended or rounded at its tip.
+void sideLug(Rng& r, PartShape& s) {
+  const float out = r.u(0.03f, 0.06f), wide = r.u(0.02f, 0.045f), h = r.u(0.01f, 0.02f);
+  s.parts.push_back(box({out / 2, 0, h / 2}, {out / 2, wide / 2, h / 2}));
+  if (r.coin()) s.parts.push_back(cyl({out, 0, h / 2}, wide / 2, h / 2));
 }
 void button(Rng& r, PartShape& s) {
   const float h = r.u(0.004f, 0.012f);
@@ -145,6 +154,9 @@ void addBody(Rng& r, PartShape& s) {
     const float R = s.parts.front().size.x();
     s.body.push_back(cyl({0, 0, -0.06f}, 0.9f * R, 0.06f));
     s.body.push_back(cyl({0.0f, 0, -0.12f - 0.04f}, r.u(0.025f, 0.04f), 0.04f)); // holder
+  } else if (s.kind == "side_lug") { // the pot's wall beside the lug, its rim a little above it
+    const float R = r.u(0.08f, 0.14f), H = r.u(0.1f, 0.2f);
+    s.body.push_back(cyl({-R + 0.001f, 0, r.u(0.01f, 0.03f) - H / 2}, R, H / 2));
   } else { // a bottle, pot, faucet or appliance body below
     const float R = r.u(0.04f, 0.14f), H = r.u(0.06f, 0.25f);
     s.body.push_back(cyl({r.u(-0.3f, 0.3f) * R, 0, -H / 2}, R, H / 2));
@@ -161,6 +173,7 @@ void makeKind(Rng& r, PartShape& s) {
   else if (k == "bar_handle") barHandle(r, s, r.coin(s.facesFront ? 0.8f : 0.4f));
   else if (k == "arc_handle") arcHandle(r, s);
   else if (k == "lever_handle") leverHandle(r, s);
+  else if (k == "side_lug") sideLug(r, s);
   else if (k == "button") button(r, s);
   else if (k == "rocker_switch") rockerSwitch(r, s);
   else if (k == "toggle_switch") toggleSwitch(r, s);
@@ -183,7 +196,7 @@ std::vector<KindChoice> kindsOf(const std::string& c) {
   if (c == "Door") return {{"bar_handle", true}, {"arc_handle", true}, {"lever_handle", true}};
   if (c == "Safe") return {{"winged_knob", true}, {"round_knob", true}, {"fluted_knob", true}, {"lever_handle", true}};
   if (c == "Faucet") return {{"lever", false}, {"winged_knob", false}, {"round_knob", false}};
-  if (c == "Pot") return {{"lid", false}, {"bar_handle", false}, {"arc_handle", false}, {"round_knob", false}};
+  if (c == "Pot") return {{"lid", false}, {"bar_handle", false}, {"arc_handle", false}, {"round_knob", false}, {"side_lug", false}};
   if (c == "Microwave") return {{"bar_handle", true}, {"button", true}};
   if (c == "Pen") return {{"pen_cap", false}};
   if (c == "Switch") return {{"rocker_switch", true}, {"toggle_switch", true}, {"button", true}};
