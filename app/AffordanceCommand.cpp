@@ -117,7 +117,7 @@ int runAffordanceTrain(const QStringList& args) {
     if (!b) return usageError("--epochs, --batch, --points, --lr, --threads, --views and --width must be numbers");
   if (o.epochs < 1 || o.batch < 1 || threads < 1 || views < 0 || !(o.learningRate > 0))
     return usageError("--epochs, --batch, --threads must be positive, --lr > 0");
-  if (netConfig.width < 1 || netConfig.width > PointNet2Config::kMaxWidth) return usageError("--width must be 1 to 8");
+  if (netConfig.width < 1 || netConfig.width > PointNet2Config::kMaxWidth) return usageError(QStringLiteral("--width must be 1 to %1").arg(PointNet2Config::kMaxWidth));
   if (p.value("pos-weight") != "balanced") {
     bool okw = false;
     o.positiveWeight = p.value("pos-weight").toFloat(&okw);
@@ -194,7 +194,7 @@ int runAffordanceBench(const QStringList& args) {
             batch = p.value("batch").toInt(&ok4), trainSteps = p.value("train-steps").toInt(&ok5);
   PointNet2Config netConfig;
   netConfig.width = p.value("width").toInt(&ok6);
-  if (!ok6 || netConfig.width < 1 || netConfig.width > PointNet2Config::kMaxWidth) return usageError("--width must be 1 to 8");
+  if (!ok6 || netConfig.width < 1 || netConfig.width > PointNet2Config::kMaxWidth) return usageError(QStringLiteral("--width must be 1 to %1").arg(PointNet2Config::kMaxWidth));
   if (!ok1 || !ok2 || !ok3 || !ok4 || points < 1 || threads < 1 || runs < 1 || batch < 1)
     return usageError("--points, --threads, --runs and --batch must be positive integers");
   if (!ok5 || trainSteps < 0) return usageError("--train-steps must be a non-negative integer");

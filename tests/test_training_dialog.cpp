@@ -5,10 +5,12 @@
 #include "AffordanceTrainingJob.h"
 #include "LossChart.h"
 
+#include "affordance/AffordanceTraining.h"
 #include "affordance/PartDataset.h"
 #include "affordance/PartLibrary.h"
 #include "affordance/PointNet2.h"
 
+#include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QSettings>
@@ -51,6 +53,19 @@ class TestTrainingDialog : public QObject {
   }
 
 private Q_SLOTS:
+  void defaultsAreTheCommandLines() {
+    // The dialog starts from the same recipe as `adarpg affordance train`.
+    const TrainingRequest r;
+    const TrainingOptions o;
+    QCOMPARE(r.epochs, o.epochs);
+    QCOMPARE(r.batch, o.batch);
+    QCOMPARE(r.points, o.points);
+    QCOMPARE(r.seed, quint64(o.seed));
+    QCOMPARE(float(r.learningRate), o.learningRate);
+    AffordanceTrainingDialog dialog;
+    QCOMPARE(float(dialog.findChild<QDoubleSpinBox*>("trainingLearningRate")->value()), o.learningRate);
+  }
+
   void initTestCase() {
     QStandardPaths::setTestModeEnabled(true);
     QSettings().clear();

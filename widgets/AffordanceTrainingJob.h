@@ -16,7 +16,8 @@ class QThread;
 
 namespace adarpg::widgets {
 
-/// What to train: the options of `adarpg affordance train`.
+/// What to train: the options of `adarpg affordance train`, with its defaults (those of
+/// TrainingOptions; test_training_dialog checks they agree).
 struct TrainingRequest {
   QString weightsFile;        ///< replaced when training finishes; its "_loss.csv" beside it too
   QString dataDir;            ///< a part set of `affordance generate`; empty: generate one
@@ -25,7 +26,7 @@ struct TrainingRequest {
   int epochs = 8;
   int batch = 8;
   int points = 2048;
-  double learningRate = 1e-3;
+  double learningRate = 5e-3;
   quint64 seed = 1;
   int threads = 1;            ///< libtorch and OpenBLAS threads (1: repeatable)
 };
