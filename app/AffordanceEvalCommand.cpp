@@ -96,7 +96,8 @@ std::vector<TestPart> testParts(const std::string& task, std::uint64_t seed) {
     // A link of several disjoint pieces (a pot's two fixed handles) is one test part per
     // piece; for the baseline the other pieces belong to the object around it. Only pieces
     // of at least a fifth of the points count: a strip of a knob's top seen past its own
-    // fin is occlusion, not a second part.
+    // fin is occlusion, not a second part; nor is a piece off the affordance surface (a
+    // knob's back plate seen apart from it), which stays with its part (splitIntoPieces).
     std::vector<int> pieceOf;
     std::vector<LabelledPart> pieces = splitIntoPieces(link, 0.01f, std::max<std::size_t>(20, link.cloud.size() / 5), &pieceOf);
     for (std::size_t k = 0; k < pieces.size(); ++k) {

@@ -20,6 +20,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <map>
+
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
@@ -224,6 +226,17 @@ private Q_SLOTS:
     const auto one = splitIntoPieces(boxPart());
     QCOMPARE(int(one.size()), 1);
     QCOMPARE(one.front().cloud.points, boxPart().cloud.points);
+    // A plate 3 cm behind the part, its spindle unseen, holds none of the surface: it is the
+    // same part seen in two, not a second one.
+    LabelledPart plated = boxPart();
+    for (const auto& p : boxSurface()) plated.cloud.points.push_back(Eigen::Vector3f(p.x(), p.y(), 0.2f * p.z() - 0.034f));
+    plated.cloud.normals.assign(plated.cloud.points.size(), Eigen::Vector3f::UnitZ());
+    plated.box.local.min().z() = -0.034f;
+    std::vector<int> plateOf;
+    const auto joined = splitIntoPieces(plated, 0.01f, 20, &plateOf);
+    QCOMPARE(int(joined.size()), 1);
+    QCOMPARE(joined.front().cloud.points, plated.cloud.points);
+    QVERIFY(std::all_of(plateOf.begin(), plateOf.end(), [](int k) { return k == 0; }));
   }
 
   void annotationUsesOnlyThePartMask() {
@@ -273,13 +286,15 @@ private Q_SLOTS:
     QVERIFY(c.size() != a.size() || c.front().cloud.points != a.front().cloud.points);
   }
 
-  void libraryHasPotLugsAndOblongRoses() {
+  void libraryHasLugsRosesKnobsAndFinials() {
     // A pot is carried by the lugs on its wall as often as by its lid; window and door levers
-    // sit on round roses or oblong plates. The pot's counts stay the paper's (15 in all).
+    // sit on round roses or oblong plates; doors and windows also have turn knobs; some pen
+    // caps end in a flat finial. The counts stay the paper's (Pot 15, Door 20, Window 4, Pen 11).
     const auto shapes = makePartShapes(1);
-    int pots = 0, lugs = 0, levers = 0, oblong = 0;
+    std::map<std::string, int> count;
+    int lugs = 0, levers = 0, oblong = 0, doorKnobs = 0, windowKnobs = 0, finials = 0;
     for (const auto& s : shapes) {
-      pots += s.category == "Pot";
+      ++count[s.category];
       if (s.kind == "side_lug") {
         ++lugs;
         QCOMPARE(s.category, std::string("Pot"));
@@ -290,10 +305,31 @@ private Q_SLOTS:
         ++levers;
         oblong += s.parts.front().type == PartPrimitive::Box;
       }
+      if (s.category == "Door" && s.kind == "round_knob") {
+        ++doorKnobs;
+        QVERIFY(s.facesFront);
+      }
+      if (s.category == "Window" && s.kind == "winged_knob") ++windowKnobs;
+      if (s.kind == "pen_cap") {
+        // A finial: a second cylinder, coaxial, narrower than the cap, standing on its top.
+        const auto& cap = s.parts.front();
+        for (std::size_t i = 1; i < s.parts.size(); ++i) {
+          const auto& p = s.parts[i];
+          if (p.type != PartPrimitive::Cylinder || p.pose.translation().head<2>().norm() > 1e-6f) continue;
+          const float capTop = cap.pose.translation().z() + cap.size.z();
+          if (p.size.x() < cap.size.x() && std::abs(p.pose.translation().z() - p.size.z() - capTop) < 1e-6f) ++finials;
+        }
+      }
     }
-    QCOMPARE(pots, 15);
+    QCOMPARE(count["Pot"], 15);
+    QCOMPARE(count["Door"], 20);
+    QCOMPARE(count["Window"], 4);
+    QCOMPARE(count["Pen"], 11);
     QCOMPARE(lugs, 3);
     QVERIFY(oblong > 0 && oblong < levers);
+    QCOMPARE(doorKnobs, 5);
+    QCOMPARE(windowKnobs, 1);
+    QVERIFY(finials > 0 && finials < count["Pen"]);
   }
 
   void partSetRoundTripAndBadFiles() {

@@ -1,34 +1,54 @@
 #include "affordance/Annotation.h"
 #include "common/Error.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace adarpg {
 
-Annotation annotate(const LabelledPart& part, const AnnotationParams& params) {
-  const auto& pts = part.cloud.points;
-  if (pts.empty()) throw Error("annotate", "part '" + part.source + "': the cloud is empty");
+namespace {
+
+struct BoxExtent {
+  float depth = 0;  ///< along the surface normal
+  float across = 0; ///< the larger half-extent across the surface
+};
+
+/// Box extents along the normal and across it, from the box axes in the world; checks the
+/// box and the normal.
+BoxExtent boxExtent(const LabelledPart& part) {
   if (part.box.local.isEmpty() || part.box.local.sizes().minCoeff() < 0)
     throw Error("annotate", "part '" + part.source + "': the bounding box is empty");
   const Eigen::Vector3f n = part.surface.normal;
   if (!std::isfinite(n.norm()) || std::abs(n.norm() - 1.0f) > 1e-3f)
     throw Error("annotate", "part '" + part.source + "': the surface normal is not a unit vector");
-
-  // Box extents along the normal (depth) and across it, from the box axes in the world.
   const Eigen::Matrix3f R = part.box.pose.linear();
   const Eigen::Vector3f half = part.box.local.sizes() / 2;
-  float depth = 0, across = 0;
+  BoxExtent e;
   for (int a = 0; a < 3; ++a) {
     const float along = std::abs(R.col(a).dot(n));
-    depth += 2 * half[a] * along;
+    e.depth += 2 * half[a] * along;
     // An axis mostly across the surface contributes its half-extent to the in-plane size.
-    if (along < 0.7f) across = std::max(across, half[a]);
+    if (along < 0.7f) e.across = std::max(e.across, half[a]);
   }
-  if (across <= 0) across = half.maxCoeff();
+  if (e.across <= 0) e.across = half.maxCoeff();
+  return e;
+}
+
+} // namespace
+
+float surfaceBand(const LabelledPart& part, const AnnotationParams& params) {
+  return std::max(params.bandFraction * boxExtent(part).depth, params.minBand);
+}
+
+Annotation annotate(const LabelledPart& part, const AnnotationParams& params) {
+  const auto& pts = part.cloud.points;
+  if (pts.empty()) throw Error("annotate", "part '" + part.source + "': the cloud is empty");
+  const BoxExtent extent = boxExtent(part);
+  const Eigen::Vector3f n = part.surface.normal;
 
   Annotation a;
-  a.band = std::max(params.bandFraction * depth, params.minBand);
-  a.radius = params.radiusFraction * across;
+  a.band = std::max(params.bandFraction * extent.depth, params.minBand);
+  a.radius = params.radiusFraction * extent.across;
 
   // Centroid of the surface points (all points when none lie in the band, e.g. a view that
   // missed the surface), refined toward the box centre; both projected onto the plane.

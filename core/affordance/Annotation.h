@@ -27,6 +27,10 @@ struct Annotation {
   std::size_t positives = 0;
 };
 
+/// The band about the surface plane within which annotate() labels points (see
+/// AnnotationParams), from the part's box and surface. Throws as annotate() for a degenerate box.
+float surfaceBand(const LabelledPart& part, const AnnotationParams& params = {});
+
 /// Labels `part.cloud`; with a part mask (whole-object clouds) only the part's own points
 /// take part and can be labelled, so the labels equal those of the part cloud alone. Throws adarpg::Error("annotate", ...) for an empty cloud, a
 /// degenerate box, a surface normal that is not a unit vector or a part mask of another size

@@ -1,4 +1,5 @@
 #include "affordance/PartPieces.h"
+#include "affordance/Annotation.h"
 
 #include <pcl/point_types.h>
 #include <pcl/search/kdtree.h>
@@ -8,6 +9,42 @@
 #include <cmath>
 
 namespace adarpg {
+namespace {
+
+Eigen::Vector3f centroidOf(const std::vector<Eigen::Vector3f>& pts, const pcl::PointIndices& c) {
+  Eigen::Vector3f sum = Eigen::Vector3f::Zero();
+  for (int i : c.indices) sum += pts[std::size_t(i)];
+  return sum / float(c.indices.size());
+}
+
+/// A piece is a part of its own only where it holds some of the affordance surface (a point
+/// within the annotation band of the plane): the cluster behind a knob whose thin spindle the
+/// camera does not see (its back plate) is the same part, seen in two, and joins the nearest
+/// piece that does. With no cluster on the surface the clusters stay as they are.
+std::vector<pcl::PointIndices> joinOffSurfaceClusters(const LabelledPart& part, std::vector<pcl::PointIndices> clusters) {
+  if (clusters.size() <= 1) return clusters;
+  const auto& pts = part.cloud.points;
+  const float band = surfaceBand(part);
+  std::vector<pcl::PointIndices> on, off;
+  for (auto& c : clusters) {
+    const bool reaches = std::any_of(c.indices.begin(), c.indices.end(),
+                                     [&](int i) { return std::abs(part.surface.distance(pts[std::size_t(i)])) <= band; });
+    (reaches ? on : off).push_back(std::move(c));
+  }
+  if (on.empty()) return off;
+  for (const auto& c : off) {
+    const Eigen::Vector3f m = centroidOf(pts, c);
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < on.size(); ++k)
+      if ((centroidOf(pts, on[k]) - m).norm() < (centroidOf(pts, on[best]) - m).norm()) best = k;
+    on[best].indices.insert(on[best].indices.end(), c.indices.begin(), c.indices.end());
+    std::sort(on[best].indices.begin(), on[best].indices.end());
+  }
+  std::sort(on.begin(), on.end(), [](const auto& a, const auto& b) { return a.indices.front() < b.indices.front(); });
+  return on;
+}
+
+} // namespace
 
 std::vector<LabelledPart> splitIntoPieces(const LabelledPart& part, float gap, std::size_t minPoints, std::vector<int>* pieceOf) {
   const auto& pts = part.cloud.points;
@@ -29,6 +66,7 @@ std::vector<LabelledPart> splitIntoPieces(const LabelledPart& part, float gap, s
   // Pieces in the order of their first point, so the split does not depend on PCL's order.
   for (auto& c : clusters) std::sort(c.indices.begin(), c.indices.end());
   std::sort(clusters.begin(), clusters.end(), [](const auto& a, const auto& b) { return a.indices.front() < b.indices.front(); });
+  clusters = joinOffSurfaceClusters(part, std::move(clusters));
   if (pieceOf) pieceOf->assign(pts.size(), clusters.size() <= 1 ? 0 : -1);
   if (clusters.size() <= 1) {
     LabelledPart whole = part;

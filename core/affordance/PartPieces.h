@@ -13,7 +13,9 @@ namespace adarpg {
 /// pieces of fewer than `minPoints` points dropped), each with the link's box pose and its
 /// local box cut across the surface to the piece's extent (its extent along the surface
 /// normal, and so the declared surface plane, stay the link's). Labels and part masks are
-/// not copied: annotate each piece. A cloud in one piece comes back whole.
+/// not copied: annotate each piece. Only clusters that reach the affordance surface (within the
+/// annotation band) are pieces: a cluster off it (a back plate the camera sees apart from its
+/// knob) joins the nearest one that does. A cloud in one piece comes back whole.
 /// `pieceOf` (optional) receives, per point of `part.cloud`, its piece's index or -1.
 std::vector<LabelledPart> splitIntoPieces(const LabelledPart& part, float gap = 0.01f, std::size_t minPoints = 20,
                                           std::vector<int>* pieceOf = nullptr);

@@ -141,7 +141,13 @@ void penCap(Rng& r, PartShape& s) {
   const float R = r.u(0.004f, 0.013f), H = r.u(0.03f, 0.06f);
   s.parts.push_back(cyl({0, 0, H / 2}, R, H / 2));
   if (r.coin(0.7f)) s.parts.push_back(box({R + 0.0015f, 0, 0.6f * H}, {0.0015f, r.u(0.002f, 0.003f), 0.35f * H}));
-  if (r.coin(0.4f)) s.parts.push_back(sphere({0, 0, H}, 0.9f * R));
+  // A domed top, a flat finial (the clicker stub of many caps) or a plain end.
+  const float top = r.u(0, 1);
+  if (top < 0.35f) s.parts.push_back(sphere({0, 0, H}, 0.9f * R));
+  else if (top < 0.7f) {
+    const float h = r.u(0.003f, 0.008f);
+    s.parts.push_back(cyl({0, 0, H + h / 2}, r.u(0.4f, 0.7f) * R, h / 2));
+  }
 }
 
 /// Object context for the whole-object baseline: the body the part is mounted on, below
@@ -190,10 +196,11 @@ struct KindChoice {
 };
 
 std::vector<KindChoice> kindsOf(const std::string& c) {
-  if (c == "Window") return {{"lever_handle", true}, {"bar_handle", true}};
+  // Doors and windows also have turn knobs (a window's often winged), on spindles as other front knobs.
+  if (c == "Window") return {{"lever_handle", true}, {"bar_handle", true}, {"winged_knob", true}};
   if (c == "Bottle") return {{"round_cap", false}, {"fluted_cap", false}, {"winged_knob", false}};
   if (c == "Coffee machine") return {{"button", true}, {"round_knob", true}, {"button", false}};
-  if (c == "Door") return {{"bar_handle", true}, {"arc_handle", true}, {"lever_handle", true}};
+  if (c == "Door") return {{"bar_handle", true}, {"arc_handle", true}, {"lever_handle", true}, {"round_knob", true}};
   if (c == "Safe") return {{"winged_knob", true}, {"round_knob", true}, {"fluted_knob", true}, {"lever_handle", true}};
   if (c == "Faucet") return {{"lever", false}, {"winged_knob", false}, {"round_knob", false}};
   if (c == "Pot") return {{"lid", false}, {"bar_handle", false}, {"arc_handle", false}, {"round_knob", false}, {"side_lug", false}};
