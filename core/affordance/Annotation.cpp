@@ -34,11 +34,11 @@ BoxExtent boxExtent(const LabelledPart& part) {
   return e;
 }
 
+float bandFor(const BoxExtent& e, const AnnotationParams& params) { return std::max(params.bandFraction * e.depth, params.minBand); }
+
 } // namespace
 
-float surfaceBand(const LabelledPart& part, const AnnotationParams& params) {
-  return std::max(params.bandFraction * boxExtent(part).depth, params.minBand);
-}
+float surfaceBand(const LabelledPart& part, const AnnotationParams& params) { return bandFor(boxExtent(part), params); }
 
 Annotation annotate(const LabelledPart& part, const AnnotationParams& params) {
   const auto& pts = part.cloud.points;
@@ -47,7 +47,7 @@ Annotation annotate(const LabelledPart& part, const AnnotationParams& params) {
   const Eigen::Vector3f n = part.surface.normal;
 
   Annotation a;
-  a.band = std::max(params.bandFraction * extent.depth, params.minBand);
+  a.band = bandFor(extent, params);
   a.radius = params.radiusFraction * extent.across;
 
   // Centroid of the surface points (all points when none lie in the band, e.g. a view that

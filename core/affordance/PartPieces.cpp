@@ -35,8 +35,11 @@ std::vector<pcl::PointIndices> joinOffSurfaceClusters(const LabelledPart& part, 
   for (const auto& c : off) {
     const Eigen::Vector3f m = centroidOf(pts, c);
     std::size_t best = 0;
-    for (std::size_t k = 1; k < on.size(); ++k)
-      if ((centroidOf(pts, on[k]) - m).norm() < (centroidOf(pts, on[best]) - m).norm()) best = k;
+    float bestDistance = (centroidOf(pts, on[0]) - m).norm();
+    for (std::size_t k = 1; k < on.size(); ++k) {
+      const float d = (centroidOf(pts, on[k]) - m).norm();
+      if (d < bestDistance) { best = k; bestDistance = d; }
+    }
     on[best].indices.insert(on[best].indices.end(), c.indices.begin(), c.indices.end());
     std::sort(on[best].indices.begin(), on[best].indices.end());
   }
