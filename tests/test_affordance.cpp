@@ -380,6 +380,24 @@ private Q_SLOTS:
     corrupt.write("ply\nformat nonsense\n");
     corrupt.close();
     QVERIFY(errorOf([&] { loadPart(dir.filePath("user.json").toStdString()); }).contains("user.ply"));
+    // Points cut from a saved cloud (the header's vertex count mended, its camera element's
+    // viewport not): an error, not a cloud padded with whatever follows the vertices.
+    QFile saved(dir.filePath("0000.ply"));
+    QVERIFY(saved.open(QIODevice::ReadOnly));
+    const QByteArray plyBytes = saved.readAll();
+    saved.close();
+    const int headerEnd = plyBytes.indexOf("end_header\n") + 11;
+    QByteArray header = plyBytes.left(headerEnd);
+    QVERIFY(header.contains("property float curvature\nelement")); // 32 bytes a vertex: x y z label nx ny nz curvature
+    QVERIFY(header.contains("element camera"));
+    const int n = int(parts[0].cloud.size()), keep = n - 10;
+    header.replace(QByteArray("element vertex ") + QByteArray::number(n) + "\n", QByteArray("element vertex ") + QByteArray::number(keep) + "\n");
+    QFile cut(dir.filePath("user.ply"));
+    QVERIFY(cut.open(QIODevice::WriteOnly));
+    cut.write(header + plyBytes.mid(headerEnd, 32 * keep) + plyBytes.mid(headerEnd + 32 * n));
+    cut.close();
+    const QString cutError = errorOf([&] { loadPart(dir.filePath("user.json").toStdString()); });
+    QVERIFY2(cutError.contains("user.ply") && cutError.contains(QString::number(keep) + " vertices"), qPrintable(cutError));
   }
 
   void networkRejectsBadClouds() {

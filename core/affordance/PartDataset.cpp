@@ -20,6 +20,22 @@ namespace {
 
 using json = nlohmann::json;
 
+/// The vertex count a PLY file's header declares; -1 when it declares none or cannot be read.
+long long plyVertexCount(const std::string& path) {
+  QFile f(QString::fromStdString(path));
+  if (!f.open(QIODevice::ReadOnly)) return -1;
+  for (int lines = 0; lines < 1000 && !f.atEnd(); ++lines) {
+    const QByteArray line = f.readLine(4096).trimmed();
+    if (line == "end_header") break;
+    if (line.startsWith("element vertex ")) {
+      bool ok = false;
+      const long long n = line.mid(15).trimmed().toLongLong(&ok);
+      return ok ? n : -1;
+    }
+  }
+  return -1;
+}
+
 void writeText(const QString& path, const std::string& text) {
   QSaveFile f(path);
   if (!f.open(QIODevice::WriteOnly) || f.write(text.data(), qint64(text.size())) != qint64(text.size()) || !f.commit())
@@ -134,6 +150,14 @@ LabelledPart loadPart(const std::string& jsonPath) {
   pcl::PointCloud<pcl::PointXYZLNormal> c;
   if (pcl::io::loadPLYFile(ply, c) != 0) throw Error("dataset", "cloud '" + ply + "' is not a readable PLY file");
   if (c.empty()) throw Error("dataset", "cloud '" + ply + "' has no points");
+  // PCL sizes the cloud from a 'camera' element's viewport when the file has one: a file whose
+  // points were cut or added without mending that element would read with garbage points (or
+  // lose some) without a word.
+  const long long declared = plyVertexCount(ply);
+  if (declared >= 0 && std::size_t(declared) != c.size())
+    throw Error("dataset", "cloud '" + ply + "' declares " + std::to_string(declared) + " vertices but reads as " +
+                               std::to_string(c.size()) + " points: its 'camera' element's viewport disagrees with that count "
+                               "(set the viewport to " + std::to_string(declared) + " x 1 or remove the element)");
   const bool whole = j.value("whole_object", false);
   for (std::size_t i = 0; i < c.size(); ++i) {
     const Eigen::Vector3f x(c[i].x, c[i].y, c[i].z);
