@@ -25,6 +25,14 @@
 namespace adarpg::cli {
 namespace {
 
+// The running executable itself. Linux's /proc/self/exe names the file this process was
+// started from even after a rebuild replaced (unlinked and rewrote) the file at its path; a
+// worker forked from here and started through it is the same build. Elsewhere, the path.
+QString ownExecutable() {
+  const QString self = QStringLiteral("/proc/self/exe");
+  return QFileInfo::exists(self) ? self : QCoreApplication::applicationFilePath();
+}
+
 QByteArray readFile(const QString& path, const char* what) {
   QFile f(path);
   if (!f.open(QIODevice::ReadOnly))
@@ -162,8 +170,11 @@ int runBench(const QStringList& argsIn) {
 
     WorkerPoolOptions o;
     // ADARPG_BENCH_WORKER replaces the worker binary (a wrapper, a container entry point).
+    // Otherwise every worker runs this very executable, not whatever file its path names
+    // later: a rebuild during the benchmark must neither fail the workers' starts nor mix
+    // two builds into one table.
     o.program = qEnvironmentVariableIsSet("ADARPG_BENCH_WORKER") ? qEnvironmentVariable("ADARPG_BENCH_WORKER")
-                                                                  : QCoreApplication::applicationFilePath();
+                                                                  : ownExecutable();
     o.extraArgs = extra;
     o.workers = workers;
     o.timeoutS = s.timeoutS;

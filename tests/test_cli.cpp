@@ -10,6 +10,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <cstdio>
+
 namespace {
 
 struct Run {
@@ -92,6 +94,37 @@ private Q_SLOTS:
     const QJsonObject backends = onlyObject(r.out)["backends"].toObject();
     QCOMPARE(backends["weights_sha256"].toString(), sha);
     QVERIFY2(backends["affordance"].toString().contains("mine.pt"), qPrintable(backends["affordance"].toString()));
+  }
+
+  void aRebuildDuringABenchmarkDoesNotReachItsWorkers() {
+    // A copy of the binary runs the benchmark; as soon as it has started, the file at its path
+    // is replaced (written aside and renamed over it, as a linker's output replaces the old
+    // one) by a program that leaves a mark. Every worker must still be this build.
+    QTemporaryDir dir;
+    const QString bin = dir.filePath("adarpg"), mark = dir.filePath("replacement-ran");
+    QVERIFY(QFile::copy(qEnvironmentVariable("ADARPG_BIN"), bin));
+    QVERIFY(QFile::setPermissions(bin, QFile::permissions(bin) | QFileDevice::ExeOwner));
+    QProcess p;
+    p.start(bin, {"bench", "--tasks", "bottle", "--episodes", "2", "--workers", "1", "--grounder", "oracle",
+                  "--variant", "no-affordance", "--json"});
+    QVERIFY(p.waitForStarted());
+    QFile replacement(dir.filePath("adarpg.new"));
+    QVERIFY(replacement.open(QIODevice::WriteOnly));
+    replacement.write("#!/bin/sh\ntouch '" + mark.toUtf8() + "'\nexit 3\n");
+    replacement.close();
+    QVERIFY(replacement.setPermissions(replacement.permissions() | QFileDevice::ExeOwner));
+    QVERIFY(std::rename(qPrintable(replacement.fileName()), qPrintable(bin)) == 0);
+    QVERIFY(p.waitForFinished(300000));
+    const QByteArray err = p.readAllStandardError();
+    QVERIFY2(p.exitStatus() == QProcess::NormalExit && p.exitCode() == 0, err.constData());
+    QVERIFY2(!QFile::exists(mark), err.constData());
+    const QJsonObject table = onlyObject(p.readAllStandardOutput());
+    const QJsonObject bottle = table["tasks"].toObject()["bottle"].toObject();
+    QCOMPARE(bottle["episodes"].toInt(), 2);
+    // Judged episodes only: a worker that did not start or answer is a failure with its reason.
+    for (const auto& e : table["episodes"].toArray())
+      QVERIFY2(e.toObject()["success"].toBool() || e.toObject()["reason"].toString().contains("not above"),
+               qPrintable(e.toObject()["reason"].toString()));
   }
 
   void policyCheckReportsTheLine() {
