@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 namespace adarpg::cli {
 namespace {
@@ -63,11 +64,10 @@ void saveText(const QString& path, const std::string& text) {
     throw Error("bench", "cannot write " + path.toStdString() + ": " + f.errorString().toStdString());
 }
 
-/// Writes --out and --report, prints the result. Shared by a run and a merge.
+/// Prints the result, then writes --out and --report. Shared by a run and a merge. The table
+/// goes out first: a file that cannot be written must not cost a benchmark's hours.
 int emit(const BenchResult& r, const QCommandLineParser& p) {
   const std::string json = benchResultJson(r);
-  if (p.isSet("out")) saveText(p.value("out"), benchResultJson(r, 2));
-  if (p.isSet("report")) writeBenchReport(r, p.value("report"));
   if (p.isSet("json")) {
     std::cout << json << std::endl;
   } else {
@@ -79,7 +79,19 @@ int emit(const BenchResult& r, const QCommandLineParser& p) {
     std::printf("%d workers, %.1f s wall, %.1f s cpu, peak %.0f MB per worker\n", r.workers, r.wallS, r.cpuS,
                 r.peakRssMbPerWorker);
   }
+  std::fflush(stdout);
+  if (p.isSet("out")) saveText(p.value("out"), benchResultJson(r, 2));
+  if (p.isSet("report")) writeBenchReport(r, p.value("report"));
   return 0;
+}
+
+/// --out's folder must exist before hours of episodes, not after.
+std::optional<QString> unwritableOut(const QCommandLineParser& p) {
+  if (!p.isSet("out")) return std::nullopt;
+  const QFileInfo dir(QFileInfo(p.value("out")).absolutePath());
+  if (!dir.isDir() || !dir.isWritable())
+    return "--out " + p.value("out") + ": the folder " + dir.filePath() + " does not exist or cannot be written";
+  return std::nullopt;
 }
 
 int runMerge(const QStringList& args) {
@@ -138,6 +150,7 @@ int runBench(const QStringList& argsIn) {
     s.timeoutS = p.value("timeout").toDouble(&ok[3]);
     if (!ok[0] || !ok[1] || !ok[2] || !ok[3] || workers < 1 || !(s.timeoutS > 0))
       return usageError("--episodes, --workers, --repeats and --timeout take positive numbers");
+    if (auto bad = unwritableOut(p)) return usageError(*bad);
     std::string objectTask; // --object: one task, the object file's own
     if (auto bad = readObjectTask(p, "tasks", objectTask)) return usageError(*bad);
     s.tasks = objectTask.empty() ? parseTasks(p.value("tasks")) : std::vector<std::string>{objectTask};

@@ -98,8 +98,9 @@ int runReplay(const QStringList& args) {
         {"recorded", verdictJson(recorded)},
         {"replayed", verdictJson(rec)},
         {"verdict_matches", matches},
-        {"same_image_pixels", samePixels(recorded.frame, rec.frame)},
-        {"mask_iou", maskIou(recorded.mask, rec.mask)},
+        // null where the record has no image or mask to compare with
+        {"same_image_pixels", recorded.frame.rgb.empty() ? nlohmann::json(nullptr) : nlohmann::json(samePixels(recorded.frame, rec.frame))},
+        {"mask_iou", recorded.mask.data.empty() ? nlohmann::json(nullptr) : nlohmann::json(maskIou(recorded.mask, rec.mask))},
         {"skill_calls", {{"recorded", recorded.skillEvents.size()}, {"replayed", rec.skillEvents.size()}}},
         {"error", rec.error.empty() ? nlohmann::json(nullptr) : nlohmann::json(rec.errorStage + ": " + rec.error)},
         {"out", p.isSet("out") ? nlohmann::json(p.value("out").toStdString()) : nlohmann::json(nullptr)}};
@@ -108,9 +109,9 @@ int runReplay(const QStringList& args) {
     } else {
       std::cout << "replayed " << rec.task << " seed " << rec.seed << " from " << dir.toStdString() << "\n"
                 << "  recorded: " << j["recorded"].dump() << "\n  replayed: " << j["replayed"].dump() << "\n";
-      std::printf("  identical image pixels %.4f, mask IoU %.4f, skill calls %zu -> %zu\n",
-                  j["same_image_pixels"].get<double>(), j["mask_iou"].get<double>(), recorded.skillEvents.size(),
-                  rec.skillEvents.size());
+      const auto measure = [](const nlohmann::json& v) { return v.is_null() ? std::string("none recorded") : std::to_string(v.get<double>()); };
+      std::printf("  identical image pixels %s, mask IoU %s, skill calls %zu -> %zu\n", measure(j["same_image_pixels"]).c_str(),
+                  measure(j["mask_iou"]).c_str(), recorded.skillEvents.size(), rec.skillEvents.size());
       std::cout << (matches ? "verdict matches\n" : "VERDICT DIFFERS\n");
     }
     if (rec.infrastructureFailure) {

@@ -1,4 +1,8 @@
 find_package(CURL REQUIRED)
+# Errors and atomic folder writes, shared by every stage (the part library writes part sets).
+add_library(adarpg_common STATIC common/Error.h common/AtomicFolder.h common/AtomicFolder.cpp)
+target_include_directories(adarpg_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(adarpg_common PUBLIC Qt6::Core)
 # Normal estimation (PCL), shared by the perception stages and the part library.
 add_library(adarpg_geometry STATIC geometry/CloudNormals.h geometry/CloudNormals.cpp)
 target_include_directories(adarpg_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -6,8 +10,6 @@ target_link_libraries(adarpg_geometry PUBLIC Eigen3::Eigen PRIVATE PkgConfig::PC
 add_subdirectory(affordance)
 
 add_library(adarpg_core STATIC
-  common/Error.h
-  common/AtomicFolder.h common/AtomicFolder.cpp
   geometry/Camera.h geometry/Camera.cpp
   geometry/TriangleMesh.h geometry/MeshPolyData.h
   geometry/PartCloud.h geometry/PartCloud.cpp
@@ -52,7 +54,7 @@ add_library(adarpg_core STATIC
 )
 target_include_directories(adarpg_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(adarpg_core
-  PUBLIC Qt6::Core Eigen3::Eigen adarpg_geometry
+  PUBLIC Qt6::Core Eigen3::Eigen adarpg_common adarpg_geometry
   PRIVATE adarpg_affordance Qt6::Gui PkgConfig::PCL nlohmann_json::nlohmann_json CURL::libcurl opencv_core opencv_imgproc
           ${TORCH_LIBRARIES})
 # The policy sandbox runner, the embedded policies and the prompts ship inside the binary.

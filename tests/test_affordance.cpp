@@ -99,6 +99,25 @@ PartCloud sphere(std::size_t n, std::uint64_t seed) {
   return c;
 }
 
+/// The first `n` parts of the library, full surfaces only: a training set that runs in seconds.
+std::vector<LabelledPart> fewParts(std::size_t n) {
+  PartLibraryOptions o;
+  o.viewsPerPart = 0;
+  auto parts = generatePartLibrary(o);
+  parts.resize(n);
+  return parts;
+}
+
+/// Short training settings writing `checkpoint`.
+TrainingOptions quickTraining(int epochs, int batch, const QString& checkpoint) {
+  TrainingOptions t;
+  t.epochs = epochs;
+  t.batch = batch;
+  t.points = 1024;
+  t.checkpoint = checkpoint.toStdString();
+  return t;
+}
+
 template <class F> QString errorOf(F&& f) {
   try {
     f();
@@ -398,6 +417,34 @@ private Q_SLOTS:
     cut.close();
     const QString cutError = errorOf([&] { loadPart(dir.filePath("user.json").toStdString()); });
     QVERIFY2(cutError.contains("user.ply") && cutError.contains(QString::number(keep) + " vertices"), qPrintable(cutError));
+    // Headers PCL would take as an allocation (and abort) or read as zeros are refused first.
+    const auto withHeader = [&](const QByteArray& from, const QByteArray& to) {
+      QByteArray h = plyBytes.left(headerEnd);
+      QVERIFY(h.contains(from));
+      h.replace(from, to);
+      QFile f(dir.filePath("user.ply"));
+      QVERIFY(f.open(QIODevice::WriteOnly));
+      f.write(h + plyBytes.mid(headerEnd));
+    };
+    const QByteArray vertexLine = QByteArray("element vertex ") + QByteArray::number(n) + "\n";
+    withHeader(vertexLine, "element vertex -5\n");
+    QVERIFY(errorOf([&] { loadPart(dir.filePath("user.json").toStdString()); }).contains("not a number of points"));
+    withHeader(vertexLine, "element vertex 4000000000\n");
+    QVERIFY(errorOf([&] { loadPart(dir.filePath("user.json").toStdString()); }).contains("more than its"));
+    withHeader("property float x\n", "property double x\n");
+    QVERIFY(errorOf([&] { loadPart(dir.filePath("user.json").toStdString()); }).contains("stores 'x' as double"));
+    QVERIFY(QFile::remove(dir.filePath("user.ply")) && QFile::copy(dir.filePath("0000.ply"), dir.filePath("user.ply")));
+    // Fields of the wrong type are refused, not read as something else.
+    for (const auto& [key, value] : {std::pair<QString, QJsonValue>{"whole_object", "yes"}, {"positives", 5}, {"positives", QJsonValue()}}) {
+      QJsonObject o2 = obj;
+      o2[key] = value;
+      QFile f(dir.filePath("user.json"));
+      QVERIFY(f.open(QIODevice::WriteOnly));
+      f.write(QJsonDocument(o2).toJson());
+      f.close();
+      const QString err = errorOf([&] { loadPart(dir.filePath("user.json").toStdString()); });
+      QVERIFY2(err.contains("user.json") && err.contains(key), qPrintable(err));
+    }
   }
 
   void networkRejectsBadClouds() {
@@ -583,19 +630,12 @@ private Q_SLOTS:
   }
 
   void trainingIsDeterministicAndLowersTheLoss() {
-    PartLibraryOptions o;
-    o.viewsPerPart = 0;
-    auto parts = generatePartLibrary(o);
-    parts.resize(6);
+    const auto parts = fewParts(6);
     QTemporaryDir dir;
     auto run = [&](const QString& name) {
       PointNet2 net(PointNet2Config{}, 2);
-      TrainingOptions t;
-      t.epochs = 3;
-      t.batch = 3;
-      t.points = 1024;
+      TrainingOptions t = quickTraining(3, 3, dir.filePath(name + ".pt"));
       t.learningRate = 3e-3f;
-      t.checkpoint = dir.filePath(name + ".pt").toStdString();
       t.lossCsv = dir.filePath(name + ".csv").toStdString();
       return trainAffordance(net, parts, t);
     };
@@ -603,6 +643,25 @@ private Q_SLOTS:
     QCOMPARE(a.stepLoss, b.stepLoss);
     QVERIFY(QFile::exists(dir.filePath("a.pt")) && QFile::exists(dir.filePath("a.csv")));
     QVERIFY(a.epochLoss.back() < a.epochLoss.front());
+  }
+
+  void aDivergedTrainingLeavesTheWeightsFileAlone() {
+    const auto parts = fewParts(6);
+    QTemporaryDir dir;
+    const std::string path = dir.filePath("good.pt").toStdString();
+    PointNet2(PointNet2Config{}, 3).save(path, "good weights");
+    QFile f(QString::fromStdString(path));
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QByteArray before = f.readAll();
+    f.close();
+    PointNet2 net(PointNet2Config{}, 2);
+    TrainingOptions t = quickTraining(3, 3, QString::fromStdString(path));
+    t.learningRate = 1e10f; // diverges within the first epoch
+    const QString err = errorOf([&] { trainAffordance(net, parts, t); });
+    QVERIFY2(err.contains("training stopped") && err.contains("good.pt"), qPrintable(err));
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QCOMPARE(f.readAll(), before);
+    QCOMPARE(PointNet2::load(path).note(), std::string("good weights"));
   }
 
   void frontPartsAreRolledAboutTheirNormal() {
@@ -653,19 +712,12 @@ private Q_SLOTS:
   }
 
   void positiveWeightChangesTheLoss() {
-    PartLibraryOptions o;
-    o.viewsPerPart = 0;
-    auto parts = generatePartLibrary(o);
-    parts.resize(2);
+    const auto parts = fewParts(2);
     QTemporaryDir dir;
     auto run = [&](float w) {
       PointNet2 net(PointNet2Config{}, 2);
-      TrainingOptions t;
-      t.epochs = 1;
-      t.batch = 2;
-      t.points = 1024;
+      TrainingOptions t = quickTraining(1, 2, dir.filePath("w.pt"));
       t.positiveWeight = w;
-      t.checkpoint = dir.filePath("w.pt").toStdString();
       return trainAffordance(net, parts, t);
     };
     const TrainingResult plain = run(1.0f), balanced = run(0.0f), heavy = run(5.0f);

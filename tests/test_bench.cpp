@@ -119,6 +119,34 @@ private Q_SLOTS:
     other.settings.variant = "no-prompt";
     QVERIFY_THROWS_EXCEPTION(Error, mergeBenchResults({shard(0, 2, wins), other}));
     QVERIFY_THROWS_EXCEPTION(Error, benchResultFromJson("{\"not\": \"a result\"", "broken.json"));
+    // A shard's episodes must be its own, each once: edited or repeated lists would change the rates.
+    BenchResult emptied = shard(1, 2, wins);
+    emptied.outcomes.clear();
+    QVERIFY_THROWS_EXCEPTION(Error, mergeBenchResults({shard(0, 2, wins), emptied}));
+    BenchResult doubled = shard(1, 2, wins);
+    doubled.outcomes.push_back(doubled.outcomes.front());
+    QVERIFY_THROWS_EXCEPTION(Error, mergeBenchResults({shard(0, 2, wins), doubled}));
+    BenchResult relabelled = shard(0, 2, wins);
+    relabelled.settings.shardIndex = 1;
+    relabelled.shardsMerged = {1};
+    QVERIFY_THROWS_EXCEPTION(Error, mergeBenchResults({shard(0, 2, wins), relabelled}));
+    BenchResult reseeded = shard(1, 2, wins);
+    reseeded.outcomes.front().seed = 7;
+    QVERIFY_THROWS_EXCEPTION(Error, mergeBenchResults({shard(0, 2, wins), reseeded}));
+  }
+
+  void moreShardsThanEpisodesStillMerge() {
+    // 4 episodes over 6 shards: shards 4 and 5 run nothing and name no backend.
+    const std::vector<int> wins = {1, 0, 1, 1};
+    std::vector<BenchResult> shards;
+    for (int i = 0; i < 6; ++i) {
+      shards.push_back(shard(i, 6, wins));
+      if (shards.back().outcomes.empty()) shards.back().backends.clear();
+    }
+    QVERIFY(shards[4].outcomes.empty() && shards[5].outcomes.empty());
+    const auto table = summarize(mergeBenchResults(shards));
+    QCOMPARE(table.at("bottle").episodes, 4);
+    QCOMPARE(table.at("bottle").successes, 3);
   }
 
   void repeatsSplitTheSeedsIntoGroups() {

@@ -10,6 +10,7 @@
 
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QImage>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -130,6 +131,13 @@ private Q_SLOTS:
     f.close();
     QVERIFY_THROWS_EXCEPTION(Error, writeEpisodeFolder(base_, tmp.filePath("notes").toStdString()));
     QVERIFY(QFile::exists(tmp.filePath("notes/keep.txt")));
+    // Nor is one that holds a manifest.json beside files a record does not have (another
+    // tool's folder, or a record a user added notes to), nor a file.
+    QVERIFY(QFile::copy(QDir(dir).filePath("manifest.json"), tmp.filePath("notes/manifest.json")));
+    QVERIFY_THROWS_EXCEPTION(Error, writeEpisodeFolder(base_, tmp.filePath("notes").toStdString()));
+    QVERIFY(QFile::exists(tmp.filePath("notes/keep.txt")));
+    QVERIFY_THROWS_EXCEPTION(Error, writeEpisodeFolder(base_, tmp.filePath("notes/keep.txt").toStdString()));
+    QVERIFY(QFileInfo(tmp.filePath("notes/keep.txt")).isFile());
   }
 
   void corruptOrMissingManifestIsNamed() {

@@ -344,6 +344,13 @@ private Q_SLOTS:
     QTest::newRow("unknown part kind") << okUrdf << QString(okSidecar).replace("\"kind\": \"handle\"", "\"kind\": \"lever\"")
                                        << "parts[0].kind: unknown part kind 'lever'";
     QTest::newRow("negative scale") << okUrdf << QString(okSidecar).replace("0.5,", "-1,") << "scale: must be positive";
+    QTest::newRow("rule on a fixed joint") << okUrdf << QString(okSidecar).replace("\"joint\": \"joint_0\"", "\"joint\": \"joint_1\"")
+                                           << "mechanism[0].joint: joint 'joint_1' is fixed";
+    QTest::newRow("zero joint axis") << QString(okUrdf).replace("<axis xyz=\"0 0 1\"/>", "<axis xyz=\"0 0 0\"/>") << okSidecar
+                                     << "urdf: joint 'joint_0': the joint axis must be a finite, non-zero vector";
+    QTest::newRow("box of no size") << QString(okUrdf).replace("<collision><origin xyz=\"0 0 0\"/><geometry><mesh filename=\"textured_objs/drawer.obj\"/>",
+                                                               "<collision><origin xyz=\"0 0 0\"/><geometry><box size=\"0.2 -0.1 0.2\"/>")
+                                    << okSidecar << "must be positive";
   }
   void brokenFoldersAreRefusedNamingFileAndField() {
     QFETCH(QString, urdf);

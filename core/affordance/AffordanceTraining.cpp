@@ -92,6 +92,17 @@ TrainingResult trainAffordance(PointNet2& net, const std::vector<LabelledPart>& 
       }
       const float lr = scheduledLearningRate(o.learningRate, step, stepsPerEpoch * o.epochs);
       const float loss = net.trainStep(clouds, labels, lr, r.positiveWeight);
+      // A diverged step leaves NaN weights: stop before they reach the checkpoint, which keeps
+      // the last finite epoch (or, in the first, whatever file was there).
+      if (!std::isfinite(loss)) {
+        writeCsv();
+        std::ostringstream why;
+        why << "the loss became " << loss << " at epoch " << e + 1 << " step " << s + 1 << " (learning rate " << lr
+            << "): training stopped; '" << o.checkpoint << "' was "
+            << (e == 0 ? "not written" : "last written after epoch " + std::to_string(e))
+            << ". Lower --lr, or look for huge coordinates in the training set";
+        throw Error("train", why.str());
+      }
       r.stepLoss.push_back(loss);
       sum += loss;
       csv << e + 1 << ',' << ++step << ',' << loss << '\n';

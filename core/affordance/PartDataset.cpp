@@ -1,5 +1,6 @@
 #include "affordance/PartDataset.h"
 #include "affordance/Annotation.h"
+#include "common/AtomicFolder.h"
 #include "common/Error.h"
 #include "geometry/CloudNormals.h"
 
@@ -14,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 namespace adarpg {
 namespace {
@@ -21,19 +23,50 @@ namespace {
 using json = nlohmann::json;
 
 /// The vertex count a PLY file's header declares; -1 when it declares none or cannot be read.
-long long plyVertexCount(const std::string& path) {
+/// What the PLY header says of the vertex element, read before PCL sees the file: PCL takes a
+/// negative or huge count as an allocation (and aborts), and fills coordinates it cannot map
+/// (double x, y, z, as some tools write) with zeros without a word.
+struct PlyVertexHeader {
+  long long count = -1;                ///< -1: no 'element vertex' line; -2: one without a number
+  std::map<std::string, std::string> types; ///< property name -> type, of the vertex element
+};
+
+PlyVertexHeader plyVertexHeader(const std::string& path) {
+  PlyVertexHeader h;
   QFile f(QString::fromStdString(path));
-  if (!f.open(QIODevice::ReadOnly)) return -1;
+  if (!f.open(QIODevice::ReadOnly)) return h;
+  bool inVertex = false;
   for (int lines = 0; lines < 1000 && !f.atEnd(); ++lines) {
-    const QByteArray line = f.readLine(4096).trimmed();
-    if (line == "end_header") break;
-    if (line.startsWith("element vertex ")) {
+    const QList<QByteArray> w = f.readLine(4096).simplified().split(' ');
+    if (w.value(0) == "end_header") break;
+    if (w.value(0) == "element") {
+      inVertex = w.value(1) == "vertex";
       bool ok = false;
-      const long long n = line.mid(15).trimmed().toLongLong(&ok);
-      return ok ? n : -1;
+      if (inVertex) h.count = w.value(2).toLongLong(&ok);
+      if (inVertex && !ok) h.count = -2; // present but not a number
+    } else if (inVertex && w.value(0) == "property" && w.size() == 3) {
+      h.types[w[2].toStdString()] = w[1].toStdString();
     }
   }
-  return -1;
+  return h;
+}
+
+/// Refuses a header PCL would misread. `bytes`: the file's size.
+void checkPlyHeader(const std::string& ply, const PlyVertexHeader& h, qint64 bytes) {
+  if (h.count == -2 || h.count < -1)
+    throw Error("dataset", "cloud '" + ply + "': the header's 'element vertex' count is not a number of points");
+  // Every vertex takes at least three coordinates: 12 bytes in binary, 6 characters in ASCII.
+  if (h.count > bytes / 6)
+    throw Error("dataset", "cloud '" + ply + "' declares " + std::to_string(h.count) + " vertices, more than its " +
+                               std::to_string(bytes) + " bytes can hold");
+  for (const char* axis : {"x", "y", "z"}) {
+    const auto t = h.types.find(axis);
+    if (t == h.types.end())
+      throw Error("dataset", "cloud '" + ply + "' has no '" + axis + "' property on its vertices");
+    if (t->second != "float" && t->second != "float32")
+      throw Error("dataset", "cloud '" + ply + "' stores '" + axis + "' as " + t->second +
+                                 "; the loader reads float (float32) coordinates: convert the file");
+  }
 }
 
 void writeText(const QString& path, const std::string& text) {
@@ -80,11 +113,7 @@ const json& field(const json& j, const char* name, const std::string& file) {
   return j.at(name);
 }
 
-} // namespace
-
-void saveDataset(const std::string& dirPath, const std::vector<LabelledPart>& parts, const std::string& note) {
-  const QDir dir(QString::fromStdString(dirPath));
-  if (!QDir().mkpath(dir.absolutePath())) throw Error("dataset", "cannot create folder '" + dirPath + "'");
+void writeDataset(const QDir& dir, const std::vector<LabelledPart>& parts, const std::string& note) {
   json index = json::array();
   for (std::size_t k = 0; k < parts.size(); ++k) {
     const LabelledPart& p = parts[k];
@@ -111,6 +140,15 @@ void saveDataset(const std::string& dirPath, const std::vector<LabelledPart>& pa
     index.push_back({{"json", (base + ".json").toStdString()}, {"category", p.category}, {"kind", p.kind}});
   }
   writeText(dir.filePath("index.json"), json{{"format", "adarpg-part-set 1"}, {"note", note}, {"parts", index}}.dump(1));
+}
+
+} // namespace
+
+void saveDataset(const std::string& dirPath, const std::vector<LabelledPart>& parts, const std::string& note) {
+  // Whole or not at all: a set written over another one and cut short would mix the two under
+  // one index. Only a part set (and an eval dump's scores) is replaced.
+  replaceFolder(dirPath, {"index.json", "[0-9][0-9][0-9][0-9].json", "[0-9][0-9][0-9][0-9].ply", "scores.json"}, "dataset",
+                [&](const QDir& dir) { writeDataset(dir, parts, note); });
 }
 
 LabelledPart loadPart(const std::string& jsonPath) {
@@ -147,17 +185,21 @@ LabelledPart loadPart(const std::string& jsonPath) {
   const QFileInfo fi(jp);
   const std::string ply = (fi.absolutePath() + "/" + fi.completeBaseName() + ".ply").toStdString();
   if (!QFileInfo::exists(QString::fromStdString(ply))) throw Error("dataset", "cloud '" + ply + "' does not exist");
+  const PlyVertexHeader header = plyVertexHeader(ply);
+  if (header.count != -1) checkPlyHeader(ply, header, QFileInfo(QString::fromStdString(ply)).size());
   pcl::PointCloud<pcl::PointXYZLNormal> c;
   if (pcl::io::loadPLYFile(ply, c) != 0) throw Error("dataset", "cloud '" + ply + "' is not a readable PLY file");
   if (c.empty()) throw Error("dataset", "cloud '" + ply + "' has no points");
   // PCL sizes the cloud from a 'camera' element's viewport when the file has one: a file whose
   // points were cut or added without mending that element would read with garbage points (or
   // lose some) without a word.
-  const long long declared = plyVertexCount(ply);
+  const long long declared = header.count;
   if (declared >= 0 && std::size_t(declared) != c.size())
     throw Error("dataset", "cloud '" + ply + "' declares " + std::to_string(declared) + " vertices but reads as " +
                                std::to_string(c.size()) + " points: its 'camera' element's viewport disagrees with that count "
                                "(set the viewport to " + std::to_string(declared) + " x 1 or remove the element)");
+  if (j.contains("whole_object") && !j["whole_object"].is_boolean())
+    throw Error("dataset", "'" + jsonPath + "': field 'whole_object' must be true or false");
   const bool whole = j.value("whole_object", false);
   for (std::size_t i = 0; i < c.size(); ++i) {
     const Eigen::Vector3f x(c[i].x, c[i].y, c[i].z);
@@ -171,6 +213,8 @@ LabelledPart loadPart(const std::string& jsonPath) {
   if (std::any_of(p.cloud.normals.begin(), p.cloud.normals.end(), [](const Eigen::Vector3f& n) { return n.isZero(); }))
     estimateNormals(p.cloud);
   if (j.contains("positives")) {
+    if (!j["positives"].is_array())
+      throw Error("dataset", "'" + jsonPath + "': field 'positives' must be an array of point indices");
     p.labels.assign(p.cloud.size(), 0);
     for (const auto& v : j["positives"]) {
       if (!v.is_number_unsigned() || v.get<std::size_t>() >= p.cloud.size())
@@ -193,7 +237,13 @@ std::vector<LabelledPart> loadDataset(const std::string& dirPath) {
     json j;
     try {
       j = json::parse(idx.readAll().toStdString());
-      for (const auto& e : j.at("parts")) files << QString::fromStdString(e.at("json").get<std::string>());
+      if (!j.at("parts").is_array()) throw Error("dataset", "'" + idx.fileName().toStdString() + "': 'parts' must be an array");
+      for (const auto& e : j.at("parts")) {
+        const QString name = QString::fromStdString(e.at("json").get<std::string>());
+        if (files.contains(name)) // it would count twice in training and evaluation
+          throw Error("dataset", "'" + idx.fileName().toStdString() + "' lists '" + name.toStdString() + "' twice");
+        files << name;
+      }
     } catch (const json::exception& e) {
       throw Error("dataset", "'" + idx.fileName().toStdString() + "' is not a valid index: " + e.what());
     }

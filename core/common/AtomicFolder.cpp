@@ -7,15 +7,21 @@
 
 namespace adarpg {
 
-void replaceFolder(const std::string& dirPath, const std::string& marker, const std::string& stage,
+void replaceFolder(const std::string& dirPath, const QStringList& ownNames, const std::string& stage,
                    const std::function<void(const QDir&)>& write) {
   const QFileInfo target(QDir::cleanPath(QString::fromStdString(dirPath)));
+  if (target.exists() && !target.isDir())
+    throw Error(stage, "will not replace " + target.filePath().toStdString() + ": it is a file, not a folder");
   const QDir existing(target.filePath());
   if (existing.exists()) {
-    const bool empty = existing.entryList(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden).isEmpty();
-    if (!empty && !existing.exists(QString::fromStdString(marker)))
+    const QStringList entries = existing.entryList(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden);
+    if (!entries.isEmpty() && !existing.exists(ownNames.front()))
       throw Error(stage, "will not replace " + existing.path().toStdString() + ": it is not empty and holds no " +
-                             marker);
+                             ownNames.front().toStdString());
+    for (const QString& e : entries)
+      if (!QDir::match(ownNames, e))
+        throw Error(stage, "will not replace " + existing.path().toStdString() + ": it holds '" + e.toStdString() +
+                               "', which this folder's writer does not write (move it, or write elsewhere)");
   }
   const QString parent = target.absolutePath();
   if (!QDir().mkpath(parent)) throw Error(stage, "cannot create folder " + parent.toStdString());

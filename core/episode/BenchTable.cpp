@@ -162,17 +162,28 @@ BenchResult mergeBenchResults(const std::vector<BenchResult>& shards) {
   m.outcomes.clear();
   m.shardsMerged.clear();
   m.wallS = m.cpuS = m.peakRssMbPerWorker = 0;
+  // A shard given no episode (more shards than episodes) ran no worker and names no backend.
+  for (const auto& s : shards)
+    if (!s.outcomes.empty()) {
+      m.backends = s.backends;
+      break;
+    }
   std::set<int> seen;
   for (const auto& s : shards) {
+    const std::vector<int> held = s.shardsMerged.empty() ? std::vector<int>{s.settings.shardIndex} : s.shardsMerged;
+    const std::string name = "shard " + std::to_string(held.front()) + "/" + std::to_string(s.settings.shardCount);
     if (comparable(s.settings) != comparable(m.settings))
-      throw Error("bench", "shards of different configurations: " + comparable(s.settings).dump() + " vs " +
+      throw Error("bench", name + " is of another configuration: " + comparable(s.settings).dump() + " vs " +
                                comparable(m.settings).dump());
     // Backends name the implementations and the hashes of their weights and prompts.
-    if (s.backends != m.backends)
-      throw Error("bench", "shards ran different backends: " + json(s.backends).dump() + " vs " + json(m.backends).dump());
-    const std::vector<int> held = s.shardsMerged.empty() ? std::vector<int>{s.settings.shardIndex} : s.shardsMerged;
+    if (!s.outcomes.empty() && s.backends != m.backends)
+      throw Error("bench", name + " ran other backends: " + json(s.backends).dump() + " vs " + json(m.backends).dump());
     for (int i : held)
       if (!seen.insert(i).second) throw Error("bench", "shard " + std::to_string(i) + " appears twice");
+    // Each episode must be one of this shard's own (index k of shard i: k mod n == i).
+    for (const auto& o : s.outcomes)
+      if (o.index < 0 || std::find(held.begin(), held.end(), o.index % s.settings.shardCount) == held.end())
+        throw Error("bench", name + " holds episode " + std::to_string(o.index) + ", which belongs to another shard");
     m.outcomes.insert(m.outcomes.end(), s.outcomes.begin(), s.outcomes.end());
     m.wallS = std::max(m.wallS, s.wallS); // shards run side by side
     m.cpuS += s.cpuS;
@@ -184,6 +195,19 @@ BenchResult mergeBenchResults(const std::vector<BenchResult>& shards) {
   m.shardsMerged.assign(seen.begin(), seen.end());
   std::sort(m.outcomes.begin(), m.outcomes.end(), [](const auto& a, const auto& b) { return a.index < b.index; });
   m.settings.shardIndex = 0;
+  // The merged episodes are exactly the benchmark's: each once, with its own task and seed.
+  BenchSettings whole = m.settings;
+  whole.shardCount = 1;
+  const std::vector<BenchJob> jobs = benchJobs(whole);
+  if (m.outcomes.size() != jobs.size())
+    throw Error("bench", "the shards hold " + std::to_string(m.outcomes.size()) + " episodes; the benchmark has " +
+                             std::to_string(jobs.size()));
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    const BenchOutcome& o = m.outcomes[k];
+    if (o.index != jobs[k].index || o.task != jobs[k].task || o.seed != jobs[k].seed)
+      throw Error("bench", "episode " + std::to_string(jobs[k].index) + " (" + jobs[k].task + " seed " +
+                               std::to_string(jobs[k].seed) + ") is missing, repeated or another episode in the shards");
+  }
   return m;
 }
 

@@ -5,6 +5,7 @@
 
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QImage>
 #include <QSaveFile>
 
@@ -79,7 +80,12 @@ void readPly(const QString& path, PartCloud& cloud, std::vector<float>& scores) 
   bool header = false;
   std::optional<Eigen::Vector3f> viewpoint;
   while (std::getline(in, line)) {
-    if (line.rfind("element vertex ", 0) == 0) n = std::stoul(line.substr(15));
+    if (line.rfind("element vertex ", 0) == 0) {
+      bool ok = false;
+      const qulonglong count = QByteArray::fromStdString(line.substr(15)).trimmed().toULongLong(&ok);
+      if (!ok) throw Error("record", path.toStdString() + ": the vertex count '" + line.substr(15) + "' is not a number of points");
+      n = std::size_t(count);
+    }
     if (line.rfind("comment viewpoint ", 0) == 0) {
       std::istringstream v(line.substr(18));
       Eigen::Vector3f e;
@@ -166,7 +172,9 @@ QImage overlayImage(const Frame& f, const std::vector<Box>& boxes, const Mask& m
 }
 
 void writeEpisodeFolder(const EpisodeRecord& r, const std::string& dirPath) {
-  replaceFolder(dirPath, "manifest.json", "record", [&](const QDir& dir) { writeContents(r, dir); });
+  replaceFolder(dirPath,
+                {"manifest.json", "policy.py", "rgb.png", "depth.png", "overlay.png", "mask.png", "part_cloud.ply", "texts", "parts"},
+                "record", [&](const QDir& dir) { writeContents(r, dir); });
 }
 
 EpisodeRecord readEpisodeFolder(const std::string& dirPath) {
@@ -177,8 +185,16 @@ EpisodeRecord readEpisodeFolder(const std::string& dirPath) {
   if (!mf.open(QIODevice::ReadOnly))
     throw Error("record", "cannot read " + manifestPath.toStdString() + ": " + mf.errorString().toStdString());
   EpisodeRecord r = episodeFromJson(mf.readAll().toStdString(), manifestPath.toStdString());
+  // An image the record does not have (an episode that ended before capture) is absent; one
+  // that is there but does not decode is a damaged record, not an empty frame.
+  const auto loadIfPresent = [&](const char* name, QImage& img) {
+    const QString path = dir.filePath(name);
+    if (!QFileInfo::exists(path)) return false;
+    if (!img.load(path)) throw Error("record", path.toStdString() + " is not a readable PNG image");
+    return true;
+  };
   QImage rgb;
-  if (rgb.load(dir.filePath("rgb.png"))) {
+  if (loadIfPresent("rgb.png", rgb)) {
     rgb = rgb.convertToFormat(QImage::Format_RGB888);
     r.frame.width = r.frame.K.width = rgb.width();
     r.frame.height = r.frame.K.height = rgb.height();
@@ -187,7 +203,9 @@ EpisodeRecord readEpisodeFolder(const std::string& dirPath) {
       std::copy_n(rgb.constScanLine(v), rgb.width() * 3, r.frame.rgb.begin() + std::size_t(v) * rgb.width() * 3);
     QImage depth;
     r.frame.depth.assign(r.frame.rgb.size() / 3, NAN);
-    if (depth.load(dir.filePath("depth.png")) && depth.size() == rgb.size()) {
+    if (loadIfPresent("depth.png", depth)) {
+      if (depth.size() != rgb.size())
+        throw Error("record", dir.filePath("depth.png").toStdString() + " is not the size of rgb.png");
       depth = depth.convertToFormat(QImage::Format_Grayscale16);
       for (int v = 0; v < depth.height(); ++v) {
         const auto* row = reinterpret_cast<const quint16*>(depth.constScanLine(v));
@@ -197,7 +215,7 @@ EpisodeRecord readEpisodeFolder(const std::string& dirPath) {
     }
   }
   QImage m;
-  if (m.load(dir.filePath("mask.png"))) {
+  if (loadIfPresent("mask.png", m)) {
     m = m.convertToFormat(QImage::Format_Grayscale8);
     r.mask.width = m.width();
     r.mask.height = m.height();

@@ -262,6 +262,8 @@ void DeclaredObject::Impl::parse(const std::string& text) {
       if (r.type == "lock" || r.type == "friction" || r.type == "spring") {
         r.joint = rd.str(mj, "joint", field);
         if (!joints.count(r.joint)) rd.fail(field + ".joint", "no joint named '" + r.joint + "'");
+        if (std::none_of(links.begin(), links.end(), [&](const LinkSpec& l) { return l.joint == r.joint && l.jointType != "fixed"; }))
+          rd.fail(field + ".joint", "joint '" + r.joint + "' is fixed: a " + r.type + " acts on a movable joint");
       }
       if (r.type == "lock") {
         r.when = rd.str(mj, "while", field);
@@ -400,6 +402,10 @@ void DeclaredObject::Impl::readUrdf(const Json& j, std::set<std::string>& names,
         if (!(l.lower <= 0 && 0 <= l.upper) || !(l.lower < l.upper))
           rd.fail(jf, "limits [" + std::to_string(l.lower) + ", " + std::to_string(l.upper) +
                           "] must contain 0 and be ordered; objects start at 0, closed");
+      }
+      if (l.jointType != "fixed") {
+        const double norm = std::sqrt(jt->axis.x * jt->axis.x + jt->axis.y * jt->axis.y + jt->axis.z * jt->axis.z);
+        if (!(norm > 1e-9) || !std::isfinite(norm)) rd.fail(jf, "the joint axis must be a finite, non-zero vector");
       }
     }
     links.push_back(std::move(l));

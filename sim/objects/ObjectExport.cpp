@@ -120,7 +120,7 @@ void exportObject(const DeclaredObject& object, const std::string& description, 
     throw Error("object", "export: " + source + " is not an object file with links");
   const auto model = World::parseUrdf(object.urdf(), source);
 
-  replaceFolder(dir, "adarpg.json", "object", [&](const QDir& out) {
+  replaceFolder(dir, {"adarpg.json", "mobility.urdf", "textured_objs"}, "object", [&](const QDir& out) {
     if (!out.mkpath("textured_objs")) throw Error("object", "export: cannot create " + out.filePath("textured_objs").toStdString());
     std::map<std::string, std::string> meshes; // shape key -> file name in the folder
     auto meshFor = [&](const urdf::Geometry& g) {

@@ -66,6 +66,11 @@ std::optional<VisualShape> shapeOf(const urdf::GeometrySharedPtr& g, const std::
   default:
     return std::nullopt;
   }
+  // A primitive with no extent renders nothing and collides with nothing: the first camera
+  // frame would be empty, far from the file's mistake.
+  const int extents = s.kind == VisualShape::Kind::Box ? 3 : s.kind == VisualShape::Kind::Cylinder ? 2 : 1;
+  if (s.kind != VisualShape::Kind::Mesh && !(s.size.head(extents).minCoeff() > 0 && s.size.allFinite()))
+    throw Error("object", field + ": a box's size, a cylinder's radius and length and a sphere's radius must be positive");
   return s;
 }
 
