@@ -9,6 +9,7 @@
 #include <QFileInfo>
 #include <QSaveFile>
 #include <nlohmann/json.hpp>
+#include <pcl/console/print.h>
 #include <pcl/io/ply_io.h>
 #include <pcl/point_types.h>
 
@@ -185,6 +186,9 @@ LabelledPart loadPart(const std::string& jsonPath) {
   const QFileInfo fi(jp);
   const std::string ply = (fi.absolutePath() + "/" + fi.completeBaseName() + ".ply").toStdString();
   if (!QFileInfo::exists(QString::fromStdString(ply))) throw Error("dataset", "cloud '" + ply + "' does not exist");
+  // PCL warns of every element and property it does not map (7 lines for each file it wrote
+  // itself): errors only, so that a real one is seen.
+  pcl::console::setVerbosityLevel(pcl::console::L_ERROR);
   const PlyVertexHeader header = plyVertexHeader(ply);
   if (header.count != -1) checkPlyHeader(ply, header, QFileInfo(QString::fromStdString(ply)).size());
   pcl::PointCloud<pcl::PointXYZLNormal> c;
