@@ -226,7 +226,11 @@ LabelledPart loadPart(const std::string& jsonPath) {
       p.labels[v.get<std::size_t>()] = 1;
     }
   } else {
-    annotateInPlace(p);
+    try {
+      annotateInPlace(p);
+    } catch (const Error& e) { // it names the part's source; the user needs the file
+      throw Error("dataset", "'" + jsonPath + "': " + e.what());
+    }
     for (std::size_t i = 0; i < p.partMask.size(); ++i) p.labels[i] &= p.partMask[i];
   }
   return p;

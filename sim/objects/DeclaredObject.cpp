@@ -228,6 +228,7 @@ void DeclaredObject::Impl::parse(const std::string& text) {
       if (!h.is_string() || !ctx.has(h.get<std::string>())) rd.fail("hidden", "names must be declared parameters");
       hidden.push_back(h.get<std::string>());
     }
+  if (j.contains("pose") && !j["pose"].is_object()) rd.fail("pose", "expected an object with 'xyz' and 'yaw'");
   const Json& place = j.contains("pose") ? j["pose"] : Json::object();
   pose.translation() = rd.vec3(place, "xyz", "pose", Eigen::Vector3d(0.5, 0, 0));
   pose.linear() = Eigen::AngleAxisd(rd.num(place, "yaw", "pose", 0.0), Eigen::Vector3d::UnitZ()).toRotationMatrix();
