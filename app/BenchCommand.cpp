@@ -88,6 +88,8 @@ int emit(const BenchResult& r, const QCommandLineParser& p) {
 /// --out's folder must exist before hours of episodes, not after.
 std::optional<QString> unwritableOut(const QCommandLineParser& p) {
   if (!p.isSet("out")) return std::nullopt;
+  if (QFileInfo(p.value("out")).isDir() || p.value("out").endsWith('/'))
+    return "--out " + p.value("out") + " is a folder; it names the result file";
   const QFileInfo dir(QFileInfo(p.value("out")).absolutePath());
   if (!dir.isDir() || !dir.isWritable())
     return "--out " + p.value("out") + ": the folder " + dir.filePath() + " does not exist or cannot be written";

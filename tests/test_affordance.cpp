@@ -420,19 +420,22 @@ private Q_SLOTS:
     // Headers PCL would take as an allocation (and abort) or read as zeros are refused first.
     const auto withHeader = [&](const QByteArray& from, const QByteArray& to) {
       QByteArray h = plyBytes.left(headerEnd);
-      QVERIFY(h.contains(from));
+      if (!h.contains(from)) return false;
       h.replace(from, to);
       QFile f(dir.filePath("user.ply"));
-      QVERIFY(f.open(QIODevice::WriteOnly));
-      f.write(h + plyBytes.mid(headerEnd));
+      return f.open(QIODevice::WriteOnly) && f.write(h + plyBytes.mid(headerEnd)) > 0;
     };
     const QByteArray vertexLine = QByteArray("element vertex ") + QByteArray::number(n) + "\n";
-    withHeader(vertexLine, "element vertex -5\n");
-    QVERIFY(errorOf([&] { loadPart(dir.filePath("user.json").toStdString()); }).contains("not a number of points"));
-    withHeader(vertexLine, "element vertex 4000000000\n");
+    for (const char* count : {"-1", "-5", "many"}) {
+      QVERIFY(withHeader(vertexLine, QByteArray("element vertex ") + count + "\n"));
+      QVERIFY(errorOf([&] { loadPart(dir.filePath("user.json").toStdString()); }).contains("not a number of points"));
+    }
+    QVERIFY(withHeader(vertexLine, "element vertex 4000000000\n"));
     QVERIFY(errorOf([&] { loadPart(dir.filePath("user.json").toStdString()); }).contains("more than its"));
-    withHeader("property float x\n", "property double x\n");
+    QVERIFY(withHeader("property float x\n", "property double x\n"));
     QVERIFY(errorOf([&] { loadPart(dir.filePath("user.json").toStdString()); }).contains("stores 'x' as double"));
+    QVERIFY(withHeader("property float x\n", "property float32 x\n")); // the same type, another name
+    QCOMPARE(loadPart(dir.filePath("user.json").toStdString()).cloud.points, parts[0].cloud.points);
     QVERIFY(QFile::remove(dir.filePath("user.ply")) && QFile::copy(dir.filePath("0000.ply"), dir.filePath("user.ply")));
     // Fields of the wrong type are refused, not read as something else.
     for (const auto& [key, value] : {std::pair<QString, QJsonValue>{"whole_object", "yes"}, {"positives", 5}, {"positives", QJsonValue()}}) {

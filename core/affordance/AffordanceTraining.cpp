@@ -66,6 +66,16 @@ TrainingResult trainAffordance(PointNet2& net, const std::vector<LabelledPart>& 
       throw Error("train", "cannot write the loss curve '" + o.lossCsv + "'");
   };
 
+  // A diverged step leaves NaN weights: stop before they reach the checkpoint, which keeps the
+  // last finite epoch (or, in the first, whatever file was there).
+  const auto diverged = [&](int e, int s, float lr, const std::string& what) {
+    writeCsv();
+    std::ostringstream why;
+    why << what << " at epoch " << e + 1 << " step " << s + 1 << " (learning rate " << lr << "): training stopped; '"
+        << o.checkpoint << "' was " << (e == 0 ? "not written" : "last written after epoch " + std::to_string(e))
+        << ". Lower --lr, or look for huge coordinates in the training set";
+    throw Error("train", why.str());
+  };
   if (o.positiveWeight < 0 || !std::isfinite(o.positiveWeight)) throw Error("train", "the positive weight must not be negative");
   TrainingResult r;
   r.positiveWeight = o.positiveWeight > 0 ? o.positiveWeight : balancedPositiveWeight(parts);
@@ -92,17 +102,7 @@ TrainingResult trainAffordance(PointNet2& net, const std::vector<LabelledPart>& 
       }
       const float lr = scheduledLearningRate(o.learningRate, step, stepsPerEpoch * o.epochs);
       const float loss = net.trainStep(clouds, labels, lr, r.positiveWeight);
-      // A diverged step leaves NaN weights: stop before they reach the checkpoint, which keeps
-      // the last finite epoch (or, in the first, whatever file was there).
-      if (!std::isfinite(loss)) {
-        writeCsv();
-        std::ostringstream why;
-        why << "the loss became " << loss << " at epoch " << e + 1 << " step " << s + 1 << " (learning rate " << lr
-            << "): training stopped; '" << o.checkpoint << "' was "
-            << (e == 0 ? "not written" : "last written after epoch " + std::to_string(e))
-            << ". Lower --lr, or look for huge coordinates in the training set";
-        throw Error("train", why.str());
-      }
+      if (!std::isfinite(loss)) diverged(e, s, lr, "the loss became " + std::to_string(loss));
       r.stepLoss.push_back(loss);
       sum += loss;
       csv << e + 1 << ',' << ++step << ',' << loss << '\n';
@@ -116,6 +116,11 @@ TrainingResult trainAffordance(PointNet2& net, const std::vector<LabelledPart>& 
     }
     r.epochLoss.push_back(float(sum / stepsPerEpoch));
     csv << e + 1 << ",mean," << r.epochLoss.back() << '\n';
+    // The loss is taken before each step's update: the epoch's last update may be the one
+    // that diverged.
+    if (const std::string layer = net.firstNonFiniteLayer(); !layer.empty())
+      diverged(e, stepsPerEpoch - 1, scheduledLearningRate(o.learningRate, step - 1, stepsPerEpoch * o.epochs),
+               "layer '" + layer + "' became NaN or infinite");
     net.save(o.checkpoint, o.note + " epochs=" + std::to_string(e + 1) + "/" + std::to_string(o.epochs));
     writeCsv();
     if (o.progress) {

@@ -28,7 +28,9 @@ using json = nlohmann::json;
 /// negative or huge count as an allocation (and aborts), and fills coordinates it cannot map
 /// (double x, y, z, as some tools write) with zeros without a word.
 struct PlyVertexHeader {
-  long long count = -1;                ///< -1: no 'element vertex' line; -2: one without a number
+  bool present = false;                ///< an 'element vertex' line was found
+  bool numeric = false;                ///< ...and its count is a number
+  long long count = 0;
   std::map<std::string, std::string> types; ///< property name -> type, of the vertex element
 };
 
@@ -42,9 +44,10 @@ PlyVertexHeader plyVertexHeader(const std::string& path) {
     if (w.value(0) == "end_header") break;
     if (w.value(0) == "element") {
       inVertex = w.value(1) == "vertex";
-      bool ok = false;
-      if (inVertex) h.count = w.value(2).toLongLong(&ok);
-      if (inVertex && !ok) h.count = -2; // present but not a number
+      if (inVertex) {
+        h.present = true;
+        h.count = w.value(2).toLongLong(&h.numeric);
+      }
     } else if (inVertex && w.value(0) == "property" && w.size() == 3) {
       h.types[w[2].toStdString()] = w[1].toStdString();
     }
@@ -53,8 +56,8 @@ PlyVertexHeader plyVertexHeader(const std::string& path) {
 }
 
 /// Refuses a header PCL would misread. `bytes`: the file's size.
-void checkPlyHeader(const std::string& ply, const PlyVertexHeader& h, qint64 bytes) {
-  if (h.count == -2 || h.count < -1)
+void checkPlyHeader(const std::string& ply, const PlyVertexHeader& h, qint64 bytes, bool labelled) {
+  if (!h.numeric || h.count < 0)
     throw Error("dataset", "cloud '" + ply + "': the header's 'element vertex' count is not a number of points");
   // Every vertex takes at least three coordinates: 12 bytes in binary, 6 characters in ASCII.
   if (h.count > bytes / 6)
@@ -68,7 +71,28 @@ void checkPlyHeader(const std::string& ply, const PlyVertexHeader& h, qint64 byt
       throw Error("dataset", "cloud '" + ply + "' stores '" + axis + "' as " + t->second +
                                  "; the loader reads float (float32) coordinates: convert the file");
   }
+  // A whole-object cloud's 'label' marks the part's points; of another type PCL reads zeros.
+  if (labelled) {
+    const auto t = h.types.find("label");
+    if (t == h.types.end() || (t->second != "uint" && t->second != "uint32"))
+      throw Error("dataset", "cloud '" + ply + "' is a whole-object cloud but has no 'label' property of type uint "
+                             "(1 on the part's points, 0 on the object's)");
+  }
 }
+
+/// PCL warns of every element and property it does not map (7 lines for each file it wrote
+/// itself): while it reads a part, errors only, so that a real one is seen. The checks above
+/// cover what those warnings would have told.
+class PclErrorsOnly {
+public:
+  PclErrorsOnly() : before_(pcl::console::getVerbosityLevel()) { pcl::console::setVerbosityLevel(pcl::console::L_ERROR); }
+  ~PclErrorsOnly() { pcl::console::setVerbosityLevel(before_); }
+  PclErrorsOnly(const PclErrorsOnly&) = delete;
+  PclErrorsOnly& operator=(const PclErrorsOnly&) = delete;
+
+private:
+  pcl::console::VERBOSITY_LEVEL before_;
+};
 
 void writeText(const QString& path, const std::string& text) {
   QSaveFile f(path);
@@ -148,7 +172,7 @@ void writeDataset(const QDir& dir, const std::vector<LabelledPart>& parts, const
 void saveDataset(const std::string& dirPath, const std::vector<LabelledPart>& parts, const std::string& note) {
   // Whole or not at all: a set written over another one and cut short would mix the two under
   // one index. Only a part set (and an eval dump's scores) is replaced.
-  replaceFolder(dirPath, {"index.json", "[0-9][0-9][0-9][0-9].json", "[0-9][0-9][0-9][0-9].ply", "scores.json"}, "dataset",
+  replaceFolder(dirPath, {"index.json", "[0-9][0-9][0-9][0-9]*.json", "[0-9][0-9][0-9][0-9]*.ply", "scores.json"}, "dataset",
                 [&](const QDir& dir) { writeDataset(dir, parts, note); });
 }
 
@@ -186,25 +210,25 @@ LabelledPart loadPart(const std::string& jsonPath) {
   const QFileInfo fi(jp);
   const std::string ply = (fi.absolutePath() + "/" + fi.completeBaseName() + ".ply").toStdString();
   if (!QFileInfo::exists(QString::fromStdString(ply))) throw Error("dataset", "cloud '" + ply + "' does not exist");
-  // PCL warns of every element and property it does not map (7 lines for each file it wrote
-  // itself): errors only, so that a real one is seen.
-  pcl::console::setVerbosityLevel(pcl::console::L_ERROR);
+  if (j.contains("whole_object") && !j["whole_object"].is_boolean())
+    throw Error("dataset", "'" + jsonPath + "': field 'whole_object' must be true or false");
+  const bool whole = j.value("whole_object", false);
   const PlyVertexHeader header = plyVertexHeader(ply);
-  if (header.count != -1) checkPlyHeader(ply, header, QFileInfo(QString::fromStdString(ply)).size());
+  if (header.present) checkPlyHeader(ply, header, QFileInfo(QString::fromStdString(ply)).size(), whole);
   pcl::PointCloud<pcl::PointXYZLNormal> c;
-  if (pcl::io::loadPLYFile(ply, c) != 0) throw Error("dataset", "cloud '" + ply + "' is not a readable PLY file");
+  {
+    const PclErrorsOnly quiet;
+    if (pcl::io::loadPLYFile(ply, c) != 0) throw Error("dataset", "cloud '" + ply + "' is not a readable PLY file");
+  }
   if (c.empty()) throw Error("dataset", "cloud '" + ply + "' has no points");
   // PCL sizes the cloud from a 'camera' element's viewport when the file has one: a file whose
   // points were cut or added without mending that element would read with garbage points (or
   // lose some) without a word.
   const long long declared = header.count;
-  if (declared >= 0 && std::size_t(declared) != c.size())
+  if (header.present && std::size_t(declared) != c.size())
     throw Error("dataset", "cloud '" + ply + "' declares " + std::to_string(declared) + " vertices but reads as " +
                                std::to_string(c.size()) + " points: its 'camera' element's viewport disagrees with that count "
                                "(set the viewport to " + std::to_string(declared) + " x 1 or remove the element)");
-  if (j.contains("whole_object") && !j["whole_object"].is_boolean())
-    throw Error("dataset", "'" + jsonPath + "': field 'whole_object' must be true or false");
-  const bool whole = j.value("whole_object", false);
   for (std::size_t i = 0; i < c.size(); ++i) {
     const Eigen::Vector3f x(c[i].x, c[i].y, c[i].z);
     if (!x.allFinite()) throw Error("dataset", "cloud '" + ply + "': point " + std::to_string(i) + " has a NaN or infinite coordinate");

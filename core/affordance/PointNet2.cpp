@@ -385,6 +385,13 @@ std::int64_t PointNet2::parameterCount() const {
   return n;
 }
 
+std::string PointNet2::firstNonFiniteLayer() const {
+  for (const auto& group : {d->net->named_parameters(), d->net->named_buffers()})
+    for (const auto& p : group)
+      if (p.value().is_floating_point() && !torch::isfinite(p.value()).all().item<bool>()) return p.key();
+  return {};
+}
+
 std::vector<std::vector<float>> PointNet2::predict(const std::vector<PartCloud>& clouds) {
   torch::NoGradGuard ng;
   d->net->eval();
@@ -514,18 +521,11 @@ PointNet2 PointNet2::loadBytes(const std::string& bytes, const std::string& path
       throw Error("affordance", "weights file '" + path + "' does not fit this network: layer '" + p.key() + "' has another shape");
     ++k;
   }
-  // A file cut or damaged inside a tensor, or written by a training that diverged, would score
-  // every point NaN (F1 0 without a word): refuse it, naming the layer.
-  for (const auto& group : {net.d->net->named_parameters(), net.d->net->named_buffers()})
-    for (const auto& p : group) {
-      const at::Tensor& t = p.value();
-      if (!t.is_floating_point()) continue;
-      if (t.storage().nbytes() < std::size_t(t.storage_offset() + t.numel()) * t.element_size())
-        throw Error("affordance", "weights file '" + path + "' is damaged: layer '" + p.key() + "' is cut short");
-      if (!torch::isfinite(t).all().item<bool>())
-        throw Error("affordance", "weights file '" + path + "' has NaN or infinite values in layer '" + p.key() +
-                                      "' (a training that diverged?)");
-    }
+  // Weights written by a training that diverged (or damaged into NaN) would score every point
+  // NaN, F1 0 without a word: refuse them, naming the layer.
+  if (const std::string layer = net.firstNonFiniteLayer(); !layer.empty())
+    throw Error("affordance", "weights file '" + path + "' has NaN or infinite values in layer '" + layer +
+                                  "' (a training that diverged?)");
   c10::IValue note;
   if (ar.try_read("adarpg_note", note) && note.isString()) net.d->note = note.toStringRef();
   return net;

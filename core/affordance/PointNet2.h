@@ -65,6 +65,8 @@ public:
 
   const PointNet2Config& config() const;
   std::int64_t parameterCount() const;
+  /// The first parameter or buffer holding a NaN or infinite value; empty when all are finite.
+  std::string firstNonFiniteLayer() const;
 
   /// Scores of every point of each cloud (all clouds the same size, at least
   /// config().centres[0] points, finite coordinates, one finite normal per point; the

@@ -10,8 +10,9 @@ namespace adarpg {
 
 /// Writes the folder `dirPath` through `write` (given the temporary folder). An existing folder
 /// is replaced only when it is empty, or when it holds `ownNames.front()` (a marker file only
-/// such folders have) and nothing but entries matching `ownNames` (wildcards allowed): a
-/// folder of someone else's, or one a user added files to, is never deleted. A path that is a
+/// such folders have) and nothing but top-level entries matching `ownNames` (wildcards
+/// allowed): a folder of someone else's, or one a user added files to at its top, is never
+/// deleted (what is inside a matching subfolder is not looked at). A path that is a
 /// file is refused. Errors are adarpg::Error(stage, ...), and on any error the old folder
 /// stays as it was.
 void replaceFolder(const std::string& dirPath, const QStringList& ownNames, const std::string& stage,

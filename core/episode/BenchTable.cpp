@@ -170,6 +170,7 @@ BenchResult mergeBenchResults(const std::vector<BenchResult>& shards) {
     }
   std::set<int> seen;
   for (const auto& s : shards) {
+    if (s.settings.shardCount < 1) throw Error("bench", "a shard result with a shard count below 1");
     const std::vector<int> held = s.shardsMerged.empty() ? std::vector<int>{s.settings.shardIndex} : s.shardsMerged;
     const std::string name = "shard " + std::to_string(held.front()) + "/" + std::to_string(s.settings.shardCount);
     if (comparable(s.settings) != comparable(m.settings))
@@ -178,8 +179,10 @@ BenchResult mergeBenchResults(const std::vector<BenchResult>& shards) {
     // Backends name the implementations and the hashes of their weights and prompts.
     if (!s.outcomes.empty() && s.backends != m.backends)
       throw Error("bench", name + " ran other backends: " + json(s.backends).dump() + " vs " + json(m.backends).dump());
-    for (int i : held)
+    for (int i : held) {
+      if (i < 0 || i >= s.settings.shardCount) throw Error("bench", name + " names shard " + std::to_string(i) + ", outside 0.." + std::to_string(s.settings.shardCount - 1));
       if (!seen.insert(i).second) throw Error("bench", "shard " + std::to_string(i) + " appears twice");
+    }
     // Each episode must be one of this shard's own (index k of shard i: k mod n == i).
     for (const auto& o : s.outcomes)
       if (o.index < 0 || std::find(held.begin(), held.end(), o.index % s.settings.shardCount) == held.end())
@@ -201,7 +204,7 @@ BenchResult mergeBenchResults(const std::vector<BenchResult>& shards) {
   const std::vector<BenchJob> jobs = benchJobs(whole);
   if (m.outcomes.size() != jobs.size())
     throw Error("bench", "the shards hold " + std::to_string(m.outcomes.size()) + " episodes; the benchmark has " +
-                             std::to_string(jobs.size()));
+                             std::to_string(jobs.size()) + " (a run stopped early holds fewer)");
   for (std::size_t k = 0; k < jobs.size(); ++k) {
     const BenchOutcome& o = m.outcomes[k];
     if (o.index != jobs[k].index || o.task != jobs[k].task || o.seed != jobs[k].seed)

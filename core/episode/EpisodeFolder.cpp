@@ -73,7 +73,8 @@ std::string plyText(const PartCloud& c, const std::vector<float>& scores) {
 /// Reads what plyText() wrote; throws naming the file when it is not that.
 void readPly(const QString& path, PartCloud& cloud, std::vector<float>& scores) {
   QFile f(path);
-  if (!f.open(QIODevice::ReadOnly)) return;
+  if (!f.exists()) return; // a record without a part cloud
+  if (!f.open(QIODevice::ReadOnly)) throw Error("record", "cannot read " + path.toStdString() + ": " + f.errorString().toStdString());
   std::istringstream in(f.readAll().toStdString());
   std::string line;
   std::size_t n = 0;
