@@ -88,7 +88,10 @@ int runReplay(const QStringList& args) {
     rec.configuration["replay_of"] = QDir(dir).absolutePath().toStdString();
     if (p.isSet("out")) writeEpisodeFolder(rec, p.value("out").toStdString());
 
-    const bool matches = recorded.verdict && rec.verdict && recorded.verdict->success == rec.verdict->success;
+    // Judged both times with the same outcome, or (an episode that ended before judging) ended
+    // both times at the same stage.
+    const bool matches = recorded.verdict && rec.verdict ? recorded.verdict->success == rec.verdict->success
+                                                         : !recorded.verdict && !rec.verdict && recorded.errorStage == rec.errorStage;
     const nlohmann::json j = {
         {"record", dir.toStdString()},
         {"task", rec.task},

@@ -25,6 +25,14 @@
 namespace adarpg::sim {
 namespace {
 
+/// A quote from a file for an error message: a binary file's bytes would garble the terminal.
+std::string printable(std::string text, std::size_t most = 60) {
+  if (text.size() > most) text = text.substr(0, most) + "...";
+  for (char& c : text)
+    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) > 0x7e) c = '?';
+  return text;
+}
+
 /// vtkOBJReader reads a coordinate it cannot parse ("nan", "1.2.3") as 0 and says nothing, so
 /// the vertex lines are checked first: three finite numbers each.
 void checkObjVertices(const std::string& path) {
@@ -43,7 +51,7 @@ void checkObjVertices(const std::string& path) {
     }
     if (!ok)
       throw Error("object", path + ": line " + std::to_string(lineNo) + ": a vertex needs three finite coordinates ('" +
-                                line.left(60).toStdString() + "')");
+                                printable(line.toStdString()) + "')");
   }
 }
 
@@ -81,7 +89,8 @@ std::shared_ptr<const TriangleMesh> read(const QFileInfo& info) {
   if (!complaint.empty()) {
     while (!complaint.empty() && (complaint.back() == '\n' || complaint.back() == ' ')) complaint.pop_back();
     const auto cut = complaint.rfind(": ");
-    throw Error("object", path + ": not a readable mesh (" + (cut == std::string::npos ? complaint : complaint.substr(cut + 2)) + ")");
+    throw Error("object", path + ": not a readable mesh (" +
+                              printable(cut == std::string::npos ? complaint : complaint.substr(cut + 2), 80) + ")");
   }
 
   vtkNew<vtkTriangleFilter> triangles; // quads and polygons become triangles; lines and points go
