@@ -166,14 +166,15 @@ int main(int argc, char** argv) {
   QString settingsError;
   try {
     setup.backends = adarpg::makeBackends(choice);
-  } catch (const adarpg::Error& e) {
+  } catch (const std::exception& e) { // adarpg::Error, or what a library let through
+    const auto* error = dynamic_cast<const adarpg::Error*>(&e);
     settingsError = QCoreApplication::translate("main", "%1: %2; running with the built-in backends until the settings are changed")
-                        .arg(QString::fromStdString(e.stage()), QString::fromUtf8(e.what()));
+                        .arg(QString::fromStdString(error ? error->stage() : "backends"), QString::fromUtf8(e.what()));
     choice = adarpg::BackendChoice{};
     try {
       setup.backends = adarpg::makeBackends(choice);
-    } catch (const adarpg::Error& e2) {
-      std::cerr << "adarpg-console: " << e2.stage() << ": " << e2.what() << "\n";
+    } catch (const std::exception& e2) {
+      std::cerr << "adarpg-console: " << e2.what() << "\n";
       return 2;
     }
   }
@@ -186,8 +187,8 @@ int main(int argc, char** argv) {
     objectScene.objectFile = p.value("object").toStdString();
     try {
       objectTask = adarpg::sim::inspectObjectFile(objectScene.objectFile, 0).task;
-    } catch (const adarpg::Error& e) {
-      std::cerr << "adarpg-console: " << e.stage() << ": " << e.what() << "\n";
+    } catch (const std::exception& e) {
+      std::cerr << "adarpg-console: " << p.value("object").toStdString() << ": " << e.what() << "\n";
       return 2;
     }
   }

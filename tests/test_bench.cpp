@@ -23,7 +23,7 @@ case "$seed" in
   2) kill -SEGV $$ ;;
   3) sleep 30 ;;
   4) echo 'Traceback (most recent call last): not a record' ;;
-  5) echo 'adarpg: config: unknown grounder' >&2; exit 2 ;;
+  5) printf 'adarpg: config: unknown grounder \377\376\n' >&2; exit 2 ;;
 esac
 )sh";
 
@@ -87,6 +87,12 @@ private Q_SLOTS:
     QVERIFY(r.outcomes[5].configError);
     QVERIFY2(QString::fromStdString(r.outcomes[5].reason).contains("unknown grounder"), r.outcomes[5].reason.c_str());
     for (const auto& out : r.outcomes) QCOMPARE(out.task, std::string("bottle"));
+    // Bytes that are not UTF-8 in a worker's words still make a result that saves.
+    BenchResult table;
+    table.settings.tasks = {"bottle"};
+    table.settings.episodes = 6;
+    table.outcomes = r.outcomes;
+    QVERIFY(QByteArray::fromStdString(benchResultJson(table)).contains("unknown grounder"));
   }
 
   void aWorkerThatCannotStartIsAnOutcomeToo() {

@@ -401,7 +401,8 @@ void MainWindow::showRecord(const EpisodeRecord& r, Stage next) {
 }
 
 void MainWindow::updateActions() {
-  const bool busy = session_->busy(), have = session_->hasEpisode();
+  // A record folder being read counts as busy: a run started meanwhile would be overwritten by it.
+  const bool busy = session_->busy() || folders_->busy(), have = session_->hasEpisode();
   const bool finished = session_->next() == Stage::Done;
   toolBar_->updateState(busy, have, finished, session_->waitingCall().has_value());
   // A finished or loaded episode takes edits too: they re-run it (applyCode()).

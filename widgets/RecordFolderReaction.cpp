@@ -50,7 +50,7 @@ void RecordFolderReaction::setBusy(bool busy) {
 }
 
 void RecordFolderReaction::openFolder(const QString& dir) {
-  if (busy_) return;
+  if (busy_ || session_.busy()) return; // a stage running would then overwrite what was read
   setBusy(true);
   auto* watcher = new QFutureWatcher<FolderResult>(this);
   connect(watcher, &QFutureWatcher<FolderResult>::finished, this, [this, watcher, dir] {

@@ -489,8 +489,8 @@ PointNet2 PointNet2::loadBytes(const std::string& bytes, const std::string& path
   torch::Tensor version, cfgT;
   if (!ar.try_read("adarpg_format", version) || version.numel() != 1 || version.item<std::int64_t>() != kFormatVersion)
     throw Error("affordance", "weights file '" + path + "' is not of this network's format (version " + std::to_string(kFormatVersion) + ")");
-  if (!ar.try_read("adarpg_config", cfgT) || cfgT.numel() != 9)
-    throw Error("affordance", "weights file '" + path + "' has no network configuration");
+  if (!ar.try_read("adarpg_config", cfgT) || cfgT.numel() != 9 || cfgT.scalar_type() != torch::kFloat32)
+    throw Error("affordance", "weights file '" + path + "' has no network configuration (9 float32 numbers)");
   PointNet2Config cfg;
   const float* c = cfgT.data_ptr<float>();
   for (int i = 0; i < 4; ++i) {

@@ -120,7 +120,7 @@ std::string benchResultJson(const BenchResult& r, int indent) {
     eps.push_back({{"task", o.task}, {"seed", o.seed}, {"index", o.index}, {"success", o.success},
                    {"reason", o.reason}, {"config_error", o.configError}, {"wall_s", o.wallS}});
   j["episodes"] = eps;
-  return j.dump(indent);
+  return j.dump(indent, ' ', false, json::error_handler_t::replace); // a worker's words may be any bytes
 }
 
 BenchResult benchResultFromJson(const std::string& text, const std::string& origin) {

@@ -22,7 +22,9 @@ std::string lastErrorLine(const QByteArray& err) {
   const QList<QByteArray> lines = err.trimmed().split('\n');
   QByteArray line = lines.isEmpty() ? QByteArray() : lines.back().trimmed();
   if (line.startsWith("adarpg: ")) line = line.mid(8);
-  return line.left(300).toStdString();
+  // Through QString: bytes that are not UTF-8 become U+FFFD and the cut falls between
+  // characters, so the reason is valid text in the result's JSON.
+  return QString::fromUtf8(line).left(300).toStdString();
 }
 
 struct Running {

@@ -556,7 +556,11 @@ void DeclaredObject::Impl::applyRules() {
 
 DeclaredObject::DeclaredObject(World& world, const std::string& json, const std::string& source, std::uint64_t seed)
     : d(std::make_unique<Impl>(world, source, seed)) {
-  d->parse(json);
+  try {
+    d->parse(json);
+  } catch (const Json::exception& e) { // a field of another type than the reader checked for
+    throw Error("object", source + ": a field has the wrong type (an array, object or boolean expected): " + e.what());
+  }
   std::shared_ptr<urdf::ModelInterface> model = d->external;
   if (!model) {
     d->buildUrdf();
