@@ -55,7 +55,9 @@ bool EpisodeWorker::open(const QString& task, quint64 seed, EpisodeConfig cfg) {
   try {
     episode_.reset();
     env_.reset();
-    Q_EMIT episodeClosed();
+    // The view is told only once the new episode stands: a scene that cannot be built (a
+    // record of an object file's task, a broken interpreter) must not wipe the record the
+    // operator was looking at and editing.
     if (!factory_) throw std::runtime_error("no environment factory was given to the console");
     env_ = factory_(task.toStdString(), seed);
     if (!env_) throw std::runtime_error("the environment factory returned no scene");
@@ -78,6 +80,7 @@ bool EpisodeWorker::open(const QString& task, quint64 seed, EpisodeConfig cfg) {
     env_->addStepObserver([this] {
       if (sinceScene_.elapsed() >= 1000 / kSceneRateHz) publishScene();
     });
+    Q_EMIT episodeClosed();
     Q_EMIT episodeStarted(shareRecord(), episode_->next());
     publishScene();
     return true;
