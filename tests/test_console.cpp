@@ -327,6 +327,26 @@ private Q_SLOTS:
     QVERIFY(step(Stage::Capture));
   }
 
+  void aSceneThatCannotBeBuiltKeepsTheRecordOnScreen() {
+    // The second scene asked for fails (a record of an object file's task, a broken
+    // interpreter): what the operator was looking at stays, and the error goes to the log.
+    ConsoleSetup setup = simSetup();
+    auto scenes = std::make_shared<int>(0);
+    setup.environment = [scenes](const std::string& task, std::uint64_t seed) -> std::unique_ptr<Environment> {
+      if (++*scenes > 1) throw std::runtime_error("no scene for the second episode");
+      return std::make_unique<sim::SimScene>(task, seed);
+    };
+    window_ = std::make_unique<MainWindow>(std::move(setup));
+    window_->show();
+    QVERIFY(startBottle(4));
+    QVERIFY(step(Stage::Capture));
+    window_->session().start(QStringLiteral("bottle"), 5);
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->session().busy(), kStageTimeoutMs);
+    QVERIFY2(logText().contains("no scene for the second episode"), qPrintable(logText()));
+    QCOMPARE(window_->session().record().seed, std::uint64_t(4));
+    QCOMPARE(stages()->statusOf(Stage::Capture), QStringLiteral("done"));
+  }
+
   void editedCodeIsWhatExecutes() {
     QVERIFY(startBottle(2));
     QVERIFY(stepThroughPlan());
