@@ -23,7 +23,6 @@ namespace {
 
 using json = nlohmann::json;
 
-/// The vertex count a PLY file's header declares; -1 when it declares none or cannot be read.
 /// What the PLY header says of the vertex element, read before PCL sees the file: PCL takes a
 /// negative or huge count as an allocation (and aborts), and fills coordinates it cannot map
 /// (double x, y, z, as some tools write) with zeros without a word.
@@ -224,11 +223,10 @@ LabelledPart loadPart(const std::string& jsonPath) {
   // PCL sizes the cloud from a 'camera' element's viewport when the file has one: a file whose
   // points were cut or added without mending that element would read with garbage points (or
   // lose some) without a word.
-  const long long declared = header.count;
-  if (header.present && std::size_t(declared) != c.size())
-    throw Error("dataset", "cloud '" + ply + "' declares " + std::to_string(declared) + " vertices but reads as " +
+  if (header.present && std::size_t(header.count) != c.size())
+    throw Error("dataset", "cloud '" + ply + "' declares " + std::to_string(header.count) + " vertices but reads as " +
                                std::to_string(c.size()) + " points: its 'camera' element's viewport disagrees with that count "
-                               "(set the viewport to " + std::to_string(declared) + " x 1 or remove the element)");
+                               "(set the viewport to " + std::to_string(header.count) + " x 1 or remove the element)");
   for (std::size_t i = 0; i < c.size(); ++i) {
     const Eigen::Vector3f x(c[i].x, c[i].y, c[i].z);
     if (!x.allFinite()) throw Error("dataset", "cloud '" + ply + "': point " + std::to_string(i) + " has a NaN or infinite coordinate");
