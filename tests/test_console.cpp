@@ -14,6 +14,7 @@
 #include "PolicyPanel.h"
 #include "ReasoningPanel.h"
 #include "SettingsDialog.h"
+#include "ApplySettings.h"
 #include "SettingsReaction.h"
 #include "SceneView.h"
 #include "SettingsKeys.h"
@@ -46,6 +47,8 @@
 #include <QWheelEvent>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QThread>
+#include <QTimer>
 #include <QTextBlock>
 
 using namespace adarpg;
@@ -485,7 +488,7 @@ private Q_SLOTS:
     SkillParams params;
     params.scoreThreshold = 0.7;
     params.rotationStep = 20 * M_PI / 180;
-    QVERIFY(reaction->apply(choice, params));
+    QVERIFY(applyAndWait(*reaction, choice, params));
     QSettings s;
     QCOMPARE(s.value(settings::kGrounder).toString(), QStringLiteral("embedded"));
     QCOMPARE(backendChoiceFrom(s).llm.model, std::string("llava"));
@@ -498,11 +501,49 @@ private Q_SLOTS:
     // A backend this build cannot make: the choice is stored, the log says why, the
     // backends in use stay.
     choice.grounder = "torchscript";
-    QVERIFY(!reaction->apply(choice, params));
+    QVERIFY(!applyAndWait(*reaction, choice, params));
     QVERIFY2(logText().contains("error in settings") && logText().contains("torchscript"), qPrintable(logText()));
     QCOMPARE(QSettings().value(settings::kGrounder).toString(), QStringLiteral("torchscript"));
     QVERIFY(find<EpisodeStatusBar>("statusBar")->backendsText().contains("grounder: embedded"));
     QVERIFY(QApplication::activeModalWidget() == nullptr);
+  }
+
+  // Backends are made off the GUI thread (a TorchScript grounder loads for many seconds): the
+  // window keeps drawing, nothing starts under them, and the episode waits for them to stand.
+  void backendsAreMadeWhileTheWindowKeepsRunning() {
+    ConsoleSetup setup = simSetup();
+    auto madeOn = std::make_shared<QThread*>(nullptr);
+    setup.makeBackends = [madeOn](const BackendChoice& c) {
+      *madeOn = QThread::currentThread();
+      QThread::msleep(600);
+      return makeBackends(c);
+    };
+    window_ = std::make_unique<MainWindow>(std::move(setup));
+    window_->show();
+    int ticks = 0;
+    QTimer tick;
+    connect(&tick, &QTimer::timeout, [&] { ++ticks; });
+    tick.start(10);
+    BackendChoice chosen;
+    chosen.grounder = "oracle";
+    chosen.variant = Variant::NoAffordance;
+    QSignalSpy made(window_->settingsReaction(), &SettingsReaction::finished);
+    QVERIFY(window_->newEpisodeReaction()->start(QStringLiteral("bottle"), 8, chosen));
+    QVERIFY(window_->settingsReaction()->busy());
+    QVERIFY(!find<QAction>("actionNewEpisode")->isEnabled());
+    QVERIFY(!find<QAction>("actionSettings")->isEnabled());
+    QVERIFY(!window_->newEpisodeReaction()->start(QStringLiteral("bottle"), 9, chosen)); // one at a time
+    QVERIFY2(find<EpisodeStatusBar>("statusBar")->currentMessage().contains("backends"),
+             qPrintable(find<EpisodeStatusBar>("statusBar")->currentMessage()));
+    QVERIFY(made.wait(kStageTimeoutMs));
+    QVERIFY(made.first().first().toBool());
+    QVERIFY(*madeOn != nullptr && *madeOn != QThread::currentThread());
+    QVERIFY2(ticks >= 20, qPrintable(QString::number(ticks))); // 600 ms of making: the loop ran on
+    QVERIFY(QTest::qWaitFor([&] { return !window_->session().busy() && window_->session().hasEpisode(); },
+                            kStageTimeoutMs));
+    QCOMPARE(window_->session().record().seed, quint64(8));
+    QVERIFY(find<QAction>("actionNewEpisode")->isEnabled());
+    QVERIFY(find<QAction>("actionSettings")->isEnabled());
   }
 
   void modelFilesAreSettingsAndAMissingOneIsLogged() {
@@ -533,7 +574,7 @@ private Q_SLOTS:
     // Variant full with weights that are not there: the log names the file, the choice is
     // stored, the backends in use stay.
     const QString inUse = find<EpisodeStatusBar>("statusBar")->backendsText();
-    QVERIFY(!window_->settingsReaction()->apply(back, dialog.params({})));
+    QVERIFY(!applyAndWait(*window_->settingsReaction(), back, dialog.params({})));
     QVERIFY2(logText().contains("Part affordance weights file /nonexistent/part_affordance.pt does not exist"),
              qPrintable(logText()));
     QVERIFY2(logText().contains("/models/sam_decoder.pt does not exist"), qPrintable(logText()));
@@ -558,7 +599,7 @@ private Q_SLOTS:
     const QStringList problems = unreadableModelFiles(other);
     QCOMPARE(problems.size(), 1);
     QVERIFY2(problems[0].contains("SAM decoder") && problems[0].contains("missing_decoder.pt"), qPrintable(problems[0]));
-    QVERIFY(window_->settingsReaction()->apply(other, {}));
+    QVERIFY(applyAndWait(*window_->settingsReaction(), other, {}));
     QCOMPARE(QString::fromStdString(backendChoiceFrom(QSettings()).torchscript.samEncoder), encoder);
     QVERIFY(QApplication::activeModalWidget() == nullptr);
   }
@@ -580,7 +621,9 @@ private Q_SLOTS:
     QCOMPARE(chosen.grounder, std::string("oracle"));
     QCOMPARE(chosen.variant, Variant::NoAffordance);
 
+    QSignalSpy made(window_->settingsReaction(), &SettingsReaction::finished);
     QVERIFY(window_->newEpisodeReaction()->start(QStringLiteral("bottle"), 5, chosen));
+    QVERIFY(made.wait(kStageTimeoutMs));
     QVERIFY(QTest::qWaitFor([&] { return !window_->session().busy() && window_->session().hasEpisode(); },
                             kStageTimeoutMs));
     QCOMPARE(window_->session().record().seed, quint64(5));
@@ -592,7 +635,12 @@ private Q_SLOTS:
     // A backend that cannot be made starts nothing and says why.
     BackendChoice bad = chosen;
     bad.reasoner = "no-such-reasoner";
-    QVERIFY(!window_->newEpisodeReaction()->start(QStringLiteral("bottle"), 6, bad));
+    made.clear();
+    QVERIFY(window_->newEpisodeReaction()->start(QStringLiteral("bottle"), 6, bad));
+    QVERIFY(made.wait(kStageTimeoutMs));
+    QCOMPARE(made.first().first().toBool(), false);
+    QTest::qWait(50); // a start, had one been queued, would now be under way
+    QVERIFY(!window_->session().busy());
     QCOMPARE(window_->session().record().seed, quint64(5));
     QVERIFY2(logText().contains("no-such-reasoner"), qPrintable(logText()));
   }
@@ -650,7 +698,7 @@ private Q_SLOTS:
     dialog.setValues(choice, {});
     QCOMPARE(dialog.choice().reasoner, std::string("openai"));
     QCOMPARE(dialog.choice().llm.baseUrl, choice.llm.baseUrl);
-    QVERIFY(window_->settingsReaction()->apply(dialog.choice(), dialog.params({})));
+    QVERIFY(applyAndWait(*window_->settingsReaction(), dialog.choice(), dialog.params({})));
     QSettings s;
     s.sync();
     QFile file(s.fileName());

@@ -6,6 +6,7 @@
 #include "EpisodeSession.h"
 #include "MainWindow.h"
 #include "PolicyEditor.h"
+#include "ApplySettings.h"
 #include "SettingsReaction.h"
 #include "SimScene.h"
 #include "SkillCallsPanel.h"
@@ -251,7 +252,7 @@ private Q_SLOTS:
   // cloud shows the model's scores: its low and its high scores in their own colours.
   void partModelHeatmapAfterAFullEpisode() {
     BackendChoice defaults; // embedded grounder, variant full, the embedded weights
-    QVERIFY(window_->settingsReaction()->apply(defaults, window_->session().config().skills));
+    QVERIFY(applyAndWait(*window_->settingsReaction(), defaults, window_->session().config().skills));
     window_->startEpisode(QStringLiteral("bottle"), 3);
     QVERIFY(idle());
     find<QAction>("actionRun")->trigger();

@@ -98,7 +98,7 @@ MainWindow::MainWindow(ConsoleSetup setup, QWidget* parent) : QMainWindow(parent
   toolBar_->addAction(rerun_->action());
   setWindowIcon(applicationIcon());
   folders_ = new RecordFolderReaction(*session_, this);
-  settings_ = new SettingsReaction(*session_, this);
+  settings_ = new SettingsReaction(*session_, this, std::move(setup.makeBackends));
   newEpisode_ = new NewEpisodeReaction(*toolBar_, *settings_, *session_, tasks_, this);
   benchmark_ = new BenchmarkReaction(this);
   buildDocks();
@@ -307,6 +307,11 @@ void MainWindow::connectSession() {
     log_->appendInfo(tr("settings"), tr("new episodes use the new settings"));
   });
   connect(folders_, &RecordFolderReaction::busyChanged, this, &MainWindow::updateActions);
+  connect(settings_, &SettingsReaction::busyChanged, this, [this](bool busy) {
+    if (busy) statusBar_->showMessage(tr("Making the backends…"));
+    else statusBar_->clearMessage();
+    updateActions();
+  });
   connect(folders_, &RecordFolderReaction::opened, this, [this](const QString& dir) {
     timeline_->skillCalls()->clear();
     timeline_->skillCalls()->showRecord(session_->record());
@@ -402,7 +407,8 @@ void MainWindow::showRecord(const EpisodeRecord& r, Stage next) {
 
 void MainWindow::updateActions() {
   // A record folder being read counts as busy: a run started meanwhile would be overwritten by it.
-  const bool busy = session_->busy() || folders_->busy(), have = session_->hasEpisode();
+  // So do backends being made: a new episode started meanwhile would run with the old ones.
+  const bool busy = session_->busy() || folders_->busy() || settings_->busy(), have = session_->hasEpisode();
   const bool finished = session_->next() == Stage::Done;
   toolBar_->updateState(busy, have, finished, session_->waitingCall().has_value());
   // A finished or loaded episode takes edits too: they re-run it (applyCode()).

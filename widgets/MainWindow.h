@@ -4,6 +4,8 @@
 /// the parts; each panel is its own class, each user action beyond wiring is a small
 /// "reaction" class, and the episode runs on EpisodeSession's thread.
 #include "EpisodeWorker.h"
+#include "SettingsReaction.h"
+#include "episode/BackendFactory.h"
 
 #include <QMainWindow>
 #include <QStringList>
@@ -41,6 +43,7 @@ struct ConsoleSetup {
   Backends backends;
   EpisodeConfig config;           ///< template of every episode (variant, skill parameters)
   QStringList tasks{QStringLiteral("bottle")};
+  BackendMaker makeBackends = adarpg::makeBackends; ///< for Settings and New episode with backends
 };
 
 class MainWindow : public QMainWindow {

@@ -37,11 +37,13 @@ void NewEpisodeReaction::retranslate() {
 }
 
 bool NewEpisodeReaction::start(const QString& task, quint64 seed, const BackendChoice& choice) {
-  if (session_.busy()) return false;
-  if (!settings_.apply(choice, skillParamsFrom(QSettings(), session_.config().skills))) return false;
-  toolBar_.setChoice(task, seed);
-  session_.start(task, seed);
-  return true;
+  if (session_.busy() || settings_.busy()) return false;
+  return settings_.apply(choice, skillParamsFrom(QSettings(), session_.config().skills), [this, task, seed](bool ok) {
+    if (!ok) return; // the log says why the backends could not be made
+    // Queued behind the hand-over of the new backends, so the episode runs with them.
+    toolBar_.setChoice(task, seed);
+    session_.start(task, seed);
+  });
 }
 
 } // namespace adarpg::widgets

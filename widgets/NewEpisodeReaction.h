@@ -27,8 +27,9 @@ public:
   QAction* action() const { return action_; }
   void retranslate();
 
-  /// What OK does: apply the backends, then start `task` with `seed`. False when the backends
-  /// could not be made or an episode cannot start now (the session is busy).
+  /// What OK does: apply the backends (made off the GUI thread), then start `task` with `seed`
+  /// once they stand. False when nothing can start now (an episode or backends are busy);
+  /// backends that cannot be made start nothing, and the log says why.
   bool start(const QString& task, quint64 seed, const BackendChoice& choice);
 
 private:

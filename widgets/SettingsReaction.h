@@ -1,11 +1,15 @@
 #pragma once
 /// File > Settings (Ctrl+,): shows SettingsDialog with the stored values, stores what the
-/// operator accepts (QSettings, SettingsKeys.h) and makes the backends for new episodes. A
-/// backend that cannot be made keeps the stored choice and says why in the log; episodes go
-/// on with the backends they had.
+/// operator accepts (QSettings, SettingsKeys.h) and makes the backends for new episodes. The
+/// backends are made on a pool thread (a TorchScript grounder loads GroundingDINO and SAM for
+/// many seconds), so the window keeps drawing and taking input; while they are made the
+/// reaction is busy and the main window starts nothing. A backend that cannot be made keeps
+/// the stored choice and says why in the log; episodes go on with the backends they had.
 #include "episode/Episode.h"
 
 #include <QObject>
+
+#include <functional>
 
 class QAction;
 class QWidget;
@@ -18,26 +22,41 @@ namespace adarpg::widgets {
 
 class EpisodeSession;
 
+/// Makes the backends of a choice (adarpg::makeBackends; tests pass a slower or failing one).
+/// Called on a pool thread.
+using BackendMaker = std::function<Backends(const BackendChoice&)>;
+
 class SettingsReaction : public QObject {
   Q_OBJECT
 public:
-  SettingsReaction(EpisodeSession& session, QWidget* dialogParent);
+  SettingsReaction(EpisodeSession& session, QWidget* dialogParent, BackendMaker make);
   QAction* action() const { return action_; }
   void retranslate();
+  /// The backends of the last apply() are being made.
+  bool busy() const { return busy_; }
 
-  /// Stores `choice` and `params`, then makes and hands the backends to the session (no dialog).
-  /// Returns false, with errorOccurred, when a backend cannot be made.
-  bool apply(const BackendChoice& choice, const SkillParams& params);
+  /// Stores `choice` and `params` at once, then makes the backends off the GUI thread and
+  /// hands them to the session (no dialog). When that is done, `applied` or `errorOccurred`
+  /// is emitted, then `finished`, then `then` (if given) is called with the outcome, all on
+  /// the GUI thread. Returns false, doing nothing, while a previous apply is still busy.
+  bool apply(const BackendChoice& choice, const SkillParams& params, std::function<void(bool ok)> then = {});
 
 Q_SIGNALS:
   /// New episodes will run with these.
   void applied(const adarpg::Backends& backends, const adarpg::EpisodeConfig& config);
   void errorOccurred(const QString& stage, const QString& message);
+  void busyChanged(bool busy);
+  /// The end of an apply(): whether the backends were made and handed to the session.
+  void finished(bool ok);
 
 private:
+  void setBusy(bool busy);
+
   EpisodeSession& session_;
   QWidget* dialogParent_ = nullptr;
   QAction* action_ = nullptr;
+  BackendMaker make_;
+  bool busy_ = false;
 };
 
 } // namespace adarpg::widgets
