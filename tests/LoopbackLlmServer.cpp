@@ -143,6 +143,12 @@ ScriptedReply LoopbackLlmServer::ok(const std::string& content, const std::strin
   return r;
 }
 
+ScriptedReply LoopbackLlmServer::hanging() {
+  ScriptedReply r;
+  r.hang = true;
+  return r;
+}
+
 ScriptedReply LoopbackLlmServer::error(int status, const std::string& message, const std::string& type,
                                        const std::string& code) {
   using nlohmann::json;

@@ -44,6 +44,8 @@ public:
   static ScriptedReply ok(const std::string& content, const std::string& finishReason = "stop");
   static ScriptedReply error(int status, const std::string& message, const std::string& type,
                              const std::string& code = {});
+  /// Reads the request and never answers (a timeout, or a wait to cancel).
+  static ScriptedReply hanging();
 
   struct Impl;
 

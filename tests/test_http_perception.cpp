@@ -1,6 +1,7 @@
 // The Grounded-SAM HTTP backend with the real libcurl transport against a loopback server:
 // the request it sends, boxes and masks it returns, retries on 5xx and timeouts, and clear
 // errors on 4xx, refusals and malformed replies.
+#include "CancelAfter.h"
 #include "LoopbackLlmServer.h"
 
 #include "common/Error.h"
@@ -150,16 +151,52 @@ private Q_SLOTS:
 
   void timeoutIsRetriedThenReported() {
     LoopbackLlmServer server;
-    ScriptedReply hang;
-    hang.hang = true;
-    server.enqueue(hang);
-    server.enqueue(hang);
+    server.enqueue(LoopbackLlmServer::hanging());
+    server.enqueue(LoopbackLlmServer::hanging());
     HttpPerceptionConfig c = configFor(server);
     c.timeoutS = 0.5;
     c.maxRetries = 1;
     GroundedSamClient client(c);
     const QString e = errorOf([&] { client.detect(frame(), "cap"); });
     QVERIFY2(e.contains("timed out") && e.contains("2 attempts"), qPrintable(e));
+  }
+
+  // A cancel (the console's Stop, or its window closing) ends a request the server does not
+  // answer, and the wait before a retry, at once rather than after the timeouts.
+  void aCancelStopsTheRequestAndItsRetries() {
+    LoopbackLlmServer server;
+    server.enqueue(LoopbackLlmServer::hanging());
+    HttpPerceptionConfig c = configFor(server);
+    c.timeoutS = 30;
+    c.maxRetries = 2;
+    HttpGrounder grounder(std::make_shared<GroundedSamClient>(c));
+    QElapsedTimer t;
+    QString e;
+    {
+      const CancelAfter cancel(std::chrono::milliseconds(300));
+      grounder.setCancel(cancel.cancelled());
+      t.start();
+      e = errorOf([&] { grounder.ground(frame(), "cap"); });
+    }
+    QVERIFY2(e.startsWith("ground: ") && e.contains("cancelled"), qPrintable(e));
+    QVERIFY2(t.elapsed() < 3000, qPrintable(QString::number(t.elapsed())));
+
+    // In the wait before a retry: a 500, then a cancel during the 20 s back-off.
+    server.enqueue(LoopbackLlmServer::error(500, "busy", "server_error"));
+    c.retryDelayS = 20;
+    HttpGrounder backingOff(std::make_shared<GroundedSamClient>(c));
+    {
+      const CancelAfter cancel(std::chrono::milliseconds(300));
+      backingOff.setCancel(cancel.cancelled());
+      t.restart();
+      e = errorOf([&] { backingOff.ground(frame(), "cap"); });
+    }
+    QVERIFY2(e.contains("cancelled"), qPrintable(e));
+    QVERIFY2(t.elapsed() < 3000, qPrintable(QString::number(t.elapsed())));
+    // The cancel taken back, the same grounder asks again and is answered.
+    backingOff.setCancel({});
+    server.enqueue(reply(twoDetections()));
+    QCOMPARE(backingOff.ground(frame(), "cap").size(), std::size_t(2));
   }
 
   void refusalSaysWhy() {

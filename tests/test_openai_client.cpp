@@ -1,6 +1,7 @@
 // The OpenAI-compatible client with the real libcurl transport against a loopback server:
 // success, retries (429 with Retry-After, 5xx), timeouts, malformed and truncated replies,
 // quota, bad key, refusal, no code, cancellation; the response store keeps no key.
+#include "CancelAfter.h"
 #include "LoopbackLlmServer.h"
 
 #include "reasoning/CodeBlocks.h"
@@ -196,10 +197,8 @@ private Q_SLOTS:
 
   void timeout() {
     LoopbackLlmServer server;
-    ScriptedReply hang;
-    hang.hang = true;
-    server.enqueue(hang);
-    server.enqueue(hang);
+    server.enqueue(LoopbackLlmServer::hanging());
+    server.enqueue(LoopbackLlmServer::hanging());
     LlmSettings s = settingsFor(server);
     s.requestTimeoutS = 0.5;
     s.retry.maxRetries = 1;
@@ -329,22 +328,18 @@ private Q_SLOTS:
 
   void cancellationDuringTransfer() {
     LoopbackLlmServer server;
-    ScriptedReply hang;
-    hang.hang = true;
-    server.enqueue(hang);
+    server.enqueue(LoopbackLlmServer::hanging());
     LlmSettings s = settingsFor(server);
     s.requestTimeoutS = 30;
     OpenAiClient client(s);
-    std::atomic<bool> stop{false};
-    client.setCancel([&] { return stop.load(); });
-    std::thread canceller([&] {
-      std::this_thread::sleep_for(std::chrono::milliseconds(300));
-      stop = true;
-    });
     QElapsedTimer t;
-    t.start();
-    const auto e = failureOf([&] { client.complete(textRequest()); });
-    canceller.join();
+    std::optional<LlmError> e;
+    {
+      const CancelAfter cancel(std::chrono::milliseconds(300));
+      client.setCancel(cancel.cancelled());
+      t.start();
+      e = failureOf([&] { client.complete(textRequest()); });
+    }
     QVERIFY(e);
     QCOMPARE(e->failure(), LlmFailure::Cancelled);
     QVERIFY2(t.elapsed() < 3000, "cancelling took too long");
@@ -356,16 +351,14 @@ private Q_SLOTS:
     limited.headers = {{"Retry-After", "20"}};
     server.enqueue(limited);
     OpenAiClient client(settingsFor(server));
-    std::atomic<bool> stop{false};
-    client.setCancel([&] { return stop.load(); });
-    std::thread canceller([&] {
-      std::this_thread::sleep_for(std::chrono::milliseconds(300));
-      stop = true;
-    });
     QElapsedTimer t;
-    t.start();
-    const auto e = failureOf([&] { client.complete(textRequest()); });
-    canceller.join();
+    std::optional<LlmError> e;
+    {
+      const CancelAfter cancel(std::chrono::milliseconds(300));
+      client.setCancel(cancel.cancelled());
+      t.start();
+      e = failureOf([&] { client.complete(textRequest()); });
+    }
     QVERIFY(e && e->failure() == LlmFailure::Cancelled);
     QVERIFY(t.elapsed() < 3000);
     QCOMPARE(int(server.requests().size()), 1);

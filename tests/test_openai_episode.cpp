@@ -1,6 +1,7 @@
 // A full bottle episode with --reasoner openai against a loopback server that answers like
 // GPT-4o (a description, then prose and a fenced Python block), recorded; then the same
 // episode replayed from the store with no server at all gives the identical record.
+#include "CancelAfter.h"
 #include "LoopbackLlmServer.h"
 
 #include "SimScene.h"
@@ -182,6 +183,29 @@ private Q_SLOTS:
     QCOMPARE(QString::fromStdString(noCode.record().errorStage), QString("plan"));
     QVERIFY(!noCode.record().infrastructureFailure);
     QVERIFY(noCode.record().verdict.has_value() && !noCode.record().success());
+  }
+
+  // The episode's cancel (the console's Stop, its window closing) reaches the language-model
+  // call: a server that never answers does not hold the describe stage for its timeouts.
+  void aCancelEndsAWaitingModelCall() {
+    LoopbackLlmServer server;
+    server.setResponder([](const ReceivedRequest&) { return LoopbackLlmServer::hanging(); });
+    BackendChoice c = openAiChoice(server.baseUrl().toStdString(), "live", {});
+    c.llm.timeoutS = 60;
+    c.llm.maxRetries = 2;
+    sim::SimScene scene("bottle", 0);
+    Episode episode(scene, makeBackends(c), EpisodeConfig{});
+    QVERIFY(episode.step()); // capture
+    QElapsedTimer t;
+    {
+      const CancelAfter cancel(std::chrono::milliseconds(300));
+      episode.setCancel(cancel.cancelled());
+      t.start();
+      episode.step(); // describe, cancelled
+    }
+    QVERIFY2(t.elapsed() < 5000, qPrintable(QString::number(t.elapsed())));
+    QCOMPARE(QString::fromStdString(episode.record().errorStage), QString("describe"));
+    QVERIFY2(QString::fromStdString(episode.record().error).contains("cancelled"), episode.record().error.c_str());
   }
 
   void configurationErrorsAreClear() {

@@ -100,12 +100,39 @@ void Episode::fail(Stage s, const std::string& message, bool infrastructure) {
   }
 }
 
+namespace {
+
+/// The episode's cancel, given to the backends that wait on a server (the language model, a
+/// remote grounder) for one stage, and taken back after it: the backends outlive the episode.
+class BackendCancelScope {
+public:
+  BackendCancelScope(const Backends& b, const std::function<bool()>& cancel) : b_(b), set_(bool(cancel)) {
+    if (!set_) return;
+    if (b_.reasoner) b_.reasoner->setCancel(cancel);
+    if (b_.grounder) b_.grounder->setCancel(cancel);
+  }
+  ~BackendCancelScope() {
+    if (!set_) return;
+    if (b_.reasoner) b_.reasoner->setCancel({});
+    if (b_.grounder) b_.grounder->setCancel({});
+  }
+  BackendCancelScope(const BackendCancelScope&) = delete;
+  BackendCancelScope& operator=(const BackendCancelScope&) = delete;
+
+private:
+  const Backends& b_;
+  bool set_;
+};
+
+} // namespace
+
 bool Episode::step() {
   if (finished()) return false;
   const Stage s = next_;
   const auto t0 = std::chrono::steady_clock::now();
   bool ok = true;
   try {
+    const BackendCancelScope cancellable(be_, cancel_);
     runStage(s);
   } catch (const LlmError& e) { // no answer at all (key, quota, network) means it could not run
     fail(s, e.what(), !e.modelAnswered());

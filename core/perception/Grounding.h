@@ -2,6 +2,7 @@
 /// Part grounding (text -> boxes) and segmentation (box -> mask) interfaces.
 #include "geometry/Camera.h"
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,9 @@ public:
   /// Backend name as reported in episode output, e.g. "oracle".
   virtual std::string name() const = 0;
   virtual std::vector<Box> ground(const Frame& frame, const std::string& text) = 0;
+  /// Polled during a remote request (and its retries), which stops when it returns true; an
+  /// empty function cancels nothing. Backends that compute locally ignore it.
+  virtual void setCancel(std::function<bool()> cancelled) { (void)cancelled; }
 };
 
 /// Box-prompted segmentation: image + box -> mask.

@@ -140,11 +140,23 @@ std::vector<GroundedMask> GroundedSamClient::detect(const Frame& frame, const st
   req.body = body.dump();
   req.timeoutMs = long(config_.timeoutS * 1000);
   req.connectTimeoutMs = long(config_.connectTimeoutS * 1000);
+  std::function<bool()> cancelled;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    cancelled = cancel_ ? cancel_ : [] { return false; };
+  }
+  const auto stop = [&req] { return Error("ground", "the request to the segmentation server at " + req.url + " was cancelled"); };
   std::string lastFailure;
   for (int attempt = 0; attempt <= config_.maxRetries; ++attempt) {
-    if (attempt > 0)
-      std::this_thread::sleep_for(std::chrono::duration<double>(config_.retryDelayS * std::pow(2.0, attempt - 1)));
-    const HttpResponse res = transport_->post(req, [] { return false; });
+    if (attempt > 0) { // the wait before a retry, cut short by a cancel
+      const auto until = std::chrono::steady_clock::now() +
+                         std::chrono::duration<double>(config_.retryDelayS * std::pow(2.0, attempt - 1));
+      while (std::chrono::steady_clock::now() < until && !cancelled())
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    if (cancelled()) throw stop();
+    const HttpResponse res = transport_->post(req, cancelled);
+    if (res.failure == HttpResponse::Failure::Cancelled) throw stop();
     if (res.failure != HttpResponse::Failure::None) {
       const bool retry = res.failure == HttpResponse::Failure::Timeout || res.failure == HttpResponse::Failure::Unreachable ||
                          res.failure == HttpResponse::Failure::Other;
@@ -170,6 +182,11 @@ std::vector<GroundedMask> GroundedSamClient::detect(const Frame& frame, const st
   }
   throw Error("ground", "the segmentation server at " + req.url + " failed after " + std::to_string(config_.maxRetries + 1) +
                             " attempts (" + lastFailure + ")");
+}
+
+void GroundedSamClient::setCancel(std::function<bool()> cancelled) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  cancel_ = std::move(cancelled);
 }
 
 std::vector<GroundedMask> GroundedSamClient::lastFor(const Frame& frame) const {

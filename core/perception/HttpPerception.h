@@ -42,6 +42,8 @@ public:
   std::vector<GroundedMask> detect(const Frame& frame, const std::string& text);
   /// The detections of the last detect() on this frame, empty when there was none.
   std::vector<GroundedMask> lastFor(const Frame& frame) const;
+  /// Polled during a request and between its retries; detect() then throws Error("ground", ...).
+  void setCancel(std::function<bool()> cancelled);
 
 private:
   HttpPerceptionConfig config_;
@@ -49,6 +51,7 @@ private:
   mutable std::mutex mutex_;
   std::size_t lastKey_ = 0;
   std::vector<GroundedMask> last_;
+  std::function<bool()> cancel_;
 };
 
 /// The server's boxes, labelled "http:<url>".
@@ -57,6 +60,7 @@ public:
   explicit HttpGrounder(std::shared_ptr<GroundedSamClient> client) : client_(std::move(client)) {}
   std::string name() const override;
   std::vector<Box> ground(const Frame& frame, const std::string& text) override;
+  void setCancel(std::function<bool()> cancelled) override { client_->setCancel(std::move(cancelled)); }
 
 private:
   std::shared_ptr<GroundedSamClient> client_;
