@@ -714,47 +714,47 @@ Start a new episode and step through the capture stage.</source>
         <translation>正在全新场景中重新运行 %1，种子 %2</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeWorker.cpp" line="88"/>
+        <location filename="../widgets/EpisodeWorker.cpp" line="91"/>
         <source>could not start a %1 episode (seed %2): %3</source>
         <translation>无法开始 %1 回合（种子 %2）：%3</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeWorker.cpp" line="107"/>
+        <location filename="../widgets/EpisodeWorker.cpp" line="110"/>
         <source>no episode is open; start a new episode first</source>
         <translation>没有打开的回合；请先开始新回合</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeWorker.cpp" line="121"/>
+        <location filename="../widgets/EpisodeWorker.cpp" line="124"/>
         <source>unexpected failure: %1</source>
         <translation>意外故障：%1</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeWorker.cpp" line="139"/>
+        <location filename="../widgets/EpisodeWorker.cpp" line="142"/>
         <source>the episode has finished; start a new one</source>
         <translation>回合已结束；请开始新回合</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeWorker.cpp" line="156"/>
+        <location filename="../widgets/EpisodeWorker.cpp" line="159"/>
         <source>stopped by the operator</source>
         <translation>已被操作员停止</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeWorker.cpp" line="156"/>
+        <location filename="../widgets/EpisodeWorker.cpp" line="159"/>
         <source>paused by the operator</source>
         <translation>已被操作员暂停</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeWorker.cpp" line="163"/>
+        <location filename="../widgets/EpisodeWorker.cpp" line="166"/>
         <source>description replaced; the next step grounds it</source>
         <translation>描述已替换；下一步将重新定位</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeWorker.cpp" line="176"/>
+        <location filename="../widgets/EpisodeWorker.cpp" line="179"/>
         <source>policy code replaced; it runs at the execute stage</source>
         <translation>策略代码已替换；将在执行阶段运行</translation>
     </message>
     <message>
-        <location filename="../widgets/EpisodeWorker.cpp" line="202"/>
+        <location filename="../widgets/EpisodeWorker.cpp" line="205"/>
         <source>box replaced by the operator&apos;s; segmenting it again</source>
         <translation>边界框已替换为操作员绘制的框；正在重新分割</translation>
     </message>
@@ -946,48 +946,53 @@ Start a new episode and step through the capture stage.</source>
         <translation>新回合将使用新的设置</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="315"/>
-        <location filename="../widgets/MainWindow.cpp" line="318"/>
+        <location filename="../widgets/MainWindow.cpp" line="311"/>
+        <source>Making the backends…</source>
+        <translation>正在创建后端…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="320"/>
+        <location filename="../widgets/MainWindow.cpp" line="323"/>
         <source>record</source>
         <translation>记录</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="315"/>
+        <location filename="../widgets/MainWindow.cpp" line="320"/>
         <source>opened %1</source>
         <translation>已打开 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="318"/>
+        <location filename="../widgets/MainWindow.cpp" line="323"/>
         <source>saved %1</source>
         <translation>已保存 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="358"/>
+        <location filename="../widgets/MainWindow.cpp" line="363"/>
         <source>Error in %1: %2</source>
         <translation>%1 出错：%2</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="375"/>
+        <location filename="../widgets/MainWindow.cpp" line="380"/>
         <source>Showing the episode after the %1 stage (a new stage or a click on a skill call shows another moment)</source>
         <translation>显示 %1 阶段之后的回合（新的阶段或点击技能调用会显示另一时刻）</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="322"/>
+        <location filename="../widgets/MainWindow.cpp" line="327"/>
         <source>judge</source>
         <translation>判定</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="322"/>
+        <location filename="../widgets/MainWindow.cpp" line="327"/>
         <source>the simulator judges the episode a %1</source>
         <translation>仿真器判定本回合为%1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="323"/>
+        <location filename="../widgets/MainWindow.cpp" line="328"/>
         <source>success</source>
         <translation>成功</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="323"/>
+        <location filename="../widgets/MainWindow.cpp" line="328"/>
         <source>failure</source>
         <translation>失败</translation>
     </message>
@@ -1467,22 +1472,22 @@ Start a new episode and step through the capture stage.</source>
 <context>
     <name>adarpg::widgets::SettingsReaction</name>
     <message>
-        <location filename="../widgets/SettingsReaction.cpp" line="29"/>
+        <location filename="../widgets/SettingsReaction.cpp" line="44"/>
         <source>S&amp;ettings…</source>
         <translation>设置(&amp;E)…</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsReaction.cpp" line="36"/>
+        <location filename="../widgets/SettingsReaction.cpp" line="58"/>
         <source>%1; the setting is kept</source>
         <translation>%1；该设置已保留</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsReaction.cpp" line="44"/>
+        <location filename="../widgets/SettingsReaction.cpp" line="75"/>
         <source>%1: %2; new episodes keep the backends they had</source>
         <translation>%1：%2；新回合沿用原有后端</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsReaction.cpp" line="49"/>
+        <location filename="../widgets/SettingsReaction.cpp" line="78"/>
         <source>%1; new episodes keep the backends they had</source>
         <translation>%1；新回合沿用原有后端</translation>
     </message>
@@ -1707,7 +1712,7 @@ variant full).</source>
         <translation>要打开的回合记录文件夹（adarpg episode --out DIR，或“文件 &gt; 保存”）。</translation>
     </message>
     <message>
-        <location filename="../app/console_main.cpp" line="170"/>
+        <location filename="../app/console_main.cpp" line="171"/>
         <source>%1: %2; running with the built-in backends until the settings are changed</source>
         <translation>%1：%2；在更改设置之前使用内置后端运行</translation>
     </message>
