@@ -159,26 +159,18 @@ int main(int argc, char** argv) {
   }
 
   adarpg::widgets::ConsoleSetup setup;
-  // The backends of the settings dialog; where they cannot be made, the built-in ones (offline
-  // reasoner, embedded grounder, variant full), and the log says so: the settings are kept.
+  // The window opens with the built-in backends (offline reasoner, embedded grounder, variant
+  // full); those of the settings dialog are made once it shows, off the GUI thread (a TorchScript
+  // grounder loads for many seconds). Where they cannot be made, the built-in ones stay and the
+  // log says so: the settings are kept.
   const QSettings stored;
-  adarpg::BackendChoice choice = adarpg::widgets::backendChoiceFrom(stored);
-  QString settingsError;
   try {
-    setup.backends = adarpg::makeBackends(choice);
-  } catch (const std::exception& e) { // adarpg::Error, or what a library let through
-    const auto* error = dynamic_cast<const adarpg::Error*>(&e);
-    settingsError = QCoreApplication::translate("main", "%1: %2; running with the built-in backends until the settings are changed")
-                        .arg(QString::fromStdString(error ? error->stage() : "backends"), QString::fromUtf8(e.what()));
-    choice = adarpg::BackendChoice{};
-    try {
-      setup.backends = adarpg::makeBackends(choice);
-    } catch (const std::exception& e2) {
-      std::cerr << "adarpg-console: " << e2.what() << "\n";
-      return 2;
-    }
+    setup.backends = adarpg::makeBackends(adarpg::BackendChoice{});
+  } catch (const std::exception& e) {
+    std::cerr << "adarpg-console: " << e.what() << "\n";
+    return 2;
   }
-  setup.config.variant = choice.variant;
+  setup.config.variant = adarpg::BackendChoice{}.variant;
   setup.config.skills = adarpg::widgets::skillParamsFrom(stored);
   // --object: that file's task is built from it (checked here, so a bad file is named at once).
   adarpg::sim::SceneOptions objectScene;
@@ -203,13 +195,33 @@ int main(int argc, char** argv) {
 
   adarpg::widgets::MainWindow window(std::move(setup));
   window.show();
-  if (!settingsError.isEmpty()) {
-    std::cerr << "adarpg-console: " << settingsError.toStdString() << "\n";
-    window.reportError(QStringLiteral("settings"), settingsError);
-  }
-  // Model files named in the settings but missing, even those the chosen backends do not use.
-  for (const QString& problem : adarpg::widgets::unreadableModelFiles(adarpg::widgets::backendChoiceFrom(stored)))
-    window.reportError(QStringLiteral("settings"), problem);
+  // The stored backends: a failure is said on stderr too, and what starts at launch (an episode,
+  // a record folder) waits for them.
+  auto* settings = window.settingsReaction();
+  auto startupErrors = std::make_shared<QMetaObject::Connection>(QObject::connect(
+      settings, &adarpg::widgets::SettingsReaction::errorOccurred, &window,
+      [](const QString&, const QString& message) { std::cerr << "adarpg-console: " << message.toStdString() << "\n"; }));
+  settings->apply(adarpg::widgets::backendChoiceFrom(stored), adarpg::widgets::skillParamsFrom(stored),
+                  [startupErrors](bool) { QObject::disconnect(*startupErrors); });
+  // Runs `work` once the backends stand and the session has taken them (it is idle again).
+  const auto onceBackendsStand = [settings, &window](std::function<void()> work) {
+    const auto whenIdle = [&window, work] {
+      auto& session = window.session();
+      if (!session.busy()) return work();
+      auto conn = std::make_shared<QMetaObject::Connection>();
+      *conn = QObject::connect(&session, &adarpg::widgets::EpisodeSession::busyChanged, &window, [conn, work](bool busy) {
+        if (busy) return;
+        QObject::disconnect(*conn);
+        work();
+      });
+    };
+    if (!settings->busy()) return whenIdle();
+    auto conn = std::make_shared<QMetaObject::Connection>();
+    *conn = QObject::connect(settings, &adarpg::widgets::SettingsReaction::finished, &window, [conn, whenIdle](bool) {
+      QObject::disconnect(*conn);
+      whenIdle();
+    });
+  };
   adarpg::widgets::EventLoopProbe probe(window.session());
   app.setTiming(p.isSet("report-timing"));
   if (p.isSet("report-timing"))
@@ -235,42 +247,47 @@ int main(int argc, char** argv) {
                        std::cerr << "adarpg-console: " << message.toStdString() << "\n";
                        if (p.isSet("quit")) QCoreApplication::exit(3);
                      });
-    QTimer::singleShot(0, &window, [folders, dir = dirs.first()] { folders->openFolder(dir); });
+    onceBackendsStand([folders, dir = dirs.first()] { folders->openFolder(dir); });
     return app.exec();
   }
   const bool report = p.isSet("screenshot") || p.isSet("quit");
   const QString task = p.isSet("task") ? p.value("task") : QStringLiteral("bottle");
   if (scripted || report) {
     auto& session = window.session();
-    // Once every queued request has finished, judge the outcome, save and maybe quit.
-    auto conn = std::make_shared<QMetaObject::Connection>();
-    *conn = QObject::connect(&session, &adarpg::widgets::EpisodeSession::busyChanged, &window, [&, conn](bool busy) {
-      if (busy) return;
-      QObject::disconnect(*conn); // once: later steps by the operator are not scripted
-      const bool ran = session.hasEpisode() && !session.record().infrastructureFailure &&
-                       (!p.isSet("run") || session.record().verdict.has_value());
-      bool ok = ran;
-      if (p.isSet("screenshot")) ok = saveScreenshot(window, p.value("screenshot")) && ok;
-      if (p.isSet("report-timing")) {
-        QJsonObject r = probe.report();
-        r.insert("slowest_events", app.slowestEvents());
-        std::cerr << QJsonDocument(r).toJson(QJsonDocument::Compact).toStdString() << "\n";
-      }
-      if (p.isSet("quit")) QCoreApplication::exit(ran ? (ok ? 0 : 1) : 3);
-    });
+    // Once every request queued from here has finished, judge the outcome, save and maybe quit.
+    const auto reportWhenIdle = [&] {
+      auto conn = std::make_shared<QMetaObject::Connection>();
+      *conn = QObject::connect(&session, &adarpg::widgets::EpisodeSession::busyChanged, &window, [&, conn](bool busy) {
+        if (busy) return;
+        QObject::disconnect(*conn); // once: later steps by the operator are not scripted
+        const bool ran = session.hasEpisode() && !session.record().infrastructureFailure &&
+                         (!p.isSet("run") || session.record().verdict.has_value());
+        bool ok = ran;
+        if (p.isSet("screenshot")) ok = saveScreenshot(window, p.value("screenshot")) && ok;
+        if (p.isSet("report-timing")) {
+          QJsonObject r = probe.report();
+          r.insert("slowest_events", app.slowestEvents());
+          std::cerr << QJsonDocument(r).toJson(QJsonDocument::Compact).toStdString() << "\n";
+        }
+        if (p.isSet("quit")) QCoreApplication::exit(ran ? (ok ? 0 : 1) : 3);
+      });
+    };
     new FirstPaint(window, [&] {
       if (p.isSet("report-timing"))
         std::cerr << "{\"window_painted_ms\": " << sinceStart.nsecsElapsed() / 1e6 << "}\n";
-      if (!scripted) {
-        // Nothing to run: report on the window as it opened.
-        if (p.isSet("screenshot") && !saveScreenshot(window, p.value("screenshot")) && p.isSet("quit"))
-          QCoreApplication::exit(1);
-        else if (p.isSet("quit"))
-          QCoreApplication::exit(0);
-        return;
-      }
-      window.startEpisode(task, seed);
-      if (p.isSet("run")) session.runToEnd();
+      onceBackendsStand([&] {
+        if (!scripted) {
+          // Nothing to run: report on the window as it opened.
+          if (p.isSet("screenshot") && !saveScreenshot(window, p.value("screenshot")) && p.isSet("quit"))
+            QCoreApplication::exit(1);
+          else if (p.isSet("quit"))
+            QCoreApplication::exit(0);
+          return;
+        }
+        reportWhenIdle();
+        window.startEpisode(task, seed);
+        if (p.isSet("run")) session.runToEnd();
+      });
     });
   }
   return app.exec();
