@@ -1711,10 +1711,5 @@ variant full).</source>
         <source>Episode record folder to open (adarpg episode --out DIR, or File &gt; Save).</source>
         <translation>要打开的回合记录文件夹（adarpg episode --out DIR，或“文件 &gt; 保存”）。</translation>
     </message>
-    <message>
-        <location filename="../app/console_main.cpp" line="171"/>
-        <source>%1: %2; running with the built-in backends until the settings are changed</source>
-        <translation>%1：%2；在更改设置之前使用内置后端运行</translation>
-    </message>
 </context>
 </TS>
