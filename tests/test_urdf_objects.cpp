@@ -348,6 +348,16 @@ private Q_SLOTS:
                                            << "mechanism[0].joint: joint 'joint_1' is fixed";
     QTest::newRow("zero joint axis") << QString(okUrdf).replace("<axis xyz=\"0 0 1\"/>", "<axis xyz=\"0 0 0\"/>") << okSidecar
                                      << "urdf: joint 'joint_0': the joint axis must be a finite, non-zero vector";
+    // urdfdom accepts both: walking a link with two parents never ended (a crash before they were
+    // checked), and links in a loop hang from nothing and were left out of the object unsaid.
+    QTest::newRow("link with two parents")
+        << QString(okUrdf).replace("</robot>", "<joint name=\"joint_2\" type=\"fixed\"><parent link=\"link_0\"/><child link=\"link_2\"/></joint>\n</robot>")
+        << okSidecar << "link 'link_2' is the child of two joints ('joint_1' and 'joint_2')";
+    QTest::newRow("joints in a loop")
+        << QString(okUrdf).replace("</robot>", "<link name=\"x\"/><link name=\"y\"/>"
+                                               "<joint name=\"jx\" type=\"fixed\"><parent link=\"y\"/><child link=\"x\"/></joint>"
+                                               "<joint name=\"jy\" type=\"fixed\"><parent link=\"x\"/><child link=\"y\"/></joint>\n</robot>")
+        << okSidecar << "link 'x' does not hang from the root link 'base' (its joints form a loop)";
     QTest::newRow("box of no size") << QString(okUrdf).replace("<collision><origin xyz=\"0 0 0\"/><geometry><mesh filename=\"textured_objs/drawer.obj\"/>",
                                                                "<collision><origin xyz=\"0 0 0\"/><geometry><box size=\"0.2 -0.1 0.2\"/>")
                                     << okSidecar << "must be positive";

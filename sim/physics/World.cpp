@@ -20,7 +20,10 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
+#include <map>
 #include <optional>
+#include <set>
+#include <vector>
 
 namespace adarpg::sim {
 
@@ -196,6 +199,28 @@ World::~World() {
 std::shared_ptr<urdf::ModelInterface> World::parseUrdf(const std::string& xml, const std::string& source) {
   auto model = urdf::parseURDF(xml);
   if (!model) throw Error("sim", source + ": not a valid URDF document (see the parser message above)");
+  // urdfdom accepts a link that two joints name as their child (walking that "tree" never ends)
+  // and links whose joints close a loop (they hang from nothing). Each link has one parent joint,
+  // and every link hangs from the root.
+  std::map<std::string, std::string> parentJoint;
+  for (const auto& [name, joint] : model->joints_) {
+    const auto [it, fresh] = parentJoint.emplace(joint->child_link_name, name);
+    if (!fresh)
+      throw Error("sim", source + ": link '" + joint->child_link_name + "' is the child of two joints ('" + it->second +
+                             "' and '" + name + "'); a URDF is a tree, each link has one parent joint");
+  }
+  std::set<std::string> reached;
+  std::vector<urdf::LinkConstSharedPtr> open{model->getRoot()};
+  while (!open.empty()) {
+    const auto link = open.back();
+    open.pop_back();
+    if (!link || !reached.insert(link->name).second) continue;
+    for (const auto& c : link->child_links) open.push_back(c);
+  }
+  for (const auto& [name, link] : model->links_)
+    if (!reached.count(name))
+      throw Error("sim", source + ": link '" + name + "' does not hang from the root link '" + model->getRoot()->name +
+                             "' (its joints form a loop)");
   return model;
 }
 
