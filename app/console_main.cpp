@@ -201,7 +201,7 @@ int main(int argc, char** argv) {
   auto startupErrors = std::make_shared<QMetaObject::Connection>(QObject::connect(
       settings, &adarpg::widgets::SettingsReaction::errorOccurred, &window,
       [](const QString&, const QString& message) { std::cerr << "adarpg-console: " << message.toStdString() << "\n"; }));
-  settings->apply(adarpg::widgets::backendChoiceFrom(stored), adarpg::widgets::skillParamsFrom(stored),
+  settings->adopt(adarpg::widgets::backendChoiceFrom(stored), adarpg::widgets::skillParamsFrom(stored),
                   [startupErrors](bool) { QObject::disconnect(*startupErrors); });
   // Runs `work` once the backends stand and the session has taken them (it is idle again).
   const auto onceBackendsStand = [settings, &window](std::function<void()> work) {
@@ -252,26 +252,26 @@ int main(int argc, char** argv) {
   }
   const bool report = p.isSet("screenshot") || p.isSet("quit");
   const QString task = p.isSet("task") ? p.value("task") : QStringLiteral("bottle");
+  // Once every request queued from here has finished, judge the outcome, save and maybe quit.
+  const auto reportWhenIdle = [&] {
+    auto conn = std::make_shared<QMetaObject::Connection>();
+    *conn = QObject::connect(&window.session(), &adarpg::widgets::EpisodeSession::busyChanged, &window, [&, conn](bool busy) {
+      if (busy) return;
+      QObject::disconnect(*conn); // once: later steps by the operator are not scripted
+      const auto& session = window.session();
+      const bool ran = session.hasEpisode() && !session.record().infrastructureFailure &&
+                       (!p.isSet("run") || session.record().verdict.has_value());
+      bool ok = ran;
+      if (p.isSet("screenshot")) ok = saveScreenshot(window, p.value("screenshot")) && ok;
+      if (p.isSet("report-timing")) {
+        QJsonObject r = probe.report();
+        r.insert("slowest_events", app.slowestEvents());
+        std::cerr << QJsonDocument(r).toJson(QJsonDocument::Compact).toStdString() << "\n";
+      }
+      if (p.isSet("quit")) QCoreApplication::exit(ran ? (ok ? 0 : 1) : 3);
+    });
+  };
   if (scripted || report) {
-    auto& session = window.session();
-    // Once every request queued from here has finished, judge the outcome, save and maybe quit.
-    const auto reportWhenIdle = [&] {
-      auto conn = std::make_shared<QMetaObject::Connection>();
-      *conn = QObject::connect(&session, &adarpg::widgets::EpisodeSession::busyChanged, &window, [&, conn](bool busy) {
-        if (busy) return;
-        QObject::disconnect(*conn); // once: later steps by the operator are not scripted
-        const bool ran = session.hasEpisode() && !session.record().infrastructureFailure &&
-                         (!p.isSet("run") || session.record().verdict.has_value());
-        bool ok = ran;
-        if (p.isSet("screenshot")) ok = saveScreenshot(window, p.value("screenshot")) && ok;
-        if (p.isSet("report-timing")) {
-          QJsonObject r = probe.report();
-          r.insert("slowest_events", app.slowestEvents());
-          std::cerr << QJsonDocument(r).toJson(QJsonDocument::Compact).toStdString() << "\n";
-        }
-        if (p.isSet("quit")) QCoreApplication::exit(ran ? (ok ? 0 : 1) : 3);
-      });
-    };
     new FirstPaint(window, [&] {
       if (p.isSet("report-timing"))
         std::cerr << "{\"window_painted_ms\": " << sinceStart.nsecsElapsed() / 1e6 << "}\n";
@@ -286,7 +286,7 @@ int main(int argc, char** argv) {
         }
         reportWhenIdle();
         window.startEpisode(task, seed);
-        if (p.isSet("run")) session.runToEnd();
+        if (p.isSet("run")) window.session().runToEnd();
       });
     });
   }

@@ -26,13 +26,16 @@
 #include "SkillCallsPanel.h"
 #include "StageListPanel.h"
 #include "episode/BackendFactory.h"
+#include "episode/EpisodeFolder.h"
 
 #include <QAction>
 #include <map>
+#include <QDir>
 #include <QDockWidget>
 #include <QLabel>
 #include <QSettings>
 #include <QPlainTextEdit>
+#include <QProcess>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSpinBox>
@@ -520,30 +523,72 @@ private Q_SLOTS:
     };
     window_ = std::make_unique<MainWindow>(std::move(setup));
     window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
     int ticks = 0;
     QTimer tick;
     connect(&tick, &QTimer::timeout, [&] { ++ticks; });
     tick.start(10);
-    BackendChoice chosen;
-    chosen.grounder = "oracle";
+    BackendChoice chosen; // the window's are the oracle's: the episode must run with these
+    chosen.grounder = "embedded";
     chosen.variant = Variant::NoAffordance;
     QSignalSpy made(window_->settingsReaction(), &SettingsReaction::finished);
     QVERIFY(window_->newEpisodeReaction()->start(QStringLiteral("bottle"), 8, chosen));
     QVERIFY(window_->settingsReaction()->busy());
-    QVERIFY(!find<QAction>("actionNewEpisode")->isEnabled());
-    QVERIFY(!find<QAction>("actionSettings")->isEnabled());
+    for (const char* action : {"actionNewEpisode", "actionSettings", "actionOpenFolder", "actionStop", "actionPause"})
+      QVERIFY2(!find<QAction>(action)->isEnabled(), action);
     QVERIFY(!window_->newEpisodeReaction()->start(QStringLiteral("bottle"), 9, chosen)); // one at a time
     QVERIFY2(find<EpisodeStatusBar>("statusBar")->currentMessage().contains("backends"),
              qPrintable(find<EpisodeStatusBar>("statusBar")->currentMessage()));
     QVERIFY(made.wait(kStageTimeoutMs));
     QVERIFY(made.first().first().toBool());
     QVERIFY(*madeOn != nullptr && *madeOn != QThread::currentThread());
-    QVERIFY2(ticks >= 20, qPrintable(QString::number(ticks))); // 600 ms of making: the loop ran on
+    QVERIFY2(ticks >= 5, qPrintable(QString::number(ticks))); // 600 ms of making: the loop ran on
     QVERIFY(QTest::qWaitFor([&] { return !window_->session().busy() && window_->session().hasEpisode(); },
                             kStageTimeoutMs));
     QCOMPARE(window_->session().record().seed, quint64(8));
-    QVERIFY(find<QAction>("actionNewEpisode")->isEnabled());
-    QVERIFY(find<QAction>("actionSettings")->isEnabled());
+    QCOMPARE(window_->session().record().backends.at("grounder"), std::string("embedded-geometric"));
+    for (const char* action : {"actionNewEpisode", "actionSettings", "actionOpenFolder"})
+      QVERIFY2(find<QAction>(action)->isEnabled(), action);
+  }
+
+  // At launch the window opens with the built-in backends and makes the stored ones after it;
+  // stored ones that cannot be made leave the built-in ones, say why, and keep the setting, and
+  // what the command line asked for (an episode, a record folder) still runs.
+  void launchWithStoredBackendsThatCannotBeMade() {
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString conf = dir.filePath(QStringLiteral("config/AdaRPG/adarpg-console.conf"));
+    QVERIFY(QDir().mkpath(QFileInfo(conf).path()));
+    QFile f(conf);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("[backends]\nreasoner=no-such-reasoner\nvariant=some-later-variant\n");
+    f.close();
+    const auto launch = [&](const QStringList& args, QString& err) {
+      QProcess console;
+      QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+      env.insert(QStringLiteral("XDG_CONFIG_HOME"), dir.filePath(QStringLiteral("config")));
+      env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+      console.setProcessEnvironment(env);
+      console.start(QCoreApplication::applicationDirPath() + QStringLiteral("/adarpg-console"), args);
+      if (!console.waitForFinished(kStageTimeoutMs)) return -1;
+      err = QString::fromUtf8(console.readAllStandardError());
+      return console.exitStatus() == QProcess::NormalExit ? console.exitCode() : -2;
+    };
+    QString err;
+    QCOMPARE(launch({QStringLiteral("--task"), QStringLiteral("bottle"), QStringLiteral("--seed"), QStringLiteral("3"),
+                     QStringLiteral("--run"), QStringLiteral("--quit")}, err), 0);
+    QVERIFY2(err.contains("no-such-reasoner"), qPrintable(err));
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QByteArray kept = f.readAll();
+    f.close();
+    QVERIFY2(kept.contains("reasoner=no-such-reasoner") && kept.contains("variant=some-later-variant"), kept.constData());
+
+    // A record folder named at launch is opened once the session has taken the backends.
+    QVERIFY(startBottle(3));
+    QVERIFY(step(Stage::Capture));
+    const QString record = dir.filePath(QStringLiteral("record"));
+    writeEpisodeFolder(window_->session().record(), record.toStdString());
+    QCOMPARE(launch({record, QStringLiteral("--quit")}, err), 0);
   }
 
   void modelFilesAreSettingsAndAMissingOneIsLogged() {

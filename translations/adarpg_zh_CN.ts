@@ -951,48 +951,48 @@ Start a new episode and step through the capture stage.</source>
         <translation>正在创建后端…</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="320"/>
-        <location filename="../widgets/MainWindow.cpp" line="323"/>
+        <location filename="../widgets/MainWindow.cpp" line="321"/>
+        <location filename="../widgets/MainWindow.cpp" line="324"/>
         <source>record</source>
         <translation>记录</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="320"/>
+        <location filename="../widgets/MainWindow.cpp" line="321"/>
         <source>opened %1</source>
         <translation>已打开 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="323"/>
+        <location filename="../widgets/MainWindow.cpp" line="324"/>
         <source>saved %1</source>
         <translation>已保存 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="363"/>
+        <location filename="../widgets/MainWindow.cpp" line="364"/>
         <source>Error in %1: %2</source>
         <translation>%1 出错：%2</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="380"/>
+        <location filename="../widgets/MainWindow.cpp" line="381"/>
         <source>Showing the episode after the %1 stage (a new stage or a click on a skill call shows another moment)</source>
         <translation>显示 %1 阶段之后的回合（新的阶段或点击技能调用会显示另一时刻）</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="327"/>
+        <location filename="../widgets/MainWindow.cpp" line="328"/>
         <source>judge</source>
         <translation>判定</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="327"/>
+        <location filename="../widgets/MainWindow.cpp" line="328"/>
         <source>the simulator judges the episode a %1</source>
         <translation>仿真器判定本回合为%1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="328"/>
+        <location filename="../widgets/MainWindow.cpp" line="329"/>
         <source>success</source>
         <translation>成功</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="328"/>
+        <location filename="../widgets/MainWindow.cpp" line="329"/>
         <source>failure</source>
         <translation>失败</translation>
     </message>
@@ -1215,12 +1215,12 @@ Start a new episode and step through the capture stage.</source>
         <translation>没有可保存的回合</translation>
     </message>
     <message>
-        <location filename="../widgets/RecordFolderReaction.cpp" line="108"/>
+        <location filename="../widgets/RecordFolderReaction.cpp" line="113"/>
         <source>&amp;Open episode folder…</source>
         <translation>打开回合文件夹(&amp;O)…</translation>
     </message>
     <message>
-        <location filename="../widgets/RecordFolderReaction.cpp" line="109"/>
+        <location filename="../widgets/RecordFolderReaction.cpp" line="114"/>
         <source>&amp;Save episode folder…</source>
         <translation>保存回合文件夹(&amp;S)…</translation>
     </message>
@@ -1228,12 +1228,12 @@ Start a new episode and step through the capture stage.</source>
 <context>
     <name>adarpg::widgets::RerunReaction</name>
     <message>
-        <location filename="../widgets/RerunReaction.cpp" line="28"/>
+        <location filename="../widgets/RerunReaction.cpp" line="34"/>
         <source>Re-run from selected stage</source>
         <translation>从所选阶段重新运行</translation>
     </message>
     <message>
-        <location filename="../widgets/RerunReaction.cpp" line="29"/>
+        <location filename="../widgets/RerunReaction.cpp" line="35"/>
         <source>Run the episode again in a fresh scene from the stage selected in the timeline; earlier stages keep their recorded results</source>
         <translation>在全新场景中从时间线所选阶段重新运行本回合；之前的阶段沿用已记录的结果</translation>
     </message>
@@ -1477,17 +1477,17 @@ Start a new episode and step through the capture stage.</source>
         <translation>设置(&amp;E)…</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsReaction.cpp" line="58"/>
+        <location filename="../widgets/SettingsReaction.cpp" line="63"/>
         <source>%1; the setting is kept</source>
         <translation>%1；该设置已保留</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsReaction.cpp" line="75"/>
+        <location filename="../widgets/SettingsReaction.cpp" line="80"/>
         <source>%1: %2; new episodes keep the backends they had</source>
         <translation>%1：%2；新回合沿用原有后端</translation>
     </message>
     <message>
-        <location filename="../widgets/SettingsReaction.cpp" line="78"/>
+        <location filename="../widgets/SettingsReaction.cpp" line="83"/>
         <source>%1; new episodes keep the backends they had</source>
         <translation>%1；新回合沿用原有后端</translation>
     </message>

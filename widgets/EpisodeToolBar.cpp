@@ -54,7 +54,7 @@ EpisodeToolBar::EpisodeToolBar(const QStringList& tasks, QWidget* parent) : QToo
   connect(reset_, &QAction::triggered, this, [this] { Q_EMIT resetRequested(task(), seed()); });
 
   retranslate();
-  updateState(false, false, false);
+  updateState(false, false, false, false);
 }
 
 void EpisodeToolBar::retranslate() {
@@ -88,15 +88,15 @@ void EpisodeToolBar::setChoice(const QString& task, quint64 seed) {
   seed_->setValue(static_cast<int>(std::min<quint64>(seed, static_cast<quint64>(seed_->maximum()))));
 }
 
-void EpisodeToolBar::updateState(bool busy, bool haveEpisode, bool finished, bool callWaiting) {
+void EpisodeToolBar::updateState(bool busy, bool running, bool haveEpisode, bool finished, bool callWaiting) {
   newEpisode_->setEnabled(!busy && task_->count() > 0);
   reset_->setEnabled(!busy && task_->count() > 0);
   task_->setEnabled(!busy);
   seed_->setEnabled(!busy);
   step_->setEnabled((!busy && haveEpisode && !finished) || callWaiting);
   run_->setEnabled((!busy && haveEpisode && !finished) || callWaiting);
-  pause_->setEnabled(busy && haveEpisode);
-  stop_->setEnabled(busy && haveEpisode);
+  pause_->setEnabled(running && haveEpisode);
+  stop_->setEnabled(running && haveEpisode);
 }
 
 void EpisodeToolBar::changeEvent(QEvent* event) {

@@ -31,7 +31,9 @@ public:
 
   /// Enables the actions that fit the state: nothing while busy; Step and Run only with an
   /// open, unfinished episode, or while a skill call waits in step mode (`callWaiting`).
-  void updateState(bool busy, bool haveEpisode, bool finished, bool callWaiting = false);
+  /// `busy`: nothing may start (an episode stage, a folder being read, backends being made);
+  /// `running`: an episode stage runs, which Pause and Stop act on.
+  void updateState(bool busy, bool running, bool haveEpisode, bool finished, bool callWaiting = false);
 
 protected:
   void changeEvent(QEvent* event) override;

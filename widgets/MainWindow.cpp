@@ -308,8 +308,9 @@ void MainWindow::connectSession() {
   });
   connect(folders_, &RecordFolderReaction::busyChanged, this, &MainWindow::updateActions);
   connect(settings_, &SettingsReaction::busyChanged, this, [this](bool busy) {
-    if (busy) statusBar_->showMessage(tr("Making the backends…"));
-    else statusBar_->clearMessage();
+    const QString making = tr("Making the backends…");
+    if (busy) statusBar_->showMessage(making);
+    else if (statusBar_->currentMessage() == making) statusBar_->clearMessage(); // not a message shown since
     updateActions();
   });
   connect(folders_, &RecordFolderReaction::opened, this, [this](const QString& dir) {
@@ -410,12 +411,13 @@ void MainWindow::updateActions() {
   // So do backends being made: a new episode started meanwhile would run with the old ones.
   const bool busy = session_->busy() || folders_->busy() || settings_->busy(), have = session_->hasEpisode();
   const bool finished = session_->next() == Stage::Done;
-  toolBar_->updateState(busy, have, finished, session_->waitingCall().has_value());
+  toolBar_->updateState(busy, session_->busy(), have, finished, session_->waitingCall().has_value());
   // A finished or loaded episode takes edits too: they re-run it (applyCode()).
   reasoning_->description()->setApplyEnabled(!busy && session_->hasRecord());
   policy_->setApplyEnabled(!busy && session_->hasRecord());
-  rerun_->updateState();
-  folders_->updateState();
+  // Re-run and Open wait for backends being made too (a re-run would take the old ones).
+  rerun_->setHeld(settings_->busy());
+  folders_->setHeld(settings_->busy());
 }
 
 void MainWindow::startEpisode(const QString& task, quint64 seed) {

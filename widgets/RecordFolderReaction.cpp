@@ -50,7 +50,7 @@ void RecordFolderReaction::setBusy(bool busy) {
 }
 
 void RecordFolderReaction::openFolder(const QString& dir) {
-  if (busy_ || session_.busy()) return; // a stage running would then overwrite what was read
+  if (busy_ || held_ || session_.busy()) return; // a stage running would then overwrite what was read
   setBusy(true);
   auto* watcher = new QFutureWatcher<FolderResult>(this);
   connect(watcher, &QFutureWatcher<FolderResult>::finished, this, [this, watcher, dir] {
@@ -99,8 +99,13 @@ void RecordFolderReaction::saveFolder(const QString& dir) {
   }));
 }
 
+void RecordFolderReaction::setHeld(bool held) {
+  held_ = held;
+  updateState();
+}
+
 void RecordFolderReaction::updateState() {
-  open_->setEnabled(!busy_ && !session_.busy());
+  open_->setEnabled(!busy_ && !held_ && !session_.busy());
   save_->setEnabled(!busy_ && !session_.busy() && session_.hasRecord());
 }
 

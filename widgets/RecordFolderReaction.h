@@ -32,6 +32,9 @@ public:
   void saveFolder(const QString& dir);
 
   void updateState();
+  /// While held (backends being made) no folder is opened: the episode waiting for those
+  /// backends would replace it.
+  void setHeld(bool held);
   void retranslate();
 
 Q_SIGNALS:
@@ -48,6 +51,7 @@ private:
   QAction* open_ = nullptr;
   QAction* save_ = nullptr;
   bool busy_ = false;
+  bool held_ = false;
 };
 
 } // namespace adarpg::widgets

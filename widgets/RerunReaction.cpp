@@ -13,6 +13,7 @@ RerunReaction::RerunReaction(EpisodeSession& session, StageListPanel& stages, QO
   action_->setObjectName(QStringLiteral("actionRerunFromStage"));
   action_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R)); // Ctrl+R is Reset
   connect(action_, &QAction::triggered, this, [this] {
+    if (held_) return;
     if (const auto stage = stages_.selectedStage()) session_.rerunFrom(*stage);
   });
   connect(&stages_, &QTreeWidget::itemSelectionChanged, this, &RerunReaction::updateState);
@@ -21,7 +22,12 @@ RerunReaction::RerunReaction(EpisodeSession& session, StageListPanel& stages, QO
 }
 
 void RerunReaction::updateState() {
-  action_->setEnabled(!session_.busy() && session_.hasRecord() && stages_.selectedStage().has_value());
+  action_->setEnabled(!held_ && !session_.busy() && session_.hasRecord() && stages_.selectedStage().has_value());
+}
+
+void RerunReaction::setHeld(bool held) {
+  held_ = held;
+  updateState();
 }
 
 void RerunReaction::retranslate() {

@@ -18,12 +18,15 @@ public:
   RerunReaction(EpisodeSession& session, StageListPanel& stages, QObject* parent);
   QAction* action() const { return action_; }
   void updateState();
+  /// While held (backends being made) the action is off whatever the selection.
+  void setHeld(bool held);
   void retranslate();
 
 private:
   EpisodeSession& session_;
   StageListPanel& stages_;
   QAction* action_ = nullptr;
+  bool held_ = false;
 };
 
 } // namespace adarpg::widgets

@@ -53,6 +53,11 @@ bool SettingsReaction::apply(const BackendChoice& choice, const SkillParams& par
   if (busy_) return false;
   QSettings s;
   store(s, choice, params); // kept even when a backend fails: the operator's choice stands
+  return adopt(choice, params, std::move(then));
+}
+
+bool SettingsReaction::adopt(const BackendChoice& choice, const SkillParams& params, std::function<void(bool)> then) {
+  if (busy_) return false;
   // A named model file that is missing is said at once, whether or not these backends use it.
   for (const QString& problem : unreadableModelFiles(choice))
     Q_EMIT errorOccurred(QStringLiteral("settings"), tr("%1; the setting is kept").arg(problem));
@@ -89,6 +94,8 @@ bool SettingsReaction::apply(const BackendChoice& choice, const SkillParams& par
       m.error = QString::fromUtf8(e.what());
     } catch (const std::exception& e) { // what a library let through (libtorch, nlohmann)
       m.error = QString::fromUtf8(e.what());
+    } catch (...) {
+      m.error = QStringLiteral("the backends failed with an exception that says nothing");
     }
     return m;
   }));

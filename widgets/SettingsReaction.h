@@ -40,6 +40,9 @@ public:
   /// is emitted, then `finished`, then `then` (if given) is called with the outcome, all on
   /// the GUI thread. Returns false, doing nothing, while a previous apply is still busy.
   bool apply(const BackendChoice& choice, const SkillParams& params, std::function<void(bool ok)> then = {});
+  /// apply() without storing anything: the console's start-up, with the stored choice (which a
+  /// newer build's values, read back as defaults, must not overwrite).
+  bool adopt(const BackendChoice& choice, const SkillParams& params, std::function<void(bool ok)> then = {});
 
 Q_SIGNALS:
   /// New episodes will run with these.

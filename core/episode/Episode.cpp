@@ -137,8 +137,8 @@ bool Episode::step() {
   } catch (const LlmError& e) { // no answer at all (key, quota, network) means it could not run
     fail(s, e.what(), !e.modelAnswered());
     ok = false;
-  } catch (const Error& e) {
-    fail(s, e.what(), s == Stage::Capture);
+  } catch (const Error& e) { // cut short by a cancel (a server request), it could not run either
+    fail(s, e.what(), s == Stage::Capture || (cancel_ && cancel_()));
     ok = false;
   } catch (const std::exception& e) {
     fail(s, std::string("unexpected failure: ") + e.what(), true);
