@@ -28,11 +28,13 @@ adarpg_add_test(test_sim_tasks SOURCES test_sim_tasks.cpp LIBS adarpg_sim)
 adarpg_add_test(test_episode_record SOURCES test_episode_record.cpp LIBS adarpg_sim Qt6::Gui)
 adarpg_add_test(test_bench SOURCES test_bench.cpp LIBS adarpg_core)
 adarpg_add_test(test_console SOURCES test_console.cpp LIBS adarpg_widgets adarpg_sim)
+add_dependencies(test_console adarpg-console) # its launch test starts the console binary beside it
 # Tier 3: the window with live GL views; needs an X display (scripts/test.sh runs ctest under
 # xvfb-run) and exits with 77, reported as skipped, without one.
 adarpg_add_test(test_console_gl SOURCES test_console_gl.cpp LIBS adarpg_widgets adarpg_sim
                 LABELS gl ENV "QT_QPA_PLATFORM=xcb" SERIAL) # its window-timing checks fail beside other suites
 set_tests_properties(test_console_gl PROPERTIES SKIP_RETURN_CODE 77)
+add_dependencies(test_console_gl adarpg-console) # it starts the console binary beside it
 adarpg_add_test(test_camera_depth SOURCES test_camera_depth.cpp LIBS adarpg_widgets)
 adarpg_add_test(test_training_dialog SOURCES test_training_dialog.cpp LIBS adarpg_widgets adarpg_affordance)
 adarpg_add_test(test_benchmark_panel SOURCES test_benchmark_panel.cpp LIBS adarpg_widgets)

@@ -524,6 +524,10 @@ private Q_SLOTS:
     window_ = std::make_unique<MainWindow>(std::move(setup));
     window_->show();
     QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    QVERIFY(startBottle(0)); // an episode on screen, a stage selected: Re-run is on
+    QVERIFY(step(Stage::Capture));
+    stages()->selectStage(Stage::Capture);
+    QVERIFY(find<QAction>("actionRerunFromStage")->isEnabled());
     int ticks = 0;
     QTimer tick;
     connect(&tick, &QTimer::timeout, [&] { ++ticks; });
@@ -534,7 +538,10 @@ private Q_SLOTS:
     QSignalSpy made(window_->settingsReaction(), &SettingsReaction::finished);
     QVERIFY(window_->newEpisodeReaction()->start(QStringLiteral("bottle"), 8, chosen));
     QVERIFY(window_->settingsReaction()->busy());
-    for (const char* action : {"actionNewEpisode", "actionSettings", "actionOpenFolder", "actionStop", "actionPause"})
+    stages()->clearSelection(); // a selection does not turn Re-run back on
+    stages()->selectStage(Stage::Capture);
+    for (const char* action : {"actionNewEpisode", "actionSettings", "actionOpenFolder", "actionStop", "actionPause",
+                               "actionRerunFromStage", "actionStep", "actionRun"})
       QVERIFY2(!find<QAction>(action)->isEnabled(), action);
     QVERIFY(!window_->newEpisodeReaction()->start(QStringLiteral("bottle"), 9, chosen)); // one at a time
     QVERIFY2(find<EpisodeStatusBar>("statusBar")->currentMessage().contains("backends"),

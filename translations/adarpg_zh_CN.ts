@@ -1210,17 +1210,22 @@ Start a new episode and step through the capture stage.</source>
         <translation>保存回合文件夹</translation>
     </message>
     <message>
-        <location filename="../widgets/RecordFolderReaction.cpp" line="78"/>
+        <location filename="../widgets/RecordFolderReaction.cpp" line="54"/>
+        <source>%1 was not opened: wait until the running work is done</source>
+        <translation>未打开 %1：请等待正在进行的工作完成</translation>
+    </message>
+    <message>
+        <location filename="../widgets/RecordFolderReaction.cpp" line="81"/>
         <source>there is no episode to save</source>
         <translation>没有可保存的回合</translation>
     </message>
     <message>
-        <location filename="../widgets/RecordFolderReaction.cpp" line="113"/>
+        <location filename="../widgets/RecordFolderReaction.cpp" line="116"/>
         <source>&amp;Open episode folder…</source>
         <translation>打开回合文件夹(&amp;O)…</translation>
     </message>
     <message>
-        <location filename="../widgets/RecordFolderReaction.cpp" line="114"/>
+        <location filename="../widgets/RecordFolderReaction.cpp" line="117"/>
         <source>&amp;Save episode folder…</source>
         <translation>保存回合文件夹(&amp;S)…</translation>
     </message>

@@ -349,7 +349,7 @@ void MainWindow::applyDescription(const QString& text) {
 }
 
 void MainWindow::applyBox(const Box& box) {
-  if (session_->busy()) return; // a drawn box is not queued behind running work
+  if (startsNothing()) return; // a drawn box is not queued behind running work
   if (!editsNeedRerun()) return session_->setBox(box);
   EpisodeEdit edit;
   edit.box = box;
@@ -406,10 +406,14 @@ void MainWindow::showRecord(const EpisodeRecord& r, Stage next) {
   updateActions();
 }
 
+bool MainWindow::startsNothing() const {
+  // A record folder being read counts: a run started meanwhile would be overwritten by it. So do
+  // backends being made: a new episode or re-run started meanwhile would run with the old ones.
+  return session_->busy() || folders_->busy() || settings_->busy();
+}
+
 void MainWindow::updateActions() {
-  // A record folder being read counts as busy: a run started meanwhile would be overwritten by it.
-  // So do backends being made: a new episode started meanwhile would run with the old ones.
-  const bool busy = session_->busy() || folders_->busy() || settings_->busy(), have = session_->hasEpisode();
+  const bool busy = startsNothing(), have = session_->hasEpisode();
   const bool finished = session_->next() == Stage::Done;
   toolBar_->updateState(busy, session_->busy(), have, finished, session_->waitingCall().has_value());
   // A finished or loaded episode takes edits too: they re-run it (applyCode()).

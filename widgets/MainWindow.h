@@ -103,6 +103,8 @@ private:
   bool editsNeedRerun() const;
 
   void updateActions();
+  /// Nothing may start: a stage runs, a record folder is being read or backends are being made.
+  bool startsNothing() const;
   void retranslate();
   void restoreSettings();
   void saveSettings() const;

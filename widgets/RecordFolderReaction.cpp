@@ -50,7 +50,10 @@ void RecordFolderReaction::setBusy(bool busy) {
 }
 
 void RecordFolderReaction::openFolder(const QString& dir) {
-  if (busy_ || held_ || session_.busy()) return; // a stage running would then overwrite what was read
+  if (busy_ || held_ || session_.busy()) { // a stage running would then overwrite what was read
+    Q_EMIT errorOccurred(QStringLiteral("record"), tr("%1 was not opened: wait until the running work is done").arg(dir));
+    return;
+  }
   setBusy(true);
   auto* watcher = new QFutureWatcher<FolderResult>(this);
   connect(watcher, &QFutureWatcher<FolderResult>::finished, this, [this, watcher, dir] {
