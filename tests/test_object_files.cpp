@@ -64,8 +64,21 @@ private Q_SLOTS:
     }
     ExpressionContext c1(7), c2(7);
     QCOMPARE(c1.eval("uniform(0, 1)"), c2.eval("uniform(0, 1)")); // seeded
-    for (const char* bad : {"1 +", "b * 2", "sqrt(-1)", "min(1)", "1 / 0", "foo(1)", "(1"})
+    for (const char* bad : {"1 +", "b * 2", "sqrt(-1)", "min(1)", "1 / 0", "foo(1)", "(1", "1e999", "10 ^ 400",
+                            "pick(1e12)", "uniform(0, 10 ^ 400)"})
       QVERIFY_THROWS_EXCEPTION(Error, c.eval(bad));
+    // A hostile file's nesting is an error, not the end of the stack (a crash before).
+    std::string powers = "2";
+    for (int i = 0; i < 100000; ++i) powers += "^1";
+    for (const std::string& deep : {std::string(200000, '(') + "1" + std::string(200000, ')'), std::string(200000, '-') + "1", powers}) {
+      try {
+        c.eval(deep);
+        QFAIL("a deeply nested expression was evaluated");
+      } catch (const Error& e) {
+        QVERIFY2(QString(e.what()).contains("nested more than 200 deep") && std::string(e.what()).size() < 300, e.what());
+      }
+    }
+    QCOMPARE(c.eval(std::string(90, '(') + "-a" + std::string(90, ')')), -2.0); // nesting a file might use
   }
 
   void drawerFromAFileFollowsItsRules() {

@@ -16,13 +16,30 @@ public:
     const double v = logicalOr();
     skipSpace();
     if (pos_ != text_.size()) fail("unexpected '" + text_.substr(pos_, 1) + "'");
+    if (!std::isfinite(v)) fail("the value is not a finite number");
     return v;
   }
 
 private:
   [[noreturn]] void fail(const std::string& why) const {
-    throw Error("object", "in expression \"" + text_ + "\": " + why);
+    const std::string shown = text_.size() > 80 ? text_.substr(0, 80) + "..." : text_;
+    throw Error("object", "in expression \"" + shown + "\": " + why);
   }
+  /// One level of the recursion (brackets, signs, powers): a hostile file's nesting ends in an
+  /// error, not in the end of the stack.
+  class Nested {
+  public:
+    explicit Nested(ExpressionParser& p) : p_(p) {
+      if (++p_.depth_ > kMaxDepth) p_.fail("nested more than " + std::to_string(kMaxDepth) + " deep");
+    }
+    ~Nested() { --p_.depth_; }
+    Nested(const Nested&) = delete;
+    Nested& operator=(const Nested&) = delete;
+
+  private:
+    ExpressionParser& p_;
+  };
+  static constexpr int kMaxDepth = 200;
   void skipSpace() {
     while (pos_ < text_.size() && std::isspace(static_cast<unsigned char>(text_[pos_]))) ++pos_;
   }
@@ -79,11 +96,13 @@ private:
     }
   }
   double power() {
+    const Nested level(*this);
     const double b = unary();
     if (accept('^')) return std::pow(b, power());
     return b;
   }
   double unary() {
+    const Nested level(*this);
     if (accept('-')) return -unary();
     if (text_.compare(pos_ < text_.size() ? pos_ : text_.size(), 2, "!=") != 0 && accept('!')) return unary() == 0 ? 1 : 0;
     if (accept('+')) return unary();
@@ -98,7 +117,12 @@ private:
     }
     if (pos_ < text_.size() && (std::isdigit(static_cast<unsigned char>(text_[pos_])) || text_[pos_] == '.')) {
       std::size_t used = 0;
-      const double v = std::stod(text_.substr(pos_), &used);
+      double v = 0;
+      try {
+        v = std::stod(text_.substr(pos_), &used);
+      } catch (const std::exception&) { // out_of_range (1e999) or a lone '.'
+        fail("'" + text_.substr(pos_, 20) + "' is not a number in range");
+      }
       pos_ += used;
       return v;
     }
@@ -132,12 +156,13 @@ private:
     if (f == "max") { need(2); return std::max(args[0], args[1]); }
     if (f == "uniform") {
       need(2);
-      if (!(args[0] <= args[1])) fail("uniform(a, b) needs a <= b");
+      if (!(args[0] <= args[1]) || !std::isfinite(args[0]) || !std::isfinite(args[1]))
+        fail("uniform(a, b) needs finite a <= b");
       return std::uniform_real_distribution<double>(args[0], args[1])(ctx_.rng_);
     }
     if (f == "pick") {
       need(1);
-      if (args[0] < 1) fail("pick(n) needs n >= 1");
+      if (!(args[0] >= 1 && args[0] <= 1e6)) fail("pick(n) needs 1 <= n <= 1000000");
       return double(std::uniform_int_distribution<int>(0, int(args[0]) - 1)(ctx_.rng_));
     }
     fail("unknown function '" + f + "'");
@@ -146,6 +171,7 @@ private:
   const std::string& text_;
   ExpressionContext& ctx_;
   std::size_t pos_ = 0;
+  int depth_ = 0;
 };
 
 double ExpressionContext::eval(const std::string& text) { return ExpressionParser(text, *this).parse(); }
