@@ -138,6 +138,11 @@ private Q_SLOTS:
     const QJsonObject j = onlyObject(r.out);
     QCOMPARE(j["ok"].toBool(true), false);
     QCOMPARE(j["errors"].toArray().at(0).toObject()["line"].toInt(), 2);
+
+    // A file no policy could be, or one that never ends, is refused before it fills the memory.
+    const Run endless = adarpg({"policy", "check", "/dev/zero", "--json"});
+    QCOMPARE(endless.status, 2);
+    QVERIFY2(endless.err.contains("larger than 1 MiB"), endless.err.constData());
   }
 
   void affordanceCommands() {

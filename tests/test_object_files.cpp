@@ -120,6 +120,9 @@ private Q_SLOTS:
     QTest::newRow("unknown joint in a rule")
         << QString::fromStdString(withReplaced(d, dq("'joint': 'slide', 'while'"), dq("'joint': 'hinge', 'while'")))
         << "mechanism[1].joint: no joint named 'hinge'";
+    QTest::newRow("a billion copies") // made them one by one, for minutes, before
+        << QString::fromStdString(withReplaced(d, dq("'box': ['w', 0.3, 0.2]"), dq("'box': ['w', 0.3, 0.2], 'repeat': 1e9")))
+        << "links[0].shapes[0].repeat: must be a whole number from 0 to 1000";
     QTest::newRow("broken success check")
         << QString::fromStdString(withReplaced(d, dq("'when': 'slide > 0.05'"), dq("'when': 'slidr > 0.05'")))
         << "unknown name 'slidr'";

@@ -306,7 +306,10 @@ void DeclaredObject::Impl::readLinks(const Json& j, std::set<std::string>& names
         const Json& sj = lj["shapes"][k];
         const std::string sf = field + ".shapes[" + std::to_string(k) + "]";
         if (sj.contains("when") && rd.num(sj["when"], sf + ".when") == 0) continue; // another shape family
-        const int count = sj.contains("repeat") ? int(rd.num(sj["repeat"], sf + ".repeat")) : 1;
+        const double repeat = sj.contains("repeat") ? rd.num(sj["repeat"], sf + ".repeat") : 1;
+        if (!(repeat >= 0 && repeat <= 1000) || repeat != std::floor(repeat))
+          rd.fail(sf + ".repeat", "must be a whole number from 0 to 1000");
+        const int count = int(repeat);
         for (int r = 0; r < count; ++r) {
           ctx.set("i", r);
           l.shapes.push_back(readShape(sj, sf));
