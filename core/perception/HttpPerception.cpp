@@ -10,11 +10,9 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <functional>
 #include <string_view>
-#include <thread>
 
 namespace adarpg {
 namespace {
@@ -143,18 +141,13 @@ std::vector<GroundedMask> GroundedSamClient::detect(const Frame& frame, const st
   std::function<bool()> cancelled;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    cancelled = cancel_ ? cancel_ : [] { return false; };
+    cancelled = cancel_;
   }
   const auto stop = [&req] { return Error("ground", "the request to the segmentation server at " + req.url + " was cancelled"); };
   std::string lastFailure;
   for (int attempt = 0; attempt <= config_.maxRetries; ++attempt) {
-    if (attempt > 0) { // the wait before a retry, cut short by a cancel
-      const auto until = std::chrono::steady_clock::now() +
-                         std::chrono::duration<double>(config_.retryDelayS * std::pow(2.0, attempt - 1));
-      while (std::chrono::steady_clock::now() < until && !cancelled())
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    if (cancelled()) throw stop();
+    if (attempt > 0 && !sleepUnlessCancelled(config_.retryDelayS * std::pow(2.0, attempt - 1), cancelled)) throw stop();
+    if (cancelled && cancelled()) throw stop();
     const HttpResponse res = transport_->post(req, cancelled);
     if (res.failure == HttpResponse::Failure::Cancelled) throw stop();
     if (res.failure != HttpResponse::Failure::None) {

@@ -1,13 +1,16 @@
 // libcurl behind HttpTransport. Curl headers stay in this file.
 #include "reasoning/HttpTransport.h"
 
+#include <QElapsedTimer>
 #include <QStringList>
+#include <QThread>
 #include <QUrl>
 
 #include <curl/curl.h>
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <mutex>
 
 namespace adarpg {
@@ -151,6 +154,18 @@ public:
 } // namespace
 
 std::shared_ptr<HttpTransport> makeCurlTransport() { return std::make_shared<CurlTransport>(); }
+
+bool sleepUnlessCancelled(double seconds, const std::function<bool()>& cancelled) {
+  const auto stop = [&] { return cancelled && cancelled(); };
+  QElapsedTimer t;
+  t.start();
+  const qint64 total = static_cast<qint64>(std::ceil(std::max(0.0, seconds) * 1000.0));
+  while (t.elapsed() < total) {
+    if (stop()) return false;
+    QThread::msleep(static_cast<unsigned long>(std::min<qint64>(20, total - t.elapsed() + 1)));
+  }
+  return !stop();
+}
 
 bool isLoopbackUrl(const std::string& url) {
   const QUrl u(QString::fromStdString(url));

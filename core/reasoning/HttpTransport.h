@@ -42,4 +42,8 @@ std::shared_ptr<HttpTransport> makeCurlTransport();
 /// True when `url` names this machine (localhost, 127.0.0.0/8, ::1).
 bool isLoopbackUrl(const std::string& url);
 
+/// Waits `seconds` (the back-off before a retry), polling `cancelled` every 20 ms; false as
+/// soon as it returns true. An empty function cancels nothing.
+bool sleepUnlessCancelled(double seconds, const std::function<bool()>& cancelled);
+
 } // namespace adarpg

@@ -3,9 +3,7 @@
 
 #include <QByteArray>
 #include <QString>
-#include <QThread>
 #include <QUrl>
-#include <QElapsedTimer>
 
 #include <nlohmann/json.hpp>
 
@@ -150,17 +148,6 @@ std::string OpenAiClient::redact(std::string text) const {
   return text;
 }
 
-bool OpenAiClient::sleepUnlessCancelled(double s) const {
-  QElapsedTimer t;
-  t.start();
-  const qint64 total = static_cast<qint64>(std::ceil(std::max(0.0, s) * 1000.0));
-  while (t.elapsed() < total) {
-    if (cancelled()) return false;
-    QThread::msleep(static_cast<unsigned long>(std::min<qint64>(20, total - t.elapsed() + 1)));
-  }
-  return !cancelled();
-}
-
 std::string OpenAiClient::send(const std::string& body, const std::string& stage) {
   HttpRequest req;
   req.url = endpoint();
@@ -193,7 +180,7 @@ std::string OpenAiClient::send(const std::string& body, const std::string& stage
       if (r.failure == HttpResponse::Failure::None) failHttp(r, stage, attempts_);
       failTransport(r, stage, attempts_);
     }
-    if (!sleepUnlessCancelled(retryDelaySeconds(r.headers, retries, unit(jitter_), s_.retry)))
+    if (!sleepUnlessCancelled(retryDelaySeconds(r.headers, retries, unit(jitter_), s_.retry), cancel_))
       throw LlmError(stage, LlmFailure::Cancelled, "the language-model call was cancelled");
   }
 }

@@ -69,7 +69,6 @@ private:
   [[noreturn]] void failHttp(const HttpResponse& r, const std::string& stage, int attempts) const;
   [[noreturn]] void failTransport(const HttpResponse& r, const std::string& stage, int attempts) const;
   bool cancelled() const { return cancel_ && cancel_(); }
-  bool sleepUnlessCancelled(double seconds) const;
   std::string redact(std::string text) const;
 
   LlmSettings s_;
