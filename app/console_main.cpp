@@ -203,24 +203,22 @@ int main(int argc, char** argv) {
       [](const QString&, const QString& message) { std::cerr << "adarpg-console: " << message.toStdString() << "\n"; }));
   settings->adopt(adarpg::widgets::backendChoiceFrom(stored), adarpg::widgets::skillParamsFrom(stored),
                   [startupErrors](bool) { QObject::disconnect(*startupErrors); });
-  // Runs `work` once the backends stand and the session has taken them (it is idle again).
-  const auto onceBackendsStand = [settings, &window](std::function<void()> work) {
-    const auto whenIdle = [&window, work] {
-      auto& session = window.session();
-      if (!session.busy()) return work();
-      auto conn = std::make_shared<QMetaObject::Connection>();
-      *conn = QObject::connect(&session, &adarpg::widgets::EpisodeSession::busyChanged, &window, [conn, work](bool busy) {
-        if (busy) return;
-        QObject::disconnect(*conn);
-        work();
-      });
-    };
-    if (!settings->busy()) return whenIdle();
+  // Runs `work` once the session is idle (at once when it already is).
+  const auto whenSessionIdle = [&window](std::function<void()> work) {
+    auto& session = window.session();
+    if (!session.busy()) return work();
     auto conn = std::make_shared<QMetaObject::Connection>();
-    *conn = QObject::connect(settings, &adarpg::widgets::SettingsReaction::finished, &window, [conn, whenIdle](bool) {
+    *conn = QObject::connect(&session, &adarpg::widgets::EpisodeSession::busyChanged, &window, [conn, work](bool busy) {
+      if (busy) return;
       QObject::disconnect(*conn);
-      whenIdle();
+      work();
     });
+  };
+  // Runs `work` once the backends stand and the session has taken them (it is idle again).
+  const auto onceBackendsStand = [settings, &window, whenSessionIdle](std::function<void()> work) {
+    if (!settings->busy()) return whenSessionIdle(work);
+    QObject::connect(settings, &adarpg::widgets::SettingsReaction::finished, &window,
+                     [whenSessionIdle, work](bool) { whenSessionIdle(work); }, Qt::SingleShotConnection);
   };
   adarpg::widgets::EventLoopProbe probe(window.session());
   app.setTiming(p.isSet("report-timing"));
@@ -252,24 +250,19 @@ int main(int argc, char** argv) {
   }
   const bool report = p.isSet("screenshot") || p.isSet("quit");
   const QString task = p.isSet("task") ? p.value("task") : QStringLiteral("bottle");
-  // Once every request queued from here has finished, judge the outcome, save and maybe quit.
-  const auto reportWhenIdle = [&] {
-    auto conn = std::make_shared<QMetaObject::Connection>();
-    *conn = QObject::connect(&window.session(), &adarpg::widgets::EpisodeSession::busyChanged, &window, [&, conn](bool busy) {
-      if (busy) return;
-      QObject::disconnect(*conn); // once: later steps by the operator are not scripted
-      const auto& session = window.session();
-      const bool ran = session.hasEpisode() && !session.record().infrastructureFailure &&
-                       (!p.isSet("run") || session.record().verdict.has_value());
-      bool ok = ran;
-      if (p.isSet("screenshot")) ok = saveScreenshot(window, p.value("screenshot")) && ok;
-      if (p.isSet("report-timing")) {
-        QJsonObject r = probe.report();
-        r.insert("slowest_events", app.slowestEvents());
-        std::cerr << QJsonDocument(r).toJson(QJsonDocument::Compact).toStdString() << "\n";
-      }
-      if (p.isSet("quit")) QCoreApplication::exit(ran ? (ok ? 0 : 1) : 3);
-    });
+  // Once the scripted episode's requests have finished: judge the outcome, save and maybe quit.
+  const auto reportOutcome = [&] {
+    const auto& session = window.session();
+    const bool ran = session.hasEpisode() && !session.record().infrastructureFailure &&
+                     (!p.isSet("run") || session.record().verdict.has_value());
+    bool ok = ran;
+    if (p.isSet("screenshot")) ok = saveScreenshot(window, p.value("screenshot")) && ok;
+    if (p.isSet("report-timing")) {
+      QJsonObject r = probe.report();
+      r.insert("slowest_events", app.slowestEvents());
+      std::cerr << QJsonDocument(r).toJson(QJsonDocument::Compact).toStdString() << "\n";
+    }
+    if (p.isSet("quit")) QCoreApplication::exit(ran ? (ok ? 0 : 1) : 3);
   };
   if (scripted || report) {
     new FirstPaint(window, [&] {
@@ -284,9 +277,9 @@ int main(int argc, char** argv) {
             QCoreApplication::exit(0);
           return;
         }
-        reportWhenIdle();
         window.startEpisode(task, seed);
         if (p.isSet("run")) window.session().runToEnd();
+        whenSessionIdle(reportOutcome); // once: later steps by the operator are not scripted
       });
     });
   }
