@@ -37,7 +37,8 @@ void NewEpisodeReaction::retranslate() {
 }
 
 bool NewEpisodeReaction::start(const QString& task, quint64 seed, const BackendChoice& choice) {
-  if (session_.busy() || settings_.busy()) return false;
+  if (session_.busy()) return false;
+  // apply() is false, storing nothing, while backends are still being made.
   return settings_.apply(choice, skillParamsFrom(QSettings(), session_.config().skills), [this, task, seed](bool ok) {
     if (!ok) return; // the log says why the backends could not be made
     // Queued behind the hand-over of the new backends, so the episode runs with them.
