@@ -17,6 +17,8 @@ endif()
 
 # Qt's signals/slots/emit macros collide with torch headers: keywords are off everywhere.
 add_compile_definitions(QT_NO_KEYWORDS)
+# Every target of the project is built with the common warnings on.
+add_compile_options(-Wall -Wextra)
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Test LinguistTools)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
