@@ -25,7 +25,7 @@
 namespace adarpg::cli {
 namespace {
 
-const char* kGenericPrompt = "object part"; // the "w/o prompt" ablation's text (DESIGN.md)
+const char* kGenericPrompt = "object part"; // the "w/o prompt" ablation's text
 
 Mask truthMask(const Frame& f, const std::string& link) {
   const std::int32_t id = f.linkIdOf("/" + link);

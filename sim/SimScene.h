@@ -22,7 +22,7 @@ struct SceneOptions {
   std::string objectFile;
 };
 
-/// The tasks this simulator builds (a subset of the task names in DESIGN.md for now).
+/// The tasks this simulator builds (the project's task names, docs/skill-api.md).
 const std::vector<std::string>& simulatedTasks();
 
 class SimScene : public Environment {

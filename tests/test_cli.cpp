@@ -1,4 +1,4 @@
-// The command-line contract of DESIGN.md, through the real `adarpg` binary: one JSON object
+// The command-line contract of docs/cli.md, through the real `adarpg` binary: one JSON object
 // on stdout with --json, errors on stderr with a non-zero status.
 #include <QCryptographicHash>
 #include <QJsonArray>

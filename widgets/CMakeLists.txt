@@ -60,7 +60,7 @@ set(ADARPG_WIDGETS_VTK VTK::CommonCore VTK::CommonDataModel VTK::CommonColor VTK
   VTK::RenderingAnnotation VTK::RenderingFreeType VTK::InteractionStyle)
 # adarpg_affordance: the console trains the part affordance model as 'adarpg affordance train' does.
 target_link_libraries(adarpg_widgets PUBLIC adarpg_core Qt6::Widgets Qt6::OpenGLWidgets PRIVATE adarpg_affordance Qt6::Test Qt6::Concurrent Qt6::Charts ${ADARPG_WIDGETS_VTK}
-  opencv_core opencv_imgproc) # the depth colour map; only these modules (PLATFORM.md item 3)
+  opencv_core opencv_imgproc) # the depth colour map; only these modules: highgui links Qt 5
 vtk_module_autoinit(TARGETS adarpg_widgets MODULES ${ADARPG_WIDGETS_VTK})
 
 # The window's and the toolbar's icons (":/icons"), drawn for this console as SVG.

@@ -13,7 +13,7 @@ class PythonHighlighter : public QSyntaxHighlighter {
 public:
   explicit PythonHighlighter(QTextDocument* document);
 
-  /// The names of the skill API (DESIGN.md), highlighted distinctly.
+  /// The names of the skill API (docs/skill-api.md), highlighted distinctly.
   static const QSet<QString>& skillNames();
 
 protected:

@@ -159,7 +159,7 @@ private:
     }
     fbo_->bind();
     if (!initialised_) {
-      // As the bridge of PLATFORM.md item 6 does in initializeGL, with our framebuffer bound.
+      // As the Qt 6 <-> VTK bridge (docs/architecture.md) does in initializeGL, with our framebuffer bound.
       window_->SetOwnContext(false);
       window_->SetFrameBlitModeToBlitToCurrent();
       window_->InitializeFromCurrentContext();

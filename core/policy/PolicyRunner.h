@@ -11,7 +11,7 @@ namespace adarpg {
 
 class StepGate;
 
-/// One call of the skill API made by the policy (see DESIGN.md, "Skill API").
+/// One call of the skill API made by the policy (docs/skill-api.md).
 struct SkillCall {
   std::string name;      ///< grasp_part, touch_part, release_part, push_part, pull_part,
                          ///< rotate_part, move_part

@@ -20,7 +20,7 @@ public:
   /// The task an instruction is about, found by its noun as a whole word ("open the pen",
   /// "open the pressure cooker" or "pressure_cooker"); empty when none matches.
   static std::string taskOf(const std::string& instruction);
-  /// The tasks it answers for, in DESIGN.md's order.
+  /// The tasks it answers for, in the order of the task list (docs/cli.md).
   static std::vector<std::string> tasks();
 };
 
