@@ -237,7 +237,7 @@ int runPerceptionEval(const QStringList& args) {
           dumpOverlay(dump, task + "_" + std::to_string(s), f, truth, described.mask);
           if (choice.grounder == "embedded") dumpRegions(dump, task + "_" + std::to_string(s), f, text);
         }
-        const std::string policy = reasoner.writePolicy(scene.instruction(), {text}).code;
+        const std::string policy = reasoner.writePolicy(scene.instruction(), {text, {}}).code;
         for (std::size_t k = 1; k < parts.size(); ++k) {
           const std::string laterText = policyPartText(parts[k]);
           // Only the parts the policy code grounds by that text (not the pot's fixed handles).

@@ -356,7 +356,7 @@ private Q_SLOTS:
   void editedCodeIsWhatExecutes() {
     QVERIFY(startBottle(2));
     QVERIFY(stepThroughPlan());
-    auto* editor = find<PolicyEditor>("policyEditor");
+    find<PolicyEditor>("policyEditor"); // the editor is there (qFatal otherwise)
     QVERIFY(applyCode(QStringLiteral("# operator's code\nlog('hello from the operator')\nrotate_part(clockwise=False)\n")));
     QVERIFY(step(Stage::Execute));
     auto* calls = find<SkillCallsPanel>("skillCallList");

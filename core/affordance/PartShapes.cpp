@@ -40,7 +40,7 @@ PartPrimitive arc(const Vec& centre, float R, float r, float halfAngle) {
 
 // ---- part kinds (build frame: surface on top, +z; the part sits on z = 0) ----
 
-void roundCap(Rng& r, PartShape& s, float radius, float height) {
+void roundCap(Rng& /*r*/, PartShape& s, float radius, float height) {
   s.parts.push_back(cyl({0, 0, height / 2}, radius, height / 2));
 }
 void flutedCap(Rng& r, PartShape& s, float radius, float height) {
