@@ -65,4 +65,6 @@ adarpg_add_test(test_http_perception SOURCES test_http_perception.cpp
 adarpg_add_test(test_torchscript_perception SOURCES test_torchscript_perception.cpp
                 LIBS adarpg_core adarpg_toy_torchscript)
 adarpg_add_test(test_affordance SOURCES test_affordance.cpp LIBS adarpg_affordance adarpg_core)
+adarpg_add_test(test_part_annotation SOURCES test_part_annotation.cpp LIBS adarpg_affordance adarpg_core)
+adarpg_add_test(test_affordance_training SOURCES test_affordance_training.cpp LIBS adarpg_affordance adarpg_core)
 adarpg_add_test(test_set_abstraction SOURCES test_set_abstraction.cpp LIBS adarpg_affordance ${TORCH_LIBRARIES})
