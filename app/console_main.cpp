@@ -88,7 +88,7 @@ void describeOptions(QCommandLineParser& p) {
       {"quit", QCoreApplication::translate("main", "Quit after that (exit status 3 if the episode could not run).")},
       {"language", QCoreApplication::translate("main", "User interface language, e.g. en or zh_CN (default: the system's)."), "LANG"},
   });
-  // Measurements (README, "Console measurements"); hidden from --help.
+  // Measurements (docs/benchmarks.md, "Console"); hidden from --help.
   QCommandLineOption bench("bench-affordance-view", "", "POINTS");
   bench.setFlags(QCommandLineOption::HiddenFromHelp);
   QCommandLineOption timing("report-timing");

@@ -1,7 +1,7 @@
 #pragma once
 /// Small TorchScript modules, written in TorchScript source and saved from C++, that honour
 /// the input/output contracts of SAM's image encoder and prompt decoder and of GroundingDINO
-/// (see core/perception/TORCHSCRIPT.md). They are test and benchmark stand-ins for the real
+/// (see docs/perception.md). They are test and benchmark stand-ins for the real
 /// models, not models: their outputs are simple functions of their inputs, chosen so that a
 /// test can tell whether the backend prepared the inputs and read the outputs correctly.
 #include <cstdint>

@@ -18,7 +18,7 @@ struct SceneOptions {
   double verticalFovDeg = 45;
   ArmGains gains;
   /// An object file on disk to build instead of the task's embedded one: a declarative object
-  /// or a sidecar naming a URDF (resources/objects/README.md). Its own task names the scene.
+  /// or a sidecar naming a URDF (docs/objects.md). Its own task names the scene.
   std::string objectFile;
 };
 

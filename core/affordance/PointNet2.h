@@ -5,12 +5,12 @@
 ///
 /// Architecture: where2act's single-scale-grouping layout (four set-abstraction levels at
 /// 1024/256/64/16 centres, 32 neighbours, four feature-propagation levels) with narrower
-/// layers, so that one CPU core trains it in minutes (see README, "Part affordance"):
+/// layers, so that one CPU core trains it in minutes (see docs/affordance.md):
 ///   input: the cloud turned into its view frame (ViewFrame.h), centred on its
 ///          bounding-box centre and scaled into the unit sphere; the input features are
 ///          xyz, the unit normal and the unit direction toward the camera in that frame,
 ///          and the part's size (the log of the unit sphere's radius in metres), the same
-///          for every point (where2act: xyz alone; see README, "Part affordance", for why),
+///          for every point (where2act: xyz alone; see docs/affordance.md for why),
 ///          so 3 + 10 channels into the first level
 ///   SA1 1024 centres, r 0.1, 32 neighbours, MLP  13 -> 16, 16, 32
 ///   SA2  256 centres, r 0.2, 32 neighbours, MLP  35 -> 32, 32, 64

@@ -27,7 +27,7 @@ struct GrounderServerChoice {
   int maxRetries = 2;
 };
 
-/// The model files of grounder "torchscript" (see core/perception/TORCHSCRIPT.md). An empty
+/// The model files of grounder "torchscript" (see docs/perception.md). An empty
 /// path is read from the environment variable named beside it when the backends are made.
 struct TorchScriptChoice {
   std::string samEncoder;    ///< $ADARPG_SAM_ENCODER

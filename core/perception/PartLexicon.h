@@ -1,6 +1,6 @@
 #pragma once
 /// The documented lexicon that turns a part description into geometric cues and scores the
-/// candidate part regions against it (README, "Embedded perception").
+/// candidate part regions against it (docs/perception.md, "Embedded perception").
 ///
 /// The target is the first part noun of the description ("lid handle": the last noun of that
 /// run, "handle"). Cues come from the words around it up to the end of its sentence: height

@@ -1,7 +1,7 @@
 #pragma once
 /// Grounding and segmentation by the real models exported to TorchScript (libtorch, CPU):
 /// GroundingDINO for text -> boxes and SAM (image encoder + prompt decoder) for box -> mask.
-/// The model files are the user's (see core/perception/TORCHSCRIPT.md for the export); this
+/// The model files are the user's (see docs/perception.md for the export); this
 /// header keeps torch out of its includers.
 #include "perception/Grounding.h"
 

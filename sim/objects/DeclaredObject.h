@@ -1,6 +1,6 @@
 #pragma once
 /// An articulated object built from a declarative JSON description (resources/objects/*.json,
-/// documented in resources/objects/README.md): seeded parameters, links made of primitive
+/// documented in docs/objects.md): seeded parameters, links made of primitive
 /// shapes (or a URDF model with meshes that the file names: a sidecar), joints, the functional
 /// parts, the hidden mechanism as rules over joint positions, and the success check. A new
 /// object needs a new file, not new code.
