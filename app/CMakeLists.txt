@@ -5,6 +5,9 @@ add_executable(adarpg adarpg_main.cpp CommandLine.h EpisodeCommand.h EpisodeComm
 target_link_libraries(adarpg PRIVATE adarpg_sim adarpg_core adarpg_affordance Qt6::Core Qt6::Gui nlohmann_json::nlohmann_json
   opencv_core opencv_imgcodecs)
 
+# `adarpg --version` prints the project version of the top-level CMakeLists.txt.
+target_compile_definitions(adarpg PRIVATE ADARPG_VERSION="${PROJECT_VERSION}")
+
 install(TARGETS adarpg RUNTIME DESTINATION bin)
 if(TARGET adarpg_widgets)
   add_executable(adarpg-console console_main.cpp)

@@ -37,7 +37,7 @@ const char* kUsage =
     "  affordance train [--epochs N] [--out FILE] [--seed S] [--whole-object] [--data DIR] [--json]\n"
     "  affordance eval [--weights FILE] [--baseline-weights FILE] [--scenes N] [--json]\n"
     "  affordance bench [--points N] [--threads N] [--runs N] [--json]\n"
-    "Run 'adarpg <command> --help' for the options of a command.\n";
+    "Run 'adarpg <command> --help' for the options of a command, 'adarpg --version' for the version.\n";
 
 } // namespace
 
@@ -87,6 +87,11 @@ int main(int argc, char** argv) {
   if (command == "policy" && args.size() >= 2 && args.at(1) == "bench") {
     args.removeAt(1);
     return adarpg::cli::runPolicyBench(args);
+  }
+  if (command == "--version") {
+    // ADARPG_VERSION is CMake's project version (app/CMakeLists.txt).
+    std::cout << "adarpg " << ADARPG_VERSION << "\n";
+    return 0;
   }
   if (command == "--help" || command == "help") {
     std::cout << kUsage;

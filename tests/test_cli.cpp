@@ -6,6 +6,7 @@
 #include <QJsonObject>
 #include <QProcess>
 #include <QFileInfo>
+#include <QRegularExpression>
 #include <QFile>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -36,11 +37,61 @@ QJsonObject onlyObject(const QByteArray& out) {
   return e.error == QJsonParseError::NoError && d.isObject() ? d.object() : QJsonObject();
 }
 
+// The commands of the usage text: each line indented by two spaces starts with one ("episode",
+// "policy check", "bench merge"); the words of the command end at its first option or argument.
+QStringList commandsOfUsage(const QByteArray& usage) {
+  static const QRegularExpression line(QStringLiteral("^  ([a-z][a-z-]*(?: [a-z][a-z-]*)*)(?: |$)"));
+  QStringList commands;
+  for (const QString& l : QString::fromUtf8(usage).split('\n')) {
+    const QRegularExpressionMatch m = line.match(l);
+    if (m.hasMatch()) commands << m.captured(1);
+  }
+  commands.sort();
+  return commands;
+}
+
+// The commands the reference documents: one "## adarpg <command>" heading each.
+QStringList commandsOfReference(const QByteArray& markdown) {
+  static const QRegularExpression heading(QStringLiteral("^## adarpg (.+)$"));
+  QStringList commands;
+  for (const QString& l : QString::fromUtf8(markdown).split('\n')) {
+    const QRegularExpressionMatch m = heading.match(l.trimmed());
+    if (m.hasMatch()) commands << m.captured(1).trimmed();
+  }
+  commands.sort();
+  return commands;
+}
+
 } // namespace
 
 class TestCli : public QObject {
   Q_OBJECT
 private Q_SLOTS:
+  void helpAndReferenceListTheSameCommands() {
+    const Run help = adarpg({"--help"});
+    QCOMPARE(help.status, 0);
+    QStringList listed = commandsOfUsage(help.out);
+    QVERIFY2(listed.contains("episode") && listed.contains("affordance train"), help.out.constData());
+    QCOMPARE(listed.removeDuplicates(), 0);
+    QFile reference(QStringLiteral(ADARPG_SOURCE_TREE "/docs/cli.md"));
+    QVERIFY2(reference.open(QIODevice::ReadOnly | QIODevice::Text), qPrintable(reference.fileName()));
+    QStringList documented = commandsOfReference(reference.readAll());
+    QCOMPARE(documented.removeDuplicates(), 0);
+    // Compared as text, so a failure names the command one side lacks.
+    QCOMPARE(documented.join(QStringLiteral(", ")), listed.join(QStringLiteral(", ")));
+    // With no command the usage goes to stderr, as a usage error.
+    const Run none = adarpg({});
+    QCOMPARE(none.status, 2);
+    QCOMPARE(commandsOfUsage(none.err), listed);
+  }
+
+  void versionIsTheProjectVersion() {
+    const Run r = adarpg({"--version"});
+    QCOMPARE(r.status, 0);
+    QCOMPARE(QString::fromUtf8(r.out), QStringLiteral("adarpg " ADARPG_PROJECT_VERSION "\n"));
+    QVERIFY(r.err.isEmpty());
+  }
+
   void episodePrintsOneJsonObject() {
     QTemporaryDir dir;
     const Run r = adarpg({"episode", "--task", "bottle", "--seed", "3", "--json", "--out", dir.filePath("ep")});
