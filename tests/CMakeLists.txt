@@ -69,3 +69,9 @@ adarpg_add_test(test_torchscript_perception SOURCES test_torchscript_perception.
                 LIBS adarpg_core adarpg_toy_torchscript)
 adarpg_add_test(test_affordance SOURCES test_affordance.cpp LIBS adarpg_affordance adarpg_core)
 adarpg_add_test(test_set_abstraction SOURCES test_set_abstraction.cpp LIBS adarpg_affordance ${TORCH_LIBRARIES})
+
+# Every relative link of the README, the changelog and docs/ resolves (no build needed).
+find_program(ADARPG_PYTHON3 python3)
+if(ADARPG_PYTHON3)
+  add_test(NAME doc_links COMMAND ${ADARPG_PYTHON3} ${CMAKE_SOURCE_DIR}/scripts/check-doc-links.py ${CMAKE_SOURCE_DIR})
+endif()
