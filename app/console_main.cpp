@@ -112,7 +112,7 @@ bool onlyAsksForHelp(int argc, char** argv) {
 void nameApplication() {
   QCoreApplication::setOrganizationName(QString::fromLatin1(adarpg::settings::kOrganization));
   QCoreApplication::setApplicationName(QString::fromLatin1(adarpg::settings::kApplication));
-  QCoreApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+  QCoreApplication::setApplicationVersion(QStringLiteral(ADARPG_VERSION)); // CMake's project version
 }
 
 } // namespace
