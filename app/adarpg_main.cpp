@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
     if (sub == "train") return adarpg::cli::runAffordanceTrain(args);
     if (sub == "eval") return adarpg::cli::runAffordanceEval(args);
     if (sub == "bench") return adarpg::cli::runAffordanceBench(args);
-    std::cerr << "adarpg: unknown affordance command '" << sub.toStdString() << "' (generate, train, eval)\n";
+    std::cerr << "adarpg: unknown affordance command '" << sub.toStdString() << "' (generate, train, eval, bench)\n";
     return 2;
   }
   if (command == "object" && args.size() >= 2) {
