@@ -58,6 +58,9 @@ adarpg_add_test(test_object_files SOURCES test_object_files.cpp LIBS adarpg_sim 
 adarpg_add_test(test_urdf_objects SOURCES test_urdf_objects.cpp LIBS adarpg_sim PkgConfig::BULLET)
 adarpg_add_test(test_cli SOURCES test_cli.cpp LIBS Qt6::Core ENV "ADARPG_BIN=$<TARGET_FILE:adarpg>")
 add_dependencies(test_cli adarpg)
+# The command reference it compares with `adarpg --help`, and the version `--version` must print.
+target_compile_definitions(test_cli PRIVATE ADARPG_SOURCE_TREE="${CMAKE_SOURCE_DIR}"
+                                            ADARPG_PROJECT_VERSION="${PROJECT_VERSION}")
 adarpg_add_test(test_embedded_perception SOURCES test_embedded_perception.cpp LIBS adarpg_sim)
 adarpg_add_test(test_http_perception SOURCES test_http_perception.cpp
                 LIBS adarpg_core adarpg_loopback_llm Qt6::Gui nlohmann_json::nlohmann_json)
@@ -68,3 +71,9 @@ adarpg_add_test(test_affordance SOURCES test_affordance.cpp LIBS adarpg_affordan
 adarpg_add_test(test_part_annotation SOURCES test_part_annotation.cpp LIBS adarpg_affordance adarpg_core)
 adarpg_add_test(test_affordance_training SOURCES test_affordance_training.cpp LIBS adarpg_affordance adarpg_core)
 adarpg_add_test(test_set_abstraction SOURCES test_set_abstraction.cpp LIBS adarpg_affordance ${TORCH_LIBRARIES})
+
+# Every relative link of the README, the changelog and docs/ resolves (no build needed).
+find_program(ADARPG_PYTHON3 python3)
+if(ADARPG_PYTHON3)
+  add_test(NAME doc_links COMMAND ${ADARPG_PYTHON3} ${CMAKE_SOURCE_DIR}/scripts/check-doc-links.py ${CMAKE_SOURCE_DIR})
+endif()
