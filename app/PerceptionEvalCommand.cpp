@@ -4,6 +4,7 @@
 #include "SimScene.h"
 #include "common/Error.h"
 #include "episode/BackendFactory.h"
+#include "episode/Episode.h"
 #include "geometry/PartCloud.h"
 #include "objects/ArticulatedObject.h"
 #include "perception/PartLexicon.h"
@@ -24,8 +25,6 @@
 
 namespace adarpg::cli {
 namespace {
-
-const char* kGenericPrompt = "object part"; // the "w/o prompt" ablation's text
 
 Mask truthMask(const Frame& f, const std::string& link) {
   const std::int32_t id = f.linkIdOf("/" + link);

@@ -40,8 +40,12 @@ add_library(adarpg_core STATIC
   reasoning/OpenAiReasoner.h reasoning/OpenAiReasoner.cpp
   robot/Arm.h robot/Environment.h
   policy/PolicyRunner.h policy/PolicyRunner.cpp
+  policy/SandboxProcess.h policy/SandboxProcess.cpp
+  policy/PolicySession.h policy/PolicySession.cpp
   policy/StepGate.h policy/StepGate.cpp
   policy/PolicyBench.h policy/PolicyBench.cpp
+  skills/SkillApi.h skills/SkillApi.cpp
+  skills/GraspGeometry.h skills/GraspGeometry.cpp
   skills/PrimitiveSkills.h skills/PrimitiveSkills.cpp
   episode/Episode.h episode/Episode.cpp
   episode/EpisodeJson.h episode/EpisodeJson.cpp

@@ -54,6 +54,7 @@ adarpg_add_test(test_offline_reasoner SOURCES test_offline_reasoner.cpp LIBS ada
 adarpg_add_test(test_openai_episode SOURCES test_openai_episode.cpp
                 LIBS adarpg_sim adarpg_core adarpg_loopback_llm nlohmann_json::nlohmann_json)
 adarpg_add_test(test_policy_stepping SOURCES test_policy_stepping.cpp LIBS adarpg_core)
+adarpg_add_test(test_skill_api SOURCES test_skill_api.cpp LIBS adarpg_core)
 adarpg_add_test(test_object_files SOURCES test_object_files.cpp LIBS adarpg_sim PkgConfig::BULLET)
 adarpg_add_test(test_urdf_objects SOURCES test_urdf_objects.cpp LIBS adarpg_sim PkgConfig::BULLET)
 adarpg_add_test(test_cli SOURCES test_cli.cpp LIBS Qt6::Core ENV "ADARPG_BIN=$<TARGET_FILE:adarpg>")

@@ -1,4 +1,5 @@
 #include "PythonHighlighter.h"
+#include "skills/SkillApi.h"
 
 #include <QRegularExpression>
 
@@ -38,8 +39,11 @@ QTextCharFormat makeFormat(const QColor& colour, bool bold = false, bool italic 
 } // namespace
 
 const QSet<QString>& PythonHighlighter::skillNames() {
-  static const QSet<QString> s = {"grasp_part", "touch_part", "release_part", "push_part", "pull_part",
-                                  "rotate_part", "move_part", "random", "log"};
+  static const QSet<QString> s = [] {
+    QSet<QString> names;
+    for (const std::string& n : apiNames()) names.insert(QString::fromStdString(n));
+    return names;
+  }();
   return s;
 }
 

@@ -1,4 +1,5 @@
 #include "SkillCallsPanel.h"
+#include "skills/SkillApi.h"
 
 #include <QEvent>
 #include <QHeaderView>
@@ -25,12 +26,7 @@ void SkillCallsPanel::changeEvent(QEvent* event) {
 }
 
 QString SkillCallsPanel::argumentsOf(const SkillCall& c) {
-  const QString flag = c.flag ? QStringLiteral("True") : QStringLiteral("False");
-  if (c.name == "rotate_part") return QStringLiteral("clockwise=") + flag;
-  if (c.name == "move_part") return QStringLiteral("positive=") + flag;
-  if ((c.name == "grasp_part" || c.name == "touch_part") && !c.part.empty())
-    return QStringLiteral("part=\"%1\"").arg(QString::fromStdString(c.part));
-  return {};
+  return QString::fromStdString(adarpg::argumentsOf(c));
 }
 
 void SkillCallsPanel::append(const SkillEvent& e) {

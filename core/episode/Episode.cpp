@@ -49,8 +49,6 @@ Variant parseVariant(const std::string& name) {
 }
 
 namespace {
-// The "w/o prompt" ablation grounds a generic phrase instead of the model's description.
-const char* kGenericPrompt = "object part";
 
 /// What a grounder answered, as text for the record's exchanges.
 std::string describeBoxes(const std::vector<Box>& boxes) {
@@ -62,7 +60,11 @@ std::string describeBoxes(const std::vector<Box>& boxes) {
 } // namespace
 
 void Episode::exchange(Stage s, const std::string& backend, std::string sent, std::string received) {
-  rec_.exchanges.push_back({toString(s), backend, std::move(sent), std::move(received)});
+  TextExchange& e = rec_.exchanges.emplace_back();
+  e.stage = toString(s);
+  e.backend = backend;
+  e.sent = std::move(sent);
+  e.received = std::move(received);
 }
 
 void Episode::addUsage(const ReasonerExchange& x) {
@@ -247,14 +249,11 @@ LocatedPart Episode::locate(const std::string& text) {
   PartGrounding& g = rec_.partGroundings.emplace_back();
   g.text = text;
   try {
-    g.frame = env_.camera().capture();
-    g.boxes = be_.grounder->ground(g.frame, text);
-    exchange(Stage::Ground, be_.grounder->name(), text, describeBoxes(g.boxes));
-    if (g.boxes.empty()) throw Error("ground", "nothing in the image matches \"" + text + "\"");
-    g.mask = be_.segmenter->segment(g.frame, g.boxes.front());
-    if (g.mask.count() == 0) throw Error("segment", "the segmenter returned an empty mask for \"" + text + "\"");
-    g.cloud = backProject(g.frame, g.mask);
-    g.scores = be_.affordance->score(g.cloud);
+    capture(g.frame);
+    ground(g.frame, text, g.boxes);
+    segment(g.frame, g.boxes.front(), text, g.mask);
+    lift(g.frame, g.mask, g.cloud);
+    afford(g.cloud, g.scores);
   } catch (const Error& e) {
     g.error = e.stage() + ": " + e.what();
     throw;
@@ -262,11 +261,39 @@ LocatedPart Episode::locate(const std::string& text) {
   return {text, g.cloud, g.scores};
 }
 
+// Each link keeps what its backend answered in `out` before checking it, so the record
+// shows what a failed link got.
+void Episode::capture(Frame& out) {
+  out = env_.camera().capture();
+  if (out.width <= 0 || out.rgb.empty()) throw Error("capture", "the camera returned an empty frame");
+}
+
+void Episode::ground(const Frame& frame, const std::string& text, std::vector<Box>& out) {
+  out = be_.grounder->ground(frame, text);
+  exchange(Stage::Ground, be_.grounder->name(), text, describeBoxes(out));
+  if (out.empty()) throw Error("ground", "the grounder found no box for \"" + text + "\"");
+}
+
+void Episode::segment(const Frame& frame, const Box& box, const std::string& text, Mask& out) {
+  out = be_.segmenter->segment(frame, box);
+  if (out.count() == 0) throw Error("segment", "the segmenter returned an empty mask for \"" + text + "\"");
+}
+
+void Episode::lift(const Frame& frame, const Mask& mask, PartCloud& out) {
+  out = backProject(frame, mask); // throws for an empty mask or one without depth under it
+}
+
+void Episode::afford(const PartCloud& cloud, std::vector<float>& out) {
+  out = be_.affordance->score(cloud);
+  if (out.size() != cloud.size())
+    throw Error("afford", "the affordance model returned " + std::to_string(out.size()) + " scores for " +
+                              std::to_string(cloud.size()) + " points");
+}
+
 void Episode::runStage(Stage s) {
   switch (s) {
   case Stage::Capture:
-    rec_.frame = env_.camera().capture();
-    if (rec_.frame.width <= 0 || rec_.frame.rgb.empty()) throw Error("capture", "the camera returned an empty frame");
+    capture(rec_.frame);
     break;
   case Stage::Describe:
     if (cfg_.description) {
@@ -288,29 +315,23 @@ void Episode::runStage(Stage s) {
       rec_.boxes = {*cfg_.box};
       rec_.inputs["ground"] = givenBy(s);
     } else {
-      rec_.boxes = be_.grounder->ground(rec_.frame, rec_.groundingPrompt);
-      exchange(s, be_.grounder->name(), rec_.groundingPrompt, describeBoxes(rec_.boxes));
+      ground(rec_.frame, rec_.groundingPrompt, rec_.boxes);
     }
-    if (rec_.boxes.empty())
-      throw Error("ground", "the grounder found no box for \"" + rec_.groundingPrompt + "\"");
     break;
   case Stage::Segment:
     if (cfg_.mask) {
       rec_.mask = *cfg_.mask;
       rec_.inputs["segment"] = givenBy(s);
+      if (rec_.mask.count() == 0) throw Error("segment", "the segmenter returned an empty mask");
     } else {
-      rec_.mask = be_.segmenter->segment(rec_.frame, rec_.boxes.front());
+      segment(rec_.frame, rec_.boxes.front(), rec_.groundingPrompt, rec_.mask);
     }
-    if (rec_.mask.count() == 0) throw Error("segment", "the segmenter returned an empty mask");
     break;
   case Stage::Lift:
-    rec_.cloud = backProject(rec_.frame, rec_.mask);
+    lift(rec_.frame, rec_.mask, rec_.cloud);
     break;
   case Stage::Afford:
-    rec_.scores = be_.affordance->score(rec_.cloud);
-    if (rec_.scores.size() != rec_.cloud.size())
-      throw Error("afford", "the affordance model returned " + std::to_string(rec_.scores.size()) +
-                                " scores for " + std::to_string(rec_.cloud.size()) + " points");
+    afford(rec_.cloud, rec_.scores);
     break;
   case Stage::Plan:
     if (cfg_.policyCode) {

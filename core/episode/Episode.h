@@ -30,6 +30,8 @@ enum class Variant { Full, NoPrompt, NoAffordance };
 const char* toString(Variant v);
 /// Throws adarpg::Error("config", ...) for an unknown name.
 Variant parseVariant(const std::string& name);
+/// What the "w/o prompt" ablation grounds instead of the model's part description.
+inline constexpr const char kGenericPrompt[] = "object part";
 
 /// The interchangeable implementations of the stages.
 struct Backends {
@@ -144,6 +146,14 @@ public:
 
 private:
   void runStage(Stage s);
+  /// The perception chain, one link each, with its checks (each throws adarpg::Error naming
+  /// its stage); the episode's own stages and the parts the policy names (locate) both go
+  /// through these.
+  void capture(Frame& out);
+  void ground(const Frame& frame, const std::string& text, std::vector<Box>& out);
+  void segment(const Frame& frame, const Box& box, const std::string& text, Mask& out);
+  void lift(const Frame& frame, const Mask& mask, PartCloud& out);
+  void afford(const PartCloud& cloud, std::vector<float>& out);
   LocatedPart locate(const std::string& text);
   void fail(Stage s, const std::string& message, bool infrastructure = false);
   void clearFailure();

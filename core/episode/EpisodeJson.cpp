@@ -1,5 +1,6 @@
 #include "episode/EpisodeJson.h"
 #include "common/Error.h"
+#include "skills/SkillApi.h"
 
 #include <nlohmann/json.hpp>
 
@@ -65,8 +66,7 @@ json toJson(const EpisodeRecord& r) {
   for (const auto& e : r.skillEvents) {
     json c = {{"name", e.call.name}, {"line", e.call.line}, {"result", e.result}, {"note", e.note}, {"ms", e.ms}};
     if (!e.call.part.empty()) c["part"] = e.call.part;
-    if (e.call.name == "rotate_part") c["clockwise"] = e.call.flag;
-    if (e.call.name == "move_part") c["positive"] = e.call.flag;
+    if (const SkillSpec* spec = findSkill(e.call.name); spec && spec->flagName) c[spec->flagName] = e.call.flag;
     if (e.grasp) c["grasp"] = graspJson(*e.grasp);
     calls.push_back(c);
   }
@@ -236,8 +236,8 @@ EpisodeRecord episodeFromJson(const std::string& text, const std::string& origin
         e.call.name = rd.str(c, "name", true);
         e.call.line = int(rd.num(c, "line"));
         e.call.part = rd.str(c, "part");
-        if (c.contains("clockwise")) e.call.flag = c.at("clockwise").get<bool>();
-        if (c.contains("positive")) e.call.flag = c.at("positive").get<bool>();
+        for (const SkillSpec& spec : skillSpecs())
+          if (spec.flagName && c.contains(spec.flagName)) e.call.flag = c.at(spec.flagName).get<bool>();
         e.result = c.value("result", false);
         e.note = rd.str(c, "note");
         e.ms = rd.num(c, "ms");
@@ -257,7 +257,11 @@ EpisodeRecord episodeFromJson(const std::string& text, const std::string& origin
     if (j.contains("exchanges") && j.at("exchanges").is_array())
       for (const auto& x : j.at("exchanges"))
       {
-        TextExchange e{rd.str(x, "stage"), rd.str(x, "backend"), rd.str(x, "sent"), rd.str(x, "received")};
+        TextExchange e;
+        e.stage = rd.str(x, "stage");
+        e.backend = rd.str(x, "backend");
+        e.sent = rd.str(x, "sent");
+        e.received = rd.str(x, "received");
         e.model = rd.str(x, "model");
         e.promptTokens = int(rd.num(x, "prompt_tokens", -1));
         e.completionTokens = int(rd.num(x, "completion_tokens", -1));

@@ -11,12 +11,12 @@ namespace adarpg {
 
 class StepGate;
 
-/// One call of the skill API made by the policy (docs/skill-api.md).
+/// One call of the skill API made by the policy (docs/skill-api.md; the skills and what they
+/// take are the table of skills/SkillApi.h).
 struct SkillCall {
-  std::string name;      ///< grasp_part, touch_part, release_part, push_part, pull_part,
-                         ///< rotate_part, move_part
-  std::string part;      ///< grasp_part/touch_part text argument; empty when not given
-  bool flag = true;      ///< rotate_part(clockwise=...) / move_part(positive=...)
+  std::string name;      ///< a skill of the table, e.g. grasp_part
+  std::string part;      ///< the `part` text argument of a skill that takes one; empty when not given
+  bool flag = true;      ///< the skill's boolean flag (rotate_part(clockwise=...)), else true
   int line = 0;          ///< line of the policy source that made the call
 };
 

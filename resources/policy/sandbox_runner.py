@@ -1,8 +1,10 @@
 # Policy sandbox: runs generated control code under `python3 -I -S -c <this text>`.
 #
 # Protocol (one JSON object per line). The host first sends
-#   {"mode": "check"|"run", "code": str, "seed": int, "limits": {"cpu": s, "memory_mib": m}}
-# "check" answers {"issues": [...]} and exits. "run" answers {"issues": [...]} when the
+#   {"mode": "check"|"run", "code": str, "seed": int, "limits": {"cpu": s, "memory_mib": m},
+#    "skills": [{"name": str, "part": bool, "flag": str|null, "default": bool}, ...]}
+# "skills" is the host's table of the skill API: the skill functions are made from it, so
+# both sides always agree on which skills exist and what they take. "check" answers {"issues": [...]} and exits. "run" answers {"issues": [...]} when the
 # code is rejected, else {"ready": true}, then runs it: each skill call is
 #   {"call": name, "args": {...}, "line": n}  -> host {"result": bool} or {"cancel": true}
 # and log()/print() lines are {"log": text, "line": n}. The run ends with {"done": true},
@@ -15,6 +17,7 @@
 import ast
 import faulthandler
 import json
+import keyword
 import os
 import random as _random_module
 import resource
@@ -22,9 +25,11 @@ import signal
 import sys
 
 POLICY_FILE = "<policy>"
-SKILLS = ("grasp_part", "touch_part", "release_part", "push_part", "pull_part",
-          "rotate_part", "move_part")
+# The API's own helpers (random, log) and the few Python built-ins a policy may call.
 HELPERS = ("random", "log", "range", "len", "min", "max", "abs", "print")
+MAX_SKILLS = 32
+MAX_NAME = 40
+NAME_CHARS = frozenset("abcdefghijklmnopqrstuvwxyz0123456789_")
 MAX_ISSUES = 50
 MAX_TEXT = 4000
 RECURSION_LIMIT = 200
@@ -74,8 +79,40 @@ def _is_dunder_name(name):
     return isinstance(name, str) and name.startswith("__")
 
 
-def check_source(code):
-    """Returns (issues, tree); tree is None when the code must not run."""
+def _api_name(value):
+    return (isinstance(value, str) and 0 < len(value) <= MAX_NAME and "a" <= value[0] <= "z"
+            and set(value) <= NAME_CHARS and not keyword.iskeyword(value))
+
+
+def read_skill_table(table):
+    """The host's skill table as a tuple of (name, takes_part, flag, flag_default); raises
+    ValueError when it is malformed. Only plain lower-case names pass, none of them a helper
+    or a keyword, so the table can never make a special or built-in name callable."""
+    if not isinstance(table, list) or not 0 < len(table) <= MAX_SKILLS:
+        raise ValueError("the skill table must list 1 to %d skills" % MAX_SKILLS)
+    skills = []
+    taken = set(HELPERS)
+    for entry in table:
+        if not isinstance(entry, dict):
+            raise ValueError("a skill table entry is not an object")
+        name = entry.get("name")
+        takes_part = entry.get("part", False)
+        flag = entry.get("flag")
+        default = entry.get("default", True)
+        if not _api_name(name) or name in taken:
+            raise ValueError("bad or repeated skill name %r" % _short(name, 60))
+        if not isinstance(takes_part, bool) or not isinstance(default, bool):
+            raise ValueError("skill %s: 'part' and 'default' must be true or false" % name)
+        if flag is not None and (not _api_name(flag) or flag == "part"):
+            raise ValueError("skill %s: bad flag name %r" % (name, _short(flag, 60)))
+        taken.add(name)
+        skills.append((name, takes_part, flag, default))
+    return tuple(skills)
+
+
+def check_source(code, skill_names):
+    """Returns (issues, tree); tree is None when the code must not run. `skill_names` are
+    the skills of the host's table."""
     issues = []
 
     def add(line, message):
@@ -94,8 +131,8 @@ def check_source(code):
         return issues, None
 
     defined = {n.name for n in ast.walk(tree) if isinstance(n, ast.FunctionDef)}
-    callable_names = set(SKILLS) | set(HELPERS) | defined
-    allowed_text = ", ".join(SKILLS + HELPERS)
+    callable_names = set(skill_names) | set(HELPERS) | defined
+    allowed_text = ", ".join(tuple(skill_names) + HELPERS)
 
     # Iterative walk that remembers the nearest enclosing line for nodes without one.
     stack = [(tree, 0)]
@@ -253,7 +290,24 @@ def _error_line(exc):
     return line
 
 
-def _make_api(send, receive, seed):
+def _bind(fn, params, args, kwargs):
+    """The values a call gives the named `params` (all optional), checked as Python checks
+    a def's arguments."""
+    if len(args) > len(params):
+        raise TypeError("%s() takes %d positional argument%s but %d %s given"
+                        % (fn, len(params), "" if len(params) == 1 else "s", len(args),
+                           "was" if len(args) == 1 else "were"))
+    values = dict(zip(params, args))
+    for key, value in kwargs.items():
+        if key not in params:
+            raise TypeError("%s() got an unexpected keyword argument '%s'" % (fn, _short(key, 60)))
+        if key in values:
+            raise TypeError("%s() got multiple values for argument '%s'" % (fn, key))
+        values[key] = value
+    return values
+
+
+def _make_api(send, receive, seed, skills):
     rng = _random_module.Random(seed)
 
     def call(name, args):
@@ -277,26 +331,21 @@ def _make_api(send, receive, seed):
             raise TypeError("%s(%s=...) expects True or False, got %s" % (fn, key, type(value).__name__))
         return {key: value}
 
-    def grasp_part(part=None):
-        return call("grasp_part", text_arg("grasp_part", part))
+    def make_skill(name, takes_part, flag, default):
+        # e.g. grasp_part(part=None), rotate_part(clockwise=True), release_part()
+        params = (("part",) if takes_part else ()) + ((flag,) if flag else ())
 
-    def touch_part(part=None):
-        return call("touch_part", text_arg("touch_part", part))
+        def skill(*args, **kwargs):
+            values = _bind(name, params, args, kwargs)
+            sent = {}
+            if takes_part:
+                sent.update(text_arg(name, values.get("part")))
+            if flag:
+                sent.update(flag_arg(name, flag, values.get(flag, default)))
+            return call(name, sent)
 
-    def release_part():
-        return call("release_part", {})
-
-    def push_part():
-        return call("push_part", {})
-
-    def pull_part():
-        return call("pull_part", {})
-
-    def rotate_part(clockwise=True):
-        return call("rotate_part", flag_arg("rotate_part", "clockwise", clockwise))
-
-    def move_part(positive=True):
-        return call("move_part", flag_arg("move_part", "positive", positive))
+        skill.__name__ = skill.__qualname__ = name
+        return skill
 
     def random():
         return rng.random()
@@ -311,12 +360,13 @@ def _make_api(send, receive, seed):
             raise TypeError("print(sep=...) expects text")
         send({"log": _clean_text(sep.join(str(v) for v in values)), "line": _policy_line()})
 
-    return {
-        "grasp_part": grasp_part, "touch_part": touch_part, "release_part": release_part,
-        "push_part": push_part, "pull_part": pull_part, "rotate_part": rotate_part,
-        "move_part": move_part, "random": random, "log": log, "print": print_,
+    api = {name: make_skill(name, takes_part, flag, default)
+           for name, takes_part, flag, default in skills}
+    api.update({
+        "random": random, "log": log, "print": print_,
         "range": range, "len": len, "min": min, "max": max, "abs": abs,
-    }
+    })
+    return api
 
 
 def _apply_limits(limits):
@@ -348,10 +398,10 @@ def _on_cpu_limit(signum, frame):
     raise _CpuLimit()
 
 
-def _run(send, receive, message, tree):
+def _run(send, receive, message, tree, skills):
     limits = message.get("limits") or {}
     code = compile(tree, POLICY_FILE, "exec")
-    api = _make_api(send, receive, message.get("seed", 0))
+    api = _make_api(send, receive, message.get("seed", 0), skills)
     scope = {"__builtins__": api}
     # Set only now: the compiler itself counts against a low recursion limit.
     sys.setrecursionlimit(RECURSION_LIMIT)
@@ -403,14 +453,19 @@ def main():
         send({"fatal": "cannot apply the sandbox limits: %s" % e})
         return 4
     try:
-        issues, tree = check_source(str(message.get("code", "")))
+        skills = read_skill_table(message.get("skills"))
+    except ValueError as e:
+        send({"fatal": _clean_text(_short("malformed skill table from the host: %s" % e))})
+        return 4
+    try:
+        issues, tree = check_source(str(message.get("code", "")), [s[0] for s in skills])
     except _CpuLimit:
         issues, tree = [{"line": 0, "message": "checking the code took too long"}], None
     if message.get("mode") != "run" or issues:
         send({"issues": issues})
         return 0
     try:
-        return _run(send, receive, message, tree)
+        return _run(send, receive, message, tree, skills)
     except (_ChannelClosed, BrokenPipeError):
         return 3
     except BaseException as e:  # a fault of the sandbox itself, never of the policy

@@ -1,0 +1,184 @@
+#include "skills/GraspGeometry.h"
+#include "common/Error.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+
+namespace adarpg {
+namespace {
+
+// A fingertip's half-width (m): the fingers close from just outside the selected region, so the
+// body within this of it lies between them.
+constexpr double kFingertipHalfWidth = 0.01;
+
+// The points the paper's rule selects: those scoring above the threshold, or the best-scoring
+// tenth when none does.
+std::vector<std::size_t> selectPoints(const std::vector<float>& scores, double threshold) {
+  std::vector<std::size_t> sel;
+  for (std::size_t i = 0; i < scores.size(); ++i)
+    if (scores[i] >= threshold) sel.push_back(i);
+  if (sel.empty()) {
+    std::vector<std::size_t> idx(scores.size());
+    for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+    std::sort(idx.begin(), idx.end(), [&](auto a, auto b) { return scores[a] > scores[b]; });
+    sel.assign(idx.begin(), idx.begin() + std::max<std::ptrdiff_t>(1, std::ptrdiff_t(idx.size() / 10)));
+  }
+  return sel;
+}
+
+// Dominant normals: the normal that most of the part's points agree with (within 20 degrees),
+// averaged over its supporters, then the same among the normals more than 45 degrees from
+// every mode found so far (another face of the part), while a mode keeps a tenth of the
+// points. A mean over all normals would tilt toward the sides.
+std::vector<Eigen::Vector3d> normalModes(const PartCloud& cloud, std::size_t maxModes) {
+  const std::size_t n = cloud.size(), stride = std::max<std::size_t>(1, n / 400);
+  const float cosTol = float(std::cos(20.0 * M_PI / 180)), cosApart = float(std::cos(45.0 * M_PI / 180));
+  std::vector<Eigen::Vector3d> modes;
+  std::size_t firstSupport = 0;
+  while (modes.size() < maxModes) {
+    const auto free = [&](const Eigen::Vector3f& v) {
+      for (const auto& m : modes)
+        if (v.dot(m.cast<float>()) > cosApart) return false;
+      return true;
+    };
+    std::size_t bestSupport = 0;
+    Eigen::Vector3d bestNormal = Eigen::Vector3d::UnitZ();
+    for (std::size_t a = 0; a < n; a += stride) {
+      const Eigen::Vector3f& na = cloud.normals[a];
+      if (!free(na)) continue;
+      std::size_t support = 0;
+      Eigen::Vector3f sum = Eigen::Vector3f::Zero();
+      for (std::size_t b = 0; b < n; b += stride) {
+        const Eigen::Vector3f& nb = cloud.normals[b];
+        if (free(nb) && na.dot(nb) > cosTol) { ++support; sum += nb; }
+      }
+      if (support > bestSupport) { bestSupport = support; bestNormal = sum.normalized().cast<double>(); }
+    }
+    if (modes.empty()) firstSupport = bestSupport;
+    else if (bestSupport == 0 || bestSupport * 10 < (n + stride - 1) / stride) break;
+    modes.push_back(bestNormal);
+    if (firstSupport == 0) break; // no normals at all: the default approach from above
+  }
+  return modes;
+}
+
+// Depth along the approach: the high points lie on the affordance surface itself (a cap's
+// top, a lever's front face), so their mean is the surface, and fingertips sent 5 mm past it
+// pinch a rim or a fin. The depth comes instead from the part's body under the selected
+// region: every point of the cloud whose footprint across the approach lies within the
+// selected points' footprint (at least a finger's half-width), averaged along the approach.
+// Never shallower than the selected points; with every point selected (uniform scores) it is
+// their mean, as before.
+Eigen::Vector3d bodyDepthPoint(const PartCloud& cloud, const std::vector<std::size_t>& sel, const Eigen::Vector3d& mean,
+                               const Eigen::Vector3d& normal) {
+  const Eigen::Vector3d zApproach = -normal;
+  auto across = [&](const Eigen::Vector3d& d) { return (d - d.dot(zApproach) * zApproach).norm(); };
+  double footprint = 0;
+  double selDepth = 0;
+  for (auto i : sel) {
+    const Eigen::Vector3d d = cloud.points[i].cast<double>() - mean;
+    footprint = std::max(footprint, across(d));
+    selDepth += d.dot(zApproach);
+  }
+  footprint += kFingertipHalfWidth;
+  selDepth /= double(sel.size()); // zero up to rounding: `mean` is their mean
+  double bodyDepth = 0;
+  std::size_t under = 0;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const Eigen::Vector3d d = cloud.points[i].cast<double>() - mean;
+    if (across(d) <= footprint) { bodyDepth += d.dot(zApproach); ++under; }
+  }
+  return under > 0 ? Eigen::Vector3d(mean + std::max(0.0, bodyDepth / double(under) - selDepth) * zApproach) : mean;
+}
+
+// Approach against the normal. A parallel gripper closes across the part's narrowest extent
+// seen along the approach (a bar's width, not its length; symmetry half a turn), the whole
+// part's, as its faces give the approach: a handful of selected points in a bar's middle is
+// round and would leave the fingers along the bar; for a round
+// part any closing direction does (symmetry 0), so the finger axis stays as close to the
+// current one as it can and the wrist twists no more than it must, unless a long turn since the
+// last hold asks for the wrist to be unwound (approach()).
+// `spread` is the part's scatter matrix about its centroid (partSpread()), the same for every
+// face tried.
+GraspChoice orientGrasp(const Eigen::Matrix3d& spread, std::size_t selected, const Eigen::Vector3d& point,
+                        const Eigen::Vector3d& normal, const SkillParams& params, const Pose& current) {
+  GraspChoice g;
+  g.selected = selected;
+  g.point = point;
+  g.normal = normal;
+  const Eigen::Vector3d z = -g.normal;
+  Eigen::Vector3d y = current.axis(1) - current.axis(1).dot(z) * z;
+  if (y.norm() < 1e-3) y = current.axis(0) - current.axis(0).dot(z) * z;
+  y.normalize();
+  const Eigen::Vector3d u = y, v = z.cross(y);
+  Eigen::Matrix<double, 3, 2> across;
+  across << u, v;
+  const Eigen::Matrix2d cov = across.transpose() * spread * across; // the spread seen along the approach
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> pca(cov);
+  if (pca.eigenvalues()(0) < 0.25 * pca.eigenvalues()(1)) { // twice as long as wide: close across it
+    const Eigen::Vector2d minor = pca.eigenvectors().col(0);
+    Eigen::Vector3d narrow = minor.x() * u + minor.y() * v;
+    if (narrow.dot(y) < 0) narrow = -narrow;
+    y = narrow.normalized();
+    g.symmetry = M_PI;
+  }
+  const Eigen::Vector3d x = y.cross(z);
+  Eigen::Matrix3d R;
+  R.col(0) = x; R.col(1) = y; R.col(2) = z;
+  g.pose.orientation = Eigen::Quaterniond(R);
+  g.pose.position = g.point + params.graspDepth * z;
+  return g;
+}
+
+// Sum of (p - centroid)(p - centroid)^T over the part's points.
+Eigen::Matrix3d partSpread(const PartCloud& cloud) {
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (const auto& q : cloud.points) centroid += q.cast<double>();
+  centroid /= double(cloud.size());
+  Eigen::Matrix3d spread = Eigen::Matrix3d::Zero();
+  for (const auto& q : cloud.points) {
+    const Eigen::Vector3d d = q.cast<double>() - centroid;
+    spread += d * d.transpose();
+  }
+  return spread;
+}
+
+} // namespace
+
+std::vector<GraspChoice> graspCandidates(const PartCloud& cloud, const std::vector<float>& scores,
+                                         const SkillParams& params, const Pose& current, std::size_t maxCount) {
+  if (cloud.size() == 0) throw Error("afford", "the part cloud is empty: no grasp can be chosen");
+  if (scores.size() != cloud.size())
+    throw Error("afford", "affordance gave " + std::to_string(scores.size()) + " scores for " +
+                              std::to_string(cloud.size()) + " points");
+  const std::vector<std::size_t> sel = selectPoints(scores, params.scoreThreshold);
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (auto i : sel) mean += cloud.points[i].cast<double>();
+  mean /= double(sel.size());
+  // The approach is against the faces of the whole part, most supported first: the selected
+  // points say where on the part the hand goes, not which way it comes. A part model's high
+  // scores spill over edges (a knob's rim, a handle's upper side, a lever's end), and their own
+  // normals, or those of the points around them, then tilt the approach 25-35 degrees off the
+  // face the hand meets, which stops the fingers short of it. With every point selected
+  // (uniform scores) this is the same rule.
+  const Eigen::Matrix3d spread = partSpread(cloud);
+  std::vector<GraspChoice> out;
+  for (const auto& n : normalModes(cloud, std::max<std::size_t>(1, maxCount)))
+    out.push_back(orientGrasp(spread, sel.size(), bodyDepthPoint(cloud, sel, mean, n), n, params, current));
+  return out;
+}
+
+GraspChoice chooseGrasp(const PartCloud& cloud, const std::vector<float>& scores,
+                        const SkillParams& params, const Pose& current) {
+  return graspCandidates(cloud, scores, params, current, 1).front();
+}
+
+Pose backedOff(const Pose& pose, double distance) {
+  Pose q = pose;
+  q.position -= distance * pose.axis(2);
+  return q;
+}
+
+} // namespace adarpg

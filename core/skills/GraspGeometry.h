@@ -1,0 +1,43 @@
+#pragma once
+/// The geometry of a grasp, apart from moving the arm: which points of a part the affordance
+/// scores select, the faces (dominant normals) it may be approached against, how deep the
+/// fingers reach and how the hand is turned, and the stand-off poses in front of it.
+#include "geometry/PartCloud.h"
+#include "robot/Arm.h"
+#include "skills/SkillParams.h"
+
+#include <cstddef>
+#include <vector>
+
+namespace adarpg {
+
+/// The grasp pose the paper prescribes: the mean of the points scoring above the threshold,
+/// approached against a dominant surface normal of the part (its faces, most supported first:
+/// the scores place the hand, the part's faces turn it). The depth along the
+/// approach is taken from the part's body under the selected region (the mean depth of every
+/// point within the selected points' footprint), not from the scored surface alone, so the
+/// fingers close around the part instead of skimming its face; with uniform scores the point
+/// is the mean of the whole cloud.
+struct GraspChoice {
+  Pose pose;                   ///< fingertip-centre pose at the grasp
+  Eigen::Vector3d point;       ///< mean of the selected points, moved in to the body's mean depth
+  Eigen::Vector3d normal;      ///< outward surface normal the approach follows
+  std::size_t selected = 0;    ///< points above the threshold
+  double symmetry = 0;         ///< the turn about the approach that maps the grasp onto itself: pi across a bar, 0 (any) on a round part
+};
+/// Throws adarpg::Error("afford", ...) for an empty cloud or a score count that does not match.
+/// The first of graspCandidates().
+GraspChoice chooseGrasp(const PartCloud& cloud, const std::vector<float>& scores,
+                        const SkillParams& params, const Pose& current);
+/// The paper's grasp at the mean of the selected points, approached against each of up to
+/// `maxCount` dominant normals of the part (faces more than 45 degrees apart, each held by at
+/// least a tenth of its points), most supported first: a part seen from above shows its top face most, yet a
+/// handle on a door may be reachable only from the front. Throws as chooseGrasp().
+std::vector<GraspChoice> graspCandidates(const PartCloud& cloud, const std::vector<float>& scores,
+                                         const SkillParams& params, const Pose& current, std::size_t maxCount = 3);
+
+/// The pose `distance` back from `pose` along its approach axis (its z axis): the pre-grasp
+/// in front of a grasp, the hand backed off after a release.
+Pose backedOff(const Pose& pose, double distance);
+
+} // namespace adarpg
