@@ -11,12 +11,13 @@ add_subdirectory(affordance)
 
 add_library(adarpg_core STATIC
   geometry/Camera.h geometry/Camera.cpp
+  geometry/Box.h geometry/Mask.h geometry/Mask.cpp
   geometry/TriangleMesh.h geometry/MeshPolyData.h
   geometry/PartCloud.h geometry/PartCloud.cpp
   geometry/FramePng.h geometry/FramePng.cpp
   perception/Grounding.h
   perception/OraclePerception.h perception/OraclePerception.cpp
-  perception/PartRegions.h perception/PartRegions.cpp
+  perception/PartRegions.h perception/PartRegions.cpp perception/PartRegionSteps.h perception/PartFacets.cpp
   perception/PartLexicon.h perception/PartLexicon.cpp
   perception/EmbeddedPerception.h perception/EmbeddedPerception.cpp
   perception/HttpPerception.h perception/HttpPerception.cpp

@@ -2,15 +2,25 @@ add_library(adarpg_sim STATIC
   SimScene.h SimScene.cpp SceneSnapshot.cpp
   ObjectFiles.h ObjectFiles.cpp
   physics/World.h physics/World.cpp physics/UrdfPose.h
+  physics/CollisionShapes.h physics/CollisionShapes.cpp
   physics/MeshFile.h physics/MeshFile.cpp physics/UrdfGeometry.h physics/UrdfGeometry.cpp
   arm/KinematicChain.h arm/KinematicChain.cpp
+  arm/ArmPaths.h arm/ArmPaths.cpp
+  arm/GraspAssist.h arm/GraspAssist.cpp
   arm/SimArm.h arm/SimArm.cpp
   arm/NullSpace.h arm/NullSpace.cpp
   objects/ArticulatedObject.h
   objects/Expression.h objects/Expression.cpp
+  objects/ObjectReader.h
+  objects/ObjectDescription.h objects/ObjectDescription.cpp
+  objects/UrdfWriter.h objects/UrdfWriter.cpp
+  objects/Mechanism.h objects/Mechanism.cpp
   objects/DeclaredObject.h objects/DeclaredObject.cpp
   objects/ObjectExport.h objects/ObjectExport.cpp
   render/Visuals.h
+  render/EglContext.h render/EglContext.cpp
+  render/ShapeSource.h render/ShapeSource.cpp
+  render/VtkOutputFilter.h render/VtkOutputFilter.cpp
   render/OffscreenRenderer.h render/OffscreenRenderer.cpp
 )
 target_include_directories(adarpg_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

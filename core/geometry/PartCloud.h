@@ -1,7 +1,7 @@
 #pragma once
 /// The part point cloud: a mask back-projected through depth into the world frame.
 #include "geometry/Camera.h"
-#include "perception/Grounding.h"
+#include "geometry/Mask.h"
 #include <Eigen/Core>
 #include <optional>
 #include <vector>

@@ -1,28 +1,14 @@
 #pragma once
 /// Part grounding (text -> boxes) and segmentation (box -> mask) interfaces.
+#include "geometry/Box.h"
 #include "geometry/Camera.h"
+#include "geometry/Mask.h"
 #include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
 
 namespace adarpg {
-
-/// An axis-aligned box in pixels, [x0, x1) x [y0, y1), with the phrase it matched.
-struct Box {
-  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-  double score = 0;
-  std::string phrase;
-  double area() const { return (x1 > x0 && y1 > y0) ? (x1 - x0) * (y1 - y0) : 0.0; }
-};
-
-/// A binary mask the size of the frame.
-struct Mask {
-  int width = 0, height = 0;
-  std::vector<std::uint8_t> data; ///< 0 or 1 per pixel, row-major
-  double score = 0;
-  std::size_t count() const;
-};
 
 /// Open-vocabulary detector: image + text -> scored boxes, best first.
 class Grounder {

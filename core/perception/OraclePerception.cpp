@@ -20,10 +20,6 @@ std::string partOf(const std::string& labelName) {
 
 } // namespace
 
-std::size_t Mask::count() const {
-  return static_cast<std::size_t>(std::count(data.begin(), data.end(), std::uint8_t(1)));
-}
-
 std::vector<Box> OracleGrounder::ground(const Frame& frame, const std::string& text) {
   if (!frame.hasGroundTruth())
     throw Error("ground", "the oracle grounder needs simulator link ids, and this frame has none");

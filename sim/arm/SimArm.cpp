@@ -1,12 +1,12 @@
 #include "arm/SimArm.h"
+#include "arm/ArmPaths.h"
+#include "arm/GraspAssist.h"
 #include "arm/KinematicChain.h"
 #include "arm/NullSpace.h"
 #include "common/Error.h"
 #include "physics/World.h"
 
-#include <BulletDynamics/Featherstone/btMultiBodyFixedConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyGearConstraint.h>
-#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <QFile>
 #include <urdf_model/model.h>
 
@@ -37,8 +37,6 @@ constexpr double kFingerSpeed = 0.1; // m/s
 constexpr double kTcpFromHand = 0.1034;
 // Tracking error at which a motion counts as blocked by an unexpected contact.
 constexpr double kBlockedDistance = 0.03, kBlockedAngle = 0.3;
-// A held part turned this far in the fingers (radians) has slipped.
-constexpr double kSlipAngle = 0.1;
 
 std::string loadArmUrdf() {
   QFile f(":/robots/arm7.urdf");
@@ -62,11 +60,8 @@ struct SimArm::Impl {
   Eigen::VectorXd posture = Eigen::VectorXd::Zero(kDof);
   double fingerTarget = kFingerOpen;
   double fingerSetpoint = kFingerOpen;
-  std::unique_ptr<btMultiBodyFixedConstraint> assist;
   std::unique_ptr<btMultiBodyGearConstraint> fingerGear;
-  double assistForce = 0; ///< filtered force the grasp assist carries, N
-  btCollisionObject* heldCollider = nullptr;
-  btQuaternion heldTurn; ///< the held link's orientation in the hand's frame when grasped
+  std::unique_ptr<GraspAssist> grasp;
 
   Impl(World& w, const ArmGains& g) : world(w), gains(g) {}
 
@@ -150,72 +145,10 @@ struct SimArm::Impl {
 
   std::vector<int> armJointLinks() const { return {jointLink.begin(), jointLink.end()}; }
 
-  void checkAssist() {
-    if (!assist) return;
-    double f2 = 0;
-    for (int r = 0; r < 3; ++r) f2 += std::pow(assist->getAppliedImpulse(r) / World::kTimeStep, 2);
-    // Grip slips under a sustained load, not under one solver step's impulse spike: the force
-    // is low-pass filtered over about 50 ms before it is compared with the limit.
-    constexpr double kTau = 0.05;
-    assistForce += (std::sqrt(f2) - assistForce) * World::kTimeStep / kTau;
-    // A part that turns in the fingers has slipped, however small the force: the assist gives
-    // way in rotation when something (an end stop) holds the part against the wrist.
-    if (assistForce > gains.graspBreakForce || heldRotation().angleShortestPath(heldTurn) > kSlipAngle) release();
-  }
-
-  /// The held link's orientation in the hand's frame now.
-  btQuaternion heldRotation() const {
-    return (arm->mb->getLink(handLink).m_collider->getWorldTransform().inverse() * heldCollider->getWorldTransform())
-        .getRotation();
-  }
-
-  void release() {
-    if (!assist) return;
-    world.removeConstraint(assist.get());
-    assist.reset();
-    assistForce = 0;
-    // The fingers keep passing through the part until the gripper has opened clear of it.
-  }
-
-  void restoreFingerCollisions() {
-    if (!heldCollider) return;
-    for (int f : fingerLink) {
-      world.collider(*arm, f)->setIgnoreCollisionCheck(heldCollider, false);
-      heldCollider->setIgnoreCollisionCheck(world.collider(*arm, f), false);
-    }
-    heldCollider = nullptr;
-  }
-
-  /// Creates the grasp assist when both fingers touch the same object link.
+  /// Creates the grasp assist when both fingers touch the same object link; the fingers
+  /// then stop where they touched.
   void tryAttach() {
-    for (const auto& b : world.bodies()) {
-      if (b.get() == arm) continue;
-      for (int link = -1; link < b->mb->getNumLinks(); ++link) {
-        if (!world.touching(*arm, fingerLink[0], *b, link) || !world.touching(*arm, fingerLink[1], *b, link))
-          continue;
-        const btTransform handCom = arm->mb->getLink(handLink).m_collider->getWorldTransform();
-        const btTransform objCom = link < 0 ? b->mb->getBaseWorldTransform()
-                                            : b->mb->getLink(link).m_collider->getWorldTransform();
-        const btTransform rel = handCom.inverse() * objCom;
-        assist = std::make_unique<btMultiBodyFixedConstraint>(
-            arm->mb, handLink, b->mb, link, rel.getOrigin(), btVector3(0, 0, 0), rel.getBasis(),
-            btMatrix3x3::getIdentity());
-        assist->setMaxAppliedImpulse(btScalar(4 * gains.graspBreakForce * World::kTimeStep));
-        world.addConstraint(assist.get());
-        assistForce = 0;
-        // The assist now stands for the finger contacts: the fingers stop where they touched
-        // and stop colliding with the held link, so squeeze and constraint do not fight.
-        restoreFingerCollisions();
-        heldCollider = world.collider(*b, link);
-        heldTurn = heldRotation(); // measured as the slip check measures it
-        for (int f : fingerLink) {
-          world.collider(*arm, f)->setIgnoreCollisionCheck(heldCollider, true);
-          heldCollider->setIgnoreCollisionCheck(world.collider(*arm, f), true);
-        }
-        fingerTarget = fingerSetpoint = arm->mb->getJointPos(fingerLink[0]);
-        return;
-      }
-    }
+    if (grasp->tryAttach()) fingerTarget = fingerSetpoint = arm->mb->getJointPos(fingerLink[0]);
   }
 
   void settle(double maxSeconds) {
@@ -246,6 +179,7 @@ SimArm::SimArm(World& world, const ArmGains& gains) : d(std::make_unique<Impl>(w
   for (int i = 0; i < kDof; ++i) d->jointLink[std::size_t(i)] = d->arm->joint(d->chain->jointNames()[std::size_t(i)]);
   d->fingerLink = {d->arm->joint("finger_joint1"), d->arm->joint("finger_joint2")};
   d->handLink = d->arm->link("hand");
+  d->grasp = std::make_unique<GraspAssist>(world, *d->arm, d->handLink, d->fingerLink, gains.graspBreakForce);
   d->posture = homePosture();
   for (int i = 0; i < kDof; ++i) d->arm->mb->setJointPos(d->jointLink[std::size_t(i)], btScalar(kHome[std::size_t(i)]));
   for (int f : d->fingerLink) d->arm->mb->setJointPos(f, btScalar(kFingerOpen));
@@ -263,11 +197,11 @@ SimArm::SimArm(World& world, const ArmGains& gains) : d(std::make_unique<Impl>(w
   btAlignedObjectArray<btVector3> origin;
   d->arm->mb->updateCollisionObjectWorldTransforms(w2l, origin);
   world.addPreStepHook([this] { d->control(); });
-  world.addPostStepHook([this] { d->checkAssist(); });
+  world.addPostStepHook([this] { d->grasp->check(); });
 }
 
 SimArm::~SimArm() {
-  d->release();
+  d->grasp->release();
   d->world.removeConstraint(d->fingerGear.get());
 }
 
@@ -290,84 +224,18 @@ Eigen::Isometry3d toIsometry(const Pose& p) {
 
 } // namespace
 
-/// Joint waypoints along the straight Cartesian line to `goal`, IK seeded by the previous
-/// waypoint; empty (with `why` set) where IK cannot follow the line.
 std::vector<Eigen::VectorXd> SimArm::Impl::linePath(const Eigen::Isometry3d& goal, std::string& why) const {
-  const Eigen::Isometry3d start = tcp(q());
-  const double dist = (goal.translation() - start.translation()).norm();
-  const double ang = Eigen::AngleAxisd(goal.linear() * start.linear().transpose()).angle();
-  const int n = std::max(1, int(std::ceil(std::max(dist / 0.005, ang / 0.05))));
-  std::vector<Eigen::VectorXd> path{qDes};
-  const Eigen::Quaterniond qa(start.linear()), qb(goal.linear());
-  for (int k = 1; k <= n; ++k) {
-    const double s = double(k) / n;
-    Eigen::Isometry3d w = Eigen::Isometry3d::Identity();
-    w.linear() = qa.slerp(s, qb).toRotationMatrix();
-    w.translation() = (1 - s) * start.translation() + s * goal.translation();
-    auto ik = chain->inverse(w, path.back(), posture);
-    // The damped, posture-pulled solve can stall a few millimetres short where the arm is
-    // poorly conditioned or a joint sits on its limit (a door swinging the hand round); the
-    // solve with its exact refinement then lands on the waypoint, unless that takes a jump
-    // in the joints too large for the controller: under Cartesian impedance a jump in the
-    // null space only moves the elbow (the tool target is the waypoint's either way, and the
-    // posture pull is compliant), under joint impedance it would swing the tool.
-    const double maxJump = gains.control == ArmGains::Control::Cartesian ? 1.0 : 0.2;
-    if (ik.positionError > 0.003 || ik.angleError > 0.03) {
-      auto exact = chain->inverse(w, path.back(), posture, 200, true);
-      if (exact.positionError <= 0.003 && exact.angleError <= 0.03 &&
-          (exact.q - path.back()).cwiseAbs().maxCoeff() < maxJump)
-        ik = exact;
-    }
-    if (ik.positionError > 0.003 || ik.angleError > 0.03) {
-      why = "no inverse-kinematics solution at " + std::to_string(int(100 * s)) + "% of the path";
-      return {};
-    }
-    path.push_back(ik.q);
-  }
-  return path;
+  // How far the exact solve may jump the joints (see linePath): far under Cartesian impedance.
+  const double maxJump = gains.control == ArmGains::Control::Cartesian ? 1.0 : 0.2;
+  return sim::linePath(*chain, tcp(q()), qDes, posture, goal, maxJump, why);
 }
 
-/// How poor a posture is to end a free motion in: the joint distance from now, plus room to
-/// every end stop, which the motions after a grasp (a pull toward the base, a turn) need; the
-/// wrist's roll most of all. A wrist folded back near pi (joint 6) is penalised too: there the
-/// axes of joints 5 and 7 nearly coincide, the hand cannot turn about one direction, and a held
-/// door or window that turns the hand as it swings stalls the pull a few tenths of a radian in.
-double SimArm::Impl::postureCost(const Eigen::VectorXd& qq) const {
-  const Eigen::VectorXd room = (qq - chain->lower()).cwiseMin(chain->upper() - qq);
-  double cost = 0.5 * (qq - q()).norm() + 2.0 * std::max(0.0, 1.5 - room[kDof - 1]);
-  for (int i = 0; i < kDof - 1; ++i) cost += 4.0 * std::max(0.0, 1.0 - room[i]);
-  cost += 4.0 * std::max(0.0, 0.6 - std::abs(std::sin(qq[5])));
-  return cost;
-}
+double SimArm::Impl::postureCost(const Eigen::VectorXd& qq) const { return sim::postureCost(*chain, q(), qq); }
 
-/// The IK solution for `goal` a joint-space path should end in: solved from the current
-/// posture, the start posture and fixed pseudo-random seeds; of those that converge, the one
-/// of least postureCost.
 std::optional<Eigen::VectorXd> SimArm::Impl::freeGoal(const Eigen::Isometry3d& goal) const {
-  std::vector<Eigen::VectorXd> seeds{qDes, posture, homePosture()};
-  std::uint32_t state = 12345; // fixed seeds: a plan depends only on the scene
-  for (int s = 0; s < 24; ++s) {
-    Eigen::VectorXd q0(kDof);
-    for (int i = 0; i < kDof; ++i) {
-      state = state * 1664525u + 1013904223u;
-      const double u = double(state >> 8) / double(1u << 24);
-      q0[i] = chain->lower()[i] + (0.15 + 0.7 * u) * (chain->upper()[i] - chain->lower()[i]);
-    }
-    seeds.push_back(q0);
-  }
-  std::optional<Eigen::VectorXd> best;
-  double bestCost = 1e9;
-  for (const auto& seed : seeds) {
-    const auto ik = chain->inverse(goal, seed, seed, 400, true);
-    if (ik.positionError > 0.002 || ik.angleError > 0.02) continue;
-    const double cost = postureCost(ik.q);
-    if (cost < bestCost) {
-      bestCost = cost;
-      best = ik.q;
-    }
-  }
-  return best;
+  return sim::freeGoal(*chain, goal, {qDes, posture, homePosture()}, q());
 }
+
 
 MotionResult SimArm::Impl::execute(const std::vector<Eigen::VectorXd>& path, double duration, double maxSeconds,
                                    const Eigen::Isometry3d& goal) {
@@ -385,7 +253,7 @@ MotionResult SimArm::Impl::execute(const std::vector<Eigen::VectorXd>& path, dou
     blockedDistance = std::min(kBlockedDistance, gains.maxHeldForce / (s * gains.translationalStiffness));
     blockedAngle = std::min(kBlockedAngle, gains.maxHeldTorque / (s * gains.rotationalStiffness));
   }
-  const double tare = assistForce; // the held-force limit counts what this motion adds
+  const double tare = grasp->force(); // the held-force limit counts what this motion adds
   for (int s = 1; s <= steps; ++s) {
     const double u = double(s) / steps * n;
     const int k = std::min(n - 1, int(u));
@@ -404,7 +272,7 @@ MotionResult SimArm::Impl::execute(const std::vector<Eigen::VectorXd>& path, dou
     const bool strained = (want.translation() - have.translation()).norm() > blockedDistance ||
                           Eigen::AngleAxisd(want.linear() * have.linear().transpose()).angle() > blockedAngle;
     blockedSteps = strained ? blockedSteps + 1 : 0;
-    if (blockedSteps * World::kTimeStep > 0.1 || assistForce - tare > gains.maxHeldForce) {
+    if (blockedSteps * World::kTimeStep > 0.1 || grasp->force() - tare > gains.maxHeldForce) {
       qDes = q();
       break;
     }
@@ -497,7 +365,7 @@ MotionResult SimArm::Impl::jointMotion(const Eigen::VectorXd& q1, double maxSeco
 }
 
 void SimArm::setGripper(bool closed) {
-  if (!closed) d->release();
+  if (!closed) d->grasp->release();
   d->fingerTarget = closed ? 0.0 : kFingerOpen;
   const int steps = int(1.0 / World::kTimeStep);
   for (int s = 0; s < steps; ++s) {
@@ -506,11 +374,11 @@ void SimArm::setGripper(bool closed) {
                      std::abs(d->arm->mb->getJointVel(d->fingerLink[1]));
     if (d->fingerSetpoint == d->fingerTarget && v < 1e-3) break;
   }
-  if (!closed) d->restoreFingerCollisions();
-  if (closed && !d->assist) d->tryAttach();
+  if (!closed) d->grasp->restoreFingerCollisions();
+  if (closed && !d->grasp->holding()) d->tryAttach();
 }
 
-bool SimArm::holding() const { return d->assist != nullptr; }
+bool SimArm::holding() const { return d->grasp->holding(); }
 
 void SimArm::holdHere() {
   // Follow the arm for a moment, so whatever resisted the last motion pushes it back to where

@@ -2,6 +2,7 @@
 #include "common/AtomicFolder.h"
 #include "common/Error.h"
 #include "objects/DeclaredObject.h"
+#include "objects/UrdfWriter.h"
 #include "physics/World.h"
 
 #include <QSaveFile>
@@ -22,17 +23,13 @@
 namespace adarpg::sim {
 namespace {
 
-std::string text(double x, double y, double z) {
-  std::ostringstream s;
-  s.precision(9);
-  s << x << ' ' << y << ' ' << z;
-  return s.str();
-}
-std::string text(const urdf::Vector3& v) { return text(v.x, v.y, v.z); }
-std::string originText(const urdf::Pose& p) {
-  double r, pi, y;
-  p.rotation.getRPY(r, pi, y);
-  return "<origin xyz=\"" + text(p.position) + "\" rpy=\"" + text(r, pi, y) + "\"/>";
+Eigen::Vector3d vec(const urdf::Vector3& v) { return {v.x, v.y, v.z}; }
+
+UrdfOrigin originOf(const urdf::Pose& p) {
+  UrdfOrigin o;
+  o.xyz = vec(p.position);
+  p.rotation.getRPY(o.rpy.x(), o.rpy.y(), o.rpy.z());
+  return o;
 }
 
 /// Writes the primitive `g` as a triangulated OBJ file (cylinders along z, as in URDF).
@@ -86,7 +83,11 @@ std::string shapeKey(const urdf::Geometry& g) {
   std::ostringstream k;
   k.precision(9);
   switch (g.type) {
-  case urdf::Geometry::BOX: k << "box " << text(static_cast<const urdf::Box&>(g).dim); break;
+  case urdf::Geometry::BOX: {
+    const urdf::Vector3& d = static_cast<const urdf::Box&>(g).dim;
+    k << "box " << d.x << ' ' << d.y << ' ' << d.z;
+    break;
+  }
   case urdf::Geometry::CYLINDER:
     k << "cylinder " << static_cast<const urdf::Cylinder&>(g).radius << ' ' << static_cast<const urdf::Cylinder&>(g).length;
     break;
@@ -132,41 +133,44 @@ void exportObject(const DeclaredObject& object, const std::string& description, 
       return meshes[key] = file;
     };
 
-    std::ostringstream u;
-    u.precision(9);
-    u << "<?xml version=\"1.0\"?>\n<robot name=\"" << model->getName() << "\">\n";
+    UrdfDocument doc;
+    doc.name = model->getName();
+    auto mesh = [&](const urdf::Geometry& g) {
+      UrdfGeometry m;
+      m.kind = UrdfGeometry::Kind::Mesh;
+      m.mesh = meshFor(g);
+      return m;
+    };
     std::vector<urdf::LinkSharedPtr> links;
     model->getLinks(links);
     for (const auto& l : links) {
-      u << " <link name=\"" << l->name << "\">\n";
+      UrdfLink& link = doc.links.emplace_back();
+      link.name = l->name;
       if (const auto& in = l->inertial)
-        u << "  <inertial>" << originText(in->origin) << "<mass value=\"" << in->mass << "\"/><inertia ixx=\"" << in->ixx
-          << "\" ixy=\"" << in->ixy << "\" ixz=\"" << in->ixz << "\" iyy=\"" << in->iyy << "\" iyz=\"" << in->iyz
-          << "\" izz=\"" << in->izz << "\"/></inertial>\n";
+        link.inertial = UrdfInertial{originOf(in->origin), in->mass, in->ixx, in->ixy, in->ixz, in->iyy, in->iyz, in->izz};
       for (const auto& v : l->visual_array) {
-        u << "  <visual>" << originText(v->origin) << "<geometry><mesh filename=\"" << meshFor(*v->geometry)
-          << "\"/></geometry>";
-        if (const auto& m = v->material)
-          u << "<material name=\"" << m->name << "\"><color rgba=\"" << text(m->color.r, m->color.g, m->color.b)
-            << " 1\"/></material>";
-        u << "</visual>\n";
+        UrdfVisual& visual = link.visuals.emplace_back();
+        visual.origin = originOf(v->origin);
+        visual.geometry = mesh(*v->geometry);
+        if (const auto& m = v->material) {
+          visual.material = m->name;
+          visual.rgb = Eigen::Vector3d(m->color.r, m->color.g, m->color.b);
+        }
       }
-      for (const auto& c : l->collision_array)
-        u << "  <collision>" << originText(c->origin) << "<geometry><mesh filename=\"" << meshFor(*c->geometry)
-          << "\"/></geometry></collision>\n";
-      u << " </link>\n";
+      for (const auto& c : l->collision_array) link.collisions.push_back({originOf(c->origin), mesh(*c->geometry)});
     }
     for (const auto& [name, j] : model->joints_) {
-      u << " <joint name=\"" << name << "\" type=\"" << jointType(j->type) << "\">"
-        << originText(j->parent_to_joint_origin_transform) << "<parent link=\"" << j->parent_link_name
-        << "\"/><child link=\"" << j->child_link_name << "\"/><axis xyz=\"" << text(j->axis) << "\"/>";
+      UrdfJoint& joint = doc.joints.emplace_back();
+      joint.name = name;
+      joint.type = jointType(j->type);
+      joint.origin = originOf(j->parent_to_joint_origin_transform);
+      joint.parent = j->parent_link_name;
+      joint.child = j->child_link_name;
+      joint.axis = vec(j->axis);
       if (j->limits && j->type != urdf::Joint::FIXED)
-        u << "<limit lower=\"" << j->limits->lower << "\" upper=\"" << j->limits->upper << "\" effort=\""
-          << j->limits->effort << "\" velocity=\"" << j->limits->velocity << "\"/>";
-      u << "</joint>\n";
+        joint.limit = Eigen::Vector4d(j->limits->lower, j->limits->upper, j->limits->effort, j->limits->velocity);
     }
-    u << "</robot>\n";
-    save(out.filePath("mobility.urdf"), u.str());
+    save(out.filePath("mobility.urdf"), writeUrdf(doc));
 
     // The sidecar keeps everything but the links, with every parameter fixed at its value for
     // `seed`: the joint limits and shapes in the URDF were drawn with the hidden mechanism (a

@@ -1,36 +1,26 @@
 #include "render/OffscreenRenderer.h"
 #include "common/Error.h"
-#include "geometry/MeshPolyData.h"
-
-#include <EGL/egl.h>
-#include <EGL/eglext.h>
+#include "render/EglContext.h"
+#include "render/ShapeSource.h"
+#include "render/VtkOutputFilter.h"
 
 #include <vtkActor.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCommand.h>
-#include <vtkCubeSource.h>
-#include <vtkCylinderSource.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkLight.h>
 #include <vtkMatrix4x4.h>
-#include <vtkObjectFactory.h>
-#include <vtkOutputWindow.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
-#include <vtkSphereSource.h>
 #include <vtkTransform.h>
-#include <vtkTrivialProducer.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <cmath>
-#include <cstdio>
 #include <cstring>
-#include <iostream>
 #include <limits>
-#include <mutex>
 #include <sstream>
 
 namespace adarpg::sim {
@@ -40,119 +30,11 @@ namespace {
 // Clipping planes are fixed so that the z-buffer converts to metres the same way every frame.
 constexpr double kNear = 0.05;
 constexpr double kFar = 6.0;
-constexpr int kCylinderResolution = 32;
 // Three bytes of (id + 1): zero stays free for the background.
 constexpr std::int64_t kMaxId = (std::int64_t(1) << 24) - 2;
 
 template <class T> using Ptr = vtkSmartPointer<T>;
 template <class T> Ptr<T> make() { return Ptr<T>::New(); }
-
-std::string hex(EGLint code) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "0x%04X", static_cast<unsigned>(code));
-  return buf;
-}
-
-[[noreturn]] void eglFail(const std::string& what, EGLint code) {
-  throw Error("camera", "headless rendering: " + what + " failed (EGL error " + hex(code) + ")");
-}
-[[noreturn]] void eglFail(const std::string& what) { eglFail(what, eglGetError()); }
-
-// Debian's VTK tries GLEW through GLX on every render with an external EGL context; the
-// message is harmless, so it is dropped while everything else still reaches stderr.
-bool isGlewNoise(const char* text) {
-  return text && std::strstr(text, "GLEW could not be initialized");
-}
-
-class FilteredOutputWindow : public vtkOutputWindow {
-public:
-  static FilteredOutputWindow* New();
-  vtkTypeMacro(FilteredOutputWindow, vtkOutputWindow)
-
-  void DisplayText(const char* text) override {
-    if (!text || isGlewNoise(text)) return;
-    std::cerr << text;
-    const std::size_t n = std::strlen(text);
-    if (n == 0 || text[n - 1] != '\n') std::cerr << '\n';
-    std::cerr.flush();
-  }
-
-protected:
-  FilteredOutputWindow() = default;
-};
-vtkStandardNewMacro(FilteredOutputWindow);
-
-// Only the stock window is replaced: an application that installed its own keeps it.
-void installOutputFilter() {
-  static std::once_flag once;
-  std::call_once(once, [] {
-    if (std::strcmp(vtkOutputWindow::GetInstance()->GetClassName(), "vtkOutputWindow") != 0)
-      return;
-    auto w = Ptr<FilteredOutputWindow>::New();
-    vtkOutputWindow::SetInstance(w);
-  });
-}
-
-// With VTK's logger enabled, an error without an observer goes to the logger's stderr sink and
-// never through the output window. Observing the window's errors routes them to the output
-// window instead, minus the GLEW noise.
-void onWindowError(vtkObject*, unsigned long, void*, void* callData) {
-  const auto* text = static_cast<const char*>(callData);
-  if (!text || isGlewNoise(text)) return;
-  vtkOutputWindow::GetInstance()->DisplayErrorText(text);
-}
-
-// eglInitialize/eglTerminate are not reference counted and the default display is shared by
-// every renderer in the process, so the last renderer alive terminates it.
-std::mutex gDisplayMutex;
-int gDisplayUsers = 0;
-
-EGLDisplay acquireDisplay() {
-  std::lock_guard<std::mutex> lock(gDisplayMutex);
-  auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
-      eglGetProcAddress("eglGetPlatformDisplayEXT"));
-  if (!getPlatformDisplay)
-    throw Error("camera", "headless rendering: eglGetPlatformDisplayEXT is not available (EGL "
-                          "error " + hex(eglGetError()) + "); install Mesa's EGL (libegl-mesa0)");
-  EGLDisplay dpy = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-  if (dpy == EGL_NO_DISPLAY) eglFail("opening the Mesa surfaceless EGL display");
-  EGLint major = 0, minor = 0;
-  if (!eglInitialize(dpy, &major, &minor)) eglFail("eglInitialize");
-  ++gDisplayUsers;
-  return dpy;
-}
-
-void releaseDisplay(EGLDisplay dpy) {
-  std::lock_guard<std::mutex> lock(gDisplayMutex);
-  if (--gDisplayUsers == 0) eglTerminate(dpy);
-}
-
-// Makes the renderer's context current on the calling thread and puts back whatever EGL
-// context that thread had before (normally none), also when rendering throws.
-class CurrentContext {
-public:
-  CurrentContext(EGLDisplay dpy, EGLContext ctx)
-      : prevDpy_(eglGetCurrentDisplay()), prevDraw_(eglGetCurrentSurface(EGL_DRAW)),
-        prevRead_(eglGetCurrentSurface(EGL_READ)), prevCtx_(eglGetCurrentContext()) {
-    if (!eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx))
-      eglFail("eglMakeCurrent (the renderer may be in use on another thread)");
-    dpy_ = dpy;
-  }
-  ~CurrentContext() {
-    if (prevCtx_ != EGL_NO_CONTEXT && prevDpy_ != EGL_NO_DISPLAY)
-      eglMakeCurrent(prevDpy_, prevDraw_, prevRead_, prevCtx_);
-    else
-      eglMakeCurrent(dpy_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-  }
-  CurrentContext(const CurrentContext&) = delete;
-  CurrentContext& operator=(const CurrentContext&) = delete;
-
-private:
-  EGLDisplay dpy_ = EGL_NO_DISPLAY;
-  EGLDisplay prevDpy_;
-  EGLSurface prevDraw_, prevRead_;
-  EGLContext prevCtx_;
-};
 
 void encodeId(std::int32_t id, double rgb[3]) {
   const auto code = static_cast<std::uint32_t>(id) + 1u;
@@ -167,8 +49,7 @@ bool positive(double v) { return std::isfinite(v) && v > 0; }
 
 struct OffscreenRenderer::Impl {
   int width = 0, height = 0;
-  EGLDisplay display = EGL_NO_DISPLAY;
-  EGLContext context = EGL_NO_CONTEXT;
+  std::unique_ptr<EglContext> egl; ///< first in, last out: the GL objects below need it
 
   Ptr<vtkGenericOpenGLRenderWindow> window;
   Ptr<vtkRenderer> renderer;
@@ -193,45 +74,11 @@ struct OffscreenRenderer::Impl {
   Eigen::Isometry3d T_world_cam = Eigen::Isometry3d::Identity();
   double verticalFovDeg = 60.0;
 
-  void createContext();
   void createPipeline();
   void clearActors();
   void setPass(bool ids);
   void readRgb(std::vector<std::uint8_t>& out);
 };
-
-void OffscreenRenderer::Impl::createContext() {
-  display = acquireDisplay();
-  const EGLint configAttribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
-                                  EGL_SURFACE_TYPE, EGL_PBUFFER_BIT,
-                                  EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8,
-                                  EGL_NONE};
-  EGLConfig config = nullptr;
-  EGLint count = 0;
-  if (!eglChooseConfig(display, configAttribs, &config, 1, &count) || count < 1) {
-    const EGLint err = eglGetError(); // before eglTerminate can overwrite it
-    releaseDisplay(display);
-    eglFail(count < 1 && err == EGL_SUCCESS ? "finding an EGL config for desktop OpenGL"
-                                            : "choosing an OpenGL EGL config",
-            err);
-  }
-  if (!eglBindAPI(EGL_OPENGL_API)) {
-    const EGLint err = eglGetError();
-    releaseDisplay(display);
-    eglFail("eglBindAPI(EGL_OPENGL_API)", err);
-  }
-  const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3,
-                                   EGL_CONTEXT_MINOR_VERSION, 2,
-                                   EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                   EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                                   EGL_NONE};
-  context = eglCreateContext(display, config, EGL_NO_CONTEXT, contextAttribs);
-  if (context == EGL_NO_CONTEXT) {
-    const EGLint err = eglGetError();
-    releaseDisplay(display);
-    eglFail("creating an OpenGL 3.2 core context", err);
-  }
-}
 
 void OffscreenRenderer::Impl::createPipeline() {
   window = make<vtkGenericOpenGLRenderWindow>();
@@ -309,29 +156,24 @@ OffscreenRenderer::OffscreenRenderer(int width, int height) : d(std::make_unique
   d->width = width;
   d->height = height;
   installOutputFilter();
-  d->createContext();
+  d->egl = std::make_unique<EglContext>();
   try {
-    CurrentContext current(d->display, d->context);
-    try {
-      d->createPipeline();
-    } catch (...) {
-      d->renderer = nullptr; // free GL objects while the context is still current
-      d->window = nullptr;
-      throw;
-    }
+    CurrentContext current(*d->egl);
+    d->createPipeline();
   } catch (...) {
-    eglDestroyContext(d->display, d->context);
-    releaseDisplay(d->display);
+    d->renderer = nullptr; // free GL objects while the context is still current
+    d->window = nullptr;
+    d->egl.reset();
     throw;
   }
   setView(Eigen::Vector3d(0, -1, 1), Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 60.0);
 }
 
 OffscreenRenderer::~OffscreenRenderer() {
-  if (!d || d->context == EGL_NO_CONTEXT) return;
+  if (!d || !d->egl) return;
   // GL objects must be deleted with their context current.
   try {
-    CurrentContext current(d->display, d->context);
+    CurrentContext current(*d->egl);
     d->clearActors();
     d->window->Finalize();
     d->renderer = nullptr;
@@ -339,8 +181,7 @@ OffscreenRenderer::~OffscreenRenderer() {
   } catch (const Error&) {
     // Current on another thread: the GL objects go with the context.
   }
-  eglDestroyContext(d->display, d->context);
-  releaseDisplay(d->display);
+  d->egl.reset();
 }
 
 void OffscreenRenderer::setLinks(const std::vector<VisualLink>& links) {
@@ -362,7 +203,7 @@ void OffscreenRenderer::setLinks(const std::vector<VisualLink>& links) {
     }
   }
 
-  CurrentContext current(d->display, d->context); // old actors free GL buffers
+  CurrentContext current(*d->egl); // old actors free GL buffers
   d->clearActors();
   d->labels.clear();
   for (const auto& link : links) {
@@ -374,42 +215,7 @@ void OffscreenRenderer::setLinks(const std::vector<VisualLink>& links) {
     for (const auto& s : link.shapes) {
       Impl::ShapeActors sa;
       sa.local = s.origin;
-      Ptr<vtkAlgorithm> source;
-      switch (s.kind) {
-      case VisualShape::Kind::Box: {
-        auto cube = make<vtkCubeSource>();
-        cube->SetXLength(s.size.x());
-        cube->SetYLength(s.size.y());
-        cube->SetZLength(s.size.z());
-        source = cube;
-        break;
-      }
-      case VisualShape::Kind::Cylinder: {
-        auto cyl = make<vtkCylinderSource>();
-        cyl->SetRadius(s.size.x());
-        cyl->SetHeight(s.size.y());
-        cyl->SetResolution(kCylinderResolution);
-        cyl->CappingOn();
-        source = cyl;
-        // VTK's cylinder runs along its local y, URDF's along z: rotate y onto z.
-        sa.local = sa.local * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX());
-        break;
-      }
-      case VisualShape::Kind::Sphere: {
-        auto sph = make<vtkSphereSource>();
-        sph->SetRadius(s.size.x());
-        sph->SetThetaResolution(32);
-        sph->SetPhiResolution(20);
-        source = sph;
-        break;
-      }
-      case VisualShape::Kind::Mesh: {
-        auto producer = make<vtkTrivialProducer>();
-        producer->SetOutput(meshPolyData(*s.mesh, s.size));
-        source = producer;
-        break;
-      }
-      }
+      Ptr<vtkAlgorithm> source = shapeSource(s, sa.local);
       source->Update();
       sa.transform = make<vtkTransform>();
 
@@ -509,7 +315,7 @@ Frame OffscreenRenderer::render(const std::function<Eigen::Isometry3d(std::int32
   f.K.width = w;
   f.K.height = h;
 
-  CurrentContext current(d->display, d->context);
+  CurrentContext current(*d->egl);
   d->window->SetIsCurrent(true);
   d->window->SetReadyForRendering(true);
 

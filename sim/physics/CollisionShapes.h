@@ -1,0 +1,18 @@
+#pragma once
+/// Bullet collision shapes of the visual shapes a URDF model's links are made of. Internal to
+/// sim/physics (it includes Bullet).
+#include "render/Visuals.h"
+
+#include <BulletCollision/CollisionShapes/btCollisionShape.h>
+#include <memory>
+
+namespace adarpg::sim {
+
+/// Collision margin of every object shape (World::addUrdf sets it on each).
+constexpr btScalar kShapeMargin = btScalar(0.001);
+
+/// The Bullet shape of a primitive, centred on its own frame: a box, a 32-sided prism for a
+/// cylinder, a sphere, or a mesh's convex hull (a box when the mesh is one).
+std::unique_ptr<btCollisionShape> collisionShapeOf(const VisualShape& p);
+
+} // namespace adarpg::sim
