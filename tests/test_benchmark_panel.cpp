@@ -3,10 +3,10 @@
 // Tools > Run benchmark runs real episodes in `adarpg episode` worker processes (the adarpg
 // binary beside this test): the table fills as they finish, and a cancel kills the workers and
 // keeps the partial result.
-#include "BenchmarkPanel.h"
-#include "BenchmarkReaction.h"
-#include "BenchmarkRunDialog.h"
-#include "BenchmarkRunJob.h"
+#include "panels/BenchmarkPanel.h"
+#include "reactions/BenchmarkReaction.h"
+#include "dialogs/BenchmarkRunDialog.h"
+#include "session/BenchmarkRunJob.h"
 #include "episode/ContentHashes.h"
 
 #include <QComboBox>

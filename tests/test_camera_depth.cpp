@@ -1,8 +1,8 @@
 // Tier 2: the camera view's depth image, offscreen: colour-mapped depth with a scale, pixels
 // without depth drawn as missing (never as a depth), the overlays on both images, the switch.
-#include "CameraPanel.h"
-#include "CameraView.h"
-#include "DepthColouring.h"
+#include "panels/CameraPanel.h"
+#include "views/CameraView.h"
+#include "views/DepthColouring.h"
 
 #include <QAction>
 #include <QSignalSpy>

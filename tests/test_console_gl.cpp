@@ -1,18 +1,18 @@
 // Tier 3 (label "gl"): the console's main window with live OpenGL views under an X server
 // (Xvfb + llvmpipe in scripts/test.sh). Checks pictures of the whole window, as
 // `adarpg-console --screenshot` saves them, rather than widget state. Skipped without $DISPLAY.
-#include "AffordanceView.h"
-#include "CameraView.h"
-#include "EpisodeSession.h"
-#include "MainWindow.h"
-#include "PolicyEditor.h"
+#include "views/AffordanceView.h"
+#include "views/CameraView.h"
+#include "session/EpisodeSession.h"
+#include "window/MainWindow.h"
+#include "panels/PolicyEditor.h"
 #include "ApplySettings.h"
-#include "SettingsReaction.h"
+#include "reactions/SettingsReaction.h"
 #include "SimScene.h"
-#include "SkillCallsPanel.h"
-#include "StageListPanel.h"
-#include "VtkView.h"
-#include "WindowScreenshot.h"
+#include "panels/SkillCallsPanel.h"
+#include "panels/StageListPanel.h"
+#include "views/VtkView.h"
+#include "window/WindowScreenshot.h"
 #include "episode/BackendFactory.h"
 
 #include <QAction>

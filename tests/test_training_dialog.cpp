@@ -1,9 +1,9 @@
 // Tier 2: affordance training from the console, offscreen: it runs off the GUI thread with
 // progress and a live loss plot; cancelling leaves the previous weights file byte for byte;
 // a finished run replaces it with weights the model can load.
-#include "AffordanceTrainingDialog.h"
-#include "AffordanceTrainingJob.h"
-#include "LossChart.h"
+#include "dialogs/AffordanceTrainingDialog.h"
+#include "session/AffordanceTrainingJob.h"
+#include "panels/LossChart.h"
 
 #include "affordance/AffordanceTraining.h"
 #include "affordance/PartDataset.h"

@@ -1,55 +1,55 @@
 # The operator console's views and panels. Widgets see only core's interfaces; the app
 # hands in the simulator through an Environment factory.
 add_library(adarpg_widgets STATIC
-  SettingsKeys.h
-  EpisodeWorker.h EpisodeWorker.cpp
-  EpisodeSession.h EpisodeSession.cpp
-  DepthColouring.h DepthColouring.cpp
-  RecordView.h RecordView.cpp
-  CameraView.h CameraView.cpp
-  CameraPanel.h CameraPanel.cpp
-  PythonHighlighter.h PythonHighlighter.cpp
-  PolicyEditor.h PolicyEditor.cpp
-  DescriptionPanel.h DescriptionPanel.cpp
-  PolicyPanel.h PolicyPanel.cpp
-  StageListPanel.h StageListPanel.cpp
-  SkillCallsPanel.h SkillCallsPanel.cpp
-  LogPanel.h LogPanel.cpp
-  EpisodeToolBar.h EpisodeToolBar.cpp
-  EpisodeStatusBar.h EpisodeStatusBar.cpp
-  VtkView.h VtkView.cpp
-  AffordanceView.h AffordanceView.cpp
-  StatusLine.h StatusLine.cpp
-  SceneView.h SceneView.cpp
-  AffordanceViewBench.h AffordanceViewBench.cpp
-  ReasoningPanel.h ReasoningPanel.cpp
-  TimelinePanel.h TimelinePanel.cpp
-  EpisodeMoment.h EpisodeMoment.cpp
-  LanguageMenu.h LanguageMenu.cpp
-  ShortcutsDialog.h ShortcutsDialog.cpp
-  StageRerun.h StageRerun.cpp
-  RerunReaction.h RerunReaction.cpp
-  WindowScreenshot.h WindowScreenshot.cpp
-  RecordFolderReaction.h RecordFolderReaction.cpp
-  ConsoleSettings.h ConsoleSettings.cpp
-  SettingsDialog.h SettingsDialog.cpp
-  SettingsReaction.h SettingsReaction.cpp
-  EventLoopProbe.h EventLoopProbe.cpp
-  ThreadPriority.h ThreadPriority.cpp
-  TimedApplication.h TimedApplication.cpp
-  ThreadCpuTime.h
-  BenchmarkPanel.h BenchmarkPanel.cpp
-  BenchmarkReaction.h BenchmarkReaction.cpp
-  BenchmarkRunJob.h BenchmarkRunJob.cpp
-  BenchmarkRunDialog.h BenchmarkRunDialog.cpp
-  LossChart.h LossChart.cpp
-  AffordanceTrainingJob.h AffordanceTrainingJob.cpp
-  AffordanceTrainingDialog.h AffordanceTrainingDialog.cpp
-  MainWindow.h MainWindow.cpp
-  ConsoleIcons.h ConsoleIcons.cpp
-  ChoiceCombo.h ChoiceCombo.cpp
-  NewEpisodeDialog.h NewEpisodeDialog.cpp
-  NewEpisodeReaction.h NewEpisodeReaction.cpp
+  session/SettingsKeys.h
+  session/EpisodeWorker.h session/EpisodeWorker.cpp session/EpisodeMetaTypes.h
+  session/EpisodeSession.h session/EpisodeSession.cpp
+  views/DepthColouring.h views/DepthColouring.cpp
+  views/RecordView.h views/RecordView.cpp
+  views/CameraView.h views/CameraView.cpp
+  panels/CameraPanel.h panels/CameraPanel.cpp
+  panels/PythonHighlighter.h panels/PythonHighlighter.cpp
+  panels/PolicyEditor.h panels/PolicyEditor.cpp
+  panels/DescriptionPanel.h panels/DescriptionPanel.cpp
+  panels/PolicyPanel.h panels/PolicyPanel.cpp
+  panels/StageListPanel.h panels/StageListPanel.cpp
+  panels/SkillCallsPanel.h panels/SkillCallsPanel.cpp
+  panels/LogPanel.h panels/LogPanel.cpp
+  window/EpisodeToolBar.h window/EpisodeToolBar.cpp
+  window/EpisodeStatusBar.h window/EpisodeStatusBar.cpp
+  views/VtkView.h views/VtkView.cpp
+  views/AffordanceView.h views/AffordanceView.cpp
+  views/StatusLine.h views/StatusLine.cpp
+  views/SceneView.h views/SceneView.cpp
+  measure/AffordanceViewBench.h measure/AffordanceViewBench.cpp
+  panels/ReasoningPanel.h panels/ReasoningPanel.cpp
+  panels/TimelinePanel.h panels/TimelinePanel.cpp
+  session/EpisodeMoment.h session/EpisodeMoment.cpp
+  window/LanguageMenu.h window/LanguageMenu.cpp
+  dialogs/ShortcutsDialog.h dialogs/ShortcutsDialog.cpp
+  session/StageRerun.h session/StageRerun.cpp
+  reactions/RerunReaction.h reactions/RerunReaction.cpp
+  window/WindowScreenshot.h window/WindowScreenshot.cpp
+  reactions/RecordFolderReaction.h reactions/RecordFolderReaction.cpp
+  session/ConsoleSettings.h session/ConsoleSettings.cpp
+  dialogs/SettingsDialog.h dialogs/SettingsDialog.cpp
+  reactions/SettingsReaction.h reactions/SettingsReaction.cpp
+  measure/EventLoopProbe.h measure/EventLoopProbe.cpp
+  session/ThreadPriority.h session/ThreadPriority.cpp
+  measure/TimedApplication.h measure/TimedApplication.cpp
+  measure/ThreadCpuTime.h
+  panels/BenchmarkPanel.h panels/BenchmarkPanel.cpp
+  reactions/BenchmarkReaction.h reactions/BenchmarkReaction.cpp
+  session/BenchmarkRunJob.h session/BenchmarkRunJob.cpp
+  dialogs/BenchmarkRunDialog.h dialogs/BenchmarkRunDialog.cpp
+  panels/LossChart.h panels/LossChart.cpp
+  session/AffordanceTrainingJob.h session/AffordanceTrainingJob.cpp
+  dialogs/AffordanceTrainingDialog.h dialogs/AffordanceTrainingDialog.cpp
+  window/MainWindow.h window/MainWindow.cpp
+  window/ConsoleIcons.h window/ConsoleIcons.cpp
+  dialogs/ChoiceCombo.h dialogs/ChoiceCombo.cpp
+  dialogs/NewEpisodeDialog.h dialogs/NewEpisodeDialog.cpp
+  reactions/NewEpisodeReaction.h reactions/NewEpisodeReaction.cpp
 )
 target_include_directories(adarpg_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Qt6 REQUIRED COMPONENTS OpenGL OpenGLWidgets Test Concurrent Charts)
@@ -68,8 +68,9 @@ file(GLOB ADARPG_ICON_FILES ${CMAKE_SOURCE_DIR}/resources/icons/*.svg)
 qt_add_resources(adarpg_widgets "adarpg_icons" PREFIX "/" BASE ${CMAKE_SOURCE_DIR}/resources FILES ${ADARPG_ICON_FILES})
 
 # English is the source language; Simplified Chinese ships as an embedded .qm (":/i18n").
-# lupdate scans exactly SOURCES when it is given: every widget source and the console's main().
-file(GLOB ADARPG_TRANSLATED_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+# lupdate scans exactly SOURCES when it is given: every widget source, in every folder, and the
+# console's main().
+file(GLOB_RECURSE ADARPG_TRANSLATED_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 qt_add_translations(adarpg_widgets
   TS_FILES ${CMAKE_SOURCE_DIR}/translations/adarpg_zh_CN.ts
   SOURCES ${ADARPG_TRANSLATED_SOURCES} ${CMAKE_SOURCE_DIR}/app/console_main.cpp)

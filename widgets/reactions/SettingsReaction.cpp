@@ -1,0 +1,105 @@
+#include "reactions/SettingsReaction.h"
+
+#include "session/ConsoleSettings.h"
+#include "session/EpisodeSession.h"
+#include "dialogs/SettingsDialog.h"
+#include "common/Error.h"
+#include "episode/BackendFactory.h"
+
+#include <QAction>
+#include <QFutureWatcher>
+#include <QSettings>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include <exception>
+#include <optional>
+
+namespace adarpg::widgets {
+namespace {
+
+/// The outcome of making the backends on the pool thread.
+struct Made {
+  std::optional<Backends> backends;
+  QString stage; ///< of an adarpg::Error; empty for another exception
+  QString error;
+};
+
+} // namespace
+
+SettingsReaction::SettingsReaction(EpisodeSession& session, QWidget* dialogParent, BackendMaker make)
+    : QObject(dialogParent), session_(session), dialogParent_(dialogParent), make_(std::move(make)) {
+  action_ = new QAction(this);
+  action_->setObjectName(QStringLiteral("actionSettings"));
+  action_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Comma)); // Preferences is empty on some platforms
+  connect(action_, &QAction::triggered, this, [this] {
+    if (busy_) return;
+    SettingsDialog dialog(dialogParent_);
+    QSettings s;
+    dialog.setValues(backendChoiceFrom(s), skillParamsFrom(s, session_.config().skills));
+    if (dialog.exec() == QDialog::Accepted) apply(dialog.choice(), dialog.params(session_.config().skills));
+  });
+  retranslate();
+}
+
+void SettingsReaction::retranslate() { action_->setText(tr("S&ettings…")); }
+
+void SettingsReaction::setBusy(bool busy) {
+  busy_ = busy;
+  action_->setEnabled(!busy);
+  Q_EMIT busyChanged(busy);
+}
+
+bool SettingsReaction::apply(const BackendChoice& choice, const SkillParams& params, std::function<void(bool)> then) {
+  if (busy_) return false;
+  QSettings s;
+  store(s, choice, params); // kept even when a backend fails: the operator's choice stands
+  return adopt(choice, params, std::move(then));
+}
+
+bool SettingsReaction::adopt(const BackendChoice& choice, const SkillParams& params, std::function<void(bool)> then) {
+  if (busy_) return false;
+  // A named model file that is missing is said at once, whether or not these backends use it.
+  for (const QString& problem : unreadableModelFiles(choice))
+    Q_EMIT errorOccurred(QStringLiteral("settings"), tr("%1; the setting is kept").arg(problem));
+  setBusy(true);
+  auto* watcher = new QFutureWatcher<Made>(this);
+  connect(watcher, &QFutureWatcher<Made>::finished, this,
+          [this, watcher, variant = choice.variant, params, then = std::move(then)] {
+            const Made made = watcher->result();
+            watcher->deleteLater();
+            setBusy(false);
+            const bool ok = made.backends.has_value();
+            if (ok) {
+              EpisodeConfig config = session_.config();
+              config.skills = params;
+              config.variant = variant;
+              session_.reconfigure(*made.backends, config);
+              Q_EMIT applied(*made.backends, config);
+            } else if (!made.stage.isEmpty()) {
+              Q_EMIT errorOccurred(QStringLiteral("settings"),
+                                   tr("%1: %2; new episodes keep the backends they had").arg(made.stage, made.error));
+            } else {
+              Q_EMIT errorOccurred(QStringLiteral("settings"),
+                                   tr("%1; new episodes keep the backends they had").arg(made.error));
+            }
+            Q_EMIT finished(ok);
+            if (then) then(ok);
+          });
+  watcher->setFuture(QtConcurrent::run([make = make_, choice] {
+    Made m;
+    try {
+      m.backends = make(choice);
+    } catch (const Error& e) {
+      m.stage = QString::fromStdString(e.stage());
+      m.error = QString::fromUtf8(e.what());
+    } catch (const std::exception& e) { // what a library let through (libtorch, nlohmann)
+      m.error = QString::fromUtf8(e.what());
+    } catch (...) {
+      m.error = QStringLiteral("the backends failed with an exception that says nothing");
+    }
+    return m;
+  }));
+  return true;
+}
+
+} // namespace adarpg::widgets

@@ -1,0 +1,108 @@
+#pragma once
+/// The GUI thread's handle on the episode: it owns the worker thread, forwards requests to
+/// it without blocking, keeps the latest copy of the record and knows whether work is pending.
+#include "session/EpisodeWorker.h"
+#include "episode/EpisodeRerun.h"
+
+#include <QObject>
+
+#include <optional>
+
+class QThread;
+
+namespace adarpg::widgets {
+
+class EpisodeSession : public QObject {
+  Q_OBJECT
+public:
+  EpisodeSession(EnvironmentFactory factory, Backends backends, EpisodeConfig config,
+                 QObject* parent = nullptr);
+  /// Stops a running stage and waits for the worker thread, which destroys the scene.
+  ~EpisodeSession() override;
+
+  /// True while a request has been sent and not yet finished.
+  bool busy() const { return pending_ > 0; }
+  bool hasEpisode() const { return hasEpisode_; }
+  /// True when the record shown came from a record folder (no live episode behind it).
+  bool isLoaded() const { return loaded_; }
+  /// A live episode or a loaded record: something to show, save and re-run.
+  bool hasRecord() const { return hasEpisode_ || loaded_; }
+  /// The latest record the worker reported (empty before the first episode).
+  const EpisodeRecord& record() const { return *view_->record; }
+  /// The latest record with its images prepared for the panels (never null).
+  const SharedRecordView& view() const { return view_; }
+  /// The template new episodes start from (skill parameters, variant).
+  const EpisodeConfig& config() const { return config_; }
+  /// The stage the next step runs.
+  Stage next() const { return next_; }
+  /// A skill call the policy made in step mode that waits for step() (or runToEnd()).
+  struct WaitingCall {
+    int line = 0;
+    QString skill;
+  };
+  const std::optional<WaitingCall>& waitingCall() const { return waiting_; }
+
+public Q_SLOTS:
+  void start(const QString& task, quint64 seed);
+  /// Runs the next stage; at the execute stage, one skill call: the first step starts the
+  /// policy, which waits before its first call, and each later one lets the waiting call go.
+  void step();
+  /// Runs the remaining stages; a waiting skill call and all later ones go without stepping.
+  void runToEnd();
+  void setDescription(const QString& text);
+  void setPolicyCode(const QString& code);
+  /// New episodes (and re-runs) use `backends` and `config`; the open episode keeps its own.
+  void reconfigure(const adarpg::Backends& backends, const adarpg::EpisodeConfig& config);
+  /// Replaces the grounded box and segments again (EpisodeWorker::setBox).
+  void setBox(const adarpg::Box& box);
+  /// Re-runs the current record from `from` in a fresh scene (rerunFromStage()), to the end.
+  void rerunFrom(adarpg::Stage from);
+  /// Re-runs the current record with an operator's edit (rerunConfig()), to the end. A bad
+  /// edit (an empty box) is reported through errorOccurred and nothing runs.
+  void rerunWith(const adarpg::EpisodeEdit& edit);
+  /// Shows `record` (read from a record folder) in place of the live episode, which closes.
+  void showLoaded(const adarpg::EpisodeRecord& record);
+  /// Take effect at once (not queued): cancel the running stage / end a run after it.
+  void stop();
+  /// Ends a run after the running stage; while the policy executes it also holds the next
+  /// skill call, which then waits for step() as in step mode.
+  void pause();
+
+Q_SIGNALS:
+  void busyChanged(bool busy);
+  void episodeStarted(const adarpg::EpisodeRecord& record);
+  /// Whenever the record changes: a new episode, a finished stage, an edit.
+  void recordChanged(const adarpg::EpisodeRecord& record, adarpg::Stage next);
+  void stageStarted(adarpg::Stage stage);
+  void stageFinished(adarpg::Stage stage, const adarpg::EpisodeRecord& record);
+  /// The judge has run: the episode is over.
+  void episodeFinished(const adarpg::EpisodeRecord& record);
+  void skillEvent(const adarpg::SkillEvent& event);
+  /// A skill call waits for the operator (waitingCall()); or, with `line` 0, none waits now.
+  void callWaitingChanged(int line, const QString& skill);
+  void errorOccurred(const QString& stage, const QString& message);
+  void message(const QString& stage, const QString& text);
+  void sceneChanged(const adarpg::SceneSnapshot& snapshot);
+
+private:
+  template <class F> void post(F&& call);
+  void rerun(const EpisodeConfig& config);
+  void finishRequest();
+  void adopt(SharedRecordView view, Stage next);
+  /// Step mode off (a waiting call goes) and the waiting call forgotten.
+  void freeRun();
+  void clearWaiting();
+
+  QThread* thread_ = nullptr;
+  EpisodeWorker* worker_ = nullptr;
+  int pending_ = 0;
+  bool hasEpisode_ = false;
+  bool loaded_ = false;
+  EpisodeConfig config_; ///< the template every episode starts from
+  SharedRecordView view_; ///< shared with the worker's thread, which made it; never modified
+  Stage next_ = Stage::Capture;
+  bool executing_ = false; ///< the execute stage has started and not finished
+  std::optional<WaitingCall> waiting_;
+};
+
+} // namespace adarpg::widgets
