@@ -1,55 +1,66 @@
 # The operator console's views and panels. Widgets see only core's interfaces; the app
-# hands in the simulator through an Environment factory.
+# hands in the simulator through an Environment factory. Sources are grouped by kind; includes
+# name the group ("views/CameraView.h").
 add_library(adarpg_widgets STATIC
-  session/SettingsKeys.h
-  session/EpisodeWorker.h session/EpisodeWorker.cpp session/EpisodeMetaTypes.h
-  session/EpisodeSession.h session/EpisodeSession.cpp
-  views/DepthColouring.h views/DepthColouring.cpp
-  views/RecordView.h views/RecordView.cpp
+  # views: what shows the episode's images, clouds and scene
   views/CameraView.h views/CameraView.cpp
-  panels/CameraPanel.h panels/CameraPanel.cpp
-  panels/PythonHighlighter.h panels/PythonHighlighter.cpp
-  panels/PolicyEditor.h panels/PolicyEditor.cpp
+  views/VtkView.h views/VtkView.cpp
+  views/VtkRenderThread.h views/VtkRenderThread.cpp
+  views/AffordanceView.h views/AffordanceView.cpp
+  views/SceneView.h views/SceneView.cpp
+  views/RecordView.h views/RecordView.cpp
+  views/DepthColouring.h views/DepthColouring.cpp
+  views/StatusLine.h views/StatusLine.cpp
+  measure/AffordanceViewBench.h measure/AffordanceViewBench.cpp
+  measure/EventLoopProbe.h measure/EventLoopProbe.cpp
+  measure/TimedApplication.h measure/TimedApplication.cpp
+  measure/ThreadCpuTime.h
+  # panels: the docks' text and list content
   panels/DescriptionPanel.h panels/DescriptionPanel.cpp
   panels/PolicyPanel.h panels/PolicyPanel.cpp
+  panels/PolicyEditor.h panels/PolicyEditor.cpp
+  panels/PythonHighlighter.h panels/PythonHighlighter.cpp
   panels/StageListPanel.h panels/StageListPanel.cpp
   panels/SkillCallsPanel.h panels/SkillCallsPanel.cpp
   panels/LogPanel.h panels/LogPanel.cpp
-  window/EpisodeToolBar.h window/EpisodeToolBar.cpp
-  window/EpisodeStatusBar.h window/EpisodeStatusBar.cpp
-  views/VtkView.h views/VtkView.cpp
-  views/AffordanceView.h views/AffordanceView.cpp
-  views/StatusLine.h views/StatusLine.cpp
-  views/SceneView.h views/SceneView.cpp
-  measure/AffordanceViewBench.h measure/AffordanceViewBench.cpp
   panels/ReasoningPanel.h panels/ReasoningPanel.cpp
   panels/TimelinePanel.h panels/TimelinePanel.cpp
-  session/EpisodeMoment.h session/EpisodeMoment.cpp
-  window/LanguageMenu.h window/LanguageMenu.cpp
-  dialogs/ShortcutsDialog.h dialogs/ShortcutsDialog.cpp
-  session/StageRerun.h session/StageRerun.cpp
-  reactions/RerunReaction.h reactions/RerunReaction.cpp
-  window/WindowScreenshot.h window/WindowScreenshot.cpp
-  reactions/RecordFolderReaction.h reactions/RecordFolderReaction.cpp
-  session/ConsoleSettings.h session/ConsoleSettings.cpp
-  dialogs/SettingsDialog.h dialogs/SettingsDialog.cpp
-  reactions/SettingsReaction.h reactions/SettingsReaction.cpp
-  measure/EventLoopProbe.h measure/EventLoopProbe.cpp
-  session/ThreadPriority.h session/ThreadPriority.cpp
-  measure/TimedApplication.h measure/TimedApplication.cpp
-  measure/ThreadCpuTime.h
   panels/BenchmarkPanel.h panels/BenchmarkPanel.cpp
-  reactions/BenchmarkReaction.h reactions/BenchmarkReaction.cpp
-  session/BenchmarkRunJob.h session/BenchmarkRunJob.cpp
-  dialogs/BenchmarkRunDialog.h dialogs/BenchmarkRunDialog.cpp
+  panels/CameraPanel.h panels/CameraPanel.cpp
   panels/LossChart.h panels/LossChart.cpp
-  session/AffordanceTrainingJob.h session/AffordanceTrainingJob.cpp
-  dialogs/AffordanceTrainingDialog.h dialogs/AffordanceTrainingDialog.cpp
-  window/MainWindow.h window/MainWindow.cpp
-  window/ConsoleIcons.h window/ConsoleIcons.cpp
-  dialogs/ChoiceCombo.h dialogs/ChoiceCombo.cpp
+  # dialogs
+  dialogs/SettingsDialog.h dialogs/SettingsDialog.cpp
   dialogs/NewEpisodeDialog.h dialogs/NewEpisodeDialog.cpp
+  dialogs/ShortcutsDialog.h dialogs/ShortcutsDialog.cpp
+  dialogs/BenchmarkRunDialog.h dialogs/BenchmarkRunDialog.cpp
+  dialogs/AffordanceTrainingDialog.h dialogs/AffordanceTrainingDialog.cpp
+  dialogs/ChoiceCombo.h dialogs/ChoiceCombo.cpp
+  # reactions: the user actions beyond wiring
+  reactions/Reaction.h reactions/Reaction.cpp
+  reactions/RerunReaction.h reactions/RerunReaction.cpp
+  reactions/SettingsReaction.h reactions/SettingsReaction.cpp
   reactions/NewEpisodeReaction.h reactions/NewEpisodeReaction.cpp
+  reactions/BenchmarkReaction.h reactions/BenchmarkReaction.cpp
+  reactions/RecordFolderReaction.h reactions/RecordFolderReaction.cpp
+  # session: the episode thread, its state, stored settings and long jobs (no widgets)
+  session/EpisodeSession.h session/EpisodeSession.cpp
+  session/SessionActivity.h session/SessionActivity.cpp
+  session/EpisodeWorker.h session/EpisodeWorker.cpp
+  session/EpisodeMetaTypes.h
+  session/EpisodeMoment.h session/EpisodeMoment.cpp
+  session/ConsoleSettings.h session/ConsoleSettings.cpp
+  session/SettingsKeys.h
+  session/StageRerun.h session/StageRerun.cpp
+  session/BenchmarkRunJob.h session/BenchmarkRunJob.cpp
+  session/AffordanceTrainingJob.h session/AffordanceTrainingJob.cpp
+  session/ThreadPriority.h session/ThreadPriority.cpp
+  # window: the main window and its bars and menus
+  window/MainWindow.h window/MainWindow.cpp window/MainWindowSession.cpp
+  window/EpisodeToolBar.h window/EpisodeToolBar.cpp
+  window/EpisodeStatusBar.h window/EpisodeStatusBar.cpp
+  window/LanguageMenu.h window/LanguageMenu.cpp
+  window/ConsoleIcons.h window/ConsoleIcons.cpp
+  window/WindowScreenshot.h window/WindowScreenshot.cpp
 )
 target_include_directories(adarpg_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Qt6 REQUIRED COMPONENTS OpenGL OpenGLWidgets Test Concurrent Charts)

@@ -9,21 +9,20 @@
 
 namespace adarpg::widgets {
 
-BenchmarkReaction::BenchmarkReaction(QWidget* dialogParent) : QObject(dialogParent), dialogParent_(dialogParent) {
-  action_ = new QAction(this);
-  action_->setObjectName(QStringLiteral("actionOpenBenchmark"));
-  action_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_B));
-  connect(action_, &QAction::triggered, this, [this] {
-    const QString path = QFileDialog::getOpenFileName(dialogParent_, tr("Open benchmark result"), QString(),
-                                                      tr("Benchmark results (*.json);;All files (*)"));
-    if (!path.isEmpty()) openResult(path);
-  });
+BenchmarkReaction::BenchmarkReaction(QWidget* dialogParent)
+    : Reaction("actionOpenBenchmark", QKeySequence(Qt::CTRL | Qt::Key_B), dialogParent, nullptr) {
   retranslate();
+}
+
+void BenchmarkReaction::act() {
+  const QString path = QFileDialog::getOpenFileName(dialogParent(), tr("Open benchmark result"), QString(),
+                                                    tr("Benchmark results (*.json);;All files (*)"));
+  if (!path.isEmpty()) openResult(path);
 }
 
 bool BenchmarkReaction::openResult(const QString& path) {
   if (!window_) {
-    window_ = new QDialog(dialogParent_);
+    window_ = new QDialog(dialogParent());
     window_->setObjectName(QStringLiteral("benchmarkWindow"));
     window_->setModal(false);
     window_->resize(760, 560);
@@ -43,6 +42,6 @@ bool BenchmarkReaction::openResult(const QString& path) {
   return true;
 }
 
-void BenchmarkReaction::retranslate() { action_->setText(tr("Open &benchmark result…")); }
+void BenchmarkReaction::retranslate() { action()->setText(tr("Open &benchmark result…")); }
 
 } // namespace adarpg::widgets

@@ -2,6 +2,7 @@
 
 #include "session/ConsoleSettings.h"
 #include "session/EpisodeSession.h"
+#include "session/SessionActivity.h"
 #include "window/EpisodeToolBar.h"
 #include "dialogs/NewEpisodeDialog.h"
 #include "reactions/SettingsReaction.h"
@@ -13,27 +14,25 @@ namespace adarpg::widgets {
 
 NewEpisodeReaction::NewEpisodeReaction(EpisodeToolBar& toolBar, SettingsReaction& settings, EpisodeSession& session,
                                        QStringList tasks, QWidget* dialogParent)
-    : QObject(dialogParent), toolBar_(toolBar), settings_(settings), session_(session), tasks_(std::move(tasks)),
-      dialogParent_(dialogParent) {
-  action_ = new QAction(this);
-  action_->setObjectName(QStringLiteral("actionNewEpisodeWithBackends"));
-  action_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N));
-  // Offered exactly when the toolbar's New episode is.
-  QAction* plain = toolBar_.newEpisodeAction();
-  connect(plain, &QAction::changed, this, [this, plain] { action_->setEnabled(plain->isEnabled()); });
-  action_->setEnabled(plain->isEnabled());
-  connect(action_, &QAction::triggered, this, [this] {
-    NewEpisodeDialog dialog(tasks_, dialogParent_);
-    const BackendChoice stored = backendChoiceFrom(QSettings());
-    dialog.setValues(toolBar_.task(), toolBar_.seed(), stored);
-    if (dialog.exec() == QDialog::Accepted) start(dialog.task(), dialog.seed(), dialog.choice(stored));
-  });
+    : Reaction("actionNewEpisodeWithBackends", QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N), dialogParent,
+               &session.activity()),
+      toolBar_(toolBar), settings_(settings), session_(session), tasks_(std::move(tasks)) {
   retranslate();
+  updateState();
 }
 
+void NewEpisodeReaction::act() {
+  NewEpisodeDialog dialog(tasks_, dialogParent());
+  const BackendChoice stored = backendChoiceFrom(QSettings());
+  dialog.setValues(toolBar_.task(), toolBar_.seed(), stored);
+  if (dialog.exec() == QDialog::Accepted) start(dialog.task(), dialog.seed(), dialog.choice(stored));
+}
+
+bool NewEpisodeReaction::mayAct() const { return !activity().startsNothing() && !tasks_.isEmpty(); }
+
 void NewEpisodeReaction::retranslate() {
-  action_->setText(tr("New episode with &backends…"));
-  action_->setToolTip(tr("Choose the task, seed, reasoner, grounder and variant of a new episode"));
+  action()->setText(tr("New episode with &backends…"));
+  action()->setToolTip(tr("Choose the task, seed, reasoner, grounder and variant of a new episode"));
 }
 
 bool NewEpisodeReaction::start(const QString& task, quint64 seed, const BackendChoice& choice) {

@@ -1,6 +1,7 @@
 #include "reactions/RecordFolderReaction.h"
 
 #include "session/EpisodeSession.h"
+#include "session/SessionActivity.h"
 #include "episode/EpisodeFolder.h"
 
 #include <QAction>
@@ -23,34 +24,42 @@ struct FolderResult {
 } // namespace
 
 RecordFolderReaction::RecordFolderReaction(EpisodeSession& session, QWidget* dialogParent)
-    : QObject(dialogParent), session_(session), dialogParent_(dialogParent) {
-  open_ = new QAction(this);
-  open_->setObjectName(QStringLiteral("actionOpenFolder"));
-  open_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_O));
-  save_ = new QAction(this);
-  save_->setObjectName(QStringLiteral("actionSaveFolder"));
-  save_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_S));
-  connect(open_, &QAction::triggered, this, [this] {
-    const QString dir = QFileDialog::getExistingDirectory(dialogParent_, tr("Open episode folder"));
-    if (!dir.isEmpty()) openFolder(dir);
-  });
+    : Reaction("actionOpenFolder", QKeySequence(Qt::CTRL | Qt::Key_O), dialogParent, &session.activity()),
+      session_(session) {
+  save_ = addAction("actionSaveFolder", QKeySequence(Qt::CTRL | Qt::Key_S));
   connect(save_, &QAction::triggered, this, [this] {
-    const QString dir = QFileDialog::getSaveFileName(dialogParent_, tr("Save episode folder"), QString(), QString(),
-                                                     nullptr, QFileDialog::ShowDirsOnly);
+    const QString dir = QFileDialog::getSaveFileName(this->dialogParent(), tr("Save episode folder"), QString(),
+                                                     QString(), nullptr, QFileDialog::ShowDirsOnly);
     if (!dir.isEmpty()) saveFolder(dir);
   });
   retranslate();
   updateState();
 }
 
+void RecordFolderReaction::act() {
+  const QString dir = QFileDialog::getExistingDirectory(dialogParent(), tr("Open episode folder"));
+  if (!dir.isEmpty()) openFolder(dir);
+}
+
+bool RecordFolderReaction::busy() const { return activity().busy(SessionActivity::Work::Folder); }
+
+bool RecordFolderReaction::mayAct() const {
+  using Work = SessionActivity::Work;
+  return !activity().busy(Work::Folder) && !activity().busy(Work::Backends) && !activity().busy(Work::Episode);
+}
+
+bool RecordFolderReaction::maySave() const {
+  using Work = SessionActivity::Work;
+  return !activity().busy(Work::Folder) && !activity().busy(Work::Episode) && activity().hasRecord();
+}
+
 void RecordFolderReaction::setBusy(bool busy) {
-  busy_ = busy;
-  updateState();
+  session_.activity().setBusy(SessionActivity::Work::Folder, busy);
   Q_EMIT busyChanged(busy);
 }
 
 void RecordFolderReaction::openFolder(const QString& dir) {
-  if (busy_ || held_ || session_.busy()) { // a stage running would then overwrite what was read
+  if (!mayAct()) {
     Q_EMIT errorOccurred(QStringLiteral("record"), tr("%1 was not opened: wait until the running work is done").arg(dir));
     return;
   }
@@ -76,7 +85,7 @@ void RecordFolderReaction::openFolder(const QString& dir) {
 }
 
 void RecordFolderReaction::saveFolder(const QString& dir) {
-  if (busy_) return;
+  if (busy()) return;
   if (!session_.hasRecord()) {
     Q_EMIT errorOccurred(QStringLiteral("record"), tr("there is no episode to save"));
     return;
@@ -102,18 +111,13 @@ void RecordFolderReaction::saveFolder(const QString& dir) {
   }));
 }
 
-void RecordFolderReaction::setHeld(bool held) {
-  held_ = held;
-  updateState();
-}
-
 void RecordFolderReaction::updateState() {
-  open_->setEnabled(!busy_ && !held_ && !session_.busy());
-  save_->setEnabled(!busy_ && !session_.busy() && session_.hasRecord());
+  Reaction::updateState();
+  save_->setEnabled(maySave());
 }
 
 void RecordFolderReaction::retranslate() {
-  open_->setText(tr("&Open episode folder…"));
+  action()->setText(tr("&Open episode folder…"));
   save_->setText(tr("&Save episode folder…"));
 }
 

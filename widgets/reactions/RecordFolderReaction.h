@@ -4,38 +4,32 @@
 /// window never waits on the disk; failures are reported through errorOccurred (the log panel),
 /// never by a modal box.
 #include "episode/Episode.h"
+#include "reactions/Reaction.h"
 
-#include <QObject>
 #include <QString>
-
-class QAction;
-class QWidget;
 
 namespace adarpg::widgets {
 
 class EpisodeSession;
 
-class RecordFolderReaction : public QObject {
+class RecordFolderReaction : public Reaction {
   Q_OBJECT
 public:
   /// `dialogParent` parents the folder choosers.
   RecordFolderReaction(EpisodeSession& session, QWidget* dialogParent);
 
-  QAction* openAction() const { return open_; }
+  QAction* openAction() const { return action(); }
   QAction* saveAction() const { return save_; }
   /// True while a folder is being read or written.
-  bool busy() const { return busy_; }
+  bool busy() const;
 
   /// Reads `dir` and shows its record in place of the live episode (no dialog).
   void openFolder(const QString& dir);
   /// Writes the shown record to `dir` (no dialog); an existing folder is replaced atomically.
   void saveFolder(const QString& dir);
 
-  void updateState();
-  /// While held (backends being made) no folder is opened: the episode waiting for those
-  /// backends would replace it.
-  void setHeld(bool held);
-  void retranslate();
+  void updateState() override;
+  void retranslate() override;
 
 Q_SIGNALS:
   void opened(const QString& dir);
@@ -43,15 +37,19 @@ Q_SIGNALS:
   void errorOccurred(const QString& stage, const QString& message);
   void busyChanged(bool busy);
 
+protected:
+  /// Asks for a folder and opens it.
+  void act() override;
+  /// Open waits for backends being made too: the episode waiting for those backends would
+  /// replace the record read, as would a stage running.
+  bool mayAct() const override;
+
 private:
+  bool maySave() const;
   void setBusy(bool busy);
 
   EpisodeSession& session_;
-  QWidget* dialogParent_ = nullptr;
-  QAction* open_ = nullptr;
   QAction* save_ = nullptr;
-  bool busy_ = false;
-  bool held_ = false;
 };
 
 } // namespace adarpg::widgets

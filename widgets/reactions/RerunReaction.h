@@ -1,32 +1,29 @@
 #pragma once
 /// The "Re-run from selected stage" action (Ctrl+Shift+R): re-runs the shown episode from the
 /// stage selected in the timeline, in a fresh scene, with the earlier stages' recorded
-/// artifacts (StageRerun.h). Enabled when the worker is idle, a record is shown and a stage
-/// is selected.
-#include <QObject>
-
-class QAction;
+/// artifacts (StageRerun.h). Enabled when the worker is idle, no backends are being made, a
+/// record is shown and a stage is selected.
+#include "reactions/Reaction.h"
 
 namespace adarpg::widgets {
 
 class EpisodeSession;
 class StageListPanel;
 
-class RerunReaction : public QObject {
+class RerunReaction : public Reaction {
   Q_OBJECT
 public:
-  RerunReaction(EpisodeSession& session, StageListPanel& stages, QObject* parent);
-  QAction* action() const { return action_; }
-  void updateState();
-  /// While held (backends being made) the action is off whatever the selection.
-  void setHeld(bool held);
-  void retranslate();
+  RerunReaction(EpisodeSession& session, StageListPanel& stages, QWidget* parent);
+  void retranslate() override;
+
+protected:
+  void act() override;
+  /// Backends being made hold it back too: the re-run would take the old ones.
+  bool mayAct() const override;
 
 private:
   EpisodeSession& session_;
   StageListPanel& stages_;
-  QAction* action_ = nullptr;
-  bool held_ = false;
 };
 
 } // namespace adarpg::widgets

@@ -2,6 +2,7 @@
 
 #include "session/ConsoleSettings.h"
 #include "session/EpisodeSession.h"
+#include "session/SessionActivity.h"
 #include "dialogs/SettingsDialog.h"
 #include "common/Error.h"
 #include "episode/BackendFactory.h"
@@ -27,37 +28,39 @@ struct Made {
 } // namespace
 
 SettingsReaction::SettingsReaction(EpisodeSession& session, QWidget* dialogParent, BackendMaker make)
-    : QObject(dialogParent), session_(session), dialogParent_(dialogParent), make_(std::move(make)) {
-  action_ = new QAction(this);
-  action_->setObjectName(QStringLiteral("actionSettings"));
-  action_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Comma)); // Preferences is empty on some platforms
-  connect(action_, &QAction::triggered, this, [this] {
-    if (busy_) return;
-    SettingsDialog dialog(dialogParent_);
-    QSettings s;
-    dialog.setValues(backendChoiceFrom(s), skillParamsFrom(s, session_.config().skills));
-    if (dialog.exec() == QDialog::Accepted) apply(dialog.choice(), dialog.params(session_.config().skills));
-  });
+    : Reaction("actionSettings", QKeySequence(Qt::CTRL | Qt::Key_Comma), // Preferences is empty on some platforms
+               dialogParent, &session.activity()),
+      session_(session), make_(std::move(make)) {
   retranslate();
+  updateState();
 }
 
-void SettingsReaction::retranslate() { action_->setText(tr("S&ettings…")); }
+void SettingsReaction::act() {
+  SettingsDialog dialog(dialogParent());
+  QSettings s;
+  dialog.setValues(backendChoiceFrom(s), skillParamsFrom(s, session_.config().skills));
+  if (dialog.exec() == QDialog::Accepted) apply(dialog.choice(), dialog.params(session_.config().skills));
+}
+
+void SettingsReaction::retranslate() { action()->setText(tr("S&ettings…")); }
+
+bool SettingsReaction::busy() const { return activity().busy(SessionActivity::Work::Backends); }
 
 void SettingsReaction::setBusy(bool busy) {
-  busy_ = busy;
-  action_->setEnabled(!busy);
+  // The activity enables the actions that wait for the backends, this one among them.
+  session_.activity().setBusy(SessionActivity::Work::Backends, busy);
   Q_EMIT busyChanged(busy);
 }
 
 bool SettingsReaction::apply(const BackendChoice& choice, const SkillParams& params, std::function<void(bool)> then) {
-  if (busy_) return false;
+  if (busy()) return false;
   QSettings s;
   store(s, choice, params); // kept even when a backend fails: the operator's choice stands
   return adopt(choice, params, std::move(then));
 }
 
 bool SettingsReaction::adopt(const BackendChoice& choice, const SkillParams& params, std::function<void(bool)> then) {
-  if (busy_) return false;
+  if (busy()) return false;
   // A named model file that is missing is said at once, whether or not these backends use it.
   for (const QString& problem : unreadableModelFiles(choice))
     Q_EMIT errorOccurred(QStringLiteral("settings"), tr("%1; the setting is kept").arg(problem));

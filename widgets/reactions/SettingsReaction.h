@@ -6,13 +6,9 @@
 /// reaction is busy and the main window starts nothing. A backend that cannot be made keeps
 /// the stored choice and says why in the log; episodes go on with the backends they had.
 #include "episode/Episode.h"
-
-#include <QObject>
+#include "reactions/Reaction.h"
 
 #include <functional>
-
-class QAction;
-class QWidget;
 
 namespace adarpg {
 struct BackendChoice;
@@ -26,14 +22,13 @@ class EpisodeSession;
 /// Called on a pool thread.
 using BackendMaker = std::function<Backends(const BackendChoice&)>;
 
-class SettingsReaction : public QObject {
+class SettingsReaction : public Reaction {
   Q_OBJECT
 public:
   SettingsReaction(EpisodeSession& session, QWidget* dialogParent, BackendMaker make);
-  QAction* action() const { return action_; }
-  void retranslate();
+  void retranslate() override;
   /// The backends of the last apply() are being made.
-  bool busy() const { return busy_; }
+  bool busy() const;
 
   /// Stores `choice` and `params` at once, then makes the backends off the GUI thread and
   /// hands them to the session (no dialog). When that is done, `applied` or `errorOccurred`
@@ -52,14 +47,16 @@ Q_SIGNALS:
   /// The end of an apply(): whether the backends were made and handed to the session.
   void finished(bool ok);
 
+protected:
+  /// Shows the dialog; what the operator accepts is applied.
+  void act() override;
+  bool mayAct() const override { return !busy(); }
+
 private:
   void setBusy(bool busy);
 
   EpisodeSession& session_;
-  QWidget* dialogParent_ = nullptr;
-  QAction* action_ = nullptr;
   BackendMaker make_;
-  bool busy_ = false;
 };
 
 } // namespace adarpg::widgets

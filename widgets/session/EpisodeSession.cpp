@@ -1,5 +1,6 @@
 #include "session/EpisodeSession.h"
 
+#include "session/SessionActivity.h"
 #include "session/StageRerun.h"
 #include "session/ThreadPriority.h"
 
@@ -13,6 +14,7 @@ EpisodeSession::EpisodeSession(EnvironmentFactory factory, Backends backends, Ep
                                QObject* parent)
     : QObject(parent), config_(config), view_(makeRecordView(EpisodeRecord{})) {
   registerEpisodeMetaTypes();
+  activity_ = new SessionActivity(this);
   thread_ = new QThread(this);
   thread_->setObjectName(QStringLiteral("episode"));
   worker_ = new EpisodeWorker(std::move(factory), std::move(backends), std::move(config));
@@ -22,15 +24,13 @@ EpisodeSession::EpisodeSession(EnvironmentFactory factory, Backends backends, Ep
 
   connect(worker_, &EpisodeWorker::requestFinished, this, &EpisodeSession::finishRequest);
   connect(worker_, &EpisodeWorker::episodeClosed, this, [this] {
-    hasEpisode_ = false;
-    loaded_ = false;
     adopt(makeRecordView(EpisodeRecord{}), Stage::Capture);
+    setShown(false, false);
     Q_EMIT recordChanged(record(), next_);
   });
   connect(worker_, &EpisodeWorker::episodeStarted, this, [this](const SharedRecordView& v, Stage next) {
-    hasEpisode_ = true;
-    loaded_ = false;
     adopt(v, next);
+    setShown(true, false);
     Q_EMIT episodeStarted(record());
     Q_EMIT recordChanged(record(), next_);
   });
@@ -73,13 +73,26 @@ EpisodeSession::~EpisodeSession() {
 }
 
 template <class F> void EpisodeSession::post(F&& call) {
-  if (++pending_ == 1) Q_EMIT busyChanged(true);
+  if (++pending_ == 1) {
+    activity_->setBusy(SessionActivity::Work::Episode, true);
+    Q_EMIT busyChanged(true);
+  }
   // The worker is the context object: the call runs on its thread, in request order.
   QMetaObject::invokeMethod(worker_, std::forward<F>(call), Qt::QueuedConnection);
 }
 
 void EpisodeSession::finishRequest() {
-  if (pending_ > 0 && --pending_ == 0) Q_EMIT busyChanged(false);
+  if (pending_ > 0 && --pending_ == 0) {
+    activity_->setBusy(SessionActivity::Work::Episode, false);
+    Q_EMIT busyChanged(false);
+  }
+}
+
+// After adopt(): whoever follows the activity sees the new record and stage.
+void EpisodeSession::setShown(bool hasEpisode, bool loaded) {
+  hasEpisode_ = hasEpisode;
+  loaded_ = loaded;
+  activity_->setHasRecord(hasRecord());
 }
 
 void EpisodeSession::adopt(SharedRecordView view, Stage next) {
@@ -186,9 +199,8 @@ void EpisodeSession::setBox(const Box& box) {
 
 void EpisodeSession::showLoaded(const EpisodeRecord& record) {
   post([w = worker_] { w->close(); });
-  hasEpisode_ = false;
-  loaded_ = true;
   adopt(makeRecordView(record), Stage::Done);
+  setShown(false, true);
   Q_EMIT recordChanged(this->record(), next_);
 }
 

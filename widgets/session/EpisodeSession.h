@@ -12,6 +12,8 @@ class QThread;
 
 namespace adarpg::widgets {
 
+class SessionActivity;
+
 class EpisodeSession : public QObject {
   Q_OBJECT
 public:
@@ -22,6 +24,9 @@ public:
 
   /// True while a request has been sent and not yet finished.
   bool busy() const { return pending_ > 0; }
+  /// The session's work in flight (this one's requests, folders, backends) and whether a
+  /// record is shown, for the actions that wait for it.
+  SessionActivity& activity() const { return *activity_; }
   bool hasEpisode() const { return hasEpisode_; }
   /// True when the record shown came from a record folder (no live episode behind it).
   bool isLoaded() const { return loaded_; }
@@ -92,7 +97,9 @@ private:
   /// Step mode off (a waiting call goes) and the waiting call forgotten.
   void freeRun();
   void clearWaiting();
+  void setShown(bool hasEpisode, bool loaded);
 
+  SessionActivity* activity_ = nullptr;
   QThread* thread_ = nullptr;
   EpisodeWorker* worker_ = nullptr;
   int pending_ = 0;

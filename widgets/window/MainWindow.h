@@ -103,7 +103,8 @@ private:
   bool editsNeedRerun() const;
 
   void updateActions();
-  /// Nothing may start: a stage runs, a record folder is being read or backends are being made.
+  /// Nothing may start: a stage runs, a record folder is being read or backends are being made
+  /// (SessionActivity::startsNothing).
   bool startsNothing() const;
   void retranslate();
   void restoreSettings();
