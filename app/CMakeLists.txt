@@ -7,8 +7,9 @@ target_link_libraries(adarpg PRIVATE adarpg_sim adarpg_core adarpg_affordance Qt
 
 install(TARGETS adarpg RUNTIME DESTINATION bin)
 if(TARGET adarpg_widgets)
-  add_executable(adarpg-console console_main.cpp)
-  target_link_libraries(adarpg-console PRIVATE adarpg_widgets adarpg_sim adarpg_core Qt6::Widgets)
+  add_executable(adarpg-console console_main.cpp ConsoleLaunch.h ConsoleLaunch.cpp)
+  # adarpg_widgets_measure: --report-timing and --bench-affordance-view.
+  target_link_libraries(adarpg-console PRIVATE adarpg_widgets adarpg_widgets_measure adarpg_sim adarpg_core Qt6::Widgets)
   install(TARGETS adarpg-console RUNTIME DESTINATION bin)
   install(FILES ${CMAKE_SOURCE_DIR}/resources/adarpg-console.desktop DESTINATION share/applications)
   install(FILES ${CMAKE_SOURCE_DIR}/resources/icons/adarpg-console.svg DESTINATION share/icons/hicolor/scalable/apps)

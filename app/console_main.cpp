@@ -1,76 +1,29 @@
-// adarpg-console: the operator console. Argument parsing and wiring only.
-#include "measure/AffordanceViewBench.h"
-#include "window/ConsoleIcons.h"
-#include "session/ConsoleSettings.h"
-#include "session/EpisodeSession.h"
-#include "measure/EventLoopProbe.h"
-#include "window/LanguageMenu.h"
-#include "window/MainWindow.h"
-#include "reactions/RecordFolderReaction.h"
-#include "session/SettingsKeys.h"
+// adarpg-console: the operator console. Argument parsing and wiring only; what the command
+// line asks for at launch is ConsoleLaunch's.
+#include "ConsoleLaunch.h"
 #include "ObjectFiles.h"
 #include "SimScene.h"
-#include "measure/TimedApplication.h"
-#include "views/VtkView.h"
-#include "window/WindowScreenshot.h"
-#include "common/Error.h"
 #include "episode/BackendFactory.h"
+#include "measure/AffordanceViewBench.h"
+#include "measure/TimedApplication.h"
+#include "session/ConsoleSettings.h"
+#include "session/SettingsKeys.h"
+#include "views/VtkView.h"
+#include "window/ConsoleIcons.h"
+#include "window/LanguageMenu.h"
+#include "window/MainWindow.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QElapsedTimer>
 #include <QJsonDocument>
 #include <QSettings>
-#include <QTimer>
-#include <QWindow>
 
-#include <algorithm>
-#include <functional>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 namespace {
-
-bool saveScreenshot(QWidget& window, const QString& path) {
-  QString error;
-  if (adarpg::widgets::saveWindowScreenshot(window, path, &error)) return true;
-  std::cerr << "adarpg-console: " << error.toStdString() << "\n";
-  return false;
-}
-
-// Runs `work` once the window is on screen: after its first expose, and after the window
-// system has taken the paint that expose caused (QGuiApplication::sync, a round trip to the X
-// server). So what the command line asks for at launch starts on a drawn window, as an
-// operator would start it, and the first paint, whose upload the server is still copying
-// when the next repaint asks for the image back, is start-up, not a stall of a running episode.
-class FirstPaint : public QObject {
-public:
-  FirstPaint(QWidget& window, std::function<void()> work) : QObject(&window), work_(std::move(work)) {
-    if (QWindow* handle = window.windowHandle(); handle && !handle->isExposed()) {
-      handle->installEventFilter(this);
-      return;
-    }
-    start();
-  }
-
-protected:
-  bool eventFilter(QObject* watched, QEvent* event) override {
-    if (event->type() == QEvent::Expose && static_cast<QWindow*>(watched)->isExposed()) {
-      watched->removeEventFilter(this);
-      start();
-    }
-    return false;
-  }
-
-private:
-  void start() {
-    QTimer::singleShot(0, this, [this] {
-      QGuiApplication::sync();
-      work_();
-    });
-  }
-  std::function<void()> work_;
-};
 
 void describeOptions(QCommandLineParser& p) {
   p.setApplicationDescription(QCoreApplication::translate(
@@ -115,6 +68,56 @@ void nameApplication() {
   QCoreApplication::setApplicationVersion(QStringLiteral("0.1.0"));
 }
 
+// English is the source language; other languages come from the embedded .qm files. The
+// language chosen in the menu last time applies unless --language says otherwise.
+void installChosenLanguage(const QCommandLineParser& p) {
+  const QString saved = QSettings().value(adarpg::settings::kLanguage).toString();
+  const QLocale locale = p.isSet("language") ? QLocale(p.value("language"))
+                         : saved.isEmpty()   ? QLocale::system()
+                                             : QLocale(saved);
+  adarpg::widgets::installLanguage(locale);
+}
+
+// The simulator's tasks, and with --object (`objectFile` not empty) that file's task built from
+// it; nullopt, said on stderr, when the file or the built-in backends cannot be made.
+std::optional<adarpg::widgets::ConsoleSetup> simulatorSetup(const QString& objectFile) {
+  adarpg::widgets::ConsoleSetup setup;
+  // The window opens with the built-in backends (offline reasoner, embedded grounder, variant
+  // full); those of the settings dialog are made once it shows, off the GUI thread (a TorchScript
+  // grounder loads for many seconds). Where they cannot be made, the built-in ones stay and the
+  // log says so: the settings are kept.
+  try {
+    setup.backends = adarpg::makeBackends(adarpg::BackendChoice{});
+  } catch (const std::exception& e) {
+    std::cerr << "adarpg-console: " << e.what() << "\n";
+    return std::nullopt;
+  }
+  setup.config.variant = adarpg::BackendChoice{}.variant;
+  setup.config.skills = adarpg::widgets::skillParamsFrom(QSettings());
+  // --object: that file's task is built from it (checked here, so a bad file is named at once).
+  adarpg::sim::SceneOptions objectScene;
+  std::string objectTask;
+  if (!objectFile.isEmpty()) {
+    objectScene.objectFile = objectFile.toStdString();
+    try {
+      objectTask = adarpg::sim::inspectObjectFile(objectScene.objectFile, 0).task;
+    } catch (const std::exception& e) {
+      std::cerr << "adarpg-console: " << objectFile.toStdString() << ": " << e.what() << "\n";
+      return std::nullopt;
+    }
+  }
+  setup.environment = [objectScene, objectTask](const std::string& task,
+                                                std::uint64_t s) -> std::unique_ptr<adarpg::Environment> {
+    if (!objectTask.empty() && task == objectTask) return std::make_unique<adarpg::sim::SimScene>(task, s, objectScene);
+    return std::make_unique<adarpg::sim::SimScene>(task, s);
+  };
+  setup.tasks.clear();
+  for (const auto& t : adarpg::sim::simulatedTasks()) setup.tasks << QString::fromStdString(t);
+  if (!objectTask.empty() && !setup.tasks.contains(QString::fromStdString(objectTask)))
+    setup.tasks << QString::fromStdString(objectTask);
+  return setup;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -137,151 +140,40 @@ int main(int argc, char** argv) {
   describeOptions(p);
   p.process(app);
 
-  // English is the source language; other languages come from the embedded .qm files. The
-  // language chosen in the menu last time applies unless --language says otherwise.
-  const QString saved = QSettings().value(adarpg::settings::kLanguage).toString();
-  const QLocale locale = p.isSet("language") ? QLocale(p.value("language"))
-                         : saved.isEmpty()   ? QLocale::system()
-                                             : QLocale(saved);
-  adarpg::widgets::installLanguage(locale);
+  installChosenLanguage(p);
 
   if (p.isSet("bench-affordance-view")) {
     const QJsonObject r = adarpg::widgets::benchAffordanceView(p.value("bench-affordance-view").toInt(), 60);
     std::cout << QJsonDocument(r).toJson(QJsonDocument::Compact).toStdString() << "\n";
     return r.contains("error") ? 2 : 0;
   }
-
+  adarpg::console::LaunchRequest request;
   bool seedOk = true;
-  const quint64 seed = p.isSet("seed") ? p.value("seed").toULongLong(&seedOk) : 0;
+  request.seed = p.isSet("seed") ? p.value("seed").toULongLong(&seedOk) : 0;
   if (!seedOk) {
     std::cerr << "adarpg-console: --seed must be a non-negative integer\n";
     return 2;
   }
-
-  adarpg::widgets::ConsoleSetup setup;
-  // The window opens with the built-in backends (offline reasoner, embedded grounder, variant
-  // full); those of the settings dialog are made once it shows, off the GUI thread (a TorchScript
-  // grounder loads for many seconds). Where they cannot be made, the built-in ones stay and the
-  // log says so: the settings are kept.
-  const QSettings stored;
-  try {
-    setup.backends = adarpg::makeBackends(adarpg::BackendChoice{});
-  } catch (const std::exception& e) {
-    std::cerr << "adarpg-console: " << e.what() << "\n";
-    return 2;
-  }
-  setup.config.variant = adarpg::BackendChoice{}.variant;
-  setup.config.skills = adarpg::widgets::skillParamsFrom(stored);
-  // --object: that file's task is built from it (checked here, so a bad file is named at once).
-  adarpg::sim::SceneOptions objectScene;
-  std::string objectTask;
-  if (p.isSet("object")) {
-    objectScene.objectFile = p.value("object").toStdString();
-    try {
-      objectTask = adarpg::sim::inspectObjectFile(objectScene.objectFile, 0).task;
-    } catch (const std::exception& e) {
-      std::cerr << "adarpg-console: " << p.value("object").toStdString() << ": " << e.what() << "\n";
-      return 2;
-    }
-  }
-  setup.environment = [objectScene, objectTask](const std::string& task, std::uint64_t s) -> std::unique_ptr<adarpg::Environment> {
-    if (!objectTask.empty() && task == objectTask) return std::make_unique<adarpg::sim::SimScene>(task, s, objectScene);
-    return std::make_unique<adarpg::sim::SimScene>(task, s);
-  };
-  setup.tasks.clear();
-  for (const auto& t : adarpg::sim::simulatedTasks()) setup.tasks << QString::fromStdString(t);
-  if (!objectTask.empty() && !setup.tasks.contains(QString::fromStdString(objectTask)))
-    setup.tasks << QString::fromStdString(objectTask);
-
-  adarpg::widgets::MainWindow window(std::move(setup));
-  window.show();
-  // The stored backends: a failure is said on stderr too, and what starts at launch (an episode,
-  // a record folder) waits for them.
-  auto* settings = window.settingsReaction();
-  auto startupErrors = std::make_shared<QMetaObject::Connection>(QObject::connect(
-      settings, &adarpg::widgets::SettingsReaction::errorOccurred, &window,
-      [](const QString&, const QString& message) { std::cerr << "adarpg-console: " << message.toStdString() << "\n"; }));
-  settings->adopt(adarpg::widgets::backendChoiceFrom(stored), adarpg::widgets::skillParamsFrom(stored),
-                  [startupErrors](bool) { QObject::disconnect(*startupErrors); });
-  // Runs `work` once the session is idle (at once when it already is).
-  const auto whenSessionIdle = [&window](std::function<void()> work) {
-    auto& session = window.session();
-    if (!session.busy()) return work();
-    auto conn = std::make_shared<QMetaObject::Connection>();
-    *conn = QObject::connect(&session, &adarpg::widgets::EpisodeSession::busyChanged, &window, [conn, work](bool busy) {
-      if (busy) return;
-      QObject::disconnect(*conn);
-      work();
-    });
-  };
-  // Runs `work` once the backends stand and the session has taken them (it is idle again).
-  const auto onceBackendsStand = [settings, &window, whenSessionIdle](std::function<void()> work) {
-    if (!settings->busy()) return whenSessionIdle(work);
-    QObject::connect(settings, &adarpg::widgets::SettingsReaction::finished, &window,
-                     [whenSessionIdle, work](bool) { whenSessionIdle(work); }, Qt::SingleShotConnection);
-  };
-  adarpg::widgets::EventLoopProbe probe(window.session());
-  app.setTiming(p.isSet("report-timing"));
-  if (p.isSet("report-timing"))
-    QTimer::singleShot(0, &window, [&] {
-      // The first turn of the event loop after show(): the window is drawn and takes input.
-      std::cerr << "{\"startup_ms\": " << sinceStart.nsecsElapsed() / 1e6 << "}\n";
-    });
-
-  const bool scripted = p.isSet("task") || p.isSet("seed") || p.isSet("run");
+  std::optional<adarpg::widgets::ConsoleSetup> setup = simulatorSetup(p.isSet("object") ? p.value("object") : QString());
+  if (!setup) return 2;
+  request.scripted = p.isSet("task") || p.isSet("seed") || p.isSet("run");
   if (const QStringList dirs = p.positionalArguments(); !dirs.isEmpty()) {
-    if (scripted || dirs.size() > 1) {
+    if (request.scripted || dirs.size() > 1) {
       std::cerr << "adarpg-console: give one record folder, or --task/--seed/--run, not both\n";
       return 2;
     }
-    // Open the record folder; --screenshot and --quit apply once it is shown (or failed).
-    auto* folders = window.recordFolders();
-    QObject::connect(folders, &adarpg::widgets::RecordFolderReaction::opened, &window, [&] {
-      const bool ok = !p.isSet("screenshot") || saveScreenshot(window, p.value("screenshot"));
-      if (p.isSet("quit")) QCoreApplication::exit(ok ? 0 : 1);
-    });
-    QObject::connect(folders, &adarpg::widgets::RecordFolderReaction::errorOccurred, &window,
-                     [&](const QString&, const QString& message) {
-                       std::cerr << "adarpg-console: " << message.toStdString() << "\n";
-                       if (p.isSet("quit")) QCoreApplication::exit(3);
-                     });
-    onceBackendsStand([folders, dir = dirs.first()] { folders->openFolder(dir); });
-    return app.exec();
+    request.folder = dirs.first();
   }
-  const bool report = p.isSet("screenshot") || p.isSet("quit");
-  const QString task = p.isSet("task") ? p.value("task") : QStringLiteral("bottle");
-  // Once the scripted episode's requests have finished: judge the outcome, save and maybe quit.
-  const auto reportOutcome = [&] {
-    const auto& session = window.session();
-    const bool ran = session.hasEpisode() && !session.record().infrastructureFailure &&
-                     (!p.isSet("run") || session.record().verdict.has_value());
-    bool ok = ran;
-    if (p.isSet("screenshot")) ok = saveScreenshot(window, p.value("screenshot")) && ok;
-    if (p.isSet("report-timing")) {
-      QJsonObject r = probe.report();
-      r.insert("slowest_events", app.slowestEvents());
-      std::cerr << QJsonDocument(r).toJson(QJsonDocument::Compact).toStdString() << "\n";
-    }
-    if (p.isSet("quit")) QCoreApplication::exit(ran ? (ok ? 0 : 1) : 3);
-  };
-  if (scripted || report) {
-    new FirstPaint(window, [&] {
-      if (p.isSet("report-timing"))
-        std::cerr << "{\"window_painted_ms\": " << sinceStart.nsecsElapsed() / 1e6 << "}\n";
-      onceBackendsStand([&] {
-        if (!scripted) {
-          // Nothing to run: report on the window as it opened.
-          if (p.isSet("screenshot") && !saveScreenshot(window, p.value("screenshot")) && p.isSet("quit"))
-            QCoreApplication::exit(1);
-          else if (p.isSet("quit"))
-            QCoreApplication::exit(0);
-          return;
-        }
-        window.startEpisode(task, seed);
-        if (p.isSet("run")) window.session().runToEnd();
-        whenSessionIdle(reportOutcome); // once: later steps by the operator are not scripted
-      });
-    });
-  }
+  request.task = p.isSet("task") ? p.value("task") : QStringLiteral("bottle");
+  request.run = p.isSet("run");
+  if (p.isSet("screenshot")) request.screenshot = p.value("screenshot");
+  request.quit = p.isSet("quit");
+  request.reportTiming = p.isSet("report-timing");
+
+  adarpg::widgets::MainWindow window(std::move(*setup));
+  window.show();
+  adarpg::console::ConsoleLaunch launch(window, app, request, sinceStart);
+  const QSettings stored;
+  launch.start(adarpg::widgets::backendChoiceFrom(stored), adarpg::widgets::skillParamsFrom(stored));
   return app.exec();
 }

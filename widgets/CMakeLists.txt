@@ -11,10 +11,6 @@ add_library(adarpg_widgets STATIC
   views/RecordView.h views/RecordView.cpp
   views/DepthColouring.h views/DepthColouring.cpp
   views/StatusLine.h views/StatusLine.cpp
-  measure/AffordanceViewBench.h measure/AffordanceViewBench.cpp
-  measure/EventLoopProbe.h measure/EventLoopProbe.cpp
-  measure/TimedApplication.h measure/TimedApplication.cpp
-  measure/ThreadCpuTime.h
   # panels: the docks' text and list content
   panels/DescriptionPanel.h panels/DescriptionPanel.cpp
   panels/PolicyPanel.h panels/PolicyPanel.cpp
@@ -63,25 +59,28 @@ add_library(adarpg_widgets STATIC
   window/WindowScreenshot.h window/WindowScreenshot.cpp
 )
 target_include_directories(adarpg_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-find_package(Qt6 REQUIRED COMPONENTS OpenGL OpenGLWidgets Test Concurrent Charts)
+find_package(Qt6 REQUIRED COMPONENTS OpenGL OpenGLWidgets Concurrent Charts)
 # The 3D views draw through VTK's generic OpenGL window into a framebuffer object on a render thread; VTK's own Qt
 # module (Qt 5) is never linked. The modules are found, by name, in the top-level CMakeLists.
 set(ADARPG_WIDGETS_VTK VTK::CommonCore VTK::CommonDataModel VTK::CommonColor VTK::FiltersCore
   VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingUI
   VTK::RenderingAnnotation VTK::RenderingFreeType VTK::InteractionStyle)
 # adarpg_affordance: the console trains the part affordance model as 'adarpg affordance train' does.
-target_link_libraries(adarpg_widgets PUBLIC adarpg_core Qt6::Widgets Qt6::OpenGLWidgets PRIVATE adarpg_affordance Qt6::Test Qt6::Concurrent Qt6::Charts ${ADARPG_WIDGETS_VTK}
+target_link_libraries(adarpg_widgets PUBLIC adarpg_core Qt6::Widgets Qt6::OpenGLWidgets PRIVATE adarpg_affordance Qt6::Concurrent Qt6::Charts ${ADARPG_WIDGETS_VTK}
   opencv_core opencv_imgproc) # the depth colour map; only these modules: highgui links Qt 5
 vtk_module_autoinit(TARGETS adarpg_widgets MODULES ${ADARPG_WIDGETS_VTK})
+
+# The console's measurements (adarpg_widgets_measure), apart: only they need Qt Test.
+add_subdirectory(measure)
 
 # The window's and the toolbar's icons (":/icons"), drawn for this console as SVG.
 file(GLOB ADARPG_ICON_FILES ${CMAKE_SOURCE_DIR}/resources/icons/*.svg)
 qt_add_resources(adarpg_widgets "adarpg_icons" PREFIX "/" BASE ${CMAKE_SOURCE_DIR}/resources FILES ${ADARPG_ICON_FILES})
 
 # English is the source language; Simplified Chinese ships as an embedded .qm (":/i18n").
-# lupdate scans exactly SOURCES when it is given: every widget source, in every folder, and the
-# console's main().
+# lupdate scans exactly SOURCES when it is given: every widget source, in every group, and the
+# console's own sources.
 file(GLOB_RECURSE ADARPG_TRANSLATED_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 qt_add_translations(adarpg_widgets
   TS_FILES ${CMAKE_SOURCE_DIR}/translations/adarpg_zh_CN.ts
-  SOURCES ${ADARPG_TRANSLATED_SOURCES} ${CMAKE_SOURCE_DIR}/app/console_main.cpp)
+  SOURCES ${ADARPG_TRANSLATED_SOURCES} ${CMAKE_SOURCE_DIR}/app/console_main.cpp ${CMAKE_SOURCE_DIR}/app/ConsoleLaunch.cpp)
