@@ -154,7 +154,7 @@ int main(int argc, char** argv) {
     std::cerr << "adarpg-console: --seed must be a non-negative integer\n";
     return 2;
   }
-  std::optional<adarpg::widgets::ConsoleSetup> setup = simulatorSetup(p.isSet("object") ? p.value("object") : QString());
+  auto setup = simulatorSetup(p.isSet("object") ? p.value("object") : QString());
   if (!setup) return 2;
   request.scripted = p.isSet("task") || p.isSet("seed") || p.isSet("run");
   if (const QStringList dirs = p.positionalArguments(); !dirs.isEmpty()) {
