@@ -10,8 +10,9 @@ target_compile_definitions(adarpg PRIVATE ADARPG_VERSION="${PROJECT_VERSION}")
 
 install(TARGETS adarpg RUNTIME DESTINATION bin)
 if(TARGET adarpg_widgets)
-  add_executable(adarpg-console console_main.cpp)
-  target_link_libraries(adarpg-console PRIVATE adarpg_widgets adarpg_sim adarpg_core Qt6::Widgets)
+  add_executable(adarpg-console console_main.cpp ConsoleLaunch.h ConsoleLaunch.cpp)
+  # adarpg_widgets_measure: --report-timing and --bench-affordance-view.
+  target_link_libraries(adarpg-console PRIVATE adarpg_widgets adarpg_widgets_measure adarpg_sim adarpg_core Qt6::Widgets)
   target_compile_definitions(adarpg-console PRIVATE ADARPG_VERSION="${PROJECT_VERSION}")
   install(TARGETS adarpg-console RUNTIME DESTINATION bin)
   install(FILES ${CMAKE_SOURCE_DIR}/resources/adarpg-console.desktop DESTINATION share/applications)

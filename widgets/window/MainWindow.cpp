@@ -1,0 +1,286 @@
+#include "window/MainWindow.h"
+
+#include "dialogs/AffordanceTrainingDialog.h"
+#include "dialogs/BenchmarkRunDialog.h"
+#include "dialogs/ShortcutsDialog.h"
+#include "panels/CameraPanel.h"
+#include "panels/DescriptionPanel.h"
+#include "panels/LogPanel.h"
+#include "panels/PolicyEditor.h"
+#include "panels/PolicyPanel.h"
+#include "panels/ReasoningPanel.h"
+#include "panels/SkillCallsPanel.h"
+#include "panels/StageListPanel.h"
+#include "panels/TimelinePanel.h"
+#include "reactions/BenchmarkReaction.h"
+#include "reactions/NewEpisodeReaction.h"
+#include "reactions/RecordFolderReaction.h"
+#include "reactions/RerunReaction.h"
+#include "reactions/SettingsReaction.h"
+#include "session/EpisodeSession.h"
+#include "session/SettingsKeys.h"
+#include "views/AffordanceView.h"
+#include "views/CameraView.h"
+#include "views/SceneView.h"
+#include "window/ConsoleIcons.h"
+#include "window/EpisodeStatusBar.h"
+#include "window/EpisodeToolBar.h"
+#include "window/LanguageMenu.h"
+
+#include <QAction>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QMenu>
+#include <QMenuBar>
+#include <QSettings>
+
+namespace adarpg::widgets {
+namespace {
+
+struct DockInfo {
+  MainWindow::Dock dock;
+  const char* objectName;
+};
+constexpr DockInfo kDocks[] = {
+    {MainWindow::Dock::Camera, "cameraDock"},     {MainWindow::Dock::Reasoning, "reasoningDock"},
+    {MainWindow::Dock::Affordance, "affordanceDock"}, {MainWindow::Dock::Policy, "policyDock"},
+    {MainWindow::Dock::Scene, "sceneDock"},       {MainWindow::Dock::Timeline, "timelineDock"},
+    {MainWindow::Dock::Log, "logDock"},
+};
+
+/// Where a stage's artifact is shown, so that clicking it in the timeline brings it forward.
+MainWindow::Dock dockOf(Stage s) {
+  switch (s) {
+  case Stage::Describe: return MainWindow::Dock::Reasoning;
+  case Stage::Lift:
+  case Stage::Afford: return MainWindow::Dock::Affordance;
+  case Stage::Plan: return MainWindow::Dock::Policy;
+  case Stage::Execute:
+  case Stage::Judge: return MainWindow::Dock::Scene;
+  default: return MainWindow::Dock::Camera;
+  }
+}
+
+} // namespace
+
+MainWindow::MainWindow(ConsoleSetup setup, QWidget* parent) : QMainWindow(parent) {
+  setObjectName(QStringLiteral("mainWindow"));
+  setDockNestingEnabled(true);
+  // Every view is a dock: no central widget, the side docks run the full height.
+  setCorner(Qt::TopLeftCorner, Qt::LeftDockWidgetArea);
+  setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
+  setCorner(Qt::TopRightCorner, Qt::RightDockWidgetArea);
+  setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
+
+  statusBar_ = new EpisodeStatusBar(this);
+  setStatusBar(statusBar_);
+  statusBar_->showBackends(setup.backends, setup.config.variant);
+
+  const double threshold = setup.config.skills.scoreThreshold;
+  session_ = new EpisodeSession(std::move(setup.environment), setup.backends, setup.config, this);
+
+  tasks_ = setup.tasks;
+  toolBar_ = new EpisodeToolBar(setup.tasks, this);
+  addToolBar(Qt::TopToolBarArea, toolBar_);
+
+  cameraPanel_ = new CameraPanel(this);
+  camera_ = cameraPanel_->view();
+  reasoning_ = new ReasoningPanel(this);
+  affordance_ = new AffordanceView(this);
+  affordance_->setThreshold(threshold);
+  policy_ = new PolicyPanel(this);
+  scene_ = new SceneView(this);
+  timeline_ = new TimelinePanel(this);
+  log_ = new LogPanel(this);
+  rerun_ = new RerunReaction(*session_, *timeline_->stages(), this);
+  rerun_->action()->setIcon(consoleIcon(QStringLiteral("rerun"), QStyle::SP_BrowserReload, style()));
+  toolBar_->addAction(rerun_->action());
+  setWindowIcon(applicationIcon());
+  folders_ = new RecordFolderReaction(*session_, this);
+  settings_ = new SettingsReaction(*session_, this, std::move(setup.makeBackends));
+  newEpisode_ = new NewEpisodeReaction(*toolBar_, *settings_, *session_, tasks_, this);
+  benchmark_ = new BenchmarkReaction(this);
+  buildDocks();
+  buildMenus();
+
+  connect(toolBar_, &EpisodeToolBar::newEpisodeRequested, session_, &EpisodeSession::start);
+  connect(toolBar_, &EpisodeToolBar::resetRequested, session_, &EpisodeSession::start);
+  connect(toolBar_->stepAction(), &QAction::triggered, session_, &EpisodeSession::step);
+  connect(toolBar_->runAction(), &QAction::triggered, session_, &EpisodeSession::runToEnd);
+  connect(toolBar_->pauseAction(), &QAction::triggered, session_, &EpisodeSession::pause);
+  connect(toolBar_->stopAction(), &QAction::triggered, session_, &EpisodeSession::stop);
+  connect(reasoning_->description(), &DescriptionPanel::applyRequested, this, &MainWindow::applyDescription);
+  connect(policy_, &PolicyPanel::applyRequested, this, &MainWindow::applyCode);
+  connect(camera_, &CameraView::boxDrawn, this, &MainWindow::applyBox);
+  connect(timeline_, &TimelinePanel::stageActivated, this, [this](Stage s) {
+    showStageMoment(s);
+    dock(dockOf(s))->raise();
+  });
+  connect(timeline_, &TimelinePanel::skillCallActivated, this, [this](int index, int line) {
+    policy_->editor()->markExecutingLine(line);
+    showCallMoment(index);
+    dock(Dock::Policy)->raise();
+  });
+  connectSession();
+
+  resize(1440, 900);
+  retranslate();
+  restoreSettings();
+  updateActions();
+  statusBar_->showMessage(tr("Choose a task and a seed, then start a new episode."));
+}
+
+MainWindow::~MainWindow() {
+  // Stop the episode thread before the panels its signals update are destroyed.
+  delete session_;
+  session_ = nullptr;
+}
+
+void MainWindow::buildDocks() {
+  const std::map<Dock, QWidget*> content = {
+      {Dock::Camera, cameraPanel_},   {Dock::Reasoning, reasoning_}, {Dock::Affordance, affordance_},
+      {Dock::Policy, policy_},   {Dock::Scene, scene_},         {Dock::Timeline, timeline_},
+      {Dock::Log, log_}};
+  for (const DockInfo& info : kDocks) {
+    auto* d = new QDockWidget(this);
+    d->setObjectName(QString::fromLatin1(info.objectName)); // saveState() restores docks by name
+    d->setWidget(content.at(info.dock));
+    docks_[info.dock] = d;
+  }
+  // Left: the timeline over the reasoning; right: the policy; middle: camera and affordance
+  // above, the live scene and the log below.
+  addDockWidget(Qt::LeftDockWidgetArea, dock(Dock::Timeline));
+  splitDockWidget(dock(Dock::Timeline), dock(Dock::Reasoning), Qt::Vertical);
+  addDockWidget(Qt::RightDockWidgetArea, dock(Dock::Policy));
+  addDockWidget(Qt::TopDockWidgetArea, dock(Dock::Camera));
+  splitDockWidget(dock(Dock::Camera), dock(Dock::Affordance), Qt::Horizontal);
+  addDockWidget(Qt::BottomDockWidgetArea, dock(Dock::Scene));
+  splitDockWidget(dock(Dock::Scene), dock(Dock::Log), Qt::Horizontal);
+  resizeDocks({dock(Dock::Timeline), dock(Dock::Policy)}, {330, 430}, Qt::Horizontal);
+  resizeDocks({dock(Dock::Camera), dock(Dock::Scene)}, {440, 330}, Qt::Vertical);
+  resizeDocks({dock(Dock::Timeline), dock(Dock::Reasoning)}, {420, 380}, Qt::Vertical);
+}
+
+void MainWindow::buildMenus() {
+  fileMenu_ = menuBar()->addMenu(QString());
+  fileMenu_->addAction(folders_->openAction());
+  fileMenu_->addAction(folders_->saveAction());
+  fileMenu_->addAction(benchmark_->action());
+  fileMenu_->addSeparator();
+  fileMenu_->addAction(settings_->action());
+  fileMenu_->addSeparator();
+  quit_ = fileMenu_->addAction(QString(), this, &QWidget::close);
+  quit_->setObjectName(QStringLiteral("actionQuit"));
+  quit_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Q)); // not QKeySequence::Quit: empty on some platforms
+
+  episodeMenu_ = menuBar()->addMenu(QString());
+  for (QAction* a : {toolBar_->newEpisodeAction(), newEpisode_->action(), toolBar_->resetAction()})
+    episodeMenu_->addAction(a);
+  episodeMenu_->addSeparator();
+  for (QAction* a : {toolBar_->stepAction(), toolBar_->runAction(), toolBar_->pauseAction(), toolBar_->stopAction()})
+    episodeMenu_->addAction(a);
+  episodeMenu_->addAction(rerun_->action());
+
+  viewMenu_ = menuBar()->addMenu(QString());
+  for (const DockInfo& info : kDocks) viewMenu_->addAction(dock(info.dock)->toggleViewAction());
+  viewMenu_->addAction(toolBar_->toggleViewAction());
+  viewMenu_->addSeparator();
+  languageMenu_ = new LanguageMenu(this);
+  viewMenu_->addMenu(languageMenu_);
+
+  toolsMenu_ = menuBar()->addMenu(QString());
+  train_ = toolsMenu_->addAction(QString(), this, [this] { showTrainingDialog(); });
+  train_->setObjectName(QStringLiteral("actionTrainAffordance"));
+  runBenchmark_ = toolsMenu_->addAction(QString(), this, [this] { showBenchmarkRunDialog(); });
+  runBenchmark_->setObjectName(QStringLiteral("actionRunBenchmark"));
+  runBenchmark_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_B)); // beside Ctrl+B, open a result
+
+  helpMenu_ = menuBar()->addMenu(QString());
+  shortcuts_ = helpMenu_->addAction(QString(), this, [this] {
+    ShortcutsDialog dialog(this, this);
+    dialog.exec();
+  });
+  shortcuts_->setObjectName(QStringLiteral("actionShortcuts"));
+  shortcuts_->setShortcut(Qt::Key_F1); // not HelpContents: empty on some platforms
+}
+
+void MainWindow::retranslate() {
+  setWindowTitle(tr("AdaRPG Console"));
+  fileMenu_->setTitle(tr("&File"));
+  folders_->retranslate();
+  settings_->retranslate();
+  newEpisode_->retranslate();
+  benchmark_->retranslate();
+  episodeMenu_->setTitle(tr("&Episode"));
+  viewMenu_->setTitle(tr("&View"));
+  toolsMenu_->setTitle(tr("&Tools"));
+  train_->setText(tr("&Train affordance model…"));
+  runBenchmark_->setText(tr("Run &benchmark…"));
+  helpMenu_->setTitle(tr("&Help"));
+  quit_->setText(tr("&Quit"));
+  shortcuts_->setText(tr("&Keyboard shortcuts"));
+  rerun_->retranslate();
+  dock(Dock::Camera)->setWindowTitle(tr("Camera"));
+  dock(Dock::Reasoning)->setWindowTitle(tr("Reasoning"));
+  dock(Dock::Affordance)->setWindowTitle(tr("Affordance 3D"));
+  dock(Dock::Policy)->setWindowTitle(tr("Policy editor"));
+  dock(Dock::Scene)->setWindowTitle(tr("Scene"));
+  dock(Dock::Timeline)->setWindowTitle(tr("Timeline"));
+  dock(Dock::Log)->setWindowTitle(tr("Log"));
+}
+
+AffordanceTrainingDialog* MainWindow::showTrainingDialog() {
+  if (!training_) {
+    training_ = new AffordanceTrainingDialog(this);
+    connect(training_, &AffordanceTrainingDialog::errorOccurred, this, &MainWindow::reportError);
+    connect(training_, &AffordanceTrainingDialog::trained, this, [this](const QString& file) {
+      log_->appendInfo(tr("train"), tr("affordance weights written to %1").arg(file));
+    });
+  }
+  training_->show();
+  training_->raise();
+  return training_;
+}
+
+BenchmarkRunDialog* MainWindow::showBenchmarkRunDialog() {
+  if (!benchmarkRun_) {
+    benchmarkRun_ = new BenchmarkRunDialog(tasks_, this);
+    connect(benchmarkRun_, &BenchmarkRunDialog::errorOccurred, this, &MainWindow::reportError);
+    connect(benchmarkRun_, &BenchmarkRunDialog::message, log_, &LogPanel::appendInfo);
+  }
+  benchmarkRun_->show();
+  benchmarkRun_->raise();
+  return benchmarkRun_;
+}
+
+void MainWindow::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) retranslate();
+  QMainWindow::changeEvent(event);
+}
+
+void MainWindow::startEpisode(const QString& task, quint64 seed) {
+  toolBar_->setChoice(task, seed);
+  session_->start(task, seed);
+}
+
+void MainWindow::restoreSettings() {
+  QSettings s;
+  restoreGeometry(s.value(settings::kMainWindowGeometry).toByteArray());
+  restoreState(s.value(settings::kMainWindowState).toByteArray(), settings::kMainWindowStateVersion);
+  toolBar_->setChoice(s.value(settings::kLastTask).toString(), s.value(settings::kLastSeed, 0).toULongLong());
+}
+
+void MainWindow::saveSettings() const {
+  QSettings s;
+  s.setValue(settings::kMainWindowGeometry, saveGeometry());
+  s.setValue(settings::kMainWindowState, saveState(settings::kMainWindowStateVersion));
+  s.setValue(settings::kLastTask, toolBar_->task());
+  s.setValue(settings::kLastSeed, toolBar_->seed());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  saveSettings();
+  QMainWindow::closeEvent(event);
+}
+
+} // namespace adarpg::widgets
