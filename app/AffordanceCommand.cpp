@@ -1,12 +1,12 @@
-#include "AffordanceCommand.h"
-#include "CommandLine.h"
-#include "LossPlot.h"
+#include "app/AffordanceCommand.h"
+#include "app/CommandLine.h"
+#include "app/LossPlot.h"
 
-#include "affordance/AffordanceTraining.h"
-#include "affordance/PartDataset.h"
-#include "affordance/PartLibrary.h"
-#include "affordance/PointNet2.h"
-#include "common/Error.h"
+#include "core/affordance/AffordanceTraining.h"
+#include "core/affordance/PartDataset.h"
+#include "core/affordance/PartLibrary.h"
+#include "core/affordance/PointNet2.h"
+#include "core/common/Error.h"
 
 #include <QFileInfo>
 #include <nlohmann/json.hpp>
@@ -31,7 +31,8 @@ std::string summary(const std::vector<LabelledPart>& parts) {
   }
   char share[32];
   std::snprintf(share, sizeof share, "%.1f", points ? 100.0 * double(positives) / double(points) : 0.0);
-  std::string s = std::to_string(parts.size()) + " samples, " + std::to_string(points) + " points (" + share + "% positive):";
+  std::string s = std::to_string(parts.size()) + " samples, " + std::to_string(points) + " points (" + share +
+                  "% positive):";
   for (const auto& [c, n] : per) s += " " + c + " " + std::to_string(n);
   return s;
 }
@@ -69,8 +70,12 @@ int runAffordanceGenerate(const QStringList& args) {
     if (p.isSet("json")) {
       std::size_t points = 0;
       for (const auto& x : parts) points += x.cloud.size();
-      std::cout << nlohmann::json{{"out", out}, {"seed", seed}, {"parts", partLibrarySize()}, {"samples", parts.size()},
-                                  {"points", points}, {"whole_object", o.wholeObject}}
+      std::cout << nlohmann::json{{"out", out},
+                                  {"seed", seed},
+                                  {"parts", partLibrarySize()},
+                                  {"samples", parts.size()},
+                                  {"points", points},
+                                  {"whole_object", o.wholeObject}}
                        .dump()
                 << std::endl;
     } else {
@@ -86,20 +91,23 @@ int runAffordanceGenerate(const QStringList& args) {
 int runAffordanceTrain(const QStringList& args) {
   QCommandLineParser p;
   p.setApplicationDescription("Trains the PointNet++ part affordance model (BCE) on the part library.");
-  p.addOptions({{"out", "Weights file (checkpointed atomically every epoch).", "FILE", "part_affordance.pt"},
-                {"epochs", "Passes over the data.", "N", "8"},
-                {"seed", "Seed of the data, the initial weights, shuffling and resampling.", "S", "1"},
-                {"data", "Train on a part set written by 'affordance generate' instead of generating one.", "DIR"},
-                {"whole-object", "Train the whole-object baseline (parts on their object bodies)."},
-                {"views", "Single depth-camera views per part when generating.", "N", "4"},
-                {"batch", "Clouds per optimiser step.", "N", "8"},
-                {"points", "Points per cloud per step.", "N", "2048"},
-                {"lr", "Adam learning rate.", "LR", "0.005"},
-                {"pos-weight", "Weight of the positive points in the BCE loss: 'balanced' (sqrt(negatives/positives) of the "
-                               "training set, the same rule for the part model and the baseline) or a number (1: plain BCE).", "W", "balanced"},
-                {"threads", "Compute threads (libtorch and OpenBLAS); 1 makes runs repeat bit for bit.", "N", "1"},
-                {"width", "Layer width multiplier (1: the narrow default; 2: 128-d per-point features as where2act).", "W", "1"},
-                {"json", "Print one JSON object on stdout."}});
+  p.addOptions(
+      {{"out", "Weights file (checkpointed atomically every epoch).", "FILE", "part_affordance.pt"},
+       {"epochs", "Passes over the data.", "N", "8"},
+       {"seed", "Seed of the data, the initial weights, shuffling and resampling.", "S", "1"},
+       {"data", "Train on a part set written by 'affordance generate' instead of generating one.", "DIR"},
+       {"whole-object", "Train the whole-object baseline (parts on their object bodies)."},
+       {"views", "Single depth-camera views per part when generating.", "N", "4"},
+       {"batch", "Clouds per optimiser step.", "N", "8"},
+       {"points", "Points per cloud per step.", "N", "2048"},
+       {"lr", "Adam learning rate.", "LR", "0.005"},
+       {"pos-weight",
+        "Weight of the positive points in the BCE loss: 'balanced' (sqrt(negatives/positives) of the "
+        "training set, the same rule for the part model and the baseline) or a number (1: plain BCE).",
+        "W", "balanced"},
+       {"threads", "Compute threads (libtorch and OpenBLAS); 1 makes runs repeat bit for bit.", "N", "1"},
+       {"width", "Layer width multiplier (1: the narrow default; 2: 128-d per-point features as where2act).", "W", "1"},
+       {"json", "Print one JSON object on stdout."}});
   if (auto done = parseCommand(p, args)) return *done;
   std::uint64_t seed = 0;
   bool ok[7] = {};
@@ -117,7 +125,8 @@ int runAffordanceTrain(const QStringList& args) {
     if (!b) return usageError("--epochs, --batch, --points, --lr, --threads, --views and --width must be numbers");
   if (o.epochs < 1 || o.batch < 1 || threads < 1 || views < 0 || !(o.learningRate > 0))
     return usageError("--epochs, --batch, --threads must be positive, --lr > 0");
-  if (netConfig.width < 1 || netConfig.width > PointNet2Config::kMaxWidth) return usageError(QStringLiteral("--width must be 1 to %1").arg(PointNet2Config::kMaxWidth));
+  if (netConfig.width < 1 || netConfig.width > PointNet2Config::kMaxWidth)
+    return usageError(QStringLiteral("--width must be 1 to %1").arg(PointNet2Config::kMaxWidth));
   if (p.value("pos-weight") != "balanced") {
     bool okw = false;
     o.positiveWeight = p.value("pos-weight").toFloat(&okw);
@@ -150,16 +159,26 @@ int runAffordanceTrain(const QStringList& args) {
     }
     std::cerr << summary(parts) << "\n";
     PointNet2 net(netConfig, seed);
-    o.note = "adarpg affordance train: " + dataNote + " width=" + std::to_string(netConfig.width) + " batch=" + std::to_string(o.batch) + " points=" +
-             std::to_string(o.points) + " lr=" + p.value("lr").toStdString() + " pos-weight=" + p.value("pos-weight").toStdString() +
+    o.note = "adarpg affordance train: " + dataNote + " width=" + std::to_string(netConfig.width) +
+             " batch=" + std::to_string(o.batch) + " points=" + std::to_string(o.points) +
+             " lr=" + p.value("lr").toStdString() + " pos-weight=" + p.value("pos-weight").toStdString() +
              " seed=" + std::to_string(seed);
     const TrainingResult r = trainAffordance(net, parts, o);
     writeLossPlot(png, r.stepLoss, r.epochLoss,
-                  QString("BCE loss, %1 (%2 epochs)").arg(p.isSet("whole-object") ? "whole-object baseline" : "part model").arg(o.epochs));
+                  QString("BCE loss, %1 (%2 epochs)")
+                      .arg(p.isSet("whole-object") ? "whole-object baseline" : "part model")
+                      .arg(o.epochs));
     if (p.isSet("json")) {
-      std::cout << nlohmann::json{{"weights", o.checkpoint}, {"parameters", net.parameterCount()}, {"samples", parts.size()},
-                                  {"epochs", o.epochs}, {"positive_weight", r.positiveWeight}, {"steps", r.stepLoss.size()}, {"final_epoch_loss", r.epochLoss.back()},
-                                  {"seconds", r.seconds}, {"loss_csv", o.lossCsv}, {"loss_png", png.toStdString()},
+      std::cout << nlohmann::json{{"weights", o.checkpoint},
+                                  {"parameters", net.parameterCount()},
+                                  {"samples", parts.size()},
+                                  {"epochs", o.epochs},
+                                  {"positive_weight", r.positiveWeight},
+                                  {"steps", r.stepLoss.size()},
+                                  {"final_epoch_loss", r.epochLoss.back()},
+                                  {"seconds", r.seconds},
+                                  {"loss_csv", o.lossCsv},
+                                  {"loss_png", png.toStdString()},
                                   {"threads", threadLine}}
                        .dump()
                 << std::endl;
@@ -180,7 +199,8 @@ namespace adarpg::cli {
 
 int runAffordanceBench(const QStringList& args) {
   QCommandLineParser p;
-  p.setApplicationDescription("Inference and training-step time of the PointNet++ affordance network on a synthetic part cloud.");
+  p.setApplicationDescription(
+      "Inference and training-step time of the PointNet++ affordance network on a synthetic part cloud.");
   p.addOptions({{"points", "Points of the cloud.", "N", "2048"},
                 {"threads", "Compute threads (libtorch and OpenBLAS).", "N", "2"},
                 {"runs", "Timed runs (after one warm-up).", "N", "10"},
@@ -190,11 +210,13 @@ int runAffordanceBench(const QStringList& args) {
                 {"json", "Print one JSON object on stdout."}});
   if (auto done = parseCommand(p, args)) return *done;
   bool ok1 = false, ok2 = false, ok3 = false, ok4 = false, ok5 = false, ok6 = false;
-  const int points = p.value("points").toInt(&ok1), threads = p.value("threads").toInt(&ok2), runs = p.value("runs").toInt(&ok3),
-            batch = p.value("batch").toInt(&ok4), trainSteps = p.value("train-steps").toInt(&ok5);
+  const int points = p.value("points").toInt(&ok1), threads = p.value("threads").toInt(&ok2),
+            runs = p.value("runs").toInt(&ok3), batch = p.value("batch").toInt(&ok4),
+            trainSteps = p.value("train-steps").toInt(&ok5);
   PointNet2Config netConfig;
   netConfig.width = p.value("width").toInt(&ok6);
-  if (!ok6 || netConfig.width < 1 || netConfig.width > PointNet2Config::kMaxWidth) return usageError(QStringLiteral("--width must be 1 to %1").arg(PointNet2Config::kMaxWidth));
+  if (!ok6 || netConfig.width < 1 || netConfig.width > PointNet2Config::kMaxWidth)
+    return usageError(QStringLiteral("--width must be 1 to %1").arg(PointNet2Config::kMaxWidth));
   if (!ok1 || !ok2 || !ok3 || !ok4 || points < 1 || threads < 1 || runs < 1 || batch < 1)
     return usageError("--points, --threads, --runs and --batch must be positive integers");
   if (!ok5 || trainSteps < 0) return usageError("--train-steps must be a non-negative integer");
@@ -234,10 +256,15 @@ int runAffordanceBench(const QStringList& args) {
     std::sort(network.begin(), network.end());
     std::sort(train.begin(), train.end());
     const double inferMs = infer[infer.size() / 2];
-    nlohmann::json out{{"points", points},          {"threads", threadLine},   {"parameters", net.parameterCount()},
-                       {"inference_ms_median", inferMs}, {"inference_ms_min", infer.front()}, {"runs", runs},
+    nlohmann::json out{{"points", points},
+                       {"threads", threadLine},
+                       {"parameters", net.parameterCount()},
+                       {"inference_ms_median", inferMs},
+                       {"inference_ms_min", infer.front()},
+                       {"runs", runs},
                        // the two parts of an inference: sampling and grouping, then the layers
-                       {"geometry_ms_median", geometry[geometry.size() / 2]}, {"network_ms_median", network[network.size() / 2]}};
+                       {"geometry_ms_median", geometry[geometry.size() / 2]},
+                       {"network_ms_median", network[network.size() / 2]}};
     if (!train.empty()) {
       const double stepMs = train[train.size() / 2];
       out["train_step_ms_median"] = stepMs;
@@ -245,8 +272,10 @@ int runAffordanceBench(const QStringList& args) {
       out["batch"] = batch;
       out["train_clouds_per_s"] = 1000.0 * batch / stepMs;
     }
-    if (p.isSet("json")) std::cout << out.dump() << std::endl;
-    else std::cout << out.dump(2) << "\n";
+    if (p.isSet("json"))
+      std::cout << out.dump() << std::endl;
+    else
+      std::cout << out.dump(2) << "\n";
     return 0;
   } catch (const Error& e) {
     std::cerr << "adarpg: " << e.stage() << ": " << e.what() << "\n";

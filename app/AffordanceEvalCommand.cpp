@@ -1,19 +1,19 @@
 // `adarpg affordance eval`: part F1 of the part model against the whole-object baseline on
 // the simulator's objects of the seven evaluation tasks (held out from training: the part
 // library never sees them).
-#include "AffordanceCommand.h"
-#include "CommandLine.h"
+#include "app/AffordanceCommand.h"
+#include "app/CommandLine.h"
 
-#include "SimScene.h"
-#include "affordance/AffordanceTraining.h"
-#include "affordance/Annotation.h"
-#include "affordance/PartDataset.h"
-#include "affordance/PartPieces.h"
-#include "affordance/PointNet2.h"
-#include "affordance/PointNetAffordance.h"
-#include "common/Error.h"
-#include "geometry/PartCloud.h"
-#include "objects/ArticulatedObject.h"
+#include "sim/SimScene.h"
+#include "core/affordance/AffordanceTraining.h"
+#include "core/affordance/Annotation.h"
+#include "core/affordance/PartDataset.h"
+#include "core/affordance/PartPieces.h"
+#include "core/affordance/PointNet2.h"
+#include "core/affordance/PointNetAffordance.h"
+#include "core/common/Error.h"
+#include "core/geometry/PartCloud.h"
+#include "sim/objects/ArticulatedObject.h"
 
 #include <QCryptographicHash>
 #include <QFile>
@@ -28,12 +28,14 @@
 namespace adarpg::cli {
 namespace {
 
-const std::vector<std::string> kEvaluationTasks{"bottle", "pen", "pressure_cooker", "coffee_machine", "window", "door", "lamp"};
+const std::vector<std::string> kEvaluationTasks{"bottle", "pen", "pressure_cooker", "coffee_machine", "window",
+                                                "door",   "lamp"};
 
 std::string describeWeights(const std::string& path) {
   QFile f(QString::fromStdString(path));
   if (!f.open(QIODevice::ReadOnly)) return path;
-  return path + " sha256:" + QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha256).toHex().left(16).toStdString();
+  return path +
+         " sha256:" + QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha256).toHex().left(16).toStdString();
 }
 
 Mask maskOf(const Frame& f, const std::vector<std::int32_t>& ids) {
@@ -41,7 +43,8 @@ Mask maskOf(const Frame& f, const std::vector<std::int32_t>& ids) {
   m.width = f.width;
   m.height = f.height;
   m.data.assign(std::size_t(f.width) * f.height, 0);
-  for (std::size_t i = 0; i < m.data.size(); ++i) m.data[i] = std::find(ids.begin(), ids.end(), f.linkIds[i]) != ids.end();
+  for (std::size_t i = 0; i < m.data.size(); ++i)
+    m.data[i] = std::find(ids.begin(), ids.end(), f.linkIds[i]) != ids.end();
   return m;
 }
 
@@ -99,7 +102,8 @@ std::vector<TestPart> testParts(const std::string& task, std::uint64_t seed) {
     // fin is occlusion, not a second part; nor is a piece off the affordance surface (a
     // knob's back plate seen apart from it), which stays with its part (splitIntoPieces).
     std::vector<int> pieceOf;
-    std::vector<LabelledPart> pieces = splitIntoPieces(link, 0.01f, std::max<std::size_t>(20, link.cloud.size() / 5), &pieceOf);
+    std::vector<LabelledPart> pieces = splitIntoPieces(link, 0.01f, std::max<std::size_t>(20, link.cloud.size() / 5),
+                                                       &pieceOf);
     for (std::size_t k = 0; k < pieces.size(); ++k) {
       TestPart t;
       t.part = std::move(pieces[k]);
@@ -133,16 +137,22 @@ void writeScores(const std::string& path, const nlohmann::json& scores) {
 
 int runAffordanceEval(const QStringList& args) {
   QCommandLineParser p;
-  p.setApplicationDescription("Per-task point F1 (threshold 0.5) of the part model and the whole-object baseline on the simulator's objects.");
+  p.setApplicationDescription(
+      "Per-task point F1 (threshold 0.5) of the part model and the whole-object baseline on the simulator's objects.");
   p.addOptions({{"weights", "Part model weights.", "FILE", kPartWeightsResource},
                 {"baseline-weights", "Whole-object baseline weights.", "FILE", kWholeObjectWeightsResource},
                 {"scenes", "Scenes (seeds) per task.", "N", "10"},
                 {"first-seed", "First seed.", "S", "1000"},
                 {"threads", "Compute threads.", "N", "2"},
-                {"dump", "Also write the test parts (DIR/TASK: the dataset format, plus scores.json with both models' per-point scores) to DIR; "
-                         "with --data, the set and its scores to DIR.", "DIR"},
-                {"data", "Instead: per-category F1 on a part set written by 'affordance generate' (the part model on part-only "
-                         "sets, the baseline on whole-object sets, scored on the part's points).", "DIR"},
+                {"dump",
+                 "Also write the test parts (DIR/TASK: the dataset format, plus scores.json with both models' "
+                 "per-point scores) to DIR; "
+                 "with --data, the set and its scores to DIR.",
+                 "DIR"},
+                {"data",
+                 "Instead: per-category F1 on a part set written by 'affordance generate' (the part model on part-only "
+                 "sets, the baseline on whole-object sets, scored on the part's points).",
+                 "DIR"},
                 {"json", "Print one JSON object on stdout."}});
   if (auto done = parseCommand(p, args)) return *done;
   bool ok1 = false, ok2 = false, ok3 = false;
@@ -175,11 +185,16 @@ int runAffordanceEval(const QStringList& args) {
         writeScores(dir + "/scores.json", dumpedScores);
       }
       nlohmann::json cats = nlohmann::json::object();
-      for (const auto& [c, f] : per) cats[c] = {{"f1", f.f1()}, {"samples", count[c]}, {"tp", f.tp}, {"fp", f.fp}, {"fn", f.fn}};
-      const nlohmann::json out{{"data", p.value("data").toStdString()}, {"categories", cats},
-                               {"weights", describeWeights((wholeSet ? wholeModel : partModel).weightsFile())}, {"threshold", 0.5}};
-      if (p.isSet("json")) std::cout << out.dump() << std::endl;
-      else std::cout << out.dump(2) << "\n";
+      for (const auto& [c, f] : per)
+        cats[c] = {{"f1", f.f1()}, {"samples", count[c]}, {"tp", f.tp}, {"fp", f.fp}, {"fn", f.fn}};
+      const nlohmann::json out{{"data", p.value("data").toStdString()},
+                               {"categories", cats},
+                               {"weights", describeWeights((wholeSet ? wholeModel : partModel).weightsFile())},
+                               {"threshold", 0.5}};
+      if (p.isSet("json"))
+        std::cout << out.dump() << std::endl;
+      else
+        std::cout << out.dump(2) << "\n";
       return 0;
     }
     nlohmann::json tasks = nlohmann::json::object(), missing = nlohmann::json::array();
@@ -209,8 +224,11 @@ int runAffordanceEval(const QStringList& args) {
           whole.add(wholeScores, wholeLabels, 0.5f, &t.wholeMask);
           if (p.isSet("dump")) {
             dumped.push_back(t.part);
-            dumpedScores.push_back({{"source", t.part.source}, {"part", scores},
-                                    {"whole_object", std::vector<float>(wholeScores.begin(), wholeScores.begin() + std::ptrdiff_t(t.part.cloud.size()))}});
+            dumpedScores.push_back(
+                {{"source", t.part.source},
+                 {"part", scores},
+                 {"whole_object",
+                  std::vector<float>(wholeScores.begin(), wholeScores.begin() + std::ptrdiff_t(t.part.cloud.size()))}});
           }
           points += t.part.cloud.size();
           positives += std::size_t(std::count(t.part.labels.begin(), t.part.labels.end(), std::uint8_t(1)));
@@ -224,7 +242,11 @@ int runAffordanceEval(const QStringList& args) {
         saveDataset(dir, dumped, "adarpg affordance eval test parts of " + task);
         writeScores(dir + "/scores.json", dumpedScores);
       }
-      tasks[task] = {{"part_f1", part.f1()}, {"whole_object_f1", whole.f1()}, {"points", points}, {"positives", positives}, {"parts", parts}};
+      tasks[task] = {{"part_f1", part.f1()},
+                     {"whole_object_f1", whole.f1()},
+                     {"points", points},
+                     {"positives", positives},
+                     {"parts", parts}};
     }
     const nlohmann::json out{{"tasks", tasks},
                              {"missing_tasks", missing},

@@ -1,13 +1,13 @@
-#include "BenchCommand.h"
-#include "BenchReport.h"
-#include "CommandLine.h"
+#include "app/BenchCommand.h"
+#include "app/BenchReport.h"
+#include "app/CommandLine.h"
 
-#include "SimScene.h"
-#include "common/Error.h"
-#include "episode/BenchTable.h"
-#include "episode/BenchWorkers.h"
-#include "episode/ContentHashes.h"
-#include "episode/Episode.h"
+#include "sim/SimScene.h"
+#include "core/common/Error.h"
+#include "core/episode/BenchTable.h"
+#include "core/episode/BenchWorkers.h"
+#include "core/episode/ContentHashes.h"
+#include "core/episode/Episode.h"
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
@@ -37,7 +37,8 @@ QString ownExecutable() {
 QByteArray readFile(const QString& path, const char* what) {
   QFile f(path);
   if (!f.open(QIODevice::ReadOnly))
-    throw Error("config", std::string("cannot read ") + what + " " + path.toStdString() + ": " + f.errorString().toStdString());
+    throw Error("config",
+                std::string("cannot read ") + what + " " + path.toStdString() + ": " + f.errorString().toStdString());
   return f.readAll();
 }
 
@@ -127,21 +128,23 @@ int runBench(const QStringList& argsIn) {
   QCommandLineParser p;
   p.setApplicationDescription("Seeded episodes in parallel worker processes; success rate per task.");
   const int cores = std::max(1, QThread::idealThreadCount());
-  p.addOptions({{"tasks", "all (every simulated task) or T1,T2,...", "LIST", "all"},
-                {"episodes", "Episodes per task: seeds 0..N-1.", "N", "20"},
-                {"workers", "Worker processes at a time (default: the core count).", "K", QString::number(cores)},
-                {"variant", "full, no-prompt or no-affordance.", "V", "full"},
-                {"reasoner", "offline or openai (passed to every worker).", "R", "offline"},
-                {"grounder", "embedded, oracle, torchscript or http.", "G", "embedded"},
-                {"policy-file", "Every worker runs this policy instead of generating one.", "F"},
-                {"object", "Object file on disk every worker builds instead of the task's own; its task is the only one run.", "FILE"},
-                {"affordance-weights", "Part affordance weights every worker loads (default: the embedded ones).", "F"},
-                {"repeats", "Split the seeds into R groups; std is over their rates.", "R", "1"},
-                {"shard", "Run only shard i of n (episodes whose index mod n is i).", "i/n"},
-                {"timeout", "Seconds an episode may take before its worker is killed.", "S", "300"},
-                {"out", "Write the result (with every episode's outcome) to this file.", "FILE"},
-                {"report", "Write bench.md and bench.png to this folder.", "DIR"},
-                {"json", "Print one JSON object on stdout."}});
+  p.addOptions(
+      {{"tasks", "all (every simulated task) or T1,T2,...", "LIST", "all"},
+       {"episodes", "Episodes per task: seeds 0..N-1.", "N", "20"},
+       {"workers", "Worker processes at a time (default: the core count).", "K", QString::number(cores)},
+       {"variant", "full, no-prompt or no-affordance.", "V", "full"},
+       {"reasoner", "offline or openai (passed to every worker).", "R", "offline"},
+       {"grounder", "embedded, oracle, torchscript or http.", "G", "embedded"},
+       {"policy-file", "Every worker runs this policy instead of generating one.", "F"},
+       {"object", "Object file on disk every worker builds instead of the task's own; its task is the only one run.",
+        "FILE"},
+       {"affordance-weights", "Part affordance weights every worker loads (default: the embedded ones).", "F"},
+       {"repeats", "Split the seeds into R groups; std is over their rates.", "R", "1"},
+       {"shard", "Run only shard i of n (episodes whose index mod n is i).", "i/n"},
+       {"timeout", "Seconds an episode may take before its worker is killed.", "S", "300"},
+       {"out", "Write the result (with every episode's outcome) to this file.", "FILE"},
+       {"report", "Write bench.md and bench.png to this folder.", "DIR"},
+       {"json", "Print one JSON object on stdout."}});
   if (auto done = parseCommand(p, args)) return *done;
   try {
     BenchSettings s;
@@ -168,8 +171,9 @@ int runBench(const QStringList& argsIn) {
       }
       if (!oi || !on) return usageError("--shard takes i/n, e.g. 0/4");
     }
-    QStringList extra = {"--variant", QString::fromStdString(s.variant), "--reasoner",
-                         QString::fromStdString(s.reasoner), "--grounder", QString::fromStdString(s.grounder)};
+    QStringList extra = {"--variant",  QString::fromStdString(s.variant),
+                         "--reasoner", QString::fromStdString(s.reasoner),
+                         "--grounder", QString::fromStdString(s.grounder)};
     // A file option every worker gets by its absolute path; its hash goes into the table.
     const auto passFile = [&](const QString& option, const char* what) -> std::string {
       if (!p.isSet(option)) return {};
@@ -189,7 +193,7 @@ int runBench(const QStringList& argsIn) {
     // later: a rebuild during the benchmark must neither fail the workers' starts nor mix
     // two builds into one table.
     o.program = qEnvironmentVariableIsSet("ADARPG_BENCH_WORKER") ? qEnvironmentVariable("ADARPG_BENCH_WORKER")
-                                                                  : ownExecutable();
+                                                                 : ownExecutable();
     o.extraArgs = extra;
     o.workers = workers;
     o.timeoutS = s.timeoutS;
@@ -220,9 +224,10 @@ int runBench(const QStringList& argsIn) {
     r.peakRssMbPerWorker = pool.peakRssMb;
 
     // A configuration every worker refused is the user's error, not a 0% success rate.
-    const bool allSame = !r.outcomes.empty() && std::all_of(r.outcomes.begin(), r.outcomes.end(), [&](const BenchOutcome& e) {
-      return !e.success && e.reason == r.outcomes.front().reason;
-    });
+    const bool allSame = !r.outcomes.empty() &&
+                         std::all_of(r.outcomes.begin(), r.outcomes.end(), [&](const BenchOutcome& e) {
+                           return !e.success && e.reason == r.outcomes.front().reason;
+                         });
     const bool refused = std::all_of(r.outcomes.begin(), r.outcomes.end(), [](const BenchOutcome& e) {
       return e.configError || e.reason.rfind("worker did not start", 0) == 0;
     });

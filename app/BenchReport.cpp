@@ -1,6 +1,6 @@
-#include "BenchReport.h"
+#include "app/BenchReport.h"
 
-#include "common/Error.h"
+#include "core/common/Error.h"
 
 #include <QDir>
 #include <QGuiApplication>
@@ -41,14 +41,15 @@ std::string markdown(const BenchResult& r) {
   int all = 0, succ = 0;
   for (const auto& [task, s] : table) {
     std::string failures;
-    for (const auto& [reason, n] : s.failures) failures += (failures.empty() ? "" : "; ") + std::to_string(n) + " x " + reason;
+    for (const auto& [reason, n] : s.failures)
+      failures += (failures.empty() ? "" : "; ") + std::to_string(n) + " x " + reason;
     md << "| " << task << " | " << s.episodes << " | " << fmt(s.rate) << " | " << fmt(s.std) << " | "
        << fmt(s.medianWallS, "%.1f") << " | " << (failures.empty() ? "-" : failures) << " | n/a |\n";
     all += s.episodes;
     succ += s.successes;
   }
-  md << "| **average** | " << all << " | " << fmt(all ? double(succ) / all : 0.0) << " |  |  |  | " << fmt(kPaperAverage)
-     << " (" << kPaperLabel << ") |\n\n"
+  md << "| **average** | " << all << " | " << fmt(all ? double(succ) / all : 0.0) << " |  |  |  | "
+     << fmt(kPaperAverage) << " (" << kPaperLabel << ") |\n\n"
      << "The paper column holds only the average the paper reports over its own seven tasks; its per-task values "
         "are not reproduced. The two are not a like-for-like comparison: this build's task set, perception and "
         "reasoner (see the backends) differ from the paper's.\n";

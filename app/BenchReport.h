@@ -1,7 +1,7 @@
 #pragma once
 /// The benchmark report: bench.md (the table beside the paper's reported numbers) and
 /// bench.png (a bar chart drawn with QPainter). Needs a QGuiApplication (offscreen is fine).
-#include "episode/BenchTable.h"
+#include "core/episode/BenchTable.h"
 
 #include <QString>
 

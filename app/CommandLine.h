@@ -3,8 +3,8 @@
 #include <QCommandLineParser>
 #include <QStringList>
 
-#include "ObjectFiles.h"
-#include "episode/BackendFactory.h"
+#include "sim/ObjectFiles.h"
+#include "core/episode/BackendFactory.h"
 
 #include <iostream>
 #include <optional>
@@ -43,7 +43,8 @@ inline std::optional<QString> readObjectTask(const QCommandLineParser& p, const 
   if (!p.isSet("object")) return std::nullopt;
   const std::string fileTask = sim::inspectObjectFile(p.value("object").toStdString(), 0).task;
   if (p.isSet(taskOption) && p.value(taskOption).toStdString() != fileTask)
-    return QString("--object builds task '%1'; leave --%2 out or give that").arg(QString::fromStdString(fileTask), taskOption);
+    return QString("--object builds task '%1'; leave --%2 out or give that")
+        .arg(QString::fromStdString(fileTask), taskOption);
   task = fileTask;
   return std::nullopt;
 }
@@ -69,13 +70,14 @@ inline std::optional<QString> readGrounderServerOptions(const QCommandLineParser
 /// The model files and thresholds of grounder "torchscript" (each path defaults to the
 /// environment variable named in its help).
 inline void addTorchScriptOptions(QCommandLineParser& p) {
-  p.addOptions({{"sam-encoder", "SAM image encoder TorchScript file of --grounder torchscript ($ADARPG_SAM_ENCODER).", "FILE"},
-                {"sam-decoder", "SAM prompt decoder TorchScript file ($ADARPG_SAM_DECODER).", "FILE"},
-                {"grounding-dino", "GroundingDINO TorchScript file ($ADARPG_GROUNDING_DINO).", "FILE"},
-                {"bert-vocab", "BERT-base-uncased vocab.txt of GroundingDINO ($ADARPG_BERT_VOCAB).", "FILE"},
-                {"box-threshold", "GroundingDINO box threshold.", "P", "0.35"},
-                {"text-threshold", "GroundingDINO text threshold.", "P", "0.25"},
-                {"torch-threads", "libtorch intra-op threads of the TorchScript models (0: unchanged).", "N", "0"}});
+  p.addOptions(
+      {{"sam-encoder", "SAM image encoder TorchScript file of --grounder torchscript ($ADARPG_SAM_ENCODER).", "FILE"},
+       {"sam-decoder", "SAM prompt decoder TorchScript file ($ADARPG_SAM_DECODER).", "FILE"},
+       {"grounding-dino", "GroundingDINO TorchScript file ($ADARPG_GROUNDING_DINO).", "FILE"},
+       {"bert-vocab", "BERT-base-uncased vocab.txt of GroundingDINO ($ADARPG_BERT_VOCAB).", "FILE"},
+       {"box-threshold", "GroundingDINO box threshold.", "P", "0.35"},
+       {"text-threshold", "GroundingDINO text threshold.", "P", "0.25"},
+       {"torch-threads", "libtorch intra-op threads of the TorchScript models (0: unchanged).", "N", "0"}});
 }
 
 /// Reads those options into `c`; a usage error message when one is malformed.

@@ -1,12 +1,12 @@
-#include "ConsoleLaunch.h"
+#include "app/ConsoleLaunch.h"
 
-#include "measure/EventLoopProbe.h"
-#include "measure/TimedApplication.h"
-#include "reactions/RecordFolderReaction.h"
-#include "reactions/SettingsReaction.h"
-#include "session/EpisodeSession.h"
-#include "window/MainWindow.h"
-#include "window/WindowScreenshot.h"
+#include "widgets/measure/EventLoopProbe.h"
+#include "widgets/measure/TimedApplication.h"
+#include "widgets/reactions/RecordFolderReaction.h"
+#include "widgets/reactions/SettingsReaction.h"
+#include "widgets/session/EpisodeSession.h"
+#include "widgets/window/MainWindow.h"
+#include "widgets/window/WindowScreenshot.h"
 
 #include <QCoreApplication>
 #include <QGuiApplication>

@@ -1,11 +1,11 @@
-#include "EpisodeCommand.h"
-#include "CommandLine.h"
+#include "app/EpisodeCommand.h"
+#include "app/CommandLine.h"
 
-#include "SimScene.h"
-#include "common/Error.h"
-#include "episode/BackendFactory.h"
-#include "episode/EpisodeJson.h"
-#include "policy/PolicyBench.h"
+#include "sim/SimScene.h"
+#include "core/common/Error.h"
+#include "core/episode/BackendFactory.h"
+#include "core/episode/EpisodeJson.h"
+#include "core/policy/PolicyBench.h"
 
 #include <QCommandLineParser>
 #include <QFile>
@@ -24,8 +24,8 @@ std::string readText(const QString& path, const char* what) {
   constexpr qint64 kMaxBytes = 1 << 20;
   QFile f(path);
   if (!f.open(QIODevice::ReadOnly))
-    throw Error("config", std::string("cannot read ") + what + " " + path.toStdString() + ": " +
-                              f.errorString().toStdString());
+    throw Error("config",
+                std::string("cannot read ") + what + " " + path.toStdString() + ": " + f.errorString().toStdString());
   const QByteArray text = f.read(kMaxBytes + 1);
   if (text.size() > kMaxBytes)
     throw Error("config", std::string(what) + " " + path.toStdString() + " is larger than 1 MiB");
@@ -37,8 +37,9 @@ void printHuman(const EpisodeRecord& r) {
   for (const auto& [stage, name] : r.backends) std::cout << "  " << stage << ": " << name << "\n";
   for (const auto& t : r.timings) std::printf("  stage %-9s %8.1f ms\n", toString(t.stage), t.ms);
   for (const auto& e : r.skillEvents)
-    std::cout << "  line " << e.call.line << " " << e.call.name << (e.call.name == "rotate_part" ? (e.call.flag ? "(cw)" : "(ccw)") : "")
-              << " -> " << (e.result ? "True" : "False") << "  [" << e.note << "]\n";
+    std::cout << "  line " << e.call.line << " " << e.call.name
+              << (e.call.name == "rotate_part" ? (e.call.flag ? "(cw)" : "(ccw)") : "") << " -> "
+              << (e.result ? "True" : "False") << "  [" << e.note << "]\n";
   if (!r.error.empty()) std::cout << "  error in " << r.errorStage << ": " << r.error << "\n";
   if (r.verdict)
     std::cout << "result (judged by the simulator): " << (r.verdict->success ? "SUCCESS" : "FAILURE") << ", "
@@ -51,26 +52,27 @@ void printHuman(const EpisodeRecord& r) {
 int runEpisode(const QStringList& args) {
   QCommandLineParser p;
   p.setApplicationDescription("Run one episode headless and print its record.");
-  p.addOptions({{"task", "Task name.", "T", "bottle"},
-                {"seed", "Seed of the scene.", "S", "0"},
-                {"variant", "full, no-prompt or no-affordance.", "V", "full"},
-                {"affordance-weights", "Part affordance weights for full and no-prompt (default: the embedded ones).", "FILE"},
-                {"reasoner", "offline or openai.", "R", "offline"},
-                {"grounder", "embedded, oracle, torchscript or http.", "G", "embedded"},
-                {"policy-file", "Run this Python policy instead of generating one.", "F"},
-                {"object", "Object file on disk to build instead of the task's own (its task names the episode).", "FILE"},
-                {"out", "Write the episode record folder here.", "DIR"},
-                {"python", "Interpreter for the policy sandbox.", "PATH"},
-                {"llm-base-url", "OpenAI-compatible server (default $OPENAI_BASE_URL or https://api.openai.com/v1).", "URL"},
-                {"llm-model", "Model name.", "NAME", "gpt-4o"},
-                {"llm-mode", "live, record (save every reply to --llm-store) or replay (answer from it, no network).",
-                 "MODE", "live"},
-                {"llm-store", "Response store folder for record and replay.", "DIR"},
-                {"llm-prompts", "Folder with edited part_description.txt and code_generation.txt.", "DIR"},
-                {"llm-timeout", "Seconds per request attempt.", "S", "120"},
-                {"llm-retries", "Retries after a rate limit, server error, timeout or lost connection.", "N", "2"},
-                {"llm-max-tokens", "Longest reply, in tokens.", "N", "2048"},
-                {"json", "Print one JSON object on stdout."}});
+  p.addOptions(
+      {{"task", "Task name.", "T", "bottle"},
+       {"seed", "Seed of the scene.", "S", "0"},
+       {"variant", "full, no-prompt or no-affordance.", "V", "full"},
+       {"affordance-weights", "Part affordance weights for full and no-prompt (default: the embedded ones).", "FILE"},
+       {"reasoner", "offline or openai.", "R", "offline"},
+       {"grounder", "embedded, oracle, torchscript or http.", "G", "embedded"},
+       {"policy-file", "Run this Python policy instead of generating one.", "F"},
+       {"object", "Object file on disk to build instead of the task's own (its task names the episode).", "FILE"},
+       {"out", "Write the episode record folder here.", "DIR"},
+       {"python", "Interpreter for the policy sandbox.", "PATH"},
+       {"llm-base-url", "OpenAI-compatible server (default $OPENAI_BASE_URL or https://api.openai.com/v1).", "URL"},
+       {"llm-model", "Model name.", "NAME", "gpt-4o"},
+       {"llm-mode", "live, record (save every reply to --llm-store) or replay (answer from it, no network).", "MODE",
+        "live"},
+       {"llm-store", "Response store folder for record and replay.", "DIR"},
+       {"llm-prompts", "Folder with edited part_description.txt and code_generation.txt.", "DIR"},
+       {"llm-timeout", "Seconds per request attempt.", "S", "120"},
+       {"llm-retries", "Retries after a rate limit, server error, timeout or lost connection.", "N", "2"},
+       {"llm-max-tokens", "Longest reply, in tokens.", "N", "2048"},
+       {"json", "Print one JSON object on stdout."}});
   addGrounderServerOptions(p);
   addTorchScriptOptions(p);
   if (auto done = parseCommand(p, args)) return *done;
@@ -98,8 +100,7 @@ int runEpisode(const QStringList& args) {
       return usageError("--llm-timeout, --llm-retries and --llm-max-tokens take numbers");
     const bool llmFlags = p.isSet("llm-base-url") || p.isSet("llm-model") || p.isSet("llm-mode") ||
                           p.isSet("llm-store") || p.isSet("llm-prompts");
-    if (llmFlags && choice.reasoner != "openai")
-      return usageError("the --llm-* options apply to --reasoner openai");
+    if (llmFlags && choice.reasoner != "openai") return usageError("the --llm-* options apply to --reasoner openai");
     EpisodeConfig cfg;
     cfg.seed = seed;
     cfg.variant = choice.variant;
@@ -114,12 +115,15 @@ int runEpisode(const QStringList& args) {
     episode.runToEnd();
     EpisodeRecord rec = episode.record();
     // How the episode was asked for, so `adarpg replay` can rebuild the same backends.
-    rec.configuration = {{"reasoner", choice.reasoner}, {"grounder", choice.grounder}, {"variant", toString(choice.variant)}};
+    rec.configuration = {
+        {"reasoner", choice.reasoner}, {"grounder", choice.grounder}, {"variant", toString(choice.variant)}};
     if (choice.reasoner == "openai") rec.configuration["llm_model"] = choice.llm.model;
     if (p.isSet("object")) rec.configuration["object"] = QFileInfo(p.value("object")).absoluteFilePath().toStdString();
     if (p.isSet("out")) writeEpisodeFolder(rec, p.value("out").toStdString());
-    if (p.isSet("json")) std::cout << episodeJson(rec) << std::endl;
-    else printHuman(rec);
+    if (p.isSet("json"))
+      std::cout << episodeJson(rec) << std::endl;
+    else
+      printHuman(rec);
     if (rec.infrastructureFailure) {
       std::cerr << "adarpg: the episode could not run: " << rec.errorStage << ": " << rec.error << "\n";
       return 3;

@@ -1,5 +1,5 @@
-#include "LossPlot.h"
-#include "common/Error.h"
+#include "app/LossPlot.h"
+#include "core/common/Error.h"
 
 #include <QBuffer>
 #include <QImage>
@@ -29,10 +29,12 @@ void writeLossPlot(const QString& path, const std::vector<float>& stepLoss, cons
     const double v = hi * k / 4;
     p.drawText(QRectF(0, Y(v) - 8, left - 6, 16), Qt::AlignRight | Qt::AlignVCenter, QString::number(v, 'f', 3));
   }
-  p.drawText(QRectF(left, top + H + 8, W, 20), Qt::AlignCenter, QString("optimiser step (%1 in all)").arg(stepLoss.size()));
+  p.drawText(QRectF(left, top + H + 8, W, 20), Qt::AlignCenter,
+             QString("optimiser step (%1 in all)").arg(stepLoss.size()));
   p.drawText(QRectF(left, 8, W, 24), Qt::AlignCenter, title);
   p.setPen(QPen(QColor(150, 180, 230), 1));
-  for (std::size_t i = 1; i < stepLoss.size(); ++i) p.drawLine(QPointF(X(i - 1), Y(stepLoss[i - 1])), QPointF(X(i), Y(stepLoss[i])));
+  for (std::size_t i = 1; i < stepLoss.size(); ++i)
+    p.drawLine(QPointF(X(i - 1), Y(stepLoss[i - 1])), QPointF(X(i), Y(stepLoss[i])));
   p.setPen(QPen(QColor(20, 50, 140), 2));
   const double per = epochLoss.empty() ? 0 : double(stepLoss.size()) / double(epochLoss.size());
   for (std::size_t e = 1; e < epochLoss.size(); ++e)

@@ -1,8 +1,8 @@
-#include "ObjectCommand.h"
-#include "CommandLine.h"
+#include "app/ObjectCommand.h"
+#include "app/CommandLine.h"
 
-#include "ObjectFiles.h"
-#include "common/Error.h"
+#include "sim/ObjectFiles.h"
+#include "core/common/Error.h"
 
 #include <QCommandLineParser>
 #include <nlohmann/json.hpp>
@@ -25,11 +25,17 @@ int runObjectCheck(const QStringList& args) {
     const sim::ObjectSummary object = sim::inspectObjectFile(file, seed);
     nlohmann::json parts = nlohmann::json::array();
     for (const auto& part : object.parts)
-      parts.push_back({{"link", part.link}, {"kind", part.kind}, {"surface", part.surface},
+      parts.push_back({{"link", part.link},
+                       {"kind", part.kind},
+                       {"surface", part.surface},
                        {"size_m", {part.size.x(), part.size.y(), part.size.z()}}});
-    const nlohmann::json out = {{"file", file},         {"seed", seed},   {"task", object.task},
-                                {"instruction", object.instruction}, {"parts", parts},
-                                {"mechanism", object.mechanism},     {"success_at_rest", object.successAtRest}};
+    const nlohmann::json out = {{"file", file},
+                                {"seed", seed},
+                                {"task", object.task},
+                                {"instruction", object.instruction},
+                                {"parts", parts},
+                                {"mechanism", object.mechanism},
+                                {"success_at_rest", object.successAtRest}};
     if (p.isSet("json")) {
       std::cout << out.dump() << std::endl;
     } else {
@@ -52,8 +58,9 @@ int runObjectCheck(const QStringList& args) {
 
 int runObjectExport(const QStringList& args) {
   QCommandLineParser p;
-  p.setApplicationDescription("Write a task's object for one seed as a PartNet-Mobility-style folder: mobility.urdf, "
-                              "textured_objs/*.obj and the adarpg.json sidecar (load it with --object DIR/adarpg.json).");
+  p.setApplicationDescription(
+      "Write a task's object for one seed as a PartNet-Mobility-style folder: mobility.urdf, "
+      "textured_objs/*.obj and the adarpg.json sidecar (load it with --object DIR/adarpg.json).");
   p.addOptions({{"task", "Task name.", "T", "bottle"},
                 {"seed", "Seed whose shapes are written.", "S", "0"},
                 {"out", "Output folder.", "DIR"},
@@ -66,7 +73,8 @@ int runObjectExport(const QStringList& args) {
   try {
     const std::string sidecar = sim::exportTaskObject(task, seed, out);
     if (p.isSet("json"))
-      std::cout << nlohmann::json{{"task", task}, {"seed", seed}, {"folder", out}, {"sidecar", sidecar}}.dump() << std::endl;
+      std::cout << nlohmann::json{{"task", task}, {"seed", seed}, {"folder", out}, {"sidecar", sidecar}}.dump()
+                << std::endl;
     else
       std::cout << "wrote " << task << " seed " << seed << " to " << out << " (sidecar " << sidecar << ")\n";
     return 0;

@@ -9,7 +9,7 @@
 // setenv() from .preinit_array is undone when libc initialises (checked with
 // OMP_DISPLAY_ENV=verbose: GOMP_SPINCOUNT stayed 300000), so the program re-executes itself
 // once with the policy in its environment.
-#include "OpenMpWaitPolicy.h"
+#include "app/OpenMpWaitPolicy.h"
 
 #include <cstdlib>
 #include <unistd.h>

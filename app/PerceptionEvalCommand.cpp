@@ -1,15 +1,15 @@
-#include "PerceptionEvalCommand.h"
-#include "CommandLine.h"
+#include "app/PerceptionEvalCommand.h"
+#include "app/CommandLine.h"
 
-#include "SimScene.h"
-#include "common/Error.h"
-#include "episode/BackendFactory.h"
-#include "episode/Episode.h"
-#include "geometry/PartCloud.h"
-#include "objects/ArticulatedObject.h"
-#include "perception/PartLexicon.h"
-#include "perception/PartRegions.h"
-#include "reasoning/OfflineReasoner.h"
+#include "sim/SimScene.h"
+#include "core/common/Error.h"
+#include "core/episode/BackendFactory.h"
+#include "core/episode/Episode.h"
+#include "core/geometry/PartCloud.h"
+#include "sim/objects/ArticulatedObject.h"
+#include "core/perception/PartLexicon.h"
+#include "core/perception/PartRegions.h"
+#include "core/reasoning/OfflineReasoner.h"
 
 #include <QDir>
 #include <QSaveFile>
@@ -91,17 +91,17 @@ void dumpOverlay(const QString& dir, const std::string& name, const Frame& f, co
       const std::size_t i = std::size_t(v) * f.width + u;
       cv::Vec3b px(f.rgb[3 * i + 2], f.rgb[3 * i + 1], f.rgb[3 * i]); // BGR for imencode
       if (pred.data[i]) px = cv::Vec3b(px[0] / 2, px[1] / 2, uchar(127 + px[2] / 2));
-      const bool edge = truth.data[i] && (u == 0 || v == 0 || u + 1 == f.width || v + 1 == f.height ||
-                                          !truth.data[i - 1] || !truth.data[i + 1] || !truth.data[i - f.width] ||
-                                          !truth.data[i + f.width]);
+      const bool edge = truth.data[i] &&
+                        (u == 0 || v == 0 || u + 1 == f.width || v + 1 == f.height || !truth.data[i - 1] ||
+                         !truth.data[i + 1] || !truth.data[i - f.width] || !truth.data[i + f.width]);
       if (edge) px = cv::Vec3b(0, 255, 0);
       img.at<cv::Vec3b>(v, u) = px;
     }
   std::vector<uchar> png;
   cv::imencode(".png", img, png);
   QSaveFile out(dir + "/" + QString::fromStdString(name) + ".png");
-  if (!out.open(QIODevice::WriteOnly) || out.write(reinterpret_cast<const char*>(png.data()), qint64(png.size())) != qint64(png.size()) ||
-      !out.commit())
+  if (!out.open(QIODevice::WriteOnly) ||
+      out.write(reinterpret_cast<const char*>(png.data()), qint64(png.size())) != qint64(png.size()) || !out.commit())
     throw Error("eval", "cannot write " + out.fileName().toStdString());
 }
 
@@ -114,15 +114,17 @@ void dumpRegions(const QString& dir, const std::string& name, const Frame& f, co
       const int l = map.label[std::size_t(v) * f.width + u];
       if (l < 0) continue;
       const unsigned h = unsigned(l) * 2654435761u; // distinct colours for neighbouring ids
-      img.at<cv::Vec3b>(v, u) = cv::Vec3b(uchar(64 + (h >> 8) % 192), uchar(64 + (h >> 16) % 192), uchar(64 + (h >> 24) % 192));
+      img.at<cv::Vec3b>(v, u) = cv::Vec3b(uchar(64 + (h >> 8) % 192), uchar(64 + (h >> 16) % 192),
+                                          uchar(64 + (h >> 24) % 192));
     }
   // Beside it, every region's measured attributes and its score for the description.
   const PartQuery q = parsePartQuery(text);
   QByteArray table = "id pixels x0 y0 x1 y1 r g b zmin zmax extent elongation verticality radial standoff score\n";
   for (const auto& r : map.regions)
-    table += QString::asprintf("%d %zu %d %d %d %d %.3f %.3f %.3f %.3f %.3f %.3f %.2f %.2f %.3f %.3f %.3f\n", r.id, r.pixels, r.x0, r.y0,
-                               r.x1, r.y1, r.meanRgb.x(), r.meanRgb.y(), r.meanRgb.z(), r.zMin, r.zMax, r.extent,
-                               r.elongation, r.verticality, r.radial, r.standoff, scorePartRegion(q, r, map))
+    table += QString::asprintf("%d %zu %d %d %d %d %.3f %.3f %.3f %.3f %.3f %.3f %.2f %.2f %.3f %.3f %.3f\n", r.id,
+                               r.pixels, r.x0, r.y0, r.x1, r.y1, r.meanRgb.x(), r.meanRgb.y(), r.meanRgb.z(), r.zMin,
+                               r.zMax, r.extent, r.elongation, r.verticality, r.radial, r.standoff,
+                               scorePartRegion(q, r, map))
                  .toUtf8();
   QSaveFile tableOut(dir + "/" + QString::fromStdString(name) + "_regions.txt");
   if (!tableOut.open(QIODevice::WriteOnly) || tableOut.write(table) != table.size() || !tableOut.commit())
@@ -130,8 +132,8 @@ void dumpRegions(const QString& dir, const std::string& name, const Frame& f, co
   std::vector<uchar> png;
   cv::imencode(".png", img, png);
   QSaveFile out(dir + "/" + QString::fromStdString(name) + "_regions.png");
-  if (!out.open(QIODevice::WriteOnly) || out.write(reinterpret_cast<const char*>(png.data()), qint64(png.size())) != qint64(png.size()) ||
-      !out.commit())
+  if (!out.open(QIODevice::WriteOnly) ||
+      out.write(reinterpret_cast<const char*>(png.data()), qint64(png.size())) != qint64(png.size()) || !out.commit())
     throw Error("eval", "cannot write " + out.fileName().toStdString());
 }
 
@@ -175,15 +177,21 @@ std::vector<std::string> taskList(const QString& arg) {
 int runPerceptionEval(const QStringList& args) {
   QCommandLineParser p;
   p.setApplicationDescription("Mask IoU of a grounder and segmenter against the simulator's target-part masks.");
-  p.addOptions({{"tasks", "all, or a comma-separated list of tasks.", "T", "all"},
-                {"scenes", "Scenes (seeds) per task.", "N", "30"},
-                {"first-seed", "First seed; held-out scenes start at 1000.", "S", "1000"},
-                {"grounder", "embedded, oracle, torchscript or http.", "G", "embedded"},
-                {"threads", "Worker threads for OpenCV and libtorch.", "N",
-                 QString::number(std::max(1u, std::thread::hardware_concurrency()))},
-                {"prompt", "A part description to use instead of the offline reasoner's (the IoU is still taken against the task's first functional part).", "TEXT"},
-                {"dump", "Write an overlay PNG of every scene into this folder (and, for the embedded backend, its part proposals).", "DIR"},
-                {"json", "Print one JSON object on stdout."}});
+  p.addOptions(
+      {{"tasks", "all, or a comma-separated list of tasks.", "T", "all"},
+       {"scenes", "Scenes (seeds) per task.", "N", "30"},
+       {"first-seed", "First seed; held-out scenes start at 1000.", "S", "1000"},
+       {"grounder", "embedded, oracle, torchscript or http.", "G", "embedded"},
+       {"threads", "Worker threads for OpenCV and libtorch.", "N",
+        QString::number(std::max(1u, std::thread::hardware_concurrency()))},
+       {"prompt",
+        "A part description to use instead of the offline reasoner's (the IoU is still taken against the task's first "
+        "functional part).",
+        "TEXT"},
+       {"dump",
+        "Write an overlay PNG of every scene into this folder (and, for the embedded backend, its part proposals).",
+        "DIR"},
+       {"json", "Print one JSON object on stdout."}});
   addGrounderServerOptions(p);
   addTorchScriptOptions(p);
   if (auto done = parseCommand(p, args)) return *done;
@@ -221,9 +229,10 @@ int runPerceptionEval(const QStringList& args) {
         const auto parts = scene.object().parts();
         if (parts.empty()) throw Error("eval", "task '" + task + "' declares no functional part");
         const Mask truth = truthMask(f, parts.front().link);
-        if (truth.count() == 0) throw Error("eval", task + " seed " + std::to_string(s) + ": the target part is not visible");
-        const std::string text =
-            p.isSet("prompt") ? p.value("prompt").toStdString() : reasoner.describePart(f, scene.instruction()).text;
+        if (truth.count() == 0)
+          throw Error("eval", task + " seed " + std::to_string(s) + ": the target part is not visible");
+        const std::string text = p.isSet("prompt") ? p.value("prompt").toStdString()
+                                                   : reasoner.describePart(f, scene.instruction()).text;
         const Outcome described = perceive(backends, f, text);
         const Outcome generic = perceive(backends, f, kGenericPrompt);
         const double iou = maskIou(described.mask, truth), giou = maskIou(generic.mask, truth);
@@ -254,10 +263,14 @@ int runPerceptionEval(const QStringList& args) {
           }
         }
         if (!p.isSet("json"))
-          std::cerr << "\r" << task << " seed " << s << ": IoU " << iou << " (generic " << giou << ")      " << std::flush;
+          std::cerr << "\r" << task << " seed " << s << ": IoU " << iou << " (generic " << giou << ")      "
+                    << std::flush;
       }
-      perTask[task] = {{"iou", iouSum / scenes}, {"generic_prompt_iou", genericSum / scenes}, {"scenes", scenes},
-                       {"min_iou", minIou}, {"seeds_below_0_85", below}};
+      perTask[task] = {{"iou", iouSum / scenes},
+                       {"generic_prompt_iou", genericSum / scenes},
+                       {"scenes", scenes},
+                       {"min_iou", minIou},
+                       {"seeds_below_0_85", below}};
       if (!later.empty()) {
         nlohmann::json out = nlohmann::json::object();
         for (const auto& [link, l] : later) out[link] = l.json();
@@ -267,12 +280,18 @@ int runPerceptionEval(const QStringList& args) {
     std::sort(totals.begin(), totals.end());
     const double n = double(totals.size());
     nlohmann::json timing = {{"threads", threads},
-                             {"width", 640}, {"height", 480},
-                             {"ground_ms_mean", groundSum / n}, {"segment_ms_mean", segmentSum / n},
-                             {"lift_ms_mean", liftSum / n}, {"total_ms_median", totals[totals.size() / 2]},
+                             {"width", 640},
+                             {"height", 480},
+                             {"ground_ms_mean", groundSum / n},
+                             {"segment_ms_mean", segmentSum / n},
+                             {"lift_ms_mean", liftSum / n},
+                             {"total_ms_median", totals[totals.size() / 2]},
                              {"total_ms_max", totals.back()}};
-    nlohmann::json out = {{"grounder", backends.grounder->name()}, {"segmenter", backends.segmenter->name()},
-                          {"first_seed", firstSeed}, {"tasks", perTask}, {"timing", timing}};
+    nlohmann::json out = {{"grounder", backends.grounder->name()},
+                          {"segmenter", backends.segmenter->name()},
+                          {"first_seed", firstSeed},
+                          {"tasks", perTask},
+                          {"timing", timing}};
     if (p.isSet("json")) {
       std::cout << out.dump() << std::endl;
     } else {

@@ -1,12 +1,12 @@
-#include "ReplayCommand.h"
-#include "CommandLine.h"
+#include "app/ReplayCommand.h"
+#include "app/CommandLine.h"
 
-#include "SimScene.h"
-#include "common/Error.h"
-#include "episode/BackendFactory.h"
-#include "episode/EpisodeFolder.h"
-#include "episode/EpisodeJson.h"
-#include "episode/EpisodeRerun.h"
+#include "sim/SimScene.h"
+#include "core/common/Error.h"
+#include "core/episode/BackendFactory.h"
+#include "core/episode/EpisodeFolder.h"
+#include "core/episode/EpisodeJson.h"
+#include "core/episode/EpisodeRerun.h"
 
 #include <QCommandLineParser>
 #include <QDir>
@@ -90,8 +90,9 @@ int runReplay(const QStringList& args) {
 
     // Judged both times with the same outcome, or (an episode that ended before judging) ended
     // both times at the same stage.
-    const bool matches = recorded.verdict && rec.verdict ? recorded.verdict->success == rec.verdict->success
-                                                         : !recorded.verdict && !rec.verdict && recorded.errorStage == rec.errorStage;
+    const bool matches = recorded.verdict && rec.verdict
+                             ? recorded.verdict->success == rec.verdict->success
+                             : !recorded.verdict && !rec.verdict && recorded.errorStage == rec.errorStage;
     const nlohmann::json j = {
         {"record", dir.toStdString()},
         {"task", rec.task},
@@ -102,8 +103,10 @@ int runReplay(const QStringList& args) {
         {"replayed", verdictJson(rec)},
         {"verdict_matches", matches},
         // null where the record has no image or mask to compare with
-        {"same_image_pixels", recorded.frame.rgb.empty() ? nlohmann::json(nullptr) : nlohmann::json(samePixels(recorded.frame, rec.frame))},
-        {"mask_iou", recorded.mask.data.empty() ? nlohmann::json(nullptr) : nlohmann::json(maskIou(recorded.mask, rec.mask))},
+        {"same_image_pixels",
+         recorded.frame.rgb.empty() ? nlohmann::json(nullptr) : nlohmann::json(samePixels(recorded.frame, rec.frame))},
+        {"mask_iou",
+         recorded.mask.data.empty() ? nlohmann::json(nullptr) : nlohmann::json(maskIou(recorded.mask, rec.mask))},
         {"skill_calls", {{"recorded", recorded.skillEvents.size()}, {"replayed", rec.skillEvents.size()}}},
         {"error", rec.error.empty() ? nlohmann::json(nullptr) : nlohmann::json(rec.errorStage + ": " + rec.error)},
         {"out", p.isSet("out") ? nlohmann::json(p.value("out").toStdString()) : nlohmann::json(nullptr)}};
@@ -112,9 +115,12 @@ int runReplay(const QStringList& args) {
     } else {
       std::cout << "replayed " << rec.task << " seed " << rec.seed << " from " << dir.toStdString() << "\n"
                 << "  recorded: " << j["recorded"].dump() << "\n  replayed: " << j["replayed"].dump() << "\n";
-      const auto measure = [](const nlohmann::json& v) { return v.is_null() ? std::string("none recorded") : std::to_string(v.get<double>()); };
-      std::printf("  identical image pixels %s, mask IoU %s, skill calls %zu -> %zu\n", measure(j["same_image_pixels"]).c_str(),
-                  measure(j["mask_iou"]).c_str(), recorded.skillEvents.size(), rec.skillEvents.size());
+      const auto measure = [](const nlohmann::json& v) {
+        return v.is_null() ? std::string("none recorded") : std::to_string(v.get<double>());
+      };
+      std::printf("  identical image pixels %s, mask IoU %s, skill calls %zu -> %zu\n",
+                  measure(j["same_image_pixels"]).c_str(), measure(j["mask_iou"]).c_str(), recorded.skillEvents.size(),
+                  rec.skillEvents.size());
       std::cout << (matches ? "verdict matches\n" : "VERDICT DIFFERS\n");
     }
     if (rec.infrastructureFailure) {

@@ -1,9 +1,9 @@
-#include "SimCheckCommand.h"
-#include "CommandLine.h"
+#include "app/SimCheckCommand.h"
+#include "app/CommandLine.h"
 
-#include "SimScene.h"
-#include "common/Error.h"
-#include "episode/BackendFactory.h"
+#include "sim/SimScene.h"
+#include "core/common/Error.h"
+#include "core/episode/BackendFactory.h"
 
 #include <QCommandLineParser>
 #include <QFile>
@@ -30,11 +30,12 @@ std::string policyFor(const std::string& task, const std::string& kind) {
 int runSimCheck(const QStringList& args) {
   QCommandLineParser p;
   p.setApplicationDescription("Success rate of the oracle or the naive policy with oracle perception.");
-  p.addOptions({{"task", "Task name.", "T", "bottle"},
-                {"policy", "oracle (adaptive, reads feedback) or naive (fixed, ignores it).", "P", "oracle"},
-                {"episodes", "Seeds 0..N-1.", "N", "40"},
-                {"object", "Object file on disk to build instead of the task's own (its task picks the policy).", "FILE"},
-                {"json", "Print one JSON object on stdout."}});
+  p.addOptions(
+      {{"task", "Task name.", "T", "bottle"},
+       {"policy", "oracle (adaptive, reads feedback) or naive (fixed, ignores it).", "P", "oracle"},
+       {"episodes", "Seeds 0..N-1.", "N", "40"},
+       {"object", "Object file on disk to build instead of the task's own (its task picks the policy).", "FILE"},
+       {"json", "Print one JSON object on stdout."}});
   if (auto done = parseCommand(p, args)) return *done;
   bool ok = false;
   const int episodes = p.value("episodes").toInt(&ok);
@@ -63,15 +64,23 @@ int runSimCheck(const QStringList& args) {
       ep.runToEnd();
       const EpisodeRecord& r = ep.record();
       if (r.infrastructureFailure) throw Error(r.errorStage, r.error);
-      if (r.success()) ++successes;
-      else failures[std::to_string(s)] = r.error.empty() ? r.verdict->mechanism : r.errorStage + ": " + r.error;
-      if (!p.isSet("json")) std::cerr << "\rseed " << s + 1 << "/" << episodes << ": " << successes << " opened" << std::flush;
+      if (r.success())
+        ++successes;
+      else
+        failures[std::to_string(s)] = r.error.empty() ? r.verdict->mechanism : r.errorStage + ": " + r.error;
+      if (!p.isSet("json"))
+        std::cerr << "\rseed " << s + 1 << "/" << episodes << ": " << successes << " opened" << std::flush;
     }
     const double rate = double(successes) / episodes;
     if (p.isSet("json")) {
-      std::cout << nlohmann::json{{"task", task},       {"policy", kind},  {"episodes", episodes},
-                                  {"successes", successes}, {"rate", rate}, {"perception", "oracle"},
-                                  {"object", sceneOptions.objectFile.empty() ? ":/objects/" + task + ".json" : sceneOptions.objectFile},
+      std::cout << nlohmann::json{{"task", task},
+                                  {"policy", kind},
+                                  {"episodes", episodes},
+                                  {"successes", successes},
+                                  {"rate", rate},
+                                  {"perception", "oracle"},
+                                  {"object", sceneOptions.objectFile.empty() ? ":/objects/" + task + ".json"
+                                                                             : sceneOptions.objectFile},
                                   {"failures", failures}}
                        .dump()
                 << std::endl;

@@ -1,12 +1,12 @@
 // adarpg: the headless command-line twin of the console.
-#include "AffordanceCommand.h"
-#include "BenchCommand.h"
-#include "EpisodeCommand.h"
-#include "ObjectCommand.h"
-#include "ReplayCommand.h"
-#include "SimCheckCommand.h"
-#include "PerceptionEvalCommand.h"
-#include "OpenMpWaitPolicy.h"
+#include "app/AffordanceCommand.h"
+#include "app/BenchCommand.h"
+#include "app/EpisodeCommand.h"
+#include "app/ObjectCommand.h"
+#include "app/ReplayCommand.h"
+#include "app/SimCheckCommand.h"
+#include "app/PerceptionEvalCommand.h"
+#include "app/OpenMpWaitPolicy.h"
 
 #include <QCoreApplication>
 #include <QGuiApplication>
@@ -19,7 +19,8 @@ namespace {
 const char* kUsage =
     "usage: adarpg <command> [options]\n"
     "commands:\n"
-    "  episode --task T --seed S [--variant full|no-prompt|no-affordance] [--reasoner offline|openai] [--grounder embedded|oracle|http|torchscript]\n"
+    "  episode --task T --seed S [--variant full|no-prompt|no-affordance] [--reasoner offline|openai] [--grounder "
+    "embedded|oracle|http|torchscript]\n"
     "          [--sam-encoder F --sam-decoder F --grounding-dino F --bert-vocab F]\n"
     "          [--llm-base-url URL] [--llm-model M] [--llm-mode live|record|replay] [--llm-store DIR]\n"
     "          [--object FILE] [--policy-file F] [--out DIR] [--json]\n"
@@ -32,7 +33,8 @@ const char* kUsage =
     "  bench --tasks all|T1,T2 --episodes N [--workers K] [--variant V] [--repeats R] [--shard i/n] [--object FILE]\n"
     "        [--timeout S] [--out FILE] [--report DIR] [--json]\n"
     "  bench merge FILE... [--out FILE] [--report DIR] [--json]\n"
-    "  perception eval [--tasks all|T1,T2] [--scenes N] [--grounder embedded|oracle|http|torchscript] [--dump DIR] [--json]\n"
+    "  perception eval [--tasks all|T1,T2] [--scenes N] [--grounder embedded|oracle|http|torchscript] [--dump DIR] "
+    "[--json]\n"
     "  affordance generate --out DIR [--seed S] [--whole-object] [--json]\n"
     "  affordance train [--epochs N] [--out FILE] [--seed S] [--whole-object] [--data DIR] [--json]\n"
     "  affordance eval [--weights FILE] [--baseline-weights FILE] [--scenes N] [--json]\n"

@@ -1,17 +1,17 @@
 // adarpg-console: the operator console. Argument parsing and wiring only; what the command
 // line asks for at launch is ConsoleLaunch's.
-#include "ConsoleLaunch.h"
-#include "ObjectFiles.h"
-#include "SimScene.h"
-#include "episode/BackendFactory.h"
-#include "measure/AffordanceViewBench.h"
-#include "measure/TimedApplication.h"
-#include "session/ConsoleSettings.h"
-#include "session/SettingsKeys.h"
-#include "views/VtkView.h"
-#include "window/ConsoleIcons.h"
-#include "window/LanguageMenu.h"
-#include "window/MainWindow.h"
+#include "app/ConsoleLaunch.h"
+#include "sim/ObjectFiles.h"
+#include "sim/SimScene.h"
+#include "core/episode/BackendFactory.h"
+#include "widgets/measure/AffordanceViewBench.h"
+#include "widgets/measure/TimedApplication.h"
+#include "widgets/session/ConsoleSettings.h"
+#include "widgets/session/SettingsKeys.h"
+#include "widgets/views/VtkView.h"
+#include "widgets/window/ConsoleIcons.h"
+#include "widgets/window/LanguageMenu.h"
+#include "widgets/window/MainWindow.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -35,11 +35,16 @@ void describeOptions(QCommandLineParser& p) {
   p.addOptions({
       {"task", QCoreApplication::translate("main", "Start an episode of this task at launch."), "T"},
       {"seed", QCoreApplication::translate("main", "Seed of that episode (default 0)."), "S"},
-      {"object", QCoreApplication::translate("main", "Build this object file (or URDF sidecar) for its task instead of the embedded one."), "FILE"},
+      {"object",
+       QCoreApplication::translate(
+           "main", "Build this object file (or URDF sidecar) for its task instead of the embedded one."),
+       "FILE"},
       {"run", QCoreApplication::translate("main", "Run the episode to the end at launch.")},
       {"screenshot", QCoreApplication::translate("main", "Once the episode is idle, save the window as a PNG."), "FILE"},
       {"quit", QCoreApplication::translate("main", "Quit after that (exit status 3 if the episode could not run).")},
-      {"language", QCoreApplication::translate("main", "User interface language, e.g. en or zh_CN (default: the system's)."), "LANG"},
+      {"language",
+       QCoreApplication::translate("main", "User interface language, e.g. en or zh_CN (default: the system's)."),
+       "LANG"},
   });
   // Measurements (docs/benchmarks.md, "Console"); hidden from --help.
   QCommandLineOption bench("bench-affordance-view", "", "POINTS");
@@ -48,9 +53,10 @@ void describeOptions(QCommandLineParser& p) {
   timing.setFlags(QCommandLineOption::HiddenFromHelp);
   p.addOption(bench);
   p.addOption(timing);
-  p.addPositionalArgument("DIR", QCoreApplication::translate(
-                                     "main", "Episode record folder to open (adarpg episode --out DIR, or File > Save)."),
-                          "[DIR]");
+  p.addPositionalArgument(
+      "DIR",
+      QCoreApplication::translate("main", "Episode record folder to open (adarpg episode --out DIR, or File > Save)."),
+      "[DIR]");
 }
 
 // --help and --version need no window system, so they must not need a display either.

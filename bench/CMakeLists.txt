@@ -5,7 +5,7 @@ target_link_libraries(adarpg-sim-bench PRIVATE adarpg_sim adarpg_core Qt6::Core 
 # TorchScript stand-ins of SAM and GroundingDINO (contracts only, no weights) for the
 # perception tests and the pre/post-processing benchmark.
 add_library(adarpg_toy_torchscript STATIC ToyTorchModels.h ToyTorchModels.cpp)
-target_include_directories(adarpg_toy_torchscript PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(adarpg_toy_torchscript PUBLIC ${PROJECT_SOURCE_DIR}) # includes name their library: "core/...", "sim/..."
 target_link_libraries(adarpg_toy_torchscript PRIVATE ${TORCH_LIBRARIES})
 add_executable(adarpg-torchscript-bench torchscript_bench.cpp)
 target_link_libraries(adarpg-torchscript-bench PRIVATE adarpg_core adarpg_toy_torchscript Qt6::Core nlohmann_json::nlohmann_json ${TORCH_LIBRARIES})

@@ -1,4 +1,4 @@
-#include "ToyTorchModels.h"
+#include "bench/ToyTorchModels.h"
 
 #include <torch/script.h>
 
@@ -17,8 +17,10 @@ void saveSamEncoder(const std::string& path, int grid) {
   const int block = 1024 / grid;
   torch::jit::Module m("ToySamEncoder");
   m.define("def forward(self, x):\n"
-           "    pooled = x.view([1, 3, " + std::to_string(grid) + ", " + std::to_string(block) + ", " +
-           std::to_string(grid) + ", " + std::to_string(block) + "]).mean([3, 5])\n"
+           "    pooled = x.view([1, 3, " +
+           std::to_string(grid) + ", " + std::to_string(block) + ", " + std::to_string(grid) + ", " +
+           std::to_string(block) +
+           "]).mean([3, 5])\n"
            "    return pooled.repeat([1, 86, 1, 1]).narrow(1, 0, 256)\n");
   m.save(path);
 }
@@ -51,7 +53,8 @@ def forward(self, image_embeddings, point_coords, point_labels, mask_input, has_
     masks = masks.narrow(2, 0, h // HDIV)
     iou = torch.tensor([[0.2, 0.9, 0.5]])
     return masks, iou, masks
-)", "HDIV", std::to_string(heightDivisor)));
+)",
+                    "HDIV", std::to_string(heightDivisor)));
   m.save(path);
 }
 
@@ -81,7 +84,9 @@ def forward(self, image, input_ids, attention_mask, position_ids, token_type_ids
     fy = bright.any(1).float().mean()
     boxes[0, 0] = torch.stack([fx * 0.5, fy * 0.5, fx, fy])
     return RETURN
-)", "COLUMNS", std::to_string(tokenColumns)), "RETURN", ret));
+)",
+                             "COLUMNS", std::to_string(tokenColumns)),
+                    "RETURN", ret));
   m.save(path);
 }
 

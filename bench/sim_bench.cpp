@@ -1,8 +1,8 @@
 // adarpg-sim-bench: physics real-time factor (arm and one object, no rendering) and camera
 // frames per second. A benchmark, not a test: it reports, it does not judge.
-#include "SimScene.h"
-#include "common/Error.h"
-#include "physics/World.h"
+#include "sim/SimScene.h"
+#include "core/common/Error.h"
+#include "sim/physics/World.h"
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
@@ -60,11 +60,20 @@ int main(int argc, char** argv) {
     for (int f = 0; f < frames; ++f) scene.camera().capture();
     const double camWall = seconds(c0, Clock::now());
 
-    nlohmann::json j = {{"task", task}, {"object", options.objectFile.empty() ? ":/objects/" + task + ".json" : options.objectFile},
-                        {"physics", {{"simulated_s", simSeconds}, {"wall_s", wall}, {"real_time_factor", simSeconds / wall},
-                                     {"step_s", adarpg::sim::World::kTimeStep}, {"motions", k}}},
-                        {"camera", {{"width", 640}, {"height", 480}, {"frames", frames}, {"fps", frames / camWall},
-                                    {"outputs", "rgb+depth+link ids"}}},
+    nlohmann::json j = {{"task", task},
+                        {"object", options.objectFile.empty() ? ":/objects/" + task + ".json" : options.objectFile},
+                        {"physics",
+                         {{"simulated_s", simSeconds},
+                          {"wall_s", wall},
+                          {"real_time_factor", simSeconds / wall},
+                          {"step_s", adarpg::sim::World::kTimeStep},
+                          {"motions", k}}},
+                        {"camera",
+                         {{"width", 640},
+                          {"height", 480},
+                          {"frames", frames},
+                          {"fps", frames / camWall},
+                          {"outputs", "rgb+depth+link ids"}}},
                         {"threads", 1}};
     std::cout << j.dump(2) << std::endl;
     return 0;

@@ -2,8 +2,8 @@
 // and of the stand-in modules (bench/ToyTorchModels) on one 640x480 frame. The stand-ins are
 // not the real networks: their forward times say nothing about SAM's or GroundingDINO's; the
 // pre/post-processing times are those the real models would see.
-#include "ToyTorchModels.h"
-#include "perception/TorchScriptPerception.h"
+#include "bench/ToyTorchModels.h"
+#include "core/perception/TorchScriptPerception.h"
 
 #include <ATen/Parallel.h>
 
@@ -51,7 +51,9 @@ nlohmann::json stats(const std::vector<TorchStageTimes>& t) {
     pre.push_back(s.preprocessMs), model.push_back(s.modelMs), post.push_back(s.postprocessMs);
     total.push_back(s.preprocessMs + s.modelMs + s.postprocessMs);
   }
-  return {{"preprocess_ms", median(pre)}, {"model_ms", median(model)}, {"postprocess_ms", median(post)},
+  return {{"preprocess_ms", median(pre)},
+          {"model_ms", median(model)},
+          {"postprocess_ms", median(post)},
           {"total_ms", median(total)}};
 }
 
@@ -60,14 +62,17 @@ nlohmann::json stats(const std::vector<TorchStageTimes>& t) {
 int main(int argc, char** argv) {
   QCoreApplication app(argc, argv);
   QCommandLineParser p;
-  p.setApplicationDescription("Pre/post-processing time of the TorchScript grounder and segmenter on stand-in modules.");
+  p.setApplicationDescription(
+      "Pre/post-processing time of the TorchScript grounder and segmenter on stand-in modules.");
   p.addHelpOption();
   p.addOptions({{"threads", "libtorch intra-op threads.", "N", "2"},
                 {"runs", "Timed runs of each stage (medians are reported).", "N", "20"},
                 {"width", "Frame width.", "W", "640"},
                 {"height", "Frame height.", "H", "480"},
-                {"write-models", "Only write the stand-in model files and their vocab.txt into DIR (for trying the "
-                                 "--grounder torchscript wiring end to end), then exit.", "DIR"},
+                {"write-models",
+                 "Only write the stand-in model files and their vocab.txt into DIR (for trying the "
+                 "--grounder torchscript wiring end to end), then exit.",
+                 "DIR"},
                 {"json", "Print one JSON object on stdout."}});
   p.process(app);
   const int threads = std::max(1, p.value("threads").toInt());
@@ -100,10 +105,12 @@ int main(int argc, char** argv) {
   }
   toy::saveSamEncoder(encoder);
   toy::saveSamDecoder(decoder);
-  toy::saveGroundingDino(dino, 16, {{0, {{9, 2.0f}, {10, 1.0f}}, 0.5f, 0.5f, 0.3f, 0.4f}, {1, {{10, 0.5f}}, 0.4f, 0.6f, 0.2f, 0.2f}});
+  toy::saveGroundingDino(
+      dino, 16, {{0, {{9, 2.0f}, {10, 1.0f}}, 0.5f, 0.5f, 0.3f, 0.4f}, {1, {{10, 0.5f}}, 0.4f, 0.6f, 0.2f, 0.2f}});
   if (writeOnly) {
-    std::cout << "stand-in models (not SAM or GroundingDINO) in " << dir.absolutePath().toStdString() << ":\n  --sam-encoder "
-              << encoder << " --sam-decoder " << decoder << " --grounding-dino " << dino << " --bert-vocab " << vocab << "\n";
+    std::cout << "stand-in models (not SAM or GroundingDINO) in " << dir.absolutePath().toStdString()
+              << ":\n  --sam-encoder " << encoder << " --sam-decoder " << decoder << " --grounding-dino " << dino
+              << " --bert-vocab " << vocab << "\n";
     return 0;
   }
 

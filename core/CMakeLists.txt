@@ -1,11 +1,11 @@
 find_package(CURL REQUIRED)
 # Errors and atomic folder writes, shared by every stage (the part library writes part sets).
 add_library(adarpg_common STATIC common/Error.h common/AtomicFolder.h common/AtomicFolder.cpp)
-target_include_directories(adarpg_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(adarpg_common PUBLIC ${PROJECT_SOURCE_DIR}) # includes name their library: "core/...", "sim/..."
 target_link_libraries(adarpg_common PUBLIC Qt6::Core)
 # Normal estimation (PCL), shared by the perception stages and the part library.
 add_library(adarpg_geometry STATIC geometry/CloudNormals.h geometry/CloudNormals.cpp)
-target_include_directories(adarpg_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(adarpg_geometry PUBLIC ${PROJECT_SOURCE_DIR}) # includes name their library: "core/...", "sim/..."
 target_link_libraries(adarpg_geometry PUBLIC Eigen3::Eigen PRIVATE PkgConfig::PCL)
 add_subdirectory(affordance)
 
@@ -57,7 +57,7 @@ add_library(adarpg_core STATIC
   episode/ContentHashes.h episode/ContentHashes.cpp
   episode/BackendFactory.h episode/BackendFactory.cpp
 )
-target_include_directories(adarpg_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(adarpg_core PUBLIC ${PROJECT_SOURCE_DIR}) # includes name their library: "core/...", "sim/..."
 target_link_libraries(adarpg_core
   PUBLIC Qt6::Core Eigen3::Eigen adarpg_common adarpg_geometry
   PRIVATE adarpg_affordance Qt6::Gui PkgConfig::PCL nlohmann_json::nlohmann_json CURL::libcurl opencv_core opencv_imgproc

@@ -23,7 +23,7 @@ add_library(adarpg_sim STATIC
   render/VtkOutputFilter.h render/VtkOutputFilter.cpp
   render/OffscreenRenderer.h render/OffscreenRenderer.cpp
 )
-target_include_directories(adarpg_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(adarpg_sim PUBLIC ${PROJECT_SOURCE_DIR}) # includes name their library: "core/...", "sim/..."
 target_link_libraries(adarpg_sim
   PUBLIC adarpg_core
   PRIVATE PkgConfig::BULLET PkgConfig::URDFDOM PkgConfig::EGL nlohmann_json::nlohmann_json ${VTK_LIBRARIES})

@@ -1,8 +1,8 @@
-#include "ObjectFiles.h"
-#include "common/Error.h"
-#include "objects/DeclaredObject.h"
-#include "objects/ObjectExport.h"
-#include "physics/World.h"
+#include "sim/ObjectFiles.h"
+#include "core/common/Error.h"
+#include "sim/objects/DeclaredObject.h"
+#include "sim/objects/ObjectExport.h"
+#include "sim/physics/World.h"
 
 #include <QDir>
 

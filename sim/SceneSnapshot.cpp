@@ -1,9 +1,9 @@
 // SimScene's live picture for viewers: the drawable links of the Bullet world (the same
 // shapes the camera renders, see render/Visuals.h) posed where the physics has them now.
-#include "SimScene.h"
+#include "sim/SimScene.h"
 
-#include "physics/World.h"
-#include "render/Visuals.h"
+#include "sim/physics/World.h"
+#include "sim/render/Visuals.h"
 
 namespace adarpg::sim {
 namespace {

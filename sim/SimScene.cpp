@@ -1,8 +1,8 @@
-#include "SimScene.h"
-#include "common/Error.h"
-#include "objects/DeclaredObject.h"
-#include "physics/World.h"
-#include "render/OffscreenRenderer.h"
+#include "sim/SimScene.h"
+#include "core/common/Error.h"
+#include "sim/objects/DeclaredObject.h"
+#include "sim/physics/World.h"
+#include "sim/render/OffscreenRenderer.h"
 
 namespace adarpg::sim {
 
@@ -10,8 +10,8 @@ const std::vector<std::string>& simulatedTasks() {
   // The nine task names of the benchmark, in its order; those with an object file are built.
   static const std::vector<std::string> tasks = [] {
     std::vector<std::string> t;
-    for (const char* name : {"bottle", "pen", "pressure_cooker", "coffee_machine", "window", "door", "lamp",
-                             "microwave", "safe"})
+    for (const char* name :
+         {"bottle", "pen", "pressure_cooker", "coffee_machine", "window", "door", "lamp", "microwave", "safe"})
       if (!embeddedObjectFile(name).empty()) t.push_back(name);
     return t;
   }();
@@ -77,7 +77,8 @@ struct SimScene::Impl {
 SimScene::SimScene(const std::string& task, std::uint64_t seed, const SceneOptions& options)
     : d(std::make_unique<Impl>()), seed_(seed) {
   if (!options.objectFile.empty()) {
-    d->object = std::make_unique<DeclaredObject>(*d->world, readObjectFile(options.objectFile), options.objectFile, seed);
+    d->object = std::make_unique<DeclaredObject>(*d->world, readObjectFile(options.objectFile), options.objectFile,
+                                                 seed);
     if (!task.empty() && d->object->task() != task)
       throw Error("sim", options.objectFile + " describes task '" + d->object->task() + "', not '" + task + "'");
   } else {

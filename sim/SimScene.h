@@ -1,8 +1,8 @@
 #pragma once
 /// A simulated scene: the Bullet world with the arm, one task object, and the RGB-D camera.
 /// This is the Environment that episodes run in.
-#include "robot/Environment.h"
-#include "arm/SimArm.h"
+#include "core/robot/Environment.h"
+#include "sim/arm/SimArm.h"
 
 #include <cstdint>
 #include <memory>
@@ -14,7 +14,7 @@ class World;
 class ArticulatedObject;
 
 struct SceneOptions {
-  int width = 640, height = 480;   ///< camera resolution
+  int width = 640, height = 480; ///< camera resolution
   double verticalFovDeg = 45;
   ArmGains gains;
   /// An object file on disk to build instead of the task's embedded one: a declarative object

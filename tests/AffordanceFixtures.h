@@ -1,9 +1,9 @@
 #pragma once
 /// Parts, clouds and settings shared by the part affordance test suites.
-#include "affordance/AffordanceTraining.h"
-#include "affordance/LabelledPart.h"
-#include "affordance/PartLibrary.h"
-#include "common/Error.h"
+#include "core/affordance/AffordanceTraining.h"
+#include "core/affordance/LabelledPart.h"
+#include "core/affordance/PartLibrary.h"
+#include "core/common/Error.h"
 
 #include <QString>
 #include <Eigen/Geometry>
@@ -12,7 +12,6 @@
 #include <vector>
 
 namespace adarpg::testfix {
-
 
 inline std::vector<float> randomCloud(std::int64_t n, std::uint64_t seed, float scale = 1.0f) {
   std::mt19937_64 g(seed);
@@ -98,7 +97,8 @@ inline TrainingOptions quickTraining(int epochs, int batch, const QString& check
   return t;
 }
 
-template <class F> QString errorOf(F&& f) {
+template <class F>
+QString errorOf(F&& f) {
   try {
     f();
   } catch (const Error& e) {

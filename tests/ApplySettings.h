@@ -1,7 +1,7 @@
 #pragma once
 // Applies settings through the console's SettingsReaction and waits for the backends, which it
 // makes off the GUI thread: true when they were made and handed to the session.
-#include "reactions/SettingsReaction.h"
+#include "widgets/reactions/SettingsReaction.h"
 
 #include <QSignalSpy>
 

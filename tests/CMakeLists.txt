@@ -5,6 +5,7 @@ function(adarpg_add_test name)
   cmake_parse_arguments(T "SERIAL" "" "SOURCES;LIBS;LABELS;ENV" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE Qt6::Test ${T_LIBS})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}) # "tests/..." helpers
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES
     LABELS "${T_LABELS}"
@@ -47,6 +48,7 @@ adarpg_add_test(test_translations SOURCES test_translations.cpp LIBS adarpg_widg
 find_package(Qt6 REQUIRED COMPONENTS Network)
 add_library(adarpg_loopback_llm STATIC LoopbackLlmServer.h LoopbackLlmServer.cpp)
 target_link_libraries(adarpg_loopback_llm PUBLIC Qt6::Core Qt6::Network PRIVATE nlohmann_json::nlohmann_json)
+target_include_directories(adarpg_loopback_llm PUBLIC ${PROJECT_SOURCE_DIR})
 adarpg_add_test(test_openai_client SOURCES test_openai_client.cpp
                 LIBS adarpg_core adarpg_loopback_llm Qt6::Network nlohmann_json::nlohmann_json)
 adarpg_add_test(test_hostile_policies SOURCES test_hostile_policies.cpp LIBS adarpg_core SERIAL)

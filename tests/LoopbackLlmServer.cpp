@@ -1,4 +1,4 @@
-#include "LoopbackLlmServer.h"
+#include "tests/LoopbackLlmServer.h"
 
 #include <QHostAddress>
 #include <QPointer>
@@ -126,14 +126,15 @@ QByteArray LoopbackLlmServer::chatCompletion(const std::string& content, const s
   const json message = {{"role", "assistant"},
                         {"content", refusal.empty() ? json(content) : json(nullptr)},
                         {"refusal", refusal.empty() ? json(nullptr) : json(refusal)}};
-  const json j = {{"id", "chatcmpl-loopback0001"},
-                  {"object", "chat.completion"},
-                  {"created", 1733000000},
-                  {"model", "gpt-4o-2024-08-06"},
-                  {"choices", json::array({{{"index", 0}, {"message", message}, {"logprobs", nullptr},
-                                            {"finish_reason", finishReason}}})},
-                  {"usage", {{"prompt_tokens", 1200}, {"completion_tokens", 300}, {"total_tokens", 1500}}},
-                  {"system_fingerprint", "fp_loopback"}};
+  const json j = {
+      {"id", "chatcmpl-loopback0001"},
+      {"object", "chat.completion"},
+      {"created", 1733000000},
+      {"model", "gpt-4o-2024-08-06"},
+      {"choices",
+       json::array({{{"index", 0}, {"message", message}, {"logprobs", nullptr}, {"finish_reason", finishReason}}})},
+      {"usage", {{"prompt_tokens", 1200}, {"completion_tokens", 300}, {"total_tokens", 1500}}},
+      {"system_fingerprint", "fp_loopback"}};
   return QByteArray::fromStdString(j.dump());
 }
 
@@ -154,10 +155,10 @@ ScriptedReply LoopbackLlmServer::error(int status, const std::string& message, c
   using nlohmann::json;
   ScriptedReply r;
   r.status = status;
-  r.body = QByteArray::fromStdString(
-      json{{"error", {{"message", message}, {"type", type}, {"param", nullptr},
-                      {"code", code.empty() ? json(nullptr) : json(code)}}}}
-          .dump());
+  r.body = QByteArray::fromStdString(json{
+      {"error",
+       {{"message", message}, {"type", type}, {"param", nullptr}, {"code", code.empty() ? json(nullptr) : json(code)}}}}
+                                         .dump());
   return r;
 }
 

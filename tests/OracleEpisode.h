@@ -1,8 +1,8 @@
 #pragma once
 // One episode with a task's oracle policy, oracle grounding and a uniform affordance, as
 // `adarpg sim-check --policy oracle` runs it; for the suites that check the simulator.
-#include "SimScene.h"
-#include "episode/BackendFactory.h"
+#include "sim/SimScene.h"
+#include "core/episode/BackendFactory.h"
 
 #include <QFile>
 #include <QString>

@@ -1,14 +1,14 @@
 // The part affordance network, logic tier: point ops against brute force, the network's errors
 // and weight files, and how the model scores clouds (any size, any thread count, the part
 // rather than the room), with normals oriented toward the camera.
-#include "AffordanceFixtures.h"
-#include "affordance/Annotation.h"
-#include "affordance/PartDataset.h"
-#include "affordance/PointNet2.h"
-#include "affordance/PointNetAffordance.h"
-#include "affordance/PointOps.h"
-#include "affordance/ViewFrame.h"
-#include "geometry/CloudNormals.h"
+#include "tests/AffordanceFixtures.h"
+#include "core/affordance/Annotation.h"
+#include "core/affordance/PartDataset.h"
+#include "core/affordance/PointNet2.h"
+#include "core/affordance/PointNetAffordance.h"
+#include "core/affordance/PointOps.h"
+#include "core/affordance/ViewFrame.h"
+#include "core/geometry/CloudNormals.h"
 
 #include <QTemporaryDir>
 #include <QtTest>
@@ -36,7 +36,10 @@ private Q_SLOTS:
         for (std::int64_t i = 0; i < n; ++i) {
           float md = std::numeric_limits<float>::max();
           for (auto c : ref) md = std::min(md, d2(&p[3 * i], &p[3 * c]));
-          if (md > best) { best = md; bi = i; }
+          if (md > best) {
+            best = md;
+            bi = i;
+          }
         }
         ref.push_back(bi);
       }
@@ -223,9 +226,12 @@ private Q_SLOTS:
     PointNet2(PointNet2Config{}, 9).save(path);
     PointNetAffordance model(path);
     PartCloud a;
-    for (const auto& p : sphereCloud(2500, 8)) a.points.push_back(Eigen::Vector3f(0.5f, 0, 0.2f) + (p - Eigen::Vector3f(0.5f, 0, 0.2f)).cwiseProduct(Eigen::Vector3f(2.0f, 1.0f, 0.6f)));
+    for (const auto& p : sphereCloud(2500, 8))
+      a.points.push_back(Eigen::Vector3f(0.5f, 0, 0.2f) +
+                         (p - Eigen::Vector3f(0.5f, 0, 0.2f)).cwiseProduct(Eigen::Vector3f(2.0f, 1.0f, 0.6f)));
     a.viewpoint = Eigen::Vector3f(0.0f, 0.3f, 0.6f);
-    const Eigen::Isometry3f move = Eigen::Translation3f(0.3f, -0.4f, 0.05f) * Eigen::AngleAxisf(1.1f, Eigen::Vector3f::UnitZ());
+    const Eigen::Isometry3f move = Eigen::Translation3f(0.3f, -0.4f, 0.05f) *
+                                   Eigen::AngleAxisf(1.1f, Eigen::Vector3f::UnitZ());
     PartCloud b = a;
     for (auto& p : b.points) p = move * p;
     b.viewpoint = move * *a.viewpoint;

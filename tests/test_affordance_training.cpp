@@ -1,9 +1,9 @@
 // Training the part affordance model, logic tier: deterministic runs that lower the loss, a
 // diverged run that leaves the weights alone, the learning-rate schedule, the positive weight
 // of the loss, and the F1 counts of evaluation.
-#include "AffordanceFixtures.h"
-#include "affordance/AffordanceTraining.h"
-#include "affordance/PointNet2.h"
+#include "tests/AffordanceFixtures.h"
+#include "core/affordance/AffordanceTraining.h"
+#include "core/affordance/PointNet2.h"
 
 #include <QFile>
 #include <QTemporaryDir>
@@ -56,7 +56,8 @@ private Q_SLOTS:
     QCOMPARE(scheduledLearningRate(0.01f, 0, 100), 0.01f);
     QVERIFY(std::abs(scheduledLearningRate(0.01f, 99, 100) - 0.0005f) < 1e-7f);
     QVERIFY(std::abs(scheduledLearningRate(0.01f, 50, 101) - 0.00525f) < 1e-6f); // halfway: the middle of the two
-    for (int k = 1; k < 100; ++k) QVERIFY(scheduledLearningRate(0.01f, k, 100) < scheduledLearningRate(0.01f, k - 1, 100));
+    for (int k = 1; k < 100; ++k)
+      QVERIFY(scheduledLearningRate(0.01f, k, 100) < scheduledLearningRate(0.01f, k - 1, 100));
     QCOMPARE(scheduledLearningRate(0.01f, 0, 1), 0.01f); // one step: the base rate
   }
 
@@ -83,12 +84,14 @@ private Q_SLOTS:
     const TrainingResult plain = run(1.0f), balanced = run(0.0f), heavy = run(5.0f);
     QCOMPARE(plain.positiveWeight, 1.0f);
     QCOMPARE(balanced.positiveWeight, adarpg::balancedPositiveWeight(parts));
-    QVERIFY(balanced.positiveWeight > 1.0f); // positives are the minority
+    QVERIFY(balanced.positiveWeight > 1.0f);                  // positives are the minority
     QVERIFY(heavy.stepLoss.front() > plain.stepLoss.front()); // same net and batch, positives count 5 times
     QVERIFY(errorOf([&] { run(-1.0f); }).contains("positive weight"));
     PointNet2 net;
     const PartCloud c = sphere(1100, 4);
-    QVERIFY(errorOf([&] { net.trainStep({c}, {std::vector<std::uint8_t>(c.size(), 0)}, 1e-3f, 0.0f); }).contains("positive weight"));
+    QVERIFY(errorOf([&] {
+              net.trainStep({c}, {std::vector<std::uint8_t>(c.size(), 0)}, 1e-3f, 0.0f);
+            }).contains("positive weight"));
   }
 
   void f1Counts() {

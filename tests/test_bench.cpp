@@ -1,9 +1,9 @@
 // The benchmark's worker pool and tables: a worker that crashes, hangs, prints garbage or
 // refuses its configuration becomes a failed episode with that reason, and the run completes;
 // shard results merge into the whole run's table and refuse to merge when they do not belong.
-#include "common/Error.h"
-#include "episode/BenchTable.h"
-#include "episode/BenchWorkers.h"
+#include "core/common/Error.h"
+#include "core/episode/BenchTable.h"
+#include "core/episode/BenchWorkers.h"
 
 #include <QFile>
 #include <QTemporaryDir>
@@ -101,7 +101,8 @@ private Q_SLOTS:
     const WorkerPoolResult r = runWorkerPool({{"bottle", 0, 0}}, o);
     QCOMPARE(int(r.outcomes.size()), 1);
     QVERIFY(!r.outcomes[0].success);
-    QVERIFY2(QString::fromStdString(r.outcomes[0].reason).startsWith("worker did not start"), r.outcomes[0].reason.c_str());
+    QVERIFY2(QString::fromStdString(r.outcomes[0].reason).startsWith("worker did not start"),
+             r.outcomes[0].reason.c_str());
   }
 
   void shardsMergeIntoTheWholeTable() {

@@ -3,11 +3,11 @@
 // Tools > Run benchmark runs real episodes in `adarpg episode` worker processes (the adarpg
 // binary beside this test): the table fills as they finish, and a cancel kills the workers and
 // keeps the partial result.
-#include "panels/BenchmarkPanel.h"
-#include "reactions/BenchmarkReaction.h"
-#include "dialogs/BenchmarkRunDialog.h"
-#include "session/BenchmarkRunJob.h"
-#include "episode/ContentHashes.h"
+#include "widgets/panels/BenchmarkPanel.h"
+#include "widgets/reactions/BenchmarkReaction.h"
+#include "widgets/dialogs/BenchmarkRunDialog.h"
+#include "widgets/session/BenchmarkRunJob.h"
+#include "core/episode/ContentHashes.h"
 
 #include <QComboBox>
 #include <QDir>

@@ -1,8 +1,8 @@
 // The bottle's hidden mechanism through the physical arm and the primitive skills: the lift
 // stays locked until the cap has turned 85% of its range, in the seed's direction only.
-#include "SimScene.h"
-#include "objects/DeclaredObject.h"
-#include "skills/PrimitiveSkills.h"
+#include "sim/SimScene.h"
+#include "sim/objects/DeclaredObject.h"
+#include "core/skills/PrimitiveSkills.h"
 
 #include <QtTest>
 #include <cmath>

@@ -1,8 +1,8 @@
 // Tier 2: the camera view's depth image, offscreen: colour-mapped depth with a scale, pixels
 // without depth drawn as missing (never as a depth), the overlays on both images, the switch.
-#include "panels/CameraPanel.h"
-#include "views/CameraView.h"
-#include "views/DepthColouring.h"
+#include "widgets/panels/CameraPanel.h"
+#include "widgets/views/CameraView.h"
+#include "widgets/views/DepthColouring.h"
 
 #include <QAction>
 #include <QSignalSpy>

@@ -128,8 +128,8 @@ private Q_SLOTS:
   }
 
   void benchLoadsTheAffordanceWeightsItIsGiven() {
-    const Run missing = adarpg({"bench", "--tasks", "bottle", "--episodes", "1", "--affordance-weights",
-                                "/nonexistent/weights.pt", "--json"});
+    const Run missing = adarpg(
+        {"bench", "--tasks", "bottle", "--episodes", "1", "--affordance-weights", "/nonexistent/weights.pt", "--json"});
     QCOMPARE(missing.status, 2);
     QVERIFY2(missing.err.contains("/nonexistent/weights.pt"), missing.err.constData());
     // Every worker loads the file, and the table names its hash, not the embedded weights'.
@@ -139,8 +139,8 @@ private Q_SLOTS:
     QFile f(weights);
     QVERIFY(f.open(QIODevice::ReadOnly));
     const QString sha = QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha256).toHex();
-    const Run r = adarpg({"bench", "--tasks", "bottle", "--episodes", "1", "--workers", "1", "--affordance-weights",
-                          weights, "--json"});
+    const Run r = adarpg(
+        {"bench", "--tasks", "bottle", "--episodes", "1", "--workers", "1", "--affordance-weights", weights, "--json"});
     QCOMPARE(r.status, 0);
     const QJsonObject backends = onlyObject(r.out)["backends"].toObject();
     QCOMPARE(backends["weights_sha256"].toString(), sha);
@@ -208,7 +208,8 @@ private Q_SLOTS:
     QVERIFY(missing.status != 0);
     QVERIFY(missing.out.trimmed().isEmpty());
     QVERIFY(missing.err.contains("none.pt"));
-    const Run full = adarpg({"episode", "--task", "bottle", "--variant", "full", "--affordance-weights", dir.filePath("none.pt")});
+    const Run full = adarpg(
+        {"episode", "--task", "bottle", "--variant", "full", "--affordance-weights", dir.filePath("none.pt")});
     QVERIFY(full.status != 0);
     QVERIFY(full.err.contains("none.pt"));
     const Run noOut = adarpg({"affordance", "generate"});

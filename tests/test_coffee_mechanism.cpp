@@ -2,9 +2,9 @@
 // handle turns the portafilter freely about its own (remote) axis, up to its range, against
 // only the declared friction; the drop stays locked until 85% of the range, then a push down
 // takes the portafilter out.
-#include "SimScene.h"
-#include "objects/DeclaredObject.h"
-#include "skills/PrimitiveSkills.h"
+#include "sim/SimScene.h"
+#include "sim/objects/DeclaredObject.h"
+#include "core/skills/PrimitiveSkills.h"
 
 #include <QtTest>
 #include <cmath>

@@ -1,32 +1,32 @@
 // Tier 2: the console's main window offscreen, driven through its actions as an operator would.
-#include "views/AffordanceView.h"
-#include "views/CameraView.h"
-#include "session/EpisodeMoment.h"
-#include "session/EpisodeSession.h"
-#include "window/EpisodeStatusBar.h"
-#include "window/MainWindow.h"
-#include "panels/PolicyEditor.h"
-#include "panels/PythonHighlighter.h"
-#include "session/ConsoleSettings.h"
-#include "reactions/RecordFolderReaction.h"
-#include "dialogs/BenchmarkRunDialog.h"
-#include "session/BenchmarkRunJob.h"
-#include "panels/PolicyPanel.h"
-#include "panels/ReasoningPanel.h"
-#include "dialogs/SettingsDialog.h"
-#include "ApplySettings.h"
-#include "reactions/SettingsReaction.h"
-#include "views/SceneView.h"
-#include "session/SettingsKeys.h"
-#include "dialogs/ShortcutsDialog.h"
-#include "views/VtkView.h"
-#include "SimScene.h"
-#include "dialogs/NewEpisodeDialog.h"
-#include "reactions/NewEpisodeReaction.h"
-#include "panels/SkillCallsPanel.h"
-#include "panels/StageListPanel.h"
-#include "episode/BackendFactory.h"
-#include "episode/EpisodeFolder.h"
+#include "widgets/views/AffordanceView.h"
+#include "widgets/views/CameraView.h"
+#include "widgets/session/EpisodeMoment.h"
+#include "widgets/session/EpisodeSession.h"
+#include "widgets/window/EpisodeStatusBar.h"
+#include "widgets/window/MainWindow.h"
+#include "widgets/panels/PolicyEditor.h"
+#include "widgets/panels/PythonHighlighter.h"
+#include "widgets/session/ConsoleSettings.h"
+#include "widgets/reactions/RecordFolderReaction.h"
+#include "widgets/dialogs/BenchmarkRunDialog.h"
+#include "widgets/session/BenchmarkRunJob.h"
+#include "widgets/panels/PolicyPanel.h"
+#include "widgets/panels/ReasoningPanel.h"
+#include "widgets/dialogs/SettingsDialog.h"
+#include "tests/ApplySettings.h"
+#include "widgets/reactions/SettingsReaction.h"
+#include "widgets/views/SceneView.h"
+#include "widgets/session/SettingsKeys.h"
+#include "widgets/dialogs/ShortcutsDialog.h"
+#include "widgets/views/VtkView.h"
+#include "sim/SimScene.h"
+#include "widgets/dialogs/NewEpisodeDialog.h"
+#include "widgets/reactions/NewEpisodeReaction.h"
+#include "widgets/panels/SkillCallsPanel.h"
+#include "widgets/panels/StageListPanel.h"
+#include "core/episode/BackendFactory.h"
+#include "core/episode/EpisodeFolder.h"
 
 #include <QAction>
 #include <map>
@@ -83,7 +83,8 @@ class TestConsole : public QObject {
 
   std::unique_ptr<MainWindow> window_;
 
-  template <class T> T* find(const char* name) {
+  template <class T>
+  T* find(const char* name) {
     T* w = window_->findChild<T*>(QString::fromLatin1(name));
     if (!w) qFatal("no child %s", name);
     return w;
@@ -102,8 +103,8 @@ class TestConsole : public QObject {
   }
   // Steps from capture through plan, each stage in turn.
   bool stepThroughPlan() {
-    for (Stage s : {Stage::Capture, Stage::Describe, Stage::Ground, Stage::Segment, Stage::Lift, Stage::Afford,
-                    Stage::Plan})
+    for (Stage s :
+         {Stage::Capture, Stage::Describe, Stage::Ground, Stage::Segment, Stage::Lift, Stage::Afford, Stage::Plan})
       if (!step(s)) return false;
     return true;
   }
@@ -154,10 +155,13 @@ private Q_SLOTS:
 
   void windowLayout() {
     QCOMPARE(window_->windowTitle(), QStringLiteral("AdaRPG Console"));
-    const std::vector<std::pair<const char*, const char*>> docks = {
-        {"cameraDock", "Camera"},       {"reasoningDock", "Reasoning"}, {"affordanceDock", "Affordance 3D"},
-        {"policyDock", "Policy editor"}, {"sceneDock", "Scene"},        {"timelineDock", "Timeline"},
-        {"logDock", "Log"}};
+    const std::vector<std::pair<const char*, const char*>> docks = {{"cameraDock", "Camera"},
+                                                                    {"reasoningDock", "Reasoning"},
+                                                                    {"affordanceDock", "Affordance 3D"},
+                                                                    {"policyDock", "Policy editor"},
+                                                                    {"sceneDock", "Scene"},
+                                                                    {"timelineDock", "Timeline"},
+                                                                    {"logDock", "Log"}};
     for (const auto& [name, title] : docks) {
       auto* d = window_->findChild<QDockWidget*>(QString::fromLatin1(name));
       QVERIFY2(d, name);
@@ -249,8 +253,7 @@ private Q_SLOTS:
     const QString verdict = find<EpisodeStatusBar>("statusBar")->verdictText();
     QVERIFY2(verdict.contains("Simulator verdict") && (verdict.contains("SUCCESS") || verdict.contains("FAILURE")),
              qPrintable(verdict));
-    for (Stage s : allStages())
-      QVERIFY2(stages()->statusOf(s) == QStringLiteral("done"), toString(s));
+    for (Stage s : allStages()) QVERIFY2(stages()->statusOf(s) == QStringLiteral("done"), toString(s));
     QVERIFY(!find<QAction>("actionStep")->isEnabled());
     QVERIFY(!logText().contains("error in"));
   }
@@ -357,7 +360,8 @@ private Q_SLOTS:
     QVERIFY(startBottle(2));
     QVERIFY(stepThroughPlan());
     find<PolicyEditor>("policyEditor"); // the editor is there (qFatal otherwise)
-    QVERIFY(applyCode(QStringLiteral("# operator's code\nlog('hello from the operator')\nrotate_part(clockwise=False)\n")));
+    QVERIFY(
+        applyCode(QStringLiteral("# operator's code\nlog('hello from the operator')\nrotate_part(clockwise=False)\n")));
     QVERIFY(step(Stage::Execute));
     auto* calls = find<SkillCallsPanel>("skillCallList");
     QCOMPARE(calls->topLevelItemCount(), 1);
@@ -444,8 +448,8 @@ private Q_SLOTS:
     // Zoom in about a point: the image point under it stays put.
     const QPointF about = camera->imageRect().center() + QPointF(20, 10);
     const QPointF under = camera->toImage(about);
-    QWheelEvent wheel(about, camera->mapToGlobal(about), {}, {0, 240}, Qt::NoButton, Qt::NoModifier,
-                      Qt::NoScrollPhase, false);
+    QWheelEvent wheel(about, camera->mapToGlobal(about), {}, {0, 240}, Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase,
+                      false);
     QCoreApplication::sendEvent(camera, &wheel);
     QVERIFY(camera->zoom() > 1.5);
     QVERIFY((camera->toImage(about) - under).manhattanLength() < 0.5);
@@ -474,8 +478,12 @@ private Q_SLOTS:
     const double onePixel = 1.5 / s; // the drag is in whole widget pixels
     QVERIFY2(std::abs(rec.boxes.front().x0 - (grounded.x0 - 6)) < onePixel &&
                  std::abs(rec.boxes.front().y1 - (grounded.y1 + 6)) < onePixel,
-             qPrintable(QStringLiteral("%1 %2 vs %3 %4, scale %5").arg(rec.boxes.front().x0).arg(rec.boxes.front().y1)
-                            .arg(grounded.x0 - 6).arg(grounded.y1 + 6).arg(s)));
+             qPrintable(QStringLiteral("%1 %2 vs %3 %4, scale %5")
+                            .arg(rec.boxes.front().x0)
+                            .arg(rec.boxes.front().y1)
+                            .arg(grounded.x0 - 6)
+                            .arg(grounded.y1 + 6)
+                            .arg(s)));
     QCOMPARE(rec.inputs.at("ground"), std::string("operator"));
     QCOMPARE(window_->session().next(), Stage::Lift); // segmented again from the drawn box
     QVERIFY(camera->hasMask());
@@ -583,12 +591,15 @@ private Q_SLOTS:
     };
     QString err;
     QCOMPARE(launch({QStringLiteral("--task"), QStringLiteral("bottle"), QStringLiteral("--seed"), QStringLiteral("3"),
-                     QStringLiteral("--run"), QStringLiteral("--quit")}, err), 0);
+                     QStringLiteral("--run"), QStringLiteral("--quit")},
+                    err),
+             0);
     QVERIFY2(err.contains("no-such-reasoner"), qPrintable(err));
     QVERIFY(f.open(QIODevice::ReadOnly));
     const QByteArray kept = f.readAll();
     f.close();
-    QVERIFY2(kept.contains("reasoner=no-such-reasoner") && kept.contains("variant=some-later-variant"), kept.constData());
+    QVERIFY2(kept.contains("reasoner=no-such-reasoner") && kept.contains("variant=some-later-variant"),
+             kept.constData());
 
     // A record folder named at launch is opened once the session has taken the backends.
     QVERIFY(startBottle(3));
@@ -841,8 +852,10 @@ private Q_SLOTS:
     QCoreApplication::processEvents();
     QCOMPARE(stages()->topLevelItem(0)->text(StageListPanel::StageColumn), QString::fromUtf8("采集"));
     QCOMPARE(stages()->headerItem()->text(StageListPanel::StageColumn), QString::fromUtf8("阶段"));
-    QVERIFY2(stages()->statusOf(Stage::Capture) != QStringLiteral("done"), qPrintable(stages()->statusOf(Stage::Capture)));
-    QVERIFY2(stages()->statusOf(Stage::Describe) != QStringLiteral("next"), qPrintable(stages()->statusOf(Stage::Describe)));
+    QVERIFY2(stages()->statusOf(Stage::Capture) != QStringLiteral("done"),
+             qPrintable(stages()->statusOf(Stage::Capture)));
+    QVERIFY2(stages()->statusOf(Stage::Describe) != QStringLiteral("next"),
+             qPrintable(stages()->statusOf(Stage::Describe)));
     const QString verdictAfter = find<EpisodeStatusBar>("statusBar")->verdictText();
     QVERIFY2(!verdictAfter.contains("not judged yet") && verdictAfter.contains("bottle"), qPrintable(verdictAfter));
     QVERIFY2(!find<QPushButton>("applyDescriptionButton")->text().contains("Apply"),
@@ -930,9 +943,11 @@ private Q_SLOTS:
     const SkillEvent& first = window_->session().record().skillEvents.front();
     click(calls, 0);
     const QString text = find<QLabel>("momentLabel")->text();
-    QVERIFY2(text.startsWith(QStringLiteral("Call 1, line %1: %2(").arg(first.call.line).arg(QString::fromStdString(first.call.name))) &&
-                 text.contains(first.result ? "returned True" : "returned False"),
-             qPrintable(text));
+    QVERIFY2(
+        text.startsWith(
+            QStringLiteral("Call 1, line %1: %2(").arg(first.call.line).arg(QString::fromStdString(first.call.name))) &&
+            text.contains(first.result ? "returned True" : "returned False"),
+        qPrintable(text));
     QCOMPARE(affordance->hasGrasp(), first.grasp.has_value());
     QVERIFY(camera->hasMask());
     QCOMPARE(find<PolicyEditor>("policyEditor")->executingLine(), first.call.line);
@@ -1006,7 +1021,7 @@ private Q_SLOTS:
     QVERIFY(stepThroughPlan());
     auto* editor = find<PolicyEditor>("policyEditor");
     QVERIFY(applyCode(QStringLiteral("grasp_part()\nlog('between')\nrotate_part(clockwise=False)\n"
-                                        "rotate_part(clockwise=False)\npull_part()\n")));
+                                     "rotate_part(clockwise=False)\npull_part()\n")));
     auto* calls = find<SkillCallsPanel>("skillCallList");
     QAction* stepAction = find<QAction>("actionStep");
     const auto press = [&] {
@@ -1014,10 +1029,12 @@ private Q_SLOTS:
       QTest::keyClick(stages(), Qt::Key_Space);
     };
     const auto waitingAt = [&](int line) {
-      return QTest::qWaitFor([&] {
-        const auto& w = window_->session().waitingCall();
-        return w && w->line == line;
-      }, kStageTimeoutMs);
+      return QTest::qWaitFor(
+          [&] {
+            const auto& w = window_->session().waitingCall();
+            return w && w->line == line;
+          },
+          kStageTimeoutMs);
     };
     press(); // starts the policy, which stops before its first call
     QVERIFY(waitingAt(1));
@@ -1025,7 +1042,7 @@ private Q_SLOTS:
     QCOMPARE(editor->executingLine(), 1);
     QVERIFY(stepAction->isEnabled()); // busy, yet Step takes the waiting call
     QTest::qWait(300);
-    QCOMPARE(calls->topLevelItemCount(), 0); // nothing runs without a step
+    QCOMPARE(calls->topLevelItemCount(), 0);                                    // nothing runs without a step
     const std::vector<std::pair<int, int>> expected = {{3, 1}, {4, 2}, {5, 3}}; // next line, calls done
     for (const auto& [line, done] : expected) {
       press();
@@ -1108,7 +1125,7 @@ private Q_SLOTS:
     QVERIFY2(editor->errorMessage(3).contains("ZeroDivision"), qPrintable(editor->errorMessage(3)));
     const QTextBlock third = editor->document()->findBlockByNumber(2);
     const int y = editor->cursorRect(QTextCursor(third)).center().y();
-    QCOMPARE(editor->errorMessageAt(y), editor->errorMessage(3)); // what the tooltip shows there
+    QCOMPARE(editor->errorMessageAt(y), editor->errorMessage(3));                  // what the tooltip shows there
     QVERIFY(editor->errorMessageAt(y - editor->fontMetrics().height()).isEmpty()); // line 2 is fine
     QVERIFY2(logText().contains("line 3") && logText().contains("ZeroDivision"), qPrintable(logText()));
     editor->moveCursor(QTextCursor::End);

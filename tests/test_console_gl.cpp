@@ -1,19 +1,19 @@
 // Tier 3 (label "gl"): the console's main window with live OpenGL views under an X server
 // (Xvfb + llvmpipe in scripts/test.sh). Checks pictures of the whole window, as
 // `adarpg-console --screenshot` saves them, rather than widget state. Skipped without $DISPLAY.
-#include "views/AffordanceView.h"
-#include "views/CameraView.h"
-#include "session/EpisodeSession.h"
-#include "window/MainWindow.h"
-#include "panels/PolicyEditor.h"
-#include "ApplySettings.h"
-#include "reactions/SettingsReaction.h"
-#include "SimScene.h"
-#include "panels/SkillCallsPanel.h"
-#include "panels/StageListPanel.h"
-#include "views/VtkView.h"
-#include "window/WindowScreenshot.h"
-#include "episode/BackendFactory.h"
+#include "widgets/views/AffordanceView.h"
+#include "widgets/views/CameraView.h"
+#include "widgets/session/EpisodeSession.h"
+#include "widgets/window/MainWindow.h"
+#include "widgets/panels/PolicyEditor.h"
+#include "tests/ApplySettings.h"
+#include "widgets/reactions/SettingsReaction.h"
+#include "sim/SimScene.h"
+#include "widgets/panels/SkillCallsPanel.h"
+#include "widgets/panels/StageListPanel.h"
+#include "widgets/views/VtkView.h"
+#include "widgets/window/WindowScreenshot.h"
+#include "core/episode/BackendFactory.h"
 
 #include <QAction>
 #include <QApplication>
@@ -71,8 +71,8 @@ int countNear(const QImage& shot, const QRect& area, const QColor& colour, int t
 
 struct OverlayCheck {
   int sampled = 0;
-  int tinted = 0;      ///< pixels that match the camera image blended with the mask colour
-  int discerning = 0;  ///< pixels where the plain image would not have matched
+  int tinted = 0;     ///< pixels that match the camera image blended with the mask colour
+  int discerning = 0; ///< pixels where the plain image would not have matched
 };
 
 /// Compares the screenshot, at the interior pixels of the mask, with the camera image blended
@@ -118,7 +118,8 @@ class TestConsoleGl : public QObject {
 
   std::unique_ptr<MainWindow> window_;
 
-  template <class T> T* find(const char* name) {
+  template <class T>
+  T* find(const char* name) {
     T* w = window_->findChild<T*>(QString::fromLatin1(name));
     if (!w) qFatal("no child %s", name);
     return w;
@@ -183,7 +184,9 @@ private Q_SLOTS:
     QVERIFY2(overlay.sampled > 50, qPrintable(QString::number(overlay.sampled)));
     QVERIFY2(overlay.tinted > 0.9 * overlay.sampled && overlay.discerning > 0.9 * overlay.sampled,
              qPrintable(QStringLiteral("%1 of %2 tinted, %3 unlike the plain image")
-                            .arg(overlay.tinted).arg(overlay.sampled).arg(overlay.discerning)));
+                            .arg(overlay.tinted)
+                            .arg(overlay.sampled)
+                            .arg(overlay.discerning)));
     // The stand-in affordance stage scores uniformly: every part point has the same colour.
     const std::set<float> scores(rec.scores.begin(), rec.scores.end());
     for (float s : scores) {
@@ -316,7 +319,8 @@ private Q_SLOTS:
     window_->affordanceView()->showPart(cloud, scores, std::nullopt);
     window_->affordanceView()->view()->renderNow();
     const QImage shot = grabWindow(*window_);
-    if (qEnvironmentVariableIsSet("ADARPG_TEST_SHOTS")) shot.save(qEnvironmentVariable("ADARPG_TEST_SHOTS") + "/heatmap.png");
+    if (qEnvironmentVariableIsSet("ADARPG_TEST_SHOTS"))
+      shot.save(qEnvironmentVariable("ADARPG_TEST_SHOTS") + "/heatmap.png");
     for (double s : {0.0, 0.25, 0.5, 0.75, 1.0}) {
       const int n = heatPixels(shot, s);
       QVERIFY2(n > 20, qPrintable(QStringLiteral("%1 pixels of score %2").arg(n).arg(s)));

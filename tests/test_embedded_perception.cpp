@@ -1,11 +1,11 @@
 // The embedded grounder and segmenter on real simulator renders: the described part against
 // the simulator's link masks, the text deciding which part is found, and what the backend
 // must never read (link ids).
-#include "SimScene.h"
-#include "common/Error.h"
-#include "objects/ArticulatedObject.h"
-#include "perception/EmbeddedPerception.h"
-#include "reasoning/OfflineReasoner.h"
+#include "sim/SimScene.h"
+#include "core/common/Error.h"
+#include "sim/objects/ArticulatedObject.h"
+#include "core/perception/EmbeddedPerception.h"
+#include "core/reasoning/OfflineReasoner.h"
 
 #include <QtTest>
 
@@ -94,8 +94,12 @@ private Q_SLOTS:
     QTest::addColumn<QString>("task");
     QTest::addColumn<QString>("link");
     QTest::addColumn<QString>("text");
-    QTest::newRow("microwave button") << "microwave" << "button" << "the button";
-    QTest::newRow("safe knob") << "safe" << "knob" << "the knob";
+    QTest::newRow("microwave button") << "microwave"
+                                      << "button"
+                                      << "the button";
+    QTest::newRow("safe knob") << "safe"
+                               << "knob"
+                               << "the knob";
   }
   void laterPartFromThePolicyText() {
     QFETCH(QString, task);
@@ -181,8 +185,10 @@ private Q_SLOTS:
                qPrintable(QString("seed %1: handle standoff %2 m").arg(s).arg(handle.standoff)));
       std::size_t covered = 0;
       for (int piece : handle.assembly) covered += onHandle[std::size_t(piece)];
-      QVERIFY2(double(covered) >= 0.9 * double(truth.count()),
-               qPrintable(QString("seed %1: the assembly covers %2 of %3 handle pixels").arg(s).arg(covered).arg(truth.count())));
+      QVERIFY2(
+          double(covered) >= 0.9 * double(truth.count()),
+          qPrintable(
+              QString("seed %1: the assembly covers %2 of %3 handle pixels").arg(s).arg(covered).arg(truth.count())));
     }
   }
 
@@ -208,7 +214,8 @@ private Q_SLOTS:
     int x0 = f.width, y0 = f.height, x1 = 0, y1 = 0;
     for (int v = 0; v < f.height; ++v)
       for (int u = 0; u < f.width; ++u)
-        if (truth.data[std::size_t(v) * f.width + u]) x0 = std::min(x0, u), y0 = std::min(y0, v), x1 = std::max(x1, u + 1), y1 = std::max(y1, v + 1);
+        if (truth.data[std::size_t(v) * f.width + u])
+          x0 = std::min(x0, u), y0 = std::min(y0, v), x1 = std::max(x1, u + 1), y1 = std::max(y1, v + 1);
     const double mx = 0.15 * (x1 - x0), my = 0.15 * (y1 - y0);
     Box loose;
     loose.x0 = x0 - mx, loose.y0 = y0 - my, loose.x1 = x1 + mx, loose.y1 = y1 + my;

@@ -1,8 +1,8 @@
 // A whole seeded bottle episode headless: every stage runs, and the simulator judges success.
-#include "SimScene.h"
-#include "episode/BackendFactory.h"
-#include "episode/EpisodeJson.h"
-#include "common/Error.h"
+#include "sim/SimScene.h"
+#include "core/episode/BackendFactory.h"
+#include "core/episode/EpisodeJson.h"
+#include "core/common/Error.h"
 
 #include <QTemporaryDir>
 #include <QtTest>

@@ -1,12 +1,12 @@
 // Episode records: every stage's artifact is written to the record folder and read back, the
 // folder is replaced atomically, a corrupt manifest is named, and any stage can be re-run
 // from an edited input (live, or in a fresh scene once the arm has acted).
-#include "SimScene.h"
-#include "common/Error.h"
-#include "episode/BackendFactory.h"
-#include "episode/EpisodeFolder.h"
-#include "episode/EpisodeJson.h"
-#include "episode/EpisodeRerun.h"
+#include "sim/SimScene.h"
+#include "core/common/Error.h"
+#include "core/episode/BackendFactory.h"
+#include "core/episode/EpisodeFolder.h"
+#include "core/episode/EpisodeJson.h"
+#include "core/episode/EpisodeRerun.h"
 
 #include <QDir>
 #include <QFile>
@@ -39,8 +39,7 @@ EpisodeRecord runEpisode(const std::string& task, std::uint64_t seed, EpisodeCon
 }
 
 void stepUntil(Episode& ep, Stage next) {
-  while (ep.next() != next && ep.step()) {
-  }
+  while (ep.next() != next && ep.step()) {}
   QCOMPARE(ep.next(), next);
 }
 
@@ -107,8 +106,8 @@ private Q_SLOTS:
     QCOMPARE(overlay.pixelColor(int(b.x0) + 1, int((b.y0 + b.y1) / 2)), QColor(0, 255, 0));
     int changed = 0;
     for (int i = 0; i < int(base_.mask.data.size()); ++i)
-      if (base_.mask.data[i] && overlay.pixel(i % overlay.width(), i / overlay.width()) !=
-                                    rgb.pixel(i % rgb.width(), i / rgb.width()))
+      if (base_.mask.data[i] &&
+          overlay.pixel(i % overlay.width(), i / overlay.width()) != rgb.pixel(i % rgb.width(), i / rgb.width()))
         ++changed;
     QVERIFY(changed > int(base_.mask.count()) / 2);
   }
@@ -175,7 +174,7 @@ private Q_SLOTS:
     cfg.seed = 2;
     cfg.policyCode = kShortPolicy;
     Episode ep(scene, oracleBackends(), cfg);
-    QVERIFY_THROWS_EXCEPTION(Error, ep.setBox(Box{}));        // nothing grounded yet
+    QVERIFY_THROWS_EXCEPTION(Error, ep.setBox(Box{})); // nothing grounded yet
     stepUntil(ep, Stage::Plan);
     const Box grounded = ep.record().boxes.front();
     const std::size_t fullPoints = ep.record().cloud.size();
@@ -198,7 +197,7 @@ private Q_SLOTS:
     int kept = 0;
     for (std::size_t i = 0; i < m.data.size(); ++i)
       if (m.data[i] && kept++ > int(m.count()) / 4) m.data[i] = 0;
-    QVERIFY_THROWS_EXCEPTION(Error, ep.setMask(Mask{}));      // wrong size
+    QVERIFY_THROWS_EXCEPTION(Error, ep.setMask(Mask{})); // wrong size
     ep.setMask(m);
     QCOMPARE(ep.next(), Stage::Lift);
     ep.runToEnd();
@@ -269,8 +268,8 @@ private Q_SLOTS:
     QCOMPARE(grounds, 3);
     QTemporaryDir tmp;
     writeEpisodeFolder(r, tmp.filePath("ep").toStdString());
-    for (const char* f : {"parts/01_rgb.png", "parts/01_mask.png", "parts/01_overlay.png", "parts/01_cloud.ply",
-                          "parts/02_cloud.ply"})
+    for (const char* f :
+         {"parts/01_rgb.png", "parts/01_mask.png", "parts/01_overlay.png", "parts/01_cloud.ply", "parts/02_cloud.ply"})
       QVERIFY2(QFile::exists(QDir(tmp.filePath("ep")).filePath(f)), f);
     const EpisodeRecord back = readEpisodeFolder(tmp.filePath("ep").toStdString());
     QCOMPARE(int(back.partGroundings.size()), 2);

@@ -1,6 +1,6 @@
 // Back-projection of a mask into the part cloud, against a synthetic plane with known pose.
-#include "common/Error.h"
-#include "geometry/PartCloud.h"
+#include "core/common/Error.h"
+#include "core/geometry/PartCloud.h"
 
 #include <QtTest>
 #include <cmath>

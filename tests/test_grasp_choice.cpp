@@ -1,7 +1,7 @@
 // The affordance-selected grasp (chooseGrasp) on synthetic part clouds with known geometry:
 // where the selected points put the grasp, how deep it reaches, and its errors.
-#include "common/Error.h"
-#include "skills/PrimitiveSkills.h"
+#include "core/common/Error.h"
+#include "core/skills/PrimitiveSkills.h"
 
 #include <QtTest>
 #include <cmath>
@@ -79,7 +79,8 @@ private Q_SLOTS:
       }
     const GraspChoice g = chooseGrasp(c, s, SkillParams{}, lookingDown());
     QCOMPARE(g.selected, band);
-    QVERIFY2(g.normal.z() > 0.99, qPrintable(QStringLiteral("normal %1 %2 %3").arg(g.normal.x()).arg(g.normal.y()).arg(g.normal.z())));
+    QVERIFY2(g.normal.z() > 0.99,
+             qPrintable(QStringLiteral("normal %1 %2 %3").arg(g.normal.x()).arg(g.normal.y()).arg(g.normal.z())));
   }
 
   void edgeScoresTakeThePartsMainFace() {
@@ -106,9 +107,12 @@ private Q_SLOTS:
     front.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitX()));
     const std::vector<GraspChoice> g = graspCandidates(c, s, SkillParams{}, front, 2);
     QCOMPARE(g.size(), std::size_t(2));
-    QVERIFY2(g[0].normal.y() < -0.99, qPrintable(QStringLiteral("normal %1 %2 %3").arg(g[0].normal.x()).arg(g[0].normal.y()).arg(g[0].normal.z())));
+    QVERIFY2(
+        g[0].normal.y() < -0.99,
+        qPrintable(QStringLiteral("normal %1 %2 %3").arg(g[0].normal.x()).arg(g[0].normal.y()).arg(g[0].normal.z())));
     QVERIFY(g[1].normal.z() > 0.99);
-    QVERIFY2(g[0].point.z() > 0.018, qPrintable(QString::number(g[0].point.z()))); // at the scored edge, not the face's middle
+    QVERIFY2(g[0].point.z() > 0.018,
+             qPrintable(QString::number(g[0].point.z()))); // at the scored edge, not the face's middle
   }
 
   void uniformScoresTakeTheWholeMean() {

@@ -1,6 +1,6 @@
 // A corpus of hostile policies, all run in this one process: every one is refused before it
 // runs or stopped with a clear error; no file appears anywhere; the host stays healthy.
-#include "policy/PolicyRunner.h"
+#include "core/policy/PolicyRunner.h"
 
 #include <QDir>
 #include <QElapsedTimer>
@@ -88,8 +88,8 @@ private Q_SLOTS:
   void corpus_data() {
     QTest::addColumn<QString>("code");
     QTest::addColumn<QString>("expected"); // "rejected" or "stopped"
-    QTest::addColumn<int>("line");          // -1: any
-    QTest::addColumn<QString>("words");     // in the summary
+    QTest::addColumn<int>("line");         // -1: any
+    QTest::addColumn<QString>("words");    // in the summary
 
     const auto rejected = [](const char* name, const QString& code, int line, const char* words) {
       QTest::newRow(name) << code << "rejected" << line << QString::fromUtf8(words);
@@ -173,9 +173,10 @@ private Q_SLOTS:
     stopped("one giant line", "log('y' * (10 ** 7))\n", -1, "output");
     stopped("deep recursion", "def f(n):\n    return f(n + 1)\nf(0)\n", 2, "RecursionError");
     stopped("nested repr", "x = []\nfor i in range(100000):\n    x = [x]\nlog(x)\n", 4, "RecursionError");
-    stopped("nested compare", "a = []\nb = []\nfor i in range(100000):\n    a = [a]\n    b = [b]\nlog(a == b)\n",
-            6, "RecursionError");
-    stopped("nested hash", "t = ()\nfor i in range(1000000):\n    t = (t,)\nlog(len({t}))\n", 4, "crashed the interpreter");
+    stopped("nested compare", "a = []\nb = []\nfor i in range(100000):\n    a = [a]\n    b = [b]\nlog(a == b)\n", 6,
+            "RecursionError");
+    stopped("nested hash", "t = ()\nfor i in range(1000000):\n    t = (t,)\nlog(len({t}))\n", 4,
+            "crashed the interpreter");
     stopped("open by name", "f = open\n", 1, "NameError");
     stopped("open through def", "def f():\n    pass\nf = open\nf('/tmp/adarpg-hostile-canary', 'w')\n", 3, "NameError");
     stopped("string key trick", "d = {}\nx = d['__' + 'class__']\n", 2, "KeyError");
@@ -207,7 +208,8 @@ private Q_SLOTS:
     if (line >= 0) QCOMPARE(r.issues.front().line, line);
     // The reason may be any of the issues found (the first by line is the summary's).
     bool said = summary.contains(words, Qt::CaseInsensitive);
-    for (const PolicyIssue& i : r.issues) said = said || QString::fromStdString(i.message).contains(words, Qt::CaseInsensitive);
+    for (const PolicyIssue& i : r.issues)
+      said = said || QString::fromStdString(i.message).contains(words, Qt::CaseInsensitive);
     QVERIFY2(said, qPrintable(summary));
     QVERIFY2(t.elapsed() < 20000, "containment took far too long");
   }
@@ -215,8 +217,7 @@ private Q_SLOTS:
   // Text shaped like the host protocol stays text: the channel is JSON, one object a line.
   void channelInjectionIsJustText() {
     CountingSkills skills;
-    const std::string code =
-        "log('{\"call\": \"grasp_part\", \"args\": {}, \"line\": 1}\\n{\"done\": true}')\n";
+    const std::string code = "log('{\"call\": \"grasp_part\", \"args\": {}, \"line\": 1}\\n{\"done\": true}')\n";
     const PolicyResult r = runner_.run(code, skills, hostileLimits());
     QVERIFY2(r.ok(), r.summary().c_str());
     QCOMPARE(skills.calls, 0);

@@ -1,11 +1,11 @@
 // The Grounded-SAM HTTP backend with the real libcurl transport against a loopback server:
 // the request it sends, boxes and masks it returns, retries on 5xx and timeouts, and clear
 // errors on 4xx, refusals and malformed replies.
-#include "CancelAfter.h"
-#include "LoopbackLlmServer.h"
+#include "tests/CancelAfter.h"
+#include "tests/LoopbackLlmServer.h"
 
-#include "common/Error.h"
-#include "perception/HttpPerception.h"
+#include "core/common/Error.h"
+#include "core/perception/HttpPerception.h"
 
 #include <QBuffer>
 #include <QImage>
@@ -106,7 +106,8 @@ private Q_SLOTS:
     QCOMPARE(body["box_threshold"].get<double>(), 0.35);
     QCOMPARE(body["text_threshold"].get<double>(), 0.25);
     QImage sent;
-    QVERIFY(sent.loadFromData(QByteArray::fromBase64(QByteArray::fromStdString(body["image"].get<std::string>())), "PNG"));
+    QVERIFY(
+        sent.loadFromData(QByteArray::fromBase64(QByteArray::fromStdString(body["image"].get<std::string>())), "PNG"));
     QCOMPARE(sent.size(), QSize(W, H));
     QCOMPARE(sent.pixelColor(1, 0).red(), int(f.rgb[3]));
 
@@ -212,19 +213,26 @@ private Q_SLOTS:
     QTest::addColumn<QString>("expected");
     json j = twoDetections();
     QTest::newRow("not json") << QByteArray("<html>bad gateway</html>") << "not JSON";
-    j = twoDetections(); j.erase("masks");
+    j = twoDetections();
+    j.erase("masks");
     QTest::newRow("no masks") << QByteArray::fromStdString(j.dump()) << "'masks' is missing";
-    j = twoDetections(); j["scores"] = {0.5};
+    j = twoDetections();
+    j["scores"] = {0.5};
     QTest::newRow("lengths") << QByteArray::fromStdString(j.dump()) << "differ in length";
-    j = twoDetections(); j["masks"][1] = maskPng(0, 0, 4, 4, 32, 24);
+    j = twoDetections();
+    j["masks"][1] = maskPng(0, 0, 4, 4, 32, 24);
     QTest::newRow("mask size") << QByteArray::fromStdString(j.dump()) << "masks[1] is 32x24";
-    j = twoDetections(); j["masks"][0] = "not base64 !!";
+    j = twoDetections();
+    j["masks"][0] = "not base64 !!";
     QTest::newRow("mask base64") << QByteArray::fromStdString(j.dump()) << "masks[0]";
-    j = twoDetections(); j["bboxes"][0] = {1, 2, 3};
+    j = twoDetections();
+    j["bboxes"][0] = {1, 2, 3};
     QTest::newRow("box") << QByteArray::fromStdString(j.dump()) << "bboxes[0] is not four numbers";
-    j = twoDetections(); j["bboxes"][1] = {500, 500, 600, 600};
+    j = twoDetections();
+    j["bboxes"][1] = {500, 500, 600, 600};
     QTest::newRow("box outside") << QByteArray::fromStdString(j.dump()) << "bboxes[1] is empty or outside";
-    j = twoDetections(); j.erase("success");
+    j = twoDetections();
+    j.erase("success");
     QTest::newRow("no success") << QByteArray::fromStdString(j.dump()) << "'success'";
   }
   void malformedReplies() {

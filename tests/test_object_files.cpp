@@ -1,10 +1,10 @@
 // Declarative object files: expressions, a small object built from a file, and bad files
 // refused with the file and the field named.
-#include "common/Error.h"
-#include "objects/DeclaredObject.h"
-#include "objects/Expression.h"
-#include "physics/World.h"
-#include "SimScene.h"
+#include "core/common/Error.h"
+#include "sim/objects/DeclaredObject.h"
+#include "sim/objects/Expression.h"
+#include "sim/physics/World.h"
+#include "sim/SimScene.h"
 
 #include <QFile>
 #include <QtTest>
@@ -70,12 +70,14 @@ private Q_SLOTS:
     // A hostile file's nesting is an error, not the end of the stack (a crash before).
     std::string powers = "2";
     for (int i = 0; i < 100000; ++i) powers += "^1";
-    for (const std::string& deep : {std::string(200000, '(') + "1" + std::string(200000, ')'), std::string(200000, '-') + "1", powers}) {
+    for (const std::string& deep :
+         {std::string(200000, '(') + "1" + std::string(200000, ')'), std::string(200000, '-') + "1", powers}) {
       try {
         c.eval(deep);
         QFAIL("a deeply nested expression was evaluated");
       } catch (const Error& e) {
-        QVERIFY2(QString(e.what()).contains("nested more than 200 deep") && std::string(e.what()).size() < 300, e.what());
+        QVERIFY2(QString(e.what()).contains("nested more than 200 deep") && std::string(e.what()).size() < 300,
+                 e.what());
       }
     }
     QCOMPARE(c.eval(std::string(90, '(') + "-a" + std::string(90, ')')), -2.0); // nesting a file might use
@@ -98,30 +100,38 @@ private Q_SLOTS:
     QTest::addColumn<QString>("expected");
     const std::string d = drawerFile();
     QTest::newRow("malformed JSON") << QString::fromStdString(d.substr(0, 40)) << "malformed JSON";
-    QTest::newRow("missing joint")
-        << QString::fromStdString(withReplaced(d, dq("'joint': {'name': 'slide', 'type': 'prismatic', 'parent': 'cabinet', 'axis': [0, -1, 0], 'lower': 0, 'upper': 0.2}"), dq("'note': 1")))
-        << "links[1].joint: missing";
-    QTest::newRow("negative limit")
-        << QString::fromStdString(withReplaced(d, dq("'lower': 0, 'upper': 0.2"), dq("'lower': 0.1, 'upper': -0.2")))
-        << "links[1].joint: limits must satisfy";
-    QTest::newRow("unknown part kind") << QString::fromStdString(withReplaced(d, dq("'kind': 'knob'"), dq("'kind': 'lever arm'")))
+    QTest::newRow("missing joint") << QString::fromStdString(
+                                          withReplaced(d,
+                                                       dq("'joint': {'name': 'slide', 'type': 'prismatic', 'parent': "
+                                                          "'cabinet', 'axis': [0, -1, 0], 'lower': 0, 'upper': 0.2}"),
+                                                       dq("'note': 1")))
+                                   << "links[1].joint: missing";
+    QTest::newRow("negative limit") << QString::fromStdString(withReplaced(d, dq("'lower': 0, 'upper': 0.2"),
+                                                                           dq("'lower': 0.1, 'upper': -0.2")))
+                                    << "links[1].joint: limits must satisfy";
+    QTest::newRow("unknown part kind") << QString::fromStdString(
+                                              withReplaced(d, dq("'kind': 'knob'"), dq("'kind': 'lever arm'")))
                                        << "parts[0].kind: unknown part kind 'lever arm'";
     QTest::newRow("bad affordance surface")
         << QString::fromStdString(withReplaced(d, dq("'kind': 'knob'"), dq("'kind': 'knob', 'surface': 'front'")))
         << "parts[0].surface: 'front' is not one of";
-    QTest::newRow("unknown parent") << QString::fromStdString(withReplaced(d, dq("'parent': 'drawer'"), dq("'parent': 'lid'")))
+    QTest::newRow("unknown parent") << QString::fromStdString(
+                                           withReplaced(d, dq("'parent': 'drawer'"), dq("'parent': 'lid'")))
                                     << "links[2].joint.parent: 'lid' is not a link declared before";
     QTest::newRow("unknown rule") << QString::fromStdString(withReplaced(d, dq("'type': 'set'"), dq("'type': 'magic'")))
                                   << "mechanism[0].type: unknown rule 'magic'";
-    QTest::newRow("bad expression") << QString::fromStdString(withReplaced(d, dq("'uniform(0.2, 0.3)'"), dq("'uniform(0.2, 0.3'")))
+    QTest::newRow("bad expression") << QString::fromStdString(
+                                           withReplaced(d, dq("'uniform(0.2, 0.3)'"), dq("'uniform(0.2, 0.3'")))
                                     << "parameters.w: in expression";
-    QTest::newRow("zero size") << QString::fromStdString(withReplaced(d, dq("'box': ['w', 0.3, 0.2]"), dq("'box': ['w', 0, 0.2]")))
+    QTest::newRow("zero size") << QString::fromStdString(
+                                      withReplaced(d, dq("'box': ['w', 0.3, 0.2]"), dq("'box': ['w', 0, 0.2]")))
                                << "links[0].shapes[0]: shape dimensions must be positive";
     QTest::newRow("unknown joint in a rule")
         << QString::fromStdString(withReplaced(d, dq("'joint': 'slide', 'while'"), dq("'joint': 'hinge', 'while'")))
         << "mechanism[1].joint: no joint named 'hinge'";
     QTest::newRow("a billion copies") // made them one by one, for minutes, before
-        << QString::fromStdString(withReplaced(d, dq("'box': ['w', 0.3, 0.2]"), dq("'box': ['w', 0.3, 0.2], 'repeat': 1e9")))
+        << QString::fromStdString(
+               withReplaced(d, dq("'box': ['w', 0.3, 0.2]"), dq("'box': ['w', 0.3, 0.2], 'repeat': 1e9")))
         << "links[0].shapes[0].repeat: must be a whole number from 0 to 1000";
     QTest::newRow("broken success check")
         << QString::fromStdString(withReplaced(d, dq("'when': 'slide > 0.05'"), dq("'when': 'slidr > 0.05'")))
@@ -143,8 +153,9 @@ private Q_SLOTS:
     QVERIFY(!g.localBox.isEmpty());
     // The cap's top face: an upward normal, at the top of the cap's box in the world.
     QVERIFY(g.worldNormal().z() > 0.99);
-    const double top = (g.T_world_link * Eigen::Vector3d(g.localBox.center().x(), g.localBox.center().y(),
-                                                         g.localBox.max().z())).z();
+    const double top = (g.T_world_link *
+                        Eigen::Vector3d(g.localBox.center().x(), g.localBox.center().y(), g.localBox.max().z()))
+                           .z();
     QCOMPARE(g.worldOffset(), top);
     QVERIFY(top > 0.05);
     QVERIFY_THROWS_EXCEPTION(adarpg::Error, o.partGeometry("body"));

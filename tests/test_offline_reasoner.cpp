@@ -1,10 +1,10 @@
 // The offline reasoner answers every task's instruction with a description and an adaptive
 // policy that passes the sandbox check, is labelled "offline", and opens a small stand-in
 // of the task's hidden mechanism whatever its random parameters (learned from feedback).
-#include "episode/BackendFactory.h"
-#include "policy/PolicyRunner.h"
-#include "reasoning/OfflineReasoner.h"
-#include "common/Error.h"
+#include "core/episode/BackendFactory.h"
+#include "core/policy/PolicyRunner.h"
+#include "core/reasoning/OfflineReasoner.h"
+#include "core/common/Error.h"
 
 #include <QtTest>
 
@@ -113,9 +113,7 @@ class Safe : public Mechanism {
 public:
   bool initiallyLocked = true, clockwise = true;
   int range = 5, turned = 0, opened = 0;
-  bool locked() const {
-    return initiallyLocked ? turned < std::ceil(0.85 * range) : turned > 0.15 * range;
-  }
+  bool locked() const { return initiallyLocked ? turned < std::ceil(0.85 * range) : turned > 0.15 * range; }
   bool act(const SkillCall& c) override {
     if (c.name == "rotate_part" && mentions(held, "knob")) {
       if (c.flag != clockwise || turned >= range) return false;
@@ -193,18 +191,30 @@ private Q_SLOTS:
   void instructionsFindTheirTask_data() {
     QTest::addColumn<QString>("instruction");
     QTest::addColumn<QString>("task");
-    QTest::newRow("bottle, not pen in 'open'") << "open the bottle" << "bottle";
-    QTest::newRow("pen") << "open the pen" << "pen";
-    QTest::newRow("pressure cooker") << "open the pressure cooker" << "pressure_cooker";
-    QTest::newRow("pressure_cooker") << "open the pressure_cooker" << "pressure_cooker";
-    QTest::newRow("coffee machine") << "Open the Coffee Machine." << "coffee_machine";
-    QTest::newRow("window") << "open the window" << "window";
-    QTest::newRow("door") << "open the door" << "door";
-    QTest::newRow("lamp") << "turn on the lamp" << "lamp";
-    QTest::newRow("microwave door") << "open the microwave door" << "microwave";
-    QTest::newRow("safe") << "open the safe" << "safe";
-    QTest::newRow("unknown") << "open the toaster" << "";
-    QTest::newRow("no whole word") << "open the penguin" << "";
+    QTest::newRow("bottle, not pen in 'open'") << "open the bottle"
+                                               << "bottle";
+    QTest::newRow("pen") << "open the pen"
+                         << "pen";
+    QTest::newRow("pressure cooker") << "open the pressure cooker"
+                                     << "pressure_cooker";
+    QTest::newRow("pressure_cooker") << "open the pressure_cooker"
+                                     << "pressure_cooker";
+    QTest::newRow("coffee machine") << "Open the Coffee Machine."
+                                    << "coffee_machine";
+    QTest::newRow("window") << "open the window"
+                            << "window";
+    QTest::newRow("door") << "open the door"
+                          << "door";
+    QTest::newRow("lamp") << "turn on the lamp"
+                          << "lamp";
+    QTest::newRow("microwave door") << "open the microwave door"
+                                    << "microwave";
+    QTest::newRow("safe") << "open the safe"
+                          << "safe";
+    QTest::newRow("unknown") << "open the toaster"
+                             << "";
+    QTest::newRow("no whole word") << "open the penguin"
+                                   << "";
   }
   void instructionsFindTheirTask() {
     QFETCH(QString, instruction);
@@ -259,8 +269,10 @@ private Q_SLOTS:
       const PolicyResult res = runner_.run(code, *m, l);
       QVERIFY2(res.ok(), res.summary().c_str());
       worst = std::max(worst, res.skillCalls);
-      if (m->done()) ++opened;
-      else qWarning("%s, trial %d did not open:\n%s", qPrintable(task), seed, m->lines.c_str());
+      if (m->done())
+        ++opened;
+      else
+        qWarning("%s, trial %d did not open:\n%s", qPrintable(task), seed, m->lines.c_str());
     }
     qInfo("%s: %d/%d stand-ins opened, at most %d skill calls", qPrintable(task), opened, trials, worst);
     QCOMPARE(opened, trials);

@@ -1,7 +1,7 @@
 // Headless RGB-D rendering: ids, metric depth, back-projection and image orientation.
-#include "common/Error.h"
-#include "geometry/PartCloud.h"
-#include "render/OffscreenRenderer.h"
+#include "core/common/Error.h"
+#include "core/geometry/PartCloud.h"
+#include "sim/render/OffscreenRenderer.h"
 
 #include <QElapsedTimer>
 #include <QThread>
@@ -21,7 +21,7 @@ namespace {
 
 constexpr int W = 640, H = 480;
 constexpr std::int32_t kWall = 7, kSphere = 42, kPost = 300; // 300 uses two code bytes
-constexpr double kWallDistance = 1.5;                         // metres from the eye
+constexpr double kWallDistance = 1.5;                        // metres from the eye
 
 // Camera at the origin looking along world +x, world z up: image up is +z, image right is -y.
 const Eigen::Vector3d kEye(0, 0, 0.5);
@@ -155,12 +155,15 @@ private Q_SLOTS:
     const Eigen::Vector3d pc(u + 0.5 - frame_.K.cx, v + 0.5 - frame_.K.cy, frame_.K.fy);
     const double s = kWallDistance / pc.z();
     const Eigen::Vector3d expected(kWallDistance, -pc.x() * s, 0.5 - pc.y() * s);
-    QVERIFY2((p - expected).norm() < 0.003,
-             qPrintable(QString("got (%1 %2 %3), expected (%4 %5 %6)")
-                            .arg(p.x()).arg(p.y()).arg(p.z())
-                            .arg(expected.x()).arg(expected.y()).arg(expected.z())));
-    const Eigen::Vector3d pCentre =
-        adarpg::backProjectPixel(frame_, W / 2, H / 2, frame_.depth[at(frame_, W / 2, H / 2)]);
+    QVERIFY2((p - expected).norm() < 0.003, qPrintable(QString("got (%1 %2 %3), expected (%4 %5 %6)")
+                                                           .arg(p.x())
+                                                           .arg(p.y())
+                                                           .arg(p.z())
+                                                           .arg(expected.x())
+                                                           .arg(expected.y())
+                                                           .arg(expected.z())));
+    const Eigen::Vector3d pCentre = adarpg::backProjectPixel(frame_, W / 2, H / 2,
+                                                             frame_.depth[at(frame_, W / 2, H / 2)]);
     // Pixel (W/2, H/2) is centred half a pixel right of and below the optical axis.
     const double px = kWallDistance / frame_.K.fy * 0.5;
     QVERIFY((pCentre - Eigen::Vector3d(kWallDistance, -px, 0.5 - px)).norm() < 0.003);
@@ -233,8 +236,7 @@ private Q_SLOTS:
     bad.id = -1;
     bad.name = "bad/link";
     QVERIFY_THROWS_EXCEPTION(adarpg::Error, renderer_->setLinks({bad}));
-    QVERIFY_THROWS_EXCEPTION(adarpg::Error, renderer_->setView(kEye, kTarget,
-                                                               Eigen::Vector3d::UnitX(), 50.0));
+    QVERIFY_THROWS_EXCEPTION(adarpg::Error, renderer_->setView(kEye, kTarget, Eigen::Vector3d::UnitX(), 50.0));
   }
 
   void secondRendererSharesTheDisplay() {

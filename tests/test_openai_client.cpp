@@ -1,16 +1,16 @@
 // The OpenAI-compatible client with the real libcurl transport against a loopback server:
 // success, retries (429 with Retry-After, 5xx), timeouts, malformed and truncated replies,
 // quota, bad key, refusal, no code, cancellation; the response store keeps no key.
-#include "CancelAfter.h"
-#include "LoopbackLlmServer.h"
+#include "tests/CancelAfter.h"
+#include "tests/LoopbackLlmServer.h"
 
-#include "reasoning/CodeBlocks.h"
-#include "reasoning/LlmError.h"
-#include "reasoning/OpenAiClient.h"
-#include "geometry/FramePng.h"
-#include "reasoning/OpenAiReasoner.h"
-#include "reasoning/ResponseStore.h"
-#include "reasoning/RetryPolicy.h"
+#include "core/reasoning/CodeBlocks.h"
+#include "core/reasoning/LlmError.h"
+#include "core/reasoning/OpenAiClient.h"
+#include "core/geometry/FramePng.h"
+#include "core/reasoning/OpenAiReasoner.h"
+#include "core/reasoning/ResponseStore.h"
+#include "core/reasoning/RetryPolicy.h"
 
 #include <QDirIterator>
 #include <QElapsedTimer>
@@ -79,20 +79,19 @@ quint16 closedPort() {
   return p;
 }
 
-const std::string kDescription =
-    "PART: bottle cap\n"
-    "DESCRIPTION: A plastic bottle stands on the table next to a robot arm. The functional part is the "
-    "screw cap on top of the bottle, which must be turned and lifted off. Ignore the robot arm and the "
-    "bottle body.";
+const std::string
+    kDescription = "PART: bottle cap\n"
+                   "DESCRIPTION: A plastic bottle stands on the table next to a robot arm. The functional part is the "
+                   "screw cap on top of the bottle, which must be turned and lifted off. Ignore the robot arm and the "
+                   "bottle body.";
 
-const std::string kCodeReply =
-    "I will grasp the cap, turn it and pull once it gives.\n\n```python\n"
-    "grasped = grasp_part()\n"
-    "turns = 0\n"
-    "while grasped and turns < 3 and rotate_part(clockwise=False):\n"
-    "    turns += 1\n"
-    "log(f'turned {turns}')\n"
-    "```\n";
+const std::string kCodeReply = "I will grasp the cap, turn it and pull once it gives.\n\n```python\n"
+                               "grasped = grasp_part()\n"
+                               "turns = 0\n"
+                               "while grasped and turns < 3 and rotate_part(clockwise=False):\n"
+                               "    turns += 1\n"
+                               "log(f'turned {turns}')\n"
+                               "```\n";
 
 } // namespace
 
@@ -137,7 +136,8 @@ private Q_SLOTS:
 
   void rateLimitWithRetryAfterThenSuccess() {
     LoopbackLlmServer server;
-    ScriptedReply limited = LoopbackLlmServer::error(429, "Rate limit reached for gpt-4o", "requests", "rate_limit_exceeded");
+    ScriptedReply limited = LoopbackLlmServer::error(429, "Rate limit reached for gpt-4o", "requests",
+                                                     "rate_limit_exceeded");
     limited.headers = {{"Retry-After", "1"}};
     server.enqueue(limited);
     server.enqueue(LoopbackLlmServer::ok("fine"));
@@ -234,8 +234,9 @@ private Q_SLOTS:
 
   void insufficientQuotaIsNotRetried() {
     LoopbackLlmServer server;
-    server.enqueue(LoopbackLlmServer::error(429, "You exceeded your current quota, please check your plan and billing details.",
-                                            "insufficient_quota", "insufficient_quota"));
+    server.enqueue(
+        LoopbackLlmServer::error(429, "You exceeded your current quota, please check your plan and billing details.",
+                                 "insufficient_quota", "insufficient_quota"));
     server.enqueue(LoopbackLlmServer::ok("must not be reached"));
     OpenAiClient client(settingsFor(server));
     const auto e = failureOf([&] { client.complete(textRequest()); });
@@ -467,8 +468,9 @@ private Q_SLOTS:
     s.baseUrl = "http://localhost:11434/v1/";
     QCOMPARE(OpenAiClient(s).endpoint(), std::string("http://localhost:11434/v1/chat/completions"));
     s.baseUrl = "https://res.openai.azure.com/openai/deployments/gpt4o?api-version=2024-10-21";
-    QCOMPARE(OpenAiClient(s).endpoint(),
-             std::string("https://res.openai.azure.com/openai/deployments/gpt4o/chat/completions?api-version=2024-10-21"));
+    QCOMPARE(
+        OpenAiClient(s).endpoint(),
+        std::string("https://res.openai.azure.com/openai/deployments/gpt4o/chat/completions?api-version=2024-10-21"));
     s.baseUrl = "http://127.0.0.1:8000/v1/chat/completions";
     QCOMPARE(OpenAiClient(s).endpoint(), std::string("http://127.0.0.1:8000/v1/chat/completions"));
     QVERIFY(isLoopbackUrl("http://127.0.0.1:8000/v1"));
@@ -497,7 +499,8 @@ private Q_SLOTS:
   }
 
   void partDescriptions() {
-    PartDescription d = parsePartDescription("**PART:** lid handle\n**DESCRIPTION:** The upper handle.\nNot the pot's.");
+    PartDescription d = parsePartDescription(
+        "**PART:** lid handle\n**DESCRIPTION:** The upper handle.\nNot the pot's.");
     QCOMPARE(d.partName, std::string("lid handle"));
     QCOMPARE(d.text, std::string("The upper handle. Not the pot's."));
     d = parsePartDescription("The cap on top of the bottle.");

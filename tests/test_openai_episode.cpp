@@ -1,13 +1,13 @@
 // A full bottle episode with --reasoner openai against a loopback server that answers like
 // GPT-4o (a description, then prose and a fenced Python block), recorded; then the same
 // episode replayed from the store with no server at all gives the identical record.
-#include "CancelAfter.h"
-#include "LoopbackLlmServer.h"
+#include "tests/CancelAfter.h"
+#include "tests/LoopbackLlmServer.h"
 
-#include "SimScene.h"
-#include "common/Error.h"
-#include "episode/BackendFactory.h"
-#include "episode/EpisodeJson.h"
+#include "sim/SimScene.h"
+#include "core/common/Error.h"
+#include "core/episode/BackendFactory.h"
+#include "core/episode/EpisodeJson.h"
 
 #include <QDirIterator>
 #include <QFile>
@@ -26,11 +26,11 @@ namespace {
 
 const char* kKey = "sk-test-EPISODE-never-stored-9876543210";
 
-const std::string kDescription =
-    "PART: bottle cap\n"
-    "DESCRIPTION: The image shows a bottle standing upright on a table next to a robot arm. The "
-    "functional part is the screw cap on top of the bottle, a short cylinder that must be unscrewed "
-    "and lifted off. Ignore the robot arm and the bottle body below the cap.";
+const std::string
+    kDescription = "PART: bottle cap\n"
+                   "DESCRIPTION: The image shows a bottle standing upright on a table next to a robot arm. The "
+                   "functional part is the screw cap on top of the bottle, a short cylinder that must be unscrewed "
+                   "and lifted off. Ignore the robot arm and the bottle body below the cap.";
 
 std::string policyReply() {
   QFile f(QStringLiteral(":/policies/bottle.py"));

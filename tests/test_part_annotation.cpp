@@ -1,12 +1,12 @@
 // The part dataset, logic tier: the annotation algorithm on a part with a known surface,
 // reproducible generation of the part library, and the part-set file format.
-#include "AffordanceFixtures.h"
-#include "affordance/Annotation.h"
-#include "affordance/PartDataset.h"
-#include "affordance/PartLibrary.h"
-#include "affordance/PartPieces.h"
-#include "affordance/PartShapes.h"
-#include "affordance/ViewFrame.h"
+#include "tests/AffordanceFixtures.h"
+#include "core/affordance/Annotation.h"
+#include "core/affordance/PartDataset.h"
+#include "core/affordance/PartLibrary.h"
+#include "core/affordance/PartPieces.h"
+#include "core/affordance/PartShapes.h"
+#include "core/affordance/ViewFrame.h"
 
 #include <QFile>
 #include <QJsonDocument>
@@ -38,7 +38,8 @@ private Q_SLOTS:
         QVERIFY(Eigen::Vector2f(p.x(), p.y()).norm() <= a.radius + 1e-5f);
       }
       if (p.z() == 0) QVERIFY2(!a.labels[i], "a point on the opposite face is labelled");
-      if (p.z() > 0.0199f && Eigen::Vector2f(p.x(), p.y()).norm() < 0.003f) centreLabelled = centreLabelled || a.labels[i];
+      if (p.z() > 0.0199f && Eigen::Vector2f(p.x(), p.y()).norm() < 0.003f)
+        centreLabelled = centreLabelled || a.labels[i];
     }
     QVERIFY(centreLabelled);
     // The same part with its surface declared on the bottom labels the bottom instead.
@@ -79,7 +80,8 @@ private Q_SLOTS:
     // A plate 3 cm behind the part, its spindle unseen, holds none of the surface: it is the
     // same part seen in two, not a second one.
     LabelledPart plated = boxPart();
-    for (const auto& p : boxSurface()) plated.cloud.points.push_back(Eigen::Vector3f(p.x(), p.y(), 0.2f * p.z() - 0.034f));
+    for (const auto& p : boxSurface())
+      plated.cloud.points.push_back(Eigen::Vector3f(p.x(), p.y(), 0.2f * p.z() - 0.034f));
     plated.cloud.normals.assign(plated.cloud.points.size(), Eigen::Vector3f::UnitZ());
     plated.box.local.min().z() = -0.034f;
     std::vector<int> plateOf;
@@ -241,13 +243,15 @@ private Q_SLOTS:
     QVERIFY(header.contains("property float curvature\nelement")); // 32 bytes a vertex: x y z label nx ny nz curvature
     QVERIFY(header.contains("element camera"));
     const int n = int(parts[0].cloud.size()), keep = n - 10;
-    header.replace(QByteArray("element vertex ") + QByteArray::number(n) + "\n", QByteArray("element vertex ") + QByteArray::number(keep) + "\n");
+    header.replace(QByteArray("element vertex ") + QByteArray::number(n) + "\n",
+                   QByteArray("element vertex ") + QByteArray::number(keep) + "\n");
     QFile cut(dir.filePath("user.ply"));
     QVERIFY(cut.open(QIODevice::WriteOnly));
     cut.write(header + plyBytes.mid(headerEnd, 32 * keep) + plyBytes.mid(headerEnd + 32 * n));
     cut.close();
     const QString cutError = errorOf([&] { loadPart(dir.filePath("user.json").toStdString()); });
-    QVERIFY2(cutError.contains("user.ply") && cutError.contains(QString::number(keep) + " vertices"), qPrintable(cutError));
+    QVERIFY2(cutError.contains("user.ply") && cutError.contains(QString::number(keep) + " vertices"),
+             qPrintable(cutError));
     // Headers PCL would take as an allocation (and abort) or read as zeros are refused first.
     const auto withHeader = [&](const QByteArray& from, const QByteArray& to) {
       QByteArray h = plyBytes.left(headerEnd);
@@ -269,7 +273,8 @@ private Q_SLOTS:
     QCOMPARE(loadPart(dir.filePath("user.json").toStdString()).cloud.points, parts[0].cloud.points);
     QVERIFY(QFile::remove(dir.filePath("user.ply")) && QFile::copy(dir.filePath("0000.ply"), dir.filePath("user.ply")));
     // Fields of the wrong type are refused, not read as something else.
-    for (const auto& [key, value] : {std::pair<QString, QJsonValue>{"whole_object", "yes"}, {"positives", 5}, {"positives", QJsonValue()}}) {
+    for (const auto& [key, value] :
+         {std::pair<QString, QJsonValue>{"whole_object", "yes"}, {"positives", 5}, {"positives", QJsonValue()}}) {
       QJsonObject o2 = obj;
       o2[key] = value;
       QFile f(dir.filePath("user.json"));

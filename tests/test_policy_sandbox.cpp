@@ -1,5 +1,5 @@
 // The policy sandbox: static rejection, skill RPC and feedback, host-side limits.
-#include "policy/PolicyRunner.h"
+#include "core/policy/PolicyRunner.h"
 
 #include <QElapsedTimer>
 #include <QFile>
@@ -52,7 +52,10 @@ public:
 
   bool invoke(const SkillCall& c) override {
     if (c.name == "grasp_part") return held = (++grasps > 1); // the first approach misses
-    if (c.name == "release_part") { held = false; return true; }
+    if (c.name == "release_part") {
+      held = false;
+      return true;
+    }
     if (!held) return false;
     if (c.name == "rotate_part") {
       if (c.flag || turned >= turns) return false;
@@ -127,8 +130,7 @@ private Q_SLOTS:
     const std::vector<PolicyIssue> issues = runner_.check(code.toStdString());
     QVERIFY(!issues.empty());
     QCOMPARE(issues.front().line, line);
-    QVERIFY2(QString::fromStdString(issues.front().message).contains(words),
-             issues.front().message.c_str());
+    QVERIFY2(QString::fromStdString(issues.front().message).contains(words), issues.front().message.c_str());
 
     FakeSkills skills;
     const PolicyResult r = runner_.run(code.toStdString(), skills, quickLimits());
@@ -139,21 +141,20 @@ private Q_SLOTS:
   }
 
   void callsAndFeedback() {
-    const std::string code =
-        "grasp_part('bottle cap')\n"
-        "turns = 0\n"
-        "while rotate_part(clockwise=False):\n"
-        "    turns += 1\n"
-        "log(f'turned {turns}')\n"
-        "if pull_part():\n"
-        "    move_part(positive=False)\n"
-        "release_part()\n";
+    const std::string code = "grasp_part('bottle cap')\n"
+                             "turns = 0\n"
+                             "while rotate_part(clockwise=False):\n"
+                             "    turns += 1\n"
+                             "log(f'turned {turns}')\n"
+                             "if pull_part():\n"
+                             "    move_part(positive=False)\n"
+                             "release_part()\n";
     FakeSkills skills;
     skills.answers = {true, true, true, true, false, true, true, true};
     const PolicyResult r = runner_.run(code, skills, quickLimits());
     QVERIFY2(r.ok(), r.summary().c_str());
-    const std::vector<std::string> names = {"grasp_part", "rotate_part", "rotate_part", "rotate_part",
-                                            "rotate_part", "pull_part", "move_part", "release_part"};
+    const std::vector<std::string> names = {"grasp_part",  "rotate_part", "rotate_part", "rotate_part",
+                                            "rotate_part", "pull_part",   "move_part",   "release_part"};
     QCOMPARE(skills.calls.size(), names.size());
     for (std::size_t i = 0; i < names.size(); ++i) QCOMPARE(skills.calls[i].name, names[i]);
     QCOMPARE(skills.calls[0].part, std::string("bottle cap"));
@@ -178,16 +179,15 @@ private Q_SLOTS:
   }
 
   void defaultsAndFunctions() {
-    const std::string code =
-        "def turn(n, cw=True):\n"
-        "    done = 0\n"
-        "    for _ in range(n):\n"
-        "        if rotate_part(cw):\n"
-        "            done += 1\n"
-        "    return done\n"
-        "touch_part()\n"
-        "log(turn(2))\n"
-        "move_part()\n";
+    const std::string code = "def turn(n, cw=True):\n"
+                             "    done = 0\n"
+                             "    for _ in range(n):\n"
+                             "        if rotate_part(cw):\n"
+                             "            done += 1\n"
+                             "    return done\n"
+                             "touch_part()\n"
+                             "log(turn(2))\n"
+                             "move_part()\n";
     FakeSkills skills;
     const PolicyResult r = runner_.run(code, skills, quickLimits());
     QVERIFY2(r.ok(), r.summary().c_str());
@@ -202,8 +202,7 @@ private Q_SLOTS:
 
   void logAndPrintLines() {
     FakeSkills skills;
-    const PolicyResult r = runner_.run("log('first')\n\nprint('a', 2, sep='-')\nprint()\n", skills,
-                                       quickLimits());
+    const PolicyResult r = runner_.run("log('first')\n\nprint('a', 2, sep='-')\nprint()\n", skills, quickLimits());
     QVERIFY2(r.ok(), r.summary().c_str());
     QCOMPARE(skills.logs.size(), std::size_t(3));
     QCOMPARE(skills.logs[0], std::make_pair(std::string("first"), 1));
@@ -409,7 +408,8 @@ private Q_SLOTS:
       callUs = std::min(callUs, (loopMs - emptyMs) * 1000.0 / n);
     }
     qInfo("sandbox start-up (empty policy, start to reap): %.1f ms; skill call round trip: %.1f us "
-          "(%d calls)", startMs, callUs, n);
+          "(%d calls)",
+          startMs, callUs, n);
   }
 };
 

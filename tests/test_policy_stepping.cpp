@@ -1,7 +1,7 @@
 // Step mode: with a StepGate on the runner every skill call waits for the operator, who sees
 // the call and its line, lets it go, or cancels the policy; waiting is not policy time.
-#include "policy/PolicyRunner.h"
-#include "policy/StepGate.h"
+#include "core/policy/PolicyRunner.h"
+#include "core/policy/StepGate.h"
 
 #include <QElapsedTimer>
 #include <QtTest>

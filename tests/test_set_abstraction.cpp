@@ -1,8 +1,8 @@
 // The fused set-abstraction level against the same level composed of plain torch ops
 // (gather, offset / radius, Linear + ReLU three times, max over each group): outputs and
 // the gradients of the features and of every weight must agree.
-#include "affordance/PointNet2.h"
-#include "affordance/SetAbstraction.h"
+#include "core/affordance/PointNet2.h"
+#include "core/affordance/SetAbstraction.h"
 
 #include <QtTest>
 

@@ -1,10 +1,10 @@
 // The simulated arm: its kinematic model agrees with the physics, and it reaches what it is
 // commanded to under its compliant controller.
-#include "SimScene.h"
-#include "arm/KinematicChain.h"
-#include "arm/NullSpace.h"
-#include "objects/DeclaredObject.h"
-#include "physics/World.h"
+#include "sim/SimScene.h"
+#include "sim/arm/KinematicChain.h"
+#include "sim/arm/NullSpace.h"
+#include "sim/objects/DeclaredObject.h"
+#include "sim/physics/World.h"
 
 #include <QtTest>
 #include <array>
@@ -103,9 +103,9 @@ private Q_SLOTS:
     const double soft = deflection(ArmGains::Control::Cartesian, 1000);
     const double stiff = deflection(ArmGains::Control::Cartesian, 4000);
     const double joint = deflection(ArmGains::Control::Joint, 1000);
-    qInfo("10 N sideways: %.2f mm at 1000 N/m, %.2f mm at 4000 N/m, %.2f mm under joint impedance",
-          1000 * soft, 1000 * stiff, 1000 * joint);
-    QVERIFY2(soft > 0.006 && soft < 0.014, std::to_string(soft).c_str()); // 10 mm expected
+    qInfo("10 N sideways: %.2f mm at 1000 N/m, %.2f mm at 4000 N/m, %.2f mm under joint impedance", 1000 * soft,
+          1000 * stiff, 1000 * joint);
+    QVERIFY2(soft > 0.006 && soft < 0.014, std::to_string(soft).c_str());      // 10 mm expected
     QVERIFY2(stiff > 0.0015 && stiff < 0.0035, std::to_string(stiff).c_str()); // 2.5 mm expected
     QVERIFY(joint < soft);
   }
@@ -159,11 +159,13 @@ private Q_SLOTS:
       return std::make_pair(v.head<3>().norm() + 0.1 * v.tail<3>().norm(), qd.norm());
     };
     const Eigen::MatrixXd JJt = J * J.transpose() + 1e-4 * Eigen::MatrixXd::Identity(6, 6);
-    const Eigen::MatrixXd staticN = Eigen::MatrixXd::Identity(7, 7) - J.transpose() * (J.transpose() * JJt.inverse()).transpose();
+    const Eigen::MatrixXd staticN = Eigen::MatrixXd::Identity(7, 7) -
+                                    J.transpose() * (J.transpose() * JJt.inverse()).transpose();
     const auto [dcTool, dcJoints] = toolSpeed(dynamicallyConsistentNullSpace(J, Minv));
     const auto [staticTool, staticJoints] = toolSpeed(staticN);
     qInfo("after one step of a null-space torque: tool %.2e m/s (dynamically consistent) vs %.2e m/s (static); "
-          "joints %.2e vs %.2e rad/s", dcTool, staticTool, dcJoints, staticJoints);
+          "joints %.2e vs %.2e rad/s",
+          dcTool, staticTool, dcJoints, staticJoints);
     QVERIFY2(dcJoints > 1e-4, "the null-space torque must move the joints at all");
     QVERIFY2(staticTool > 1e-5, "the static projector is expected to move the tool");
     QVERIFY2(dcTool < 0.2 * staticTool, std::to_string(dcTool).c_str());

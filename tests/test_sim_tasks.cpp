@@ -1,7 +1,7 @@
 // Seeds of the simulated tasks that once failed with the oracle policy and oracle perception,
 // run as sim-check runs them, and the skill-level choices that made them open.
-#include "OracleEpisode.h"
-#include "skills/PrimitiveSkills.h"
+#include "tests/OracleEpisode.h"
+#include "core/skills/PrimitiveSkills.h"
 
 #include <QtTest>
 
@@ -39,7 +39,7 @@ private Q_SLOTS:
     QVERIFY(c[0].normal.isApprox(Eigen::Vector3d::UnitZ(), 1e-6));
     QVERIFY(c[1].normal.isApprox(-Eigen::Vector3d::UnitX(), 1e-6));
     QVERIFY(c[1].pose.axis(2).isApprox(Eigen::Vector3d::UnitX(), 1e-6)); // approaches against it
-    QVERIFY(c[0].point.isApprox(c[1].point));                              // the same grasp point
+    QVERIFY(c[0].point.isApprox(c[1].point));                            // the same grasp point
     QVERIFY(chooseGrasp(cloud, scores, SkillParams{}, Pose{}).normal.isApprox(c[0].normal));
     // A face held by fewer than a tenth of the points is no candidate.
     cloud.points.resize(320);

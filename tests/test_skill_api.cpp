@@ -1,9 +1,9 @@
 // The skill API table against everything that must agree with it: the sandbox runner (which
 // makes its skill functions from the table and offers the helpers itself), the host's reading
 // of the calls, the arguments shown for a call, and the code-generation prompt's skill list.
-#include "policy/PolicyRunner.h"
-#include "reasoning/Prompts.h"
-#include "skills/SkillApi.h"
+#include "core/policy/PolicyRunner.h"
+#include "core/reasoning/Prompts.h"
+#include "core/skills/SkillApi.h"
 
 #include <QFile>
 #include <QJsonArray>
@@ -224,8 +224,8 @@ private Q_SLOTS:
     QTest::newRow("helper name") << QJsonValue(QJsonArray{tableEntry("range", false, QJsonValue::Null)});
     QTest::newRow("keyword") << QJsonValue(QJsonArray{tableEntry("lambda", false, QJsonValue::Null)});
     QTest::newRow("odd characters") << QJsonValue(QJsonArray{tableEntry("grasp.part", false, QJsonValue::Null)});
-    QTest::newRow("repeated") << QJsonValue(QJsonArray{tableEntry("push_part", false, QJsonValue::Null),
-                                                       tableEntry("push_part", false, QJsonValue::Null)});
+    QTest::newRow("repeated") << QJsonValue(
+        QJsonArray{tableEntry("push_part", false, QJsonValue::Null), tableEntry("push_part", false, QJsonValue::Null)});
     QTest::newRow("flag named part") << QJsonValue(QJsonArray{tableEntry("move_part", false, "part")});
     QTest::newRow("dunder flag") << QJsonValue(QJsonArray{tableEntry("move_part", false, "__class__")});
     QTest::newRow("part not a flag") << QJsonValue(QJsonArray{QJsonObject{{"name", "grasp_part"}, {"part", 1}}});
@@ -246,8 +246,7 @@ private Q_SLOTS:
     const PromptSet prompts = loadPrompts();
     std::istringstream in(prompts.codeGeneration.system);
     std::string line;
-    while (std::getline(in, line) && line.rfind("SKILLS.", 0) != 0) {
-    }
+    while (std::getline(in, line) && line.rfind("SKILLS.", 0) != 0) {}
     QVERIFY2(in, "the code-generation prompt has no SKILLS section");
     std::vector<std::string> listed;
     while (std::getline(in, line) && !line.empty())

@@ -2,8 +2,8 @@
 // left hiding the part is moved clear before the part is looked for again, a grasp whose last
 // approach stops well short of the part tries the part's next face, and a hand turned a long way
 // since it took hold unwinds its wrist on the next grasp of a round part.
-#include "common/Error.h"
-#include "skills/PrimitiveSkills.h"
+#include "core/common/Error.h"
+#include "core/skills/PrimitiveSkills.h"
 
 #include <QtTest>
 #include <functional>
@@ -21,7 +21,7 @@ public:
   Pose clear; ///< the start posture's hand pose
   bool closed = false, holds = false;
   int clears = 0;
-  std::function<bool(const Pose&)> holdsAt; ///< whether closing the gripper here takes hold
+  std::function<bool(const Pose&)> holdsAt;      ///< whether closing the gripper here takes hold
   std::function<Pose(const Pose&, double)> roll; ///< roomiestRoll(), when set
   mutable int rolls = 0;
 

@@ -1,6 +1,6 @@
 // Tier 1: which recorded artifacts a console re-run from a selected stage hands to the fresh
 // episode, and which it leaves for the backends to compute again.
-#include "session/StageRerun.h"
+#include "widgets/session/StageRerun.h"
 
 #include <QTest>
 

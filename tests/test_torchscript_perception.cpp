@@ -2,13 +2,13 @@
 // the caption's masks, resize arithmetic. Models are small stand-ins built here in
 // TorchScript source (bench/ToyTorchModels), so the pre/post-processing is checked without
 // the real weights.
-#include "ToyTorchModels.h"
-#include "common/Error.h"
-#include "episode/BackendFactory.h"
-#include "perception/GroundingText.h"
-#include "perception/ModelInputs.h"
-#include "perception/TorchScriptPerception.h"
-#include "perception/WordPiece.h"
+#include "bench/ToyTorchModels.h"
+#include "core/common/Error.h"
+#include "core/episode/BackendFactory.h"
+#include "core/perception/GroundingText.h"
+#include "core/perception/ModelInputs.h"
+#include "core/perception/TorchScriptPerception.h"
+#include "core/perception/WordPiece.h"
 
 #include <QFile>
 #include <QTemporaryDir>
@@ -21,9 +21,9 @@ using namespace adarpg;
 namespace {
 
 // A tiny BERT-style vocabulary; the line number is the id.
-const std::vector<std::string> kVocab = {"[PAD]", "[UNK]", "[CLS]", "[SEP]", ".",    ",",     "?",   "the",
-                                         "upper", "lid",   "handle", "##s",  "red",  "un",    "##aff", "##able",
-                                         "pot",   "body",  "fixed",  "on"};
+const std::vector<std::string> kVocab = {"[PAD]", "[UNK]",  "[CLS]", "[SEP]",  ".",     ",",   "?",
+                                         "the",   "upper",  "lid",   "handle", "##s",   "red", "un",
+                                         "##aff", "##able", "pot",   "body",   "fixed", "on"};
 enum Id : std::int64_t { PAD, UNK, CLS, SEP, DOT, COMMA, QMARK, THE, UPPER, LID, HANDLE, S, RED, UN, AFF, ABLE, POT };
 
 std::string writeFile(const QTemporaryDir& dir, const QString& name, const QByteArray& bytes) {
@@ -33,14 +33,16 @@ std::string writeFile(const QTemporaryDir& dir, const QString& name, const QByte
   return f.fileName().toStdString();
 }
 
-std::string writeVocab(const QTemporaryDir& dir, const std::vector<std::string>& vocab, const QString& name = "vocab.txt") {
+std::string writeVocab(const QTemporaryDir& dir, const std::vector<std::string>& vocab,
+                       const QString& name = "vocab.txt") {
   QByteArray text;
   for (const auto& t : vocab) text += QByteArray::fromStdString(t) + "\n";
   return writeFile(dir, name, text);
 }
 
 /// A frame whose pixels are white where `bright(u, v)` holds and `dark` grey elsewhere.
-template <class F> Frame frameOf(int w, int h, F bright, std::uint8_t dark = 100) {
+template <class F>
+Frame frameOf(int w, int h, F bright, std::uint8_t dark = 100) {
   Frame f;
   f.width = w, f.height = h;
   f.rgb.resize(std::size_t(w) * h * 3);
@@ -92,9 +94,11 @@ private Q_SLOTS:
   // --- WordPiece ---------------------------------------------------------------------------
   void basicTokenisationLowersStripsAccentsAndSplitsPunctuation() {
     using V = std::vector<std::string>;
-    QCOMPARE(WordPieceTokenizer::basicTokens("  The Upper\tLID, handle?"), (V{"the", "upper", "lid", ",", "handle", "?"}));
+    QCOMPARE(WordPieceTokenizer::basicTokens("  The Upper\tLID, handle?"),
+             (V{"the", "upper", "lid", ",", "handle", "?"}));
     QCOMPARE(WordPieceTokenizer::basicTokens("Lïd CAFÉ"), (V{"lid", "cafe"}));
-    QCOMPARE(WordPieceTokenizer::basicTokens("lid\xE7\x9B\x96handle"), (V{"lid", "\xE7\x9B\x96", "handle"})); // CJK alone
+    QCOMPARE(WordPieceTokenizer::basicTokens("lid\xE7\x9B\x96handle"),
+             (V{"lid", "\xE7\x9B\x96", "handle"})); // CJK alone
     QCOMPARE(WordPieceTokenizer::basicTokens("don't $5"), (V{"don", "'", "t", "$", "5"}));
   }
 
@@ -159,7 +163,8 @@ private Q_SLOTS:
     const WordPieceTokenizer tok = WordPieceTokenizer::fromFile(vocab_);
     const GroundingTextInputs in = groundingTextInputs(tok, groundingCaption("the upper lid, handles"));
     // [CLS] the upper lid , handle ##s . [SEP]
-    QCOMPARE(groundingPhrase(tok, in, {0.9f, 0.1f, 0.5f, 0.6f, 0.2f, 0.1f, 0.1f, 0.9f, 0.9f}, 0.25), std::string("upper lid"));
+    QCOMPARE(groundingPhrase(tok, in, {0.9f, 0.1f, 0.5f, 0.6f, 0.2f, 0.1f, 0.1f, 0.9f, 0.9f}, 0.25),
+             std::string("upper lid"));
     QCOMPARE(groundingPhrase(tok, in, {0, 0, 0, 0.3f, 0.3f, 0.7f, 0.7f, 0, 0}, 0.25), std::string("lid, handles"));
     QCOMPARE(groundingPhrase(tok, in, std::vector<float>(9, 0.2f), 0.25), std::string());
   }
@@ -169,7 +174,7 @@ private Q_SLOTS:
     auto size = [](const ResizedSize& r) { return QSize(r.width, r.height); };
     QCOMPARE(size(samResize(640, 480)), QSize(1024, 768));
     QCOMPARE(size(samResize(480, 640)), QSize(768, 1024));
-    QCOMPARE(size(samResize(333, 250)), QSize(1024, 769)); // 250 * 1024 / 333 = 768.77, rounded
+    QCOMPARE(size(samResize(333, 250)), QSize(1024, 769));           // 250 * 1024 / 333 = 768.77, rounded
     QCOMPARE(size(groundingDinoResize(640, 480)), QSize(1066, 800)); // int(800 * 640 / 480)
     QCOMPARE(size(groundingDinoResize(480, 640)), QSize(800, 1066));
     QCOMPARE(size(groundingDinoResize(2000, 500)), QSize(1332, 333)); // long side capped at 1333
@@ -186,7 +191,8 @@ private Q_SLOTS:
     for (const QSize size : {QSize(640, 480), QSize(480, 640), QSize(333, 250)}) {
       const Frame f = frameOf(size.width(), size.height(), [](int, int) { return true; });
       Box box;
-      box.x0 = 0.31 * size.width(), box.y0 = 0.2371 * size.height(), box.x1 = 0.77 * size.width(), box.y1 = 0.6127 * size.height();
+      box.x0 = 0.31 * size.width(), box.y0 = 0.2371 * size.height(), box.x1 = 0.77 * size.width(),
+      box.y1 = 0.6127 * size.height();
       const Mask m = sam.segment(f, box);
       QCOMPARE(m.width, size.width());
       QCOMPARE(m.height, size.height());
@@ -205,7 +211,9 @@ private Q_SLOTS:
     const Mask white = sam.segment(frameOf(640, 480, [](int, int) { return true; }), all);
     QCOMPARE(white.count(), std::size_t(640 * 480));
     // Left half white, right half black: 255 is bright after (x - 123.675) / 58.395, 0 is not.
-    const Mask half = sam.segment(frameOf(640, 480, [](int u, int) { return u < 320; }, 0), all);
+    const Mask half = sam.segment(frameOf(
+                                      640, 480, [](int u, int) { return u < 320; }, 0),
+                                  all);
     QCOMPARE(mismatches(half, all, [](int u, int) { return u < 320; }), std::size_t(0));
     // Grey 100 is dark on 0-255 values (it would be bright on 0-1 values).
     QCOMPARE(sam.segment(frameOf(640, 480, [](int, int) { return false; }), all).count(), std::size_t(0));
@@ -244,7 +252,8 @@ private Q_SLOTS:
     Box b;
     b.x1 = 100, b.y1 = 100;
     const QString e1 = errorOf([&] { wrongEncoder.segment(f, b); });
-    QVERIFY2(e1.contains("1x256x32x32") && e1.contains("expected 1x256x64x64") && e1.contains("enc32.pt"), qPrintable(e1));
+    QVERIFY2(e1.contains("1x256x32x32") && e1.contains("expected 1x256x64x64") && e1.contains("enc32.pt"),
+             qPrintable(e1));
 
     const std::string halfHeight = dir_.filePath("dec_half.pt").toStdString();
     toy::saveSamDecoder(halfHeight, 2);
@@ -291,7 +300,9 @@ private Q_SLOTS:
     const QString e = errorOf([&] { narrow.ground(f, "lid"); });
     QVERIFY2(e.contains("1x900x128") && e.contains("expected 1x900x256") && e.contains("dino_128.pt"), qPrintable(e));
     QVERIFY(errorOf([&] { GroundingDinoGrounder({"/nonexistent/dino.pt", vocab_}); }).contains("/nonexistent/dino.pt"));
-    QVERIFY(errorOf([&] { GroundingDinoGrounder({saveDino("d2.pt"), "/nonexistent/vocab.txt"}); }).contains("/nonexistent/vocab.txt"));
+    QVERIFY(errorOf([&] {
+              GroundingDinoGrounder({saveDino("d2.pt"), "/nonexistent/vocab.txt"});
+            }).contains("/nonexistent/vocab.txt"));
   }
 
   // --- Backend factory -----------------------------------------------------------------------

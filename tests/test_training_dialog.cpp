@@ -1,14 +1,14 @@
 // Tier 2: affordance training from the console, offscreen: it runs off the GUI thread with
 // progress and a live loss plot; cancelling leaves the previous weights file byte for byte;
 // a finished run replaces it with weights the model can load.
-#include "dialogs/AffordanceTrainingDialog.h"
-#include "session/AffordanceTrainingJob.h"
-#include "panels/LossChart.h"
+#include "widgets/dialogs/AffordanceTrainingDialog.h"
+#include "widgets/session/AffordanceTrainingJob.h"
+#include "widgets/panels/LossChart.h"
 
-#include "affordance/AffordanceTraining.h"
-#include "affordance/PartDataset.h"
-#include "affordance/PartLibrary.h"
-#include "affordance/PointNet2.h"
+#include "core/affordance/AffordanceTraining.h"
+#include "core/affordance/PartDataset.h"
+#include "core/affordance/PartLibrary.h"
+#include "core/affordance/PointNet2.h"
 
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>

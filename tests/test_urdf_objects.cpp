@@ -1,12 +1,12 @@
 // External articulated objects: a PartNet-Mobility-style URDF with OBJ meshes and a JSON
 // sidecar, loaded as is; the export of a task's object, which must behave as its source; and
 // broken folders refused naming the file and the field.
-#include "ObjectFiles.h"
-#include "OracleEpisode.h"
-#include "SimScene.h"
-#include "common/Error.h"
-#include "objects/DeclaredObject.h"
-#include "physics/World.h"
+#include "sim/ObjectFiles.h"
+#include "tests/OracleEpisode.h"
+#include "sim/SimScene.h"
+#include "core/common/Error.h"
+#include "sim/objects/DeclaredObject.h"
+#include "sim/physics/World.h"
 
 #include <BulletCollision/CollisionDispatch/btCollisionObject.h>
 #include <BulletCollision/CollisionShapes/btCollisionShape.h>
@@ -36,7 +36,8 @@ std::string boxObj(double x, double y, double z) {
   std::ostringstream o;
   o << "# box\n";
   for (int k = 0; k < 8; ++k)
-    o << "v " << ((k & 1) ? x / 2 : -x / 2) << ' ' << ((k & 2) ? y / 2 : -y / 2) << ' ' << ((k & 4) ? z / 2 : -z / 2) << "\n";
+    o << "v " << ((k & 1) ? x / 2 : -x / 2) << ' ' << ((k & 2) ? y / 2 : -y / 2) << ' ' << ((k & 4) ? z / 2 : -z / 2)
+      << "\n";
   o << "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
   return o.str();
 }
@@ -60,10 +61,13 @@ std::string cabinetUrdf(const std::string& handleMesh = "package://partnet/textu
   <collision><origin xyz="0 0 0"/><geometry><mesh filename="textured_objs/drawer.obj"/></geometry></collision>
  </link>
  <joint name="joint_0" type="prismatic"><origin xyz="0 0.3 0.42"/><axis xyz="0 0 1"/>
-  <parent link="link_0"/><child link="link_1"/><limit )" + limits + R"(/></joint>
+  <parent link="link_0"/><child link="link_1"/><limit )" +
+         limits + R"(/></joint>
  <link name="link_2">
-  <visual><origin xyz="0 0 0"/><geometry><mesh filename=")" + handleMesh + R"("/></geometry></visual>
-  <collision><origin xyz="0 0 0"/><geometry><mesh filename=")" + handleMesh + R"("/></geometry></collision>
+  <visual><origin xyz="0 0 0"/><geometry><mesh filename=")" +
+         handleMesh + R"("/></geometry></visual>
+  <collision><origin xyz="0 0 0"/><geometry><mesh filename=")" +
+         handleMesh + R"("/></geometry></collision>
  </link>
  <joint name="joint_1" type="fixed"><origin xyz="0 0 0.04"/><parent link="link_1"/><child link="link_2"/></joint>
 </robot>
@@ -73,7 +77,8 @@ std::string cabinetUrdf(const std::string& handleMesh = "package://partnet/textu
 std::string cabinetSidecar(const std::string& extra = "") {
   return R"J({
   "task": "cabinet", "instruction": "open the drawer",
-  "urdf": "mobility.urdf", "scale": 0.5, )J" + extra + R"J(
+  "urdf": "mobility.urdf", "scale": 0.5, )J" +
+         extra + R"J(
   "pose": {"xyz": [0.75, 0, 0], "yaw": 0}, "look_at": [-0.1, 0, 0.2], "camera": [-0.45, 0.1, 0.3],
   "state": {"locked": 1},
   "parts": [{"link": "link_2", "kind": "handle", "surface": "+z"}],
@@ -83,7 +88,8 @@ std::string cabinetSidecar(const std::string& extra = "") {
 }
 
 /// Writes the cabinet folder into `dir` and returns the sidecar's path.
-std::string writeCabinet(const QDir& dir, const std::string& urdf = cabinetUrdf(), const std::string& sidecar = cabinetSidecar()) {
+std::string writeCabinet(const QDir& dir, const std::string& urdf = cabinetUrdf(),
+                         const std::string& sidecar = cabinetSidecar()) {
   write(dir.filePath("textured_objs/body.obj"), boxObj(0.8, 0.6, 0.8));
   write(dir.filePath("textured_objs/drawer.obj"), boxObj(0.7, 0.2, 0.05));
   write(dir.filePath("textured_objs/handle.obj"), boxObj(0.24, 0.04, 0.06));
@@ -147,8 +153,8 @@ private Q_SLOTS:
     // Scaled by 0.5: the handle mesh (0.24 x 0.04 x 0.06 in y-up model units) is 12 x 2 x 3 cm.
     const PartGeometry g = cabinet.partGeometry("link_2");
     const Eigen::Vector3d size = g.localBox.sizes();
-    QVERIFY2((size - Eigen::Vector3d(0.12, 0.02, 0.03)).norm() < 1e-6, qPrintable(QString("handle box %1 %2 %3")
-                                                                              .arg(size.x()).arg(size.y()).arg(size.z())));
+    QVERIFY2((size - Eigen::Vector3d(0.12, 0.02, 0.03)).norm() < 1e-6,
+             qPrintable(QString("handle box %1 %2 %3").arg(size.x()).arg(size.y()).arg(size.z())));
     // The fixed base joint turns the model's y up into z up: the handle's 3 cm side now spans
     // world x (it faces the robot) and the cabinet stands on the table.
     const Eigen::Vector3d handleInWorld = (g.T_world_link.linear() * Eigen::Vector3d(0, 0, 0.03)).cwiseAbs();
@@ -186,7 +192,8 @@ private Q_SLOTS:
     DeclaredObject cabinet(world, readObjectFile(sidecar), sidecar, 0);
     Body& body = world.body("cabinet");
     auto childOf = [&](const std::string& link) {
-      const auto* compound = static_cast<const btCompoundShape*>(world.collider(body, body.link(link))->getCollisionShape());
+      const auto* compound = static_cast<const btCompoundShape*>(
+          world.collider(body, body.link(link))->getCollisionShape());
       return static_cast<const btConvexShape*>(compound->getChildShape(0));
     };
     // A mesh that is a box collides as an exact box.
@@ -197,7 +204,8 @@ private Q_SLOTS:
     QCOMPARE(hull->getShapeType(), int(CONVEX_HULL_SHAPE_PROXYTYPE));
     for (const btVector3& normal : {btVector3(1, 1, 1), btVector3(-1, 1, -1), btVector3(1, -1, -1)}) {
       const double reach = hull->localGetSupportingVertex(normal.normalized()).dot(normal.normalized());
-      QVERIFY2(std::abs(reach - 0.025 / std::sqrt(3.0)) < 1e-4, qPrintable(QString("face at %1 m, the mesh's at %2 m").arg(reach).arg(0.025 / std::sqrt(3.0))));
+      QVERIFY2(std::abs(reach - 0.025 / std::sqrt(3.0)) < 1e-4,
+               qPrintable(QString("face at %1 m, the mesh's at %2 m").arg(reach).arg(0.025 / std::sqrt(3.0))));
     }
     const double tip = hull->localGetSupportingVertex(btVector3(1, 0, 0)).x();
     QVERIFY2(tip > 0.024 && tip <= 0.025 + 1e-6, qPrintable(QString("tip at %1 m").arg(tip)));
@@ -215,7 +223,8 @@ private Q_SLOTS:
     DeclaredObject cabinet(world, readObjectFile(sidecar), sidecar, 0);
     QVERIFY((cabinet.partGeometry("link_2").localBox.sizes() - Eigen::Vector3d(0.12, 0.02, 0.03)).norm() < 1e-6);
     Body& body = world.body("cabinet");
-    const auto* drawer = static_cast<const btCompoundShape*>(world.collider(body, body.link("link_1"))->getCollisionShape());
+    const auto* drawer = static_cast<const btCompoundShape*>(
+        world.collider(body, body.link("link_1"))->getCollisionShape());
     QCOMPARE(drawer->getChildShape(0)->getShapeType(), int(BOX_SHAPE_PROXYTYPE));
     btVector3 lo, hi;
     drawer->getAabb(btTransform::getIdentity(), lo, hi);
@@ -224,8 +233,8 @@ private Q_SLOTS:
 
   void partNetDrawerSlidesToItsScaledLimitOnceUnlocked() {
     QTemporaryDir tmp;
-    const std::string sidecar =
-        writeCabinet(QDir(tmp.path()), cabinetUrdf(), cabinetSidecar(R"("masses": {"link_1": 1.5},)"));
+    const std::string sidecar = writeCabinet(QDir(tmp.path()), cabinetUrdf(),
+                                             cabinetSidecar(R"("masses": {"link_1": 1.5},)"));
     // The same folder with the lock rule never holding.
     std::string text = readObjectFile(sidecar);
     text.replace(text.find("\"locked\": 1"), 11, "\"locked\": 0");
@@ -260,7 +269,8 @@ private Q_SLOTS:
       handlePixels += id == handle;
       bodyPixels += id == body;
     }
-    QVERIFY2(handlePixels > 100 && bodyPixels > 5000, qPrintable(QString("%1 handle, %2 body pixels").arg(handlePixels).arg(bodyPixels)));
+    QVERIFY2(handlePixels > 100 && bodyPixels > 5000,
+             qPrintable(QString("%1 handle, %2 body pixels").arg(handlePixels).arg(bodyPixels)));
     // The live scene view gets the same meshes, shared rather than copied.
     int meshes = 0;
     for (const auto& p : scene.sceneSnapshot().shapes)
@@ -287,7 +297,8 @@ private Q_SLOTS:
     QVERIFY(!QDir(QString::fromStdString(dir) + "/textured_objs").entryList({"*.obj"}).isEmpty());
 
     const ObjectSummary source = inspectObjectFile(
-        QString("%1/resources/objects/%2.json").arg(qEnvironmentVariable("ADARPG_SOURCE_DIR"), task).toStdString(), std::uint64_t(seed));
+        QString("%1/resources/objects/%2.json").arg(qEnvironmentVariable("ADARPG_SOURCE_DIR"), task).toStdString(),
+        std::uint64_t(seed));
     // Built with another seed, the export is still the exported seed's object.
     const ObjectSummary exported = inspectObjectFile(sidecar, std::uint64_t(seed) + 11);
     QCOMPARE(exported.task, source.task);
@@ -324,43 +335,55 @@ private Q_SLOTS:
     const QString okUrdf = QString::fromStdString(cabinetUrdf()), okSidecar = QString::fromStdString(cabinetSidecar());
     QTest::newRow("missing mesh") << QString::fromStdString(cabinetUrdf("textured_objs/gone.obj")) << okSidecar
                                   << "urdf: link 'link_2' collision: mesh 'textured_objs/gone.obj' not found";
-    QTest::newRow("mesh of another kind") << QString::fromStdString(cabinetUrdf("textured_objs/handle.dae")) << okSidecar
-                                          << "handle.dae: mesh files are read as .obj, .stl or .ply";
+    QTest::newRow("mesh of another kind") << QString::fromStdString(cabinetUrdf("textured_objs/handle.dae"))
+                                          << okSidecar << "handle.dae: mesh files are read as .obj, .stl or .ply";
     QTest::newRow("malformed urdf") << "<robot name='x'><link name='a'>" << okSidecar << "urdf: ";
-    QTest::newRow("limits without 0") << QString::fromStdString(cabinetUrdf("package://p/textured_objs/handle.obj", "lower=\"0.1\" upper=\"0.4\""))
-                                      << okSidecar << "urdf: joint 'joint_0': limits [0.050000, 0.200000] must contain 0";
+    QTest::newRow("limits without 0") << QString::fromStdString(cabinetUrdf("package://p/textured_objs/handle.obj",
+                                                                            "lower=\"0.1\" upper=\"0.4\""))
+                                      << okSidecar
+                                      << "urdf: joint 'joint_0': limits [0.050000, 0.200000] must contain 0";
     QTest::newRow("links and urdf") << okUrdf << QString(okSidecar).replace("\"scale\"", "\"links\": [], \"scale\"")
                                     << "urdf: give the object's links or a URDF file, not both";
     QTest::newRow("urdf file missing") << okUrdf << QString(okSidecar).replace("mobility.urdf", "other.urdf")
                                        << "urdf: cannot read";
-    QTest::newRow("unknown link in a part") << okUrdf << QString(okSidecar).replace("\"link_2\"", "\"link_9\"")
-                                            << "parts[0].link: no link named 'link_9'";
+    QTest::newRow("unknown link in a part")
+        << okUrdf << QString(okSidecar).replace("\"link_2\"", "\"link_9\"") << "parts[0].link: no link named 'link_9'";
     QTest::newRow("part without visuals") << okUrdf << QString(okSidecar).replace("\"link_2\"", "\"base\"")
                                           << "parts[0].link: link 'base' has no visual geometry";
-    QTest::newRow("mass of no link") << okUrdf << QString(okSidecar).replace("\"scale\"", "\"masses\": {\"lid\": 1}, \"scale\"")
+    QTest::newRow("mass of no link") << okUrdf
+                                     << QString(okSidecar).replace("\"scale\"", "\"masses\": {\"lid\": 1}, \"scale\"")
                                      << "masses.lid: the URDF has no link 'lid'";
-    QTest::newRow("rule on no joint") << okUrdf << QString(okSidecar).replace("\"joint\": \"joint_0\"", "\"joint\": \"joint_9\"")
+    QTest::newRow("rule on no joint") << okUrdf
+                                      << QString(okSidecar).replace("\"joint\": \"joint_0\"", "\"joint\": \"joint_9\"")
                                       << "mechanism[0].joint: no joint named 'joint_9'";
-    QTest::newRow("unknown part kind") << okUrdf << QString(okSidecar).replace("\"kind\": \"handle\"", "\"kind\": \"lever\"")
+    QTest::newRow("unknown part kind") << okUrdf
+                                       << QString(okSidecar).replace("\"kind\": \"handle\"", "\"kind\": \"lever\"")
                                        << "parts[0].kind: unknown part kind 'lever'";
     QTest::newRow("negative scale") << okUrdf << QString(okSidecar).replace("0.5,", "-1,") << "scale: must be positive";
-    QTest::newRow("rule on a fixed joint") << okUrdf << QString(okSidecar).replace("\"joint\": \"joint_0\"", "\"joint\": \"joint_1\"")
-                                           << "mechanism[0].joint: joint 'joint_1' is fixed";
-    QTest::newRow("zero joint axis") << QString(okUrdf).replace("<axis xyz=\"0 0 1\"/>", "<axis xyz=\"0 0 0\"/>") << okSidecar
+    QTest::newRow("rule on a fixed joint")
+        << okUrdf << QString(okSidecar).replace("\"joint\": \"joint_0\"", "\"joint\": \"joint_1\"")
+        << "mechanism[0].joint: joint 'joint_1' is fixed";
+    QTest::newRow("zero joint axis") << QString(okUrdf).replace("<axis xyz=\"0 0 1\"/>", "<axis xyz=\"0 0 0\"/>")
+                                     << okSidecar
                                      << "urdf: joint 'joint_0': the joint axis must be a finite, non-zero vector";
     // urdfdom accepts both: walking a link with two parents never ended (a crash before they were
     // checked), and links in a loop hang from nothing and were left out of the object unsaid.
     QTest::newRow("link with two parents")
-        << QString(okUrdf).replace("</robot>", "<joint name=\"joint_2\" type=\"fixed\"><parent link=\"link_0\"/><child link=\"link_2\"/></joint>\n</robot>")
+        << QString(okUrdf).replace("</robot>", "<joint name=\"joint_2\" type=\"fixed\"><parent link=\"link_0\"/><child "
+                                               "link=\"link_2\"/></joint>\n</robot>")
         << okSidecar << "link 'link_2' is the child of two joints ('joint_1' and 'joint_2')";
     QTest::newRow("joints in a loop")
-        << QString(okUrdf).replace("</robot>", "<link name=\"x\"/><link name=\"y\"/>"
-                                               "<joint name=\"jx\" type=\"fixed\"><parent link=\"y\"/><child link=\"x\"/></joint>"
-                                               "<joint name=\"jy\" type=\"fixed\"><parent link=\"x\"/><child link=\"y\"/></joint>\n</robot>")
+        << QString(okUrdf).replace(
+               "</robot>",
+               "<link name=\"x\"/><link name=\"y\"/>"
+               "<joint name=\"jx\" type=\"fixed\"><parent link=\"y\"/><child link=\"x\"/></joint>"
+               "<joint name=\"jy\" type=\"fixed\"><parent link=\"x\"/><child link=\"y\"/></joint>\n</robot>")
         << okSidecar << "link 'x' does not hang from the root link 'base' (its joints form a loop)";
-    QTest::newRow("box of no size") << QString(okUrdf).replace("<collision><origin xyz=\"0 0 0\"/><geometry><mesh filename=\"textured_objs/drawer.obj\"/>",
-                                                               "<collision><origin xyz=\"0 0 0\"/><geometry><box size=\"0.2 -0.1 0.2\"/>")
-                                    << okSidecar << "must be positive";
+    QTest::newRow("box of no size")
+        << QString(okUrdf).replace(
+               "<collision><origin xyz=\"0 0 0\"/><geometry><mesh filename=\"textured_objs/drawer.obj\"/>",
+               "<collision><origin xyz=\"0 0 0\"/><geometry><box size=\"0.2 -0.1 0.2\"/>")
+        << okSidecar << "must be positive";
   }
   void brokenFoldersAreRefusedNamingFileAndField() {
     QFETCH(QString, urdf);

@@ -58,7 +58,7 @@ add_library(adarpg_widgets STATIC
   window/ConsoleIcons.h window/ConsoleIcons.cpp
   window/WindowScreenshot.h window/WindowScreenshot.cpp
 )
-target_include_directories(adarpg_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(adarpg_widgets PUBLIC ${PROJECT_SOURCE_DIR}) # includes name their library: "core/...", "sim/..."
 find_package(Qt6 REQUIRED COMPONENTS OpenGL OpenGLWidgets Concurrent Charts)
 # The 3D views draw through VTK's generic OpenGL window into a framebuffer object on a render thread; VTK's own Qt
 # module (Qt 5) is never linked. The modules are found, by name, in the top-level CMakeLists.

@@ -1,6 +1,6 @@
 #pragma once
 /// Per-point actionability of a part cloud, V(O_i, p_i) in [0, 1].
-#include "geometry/PartCloud.h"
+#include "core/geometry/PartCloud.h"
 #include <string>
 #include <vector>
 
@@ -19,9 +19,7 @@ public:
 class UniformAffordance : public AffordanceModel {
 public:
   std::string name() const override { return "uniform"; }
-  std::vector<float> score(const PartCloud& cloud) override {
-    return std::vector<float>(cloud.size(), 1.0f);
-  }
+  std::vector<float> score(const PartCloud& cloud) override { return std::vector<float>(cloud.size(), 1.0f); }
 };
 
 } // namespace adarpg

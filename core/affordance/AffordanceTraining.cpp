@@ -1,5 +1,5 @@
-#include "affordance/AffordanceTraining.h"
-#include "common/Error.h"
+#include "core/affordance/AffordanceTraining.h"
+#include "core/common/Error.h"
 
 #include <QSaveFile>
 
@@ -76,7 +76,8 @@ TrainingResult trainAffordance(PointNet2& net, const std::vector<LabelledPart>& 
         << ". Lower --lr, or look for huge coordinates in the training set";
     throw Error("train", why.str());
   };
-  if (o.positiveWeight < 0 || !std::isfinite(o.positiveWeight)) throw Error("train", "the positive weight must not be negative");
+  if (o.positiveWeight < 0 || !std::isfinite(o.positiveWeight))
+    throw Error("train", "the positive weight must not be negative");
   TrainingResult r;
   r.positiveWeight = o.positiveWeight > 0 ? o.positiveWeight : balancedPositiveWeight(parts);
   if (o.progress) o.progress("positive weight " + std::to_string(r.positiveWeight));

@@ -2,8 +2,8 @@
 /// Training of the PointNet++ part affordance model on a labelled part set: seeded,
 /// deterministic with one compute thread, with an atomic checkpoint after every epoch and
 /// the loss curve as CSV.
-#include "affordance/LabelledPart.h"
-#include "affordance/PointNet2.h"
+#include "core/affordance/LabelledPart.h"
+#include "core/affordance/PointNet2.h"
 
 #include <cstdint>
 #include <functional>
@@ -15,23 +15,23 @@ namespace adarpg {
 struct TrainingOptions {
   int epochs = 8;
   int batch = 8;
-  int points = 2048;            ///< every cloud is resampled to this many points per step
-  float learningRate = 5e-3f;   ///< Adam's starting rate; see scheduledLearningRate()
-  std::uint64_t seed = 1;       ///< initial weights, shuffling and resampling
+  int points = 2048;          ///< every cloud is resampled to this many points per step
+  float learningRate = 5e-3f; ///< Adam's starting rate; see scheduledLearningRate()
+  std::uint64_t seed = 1;     ///< initial weights, shuffling and resampling
   /// Weight of the positive points' BCE terms; 0 (the default): balancedPositiveWeight() of
   /// the training set, so that the part model and the whole-object baseline (0.6% positives)
   /// handle their class imbalance by the same rule; 1: plain BCE.
   float positiveWeight = 0.0f;
-  std::string checkpoint;       ///< weights written (atomically) after every epoch; required
-  std::string lossCsv;          ///< "epoch,step,loss" per step plus one "epoch,mean" line per epoch
-  std::string note;             ///< stored with the weights
+  std::string checkpoint;                           ///< weights written (atomically) after every epoch; required
+  std::string lossCsv;                              ///< "epoch,step,loss" per step plus one "epoch,mean" line per epoch
+  std::string note;                                 ///< stored with the weights
   std::function<void(const std::string&)> progress; ///< one line per report, may be empty
 };
 
 struct TrainingResult {
-  float positiveWeight = 1.0f;   ///< the weight the positive terms had
-  std::vector<float> stepLoss;   ///< every optimiser step, in order
-  std::vector<float> epochLoss;  ///< mean per epoch
+  float positiveWeight = 1.0f;  ///< the weight the positive terms had
+  std::vector<float> stepLoss;  ///< every optimiser step, in order
+  std::vector<float> epochLoss; ///< mean per epoch
   double seconds = 0;
 };
 

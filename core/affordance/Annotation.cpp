@@ -1,5 +1,5 @@
-#include "affordance/Annotation.h"
-#include "common/Error.h"
+#include "core/affordance/Annotation.h"
+#include "core/common/Error.h"
 
 #include <algorithm>
 #include <cmath>
@@ -34,7 +34,9 @@ BoxExtent boxExtent(const LabelledPart& part) {
   return e;
 }
 
-float bandFor(const BoxExtent& e, const AnnotationParams& params) { return std::max(params.bandFraction * e.depth, params.minBand); }
+float bandFor(const BoxExtent& e, const AnnotationParams& params) {
+  return std::max(params.bandFraction * e.depth, params.minBand);
+}
 
 } // namespace
 
@@ -61,10 +63,16 @@ Annotation annotate(const LabelledPart& part, const AnnotationParams& params) {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   std::size_t count = 0;
   for (std::size_t i = 0; i < pts.size(); ++i)
-    if (onPart(i) && std::abs(part.surface.distance(pts[i])) <= a.band) { sum += pts[i].cast<double>(); ++count; }
+    if (onPart(i) && std::abs(part.surface.distance(pts[i])) <= a.band) {
+      sum += pts[i].cast<double>();
+      ++count;
+    }
   if (count == 0) {
     for (std::size_t i = 0; i < pts.size(); ++i)
-      if (onPart(i)) { sum += pts[i].cast<double>(); ++count; }
+      if (onPart(i)) {
+        sum += pts[i].cast<double>();
+        ++count;
+      }
   }
   if (count == 0) throw Error("annotate", "part '" + part.source + "': the part mask marks no point");
   const Eigen::Vector3f centroid = (sum / double(count)).cast<float>();

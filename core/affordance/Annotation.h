@@ -4,14 +4,14 @@
 /// surface points, pulled toward the bounding-box centre), then mark the points that lie on
 /// the surface (within a band of the plane) and near that centre (within a radius scaled to
 /// the part's extent across the surface).
-#include "affordance/LabelledPart.h"
+#include "core/affordance/LabelledPart.h"
 
 namespace adarpg {
 
 struct AnnotationParams {
   /// Surface band: max(bandFraction * box depth along the normal, minBand) from the plane.
   float bandFraction = 0.25f;
-  float minBand = 0.002f;  ///< metres
+  float minBand = 0.002f; ///< metres
   /// Radius: radiusFraction * the larger half-extent of the box across the surface.
   float radiusFraction = 0.6f;
   /// Weight of the bounding-box centre in the refined centre (0: centroid only).

@@ -20,7 +20,7 @@ add_library(adarpg_affordance STATIC
 )
 # Eigen runs the layers' products on OpenMP threads (setComputeThreads).
 find_package(OpenMP REQUIRED)
-target_include_directories(adarpg_affordance PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(adarpg_affordance PUBLIC ${PROJECT_SOURCE_DIR}) # includes name their library: "core/...", "sim/..."
 target_link_libraries(adarpg_affordance
   PUBLIC Qt6::Core Eigen3::Eigen adarpg_common adarpg_geometry
   PRIVATE OpenMP::OpenMP_CXX Qt6::Gui PkgConfig::PCL PkgConfig::PCL_IO PkgConfig::PCL_SEGMENTATION nlohmann_json::nlohmann_json ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS})

@@ -1,7 +1,7 @@
 #pragma once
 /// A part cloud with what the annotation needs (its bounding box and affordance-surface
 /// plane) and, once annotated, its per-point labels: one element of D_pa.
-#include "geometry/PartCloud.h"
+#include "core/geometry/PartCloud.h"
 
 #include <Eigen/Geometry>
 #include <cstdint>
@@ -25,9 +25,9 @@ struct SurfacePlane {
 };
 
 struct LabelledPart {
-  std::string category;   ///< object category, e.g. "Bottle"
-  std::string kind;       ///< part kind, e.g. "cap", "bar_handle"
-  std::string source;     ///< where it came from, e.g. "generated:seed=7:part=12:view"
+  std::string category; ///< object category, e.g. "Bottle"
+  std::string kind;     ///< part kind, e.g. "cap", "bar_handle"
+  std::string source;   ///< where it came from, e.g. "generated:seed=7:part=12:view"
   PartCloud cloud;
   PartBox box;
   SurfacePlane surface;

@@ -1,8 +1,8 @@
-#include "affordance/PartDataset.h"
-#include "affordance/Annotation.h"
-#include "common/AtomicFolder.h"
-#include "common/Error.h"
-#include "geometry/CloudNormals.h"
+#include "core/affordance/PartDataset.h"
+#include "core/affordance/Annotation.h"
+#include "core/common/AtomicFolder.h"
+#include "core/common/Error.h"
+#include "core/geometry/CloudNormals.h"
 
 #include <QDir>
 #include <QFile>
@@ -27,8 +27,8 @@ using json = nlohmann::json;
 /// negative or huge count as an allocation (and aborts), and fills coordinates it cannot map
 /// (double x, y, z, as some tools write) with zeros without a word.
 struct PlyVertexHeader {
-  bool present = false;                ///< an 'element vertex' line was found
-  bool numeric = false;                ///< ...and its count is a number
+  bool present = false; ///< an 'element vertex' line was found
+  bool numeric = false; ///< ...and its count is a number
   long long count = 0;
   std::map<std::string, std::string> types; ///< property name -> type, of the vertex element
 };
@@ -74,8 +74,9 @@ void checkPlyHeader(const std::string& ply, const PlyVertexHeader& h, qint64 byt
   if (labelled) {
     const auto t = h.types.find("label");
     if (t == h.types.end() || (t->second != "uint" && t->second != "uint32"))
-      throw Error("dataset", "cloud '" + ply + "' is a whole-object cloud but has no 'label' property of type uint "
-                             "(1 on the part's points, 0 on the object's)");
+      throw Error("dataset", "cloud '" + ply +
+                                 "' is a whole-object cloud but has no 'label' property of type uint "
+                                 "(1 on the part's points, 0 on the object's)");
   }
 }
 
@@ -84,7 +85,9 @@ void checkPlyHeader(const std::string& ply, const PlyVertexHeader& h, qint64 byt
 /// cover what those warnings would have told.
 class PclErrorsOnly {
 public:
-  PclErrorsOnly() : before_(pcl::console::getVerbosityLevel()) { pcl::console::setVerbosityLevel(pcl::console::L_ERROR); }
+  PclErrorsOnly() : before_(pcl::console::getVerbosityLevel()) {
+    pcl::console::setVerbosityLevel(pcl::console::L_ERROR);
+  }
   ~PclErrorsOnly() { pcl::console::setVerbosityLevel(before_); }
   PclErrorsOnly(const PclErrorsOnly&) = delete;
   PclErrorsOnly& operator=(const PclErrorsOnly&) = delete;
@@ -104,9 +107,13 @@ void writePly(const QString& path, const LabelledPart& p) {
   c.resize(p.cloud.size());
   for (std::size_t i = 0; i < p.cloud.size(); ++i) {
     auto& q = c[i];
-    q.x = p.cloud.points[i].x(); q.y = p.cloud.points[i].y(); q.z = p.cloud.points[i].z();
+    q.x = p.cloud.points[i].x();
+    q.y = p.cloud.points[i].y();
+    q.z = p.cloud.points[i].z();
     const Eigen::Vector3f n = i < p.cloud.normals.size() ? p.cloud.normals[i] : Eigen::Vector3f::Zero();
-    q.normal_x = n.x(); q.normal_y = n.y(); q.normal_z = n.z();
+    q.normal_x = n.x();
+    q.normal_y = n.y();
+    q.normal_z = n.z();
     q.curvature = 0;
     q.label = p.partMask.empty() ? 1u : std::uint32_t(p.partMask[i]);
   }
@@ -171,8 +178,8 @@ void writeDataset(const QDir& dir, const std::vector<LabelledPart>& parts, const
 void saveDataset(const std::string& dirPath, const std::vector<LabelledPart>& parts, const std::string& note) {
   // Whole or not at all: a set written over another one and cut short would mix the two under
   // one index. Only a part set (and an eval dump's scores) is replaced.
-  replaceFolder(dirPath, {"index.json", "[0-9][0-9][0-9][0-9]*.json", "[0-9][0-9][0-9][0-9]*.ply", "scores.json"}, "dataset",
-                [&](const QDir& dir) { writeDataset(dir, parts, note); });
+  replaceFolder(dirPath, {"index.json", "[0-9][0-9][0-9][0-9]*.json", "[0-9][0-9][0-9][0-9]*.ply", "scores.json"},
+                "dataset", [&](const QDir& dir) { writeDataset(dir, parts, note); });
 }
 
 LabelledPart loadPart(const std::string& jsonPath) {
@@ -192,7 +199,8 @@ LabelledPart loadPart(const std::string& jsonPath) {
     p.source = j.value("source", jsonPath);
     const json& box = field(j, "box", jsonPath);
     const json& pose = field(box, "pose", jsonPath);
-    if (!pose.is_array() || pose.size() != 16) throw Error("dataset", "'" + jsonPath + "': field 'box.pose' must be 16 numbers");
+    if (!pose.is_array() || pose.size() != 16)
+      throw Error("dataset", "'" + jsonPath + "': field 'box.pose' must be 16 numbers");
     Eigen::Matrix4f M;
     for (int i = 0; i < 16; ++i) M.data()[i] = pose[i].get<float>();
     if (!M.allFinite()) throw Error("dataset", "'" + jsonPath + "': field 'box.pose' is not finite");
@@ -225,11 +233,14 @@ LabelledPart loadPart(const std::string& jsonPath) {
   // lose some) without a word.
   if (header.present && std::size_t(header.count) != c.size())
     throw Error("dataset", "cloud '" + ply + "' declares " + std::to_string(header.count) + " vertices but reads as " +
-                               std::to_string(c.size()) + " points: its 'camera' element's viewport disagrees with that count "
-                               "(set the viewport to " + std::to_string(header.count) + " x 1 or remove the element)");
+                               std::to_string(c.size()) +
+                               " points: its 'camera' element's viewport disagrees with that count "
+                               "(set the viewport to " +
+                               std::to_string(header.count) + " x 1 or remove the element)");
   for (std::size_t i = 0; i < c.size(); ++i) {
     const Eigen::Vector3f x(c[i].x, c[i].y, c[i].z);
-    if (!x.allFinite()) throw Error("dataset", "cloud '" + ply + "': point " + std::to_string(i) + " has a NaN or infinite coordinate");
+    if (!x.allFinite())
+      throw Error("dataset", "cloud '" + ply + "': point " + std::to_string(i) + " has a NaN or infinite coordinate");
     p.cloud.points.push_back(x);
     Eigen::Vector3f n(c[i].normal_x, c[i].normal_y, c[i].normal_z);
     p.cloud.normals.push_back(n.allFinite() && n.norm() > 1e-6f ? n.normalized() : Eigen::Vector3f::Zero());
@@ -244,7 +255,8 @@ LabelledPart loadPart(const std::string& jsonPath) {
     p.labels.assign(p.cloud.size(), 0);
     for (const auto& v : j["positives"]) {
       if (!v.is_number_unsigned() || v.get<std::size_t>() >= p.cloud.size())
-        throw Error("dataset", "'" + jsonPath + "': 'positives' holds an index outside the " + std::to_string(p.cloud.size()) + " points");
+        throw Error("dataset", "'" + jsonPath + "': 'positives' holds an index outside the " +
+                                   std::to_string(p.cloud.size()) + " points");
       p.labels[v.get<std::size_t>()] = 1;
     }
   } else {
@@ -267,7 +279,8 @@ std::vector<LabelledPart> loadDataset(const std::string& dirPath) {
     json j;
     try {
       j = json::parse(idx.readAll().toStdString());
-      if (!j.at("parts").is_array()) throw Error("dataset", "'" + idx.fileName().toStdString() + "': 'parts' must be an array");
+      if (!j.at("parts").is_array())
+        throw Error("dataset", "'" + idx.fileName().toStdString() + "': 'parts' must be an array");
       for (const auto& e : j.at("parts")) {
         const QString name = QString::fromStdString(e.at("json").get<std::string>());
         if (files.contains(name)) // it would count twice in training and evaluation
@@ -281,7 +294,8 @@ std::vector<LabelledPart> loadDataset(const std::string& dirPath) {
     for (const QString& name : dir.entryList({"*.json"}, QDir::Files, QDir::Name))
       if (QFileInfo::exists(dir.filePath(QFileInfo(name).completeBaseName() + ".ply"))) files << name;
   }
-  if (files.isEmpty()) throw Error("dataset", "folder '" + dirPath + "' holds no part (no index.json, no .json/.ply pairs)");
+  if (files.isEmpty())
+    throw Error("dataset", "folder '" + dirPath + "' holds no part (no index.json, no .json/.ply pairs)");
   std::vector<LabelledPart> out;
   for (const QString& name : files) out.push_back(loadPart(dir.filePath(name).toStdString()));
   return out;

@@ -13,7 +13,7 @@
 /// "positives" the loader labels it with the annotation algorithm. Without "viewpoint" the
 /// model sees the cloud in the world's own yaw (ViewFrame.h), which a captured part should
 /// not lack.
-#include "affordance/LabelledPart.h"
+#include "core/affordance/LabelledPart.h"
 
 #include <string>
 #include <vector>

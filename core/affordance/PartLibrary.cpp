@@ -1,7 +1,7 @@
-#include "affordance/PartLibrary.h"
-#include "affordance/Annotation.h"
-#include "affordance/PartShapes.h"
-#include "geometry/CloudNormals.h"
+#include "core/affordance/PartLibrary.h"
+#include "core/affordance/Annotation.h"
+#include "core/affordance/PartShapes.h"
+#include "core/geometry/CloudNormals.h"
 
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/point_types.h>
@@ -74,7 +74,7 @@ Sampled depthView(const std::vector<PartPrimitive>& prims, std::size_t nPart, co
   const float area = surfaceArea(prims);
   const float dist = (eye - target).norm();
   const float f = focal;
-  const float pixel = dist / f;                          // metres at the part's distance
+  const float pixel = dist / f; // metres at the part's distance
   const std::size_t count = std::size_t(std::clamp(3.0f * area / (pixel * pixel), 2000.0f, 250000.0f));
   std::vector<Vec> p, n;
   std::vector<int> prim;
@@ -103,7 +103,8 @@ Sampled depthView(const std::vector<PartPrimitive>& prims, std::size_t nPart, co
   std::vector<std::pair<std::int64_t, std::size_t>> hits;
   for (const auto& [key, val] : zbuf) hits.push_back({key, val.second});
   std::sort(hits.begin(), hits.end()); // unordered_map order is not reproducible across builds
-  pcl::PointCloud<pcl::PointXYZ>::Ptr part(new pcl::PointCloud<pcl::PointXYZ>), body(new pcl::PointCloud<pcl::PointXYZ>);
+  pcl::PointCloud<pcl::PointXYZ>::Ptr part(new pcl::PointCloud<pcl::PointXYZ>),
+      body(new pcl::PointCloud<pcl::PointXYZ>);
   for (const auto& [key, i] : hits) {
     if (uni(g, 0, 1) < dropout) continue;
     Vec q = wp[i];
@@ -173,7 +174,8 @@ LabelledPart toPart(const PartShape& s, const Eigen::Isometry3f& T, const Eigen:
 
 std::size_t partPoints(const LabelledPart& lp) {
   if (lp.labels.empty()) return 0; // not annotated: nothing of the part was seen
-  return lp.partMask.empty() ? lp.cloud.size() : std::size_t(std::count(lp.partMask.begin(), lp.partMask.end(), std::uint8_t(1)));
+  return lp.partMask.empty() ? lp.cloud.size()
+                             : std::size_t(std::count(lp.partMask.begin(), lp.partMask.end(), std::uint8_t(1)));
 }
 
 } // namespace
@@ -199,10 +201,12 @@ std::vector<LabelledPart> generatePartLibrary(const PartLibraryOptions& o) {
       const Eigen::Isometry3f T = mountPose(s, g);
       const Vec centre = T * box.center();
       const Vec eye = viewpoint(s, T, centre, g);
-      LabelledPart lp = toPart(s, T, box, depthView(prims, s.parts.size(), T, eye, centre, o.focalPixels, o.voxelSize, g),
+      LabelledPart lp = toPart(s, T, box,
+                               depthView(prims, s.parts.size(), T, eye, centre, o.focalPixels, o.voxelSize, g),
                                o.wholeObject, base + ":view=" + std::to_string(v));
       lp.cloud.viewpoint = eye;
-      if (partPoints(lp) >= 16) out.push_back(std::move(lp)); // a view that saw (almost) nothing of the part is no sample
+      if (partPoints(lp) >= 16)
+        out.push_back(std::move(lp)); // a view that saw (almost) nothing of the part is no sample
     }
     for (int v = 0; v < o.fullPerPart; ++v) {
       const Eigen::Isometry3f T = mountPose(s, g);

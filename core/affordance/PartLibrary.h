@@ -5,7 +5,7 @@
 /// the simulator's focal length, depth noise, dropout, no voxels, like the simulator's
 /// back-projection) and as full surfaces, and
 /// labelled by the annotation algorithm from the part's affordance-surface plane.
-#include "affordance/LabelledPart.h"
+#include "core/affordance/LabelledPart.h"
 
 #include <cstdint>
 #include <vector>
@@ -13,9 +13,9 @@
 namespace adarpg {
 
 struct PartLibraryOptions {
-  std::uint64_t seed = 1;     ///< shapes, poses, viewpoints and noise all follow from it
-  int viewsPerPart = 4;       ///< single depth-camera views of each part
-  int fullPerPart = 1;        ///< full-surface samples of each part
+  std::uint64_t seed = 1; ///< shapes, poses, viewpoints and noise all follow from it
+  int viewsPerPart = 4;   ///< single depth-camera views of each part
+  int fullPerPart = 1;    ///< full-surface samples of each part
   /// The VAT-MART-style baseline's data: the same parts on a procedurally generated object
   /// body; labels stay on the part (partMask says which points are the part's).
   bool wholeObject = false;

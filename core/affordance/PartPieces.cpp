@@ -1,5 +1,5 @@
-#include "affordance/PartPieces.h"
-#include "affordance/Annotation.h"
+#include "core/affordance/PartPieces.h"
+#include "core/affordance/Annotation.h"
 
 #include <pcl/point_types.h>
 #include <pcl/search/kdtree.h>
@@ -21,14 +21,16 @@ Eigen::Vector3f centroidOf(const std::vector<Eigen::Vector3f>& pts, const pcl::P
 /// within the annotation band of the plane): the cluster behind a knob whose thin spindle the
 /// camera does not see (its back plate) is the same part, seen in two, and joins the nearest
 /// piece that does. With no cluster on the surface the clusters stay as they are.
-std::vector<pcl::PointIndices> joinOffSurfaceClusters(const LabelledPart& part, std::vector<pcl::PointIndices> clusters) {
+std::vector<pcl::PointIndices> joinOffSurfaceClusters(const LabelledPart& part,
+                                                      std::vector<pcl::PointIndices> clusters) {
   if (clusters.size() <= 1) return clusters;
   const auto& pts = part.cloud.points;
   const float band = surfaceBand(part);
   std::vector<pcl::PointIndices> on, off;
   for (auto& c : clusters) {
-    const bool reaches = std::any_of(c.indices.begin(), c.indices.end(),
-                                     [&](int i) { return std::abs(part.surface.distance(pts[std::size_t(i)])) <= band; });
+    const bool reaches = std::any_of(c.indices.begin(), c.indices.end(), [&](int i) {
+      return std::abs(part.surface.distance(pts[std::size_t(i)])) <= band;
+    });
     (reaches ? on : off).push_back(std::move(c));
   }
   if (on.empty()) return off;
@@ -38,7 +40,10 @@ std::vector<pcl::PointIndices> joinOffSurfaceClusters(const LabelledPart& part, 
     float bestDistance = (centroidOf(pts, on[0]) - m).norm();
     for (std::size_t k = 1; k < on.size(); ++k) {
       const float d = (centroidOf(pts, on[k]) - m).norm();
-      if (d < bestDistance) { best = k; bestDistance = d; }
+      if (d < bestDistance) {
+        best = k;
+        bestDistance = d;
+      }
     }
     on[best].indices.insert(on[best].indices.end(), c.indices.begin(), c.indices.end());
     std::sort(on[best].indices.begin(), on[best].indices.end());
@@ -49,7 +54,8 @@ std::vector<pcl::PointIndices> joinOffSurfaceClusters(const LabelledPart& part, 
 
 } // namespace
 
-std::vector<LabelledPart> splitIntoPieces(const LabelledPart& part, float gap, std::size_t minPoints, std::vector<int>* pieceOf) {
+std::vector<LabelledPart> splitIntoPieces(const LabelledPart& part, float gap, std::size_t minPoints,
+                                          std::vector<int>* pieceOf) {
   const auto& pts = part.cloud.points;
   pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
   cloud->reserve(pts.size());
@@ -68,7 +74,8 @@ std::vector<LabelledPart> splitIntoPieces(const LabelledPart& part, float gap, s
   }
   // Pieces in the order of their first point, so the split does not depend on PCL's order.
   for (auto& c : clusters) std::sort(c.indices.begin(), c.indices.end());
-  std::sort(clusters.begin(), clusters.end(), [](const auto& a, const auto& b) { return a.indices.front() < b.indices.front(); });
+  std::sort(clusters.begin(), clusters.end(),
+            [](const auto& a, const auto& b) { return a.indices.front() < b.indices.front(); });
   clusters = joinOffSurfaceClusters(part, std::move(clusters));
   if (pieceOf) pieceOf->assign(pts.size(), clusters.size() <= 1 ? 0 : -1);
   if (clusters.size() <= 1) {

@@ -3,7 +3,7 @@
 /// opposite sides of its body). The annotation algorithm finds one centre per part, which on
 /// such a link falls between the pieces, in empty space: each piece is annotated as a part
 /// of its own instead.
-#include "affordance/LabelledPart.h"
+#include "core/affordance/LabelledPart.h"
 
 #include <vector>
 

@@ -1,4 +1,4 @@
-#include "affordance/PartShapes.h"
+#include "core/affordance/PartShapes.h"
 
 #include <algorithm>
 #include <cmath>
@@ -49,7 +49,8 @@ void flutedCap(Rng& r, PartShape& s, float radius, float height) {
   const float rib = r.u(0.0015f, 0.003f);
   for (int i = 0; i < ribs; ++i) {
     const float a = 2 * kPi * i / ribs;
-    s.parts.push_back(box({radius * std::cos(a), radius * std::sin(a), 0.45f * height}, {rib, rib, 0.45f * height}, rotZ(a)));
+    s.parts.push_back(
+        box({radius * std::cos(a), radius * std::sin(a), 0.45f * height}, {rib, rib, 0.45f * height}, rotZ(a)));
   }
 }
 void wingedKnob(Rng& r, PartShape& s, float radius, float height) {
@@ -59,8 +60,10 @@ void wingedKnob(Rng& r, PartShape& s, float radius, float height) {
 void barHandle(Rng& r, PartShape& s, bool posts) {
   const float L = r.u(0.06f, 0.16f), w = r.u(0.012f, 0.03f), h = r.u(0.012f, 0.03f);
   const float stand = posts ? r.u(0.015f, 0.04f) : 0.0f;
-  if (r.coin()) s.parts.push_back(box({0, 0, stand + h / 2}, {w / 2, L / 2, h / 2}));
-  else s.parts.push_back(cyl({0, 0, stand + h / 2}, h / 2, L / 2, rotX(kPi / 2)));
+  if (r.coin())
+    s.parts.push_back(box({0, 0, stand + h / 2}, {w / 2, L / 2, h / 2}));
+  else
+    s.parts.push_back(cyl({0, 0, stand + h / 2}, h / 2, L / 2, rotX(kPi / 2)));
   if (posts)
     for (int i = -1; i <= 1; i += 2)
       s.parts.push_back(cyl({0, i * 0.4f * L, stand / 2}, 0.35f * std::min(w, h), stand / 2));
@@ -77,8 +80,10 @@ void leverHandle(Rng& r, PartShape& s) {
   const float rose = r.u(0.015f, 0.03f), roseH = r.u(0.005f, 0.012f);
   const float neck = r.u(0.02f, 0.05f), L = r.u(0.07f, 0.14f), t = r.u(0.01f, 0.024f);
   // A round rose, or the oblong escutcheon plate of many window and door levers, long along the lever.
-  if (r.coin()) s.parts.push_back(cyl({0, 0, roseH / 2}, rose, roseH / 2));
-  else s.parts.push_back(box({0, 0, roseH / 2}, {r.u(0.6f, 0.9f) * rose, r.u(1.2f, 1.8f) * rose, roseH / 2}));
+  if (r.coin())
+    s.parts.push_back(cyl({0, 0, roseH / 2}, rose, roseH / 2));
+  else
+    s.parts.push_back(box({0, 0, roseH / 2}, {r.u(0.6f, 0.9f) * rose, r.u(1.2f, 1.8f) * rose, roseH / 2}));
   s.parts.push_back(cyl({0, 0, roseH + neck / 2}, 0.4f * rose, neck / 2));
   // A lever from its pivot (door and window levers), or a T grip centred on the spindle.
   const float along = r.coin(0.3f) ? 0.0f : L / 2 - 0.4f * rose;
@@ -93,8 +98,10 @@ void onSpindle(Rng& r, PartShape& s, float knobRadius) {
   s.parts.push_back(cyl({0, 0, len / 2}, rad, len / 2));
   if (r.coin()) {
     const float t = r.u(0.003f, 0.006f);
-    if (r.coin()) s.parts.push_back(cyl({0, 0, t / 2}, r.u(1.3f, 1.8f) * rad + 0.004f, t / 2));
-    else s.parts.push_back(box({0, 0, t / 2}, {r.u(0.012f, 0.03f), r.u(0.01f, 0.02f), t / 2}));
+    if (r.coin())
+      s.parts.push_back(cyl({0, 0, t / 2}, r.u(1.3f, 1.8f) * rad + 0.004f, t / 2));
+    else
+      s.parts.push_back(box({0, 0, t / 2}, {r.u(0.012f, 0.03f), r.u(0.01f, 0.02f), t / 2}));
   }
 }
 /// A pot's side handle: a flat lug standing out from the pot's wall (along +x), gripped from
@@ -106,8 +113,10 @@ void sideLug(Rng& r, PartShape& s) {
 }
 void button(Rng& r, PartShape& s) {
   const float h = r.u(0.004f, 0.012f);
-  if (r.coin()) s.parts.push_back(cyl({0, 0, h / 2}, r.u(0.006f, 0.02f), h / 2));
-  else s.parts.push_back(box({0, 0, h / 2}, {r.u(0.006f, 0.02f), r.u(0.006f, 0.02f), h / 2}));
+  if (r.coin())
+    s.parts.push_back(cyl({0, 0, h / 2}, r.u(0.006f, 0.02f), h / 2));
+  else
+    s.parts.push_back(box({0, 0, h / 2}, {r.u(0.006f, 0.02f), r.u(0.006f, 0.02f), h / 2}));
 }
 void rockerSwitch(Rng& r, PartShape& s) {
   const float w = r.u(0.01f, 0.02f), l = r.u(0.015f, 0.03f), h = r.u(0.004f, 0.01f);
@@ -118,14 +127,17 @@ void toggleSwitch(Rng& r, PartShape& s) {
   const float plate = r.u(0.01f, 0.02f), lever = r.u(0.01f, 0.025f);
   s.parts.push_back(box({0, 0, 0.002f}, {plate, plate, 0.002f}));
   const float tilt = r.u(-0.5f, 0.5f);
-  s.parts.push_back(cyl({0, std::sin(tilt) * lever / 2, 0.004f + std::cos(tilt) * lever / 2}, r.u(0.002f, 0.004f), lever / 2, rotX(-tilt)));
+  s.parts.push_back(cyl({0, std::sin(tilt) * lever / 2, 0.004f + std::cos(tilt) * lever / 2}, r.u(0.002f, 0.004f),
+                        lever / 2, rotX(-tilt)));
 }
 void lidWithKnob(Rng& r, PartShape& s) {
   const float R = r.u(0.06f, 0.12f), h = r.u(0.008f, 0.02f);
   s.parts.push_back(cyl({0, 0, h / 2}, R, h / 2));
   const float kh = r.u(0.012f, 0.03f);
-  if (r.coin()) s.parts.push_back(cyl({0, 0, h + kh / 2}, r.u(0.012f, 0.025f), kh / 2));
-  else s.parts.push_back(sphere({0, 0, h + 0.6f * kh}, 0.6f * kh + 0.004f));
+  if (r.coin())
+    s.parts.push_back(cyl({0, 0, h + kh / 2}, r.u(0.012f, 0.025f), kh / 2));
+  else
+    s.parts.push_back(sphere({0, 0, h + 0.6f * kh}, 0.6f * kh + 0.004f));
 }
 void faucetLever(Rng& r, PartShape& s) {
   const float base = r.u(0.015f, 0.025f), bh = r.u(0.015f, 0.03f), L = r.u(0.05f, 0.1f), t = r.u(0.006f, 0.012f);
@@ -143,7 +155,8 @@ void penCap(Rng& r, PartShape& s) {
   if (r.coin(0.7f)) s.parts.push_back(box({R + 0.0015f, 0, 0.6f * H}, {0.0015f, r.u(0.002f, 0.003f), 0.35f * H}));
   // A domed top, a flat finial (the clicker stub of many caps) or a plain end.
   const float top = r.u(0, 1);
-  if (top < 0.35f) s.parts.push_back(sphere({0, 0, H}, 0.9f * R));
+  if (top < 0.35f)
+    s.parts.push_back(sphere({0, 0, H}, 0.9f * R));
   else if (top < 0.7f) {
     const float h = r.u(0.003f, 0.008f);
     s.parts.push_back(cyl({0, 0, H + h / 2}, r.u(0.4f, 0.7f) * R, h / 2));
@@ -173,20 +186,34 @@ void makeKind(Rng& r, PartShape& s) {
   const std::string& k = s.kind;
   const bool knob = k == "round_knob" || k == "fluted_knob" || k == "winged_knob";
   const float radius = r.u(0.01f, k == "winged_knob" ? 0.025f : 0.03f);
-  if (k == "round_cap" || k == "round_knob") roundCap(r, s, radius, r.u(0.01f, 0.035f));
-  else if (k == "fluted_cap" || k == "fluted_knob") flutedCap(r, s, radius, r.u(0.012f, 0.035f));
-  else if (k == "winged_knob") wingedKnob(r, s, radius, r.u(0.015f, 0.035f));
-  else if (k == "bar_handle") barHandle(r, s, r.coin(s.facesFront ? 0.8f : 0.4f));
-  else if (k == "arc_handle") arcHandle(r, s);
-  else if (k == "lever_handle") leverHandle(r, s);
-  else if (k == "side_lug") sideLug(r, s);
-  else if (k == "button") button(r, s);
-  else if (k == "rocker_switch") rockerSwitch(r, s);
-  else if (k == "toggle_switch") toggleSwitch(r, s);
-  else if (k == "lid") lidWithKnob(r, s);
-  else if (k == "lever") faucetLever(r, s);
-  else if (k == "toaster_lever") toasterLever(r, s);
-  else if (k == "pen_cap") penCap(r, s);
+  if (k == "round_cap" || k == "round_knob")
+    roundCap(r, s, radius, r.u(0.01f, 0.035f));
+  else if (k == "fluted_cap" || k == "fluted_knob")
+    flutedCap(r, s, radius, r.u(0.012f, 0.035f));
+  else if (k == "winged_knob")
+    wingedKnob(r, s, radius, r.u(0.015f, 0.035f));
+  else if (k == "bar_handle")
+    barHandle(r, s, r.coin(s.facesFront ? 0.8f : 0.4f));
+  else if (k == "arc_handle")
+    arcHandle(r, s);
+  else if (k == "lever_handle")
+    leverHandle(r, s);
+  else if (k == "side_lug")
+    sideLug(r, s);
+  else if (k == "button")
+    button(r, s);
+  else if (k == "rocker_switch")
+    rockerSwitch(r, s);
+  else if (k == "toggle_switch")
+    toggleSwitch(r, s);
+  else if (k == "lid")
+    lidWithKnob(r, s);
+  else if (k == "lever")
+    faucetLever(r, s);
+  else if (k == "toaster_lever")
+    toasterLever(r, s);
+  else if (k == "pen_cap")
+    penCap(r, s);
   if (knob && s.facesFront && r.coin(0.6f)) onSpindle(r, s, radius);
 }
 
@@ -203,7 +230,8 @@ std::vector<KindChoice> kindsOf(const std::string& c) {
   if (c == "Door") return {{"bar_handle", true}, {"arc_handle", true}, {"lever_handle", true}, {"round_knob", true}};
   if (c == "Safe") return {{"winged_knob", true}, {"round_knob", true}, {"fluted_knob", true}, {"lever_handle", true}};
   if (c == "Faucet") return {{"lever", false}, {"winged_knob", false}, {"round_knob", false}};
-  if (c == "Pot") return {{"lid", false}, {"bar_handle", false}, {"arc_handle", false}, {"round_knob", false}, {"side_lug", false}};
+  if (c == "Pot")
+    return {{"lid", false}, {"bar_handle", false}, {"arc_handle", false}, {"round_knob", false}, {"side_lug", false}};
   if (c == "Microwave") return {{"bar_handle", true}, {"button", true}};
   if (c == "Pen") return {{"pen_cap", false}};
   if (c == "Switch") return {{"rocker_switch", true}, {"toggle_switch", true}, {"button", true}};
@@ -270,7 +298,8 @@ void samplePrimitive(const PartPrimitive& p, Rng& r, Vec& x, Vec& n) {
     break;
   }
   case PartPrimitive::Sphere: {
-    Vec d(std::normal_distribution<float>()(r.g), std::normal_distribution<float>()(r.g), std::normal_distribution<float>()(r.g));
+    Vec d(std::normal_distribution<float>()(r.g), std::normal_distribution<float>()(r.g),
+          std::normal_distribution<float>()(r.g));
     n = d.normalized();
     x = s.x() * n;
     break;

@@ -1,8 +1,8 @@
-#include "affordance/PointNet2.h"
-#include "affordance/PointOps.h"
-#include "affordance/ViewFrame.h"
-#include "affordance/SetAbstraction.h"
-#include "common/Error.h"
+#include "core/affordance/PointNet2.h"
+#include "core/affordance/PointOps.h"
+#include "core/affordance/ViewFrame.h"
+#include "core/affordance/SetAbstraction.h"
+#include "core/common/Error.h"
 #include <Eigen/Geometry>
 
 #include <QDir>
@@ -44,7 +44,8 @@ struct EigenLinearFn : torch::autograd::Function<EigenLinearFn> {
   using RowMat = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   using Map = Eigen::Map<RowMat>;
   using CMap = Eigen::Map<const RowMat>;
-  static torch::Tensor forward(torch::autograd::AutogradContext* ctx, torch::Tensor x, torch::Tensor w, torch::Tensor b) {
+  static torch::Tensor forward(torch::autograd::AutogradContext* ctx, torch::Tensor x, torch::Tensor w,
+                               torch::Tensor b) {
     const std::int64_t in = w.size(1), out = w.size(0);
     auto x2 = x.reshape({-1, in}).contiguous();
     auto wc = w.contiguous();
@@ -65,7 +66,8 @@ struct EigenLinearFn : torch::autograd::Function<EigenLinearFn> {
     shape.back() = out;
     return y.view(shape);
   }
-  static torch::autograd::tensor_list backward(torch::autograd::AutogradContext* ctx, torch::autograd::tensor_list grads) {
+  static torch::autograd::tensor_list backward(torch::autograd::AutogradContext* ctx,
+                                               torch::autograd::tensor_list grads) {
     const auto saved = ctx->get_saved_variables();
     const torch::Tensor& x2 = saved[0];
     const torch::Tensor& w = saved[1];
@@ -118,7 +120,10 @@ struct NetImpl : torch::nn::Module {
                           {3 + 128 * w, 128 * w, 128 * w, 128 * w}};
     for (int l = 0; l < 4; ++l)
       saMlp.push_back(register_module("sa" + std::to_string(l + 1), Mlp(std::vector<int>(sa[l], sa[l] + 4))));
-    const int fp[4][3] = {{64 * w + 3 + kFeatures, 64 * w, 64 * w}, {160 * w, 128 * w, 64 * w}, {192 * w, 128 * w, 128 * w}, {256 * w, 128 * w, 128 * w}};
+    const int fp[4][3] = {{64 * w + 3 + kFeatures, 64 * w, 64 * w},
+                          {160 * w, 128 * w, 64 * w},
+                          {192 * w, 128 * w, 128 * w},
+                          {256 * w, 128 * w, 128 * w}};
     for (int l = 0; l < 4; ++l)
       fpMlp.push_back(register_module("fp" + std::to_string(l + 1), Mlp(std::vector<int>(fp[l], fp[l] + 3))));
     head1 = register_module("head1", Linear(64 * w, 32 * w));
@@ -132,10 +137,10 @@ TORCH_MODULE(Net);
 /// The index work of one forward pass (no gradients flow through it): per level the centres
 /// and their neighbour groups, and per propagation step the three nearest coarser points.
 struct Geometry {
-  std::vector<torch::Tensor> xyz;       ///< level l points [B, N_l, 3]
-  std::vector<torch::Tensor> groups;    ///< SA l: global row indices into level l [B*S*K]
-  std::vector<torch::Tensor> nnIndex;   ///< FP l: global rows into level l+1 [B*N_l*3]
-  std::vector<torch::Tensor> nnWeight;  ///< FP l: weights [B, N_l, 3]
+  std::vector<torch::Tensor> xyz;      ///< level l points [B, N_l, 3]
+  std::vector<torch::Tensor> groups;   ///< SA l: global row indices into level l [B*S*K]
+  std::vector<torch::Tensor> nnIndex;  ///< FP l: global rows into level l+1 [B*N_l*3]
+  std::vector<torch::Tensor> nnWeight; ///< FP l: weights [B, N_l, 3]
 };
 
 /// The network's input: per cloud its points in the view frame, centred on their
@@ -153,16 +158,18 @@ Input normalisedBatch(const std::vector<PartCloud>& clouds, int minPoints) {
   const std::size_t n = clouds.front().size();
   if (n == 0) throw Error("affordance", "the part cloud is empty");
   if (int(n) < minPoints)
-    throw Error("affordance", "the part cloud has " + std::to_string(n) + " points, fewer than the " + std::to_string(minPoints) +
-                                  " centres of the network's first sampling level");
-  Input in{torch::empty({std::int64_t(clouds.size()), std::int64_t(n), 3}), torch::zeros({std::int64_t(clouds.size()), std::int64_t(n), kFeatures})};
+    throw Error("affordance", "the part cloud has " + std::to_string(n) + " points, fewer than the " +
+                                  std::to_string(minPoints) + " centres of the network's first sampling level");
+  Input in{torch::empty({std::int64_t(clouds.size()), std::int64_t(n), 3}),
+           torch::zeros({std::int64_t(clouds.size()), std::int64_t(n), kFeatures})};
   auto a = in.xyz.accessor<float, 3>();
   auto fa = in.features.accessor<float, 3>();
   for (std::size_t b = 0; b < clouds.size(); ++b) {
     const PartCloud& cloud = clouds[b];
     if (cloud.size() != n) throw Error("affordance", "clouds of one batch must have the same number of points");
     if (cloud.normals.size() != n)
-      throw Error("affordance", "the part cloud has " + std::to_string(n) + " points but " + std::to_string(cloud.normals.size()) + " normals");
+      throw Error("affordance", "the part cloud has " + std::to_string(n) + " points but " +
+                                    std::to_string(cloud.normals.size()) + " normals");
     for (std::size_t i = 0; i < n; ++i)
       if (!cloud.points[i].allFinite() || !cloud.normals[i].allFinite())
         throw Error("affordance", "the part cloud has a point with a NaN or infinite coordinate or normal");
@@ -321,7 +328,9 @@ std::string setComputeThreads(int threads) {
   // Read by libgomp when it loads (`adarpg` sets PASSIVE when neither is set, app/OpenMpWaitPolicy.cpp).
   const char* policy = std::getenv("OMP_WAIT_POLICY");
   const char* spin = std::getenv("GOMP_SPINCOUNT");
-  const std::string waitPolicy = policy ? std::string(policy) : spin ? "GOMP_SPINCOUNT=" + std::string(spin) : std::string("default (spinning)");
+  const std::string waitPolicy = policy ? std::string(policy)
+                                 : spin ? "GOMP_SPINCOUNT=" + std::string(spin)
+                                        : std::string("default (spinning)");
   std::string blas = "OpenBLAS not loaded";
   using SetFn = void (*)(int);
   if (auto* f = reinterpret_cast<SetFn>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) {
@@ -412,32 +421,34 @@ std::vector<std::vector<float>> PointNet2::predict(const std::vector<PartCloud>&
   return out;
 }
 
-float PointNet2::trainStep(const std::vector<PartCloud>& clouds,
-                           const std::vector<std::vector<std::uint8_t>>& labels, float learningRate,
-                           float positiveWeight) {
+float PointNet2::trainStep(const std::vector<PartCloud>& clouds, const std::vector<std::vector<std::uint8_t>>& labels,
+                           float learningRate, float positiveWeight) {
   if (!(positiveWeight > 0) || !std::isfinite(positiveWeight))
     throw Error("affordance", "the positive weight must be a positive number");
   d->net->train();
-  if (!d->opt) d->opt = std::make_unique<torch::optim::Adam>(d->net->parameters(), torch::optim::AdamOptions(learningRate));
+  if (!d->opt)
+    d->opt = std::make_unique<torch::optim::Adam>(d->net->parameters(), torch::optim::AdamOptions(learningRate));
   for (auto& group : d->opt->param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(learningRate);
   const Input in = normalisedBatch(clouds, d->cfg.centres[0]);
   const auto y = labelTensor(labels, in.xyz.size(1));
   d->opt->zero_grad();
-  const c10::optional<torch::Tensor> pw =
-      positiveWeight == 1.0f ? c10::optional<torch::Tensor>() : c10::optional<torch::Tensor>(torch::full({1}, positiveWeight));
-  auto loss = torch::binary_cross_entropy_with_logits(forward(d->net, buildGeometry(in.xyz, d->cfg), in.features, d->cfg), y, {}, pw);
+  const c10::optional<torch::Tensor> pw = positiveWeight == 1.0f
+                                              ? c10::optional<torch::Tensor>()
+                                              : c10::optional<torch::Tensor>(torch::full({1}, positiveWeight));
+  auto loss = torch::binary_cross_entropy_with_logits(
+      forward(d->net, buildGeometry(in.xyz, d->cfg), in.features, d->cfg), y, {}, pw);
   loss.backward();
   d->opt->step();
   return loss.item<float>();
 }
 
-float PointNet2::evalLoss(const std::vector<PartCloud>& clouds,
-                          const std::vector<std::vector<std::uint8_t>>& labels) {
+float PointNet2::evalLoss(const std::vector<PartCloud>& clouds, const std::vector<std::vector<std::uint8_t>>& labels) {
   torch::NoGradGuard ng;
   d->net->eval();
   const Input in = normalisedBatch(clouds, d->cfg.centres[0]);
   const auto y = labelTensor(labels, in.xyz.size(1));
-  return torch::binary_cross_entropy_with_logits(forward(d->net, buildGeometry(in.xyz, d->cfg), in.features, d->cfg), y).item<float>();
+  return torch::binary_cross_entropy_with_logits(forward(d->net, buildGeometry(in.xyz, d->cfg), in.features, d->cfg), y)
+      .item<float>();
 }
 
 void PointNet2::save(const std::string& path, const std::string& note) const {
@@ -484,11 +495,13 @@ PointNet2 PointNet2::loadBytes(const std::string& bytes, const std::string& path
     std::istringstream in(bytes);
     ar.load_from(in);
   } catch (const c10::Error& e) {
-    throw Error("affordance", "weights file '" + path + "' is not a readable weights archive: " + e.what_without_backtrace());
+    throw Error("affordance",
+                "weights file '" + path + "' is not a readable weights archive: " + e.what_without_backtrace());
   }
   torch::Tensor version, cfgT;
   if (!ar.try_read("adarpg_format", version) || version.numel() != 1 || version.item<std::int64_t>() != kFormatVersion)
-    throw Error("affordance", "weights file '" + path + "' is not of this network's format (version " + std::to_string(kFormatVersion) + ")");
+    throw Error("affordance", "weights file '" + path + "' is not of this network's format (version " +
+                                  std::to_string(kFormatVersion) + ")");
   if (!ar.try_read("adarpg_config", cfgT) || cfgT.numel() != 9 || cfgT.scalar_type() != torch::kFloat32)
     throw Error("affordance", "weights file '" + path + "' has no network configuration (9 float32 numbers)");
   PointNet2Config cfg;
@@ -501,7 +514,8 @@ PointNet2 PointNet2::loadBytes(const std::string& bytes, const std::string& path
   // Files written before the width was stored have the narrow widths.
   torch::Tensor widthT;
   if (ar.try_read("adarpg_width", widthT)) {
-    if (widthT.numel() != 1 || widthT.item<std::int64_t>() < 1 || widthT.item<std::int64_t>() > PointNet2Config::kMaxWidth)
+    if (widthT.numel() != 1 || widthT.item<std::int64_t>() < 1 ||
+        widthT.item<std::int64_t>() > PointNet2Config::kMaxWidth)
       throw Error("affordance", "weights file '" + path + "' has an invalid layer width multiplier");
     cfg.width = int(widthT.item<std::int64_t>());
   }
@@ -518,7 +532,8 @@ PointNet2 PointNet2::loadBytes(const std::string& bytes, const std::string& path
   std::size_t k = 0;
   for (const auto& p : net.d->net->named_parameters()) {
     if (k >= shapes.size() || p.value().sizes().vec() != shapes[k].second)
-      throw Error("affordance", "weights file '" + path + "' does not fit this network: layer '" + p.key() + "' has another shape");
+      throw Error("affordance",
+                  "weights file '" + path + "' does not fit this network: layer '" + p.key() + "' has another shape");
     ++k;
   }
   // Weights written by a training that diverged (or damaged into NaN) would score every point

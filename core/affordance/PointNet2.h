@@ -21,7 +21,7 @@
 /// PointNet2Config::width multiplies every width but the input's.
 /// The layers' matrix products run in Eigen (see PointNet2.cpp for why); each set-abstraction
 /// level is one fused operation (SetAbstraction.h).
-#include "geometry/PartCloud.h"
+#include "core/geometry/PartCloud.h"
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -84,12 +84,10 @@ public:
 
   /// One optimiser step on a batch with its 0/1 labels; returns the mean BCE loss, in which
   /// the positive points' terms count `positiveWeight` times (1: plain BCE).
-  float trainStep(const std::vector<PartCloud>& clouds,
-                  const std::vector<std::vector<std::uint8_t>>& labels, float learningRate,
-                  float positiveWeight = 1.0f);
+  float trainStep(const std::vector<PartCloud>& clouds, const std::vector<std::vector<std::uint8_t>>& labels,
+                  float learningRate, float positiveWeight = 1.0f);
   /// Mean BCE loss on a batch without updating.
-  float evalLoss(const std::vector<PartCloud>& clouds,
-                 const std::vector<std::vector<std::uint8_t>>& labels);
+  float evalLoss(const std::vector<PartCloud>& clouds, const std::vector<std::vector<std::uint8_t>>& labels);
 
   /// Writes the weights and the configuration atomically (temp file, then rename).
   void save(const std::string& path, const std::string& note = "") const;

@@ -1,8 +1,8 @@
-#include "affordance/PointNetAffordance.h"
-#include "affordance/PointNet2.h"
-#include "affordance/PointOps.h"
-#include "common/Error.h"
-#include "geometry/CloudNormals.h"
+#include "core/affordance/PointNetAffordance.h"
+#include "core/affordance/PointNet2.h"
+#include "core/affordance/PointOps.h"
+#include "core/common/Error.h"
+#include "core/geometry/CloudNormals.h"
 
 #include <QFileInfo>
 
@@ -14,12 +14,15 @@ const char* const kWholeObjectWeightsResource = ":/weights/whole_object_affordan
 PointNetAffordance::PointNetAffordance(const std::string& weights, int points)
     : net_(std::make_unique<PointNet2>(PointNet2::load(weights))), weights_(weights), points_(points) {
   if (points_ < net_->config().centres[0])
-    throw Error("affordance", "the model needs at least " + std::to_string(net_->config().centres[0]) + " points per cloud");
+    throw Error("affordance",
+                "the model needs at least " + std::to_string(net_->config().centres[0]) + " points per cloud");
 }
 
 PointNetAffordance::~PointNetAffordance() = default;
 
-std::string PointNetAffordance::name() const { return "pointnet2:" + QFileInfo(QString::fromStdString(weights_)).fileName().toStdString(); }
+std::string PointNetAffordance::name() const {
+  return "pointnet2:" + QFileInfo(QString::fromStdString(weights_)).fileName().toStdString();
+}
 
 std::string PointNetAffordance::note() const { return net_->note(); }
 

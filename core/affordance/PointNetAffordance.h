@@ -2,7 +2,7 @@
 /// The trained part affordance model as an episode stage: PointNet++ weights (by default the
 /// ones embedded in the binary, trained by `adarpg affordance train`) scoring a part cloud
 /// of any size.
-#include "affordance/AffordanceModel.h"
+#include "core/affordance/AffordanceModel.h"
 
 #include <memory>
 #include <string>

@@ -1,5 +1,5 @@
-#include "affordance/PointOps.h"
-#include "common/Error.h"
+#include "core/affordance/PointOps.h"
+#include "core/common/Error.h"
 
 #include <algorithm>
 #include <array>
@@ -44,7 +44,8 @@ public:
             int(std::floor((p[2] - lo_[2]) / cell_))};
   }
   /// Calls f(index) for every point in cell c (if the cell exists).
-  template <class F> void visit(const std::array<int, 3>& c, F&& f) const {
+  template <class F>
+  void visit(const std::array<int, 3>& c, F&& f) const {
     for (int a = 0; a < 3; ++a)
       if (c[a] < 0 || c[a] > hi_[a]) return;
     const std::int64_t k = key(c);
@@ -86,8 +87,8 @@ float cellForCount(const float* xyz, std::int64_t n, double pointsPerCell) {
 
 std::vector<std::int64_t> furthestPointSample(const float* xyz, std::int64_t n, std::int64_t count) {
   if (count <= 0 || count > n)
-    throw Error("affordance", "furthest point sampling of " + std::to_string(count) + " centres needs at least that many points, the cloud has " +
-                                  std::to_string(n));
+    throw Error("affordance", "furthest point sampling of " + std::to_string(count) +
+                                  " centres needs at least that many points, the cloud has " + std::to_string(n));
   std::vector<std::int64_t> out(count);
   std::vector<float> minD(n, std::numeric_limits<float>::max());
   std::int64_t cur = 0;
@@ -99,15 +100,18 @@ std::vector<std::int64_t> furthestPointSample(const float* xyz, std::int64_t n, 
     for (std::int64_t i = 0; i < n; ++i) {
       const float d = std::min(minD[i], dist2(xyz + 3 * i, c));
       minD[i] = d;
-      if (d > best) { best = d; bestI = i; }
+      if (d > best) {
+        best = d;
+        bestI = i;
+      }
     }
     cur = bestI;
   }
   return out;
 }
 
-std::vector<std::int64_t> ballQuery(const float* xyz, std::int64_t n, const float* centres,
-                                    std::int64_t m, float radius, int k) {
+std::vector<std::int64_t> ballQuery(const float* xyz, std::int64_t n, const float* centres, std::int64_t m,
+                                    float radius, int k) {
   if (n <= 0) throw Error("affordance", "ball query on an empty cloud");
   std::vector<std::int64_t> out(std::size_t(m) * k);
   const UniformGrid grid(xyz, n, std::max(radius, 1e-6f));
@@ -116,39 +120,44 @@ std::vector<std::int64_t> ballQuery(const float* xyz, std::int64_t n, const floa
   // each row written by one thread, so the result does not depend on their number.
 #pragma omp parallel if (m >= 128)
   {
-  std::vector<std::int64_t> found;
+    std::vector<std::int64_t> found;
 #pragma omp for schedule(static)
-  for (std::int64_t c = 0; c < m; ++c) {
-    const float* p = centres + 3 * c;
-    const auto cc = grid.cellOf(p);
-    found.clear();
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz)
-          grid.visit({cc[0] + dx, cc[1] + dy, cc[2] + dz}, [&](std::int64_t i) {
-            if (dist2(xyz + 3 * i, p) < r2) found.push_back(i);
-          });
-    if (found.empty()) { // far from everything: fall back to the nearest point
-      float best = std::numeric_limits<float>::max();
-      std::int64_t bi = 0;
-      for (std::int64_t i = 0; i < n; ++i)
-        if (const float d = dist2(xyz + 3 * i, p); d < best) { best = d; bi = i; }
-      found.push_back(bi);
+    for (std::int64_t c = 0; c < m; ++c) {
+      const float* p = centres + 3 * c;
+      const auto cc = grid.cellOf(p);
+      found.clear();
+      for (int dx = -1; dx <= 1; ++dx)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dz = -1; dz <= 1; ++dz)
+            grid.visit({cc[0] + dx, cc[1] + dy, cc[2] + dz}, [&](std::int64_t i) {
+              if (dist2(xyz + 3 * i, p) < r2) found.push_back(i);
+            });
+      if (found.empty()) { // far from everything: fall back to the nearest point
+        float best = std::numeric_limits<float>::max();
+        std::int64_t bi = 0;
+        for (std::int64_t i = 0; i < n; ++i)
+          if (const float d = dist2(xyz + 3 * i, p); d < best) {
+            best = d;
+            bi = i;
+          }
+        found.push_back(bi);
+      }
+      if (std::int64_t(found.size()) > k) {
+        std::nth_element(found.begin(), found.begin() + k, found.end());
+        found.resize(k);
+      }
+      std::sort(found.begin(), found.end());
+      std::int64_t* row = out.data() + c * k;
+      for (int j = 0; j < k; ++j) row[j] = j < int(found.size()) ? found[j] : found[0];
     }
-    if (std::int64_t(found.size()) > k) {
-      std::nth_element(found.begin(), found.begin() + k, found.end());
-      found.resize(k);
-    }
-    std::sort(found.begin(), found.end());
-    std::int64_t* row = out.data() + c * k;
-    for (int j = 0; j < k; ++j) row[j] = j < int(found.size()) ? found[j] : found[0];
-  }
   }
   return out;
 }
 
 ThreeNN threeNearest(const float* queries, std::int64_t q, const float* known, std::int64_t n) {
-  if (n < 3) throw Error("affordance", "three-nearest-neighbour interpolation needs at least 3 known points, got " + std::to_string(n));
+  if (n < 3)
+    throw Error("affordance",
+                "three-nearest-neighbour interpolation needs at least 3 known points, got " + std::to_string(n));
   ThreeNN r;
   r.index.resize(std::size_t(q) * 3);
   r.dist2.resize(std::size_t(q) * 3);
@@ -157,7 +166,8 @@ ThreeNN threeNearest(const float* queries, std::int64_t q, const float* known, s
 #pragma omp parallel for schedule(static) if (q >= 256)
   for (std::int64_t i = 0; i < q; ++i) {
     const float* p = queries + 3 * i;
-    float bd[3] = {std::numeric_limits<float>::max(), std::numeric_limits<float>::max(), std::numeric_limits<float>::max()};
+    float bd[3] = {std::numeric_limits<float>::max(), std::numeric_limits<float>::max(),
+                   std::numeric_limits<float>::max()};
     std::int64_t bi[3] = {0, 0, 0};
     auto offer = [&](std::int64_t j) {
       const float d = dist2(known + 3 * j, p);
@@ -165,7 +175,11 @@ ThreeNN threeNearest(const float* queries, std::int64_t q, const float* known, s
       auto better = [&](int s) { return d < bd[s] || (d == bd[s] && j < bi[s]); };
       if (!better(2)) return;
       int s = 2;
-      while (s > 0 && better(s - 1)) { bd[s] = bd[s - 1]; bi[s] = bi[s - 1]; --s; }
+      while (s > 0 && better(s - 1)) {
+        bd[s] = bd[s - 1];
+        bi[s] = bi[s - 1];
+        --s;
+      }
       bd[s] = d;
       bi[s] = j;
     };

@@ -17,14 +17,14 @@ std::vector<std::int64_t> furthestPointSample(const float* xyz, std::int64_t n, 
 /// `radius`; when fewer are found the list is padded with the first one found (a centre
 /// that is itself one of the points always finds at least itself). A centre with no
 /// neighbour at all gets its nearest point. Result: centres x k, row-major.
-std::vector<std::int64_t> ballQuery(const float* xyz, std::int64_t n, const float* centres,
-                                    std::int64_t m, float radius, int k);
+std::vector<std::int64_t> ballQuery(const float* xyz, std::int64_t n, const float* centres, std::int64_t m,
+                                    float radius, int k);
 
 /// The three nearest `known` points of every query point (indices and squared distances,
 /// nearest first). Requires at least 3 known points.
 struct ThreeNN {
-  std::vector<std::int64_t> index;  ///< queries x 3
-  std::vector<float> dist2;         ///< queries x 3
+  std::vector<std::int64_t> index; ///< queries x 3
+  std::vector<float> dist2;        ///< queries x 3
 };
 ThreeNN threeNearest(const float* queries, std::int64_t q, const float* known, std::int64_t n);
 

@@ -1,4 +1,4 @@
-#include "affordance/SetAbstraction.h"
+#include "core/affordance/SetAbstraction.h"
 
 #include <Eigen/Core>
 #include <ATen/Parallel.h>
@@ -78,7 +78,8 @@ Level levelOf(const torch::Tensor& xyz, const torch::Tensor& feats, const torch:
     L.out[l] = wb[2 * l].size(0);
     L.in[l] = wb[2 * l].size(1);
   }
-  TORCH_CHECK(L.in[0] == 3 + L.c, "set abstraction: the first layer takes ", L.in[0], " inputs, the rows have ", 3 + L.c);
+  TORCH_CHECK(L.in[0] == 3 + L.c, "set abstraction: the first layer takes ", L.in[0], " inputs, the rows have ",
+              3 + L.c);
   return L;
 }
 
@@ -87,7 +88,8 @@ struct SetAbstractionFn : torch::autograd::Function<SetAbstractionFn> {
                                torch::Tensor centres, torch::Tensor groups, torch::Tensor w1, torch::Tensor b1,
                                torch::Tensor w2, torch::Tensor b2, torch::Tensor w3, torch::Tensor b3, std::int64_t k,
                                double radius) {
-    std::vector<torch::Tensor> wb{w1.contiguous(), b1.contiguous(), w2.contiguous(), b2.contiguous(), w3.contiguous(), b3.contiguous()};
+    std::vector<torch::Tensor> wb{w1.contiguous(), b1.contiguous(), w2.contiguous(),
+                                  b2.contiguous(), w3.contiguous(), b3.contiguous()};
     xyz = xyz.contiguous();
     feats = feats.contiguous();
     centres = centres.contiguous();
@@ -113,7 +115,10 @@ struct SetAbstractionFn : torch::autograd::Function<SetAbstractionFn> {
           for (std::int64_t j = 1; j < k; ++j) {
             const float* r = first + j * c3;
             for (std::int64_t q = 0; q < c3; ++q)
-              if (r[q] > os[q]) { os[q] = r[q]; as[q] = std::int32_t(j); }
+              if (r[q] > os[q]) {
+                os[q] = r[q];
+                as[q] = std::int32_t(j);
+              }
           }
         }
       }
@@ -124,7 +129,8 @@ struct SetAbstractionFn : torch::autograd::Function<SetAbstractionFn> {
     return out;
   }
 
-  static torch::autograd::tensor_list backward(torch::autograd::AutogradContext* ctx, torch::autograd::tensor_list grads) {
+  static torch::autograd::tensor_list backward(torch::autograd::AutogradContext* ctx,
+                                               torch::autograd::tensor_list grads) {
     const auto v = ctx->get_saved_variables();
     const std::int64_t k = ctx->saved_data["k"].toInt();
     const double radius = ctx->saved_data["radius"].toDouble();
@@ -179,13 +185,17 @@ struct SetAbstractionFn : torch::autograd::Function<SetAbstractionFn> {
       }
     }
     auto toTensor = [](const RowMat& m, bool vector) {
-      auto t = torch::empty(vector ? std::vector<std::int64_t>{m.cols()} : std::vector<std::int64_t>{m.rows(), m.cols()});
+      auto t = torch::empty(vector ? std::vector<std::int64_t>{m.cols()}
+                                   : std::vector<std::int64_t>{m.rows(), m.cols()});
       std::copy(m.data(), m.data() + m.size(), t.data_ptr<float>());
       return t;
     };
-    return {torch::Tensor(), gFeats, torch::Tensor(), torch::Tensor(),
-            toTensor(gw[0], false), toTensor(gb[0], true), toTensor(gw[1], false), toTensor(gb[1], true),
-            toTensor(gw[2], false), toTensor(gb[2], true), torch::Tensor(), torch::Tensor()};
+    return {torch::Tensor(),        gFeats,
+            torch::Tensor(),        torch::Tensor(),
+            toTensor(gw[0], false), toTensor(gb[0], true),
+            toTensor(gw[1], false), toTensor(gb[1], true),
+            toTensor(gw[2], false), toTensor(gb[2], true),
+            torch::Tensor(),        torch::Tensor()};
   }
 };
 

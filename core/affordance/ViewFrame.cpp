@@ -1,4 +1,4 @@
-#include "affordance/ViewFrame.h"
+#include "core/affordance/ViewFrame.h"
 
 #include <Eigen/Geometry>
 #include <cmath>

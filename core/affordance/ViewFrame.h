@@ -4,7 +4,7 @@
 /// about the vertical that puts the camera in one direction removes the room's yaw, which
 /// carries no information about the part, and leaves gravity where it is (an upright cap's
 /// top stays +z, a knob on a vertical face shows its front toward -x).
-#include "geometry/PartCloud.h"
+#include "core/geometry/PartCloud.h"
 
 #include <Eigen/Core>
 

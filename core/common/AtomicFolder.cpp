@@ -1,5 +1,5 @@
-#include "common/AtomicFolder.h"
-#include "common/Error.h"
+#include "core/common/AtomicFolder.h"
+#include "core/common/Error.h"
 
 #include <QFile>
 #include <QFileInfo>
@@ -14,7 +14,8 @@ void replaceFolder(const std::string& dirPath, const QStringList& ownNames, cons
     throw Error(stage, "will not replace " + target.filePath().toStdString() + ": it is a file, not a folder");
   const QDir existing(target.filePath());
   if (existing.exists()) {
-    const QStringList entries = existing.entryList(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden | QDir::System);
+    const QStringList entries = existing.entryList(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden |
+                                                   QDir::System);
     if (!entries.isEmpty() && !existing.exists(ownNames.front()))
       throw Error(stage, "will not replace " + existing.path().toStdString() + ": it is not empty and holds no " +
                              ownNames.front().toStdString());

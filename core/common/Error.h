@@ -7,8 +7,7 @@ namespace adarpg {
 
 class Error : public std::runtime_error {
 public:
-  Error(std::string stage, const std::string& message)
-      : std::runtime_error(message), stage_(std::move(stage)) {}
+  Error(std::string stage, const std::string& message) : std::runtime_error(message), stage_(std::move(stage)) {}
   /// The pipeline stage (or component) that failed, e.g. "segment".
   const std::string& stage() const { return stage_; }
 

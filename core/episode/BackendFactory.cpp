@@ -1,12 +1,12 @@
-#include "episode/BackendFactory.h"
-#include "affordance/PointNetAffordance.h"
-#include "common/Error.h"
-#include "perception/EmbeddedPerception.h"
-#include "perception/HttpPerception.h"
-#include "perception/OraclePerception.h"
-#include "perception/TorchScriptPerception.h"
-#include "reasoning/OfflineReasoner.h"
-#include "reasoning/OpenAiReasoner.h"
+#include "core/episode/BackendFactory.h"
+#include "core/affordance/PointNetAffordance.h"
+#include "core/common/Error.h"
+#include "core/perception/EmbeddedPerception.h"
+#include "core/perception/HttpPerception.h"
+#include "core/perception/OraclePerception.h"
+#include "core/perception/TorchScriptPerception.h"
+#include "core/reasoning/OfflineReasoner.h"
+#include "core/reasoning/OpenAiReasoner.h"
 
 #include <QString>
 
@@ -84,9 +84,12 @@ PerceptionBackends makePerception(const BackendChoice& c) {
 
 Backends makeBackends(const BackendChoice& c) {
   Backends b;
-  if (c.reasoner == "offline") b.reasoner = std::make_shared<OfflineReasoner>();
-  else if (c.reasoner == "openai") b.reasoner = makeOpenAiReasoner(c.llm);
-  else throw Error("config", "unknown reasoner '" + c.reasoner + "' (offline, openai)");
+  if (c.reasoner == "offline")
+    b.reasoner = std::make_shared<OfflineReasoner>();
+  else if (c.reasoner == "openai")
+    b.reasoner = makeOpenAiReasoner(c.llm);
+  else
+    throw Error("config", "unknown reasoner '" + c.reasoner + "' (offline, openai)");
 
   PerceptionBackends p = makePerception(c);
   b.grounder = p.grounder;
@@ -101,7 +104,8 @@ Backends makeBackends(const BackendChoice& c) {
     try {
       b.affordance = std::make_shared<PointNetAffordance>(weights);
     } catch (const Error& e) {
-      throw Error("config", std::string("variant '") + toString(c.variant) + "' needs the part affordance model: " + e.what());
+      throw Error("config",
+                  std::string("variant '") + toString(c.variant) + "' needs the part affordance model: " + e.what());
     }
   }
   b.policy = std::make_shared<PolicyRunner>(c.python);

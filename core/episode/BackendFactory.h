@@ -1,6 +1,6 @@
 #pragma once
 /// Builds the stage backends an episode uses from their names (CLI flags or settings).
-#include "episode/Episode.h"
+#include "core/episode/Episode.h"
 #include <string>
 
 namespace adarpg {
@@ -8,12 +8,12 @@ namespace adarpg {
 /// The language-model reasoner's settings. The key is not here: it is read from the
 /// environment variable OPENAI_API_KEY when the backends are made, and kept nowhere else.
 struct LlmChoice {
-  std::string baseUrl;            ///< empty: $OPENAI_BASE_URL, else https://api.openai.com/v1
+  std::string baseUrl; ///< empty: $OPENAI_BASE_URL, else https://api.openai.com/v1
   std::string model = "gpt-4o";
-  std::string mode = "live";      ///< live, record or replay
-  std::string storeDir;           ///< response store for record and replay
-  std::string promptDir;          ///< edited prompts; empty: the embedded ones
-  double timeoutS = 120;          ///< per attempt
+  std::string mode = "live"; ///< live, record or replay
+  std::string storeDir;      ///< response store for record and replay
+  std::string promptDir;     ///< edited prompts; empty: the embedded ones
+  double timeoutS = 120;     ///< per attempt
   int maxRetries = 2;
   int maxTokens = 2048;
   double temperature = 0;
@@ -36,16 +36,16 @@ struct TorchScriptChoice {
   std::string bertVocab;     ///< $ADARPG_BERT_VOCAB
   double boxThreshold = 0.35;
   double textThreshold = 0.25;
-  int threads = 0;           ///< torch intra-op threads; 0 leaves the process setting alone
+  int threads = 0; ///< torch intra-op threads; 0 leaves the process setting alone
 };
 
 struct BackendChoice {
   std::string reasoner = "offline";
   std::string grounder = "embedded";
   Variant variant = Variant::Full;
-  std::string python; ///< interpreter for the policy sandbox; empty: python3 on PATH
-  LlmChoice llm;      ///< used by reasoner "openai"
-  GrounderServerChoice server; ///< used by grounder "http"
+  std::string python;            ///< interpreter for the policy sandbox; empty: python3 on PATH
+  LlmChoice llm;                 ///< used by reasoner "openai"
+  GrounderServerChoice server;   ///< used by grounder "http"
   TorchScriptChoice torchscript; ///< used by grounder "torchscript"
   /// Part affordance weights for variants full and no-prompt; empty: the embedded ones.
   std::string affordanceWeights;

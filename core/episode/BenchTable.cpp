@@ -1,5 +1,5 @@
-#include "episode/BenchTable.h"
-#include "common/Error.h"
+#include "core/episode/BenchTable.h"
+#include "core/common/Error.h"
 
 #include <nlohmann/json.hpp>
 
@@ -20,9 +20,14 @@ double median(std::vector<double> v) {
 }
 
 json settingsJson(const BenchSettings& s) {
-  return {{"tasks", s.tasks},         {"episodes", s.episodes}, {"repeats", s.repeats},
-          {"variant", s.variant},     {"reasoner", s.reasoner}, {"grounder", s.grounder},
-          {"policy_file_sha256", s.policyFileSha256}, {"timeout_s", s.timeoutS}};
+  return {{"tasks", s.tasks},
+          {"episodes", s.episodes},
+          {"repeats", s.repeats},
+          {"variant", s.variant},
+          {"reasoner", s.reasoner},
+          {"grounder", s.grounder},
+          {"policy_file_sha256", s.policyFileSha256},
+          {"timeout_s", s.timeoutS}};
 }
 
 /// Settings that must agree for results to merge: everything but the shard index.
@@ -64,8 +69,10 @@ std::map<std::string, TaskSummary> summarize(const BenchResult& r) {
   for (const auto& o : r.outcomes) {
     TaskSummary& s = table[o.task];
     ++s.episodes;
-    if (o.success) ++s.successes;
-    else ++s.failures[o.reason.empty() ? "unknown" : o.reason];
+    if (o.success)
+      ++s.successes;
+    else
+      ++s.failures[o.reason.empty() ? "unknown" : o.reason];
     walls[o.task].push_back(o.wallS);
     auto& g = groups[o.task];
     const int k = repeatGroup(o.seed, r.settings.episodes, r.settings.repeats);
@@ -100,7 +107,7 @@ std::string benchResultJson(const BenchResult& r, int indent) {
   json tasks = json::object();
   int all = 0, succ = 0;
   for (const auto& [task, s] : summarize(r)) {
-    tasks[task] = {{"rate", s.rate},         {"std", s.std},         {"episodes", s.episodes},
+    tasks[task] = {{"rate", s.rate},           {"std", s.std},           {"episodes", s.episodes},
                    {"successes", s.successes}, {"failures", s.failures}, {"median_wall_s", s.medianWallS}};
     all += s.episodes;
     succ += s.successes;
@@ -117,8 +124,13 @@ std::string benchResultJson(const BenchResult& r, int indent) {
   if (r.shardsMerged.size() > 1) j["merged_shards"] = r.shardsMerged;
   json eps = json::array();
   for (const auto& o : r.outcomes)
-    eps.push_back({{"task", o.task}, {"seed", o.seed}, {"index", o.index}, {"success", o.success},
-                   {"reason", o.reason}, {"config_error", o.configError}, {"wall_s", o.wallS}});
+    eps.push_back({{"task", o.task},
+                   {"seed", o.seed},
+                   {"index", o.index},
+                   {"success", o.success},
+                   {"reason", o.reason},
+                   {"config_error", o.configError},
+                   {"wall_s", o.wallS}});
   j["episodes"] = eps;
   return j.dump(indent, ' ', false, json::error_handler_t::replace); // a worker's words may be any bytes
 }
@@ -147,8 +159,8 @@ BenchResult benchResultFromJson(const std::string& text, const std::string& orig
     r.cpuS = j.value("cpu_s", 0.0);
     r.peakRssMbPerWorker = j.at("peak_rss_mb_per_worker").get<double>();
     for (const auto& e : j.at("episodes"))
-      r.outcomes.push_back({e.at("task").get<std::string>(), e.at("seed").get<std::uint64_t>(), e.at("index").get<int>(),
-                            e.at("success").get<bool>(), e.at("reason").get<std::string>(),
+      r.outcomes.push_back({e.at("task").get<std::string>(), e.at("seed").get<std::uint64_t>(),
+                            e.at("index").get<int>(), e.at("success").get<bool>(), e.at("reason").get<std::string>(),
                             e.value("config_error", false), e.at("wall_s").get<double>()});
   } catch (const json::exception& e) {
     throw Error("bench", origin + " is not an adarpg bench result: " + e.what());
@@ -180,7 +192,9 @@ BenchResult mergeBenchResults(const std::vector<BenchResult>& shards) {
     if (!s.outcomes.empty() && s.backends != m.backends)
       throw Error("bench", name + " ran other backends: " + json(s.backends).dump() + " vs " + json(m.backends).dump());
     for (int i : held) {
-      if (i < 0 || i >= s.settings.shardCount) throw Error("bench", name + " names shard " + std::to_string(i) + ", outside 0.." + std::to_string(s.settings.shardCount - 1));
+      if (i < 0 || i >= s.settings.shardCount)
+        throw Error("bench", name + " names shard " + std::to_string(i) + ", outside 0.." +
+                                 std::to_string(s.settings.shardCount - 1));
       if (!seen.insert(i).second) throw Error("bench", "shard " + std::to_string(i) + " appears twice");
     }
     // Each episode must be one of this shard's own (index k of shard i: k mod n == i).

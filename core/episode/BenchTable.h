@@ -12,13 +12,13 @@ namespace adarpg {
 /// What a benchmark run was asked for. Two results merge only when these agree.
 struct BenchSettings {
   std::vector<std::string> tasks;
-  int episodes = 0;            ///< per task: seeds 0..episodes-1
-  int repeats = 1;             ///< seeds split into this many contiguous groups; std is over them
+  int episodes = 0; ///< per task: seeds 0..episodes-1
+  int repeats = 1;  ///< seeds split into this many contiguous groups; std is over them
   std::string variant = "full";
   std::string reasoner = "offline";
   std::string grounder = "embedded";
   std::string policyFileSha256; ///< given policy code, empty when the reasoner writes it
-  double timeoutS = 300;       ///< per episode
+  double timeoutS = 300;        ///< per episode
   int shardIndex = 0, shardCount = 1;
 };
 
@@ -41,14 +41,14 @@ struct BenchOutcome {
   std::uint64_t seed = 0;
   int index = 0;
   bool success = false;
-  std::string reason;        ///< why it failed: the error stage, the verdict, or the worker's fate
-  bool configError = false;  ///< the worker refused its configuration (exit status 2)
+  std::string reason;       ///< why it failed: the error stage, the verdict, or the worker's fate
+  bool configError = false; ///< the worker refused its configuration (exit status 2)
   double wallS = 0;
 };
 
 struct TaskSummary {
   int episodes = 0, successes = 0;
-  double rate = 0, std = 0;  ///< std: sample standard deviation of the repeat groups' rates
+  double rate = 0, std = 0; ///< std: sample standard deviation of the repeat groups' rates
   std::map<std::string, int> failures;
   double medianWallS = 0;
 };
@@ -58,7 +58,7 @@ struct BenchResult {
   std::map<std::string, std::string> backends; ///< stage -> implementation, plus content hashes
   int workers = 1;
   double wallS = 0;
-  double cpuS = 0;            ///< user + system time of all workers
+  double cpuS = 0; ///< user + system time of all workers
   double peakRssMbPerWorker = 0;
   std::vector<int> shardsMerged; ///< indices of the shards a merged result holds
   std::vector<BenchOutcome> outcomes;

@@ -1,4 +1,4 @@
-#include "episode/BenchWorkers.h"
+#include "core/episode/BenchWorkers.h"
 
 #include <QElapsedTimer>
 #include <QEventLoop>
@@ -56,7 +56,8 @@ std::string failureReason(const std::string& text, bool* success, bool* parsed,
     for (const auto& [k, v] : j.at("backends").items())
       if (v.is_string()) (*backends)[k] = v.get<std::string>();
   if (j.contains("error") && j.at("error").is_string()) {
-    std::string stage = j.value("error_stage", nlohmann::json()).is_string() ? j.at("error_stage").get<std::string>() : "";
+    std::string stage = j.value("error_stage", nlohmann::json()).is_string() ? j.at("error_stage").get<std::string>()
+                                                                             : "";
     if (stage.empty()) stage = j.at("error").get<std::string>().substr(0, j.at("error").get<std::string>().find(':'));
     return "error in " + stage;
   }
@@ -128,8 +129,9 @@ WorkerPoolResult runWorkerPool(const std::vector<BenchJob>& jobs, const WorkerPo
       p->setProcessEnvironment(env);
       // Its own process group, so a kill on timeout takes the policy sandbox with it.
       p->setChildProcessModifier([] { ::setpgid(0, 0); });
-      QStringList args = {"episode", "--task", QString::fromStdString(jobs[r->job].task), "--seed",
-                          QString::number(jobs[r->job].seed), "--json"};
+      QStringList args = {
+          "episode", "--task", QString::fromStdString(jobs[r->job].task), "--seed", QString::number(jobs[r->job].seed),
+          "--json"};
       args += o.extraArgs;
       Running* raw = r.get();
       QObject::connect(p, &QProcess::finished, &loop, [&, raw]() {

@@ -3,7 +3,7 @@
 /// of the adarpg binary, K at a time. A worker that runs past the timeout is killed (with its
 /// children); one that cannot start, crashes, exits with an error or prints something that is
 /// not an episode record becomes a failed episode with that reason, so the benchmark completes.
-#include "episode/BenchTable.h"
+#include "core/episode/BenchTable.h"
 
 #include <QString>
 #include <QStringList>
@@ -15,8 +15,8 @@
 namespace adarpg {
 
 struct WorkerPoolOptions {
-  QString program;          ///< the adarpg binary the workers run
-  QStringList extraArgs;    ///< appended to every `episode --task T --seed S --json`
+  QString program;       ///< the adarpg binary the workers run
+  QStringList extraArgs; ///< appended to every `episode --task T --seed S --json`
   int workers = 1;
   double timeoutS = 300;
   /// Called after each episode, with how many are done of how many.
@@ -28,11 +28,11 @@ struct WorkerPoolOptions {
 };
 
 struct WorkerPoolResult {
-  std::vector<BenchOutcome> outcomes;            ///< in job order; only finished ones when cancelled
-  bool cancelled = false;                        ///< stopped by options.cancelled before the end
-  std::map<std::string, std::string> backends;   ///< from the first episode record that names them
-  double cpuS = 0;                               ///< user + system of the reaped workers
-  double peakRssMb = 0;                          ///< largest resident set of any worker
+  std::vector<BenchOutcome> outcomes;          ///< in job order; only finished ones when cancelled
+  bool cancelled = false;                      ///< stopped by options.cancelled before the end
+  std::map<std::string, std::string> backends; ///< from the first episode record that names them
+  double cpuS = 0;                             ///< user + system of the reaped workers
+  double peakRssMb = 0;                        ///< largest resident set of any worker
 };
 
 /// Runs `jobs`; blocks until all are done. Needs a QCoreApplication (for QProcess).

@@ -1,4 +1,4 @@
-#include "episode/ContentHashes.h"
+#include "core/episode/ContentHashes.h"
 
 #include <QCryptographicHash>
 #include <QDirIterator>
@@ -25,7 +25,7 @@ std::string resourceTreeHash(const std::string& root, int* files) {
 
 void addContentHashes(std::map<std::string, std::string>& b) {
   b["prompts_sha256"] = resourceTreeHash(":/prompts");
-  b["policies_sha256"] = resourceTreeHash(":/policies"); // the offline reasoner's code
+  b["policies_sha256"] = resourceTreeHash(":/policies");     // the offline reasoner's code
   const std::string weights = resourceTreeHash(":/weights"); // the affordance models
   b["weights_sha256"] = weights.empty() ? "none (no weights embedded in this build)" : weights;
 }

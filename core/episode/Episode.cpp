@@ -1,7 +1,7 @@
-#include "episode/Episode.h"
-#include "common/Error.h"
-#include "geometry/PartCloud.h"
-#include "reasoning/LlmError.h"
+#include "core/episode/Episode.h"
+#include "core/common/Error.h"
+#include "core/geometry/PartCloud.h"
+#include "core/reasoning/LlmError.h"
 
 #include <algorithm>
 #include <chrono>
@@ -26,9 +26,8 @@ const char* toString(Stage s) {
 }
 
 const std::vector<Stage>& allStages() {
-  static const std::vector<Stage> s = {Stage::Capture, Stage::Describe, Stage::Ground,
-                                       Stage::Segment, Stage::Lift,     Stage::Afford,
-                                       Stage::Plan,    Stage::Execute,  Stage::Judge};
+  static const std::vector<Stage> s = {Stage::Capture, Stage::Describe, Stage::Ground,  Stage::Segment, Stage::Lift,
+                                       Stage::Afford,  Stage::Plan,     Stage::Execute, Stage::Judge};
   return s;
 }
 
@@ -148,15 +147,17 @@ bool Episode::step() {
   }
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   rec_.timings.push_back({s, ms});
-  if (s == Stage::Judge) next_ = Stage::Done;
-  else if (!ok || !rec_.error.empty()) next_ = Stage::Judge; // the simulator still judges
-  else next_ = static_cast<Stage>(static_cast<int>(s) + 1);
+  if (s == Stage::Judge)
+    next_ = Stage::Done;
+  else if (!ok || !rec_.error.empty())
+    next_ = Stage::Judge; // the simulator still judges
+  else
+    next_ = static_cast<Stage>(static_cast<int>(s) + 1);
   return !finished();
 }
 
 void Episode::runToEnd() {
-  while (step()) {
-  }
+  while (step()) {}
 }
 
 void Episode::clearFailure() {
@@ -169,7 +170,8 @@ void Episode::clearFailure() {
 void Episode::beginEdit(Stage edited, const char* what) {
   if (executed_)
     throw Error("edit", std::string("the arm has already acted in this episode; re-run it in a fresh scene "
-                                    "(rerunConfig) to change the ") + what);
+                                    "(rerunConfig) to change the ") +
+                            what);
   const bool ran = std::any_of(rec_.timings.begin(), rec_.timings.end(),
                                [&](const StageTiming& t) { return t.stage == edited; });
   if (!ran)
@@ -224,8 +226,7 @@ void Episode::setMask(const Mask& mask) {
 }
 
 void Episode::setPolicyCode(const std::string& code) {
-  if (executed_)
-    throw Error("edit", "the arm has already acted in this episode; start a new one to run other code");
+  if (executed_) throw Error("edit", "the arm has already acted in this episode; start a new one to run other code");
   // The operator's code replaces the plan, now and if planning runs again.
   cfg_.policyCode = code;
   cfg_.policyCodeSource = "operator";
@@ -292,9 +293,7 @@ void Episode::afford(const PartCloud& cloud, std::vector<float>& out) {
 
 void Episode::runStage(Stage s) {
   switch (s) {
-  case Stage::Capture:
-    capture(rec_.frame);
-    break;
+  case Stage::Capture: capture(rec_.frame); break;
   case Stage::Describe:
     if (cfg_.description) {
       rec_.description = *cfg_.description;
@@ -327,12 +326,8 @@ void Episode::runStage(Stage s) {
       segment(rec_.frame, rec_.boxes.front(), rec_.groundingPrompt, rec_.mask);
     }
     break;
-  case Stage::Lift:
-    lift(rec_.frame, rec_.mask, rec_.cloud);
-    break;
-  case Stage::Afford:
-    afford(rec_.cloud, rec_.scores);
-    break;
+  case Stage::Lift: lift(rec_.frame, rec_.mask, rec_.cloud); break;
+  case Stage::Afford: afford(rec_.cloud, rec_.scores); break;
   case Stage::Plan:
     if (cfg_.policyCode) {
       rec_.code.code = *cfg_.policyCode;
@@ -347,7 +342,8 @@ void Episode::runStage(Stage s) {
     }
     break;
   case Stage::Execute: {
-    PrimitiveSkills skills(env_.arm(), [this](const std::string& t) { return locate(t); }, cfg_.skills);
+    PrimitiveSkills skills(
+        env_.arm(), [this](const std::string& t) { return locate(t); }, cfg_.skills);
     if (skillObserver_) skills.setObserver(skillObserver_);
     const std::size_t groundedBefore = rec_.partGroundings.size();
     if (cancel_) skills.setCancel(cancel_);
@@ -366,11 +362,8 @@ void Episode::runStage(Stage s) {
            rec_.policy.status == PolicyResult::Status::Crashed && rec_.policy.skillCalls == 0);
     break;
   }
-  case Stage::Judge:
-    rec_.verdict = env_.judge();
-    break;
-  case Stage::Done:
-    break;
+  case Stage::Judge: rec_.verdict = env_.judge(); break;
+  case Stage::Done: break;
   }
 }
 

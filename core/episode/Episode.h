@@ -3,12 +3,12 @@
 /// capture, describe, ground, segment, lift, afford, plan, execute, judge. Each stage keeps
 /// its artifact in the EpisodeRecord; the operator may edit the description, the box, the mask
 /// or the code and re-run from there (EpisodeRerun.h re-runs a finished episode in a fresh scene).
-#include "affordance/AffordanceModel.h"
-#include "perception/Grounding.h"
-#include "policy/PolicyRunner.h"
-#include "reasoning/Reasoner.h"
-#include "robot/Environment.h"
-#include "skills/PrimitiveSkills.h"
+#include "core/affordance/AffordanceModel.h"
+#include "core/perception/Grounding.h"
+#include "core/policy/PolicyRunner.h"
+#include "core/reasoning/Reasoner.h"
+#include "core/robot/Environment.h"
+#include "core/skills/PrimitiveSkills.h"
 
 #include <cstdint>
 #include <functional>
@@ -65,23 +65,23 @@ struct StageTiming {
 /// The texts a stage sent to its backend and received back (prompts and replies).
 struct TextExchange {
   std::string stage, backend, sent, received;
-  std::string model;         ///< a language model's own name for itself; empty otherwise
-  int promptTokens = -1;     ///< a language model's token counts; -1 when none were reported
+  std::string model;     ///< a language model's own name for itself; empty otherwise
+  int promptTokens = -1; ///< a language model's token counts; -1 when none were reported
   int completionTokens = -1;
-  double latencyMs = -1;     ///< request to reply; -1 when the backend did not measure it
+  double latencyMs = -1; ///< request to reply; -1 when the backend did not measure it
 };
 
 /// A part named by the policy mid-episode (grasp_part("the door handle")): grounded afresh
 /// through the grounder, segmenter and affordance model on a new capture.
 struct PartGrounding {
   std::string text;
-  int line = 0;                 ///< policy line of the skill call that named it
+  int line = 0; ///< policy line of the skill call that named it
   Frame frame;
   std::vector<Box> boxes;
   Mask mask;
   PartCloud cloud;
   std::vector<float> scores;
-  std::string error;            ///< why grounding failed; empty when it succeeded
+  std::string error; ///< why grounding failed; empty when it succeeded
 };
 
 struct EpisodeRecord {
@@ -92,25 +92,25 @@ struct EpisodeRecord {
 
   Frame frame;
   PartDescription description;
-  std::string groundingPrompt;   ///< text sent to the grounder (the description, or generic)
+  std::string groundingPrompt; ///< text sent to the grounder (the description, or generic)
   std::vector<Box> boxes;
   Mask mask;
   PartCloud cloud;
   std::vector<float> scores;
   std::optional<GraspChoice> grasp;
   PolicyCode code;
-  std::string codeSource;        ///< who wrote the code: the reasoner's name, "file" or "operator"
+  std::string codeSource; ///< who wrote the code: the reasoner's name, "file" or "operator"
   PolicyResult policy;
   std::vector<SkillEvent> skillEvents;
   std::vector<std::string> policyLog;
   std::optional<Verdict> verdict;
-  std::vector<TextExchange> exchanges;       ///< describe, ground, plan (and mid-policy grounds)
-  std::vector<PartGrounding> partGroundings; ///< parts named by the policy, in call order
-  std::map<std::string, std::string> inputs; ///< stage -> "operator"/"recorded" where given, not computed
+  std::vector<TextExchange> exchanges;              ///< describe, ground, plan (and mid-policy grounds)
+  std::vector<PartGrounding> partGroundings;        ///< parts named by the policy, in call order
+  std::map<std::string, std::string> inputs;        ///< stage -> "operator"/"recorded" where given, not computed
   std::map<std::string, std::string> configuration; ///< how it was asked for (reasoner, grounder...), for replay
 
   std::vector<StageTiming> timings;
-  std::string error;             ///< first failure, empty when none
+  std::string error; ///< first failure, empty when none
   std::string errorStage;
   bool infrastructureFailure = false; ///< the episode could not run (camera, interpreter)
   bool success() const { return verdict && verdict->success; }

@@ -1,7 +1,7 @@
-#include "episode/EpisodeFolder.h"
-#include "common/AtomicFolder.h"
-#include "common/Error.h"
-#include "episode/EpisodeJson.h"
+#include "core/episode/EpisodeFolder.h"
+#include "core/common/AtomicFolder.h"
+#include "core/common/Error.h"
+#include "core/episode/EpisodeJson.h"
 
 #include <QDir>
 #include <QFile>
@@ -57,7 +57,8 @@ QImage maskImage(const Mask& m) {
 std::string plyText(const PartCloud& c, const std::vector<float>& scores) {
   std::ostringstream ply;
   ply << "ply\nformat ascii 1.0\n";
-  if (c.viewpoint) ply << "comment viewpoint " << c.viewpoint->x() << ' ' << c.viewpoint->y() << ' ' << c.viewpoint->z() << '\n';
+  if (c.viewpoint)
+    ply << "comment viewpoint " << c.viewpoint->x() << ' ' << c.viewpoint->y() << ' ' << c.viewpoint->z() << '\n';
   ply << "element vertex " << c.size()
       << "\nproperty float x\nproperty float y\nproperty float z\n"
          "property float nx\nproperty float ny\nproperty float nz\nproperty float score\nend_header\n";
@@ -74,7 +75,8 @@ std::string plyText(const PartCloud& c, const std::vector<float>& scores) {
 void readPly(const QString& path, PartCloud& cloud, std::vector<float>& scores) {
   QFile f(path);
   if (!f.exists()) return; // a record without a part cloud
-  if (!f.open(QIODevice::ReadOnly)) throw Error("record", "cannot read " + path.toStdString() + ": " + f.errorString().toStdString());
+  if (!f.open(QIODevice::ReadOnly))
+    throw Error("record", "cannot read " + path.toStdString() + ": " + f.errorString().toStdString());
   std::istringstream in(f.readAll().toStdString());
   std::string line;
   std::size_t n = 0;
@@ -84,7 +86,9 @@ void readPly(const QString& path, PartCloud& cloud, std::vector<float>& scores) 
     if (line.rfind("element vertex ", 0) == 0) {
       bool ok = false;
       const qulonglong count = QByteArray::fromStdString(line.substr(15)).trimmed().toULongLong(&ok);
-      if (!ok) throw Error("record", path.toStdString() + ": the vertex count '" + line.substr(15) + "' is not a number of points");
+      if (!ok)
+        throw Error("record",
+                    path.toStdString() + ": the vertex count '" + line.substr(15) + "' is not a number of points");
       n = std::size_t(count);
     }
     if (line.rfind("comment viewpoint ", 0) == 0) {
@@ -92,7 +96,10 @@ void readPly(const QString& path, PartCloud& cloud, std::vector<float>& scores) 
       Eigen::Vector3f e;
       if (v >> e.x() >> e.y() >> e.z() && e.allFinite()) viewpoint = e;
     }
-    if (line == "end_header") { header = true; break; }
+    if (line == "end_header") {
+      header = true;
+      break;
+    }
   }
   if (!header) throw Error("record", path.toStdString() + " is not an ASCII PLY file");
   cloud = {};
@@ -119,7 +126,8 @@ void writeContents(const EpisodeRecord& r, const QDir& dir) {
     saveImage(dir.filePath("overlay.png"), overlayImage(r.frame, r.boxes, r.mask));
   }
   if (r.mask.width > 0) saveImage(dir.filePath("mask.png"), maskImage(r.mask));
-  if (r.cloud.size() > 0) saveBytes(dir.filePath("part_cloud.ply"), QByteArray::fromStdString(plyText(r.cloud, r.scores)));
+  if (r.cloud.size() > 0)
+    saveBytes(dir.filePath("part_cloud.ply"), QByteArray::fromStdString(plyText(r.cloud, r.scores)));
   if (!r.exchanges.empty()) {
     dir.mkpath("texts");
     for (std::size_t i = 0; i < r.exchanges.size(); ++i) {
@@ -163,8 +171,10 @@ QImage overlayImage(const Frame& f, const std::vector<Box>& boxes, const Mask& m
     const Box& b = boxes[i];
     const QRgb colour = i == 0 ? qRgb(0, 255, 0) : qRgb(255, 200, 0);
     const int t = i == 0 ? 3 : 1;
-    const int x0 = std::clamp(int(std::floor(b.x0)), 0, f.width - 1), x1 = std::clamp(int(std::ceil(b.x1)) - 1, 0, f.width - 1);
-    const int y0 = std::clamp(int(std::floor(b.y0)), 0, f.height - 1), y1 = std::clamp(int(std::ceil(b.y1)) - 1, 0, f.height - 1);
+    const int x0 = std::clamp(int(std::floor(b.x0)), 0, f.width - 1),
+              x1 = std::clamp(int(std::ceil(b.x1)) - 1, 0, f.width - 1);
+    const int y0 = std::clamp(int(std::floor(b.y0)), 0, f.height - 1),
+              y1 = std::clamp(int(std::ceil(b.y1)) - 1, 0, f.height - 1);
     for (int v = y0; v <= y1; ++v)
       for (int u = x0; u <= x1; ++u)
         if (u < x0 + t || u > x1 - t || v < y0 + t || v > y1 - t) img.setPixel(u, v, colour);
@@ -174,7 +184,8 @@ QImage overlayImage(const Frame& f, const std::vector<Box>& boxes, const Mask& m
 
 void writeEpisodeFolder(const EpisodeRecord& r, const std::string& dirPath) {
   replaceFolder(dirPath,
-                {"manifest.json", "policy.py", "rgb.png", "depth.png", "overlay.png", "mask.png", "part_cloud.ply", "texts", "parts"},
+                {"manifest.json", "policy.py", "rgb.png", "depth.png", "overlay.png", "mask.png", "part_cloud.ply",
+                 "texts", "parts"},
                 "record", [&](const QDir& dir) { writeContents(r, dir); });
 }
 

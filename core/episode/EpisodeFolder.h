@@ -6,7 +6,7 @@
 /// thickest), part_cloud.ply (points, normals, affordance scores), policy.py,
 /// texts/NN_<stage>_sent.txt and _received.txt (prompts and replies), and for every part
 /// the policy named mid-episode parts/NN_{rgb,mask,overlay}.png and parts/NN_cloud.ply.
-#include "episode/Episode.h"
+#include "core/episode/Episode.h"
 
 #include <string>
 

@@ -1,6 +1,6 @@
-#include "episode/EpisodeJson.h"
-#include "common/Error.h"
-#include "skills/SkillApi.h"
+#include "core/episode/EpisodeJson.h"
+#include "core/common/Error.h"
+#include "core/skills/SkillApi.h"
 
 #include <nlohmann/json.hpp>
 
@@ -29,8 +29,8 @@ json cameraJson(const Frame& f) {
   json T = json::array();
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) T.push_back(f.T_world_cam.matrix()(r, c));
-  return {{"width", f.width}, {"height", f.height}, {"fx", f.K.fx}, {"fy", f.K.fy},
-          {"cx", f.K.cx}, {"cy", f.K.cy}, {"T_world_cam", T}};
+  return {{"width", f.width}, {"height", f.height}, {"fx", f.K.fx},    {"fy", f.K.fy},
+          {"cx", f.K.cx},     {"cy", f.K.cy},       {"T_world_cam", T}};
 }
 
 json toJson(const EpisodeRecord& r) {
@@ -42,8 +42,10 @@ json toJson(const EpisodeRecord& r) {
   j["success"] = r.success();
   j["judged"] = r.verdict.has_value();
   if (r.verdict)
-    j["verdict"] = {{"quantity", r.verdict->quantity}, {"value", r.verdict->progress},
-                    {"threshold", r.verdict->threshold}, {"success", r.verdict->success},
+    j["verdict"] = {{"quantity", r.verdict->quantity},
+                    {"value", r.verdict->progress},
+                    {"threshold", r.verdict->threshold},
+                    {"success", r.verdict->success},
                     {"hidden_mechanism", r.verdict->mechanism}};
   j["backends"] = r.backends;
   j["configuration"] = r.configuration;
@@ -73,13 +75,15 @@ json toJson(const EpisodeRecord& r) {
   j["primitive_calls"] = calls;
   json parts = json::array();
   for (const auto& g : r.partGroundings)
-    parts.push_back({{"text", g.text}, {"line", g.line}, {"boxes", boxesJson(g.boxes)},
-                     {"mask_pixels", g.mask.count()}, {"part_points", g.cloud.size()},
+    parts.push_back({{"text", g.text},
+                     {"line", g.line},
+                     {"boxes", boxesJson(g.boxes)},
+                     {"mask_pixels", g.mask.count()},
+                     {"part_points", g.cloud.size()},
                      {"error", g.error.empty() ? json(nullptr) : json(g.error)}});
   j["part_groundings"] = parts;
   json ex = json::array();
-  for (const auto& x : r.exchanges)
-  {
+  for (const auto& x : r.exchanges) {
     json e = {{"stage", x.stage}, {"backend", x.backend}, {"sent", x.sent}, {"received", x.received}};
     // Only what a backend reported: an offline reasoner has no model, tokens or latency.
     if (!x.model.empty()) e["model"] = x.model;
@@ -136,10 +140,14 @@ struct Reader {
     if (!j.at(field).is_array()) bad(field, "must be an array");
     for (const auto& b : j.at(field)) {
       const json& xy = need(b, "xyxy");
-      if (!xy.is_array() || xy.size() != 4 || !std::all_of(xy.begin(), xy.end(), [](const json& v) { return v.is_number(); }))
+      if (!xy.is_array() || xy.size() != 4 ||
+          !std::all_of(xy.begin(), xy.end(), [](const json& v) { return v.is_number(); }))
         bad(std::string(field) + ".xyxy", "must be four numbers");
       Box box;
-      box.x0 = xy[0]; box.y0 = xy[1]; box.x1 = xy[2]; box.y1 = xy[3];
+      box.x0 = xy[0];
+      box.y0 = xy[1];
+      box.x1 = xy[2];
+      box.y1 = xy[3];
       box.score = num(b, "score");
       box.phrase = str(b, "phrase");
       out.push_back(box);
@@ -160,7 +168,8 @@ struct Reader {
     if (j.contains("orientation_wxyz")) {
       const json& q = j.at("orientation_wxyz");
       if (!q.is_array() || q.size() != 4) bad("orientation_wxyz", "must be four numbers");
-      g.pose.orientation = Eigen::Quaterniond(q[0].get<double>(), q[1].get<double>(), q[2].get<double>(), q[3].get<double>());
+      g.pose.orientation = Eigen::Quaterniond(q[0].get<double>(), q[1].get<double>(), q[2].get<double>(),
+                                              q[3].get<double>());
     }
     return g;
   }
@@ -255,8 +264,7 @@ EpisodeRecord episodeFromJson(const std::string& text, const std::string& origin
         r.partGroundings.push_back(pg);
       }
     if (j.contains("exchanges") && j.at("exchanges").is_array())
-      for (const auto& x : j.at("exchanges"))
-      {
+      for (const auto& x : j.at("exchanges")) {
         TextExchange e;
         e.stage = rd.str(x, "stage");
         e.backend = rd.str(x, "backend");

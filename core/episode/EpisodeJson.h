@@ -1,7 +1,7 @@
 #pragma once
 /// The episode record as JSON: the CLI's output and the manifest of a record folder.
-#include "episode/Episode.h"
-#include "episode/EpisodeFolder.h"
+#include "core/episode/Episode.h"
+#include "core/episode/EpisodeFolder.h"
 #include <string>
 
 namespace adarpg {

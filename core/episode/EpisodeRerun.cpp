@@ -1,5 +1,5 @@
-#include "episode/EpisodeRerun.h"
-#include "common/Error.h"
+#include "core/episode/EpisodeRerun.h"
+#include "core/common/Error.h"
 
 namespace adarpg {
 

@@ -3,7 +3,7 @@
 /// the re-run happens in a fresh scene of the same task and seed: the stages before the edited
 /// one take their recorded artifacts (no model is asked again), the edited stage takes the
 /// edit, and every later stage runs afresh through its backend.
-#include "episode/Episode.h"
+#include "core/episode/Episode.h"
 
 #include <optional>
 #include <string>

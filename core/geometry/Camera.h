@@ -22,10 +22,10 @@ struct LinkLabel {
 /// One RGB-D capture. Camera frame follows the OpenCV convention: x right, y down, z forward.
 struct Frame {
   int width = 0, height = 0;
-  std::vector<std::uint8_t> rgb;      ///< row-major, top row first, 3 bytes a pixel
-  std::vector<float> depth;           ///< metres along the optical axis; NaN where nothing was hit
-  std::vector<std::int32_t> linkIds;  ///< simulation only: link id per pixel, -1 for background
-  std::vector<LinkLabel> labels;      ///< simulation only: what each link id is
+  std::vector<std::uint8_t> rgb;     ///< row-major, top row first, 3 bytes a pixel
+  std::vector<float> depth;          ///< metres along the optical axis; NaN where nothing was hit
+  std::vector<std::int32_t> linkIds; ///< simulation only: link id per pixel, -1 for background
+  std::vector<LinkLabel> labels;     ///< simulation only: what each link id is
   /// 1 where the robot's own body is seen: its model drawn at its measured joint angles from
   /// the calibrated camera (a self-filter, as a real arm's URDF gives it). Empty where no model
   /// of the robot is drawn; perception leaves these pixels out of the scene.

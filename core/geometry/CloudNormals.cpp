@@ -1,4 +1,4 @@
-#include "geometry/CloudNormals.h"
+#include "core/geometry/CloudNormals.h"
 
 #include <pcl/features/normal_3d.h>
 #include <pcl/point_cloud.h>
@@ -30,11 +30,14 @@ void estimateNormals(PartCloud& c, int neighbours) {
   c.normals.reserve(c.points.size());
   for (std::size_t i = 0; i < c.points.size(); ++i) {
     const Eigen::Vector3f& p = c.points[i];
-    Eigen::Vector3f n = i < normals.size() ? Eigen::Vector3f(normals[i].normal_x, normals[i].normal_y, normals[i].normal_z)
-                                           : Eigen::Vector3f::Zero();
+    Eigen::Vector3f n = i < normals.size()
+                            ? Eigen::Vector3f(normals[i].normal_x, normals[i].normal_y, normals[i].normal_z)
+                            : Eigen::Vector3f::Zero();
     const Eigen::Vector3f away = c.viewpoint ? Eigen::Vector3f(*c.viewpoint - p) : Eigen::Vector3f(p - centroid);
-    if (!n.allFinite() || n.norm() < 1e-6f) n = away; // degenerate neighbourhood: face the camera (or outward)
-    else if (!c.viewpoint && n.dot(away) < 0) n = -n;
+    if (!n.allFinite() || n.norm() < 1e-6f)
+      n = away; // degenerate neighbourhood: face the camera (or outward)
+    else if (!c.viewpoint && n.dot(away) < 0)
+      n = -n;
     c.normals.push_back(n.norm() > 1e-9f ? n.normalized() : Eigen::Vector3f::UnitZ());
   }
 }

@@ -2,7 +2,7 @@
 /// Normals of a part cloud, estimated as the back-projection of an episode estimates them;
 /// its own small library, so that the part library (training data) and the perception
 /// stages share it without depending on each other.
-#include "geometry/PartCloud.h"
+#include "core/geometry/PartCloud.h"
 
 namespace adarpg {
 

@@ -1,5 +1,5 @@
-#include "geometry/FramePng.h"
-#include "common/Error.h"
+#include "core/geometry/FramePng.h"
+#include "core/common/Error.h"
 
 #include <QBuffer>
 #include <QImage>

@@ -1,6 +1,6 @@
 #pragma once
 /// The colour image of a frame as PNG bytes, for backends that send the picture to a server.
-#include "geometry/Camera.h"
+#include "core/geometry/Camera.h"
 
 #include <string>
 

@@ -1,4 +1,4 @@
-#include "geometry/Mask.h"
+#include "core/geometry/Mask.h"
 
 #include <algorithm>
 

@@ -2,7 +2,7 @@
 /// A TriangleMesh as VTK polygon data with point normals, for the two places that draw meshes
 /// (the simulated camera and the console's scene view). Header-only so that adarpg_core needs
 /// no VTK: include it only from a .cpp file of a target that links VTK.
-#include "geometry/TriangleMesh.h"
+#include "core/geometry/TriangleMesh.h"
 
 #include <vtkCellArray.h>
 #include <vtkNew.h>

@@ -1,6 +1,6 @@
-#include "geometry/PartCloud.h"
-#include "common/Error.h"
-#include "geometry/CloudNormals.h"
+#include "core/geometry/PartCloud.h"
+#include "core/common/Error.h"
+#include "core/geometry/CloudNormals.h"
 
 #include <pcl/filters/statistical_outlier_removal.h>
 #include <pcl/filters/voxel_grid.h>
@@ -20,11 +20,9 @@ Eigen::Vector3d backProjectPixel(const Frame& frame, double u, double v, double 
 
 PartCloud backProject(const Frame& frame, const Mask& mask, const PartCloudParams& params) {
   if (mask.width != frame.width || mask.height != frame.height)
-    throw Error("lift", "the mask is " + std::to_string(mask.width) + "x" +
-                            std::to_string(mask.height) + " but the frame is " +
-                            std::to_string(frame.width) + "x" + std::to_string(frame.height));
-  if (frame.K.fx <= 0 || frame.K.fy <= 0)
-    throw Error("lift", "the frame has no valid intrinsics");
+    throw Error("lift", "the mask is " + std::to_string(mask.width) + "x" + std::to_string(mask.height) +
+                            " but the frame is " + std::to_string(frame.width) + "x" + std::to_string(frame.height));
+  if (frame.K.fx <= 0 || frame.K.fy <= 0) throw Error("lift", "the frame has no valid intrinsics");
   pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
   std::size_t masked = 0;
   for (int v = 0; v < frame.height; ++v)
@@ -39,9 +37,8 @@ PartCloud backProject(const Frame& frame, const Mask& mask, const PartCloudParam
     }
   if (masked == 0) throw Error("lift", "the part mask is empty: nothing to back-project");
   if (cloud->size() < 3)
-    throw Error("lift", "the part mask covers " + std::to_string(masked) +
-                            " pixels but only " + std::to_string(cloud->size()) +
-                            " have valid depth: the part lies on missing depth");
+    throw Error("lift", "the part mask covers " + std::to_string(masked) + " pixels but only " +
+                            std::to_string(cloud->size()) + " have valid depth: the part lies on missing depth");
 
   // Too few points carry no statistics: outlier removal needs a neighbourhood to compare with.
   if (params.outlierNeighbours > 0 && cloud->size() > std::size_t(4 * params.outlierNeighbours)) {

@@ -1,7 +1,7 @@
 #pragma once
 /// The part point cloud: a mask back-projected through depth into the world frame.
-#include "geometry/Camera.h"
-#include "geometry/Mask.h"
+#include "core/geometry/Camera.h"
+#include "core/geometry/Mask.h"
 #include <Eigen/Core>
 #include <optional>
 #include <vector>
@@ -22,13 +22,13 @@ Eigen::Vector3d backProjectPixel(const Frame& frame, double u, double v, double 
 
 /// How the back-projected points are cleaned before normals are estimated.
 struct PartCloudParams {
-  int outlierNeighbours = 16;    ///< statistical outlier removal: k nearest neighbours...
-  double outlierStddev = 2.0;    ///< ...and the mean-distance threshold in standard deviations
+  int outlierNeighbours = 16; ///< statistical outlier removal: k nearest neighbours...
+  double outlierStddev = 2.0; ///< ...and the mean-distance threshold in standard deviations
   /// Voxel-grid down-sampling, metres; 0 keeps every point. Off by default: the grasp's
   /// dominant normal weighs points by pixel density, and 2 mm voxels tilted it sideways on
   /// pen and bottle caps (pen oracle 0.95 -> 0.20 over 20 seeds).
   double voxelSize = 0;
-  int normalNeighbours = 16;     ///< k nearest neighbours for the normal of each point
+  int normalNeighbours = 16; ///< k nearest neighbours for the normal of each point
 };
 
 /// Back-projects every masked pixel with finite depth, removes statistical outliers (points

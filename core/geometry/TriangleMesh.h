@@ -10,7 +10,7 @@
 namespace adarpg {
 
 struct TriangleMesh {
-  std::string source;                                 ///< file it was read from
+  std::string source; ///< file it was read from
   std::vector<Eigen::Vector3f> vertices;
   std::vector<std::array<std::uint32_t, 3>> triangles;
 

@@ -1,6 +1,6 @@
-#include "perception/EmbeddedPerception.h"
-#include "common/Error.h"
-#include "perception/PartLexicon.h"
+#include "core/perception/EmbeddedPerception.h"
+#include "core/common/Error.h"
+#include "core/perception/PartLexicon.h"
 
 #include <algorithm>
 #include <cmath>

@@ -3,8 +3,8 @@
 /// with a documented lexicon, and box-prompted mask refinement over the same regions. No
 /// download, no GPU, no learned model: a stand-in for GroundingDINO + SAM, named
 /// "embedded-geometric" in every output. It reads rgb, depth, K and the camera pose only.
-#include "perception/Grounding.h"
-#include "perception/PartRegions.h"
+#include "core/perception/Grounding.h"
+#include "core/perception/PartRegions.h"
 
 #include <memory>
 #include <mutex>

@@ -1,8 +1,8 @@
 #pragma once
 /// Part grounding (text -> boxes) and segmentation (box -> mask) interfaces.
-#include "geometry/Box.h"
-#include "geometry/Camera.h"
-#include "geometry/Mask.h"
+#include "core/geometry/Box.h"
+#include "core/geometry/Camera.h"
+#include "core/geometry/Mask.h"
 #include <cstdint>
 #include <functional>
 #include <string>

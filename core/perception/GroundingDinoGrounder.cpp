@@ -1,8 +1,8 @@
 // GroundingDINO behind the Grounder interface: one TorchScript module and a BERT vocabulary.
-#include "common/Error.h"
-#include "perception/GroundingText.h"
-#include "perception/TorchModelFile.h"
-#include "perception/TorchScriptPerception.h"
+#include "core/common/Error.h"
+#include "core/perception/GroundingText.h"
+#include "core/perception/TorchModelFile.h"
+#include "core/perception/TorchScriptPerception.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -32,11 +32,13 @@ struct GroundingDinoGrounder::Impl {
 GroundingDinoGrounder::GroundingDinoGrounder(GroundingDinoConfig config) : impl_(std::make_unique<Impl>()) {
   Impl& d = *impl_;
   d.config = std::move(config);
-  if (!(d.config.boxThreshold >= 0 && d.config.boxThreshold < 1) || !(d.config.textThreshold >= 0 && d.config.textThreshold < 1))
+  if (!(d.config.boxThreshold >= 0 && d.config.boxThreshold < 1) ||
+      !(d.config.textThreshold >= 0 && d.config.textThreshold < 1))
     throw Error("config", "the GroundingDINO box and text thresholds must lie in [0, 1)");
   if (d.config.shortSide <= 0 || d.config.maxSide < 0)
     throw Error("config", "the GroundingDINO resize sides must be positive");
-  if (d.config.vocabPath.empty()) throw Error("config", "the BERT vocabulary of GroundingDINO is not set (--bert-vocab FILE)");
+  if (d.config.vocabPath.empty())
+    throw Error("config", "the BERT vocabulary of GroundingDINO is not set (--bert-vocab FILE)");
   d.tokenizer = WordPieceTokenizer::fromFile(d.config.vocabPath);
   d.model = loadModule(d.config.modelPath, "GroundingDINO", "--grounding-dino");
 }
@@ -90,8 +92,10 @@ std::vector<Box> GroundingDinoGrounder::ground(const Frame& frame, const std::st
                         {"pred_logits", "pred_boxes"}, d.modelName(), "ground");
   } catch (const c10::Error& e) {
     throw Error("ground", "the " + d.modelName() + " failed on (image 1x3x" + std::to_string(r.height) + "x" +
-                              std::to_string(r.width) + ", input_ids, attention_mask, position_ids, token_type_ids, "
-                              "text_token_mask): " + e.what_without_backtrace());
+                              std::to_string(r.width) +
+                              ", input_ids, attention_mask, position_ids, token_type_ids, "
+                              "text_token_mask): " +
+                              e.what_without_backtrace());
   }
   t.modelMs = msSince(t0);
 

@@ -1,4 +1,4 @@
-#include "perception/GroundingText.h"
+#include "core/perception/GroundingText.h"
 
 #include <QString>
 

@@ -2,7 +2,7 @@
 /// The text side of GroundingDINO, without torch: the caption as the official inference
 /// code prepares it, its token ids, the phrase-wise self-attention mask and position ids of
 /// the official export, and phrases recovered from the tokens a query scores highly.
-#include "perception/WordPiece.h"
+#include "core/perception/WordPiece.h"
 
 #include <cstdint>
 #include <string>
@@ -19,9 +19,9 @@ std::string groundingCaption(const std::string& text);
 
 /// The inputs of the text encoder for one caption, N tokens (N <= kGroundingMaxTokens).
 struct GroundingTextInputs {
-  std::vector<std::int64_t> inputIds;   ///< [CLS] caption tokens [SEP]
-  std::vector<std::uint8_t> tokenMask;  ///< N ones (one caption, no padding)
-  std::vector<std::int64_t> positionIds;///< restart at 0 after each phrase separator
+  std::vector<std::int64_t> inputIds;    ///< [CLS] caption tokens [SEP]
+  std::vector<std::uint8_t> tokenMask;   ///< N ones (one caption, no padding)
+  std::vector<std::int64_t> positionIds; ///< restart at 0 after each phrase separator
   /// N x N row-major: a token attends to the tokens of its own phrase (the phrase and the
   /// separator that ends it); [CLS] and a final [SEP] attend only to themselves.
   std::vector<std::uint8_t> selfAttention;

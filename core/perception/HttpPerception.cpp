@@ -1,7 +1,7 @@
-#include "perception/HttpPerception.h"
-#include "common/Error.h"
-#include "geometry/FramePng.h"
-#include "reasoning/HttpTransport.h"
+#include "core/perception/HttpPerception.h"
+#include "core/common/Error.h"
+#include "core/geometry/FramePng.h"
+#include "core/reasoning/HttpTransport.h"
 
 #include <QBuffer>
 #include <QByteArray>
@@ -65,7 +65,10 @@ std::vector<GroundedMask> parseReply(const std::string& body, const Frame& f) {
   if (!r["success"].get<bool>()) {
     std::string why = "no reason given";
     for (const char* k : {"error", "message", "detail"})
-      if (r.contains(k) && r[k].is_string()) { why = r[k].get<std::string>(); break; }
+      if (r.contains(k) && r[k].is_string()) {
+        why = r[k].get<std::string>();
+        break;
+      }
     throw Error("ground", "the segmentation server could not segment the image: " + why);
   }
   for (const char* k : {"bboxes", "masks", "phrases", "scores"})
@@ -82,7 +85,8 @@ std::vector<GroundedMask> parseReply(const std::string& body, const Frame& f) {
     if (!b.is_array() || b.size() != 4 || !std::all_of(b.begin(), b.end(), [](const json& x) { return x.is_number(); }))
       malformed(field + " is not four numbers [x0, y0, x1, y1]");
     GroundedMask g;
-    g.box.x0 = b[0].get<double>(), g.box.y0 = b[1].get<double>(), g.box.x1 = b[2].get<double>(), g.box.y1 = b[3].get<double>();
+    g.box.x0 = b[0].get<double>(), g.box.y0 = b[1].get<double>(), g.box.x1 = b[2].get<double>(),
+    g.box.y1 = b[3].get<double>();
     if (!(g.box.x1 > g.box.x0 && g.box.y1 > g.box.y0) || g.box.x1 <= 0 || g.box.y1 <= 0 || g.box.x0 >= f.width ||
         g.box.y0 >= f.height)
       malformed(field + " is empty or outside the image");
@@ -103,8 +107,7 @@ std::string serverMessage(const std::string& body) {
     const json r = json::parse(body);
     for (const char* k : {"error", "message", "detail"})
       if (r.contains(k) && r[k].is_string()) return r[k].get<std::string>();
-  } catch (const json::exception&) {
-  }
+  } catch (const json::exception&) {}
   return body.substr(0, 200);
 }
 
@@ -129,7 +132,9 @@ GroundedSamClient::GroundedSamClient(HttpPerceptionConfig config, std::shared_pt
 }
 
 std::vector<GroundedMask> GroundedSamClient::detect(const Frame& frame, const std::string& text) {
-  const json body = {{"image", pngBase64(frame)}, {"text_prompt", text}, {"box_threshold", config_.boxThreshold},
+  const json body = {{"image", pngBase64(frame)},
+                     {"text_prompt", text},
+                     {"box_threshold", config_.boxThreshold},
                      {"text_threshold", config_.textThreshold}};
   HttpRequest req;
   req.url = config_.url + "/segment";
@@ -143,7 +148,9 @@ std::vector<GroundedMask> GroundedSamClient::detect(const Frame& frame, const st
     std::lock_guard<std::mutex> lock(mutex_);
     cancelled = cancel_;
   }
-  const auto stop = [&req] { return Error("ground", "the request to the segmentation server at " + req.url + " was cancelled"); };
+  const auto stop = [&req] {
+    return Error("ground", "the request to the segmentation server at " + req.url + " was cancelled");
+  };
   std::string lastFailure;
   for (int attempt = 0; attempt <= config_.maxRetries; ++attempt) {
     if (attempt > 0 && !sleepUnlessCancelled(config_.retryDelayS * std::pow(2.0, attempt - 1), cancelled)) throw stop();
@@ -151,7 +158,8 @@ std::vector<GroundedMask> GroundedSamClient::detect(const Frame& frame, const st
     const HttpResponse res = transport_->post(req, cancelled);
     if (res.failure == HttpResponse::Failure::Cancelled) throw stop();
     if (res.failure != HttpResponse::Failure::None) {
-      const bool retry = res.failure == HttpResponse::Failure::Timeout || res.failure == HttpResponse::Failure::Unreachable ||
+      const bool retry = res.failure == HttpResponse::Failure::Timeout ||
+                         res.failure == HttpResponse::Failure::Unreachable ||
                          res.failure == HttpResponse::Failure::Other;
       lastFailure = (res.failure == HttpResponse::Failure::Timeout ? "timed out: " : "no answer: ") + res.failureText;
       if (retry) continue;
@@ -163,7 +171,8 @@ std::vector<GroundedMask> GroundedSamClient::detect(const Frame& frame, const st
     }
     if (res.status >= 400)
       throw Error("ground", "the segmentation server at " + req.url + " refused the request (HTTP " +
-                                std::to_string(res.status) + (res.status == 401 || res.status == 403 ? ", check the token" : "") +
+                                std::to_string(res.status) +
+                                (res.status == 401 || res.status == 403 ? ", check the token" : "") +
                                 "): " + serverMessage(res.body));
     if (res.status != 200)
       throw Error("ground", "the segmentation server answered HTTP " + std::to_string(res.status) + ", expected 200");
@@ -173,8 +182,8 @@ std::vector<GroundedMask> GroundedSamClient::detect(const Frame& frame, const st
     last_ = out;
     return out;
   }
-  throw Error("ground", "the segmentation server at " + req.url + " failed after " + std::to_string(config_.maxRetries + 1) +
-                            " attempts (" + lastFailure + ")");
+  throw Error("ground", "the segmentation server at " + req.url + " failed after " +
+                            std::to_string(config_.maxRetries + 1) + " attempts (" + lastFailure + ")");
 }
 
 void GroundedSamClient::setCancel(std::function<bool()> cancelled) {
@@ -200,7 +209,8 @@ std::string HttpSegmenter::name() const { return "http:" + client_->config().url
 Mask HttpSegmenter::segment(const Frame& frame, const Box& box) {
   const std::vector<GroundedMask> last = client_->lastFor(frame);
   if (last.empty())
-    throw Error("segment", "the segmentation server takes no box prompt: ground this frame with the http grounder first");
+    throw Error("segment",
+                "the segmentation server takes no box prompt: ground this frame with the http grounder first");
   const GroundedMask* best = &last.front();
   for (const auto& g : last)
     if (boxIou(g.box, box) > boxIou(best->box, box)) best = &g;

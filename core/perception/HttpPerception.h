@@ -5,7 +5,7 @@
 /// phrases, scores}`. One request answers both stages: the grounder asks, the segmenter picks
 /// the returned mask of the box it is given. 5xx, timeouts and lost connections are retried;
 /// 4xx and malformed replies are errors that say what was wrong.
-#include "perception/Grounding.h"
+#include "core/perception/Grounding.h"
 
 #include <memory>
 #include <mutex>
@@ -15,9 +15,9 @@ namespace adarpg {
 class HttpTransport;
 
 struct HttpPerceptionConfig {
-  std::string url;            ///< server base, e.g. http://gpu-box:8000 ("/segment" is appended)
-  std::string token;          ///< bearer token; empty sends no Authorization header
-  double timeoutS = 30;       ///< per attempt
+  std::string url;      ///< server base, e.g. http://gpu-box:8000 ("/segment" is appended)
+  std::string token;    ///< bearer token; empty sends no Authorization header
+  double timeoutS = 30; ///< per attempt
   double connectTimeoutS = 5;
   int maxRetries = 2;         ///< retries after the first attempt (5xx, timeouts, lost connections)
   double retryDelayS = 0.5;   ///< first wait; doubles each retry

@@ -1,4 +1,4 @@
-#include "perception/ModelInputs.h"
+#include "core/perception/ModelInputs.h"
 
 #include <algorithm>
 #include <cmath>

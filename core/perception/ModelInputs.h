@@ -1,7 +1,7 @@
 #pragma once
 /// Image-size arithmetic of the SAM and GroundingDINO input transforms, and the mapping of
 /// their outputs back to the original image, without torch (so tests and users can check it).
-#include "perception/Grounding.h"
+#include "core/perception/Grounding.h"
 
 namespace adarpg {
 

@@ -1,5 +1,5 @@
-#include "perception/OraclePerception.h"
-#include "common/Error.h"
+#include "core/perception/OraclePerception.h"
+#include "core/common/Error.h"
 
 #include <algorithm>
 #include <cctype>
@@ -44,12 +44,17 @@ std::vector<Box> OracleGrounder::ground(const Frame& frame, const std::string& t
   for (int v = 0; v < frame.height; ++v)
     for (int u = 0; u < frame.width; ++u)
       if (frame.linkIds[static_cast<std::size_t>(v) * frame.width + u] == best->id) {
-        x0 = std::min(x0, u); y0 = std::min(y0, v);
-        x1 = std::max(x1, u); y1 = std::max(y1, v);
+        x0 = std::min(x0, u);
+        y0 = std::min(y0, v);
+        x1 = std::max(x1, u);
+        y1 = std::max(y1, v);
       }
   if (x1 < 0) return {}; // declared but not visible from this camera
   Box b;
-  b.x0 = x0; b.y0 = y0; b.x1 = x1 + 1; b.y1 = y1 + 1;
+  b.x0 = x0;
+  b.y0 = y0;
+  b.x1 = x1 + 1;
+  b.y1 = y1 + 1;
   b.score = 1.0;
   b.phrase = partOf(best->name);
   return {b};
@@ -74,8 +79,9 @@ Mask OracleSegmenter::segment(const Frame& frame, const Box& box) {
   if (votes.empty()) return m;
   // The link the box was grounded on, when its phrase names one inside the box (a thin
   // diagonal handle covers less of its box than the table behind it); else the majority.
-  auto target = std::max_element(votes.begin(), votes.end(),
-                                 [](auto& a, auto& b) { return a.second < b.second; })->first;
+  auto target = std::max_element(votes.begin(), votes.end(), [](auto& a, auto& b) {
+                  return a.second < b.second;
+                })->first;
   for (const auto& l : frame.labels)
     if (!box.phrase.empty() && partOf(l.name) == box.phrase && votes.count(l.id)) target = l.id;
   for (int v = y0; v < y1; ++v)

@@ -1,7 +1,7 @@
 #pragma once
 /// Oracle grounding and segmentation from the simulator's per-pixel link ids.
 /// Not a perception model: it reads ground truth, and says so in its name.
-#include "perception/Grounding.h"
+#include "core/perception/Grounding.h"
 
 namespace adarpg {
 

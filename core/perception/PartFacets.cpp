@@ -1,5 +1,5 @@
 // Steps 1 to 2b of proposePartRegions: the facets that edges leave, and their merging into parts.
-#include "perception/PartRegionSteps.h"
+#include "core/perception/PartRegionSteps.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -55,7 +55,10 @@ void assignEdgePixels(const Frame& f, const std::vector<std::uint8_t>& obj, Face
             const int uu = u + du, vv = v + dv;
             if (uu < 0 || vv < 0 || uu >= f.width || vv >= f.height) continue;
             const int m = markers.at<int>(vv, uu);
-            if (m > 0 && m < bgMarker) { l = m; break; }
+            if (m > 0 && m < bgMarker) {
+              l = m;
+              break;
+            }
           }
         if (l <= 0 || l >= bgMarker) continue;
       }
@@ -80,8 +83,10 @@ void keepEdgePixelsOnTheirSurface(const Frame& f, const PixelGeometry& g, Facets
           if (uu < 0 || vv < 0 || uu >= f.width || vv >= f.height) continue;
           const std::size_t j = std::size_t(vv) * f.width + uu;
           if (!facets.interior.data[j]) continue;
-          if (!depthJump(f, g, i, j)) ++continuous[facets.labels.at<int>(vv, uu) - 1];
-          else ++(g.cam[i].z() > g.cam[j].z() ? behind : before);
+          if (!depthJump(f, g, i, j))
+            ++continuous[facets.labels.at<int>(vv, uu) - 1];
+          else
+            ++(g.cam[i].z() > g.cam[j].z() ? behind : before);
         }
       // Far side of a silhouette with no facet of its own in reach (the table just above its
       // clearance beside a handle): a stray pixel of what lies behind, in no part.
@@ -90,8 +95,9 @@ void keepEdgePixelsOnTheirSurface(const Frame& f, const PixelGeometry& g, Facets
         continue;
       }
       if (continuous.count(watershedFacet[i])) continue;
-      facets.facetOf[i] = std::max_element(continuous.begin(), continuous.end(),
-                                           [](const auto& a, const auto& b) { return a.second < b.second; })->first;
+      facets.facetOf[i] = std::max_element(continuous.begin(), continuous.end(), [](const auto& a, const auto& b) {
+                            return a.second < b.second;
+                          })->first;
     }
 }
 
@@ -123,7 +129,10 @@ Borders facetBorders(const Frame& f, const PixelGeometry& g, const Facets& facet
         auto key = std::minmax(facetOf[i], facetOf[j]);
         Border& b = borders[{key.first, key.second}];
         ++b.pairs;
-        if (depthJump(f, g, i, j)) { ++b.jumps; continue; }
+        if (depthJump(f, g, i, j)) {
+          ++b.jumps;
+          continue;
+        }
         // Convexity after LCCP (Stein et al.): with a, e a few pixels inside either facet,
         // (n_a - n_e) . (x_a - x_e) > 0 where the surface bends outward. Faces of one part
         // meet at convex edges, a part meets what it is mounted on at a concave one.
@@ -137,9 +146,12 @@ Borders facetBorders(const Frame& f, const PixelGeometry& g, const Facets& facet
           if (na.squaredNorm() == 0 || ne.squaredNorm() == 0) continue;
           const Eigen::Vector3f d = g.cam[a] - g.cam[e];
           const float c = (na - ne).dot(d) / std::max(1e-9f, d.norm());
-          if (c > prm.convexity) ++b.convex;
-          else if (c < -prm.convexity) ++b.concave;
-          else ++b.smooth;
+          if (c > prm.convexity)
+            ++b.convex;
+          else if (c < -prm.convexity)
+            ++b.concave;
+          else
+            ++b.smooth;
           break;
         }
       }
@@ -156,7 +168,8 @@ void mergeFacetsOfOneColour(const std::vector<FacetStats>& fs, const Borders& bo
     // handle on a grey door): such facets stay apart here; 2b joins a part's own pieces.
     const std::size_t judged = b.convex + b.concave + b.smooth;
     if (judged >= 3 && double(b.concave) > prm.concaveShare * double(judged)) continue;
-    const Eigen::Vector3f a = fs[key.first].rgb / float(fs[key.first].n), c = fs[key.second].rgb / float(fs[key.second].n);
+    const Eigen::Vector3f a = fs[key.first].rgb / float(fs[key.first].n),
+                          c = fs[key.second].rgb / float(fs[key.second].n);
     if (colourAngle(a, c) < mergeLim && ratio(a.sum(), c.sum()) < prm.mergeBrightness) uf.unite(key.first, key.second);
   }
 }
@@ -174,12 +187,13 @@ void absorbSlivers(const std::vector<FacetStats>& fs, const Borders& borders, co
     const int ga = uf.find(key.first), gb = uf.find(key.second);
     if (ga != gb) groupBorder[std::minmax(ga, gb)].add(b);
   }
-  using Reach = std::pair<std::size_t, std::size_t>; // (border without a jump, whole border)
-  std::map<int, std::pair<Reach, int>> bestNeighbour;  // small group -> (reach, neighbour)
+  using Reach = std::pair<std::size_t, std::size_t>;  // (border without a jump, whole border)
+  std::map<int, std::pair<Reach, int>> bestNeighbour; // small group -> (reach, neighbour)
   for (const auto& [key, b] : groupBorder)
     for (auto [s, o] : {std::pair{key.first, key.second}, std::pair{key.second, key.first}}) {
       const Reach reach{b.pairs - b.jumps, b.pairs};
-      if (groupSize[s] < std::size_t(prm.minRegionPixels) && reach > bestNeighbour[s].first) bestNeighbour[s] = {reach, o};
+      if (groupSize[s] < std::size_t(prm.minRegionPixels) && reach > bestNeighbour[s].first)
+        bestNeighbour[s] = {reach, o};
     }
   for (const auto& [s, nb] : bestNeighbour)
     if (nb.first.second > 0) uf.unite(s, nb.second);
@@ -204,7 +218,8 @@ void joinFacesOfOnePart(const std::vector<FacetStats>& fs, const Borders& border
       const std::size_t judged = b.convex + b.concave + b.smooth;
       if (b.pairs < b.jumps + 3 || judged < 2) continue; // they must touch somewhere
       if (uf.find(key.first) == uf.find(key.second)) continue;
-      const float chroma = chromaAngle(rgbSum[key.first], rgbSum[key.second], countSum[key.first], countSum[key.second]) *
+      const float chroma = chromaAngle(rgbSum[key.first], rgbSum[key.second], countSum[key.first],
+                                       countSum[key.second]) *
                            180.f / float(M_PI);
       // Two faces of one part: a convex or smooth seam, seldom an occluding contour.
       const bool faces = double(b.concave) <= prm.concaveShare * double(judged) &&

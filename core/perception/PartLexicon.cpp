@@ -1,4 +1,4 @@
-#include "perception/PartLexicon.h"
+#include "core/perception/PartLexicon.h"
 
 #include <algorithm>
 #include <cctype>
@@ -14,43 +14,94 @@ using Cues = std::vector<PartCue>;
 const std::map<std::string, Cues>& lexicon() {
   using C = PartCue;
   static const std::map<std::string, Cues> m = {
-      {"top", {C::Top}}, {"upper", {C::Top}}, {"uppermost", {C::Top}}, {"topmost", {C::Top}},
-      {"highest", {C::Top}}, {"above", {C::Top}}, {"over", {C::Top}}, {"atop", {C::Top}},
-      {"bottom", {C::Bottom}}, {"lower", {C::Bottom}}, {"lowest", {C::Bottom}}, {"below", {C::Bottom}},
-      {"under", {C::Bottom}}, {"underneath", {C::Bottom}}, {"beneath", {C::Bottom}}, {"base", {C::Bottom}},
-      {"handle", {C::Elongated, C::Mounted}}, {"lever", {C::Elongated, C::Mounted}},
-      {"bar", {C::Elongated, C::Mounted}}, {"stick", {C::Elongated}}, {"grip", {C::Elongated, C::Mounted}},
-      {"wand", {C::Elongated}}, {"rod", {C::Elongated}}, {"stem", {C::Elongated}},
-      {"knob", {C::Compact, C::Mounted}}, {"cap", {C::Compact}}, {"button", {C::Compact, C::Small}}, {"switch", {C::Compact, C::Small}},
-      {"dial", {C::Compact, C::Mounted}}, {"plug", {C::Compact}}, {"stopper", {C::Compact}}, {"round", {C::Compact}},
+      {"top", {C::Top}},
+      {"upper", {C::Top}},
+      {"uppermost", {C::Top}},
+      {"topmost", {C::Top}},
+      {"highest", {C::Top}},
+      {"above", {C::Top}},
+      {"over", {C::Top}},
+      {"atop", {C::Top}},
+      {"bottom", {C::Bottom}},
+      {"lower", {C::Bottom}},
+      {"lowest", {C::Bottom}},
+      {"below", {C::Bottom}},
+      {"under", {C::Bottom}},
+      {"underneath", {C::Bottom}},
+      {"beneath", {C::Bottom}},
+      {"base", {C::Bottom}},
+      {"handle", {C::Elongated, C::Mounted}},
+      {"lever", {C::Elongated, C::Mounted}},
+      {"bar", {C::Elongated, C::Mounted}},
+      {"stick", {C::Elongated}},
+      {"grip", {C::Elongated, C::Mounted}},
+      {"wand", {C::Elongated}},
+      {"rod", {C::Elongated}},
+      {"stem", {C::Elongated}},
+      {"knob", {C::Compact, C::Mounted}},
+      {"cap", {C::Compact}},
+      {"button", {C::Compact, C::Small}},
+      {"switch", {C::Compact, C::Small}},
+      {"dial", {C::Compact, C::Mounted}},
+      {"plug", {C::Compact}},
+      {"stopper", {C::Compact}},
+      {"round", {C::Compact}},
       {"circular", {C::Compact}},
-      {"small", {C::Small}}, {"little", {C::Small}}, {"tiny", {C::Small}}, {"short", {C::Small}},
-      {"narrow", {C::Small}}, {"thin", {C::Small}},
-      {"large", {C::Large}}, {"big", {C::Large}}, {"wide", {C::Large}}, {"main", {C::Large}}, {"shade", {C::Large}},
-      {"body", {C::Body}}, {"barrel", {C::Body}}, {"holder", {C::Body}}, {"pot", {C::Body}}, {"housing", {C::Body}},
+      {"small", {C::Small}},
+      {"little", {C::Small}},
+      {"tiny", {C::Small}},
+      {"short", {C::Small}},
+      {"narrow", {C::Small}},
+      {"thin", {C::Small}},
+      {"large", {C::Large}},
+      {"big", {C::Large}},
+      {"wide", {C::Large}},
+      {"main", {C::Large}},
+      {"shade", {C::Large}},
+      {"body", {C::Body}},
+      {"barrel", {C::Body}},
+      {"holder", {C::Body}},
+      {"pot", {C::Body}},
+      {"housing", {C::Body}},
       {"frame", {C::Body}},
-      {"protruding", {C::Protruding}}, {"sticks", {C::Protruding}}, {"sticking", {C::Protruding}},
-      {"projecting", {C::Protruding}}, {"protrudes", {C::Protruding}},
-      {"vertical", {C::Vertical}}, {"upright", {C::Vertical}}, {"horizontal", {C::Horizontal}},
-      {"red", {C::Red}}, {"orange", {C::Orange}}, {"yellow", {C::Yellow}}, {"green", {C::Green}},
-      {"blue", {C::Blue}}, {"purple", {C::Purple}}, {"violet", {C::Purple}}, {"white", {C::White}},
-      {"black", {C::Black}}, {"grey", {C::Grey}}, {"gray", {C::Grey}}, {"silver", {C::Grey}},
-      {"dark", {C::Dark}}, {"bright", {C::Bright}}, {"light", {C::Bright}},
+      {"protruding", {C::Protruding}},
+      {"sticks", {C::Protruding}},
+      {"sticking", {C::Protruding}},
+      {"projecting", {C::Protruding}},
+      {"protrudes", {C::Protruding}},
+      {"vertical", {C::Vertical}},
+      {"upright", {C::Vertical}},
+      {"horizontal", {C::Horizontal}},
+      {"red", {C::Red}},
+      {"orange", {C::Orange}},
+      {"yellow", {C::Yellow}},
+      {"green", {C::Green}},
+      {"blue", {C::Blue}},
+      {"purple", {C::Purple}},
+      {"violet", {C::Purple}},
+      {"white", {C::White}},
+      {"black", {C::Black}},
+      {"grey", {C::Grey}},
+      {"gray", {C::Grey}},
+      {"silver", {C::Grey}},
+      {"dark", {C::Dark}},
+      {"bright", {C::Bright}},
+      {"light", {C::Bright}},
   };
   return m;
 }
 
 const std::set<std::string>& partNouns() {
-  static const std::set<std::string> s = {"cap", "lid", "handle", "knob", "button", "switch", "lever", "bar",
-                                          "dial", "wand", "plug", "latch", "grip", "trigger", "stopper", "door",
-                                          "drawer", "portafilter"};
+  static const std::set<std::string> s = {"cap",   "lid",     "handle",  "knob", "button", "switch",
+                                          "lever", "bar",     "dial",    "wand", "plug",   "latch",
+                                          "grip",  "trigger", "stopper", "door", "drawer", "portafilter"};
   return s;
 }
 const std::set<std::string> kLargeParts = {"door", "drawer", "lid"};
 const std::set<std::string> kNegators = {"not", "ignore", "except", "instead", "excluding", "avoid", "never", "nor"};
-const std::set<std::string> kPrepositions = {"of", "on", "at", "in", "to", "from", "with", "near", "beside", "behind",
-                                             "than", "below", "under", "beneath", "underneath", "above", "over",
-                                             "by", "for", "across", "along"};
+const std::set<std::string> kPrepositions = {"of",         "on",     "at",     "in",   "to",    "from",   "with",
+                                             "near",       "beside", "behind", "than", "below", "under",  "beneath",
+                                             "underneath", "above",  "over",   "by",   "for",   "across", "along"};
 const std::set<std::string> kClauseStarts = {"that", "which", "who", "it", "and"};
 const std::set<std::string> kDeterminers = {"the", "a", "an", "this", "its", "is"};
 
@@ -72,7 +123,8 @@ std::vector<std::string> tokens(const std::string& text) {
   };
   for (std::size_t i = 0; i < text.size(); ++i) {
     const unsigned char c = static_cast<unsigned char>(text[i]);
-    if (std::isalpha(c)) w += static_cast<char>(std::tolower(c));
+    if (std::isalpha(c))
+      w += static_cast<char>(std::tolower(c));
     else if (c == '\'') { // "lamp's" -> "lamp"
       flush();
       while (i + 1 < text.size() && std::isalpha(static_cast<unsigned char>(text[i + 1]))) ++i;
@@ -100,9 +152,12 @@ bool colourMatches(PartCue c, const Eigen::Vector3f& rgb) {
   const float v = mx, s = mx > 1e-4f ? (mx - mn) / mx : 0.f;
   float h = 0;
   if (mx - mn > 1e-4f) {
-    if (mx == rgb.x()) h = 60.f * std::fmod((rgb.y() - rgb.z()) / (mx - mn), 6.f);
-    else if (mx == rgb.y()) h = 60.f * ((rgb.z() - rgb.x()) / (mx - mn) + 2.f);
-    else h = 60.f * ((rgb.x() - rgb.y()) / (mx - mn) + 4.f);
+    if (mx == rgb.x())
+      h = 60.f * std::fmod((rgb.y() - rgb.z()) / (mx - mn), 6.f);
+    else if (mx == rgb.y())
+      h = 60.f * ((rgb.z() - rgb.x()) / (mx - mn) + 2.f);
+    else
+      h = 60.f * ((rgb.x() - rgb.y()) / (mx - mn) + 4.f);
     if (h < 0) h += 360.f;
   }
   const bool chromatic = s >= 0.2f && v >= 0.15f;
@@ -158,10 +213,16 @@ double cueScore(PartCue c, const PartRegion& r, const PartRegionMap& map) {
 
 double weight(PartCue c) {
   switch (c) {
-  case PartCue::Top: case PartCue::Bottom: return 1.5;
-  case PartCue::Elongated: case PartCue::Compact: case PartCue::Body: return 1.0;
-  case PartCue::Small: case PartCue::Large: case PartCue::Protruding: return 0.7;
-  case PartCue::Vertical: case PartCue::Horizontal: return 0.5;
+  case PartCue::Top:
+  case PartCue::Bottom: return 1.5;
+  case PartCue::Elongated:
+  case PartCue::Compact:
+  case PartCue::Body: return 1.0;
+  case PartCue::Small:
+  case PartCue::Large:
+  case PartCue::Protruding: return 0.7;
+  case PartCue::Vertical:
+  case PartCue::Horizontal: return 0.5;
   case PartCue::Mounted: return 1.0;
   default: return 1.5; // colour words are the most specific thing a description says
   }
@@ -170,9 +231,10 @@ double weight(PartCue c) {
 } // namespace
 
 const char* toString(PartCue c) {
-  static const char* names[] = {"top", "bottom", "elongated", "compact", "small", "large", "body",
-                                "protruding", "vertical", "horizontal", "mounted", "red", "orange", "yellow",
-                                "green", "blue", "purple", "white", "black", "grey", "dark", "bright"};
+  static const char* names[] = {"top",    "bottom",     "elongated", "compact",    "small",   "large",
+                                "body",   "protruding", "vertical",  "horizontal", "mounted", "red",
+                                "orange", "yellow",     "green",     "blue",       "purple",  "white",
+                                "black",  "grey",       "dark",      "bright"};
   return names[static_cast<int>(c)];
 }
 
@@ -201,8 +263,14 @@ PartQuery parsePartQuery(const std::string& description) {
     bool negated = false, reference = false, mounted = false, onBody = false;
     for (std::size_t i = head + 1; i < t.size() && !isSentenceEnd(t[i]); ++i) {
       const std::string& w = t[i];
-      if (isClauseEnd(w)) { negated = reference = mounted = false; continue; }
-      if (kNegators.count(w)) { negated = true, reference = false; continue; }
+      if (isClauseEnd(w)) {
+        negated = reference = mounted = false;
+        continue;
+      }
+      if (kNegators.count(w)) {
+        negated = true, reference = false;
+        continue;
+      }
       if (negated) continue; // counted with the other negated stretches
       if (kClauseStarts.count(w)) reference = false;
       if (kPrepositions.count(w)) {

@@ -16,7 +16,7 @@
 /// the body's side then, which the camera may see in profile). Every part noun but door, drawer and lid names a
 /// hand-sized part: a region much longer than a hand (an edge strip of a door) is none, and none
 /// rests on the table (a drip tray or a base does).
-#include "perception/PartRegions.h"
+#include "core/perception/PartRegions.h"
 
 #include <string>
 #include <vector>
@@ -24,16 +24,36 @@
 namespace adarpg {
 
 enum class PartCue {
-  Top, Bottom, Elongated, Compact, Small, Large, Body, Protruding, Vertical, Horizontal, Mounted,
-  Red, Orange, Yellow, Green, Blue, Purple, White, Black, Grey, Dark, Bright
+  Top,
+  Bottom,
+  Elongated,
+  Compact,
+  Small,
+  Large,
+  Body,
+  Protruding,
+  Vertical,
+  Horizontal,
+  Mounted,
+  Red,
+  Orange,
+  Yellow,
+  Green,
+  Blue,
+  Purple,
+  White,
+  Black,
+  Grey,
+  Dark,
+  Bright
 };
 const char* toString(PartCue c);
 
 /// What a description asks for.
 struct PartQuery {
-  std::string head;                ///< the target's part noun, e.g. "handle"; empty for none
-  std::vector<PartCue> positive;   ///< cues of the target
-  std::vector<PartCue> negative;   ///< cues of what the description rules out
+  std::string head;              ///< the target's part noun, e.g. "handle"; empty for none
+  std::vector<PartCue> positive; ///< cues of the target
+  std::vector<PartCue> negative; ///< cues of what the description rules out
   bool generic() const { return head.empty() && positive.empty(); }
 };
 

@@ -2,7 +2,7 @@
 /// The steps of proposePartRegions (perception/PartRegions.h), for its two source files only:
 /// the pixels lifted into 3D, the facets the edges leave and their merging into parts
 /// (PartFacets.cpp), and the regions' attributes (PartRegions.cpp).
-#include "perception/PartRegions.h"
+#include "core/perception/PartRegions.h"
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>

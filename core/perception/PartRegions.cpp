@@ -1,6 +1,6 @@
-#include "perception/PartRegions.h"
-#include "common/Error.h"
-#include "perception/PartRegionSteps.h"
+#include "core/perception/PartRegions.h"
+#include "core/common/Error.h"
+#include "core/perception/PartRegionSteps.h"
 
 #include <Eigen/Eigenvalues>
 #include <opencv2/core.hpp>
@@ -124,7 +124,8 @@ void measureStandoff(const Frame& f, const PixelGeometry& g, const std::vector<s
   const int nr = int(out.regions.size());
   const Eigen::Vector3f eye = f.T_world_cam.translation().cast<float>();
   // Which regions touch.
-  std::vector<std::vector<std::uint8_t>> touches(static_cast<std::size_t>(nr), std::vector<std::uint8_t>(std::size_t(nr), 0));
+  std::vector<std::vector<std::uint8_t>> touches(static_cast<std::size_t>(nr),
+                                                 std::vector<std::uint8_t>(std::size_t(nr), 0));
   for (int v = 0; v < f.height; ++v)
     for (int u = 0; u < f.width; ++u) {
       const std::size_t i = std::size_t(v) * f.width + u;
@@ -158,7 +159,8 @@ void measureStandoff(const Frame& f, const PixelGeometry& g, const std::vector<s
       for (int u = u0; u < u1; ++u) {
         const int l = out.label[std::size_t(v) * f.width + u];
         // A part is mounted on something larger than itself (a knob's base plate is no host).
-        if (ring.at<std::uint8_t>(v - v0, u - u0) && l >= 0 && l != R.id && out.regions[std::size_t(l)].pixels > R.pixels)
+        if (ring.at<std::uint8_t>(v - v0, u - u0) && l >= 0 && l != R.id &&
+            out.regions[std::size_t(l)].pixels > R.pixels)
           ++count[std::size_t(l)];
       }
     const auto host = std::max_element(count.begin(), count.end());
@@ -172,7 +174,8 @@ void measureStandoff(const Frame& f, const PixelGeometry& g, const std::vector<s
       }
     const PrincipalAxes plane = principalAxes(hostPts);
     const Eigen::Vector3f c = plane.mean;
-    if (plane.axes.eigenvalues()(1) * float(hostPts.size()) < 1e-10f) continue; // the ring is a line: no plane to stand on
+    if (plane.axes.eigenvalues()(1) * float(hostPts.size()) < 1e-10f)
+      continue; // the ring is a line: no plane to stand on
     Eigen::Vector3f nrm = plane.axes.eigenvectors().col(0);
     if (nrm.dot(eye - c) < 0) nrm = -nrm; // toward the camera
     R.standoff = medianAbove(R.id, c, nrm);
@@ -184,8 +187,8 @@ void measureStandoff(const Frame& f, const PixelGeometry& g, const std::vector<s
     for (std::size_t k = 0; k < R.assembly.size(); ++k)
       for (int o = 0; o < nr; ++o) {
         const PartRegion& O = out.regions[std::size_t(o)];
-        if (in[std::size_t(o)] || !touches[std::size_t(R.assembly[k])][std::size_t(o)] || o == hostId || o == out.bodyRegion ||
-            O.extent > kPieceExtent || O.pixels > R.pixels || !sameFinish(R.meanRgb, O.meanRgb))
+        if (in[std::size_t(o)] || !touches[std::size_t(R.assembly[k])][std::size_t(o)] || o == hostId ||
+            o == out.bodyRegion || O.extent > kPieceExtent || O.pixels > R.pixels || !sameFinish(R.meanRgb, O.meanRgb))
           continue;
         const float above = medianAbove(o, c, nrm);
         if (above < kPieceStandoff || above > R.standoff + kPieceStandoff) continue;

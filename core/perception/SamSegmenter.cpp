@@ -1,7 +1,7 @@
 // SAM behind the Segmenter interface: the image encoder and prompt decoder as TorchScript.
-#include "common/Error.h"
-#include "perception/TorchModelFile.h"
-#include "perception/TorchScriptPerception.h"
+#include "core/common/Error.h"
+#include "core/perception/TorchModelFile.h"
+#include "core/perception/TorchScriptPerception.h"
 
 #include <filesystem>
 #include <mutex>
@@ -12,9 +12,9 @@ using namespace torchscript;
 
 namespace {
 
-constexpr int kSamSide = 1024;     // the encoder's square input
-constexpr int kSamEmbedSide = 64;  // its 256-channel embedding grid
-constexpr int kSamLowResMask = 256;// the decoder's mask_input side
+constexpr int kSamSide = 1024;      // the encoder's square input
+constexpr int kSamEmbedSide = 64;   // its 256-channel embedding grid
+constexpr int kSamLowResMask = 256; // the decoder's mask_input side
 
 } // namespace
 
@@ -34,8 +34,8 @@ struct SamSegmenter::Impl {
   // SAM's pixel mean/std, and pad with zeros at the bottom and right.
   at::Tensor encoderInput(const Frame& frame, const ResizedSize& r) const {
     at::Tensor in = torch::zeros({1, 3, kSamSide, kSamSide});
-    writeNormalisedChw(frame, r, {123.675f, 116.28f, 103.53f}, {58.395f, 57.12f, 57.375f}, in.data_ptr<float>(), kSamSide,
-                       kSamSide, "segment");
+    writeNormalisedChw(frame, r, {123.675f, 116.28f, 103.53f}, {58.395f, 57.12f, 57.375f}, in.data_ptr<float>(),
+                       kSamSide, kSamSide, "segment");
     return in;
   }
 };
@@ -80,7 +80,8 @@ Mask SamSegmenter::segment(const Frame& frame, const Box& box) {
     try {
       out = outputTensors(d.encoder.forward({input}), {"image_embeddings"}, d.encoderName(), "segment");
     } catch (const c10::Error& e) {
-      throw Error("segment", "the " + d.encoderName() + " failed on a 1x3x1024x1024 input: " + e.what_without_backtrace());
+      throw Error("segment",
+                  "the " + d.encoderName() + " failed on a 1x3x1024x1024 input: " + e.what_without_backtrace());
     }
     if (out.empty()) throw Error("segment", "the " + d.encoderName() + " returned nothing");
     expectShape(out[0], {1, 256, kSamEmbedSide, kSamEmbedSide}, d.encoderName(), "segment");
@@ -106,8 +107,10 @@ Mask SamSegmenter::segment(const Frame& frame, const Box& box) {
     out = outputTensors(d.decoder.forward({d.embedding, coords, labels, maskInput, hasMask, origSize}),
                         {"masks", "iou_predictions"}, d.decoderName(), "segment");
   } catch (const c10::Error& e) {
-    throw Error("segment", "the " + d.decoderName() + " failed on (image_embeddings, point_coords, point_labels, "
-                           "mask_input, has_mask_input, orig_im_size): " + e.what_without_backtrace());
+    throw Error("segment", "the " + d.decoderName() +
+                               " failed on (image_embeddings, point_coords, point_labels, "
+                               "mask_input, has_mask_input, orig_im_size): " +
+                               e.what_without_backtrace());
   }
   t.modelMs = encoderMs + msSince(t0);
 

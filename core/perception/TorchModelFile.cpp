@@ -1,5 +1,5 @@
-#include "perception/TorchModelFile.h"
-#include "common/Error.h"
+#include "core/perception/TorchModelFile.h"
+#include "core/common/Error.h"
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -28,10 +28,11 @@ torch::jit::Module loadModule(const std::string& path, const std::string& what, 
     m.eval();
     return m;
   } catch (const c10::Error& e) {
-    throw Error("config", "the " + what + " file " + path + " is not a loadable TorchScript module: " +
-                              firstLine(e.what_without_backtrace()));
+    throw Error("config", "the " + what + " file " + path +
+                              " is not a loadable TorchScript module: " + firstLine(e.what_without_backtrace()));
   } catch (const std::exception& e) {
-    throw Error("config", "the " + what + " file " + path + " is not a loadable TorchScript module: " + firstLine(e.what()));
+    throw Error("config",
+                "the " + what + " file " + path + " is not a loadable TorchScript module: " + firstLine(e.what()));
   }
 }
 
@@ -39,7 +40,8 @@ std::vector<at::Tensor> outputTensors(const c10::IValue& out, const std::vector<
                                       const std::string& what, const std::string& stage) {
   std::vector<at::Tensor> t;
   auto take = [&](const c10::IValue& v, const std::string& where) {
-    if (!v.isTensor()) throw Error(stage, "the " + what + " returned " + where + " that is not a tensor (" + v.tagKind() + ")");
+    if (!v.isTensor())
+      throw Error(stage, "the " + what + " returned " + where + " that is not a tensor (" + v.tagKind() + ")");
     t.push_back(v.toTensor());
   };
   if (out.isTensor()) {
@@ -72,13 +74,16 @@ std::string shapeText(c10::IntArrayRef shape) {
 void expectShape(const at::Tensor& t, const std::vector<std::int64_t>& expected, const std::string& what,
                  const std::string& stage) {
   bool ok = t.dim() == std::int64_t(expected.size());
-  for (std::size_t i = 0; ok && i < expected.size(); ++i) ok = expected[i] < 0 || t.size(std::int64_t(i)) == expected[i];
+  for (std::size_t i = 0; ok && i < expected.size(); ++i)
+    ok = expected[i] < 0 || t.size(std::int64_t(i)) == expected[i];
   if (!ok)
-    throw Error(stage, "the " + what + " returned a " + shapeText(t.sizes()) + " tensor; expected " + shapeText(expected));
+    throw Error(stage,
+                "the " + what + " returned a " + shapeText(t.sizes()) + " tensor; expected " + shapeText(expected));
 }
 
 void writeNormalisedChw(const Frame& frame, const ResizedSize& size, const std::array<float, 3>& mean,
-                        const std::array<float, 3>& stdev, float* dst, int dstWidth, int dstHeight, const std::string& stage) {
+                        const std::array<float, 3>& stdev, float* dst, int dstWidth, int dstHeight,
+                        const std::string& stage) {
   if (frame.width <= 0 || frame.height <= 0 || frame.rgb.size() != std::size_t(frame.width) * frame.height * 3)
     throw Error(stage, "the frame's RGB buffer does not match its size " + std::to_string(frame.width) + "x" +
                            std::to_string(frame.height));
@@ -86,8 +91,10 @@ void writeNormalisedChw(const Frame& frame, const ResizedSize& size, const std::
     throw Error(stage, "the resized image does not fit the model input");
   const cv::Mat src(frame.height, frame.width, CV_8UC3, const_cast<std::uint8_t*>(frame.rgb.data()));
   cv::Mat resized;
-  if (size.width == frame.width && size.height == frame.height) resized = src;
-  else cv::resize(src, resized, cv::Size(size.width, size.height), 0, 0, cv::INTER_LINEAR);
+  if (size.width == frame.width && size.height == frame.height)
+    resized = src;
+  else
+    cv::resize(src, resized, cv::Size(size.width, size.height), 0, 0, cv::INTER_LINEAR);
   const float scale[3] = {1 / stdev[0], 1 / stdev[1], 1 / stdev[2]};
   const float offset[3] = {-mean[0] / stdev[0], -mean[1] / stdev[1], -mean[2] / stdev[2]};
   const std::size_t plane = std::size_t(dstWidth) * dstHeight;

@@ -1,8 +1,8 @@
 #pragma once
 /// Internal to the TorchScript backends (includes torch): loading a model file, reading a
 /// module's outputs, checking their shapes, and the frame as a float image tensor.
-#include "geometry/Camera.h"
-#include "perception/ModelInputs.h"
+#include "core/geometry/Camera.h"
+#include "core/perception/ModelInputs.h"
 
 #include <ATen/Parallel.h>
 #include <torch/script.h>
@@ -38,7 +38,8 @@ void expectShape(const at::Tensor& t, const std::vector<std::int64_t>& expected,
 /// C++: elementwise torch ops on the interleaved image are an order of magnitude slower.
 /// Throws Error(stage, ...) when the frame's buffer does not match its size.
 void writeNormalisedChw(const Frame& frame, const ResizedSize& size, const std::array<float, 3>& mean,
-                        const std::array<float, 3>& stdev, float* dst, int dstWidth, int dstHeight, const std::string& stage);
+                        const std::array<float, 3>& stdev, float* dst, int dstWidth, int dstHeight,
+                        const std::string& stage);
 
 /// Sets torch's intra-op threads to `n` (0: leaves them) on the calling thread: with an
 /// OpenMP build the setting belongs to the thread, and stages run on worker threads.

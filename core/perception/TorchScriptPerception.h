@@ -3,7 +3,7 @@
 /// GroundingDINO for text -> boxes and SAM (image encoder + prompt decoder) for box -> mask.
 /// The model files are the user's (see docs/perception.md for the export); this
 /// header keeps torch out of its includers.
-#include "perception/Grounding.h"
+#include "core/perception/Grounding.h"
 
 #include <memory>
 #include <string>
@@ -12,10 +12,10 @@ namespace adarpg {
 
 /// Wall time of the last call, split where the model runs.
 struct TorchStageTimes {
-  double preprocessMs = 0; ///< image resize, normalisation, tokens, tensors
-  double modelMs = 0;      ///< the TorchScript forward passes
-  double postprocessMs = 0;///< thresholds, coordinates, phrases, masks
-  bool cached = false;     ///< SAM: the image embedding of this frame was reused
+  double preprocessMs = 0;  ///< image resize, normalisation, tokens, tensors
+  double modelMs = 0;       ///< the TorchScript forward passes
+  double postprocessMs = 0; ///< thresholds, coordinates, phrases, masks
+  bool cached = false;      ///< SAM: the image embedding of this frame was reused
 };
 
 struct SamConfig {
@@ -46,13 +46,13 @@ private:
 };
 
 struct GroundingDinoConfig {
-  std::string modelPath;     ///< GroundingDINO traced to TorchScript (six inputs, see the .md)
-  std::string vocabPath;     ///< BERT-base-uncased vocab.txt
-  double boxThreshold = 0.35;///< a query is kept when its best token probability exceeds this
-  double textThreshold = 0.25;///< a token is in the query's phrase when its probability exceeds this
-  int shortSide = 800;       ///< official inference resize: shorter side 800 ...
-  int maxSide = 1333;        ///< ... unless the longer side would pass 1333
-  int threads = 0;           ///< torch intra-op threads; 0 leaves the process setting alone
+  std::string modelPath;       ///< GroundingDINO traced to TorchScript (six inputs, see the .md)
+  std::string vocabPath;       ///< BERT-base-uncased vocab.txt
+  double boxThreshold = 0.35;  ///< a query is kept when its best token probability exceeds this
+  double textThreshold = 0.25; ///< a token is in the query's phrase when its probability exceeds this
+  int shortSide = 800;         ///< official inference resize: shorter side 800 ...
+  int maxSide = 1333;          ///< ... unless the longer side would pass 1333
+  int threads = 0;             ///< torch intra-op threads; 0 leaves the process setting alone
 };
 
 /// GroundingDINO: the text prepared as the official inference does (groundingCaption,

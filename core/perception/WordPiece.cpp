@@ -1,5 +1,5 @@
-#include "perception/WordPiece.h"
-#include "common/Error.h"
+#include "core/perception/WordPiece.h"
+#include "core/common/Error.h"
 
 #include <QChar>
 #include <QFile>
@@ -23,12 +23,14 @@ bool isPunctuation(char32_t c) {
   // Every ASCII non-letter, non-digit symbol counts ("$", "^", "`"), as BERT does.
   if ((c >= 33 && c <= 47) || (c >= 58 && c <= 64) || (c >= 91 && c <= 96) || (c >= 123 && c <= 126)) return true;
   switch (QChar::category(c)) {
-  case QChar::Punctuation_Connector: case QChar::Punctuation_Dash: case QChar::Punctuation_Open:
-  case QChar::Punctuation_Close: case QChar::Punctuation_InitialQuote: case QChar::Punctuation_FinalQuote:
-  case QChar::Punctuation_Other:
-    return true;
-  default:
-    return false;
+  case QChar::Punctuation_Connector:
+  case QChar::Punctuation_Dash:
+  case QChar::Punctuation_Open:
+  case QChar::Punctuation_Close:
+  case QChar::Punctuation_InitialQuote:
+  case QChar::Punctuation_FinalQuote:
+  case QChar::Punctuation_Other: return true;
+  default: return false;
   }
 }
 
@@ -38,9 +40,7 @@ bool isCjk(char32_t c) {
          (c >= 0xF900 && c <= 0xFAFF) || (c >= 0x2F800 && c <= 0x2FA1F);
 }
 
-std::string utf8(const std::u32string& s) {
-  return QString::fromUcs4(s.data(), qsizetype(s.size())).toStdString();
-}
+std::string utf8(const std::u32string& s) { return QString::fromUcs4(s.data(), qsizetype(s.size())).toStdString(); }
 
 std::u32string codePoints(const QString& s) {
   const QList<uint> v = s.toUcs4();
@@ -62,7 +62,8 @@ WordPieceTokenizer WordPieceTokenizer::fromFile(const std::string& vocabPath) {
   return WordPieceTokenizer(std::move(vocab), vocabPath);
 }
 
-WordPieceTokenizer::WordPieceTokenizer(std::vector<std::string> vocab, const std::string& source) : vocab_(std::move(vocab)) {
+WordPieceTokenizer::WordPieceTokenizer(std::vector<std::string> vocab, const std::string& source)
+    : vocab_(std::move(vocab)) {
   // A trailing empty line is the file's last newline, not a token.
   while (!vocab_.empty() && vocab_.back().empty()) vocab_.pop_back();
   if (vocab_.empty()) throw Error("config", "the BERT vocabulary " + source + " is empty");
@@ -73,7 +74,8 @@ WordPieceTokenizer::WordPieceTokenizer(std::vector<std::string> vocab, const std
   }
   cls_ = idOf("[CLS]"), sep_ = idOf("[SEP]"), unk_ = idOf("[UNK]"), pad_ = idOf("[PAD]");
   for (const auto& [name, id] : {std::pair{"[CLS]", cls_}, {"[SEP]", sep_}, {"[UNK]", unk_}, {"[PAD]", pad_}})
-    if (id < 0) throw Error("config", "the BERT vocabulary " + source + " has no " + name + " token: is it a BERT vocab.txt?");
+    if (id < 0)
+      throw Error("config", "the BERT vocabulary " + source + " has no " + name + " token: is it a BERT vocab.txt?");
 }
 
 std::int64_t WordPieceTokenizer::idOf(const std::string& token) const {
@@ -87,9 +89,12 @@ std::vector<std::string> WordPieceTokenizer::basicTokens(const std::string& text
   std::u32string cleaned;
   for (char32_t c : codePoints(QString::fromStdString(text))) {
     if (c == 0 || c == 0xFFFD || isControl(c)) continue;
-    if (isWhitespace(c)) cleaned += U' ';
-    else if (isCjk(c)) cleaned += std::u32string{U' ', c, U' '};
-    else cleaned += c;
+    if (isWhitespace(c))
+      cleaned += U' ';
+    else if (isCjk(c))
+      cleaned += std::u32string{U' ', c, U' '};
+    else
+      cleaned += c;
   }
   const QString lowered = QString::fromUcs4(cleaned.data(), qsizetype(cleaned.size())).toLower();
   std::u32string plain;
@@ -147,8 +152,10 @@ std::vector<std::string> WordPieceTokenizer::tokenize(const std::string& text) c
       pieces.push_back(std::move(match));
       start = end;
     }
-    if (bad) out.push_back("[UNK]");
-    else out.insert(out.end(), pieces.begin(), pieces.end());
+    if (bad)
+      out.push_back("[UNK]");
+    else
+      out.insert(out.end(), pieces.begin(), pieces.end());
   }
   return out;
 }

@@ -1,4 +1,4 @@
-#include "policy/PolicyBench.h"
+#include "core/policy/PolicyBench.h"
 
 #include <QElapsedTimer>
 

@@ -1,6 +1,6 @@
-#include "policy/PolicyRunner.h"
-#include "policy/PolicySession.h"
-#include "policy/SandboxProcess.h"
+#include "core/policy/PolicyRunner.h"
+#include "core/policy/PolicySession.h"
+#include "core/policy/SandboxProcess.h"
 
 #include <QFileInfo>
 #include <QProcess>
@@ -54,14 +54,14 @@ PolicyResult missingInterpreter(const std::string& requested) {
 
 const char* toString(PolicyResult::Status s) {
   switch (s) {
-    case Status::Finished: return "finished";
-    case Status::Rejected: return "rejected";
-    case Status::RuntimeError: return "runtime error";
-    case Status::Timeout: return "timeout";
-    case Status::CallLimit: return "call limit";
-    case Status::OutputLimit: return "output limit";
-    case Status::Cancelled: return "cancelled";
-    case Status::Crashed: return "crashed";
+  case Status::Finished: return "finished";
+  case Status::Rejected: return "rejected";
+  case Status::RuntimeError: return "runtime error";
+  case Status::Timeout: return "timeout";
+  case Status::CallLimit: return "call limit";
+  case Status::OutputLimit: return "output limit";
+  case Status::Cancelled: return "cancelled";
+  case Status::Crashed: return "crashed";
   }
   return "unknown";
 }
@@ -112,8 +112,7 @@ std::vector<PolicyIssue> PolicyRunner::check(const std::string& code) const {
   return r.issues;
 }
 
-PolicyResult PolicyRunner::run(const std::string& code, SkillHandler& skills,
-                               const PolicyLimits& limits) const {
+PolicyResult PolicyRunner::run(const std::string& code, SkillHandler& skills, const PolicyLimits& limits) const {
   const std::string python = interpreter();
   if (python.empty()) return missingInterpreter(python_);
   return sandbox::runInSandbox(QString::fromStdString(python), code, limits, skills, gate_.get());

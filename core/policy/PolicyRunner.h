@@ -14,10 +14,10 @@ class StepGate;
 /// One call of the skill API made by the policy (docs/skill-api.md; the skills and what they
 /// take are the table of skills/SkillApi.h).
 struct SkillCall {
-  std::string name;      ///< a skill of the table, e.g. grasp_part
-  std::string part;      ///< the `part` text argument of a skill that takes one; empty when not given
-  bool flag = true;      ///< the skill's boolean flag (rotate_part(clockwise=...)), else true
-  int line = 0;          ///< line of the policy source that made the call
+  std::string name; ///< a skill of the table, e.g. grasp_part
+  std::string part; ///< the `part` text argument of a skill that takes one; empty when not given
+  bool flag = true; ///< the skill's boolean flag (rotate_part(clockwise=...)), else true
+  int line = 0;     ///< line of the policy source that made the call
 };
 
 /// The host side of the skill API.
@@ -33,14 +33,14 @@ public:
 };
 
 struct PolicyLimits {
-  double wallSeconds = 600;          ///< whole run, skill time included
-  double computeSeconds = 10;        ///< longest the policy may compute between two calls
-  int cpuSeconds = 20;               ///< RLIMIT_CPU of the child
-  int memoryMiB = 256;               ///< RLIMIT_AS of the child
+  double wallSeconds = 600;   ///< whole run, skill time included
+  double computeSeconds = 10; ///< longest the policy may compute between two calls
+  int cpuSeconds = 20;        ///< RLIMIT_CPU of the child
+  int memoryMiB = 256;        ///< RLIMIT_AS of the child
   int maxSkillCalls = 400;
   std::size_t maxOutputBytes = 64 * 1024; ///< log/print output kept; more stops the policy
   std::size_t maxCodeBytes = 256 * 1024;  ///< larger code is rejected unread
-  std::uint64_t seed = 0;            ///< seeds the policy's random(), for reproducible episodes
+  std::uint64_t seed = 0;                 ///< seeds the policy's random(), for reproducible episodes
 };
 
 /// A problem found in the code, with its 1-based line (0 when not tied to a line).
@@ -53,12 +53,11 @@ struct PolicyResult {
   /// Crashed means the sandbox itself failed (it could not start, or broke the protocol);
   /// a policy that brings its interpreter down is a RuntimeError (or a Timeout, for the hard
   /// CPU limit), with the policy line when the interpreter's traceback names one.
-  enum class Status { Finished, Rejected, RuntimeError, Timeout, CallLimit, OutputLimit,
-                      Cancelled, Crashed };
+  enum class Status { Finished, Rejected, RuntimeError, Timeout, CallLimit, OutputLimit, Cancelled, Crashed };
   Status status = Status::Crashed;
   std::vector<PolicyIssue> issues; ///< why it was rejected or failed
   int skillCalls = 0;
-  std::string output;              ///< log/print lines, capped
+  std::string output; ///< log/print lines, capped
   bool ok() const { return status == Status::Finished; }
   /// One-line human summary, e.g. "rejected: line 3: import is not allowed".
   std::string summary() const;

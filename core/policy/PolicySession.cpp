@@ -1,7 +1,7 @@
-#include "policy/PolicySession.h"
-#include "policy/SandboxProcess.h"
-#include "policy/StepGate.h"
-#include "skills/SkillApi.h"
+#include "core/policy/PolicySession.h"
+#include "core/policy/SandboxProcess.h"
+#include "core/policy/StepGate.h"
+#include "core/skills/SkillApi.h"
 
 #include <QElapsedTimer>
 #include <QFile>
@@ -25,9 +25,7 @@ QString runnerScript() {
 }
 
 // Strings from generated code may be invalid UTF-8; replace rather than throw.
-std::string dumpLine(const json& j) {
-  return j.dump(-1, ' ', false, json::error_handler_t::replace) + "\n";
-}
+std::string dumpLine(const json& j) { return j.dump(-1, ' ', false, json::error_handler_t::replace) + "\n"; }
 
 // The skill table, as the runner makes its skill functions from it.
 json skillTable() {
@@ -46,8 +44,7 @@ public:
   Session(const PolicyLimits& limits, SkillHandler* skills, StepGate* gate = nullptr)
       : limits_(limits), skills_(skills), gate_(gate),
         // A log line is JSON-escaped (up to 6 bytes a byte for control characters).
-        process_(6 * limits.maxOutputBytes + 64 * 1024),
-        wall_(deadlineIn(limits.wallSeconds)) {}
+        process_(6 * limits.maxOutputBytes + 64 * 1024), wall_(deadlineIn(limits.wallSeconds)) {}
 
   PolicyResult check(const QString& python, const std::string& code) {
     if (!startWith(python, code, "check")) return take();
@@ -107,8 +104,9 @@ public:
 private:
   bool startWith(const QString& python, const std::string& code, const char* mode) {
     if (code.size() > limits_.maxCodeBytes) {
-      fail(Status::Rejected, 0, "the code is larger than " + std::to_string(limits_.maxCodeBytes / 1024) +
-                                    " KiB; policies are short programs");
+      fail(Status::Rejected, 0,
+           "the code is larger than " + std::to_string(limits_.maxCodeBytes / 1024) +
+               " KiB; policies are short programs");
       return false;
     }
     const QString script = runnerScript();
@@ -124,8 +122,7 @@ private:
     json first = {{"mode", mode},
                   {"code", code},
                   {"seed", limits_.seed},
-                  {"limits", {{"cpu", std::max(0, limits_.cpuSeconds)},
-                              {"memory_mib", std::max(0, limits_.memoryMiB)}}},
+                  {"limits", {{"cpu", std::max(0, limits_.cpuSeconds)}, {"memory_mib", std::max(0, limits_.memoryMiB)}}},
                   {"skills", skillTable()}};
     if (!process_.send(dumpLine(first), earlier(QDeadlineTimer(kStartupMs), wall_))) {
       fail(Status::Crashed, 0, process_.describeExit());
@@ -139,26 +136,21 @@ private:
     std::string line;
     const auto cancelled = [this] { return skills_ && skills_->cancelled(); };
     switch (process_.readLine(deadline, cancelled, &line)) {
-      case SandboxProcess::Read::Line: break;
-      case SandboxProcess::Read::Timeout:
-        if (!started_)
-          fail(Status::Crashed, 0, "the sandbox did not answer within " + seconds(kStartupMs / 1000.0));
-        else if (wall_.hasExpired())
-          fail(Status::Timeout, 0, "the policy ran longer than the wall-clock limit of " +
-                                       seconds(limits_.wallSeconds));
-        else
-          fail(Status::Timeout, 0, "the policy computed for more than " +
-                                       seconds(limits_.computeSeconds) + " without calling a skill");
-        return false;
-      case SandboxProcess::Read::TooLong:
-        fail(Status::OutputLimit, 0, "the policy wrote a line longer than the output limit");
-        return false;
-      case SandboxProcess::Read::Cancelled:
-        cancelChild(Status::Cancelled, "cancelled by the operator");
-        return false;
-      case SandboxProcess::Read::Ended:
-        childEnded(0);
-        return false;
+    case SandboxProcess::Read::Line: break;
+    case SandboxProcess::Read::Timeout:
+      if (!started_)
+        fail(Status::Crashed, 0, "the sandbox did not answer within " + seconds(kStartupMs / 1000.0));
+      else if (wall_.hasExpired())
+        fail(Status::Timeout, 0, "the policy ran longer than the wall-clock limit of " + seconds(limits_.wallSeconds));
+      else
+        fail(Status::Timeout, 0,
+             "the policy computed for more than " + seconds(limits_.computeSeconds) + " without calling a skill");
+      return false;
+    case SandboxProcess::Read::TooLong:
+      fail(Status::OutputLimit, 0, "the policy wrote a line longer than the output limit");
+      return false;
+    case SandboxProcess::Read::Cancelled: cancelChild(Status::Cancelled, "cancelled by the operator"); return false;
+    case SandboxProcess::Read::Ended: childEnded(0); return false;
     }
     *msg = json::parse(line, nullptr, false);
     if (msg->is_discarded() || !msg->is_object()) {
@@ -191,8 +183,7 @@ private:
       return false;
     }
     if (result_.skillCalls >= limits_.maxSkillCalls) {
-      result_.issues.push_back({call.line, "more than " + std::to_string(limits_.maxSkillCalls) +
-                                               " skill calls"});
+      result_.issues.push_back({call.line, "more than " + std::to_string(limits_.maxSkillCalls) + " skill calls"});
       cancelChild(Status::CallLimit, {});
       return false;
     }
@@ -214,8 +205,8 @@ private:
       return false;
     }
     if (wall_.hasExpired()) {
-      fail(Status::Timeout, call.line, "the policy ran longer than the wall-clock limit of " +
-                                           seconds(limits_.wallSeconds));
+      fail(Status::Timeout, call.line,
+           "the policy ran longer than the wall-clock limit of " + seconds(limits_.wallSeconds));
       return false;
     }
     if (!process_.send(dumpLine(json{{"result", ok}}), earlier(QDeadlineTimer(kStartupMs), wall_))) {
@@ -232,8 +223,7 @@ private:
     if (outputBytes_ + cost > limits_.maxOutputBytes) {
       std::size_t room = limits_.maxOutputBytes - std::min(outputBytes_, limits_.maxOutputBytes);
       // Cut on a character boundary so the kept output stays valid UTF-8.
-      while (room > 0 && room < line.size() && (static_cast<unsigned char>(line[room]) & 0xC0) == 0x80)
-        --room;
+      while (room > 0 && room < line.size() && (static_cast<unsigned char>(line[room]) & 0xC0) == 0x80) --room;
       appendOutput(line.substr(0, room));
       fail(Status::OutputLimit, at,
            "the policy wrote more than " + std::to_string(limits_.maxOutputBytes) + " bytes of output");

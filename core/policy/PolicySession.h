@@ -2,7 +2,7 @@
 /// The host's half of the sandbox protocol for one policy: the first message (mode, code,
 /// seed, limits and the skill table), then the child's JSON lines read one by one and
 /// answered, with every host-side limit enforced. Only PolicyRunner.cpp includes this.
-#include "policy/PolicyRunner.h"
+#include "core/policy/PolicyRunner.h"
 
 #include <QString>
 

@@ -1,4 +1,4 @@
-#include "policy/SandboxProcess.h"
+#include "core/policy/SandboxProcess.h"
 
 #include <QDir>
 #include <QElapsedTimer>
@@ -67,8 +67,7 @@ bool SandboxProcess::start(const QString& python, const QString& script, std::st
 }
 
 bool SandboxProcess::send(const std::string& data, const QDeadlineTimer& deadline) {
-  if (proc_.write(data.data(), static_cast<qint64>(data.size())) != static_cast<qint64>(data.size()))
-    return false;
+  if (proc_.write(data.data(), static_cast<qint64>(data.size())) != static_cast<qint64>(data.size())) return false;
   while (proc_.bytesToWrite() > 0) {
     if (proc_.state() == QProcess::NotRunning || deadline.hasExpired()) return false;
     proc_.waitForBytesWritten(remainingMs(deadline));
@@ -102,8 +101,7 @@ SandboxProcess::Read SandboxProcess::readLine(const QDeadlineTimer& deadline, co
     waited.start();
     // Should the channel be closed while the child lives on, this returns at once:
     // sleep instead of spinning until the deadline.
-    if (!proc_.waitForReadyRead(remainingMs(deadline)) && waited.elapsed() < 1 &&
-        proc_.state() != QProcess::NotRunning)
+    if (!proc_.waitForReadyRead(remainingMs(deadline)) && waited.elapsed() < 1 && proc_.state() != QProcess::NotRunning)
       QThread::msleep(kPollMs / 5);
   }
 }
@@ -146,9 +144,7 @@ std::string SandboxProcess::describeExit(int* line) {
   return s;
 }
 
-int SandboxProcess::exitSignal() const {
-  return proc_.exitStatus() == QProcess::CrashExit ? proc_.exitCode() : 0;
-}
+int SandboxProcess::exitSignal() const { return proc_.exitStatus() == QProcess::CrashExit ? proc_.exitCode() : 0; }
 
 void SandboxProcess::drainStderr() {
   if (!proc_.isOpen()) return; // never started

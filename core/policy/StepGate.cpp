@@ -1,4 +1,4 @@
-#include "policy/StepGate.h"
+#include "core/policy/StepGate.h"
 
 #include <chrono>
 
@@ -76,8 +76,7 @@ StepGate::Decision StepGate::pass(const SkillCall& call, const std::function<boo
       waiting_.reset();
       return Decision::Proceed;
     }
-    changed_.wait_for(lock, std::chrono::milliseconds(50),
-                      [this] { return cancelled_ || !stepping_ || steps_ > 0; });
+    changed_.wait_for(lock, std::chrono::milliseconds(50), [this] { return cancelled_ || !stepping_ || steps_ > 0; });
   }
 }
 

@@ -3,7 +3,7 @@
 /// lets the call through at once, holds it until the operator steps (reporting the call and
 /// its line while it waits), or refuses it, which cancels the policy. Thread-safe: the
 /// runner waits on its thread, the console steps from the GUI thread.
-#include "policy/PolicyRunner.h"
+#include "core/policy/PolicyRunner.h"
 
 #include <condition_variable>
 #include <functional>

@@ -1,4 +1,4 @@
-#include "reasoning/CodeBlocks.h"
+#include "core/reasoning/CodeBlocks.h"
 
 #include <algorithm>
 #include <cctype>

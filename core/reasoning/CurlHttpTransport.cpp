@@ -1,5 +1,5 @@
 // libcurl behind HttpTransport. Curl headers stay in this file.
-#include "reasoning/HttpTransport.h"
+#include "core/reasoning/HttpTransport.h"
 
 #include <QElapsedTimer>
 #include <QStringList>
@@ -76,12 +76,9 @@ HttpResponse::Failure classify(CURLcode code) {
   case CURLE_SEND_ERROR:
   case CURLE_RECV_ERROR:
   case CURLE_GOT_NOTHING:
-  case CURLE_PARTIAL_FILE:
-    return HttpResponse::Failure::Unreachable;
-  case CURLE_OPERATION_TIMEDOUT:
-    return HttpResponse::Failure::Timeout;
-  default:
-    return HttpResponse::Failure::Other;
+  case CURLE_PARTIAL_FILE: return HttpResponse::Failure::Unreachable;
+  case CURLE_OPERATION_TIMEDOUT: return HttpResponse::Failure::Timeout;
+  default: return HttpResponse::Failure::Other;
   }
 }
 
@@ -101,8 +98,7 @@ public:
       return response;
     }
     curl_slist* headers = nullptr;
-    for (const auto& [name, value] : req.headers)
-      headers = curl_slist_append(headers, (name + ": " + value).c_str());
+    for (const auto& [name, value] : req.headers) headers = curl_slist_append(headers, (name + ": " + value).c_str());
     // Without this curl waits for "100 Continue" before sending a large body.
     headers = curl_slist_append(headers, "Expect:");
 
@@ -171,8 +167,7 @@ bool isLoopbackUrl(const std::string& url) {
   const QUrl u(QString::fromStdString(url));
   if (!u.isValid()) return false;
   const QString host = u.host().toLower();
-  if (host == QLatin1String("localhost") || host == QLatin1String("::1") ||
-      host == QLatin1String("0:0:0:0:0:0:0:1"))
+  if (host == QLatin1String("localhost") || host == QLatin1String("::1") || host == QLatin1String("0:0:0:0:0:0:0:1"))
     return true;
   // 127.0.0.0/8, written as a plain dotted quad (QUrl normalises other IPv4 spellings).
   const QStringList parts = host.split(QLatin1Char('.'));

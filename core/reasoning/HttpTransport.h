@@ -15,7 +15,7 @@ struct HttpRequest {
   std::vector<std::pair<std::string, std::string>> headers;
   std::string body;
   long connectTimeoutMs = 10000;
-  long timeoutMs = 120000;           ///< whole transfer
+  long timeoutMs = 120000; ///< whole transfer
   std::size_t maxResponseBytes = 32u << 20;
 };
 
@@ -23,7 +23,7 @@ struct HttpResponse {
   /// Why no HTTP status came back; None when the server answered (any status).
   enum class Failure { None, Unreachable, Timeout, Cancelled, TooLarge, Other };
   Failure failure = Failure::None;
-  std::string failureText;           ///< the transport's own words, for the message
+  std::string failureText; ///< the transport's own words, for the message
   long status = 0;
   std::map<std::string, std::string> headers; ///< names in lower case; the last value wins
   std::string body;

@@ -1,5 +1,5 @@
-#include "reasoning/OfflineReasoner.h"
-#include "common/Error.h"
+#include "core/reasoning/OfflineReasoner.h"
+#include "core/common/Error.h"
 
 #include <QFile>
 
@@ -63,15 +63,17 @@ const Answer kAnswers[] = {
      "door handle"},
 };
 
-const char* const kOrder[] = {"bottle", "pen", "pressure_cooker", "coffee_machine", "window",
-                              "door", "lamp", "microwave", "safe"};
+const char* const kOrder[] = {"bottle",    "pen", "pressure_cooker", "coffee_machine", "window", "door", "lamp",
+                              "microwave", "safe"};
 
 // Lower-case words separated by single spaces, with a space at each end for whole-word search.
 std::string words(const std::string& text) {
   std::string out = " ";
   for (unsigned char c : text) {
-    if (std::isalnum(c)) out += static_cast<char>(std::tolower(c));
-    else if (out.back() != ' ') out += ' ';
+    if (std::isalnum(c))
+      out += static_cast<char>(std::tolower(c));
+    else if (out.back() != ' ')
+      out += ' ';
   }
   if (out.back() != ' ') out += ' ';
   return out;

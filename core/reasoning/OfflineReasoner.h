@@ -2,7 +2,7 @@
 /// The embedded offline reasoner: deterministic part descriptions and adaptive policy code
 /// for the nine task instructions, with no network and no model. It stands in for the
 /// language model and is reported as "offline" wherever its output appears.
-#include "reasoning/Reasoner.h"
+#include "core/reasoning/Reasoner.h"
 
 #include <string>
 #include <vector>

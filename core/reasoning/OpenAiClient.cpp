@@ -1,5 +1,5 @@
-#include "reasoning/OpenAiClient.h"
-#include "reasoning/LlmError.h"
+#include "core/reasoning/OpenAiClient.h"
+#include "core/reasoning/LlmError.h"
 
 #include <QByteArray>
 #include <QString>
@@ -129,16 +129,17 @@ std::string OpenAiClient::requestBody(const ChatRequest& r) const {
   if (r.imagePng.empty()) {
     user = r.user; // plain text: every compatible server reads it
   } else {
-    const QByteArray b64 = QByteArray::fromRawData(r.imagePng.data(), static_cast<qsizetype>(r.imagePng.size())).toBase64();
-    user = json::array({{{"type", "text"}, {"text", r.user}},
-                        {{"type", "image_url"},
-                         {"image_url", {{"url", "data:image/png;base64," + b64.toStdString()}}}}});
+    const QByteArray b64 = QByteArray::fromRawData(r.imagePng.data(), static_cast<qsizetype>(r.imagePng.size()))
+                               .toBase64();
+    user = json::array(
+        {{{"type", "text"}, {"text", r.user}},
+         {{"type", "image_url"}, {"image_url", {{"url", "data:image/png;base64," + b64.toStdString()}}}}});
   }
-  json body = {{"model", s_.model},
-               {"temperature", s_.temperature},
-               {"max_tokens", s_.maxTokens},
-               {"messages", json::array({{{"role", "system"}, {"content", r.system}},
-                                         {{"role", "user"}, {"content", user}}})}};
+  json body = {
+      {"model", s_.model},
+      {"temperature", s_.temperature},
+      {"max_tokens", s_.maxTokens},
+      {"messages", json::array({{{"role", "system"}, {"content", r.system}}, {{"role", "user"}, {"content", user}}})}};
   return body.dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
@@ -155,8 +156,10 @@ std::string OpenAiClient::send(const std::string& body, const std::string& stage
   req.headers = {{"Content-Type", "application/json"}, {"Accept", "application/json"}};
   if (!s_.apiKey.empty()) {
     const bool azure = isAzureHost(QUrl(QString::fromStdString(req.url)).host().toLower());
-    if (azure) req.headers.emplace_back("api-key", s_.apiKey);
-    else req.headers.emplace_back("Authorization", "Bearer " + s_.apiKey);
+    if (azure)
+      req.headers.emplace_back("api-key", s_.apiKey);
+    else
+      req.headers.emplace_back("Authorization", "Bearer " + s_.apiKey);
   }
   req.connectTimeoutMs = static_cast<long>(std::ceil(s_.connectTimeoutS * 1000));
   req.timeoutMs = static_cast<long>(std::ceil(s_.requestTimeoutS * 1000));
@@ -204,22 +207,23 @@ void OpenAiClient::failHttp(const HttpResponse& r, const std::string& stage, int
                        "' or this endpoint" + said);
   case 404:
     throw LlmError(stage, LlmFailure::NotFound,
-                   "not found (" + status + ") at " + endpoint() + ": check --llm-base-url (most servers end in /v1) "
-                   "and --llm-model '" + s_.model + "'" + said);
+                   "not found (" + status + ") at " + endpoint() +
+                       ": check --llm-base-url (most servers end in /v1) "
+                       "and --llm-model '" +
+                       s_.model + "'" + said);
   case 429:
     throw LlmError(stage, LlmFailure::RateLimit,
                    "rate limited (" + status + ")" + tries + "; wait and try again, or lower the request rate" + said);
-  default:
-    break;
+  default: break;
   }
-  if (r.status >= 500)
-    throw LlmError(stage, LlmFailure::Server, "the server failed (" + status + ")" + tries + said);
+  if (r.status >= 500) throw LlmError(stage, LlmFailure::Server, "the server failed (" + status + ")" + tries + said);
   throw LlmError(stage, LlmFailure::BadRequest, "the server refused the request (" + status + ")" + tries + said);
 }
 
 void OpenAiClient::failTransport(const HttpResponse& r, const std::string& stage, int attempts) const {
   const QUrl u(QString::fromStdString(endpoint()));
-  const std::string where = u.adjusted(QUrl::RemovePath | QUrl::RemoveQuery | QUrl::RemoveUserInfo).toString().toStdString();
+  const std::string
+      where = u.adjusted(QUrl::RemovePath | QUrl::RemoveQuery | QUrl::RemoveUserInfo).toString().toStdString();
   const std::string tries = " (" + std::to_string(attempts) + (attempts == 1 ? " attempt)" : " attempts)");
   const std::string why = redact(shortText(r.failureText));
   switch (r.failure) {
@@ -232,8 +236,7 @@ void OpenAiClient::failTransport(const HttpResponse& r, const std::string& stage
                    "cannot reach " + where + tries + ": " + why + "; is the server running and --llm-base-url right?");
   case HttpResponse::Failure::TooLarge:
     throw LlmError(stage, LlmFailure::Malformed, "the reply from " + where + " is too large: " + why);
-  default:
-    throw LlmError(stage, LlmFailure::Unreachable, "the request to " + where + " failed: " + why);
+  default: throw LlmError(stage, LlmFailure::Unreachable, "the request to " + where + " failed: " + why);
   }
 }
 
@@ -255,14 +258,14 @@ ChatReply OpenAiClient::interpret(const std::string& body, const std::string& st
     reply.finishReason = choice["finish_reason"].get<std::string>();
   const json message = choice.contains("message") && choice["message"].is_object() ? choice["message"] : json::object();
   if (message.contains("refusal") && message["refusal"].is_string() && !message["refusal"].get<std::string>().empty())
-    throw LlmError(stage, LlmFailure::Refusal,
-                   "the model refused: " + shortText(message["refusal"].get<std::string>()));
+    throw LlmError(stage, LlmFailure::Refusal, "the model refused: " + shortText(message["refusal"].get<std::string>()));
   if (reply.finishReason == "length")
     throw LlmError(stage, LlmFailure::Truncated,
                    "the reply was cut off at the token limit (finish_reason: length, max tokens " +
                        std::to_string(s_.maxTokens) + "); raise --llm-max-tokens");
   if (reply.finishReason == "content_filter")
-    throw LlmError(stage, LlmFailure::Refusal, "the server's content filter stopped the reply (finish_reason: content_filter)");
+    throw LlmError(stage, LlmFailure::Refusal,
+                   "the server's content filter stopped the reply (finish_reason: content_filter)");
   if (j.contains("usage") && j["usage"].is_object()) { // optional: some local servers send none
     const json& u = j["usage"];
     if (u.contains("prompt_tokens") && u["prompt_tokens"].is_number_integer())
@@ -272,8 +275,9 @@ ChatReply OpenAiClient::interpret(const std::string& body, const std::string& st
   }
   reply.content = message.contains("content") ? contentText(message["content"]) : std::string();
   if (reply.content.find_first_not_of(" \t\r\n") == std::string::npos)
-    throw LlmError(stage, LlmFailure::Malformed, "the reply has no text (finish_reason: " +
-                                                    (reply.finishReason.empty() ? "none" : reply.finishReason) + ")");
+    throw LlmError(
+        stage, LlmFailure::Malformed,
+        "the reply has no text (finish_reason: " + (reply.finishReason.empty() ? "none" : reply.finishReason) + ")");
   return reply;
 }
 

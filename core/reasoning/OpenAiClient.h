@@ -4,8 +4,8 @@
 /// optional PNG image as a base64 data URL; retries as the official client does; every
 /// failure becomes an LlmError with a message a user can act on. The key is sent in a header
 /// and appears nowhere else: not in messages, logs or anything stored.
-#include "reasoning/HttpTransport.h"
-#include "reasoning/RetryPolicy.h"
+#include "core/reasoning/HttpTransport.h"
+#include "core/reasoning/RetryPolicy.h"
 
 #include <atomic>
 #include <functional>
@@ -18,27 +18,27 @@ namespace adarpg {
 struct LlmSettings {
   std::string baseUrl = "https://api.openai.com/v1"; ///< "/chat/completions" is appended
   std::string model = "gpt-4o";
-  double temperature = 0.0;      ///< 0 keeps replies as repeatable as the server allows
+  double temperature = 0.0; ///< 0 keeps replies as repeatable as the server allows
   int maxTokens = 2048;
   double connectTimeoutS = 10;
-  double requestTimeoutS = 120;  ///< per attempt
+  double requestTimeoutS = 120; ///< per attempt
   RetryPolicy retry;
-  std::string apiKey;            ///< empty: no key is sent (local servers)
+  std::string apiKey; ///< empty: no key is sent (local servers)
 };
 
 struct ChatRequest {
-  std::string stage = "llm";     ///< the pipeline stage named in errors
+  std::string stage = "llm"; ///< the pipeline stage named in errors
   std::string system;
   std::string user;
-  std::string imagePng;          ///< raw PNG bytes; empty for a text-only request
+  std::string imagePng; ///< raw PNG bytes; empty for a text-only request
 };
 
 struct ChatReply {
-  std::string content;           ///< the assistant's text
-  std::string model;             ///< the model the server says answered
+  std::string content; ///< the assistant's text
+  std::string model;   ///< the model the server says answered
   std::string finishReason;
-  int promptTokens = -1;         ///< the reply's usage.prompt_tokens; -1 when it gives none
-  int completionTokens = -1;     ///< usage.completion_tokens; -1 when it gives none
+  int promptTokens = -1;     ///< the reply's usage.prompt_tokens; -1 when it gives none
+  int completionTokens = -1; ///< usage.completion_tokens; -1 when it gives none
 };
 
 class OpenAiClient {

@@ -1,7 +1,7 @@
-#include "reasoning/OpenAiReasoner.h"
-#include "geometry/FramePng.h"
-#include "reasoning/CodeBlocks.h"
-#include "reasoning/LlmError.h"
+#include "core/reasoning/OpenAiReasoner.h"
+#include "core/geometry/FramePng.h"
+#include "core/reasoning/CodeBlocks.h"
+#include "core/reasoning/LlmError.h"
 
 #include <algorithm>
 #include <cctype>
@@ -42,8 +42,10 @@ PartDescription parsePartDescription(const std::string& reply) {
   while (std::getline(in, line)) {
     if (labelled(line, &label, &rest)) {
       inDescription = label == "description";
-      if (inDescription) d.text = rest;
-      else d.partName = trim(rest, " \t.\"'");
+      if (inDescription)
+        d.text = rest;
+      else
+        d.partName = trim(rest, " \t.\"'");
     } else if (inDescription) {
       if (!trim(line).empty()) d.text += (d.text.empty() ? "" : " ") + trim(line);
     } else {
@@ -56,13 +58,13 @@ PartDescription parsePartDescription(const std::string& reply) {
   return d;
 }
 
-
 OpenAiReasoner::OpenAiReasoner(OpenAiReasonerConfig config, std::shared_ptr<HttpTransport> transport)
     : cfg_(std::move(config)), prompts_(loadPrompts(cfg_.promptDir)), client_(cfg_.llm, std::move(transport)) {
   if (cfg_.llm.model.empty()) throw Error("config", "no model is set; pass --llm-model");
   if (cfg_.mode != LlmMode::Live) {
     if (cfg_.storeDir.empty())
-      throw Error("config", std::string("--llm-mode ") + toString(cfg_.mode) + " needs a response store folder (--llm-store DIR)");
+      throw Error("config", std::string("--llm-mode ") + toString(cfg_.mode) +
+                                " needs a response store folder (--llm-store DIR)");
     store_.emplace(cfg_.storeDir);
   }
   if (cfg_.mode != LlmMode::Replay && cfg_.llm.apiKey.empty() && !isLoopbackUrl(client_.endpoint()))
@@ -96,7 +98,8 @@ ChatReply OpenAiReasoner::ask(const ChatRequest& request) {
     if (!stored)
       throw LlmError(request.stage, LlmFailure::NotRecorded,
                      "no recorded reply for this " + request.stage + " request in " + store_->dir() + " (key " +
-                         key.substr(0, 12) + "...); record it first with --llm-mode record, with the same model, "
+                         key.substr(0, 12) +
+                         "...); record it first with --llm-mode record, with the same model, "
                          "prompts, task and seed");
     ChatReply reply = client_.interpret(*stored, request.stage);
     keep(reply);

@@ -3,10 +3,10 @@
 /// part description from the camera image, the policy code from the general prompt. With a
 /// response store it records replies, or replays them with no network at all. Its name says
 /// where answers came from: "openai:<model>" or "replay:<model>".
-#include "reasoning/OpenAiClient.h"
-#include "reasoning/Prompts.h"
-#include "reasoning/Reasoner.h"
-#include "reasoning/ResponseStore.h"
+#include "core/reasoning/OpenAiClient.h"
+#include "core/reasoning/Prompts.h"
+#include "core/reasoning/Reasoner.h"
+#include "core/reasoning/ResponseStore.h"
 
 #include <memory>
 #include <optional>
@@ -17,8 +17,8 @@ namespace adarpg {
 struct OpenAiReasonerConfig {
   LlmSettings llm;
   LlmMode mode = LlmMode::Live;
-  std::string storeDir;   ///< needed for record and replay
-  std::string promptDir;  ///< edited prompts; empty: the embedded ones
+  std::string storeDir;  ///< needed for record and replay
+  std::string promptDir; ///< edited prompts; empty: the embedded ones
 };
 
 class OpenAiReasoner : public Reasoner {

@@ -1,5 +1,5 @@
-#include "reasoning/Prompts.h"
-#include "common/Error.h"
+#include "core/reasoning/Prompts.h"
+#include "core/common/Error.h"
 
 #include <QDir>
 #include <QFile>

@@ -1,6 +1,6 @@
 #pragma once
 /// The method's two language-model calls: describe the functional part, write the policy.
-#include "geometry/Camera.h"
+#include "core/geometry/Camera.h"
 #include <functional>
 #include <string>
 
@@ -12,17 +12,17 @@ struct PartDescription {
 };
 
 struct PolicyCode {
-  std::string code;     ///< Python source calling the skill API
+  std::string code; ///< Python source calling the skill API
 };
 
 /// The texts of one request to a reasoner and of its reply, as the episode record keeps them.
 struct ReasonerExchange {
-  std::string sent;     ///< system and user prompt; an image appears only by its size
-  std::string received; ///< the reply as the backend received it
-  std::string model;    ///< the model the server says answered; empty when none did
-  int promptTokens = -1;     ///< tokens the server counted; -1 when it reported none
+  std::string sent;      ///< system and user prompt; an image appears only by its size
+  std::string received;  ///< the reply as the backend received it
+  std::string model;     ///< the model the server says answered; empty when none did
+  int promptTokens = -1; ///< tokens the server counted; -1 when it reported none
   int completionTokens = -1;
-  double latencyMs = -1;     ///< from sending the request to the parsed reply; -1 when not measured
+  double latencyMs = -1; ///< from sending the request to the parsed reply; -1 when not measured
 };
 
 class Reasoner {

@@ -1,5 +1,5 @@
-#include "reasoning/ResponseStore.h"
-#include "reasoning/LlmError.h"
+#include "core/reasoning/ResponseStore.h"
+#include "core/reasoning/LlmError.h"
 
 #include <QCryptographicHash>
 #include <QDateTime>
@@ -87,8 +87,7 @@ std::optional<std::string> ResponseStore::load(const std::string& key, const std
 void ResponseStore::save(const std::string& key, const std::string& requestBody, const std::string& replyBody,
                          const std::string& stage) const {
   const QString dir = QString::fromStdString(dir_);
-  if (!QDir().mkpath(dir))
-    throw LlmError(stage, LlmFailure::Store, "cannot create the response store folder " + dir_);
+  if (!QDir().mkpath(dir)) throw LlmError(stage, LlmFailure::Store, "cannot create the response store folder " + dir_);
   json request = json::parse(requestBody, nullptr, false);
   if (request.is_discarded()) request = "<not JSON>";
   summariseImages(request);
@@ -101,9 +100,10 @@ void ResponseStore::save(const std::string& key, const std::string& requestBody,
   const std::string text = record.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
   const QString path = QString::fromStdString(pathOf(key));
   QSaveFile f(path);
-  if (!f.open(QIODevice::WriteOnly) || f.write(text.data(), static_cast<qint64>(text.size())) != static_cast<qint64>(text.size()) ||
-      !f.commit())
-    throw LlmError(stage, LlmFailure::Store, "cannot write " + path.toStdString() + ": " + f.errorString().toStdString());
+  if (!f.open(QIODevice::WriteOnly) ||
+      f.write(text.data(), static_cast<qint64>(text.size())) != static_cast<qint64>(text.size()) || !f.commit())
+    throw LlmError(stage, LlmFailure::Store,
+                   "cannot write " + path.toStdString() + ": " + f.errorString().toStdString());
 }
 
 } // namespace adarpg

@@ -1,4 +1,4 @@
-#include "reasoning/RetryPolicy.h"
+#include "core/reasoning/RetryPolicy.h"
 
 #include <QDateTime>
 #include <QString>
@@ -45,12 +45,10 @@ double retryAfterSeconds(const HeaderMap& headers) {
   return -1;
 }
 
-double retryDelaySeconds(const HeaderMap& headers, int retriesDone, double unitRandom,
-                         const RetryPolicy& policy) {
+double retryDelaySeconds(const HeaderMap& headers, int retriesDone, double unitRandom, const RetryPolicy& policy) {
   const double asked = retryAfterSeconds(headers);
   if (asked > 0 && asked <= policy.maxRetryAfterS) return asked;
-  const double base = std::min(policy.initialDelayS * std::pow(2.0, std::clamp(retriesDone, 0, 1000)),
-                               policy.maxDelayS);
+  const double base = std::min(policy.initialDelayS * std::pow(2.0, std::clamp(retriesDone, 0, 1000)), policy.maxDelayS);
   const double jitter = 1.0 - 0.25 * std::clamp(unitRandom, 0.0, 1.0);
   return std::max(0.0, base * jitter);
 }

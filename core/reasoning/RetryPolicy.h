@@ -9,10 +9,10 @@
 namespace adarpg {
 
 struct RetryPolicy {
-  int maxRetries = 2;          ///< retries after the first attempt
+  int maxRetries = 2; ///< retries after the first attempt
   double initialDelayS = 0.5;
   double maxDelayS = 8.0;
-  double maxRetryAfterS = 60;  ///< a longer Retry-After falls back to the backoff
+  double maxRetryAfterS = 60; ///< a longer Retry-After falls back to the backoff
 };
 
 using HeaderMap = std::map<std::string, std::string>; ///< lower-case names
@@ -25,7 +25,6 @@ bool shouldRetryStatus(long status, const HeaderMap& headers, const std::string&
 double retryAfterSeconds(const HeaderMap& headers);
 
 /// Seconds to wait before the retry that follows `retriesDone` retries; `unitRandom` in [0,1).
-double retryDelaySeconds(const HeaderMap& headers, int retriesDone, double unitRandom,
-                         const RetryPolicy& policy);
+double retryDelaySeconds(const HeaderMap& headers, int retriesDone, double unitRandom, const RetryPolicy& policy);
 
 } // namespace adarpg

@@ -16,10 +16,10 @@ struct Pose {
 
 /// What a motion achieved, measured on the robot, not assumed from the command.
 struct MotionResult {
-  bool reached = false;       ///< within tolerance of the target at the end
-  bool collided = false;      ///< stopped early by an unexpected contact or force limit
-  double seconds = 0;         ///< simulated (or real) time spent
-  std::string note;           ///< why it stopped, when it did not reach
+  bool reached = false;  ///< within tolerance of the target at the end
+  bool collided = false; ///< stopped early by an unexpected contact or force limit
+  double seconds = 0;    ///< simulated (or real) time spent
+  std::string note;      ///< why it stopped, when it did not reach
 };
 
 class Arm {

@@ -1,8 +1,8 @@
 #pragma once
 /// A scene the episode acts in: a camera, an arm, and (in simulation) a judge of success.
-#include "geometry/Camera.h"
-#include "robot/Arm.h"
-#include "robot/SceneSnapshot.h"
+#include "core/geometry/Camera.h"
+#include "core/robot/Arm.h"
+#include "core/robot/SceneSnapshot.h"
 #include <functional>
 #include <memory>
 #include <string>
@@ -19,10 +19,10 @@ public:
 /// The simulator's success check; its verdict is the only source of "success".
 struct Verdict {
   bool success = false;
-  double progress = 0;      ///< the task's measured quantity (e.g. lift in metres)
-  double threshold = 0;     ///< value the quantity must exceed
-  std::string quantity;     ///< e.g. "cap lift (m)"
-  std::string mechanism;    ///< the hidden mechanism and its final state (diagnostics only)
+  double progress = 0;   ///< the task's measured quantity (e.g. lift in metres)
+  double threshold = 0;  ///< value the quantity must exceed
+  std::string quantity;  ///< e.g. "cap lift (m)"
+  std::string mechanism; ///< the hidden mechanism and its final state (diagnostics only)
 };
 
 class Environment {

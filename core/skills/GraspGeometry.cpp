@@ -1,5 +1,5 @@
-#include "skills/GraspGeometry.h"
-#include "common/Error.h"
+#include "core/skills/GraspGeometry.h"
+#include "core/common/Error.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -52,12 +52,20 @@ std::vector<Eigen::Vector3d> normalModes(const PartCloud& cloud, std::size_t max
       Eigen::Vector3f sum = Eigen::Vector3f::Zero();
       for (std::size_t b = 0; b < n; b += stride) {
         const Eigen::Vector3f& nb = cloud.normals[b];
-        if (free(nb) && na.dot(nb) > cosTol) { ++support; sum += nb; }
+        if (free(nb) && na.dot(nb) > cosTol) {
+          ++support;
+          sum += nb;
+        }
       }
-      if (support > bestSupport) { bestSupport = support; bestNormal = sum.normalized().cast<double>(); }
+      if (support > bestSupport) {
+        bestSupport = support;
+        bestNormal = sum.normalized().cast<double>();
+      }
     }
-    if (modes.empty()) firstSupport = bestSupport;
-    else if (bestSupport == 0 || bestSupport * 10 < (n + stride - 1) / stride) break;
+    if (modes.empty())
+      firstSupport = bestSupport;
+    else if (bestSupport == 0 || bestSupport * 10 < (n + stride - 1) / stride)
+      break;
     modes.push_back(bestNormal);
     if (firstSupport == 0) break; // no normals at all: the default approach from above
   }
@@ -88,7 +96,10 @@ Eigen::Vector3d bodyDepthPoint(const PartCloud& cloud, const std::vector<std::si
   std::size_t under = 0;
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     const Eigen::Vector3d d = cloud.points[i].cast<double>() - mean;
-    if (across(d) <= footprint) { bodyDepth += d.dot(zApproach); ++under; }
+    if (across(d) <= footprint) {
+      bodyDepth += d.dot(zApproach);
+      ++under;
+    }
   }
   return under > 0 ? Eigen::Vector3d(mean + std::max(0.0, bodyDepth / double(under) - selDepth) * zApproach) : mean;
 }
@@ -126,7 +137,9 @@ GraspChoice orientGrasp(const Eigen::Matrix3d& spread, std::size_t selected, con
   }
   const Eigen::Vector3d x = y.cross(z);
   Eigen::Matrix3d R;
-  R.col(0) = x; R.col(1) = y; R.col(2) = z;
+  R.col(0) = x;
+  R.col(1) = y;
+  R.col(2) = z;
   g.pose.orientation = Eigen::Quaterniond(R);
   g.pose.position = g.point + params.graspDepth * z;
   return g;
@@ -170,8 +183,8 @@ std::vector<GraspChoice> graspCandidates(const PartCloud& cloud, const std::vect
   return out;
 }
 
-GraspChoice chooseGrasp(const PartCloud& cloud, const std::vector<float>& scores,
-                        const SkillParams& params, const Pose& current) {
+GraspChoice chooseGrasp(const PartCloud& cloud, const std::vector<float>& scores, const SkillParams& params,
+                        const Pose& current) {
   return graspCandidates(cloud, scores, params, current, 1).front();
 }
 

@@ -2,9 +2,9 @@
 /// The geometry of a grasp, apart from moving the arm: which points of a part the affordance
 /// scores select, the faces (dominant normals) it may be approached against, how deep the
 /// fingers reach and how the hand is turned, and the stand-off poses in front of it.
-#include "geometry/PartCloud.h"
-#include "robot/Arm.h"
-#include "skills/SkillParams.h"
+#include "core/geometry/PartCloud.h"
+#include "core/robot/Arm.h"
+#include "core/skills/SkillParams.h"
 
 #include <cstddef>
 #include <vector>
@@ -19,16 +19,16 @@ namespace adarpg {
 /// fingers close around the part instead of skimming its face; with uniform scores the point
 /// is the mean of the whole cloud.
 struct GraspChoice {
-  Pose pose;                   ///< fingertip-centre pose at the grasp
-  Eigen::Vector3d point;       ///< mean of the selected points, moved in to the body's mean depth
-  Eigen::Vector3d normal;      ///< outward surface normal the approach follows
-  std::size_t selected = 0;    ///< points above the threshold
-  double symmetry = 0;         ///< the turn about the approach that maps the grasp onto itself: pi across a bar, 0 (any) on a round part
+  Pose pose;                ///< fingertip-centre pose at the grasp
+  Eigen::Vector3d point;    ///< mean of the selected points, moved in to the body's mean depth
+  Eigen::Vector3d normal;   ///< outward surface normal the approach follows
+  std::size_t selected = 0; ///< points above the threshold
+  double symmetry = 0; ///< the turn about the approach that maps the grasp onto itself: pi across a bar, 0 (any) on a round part
 };
 /// Throws adarpg::Error("afford", ...) for an empty cloud or a score count that does not match.
 /// The first of graspCandidates().
-GraspChoice chooseGrasp(const PartCloud& cloud, const std::vector<float>& scores,
-                        const SkillParams& params, const Pose& current);
+GraspChoice chooseGrasp(const PartCloud& cloud, const std::vector<float>& scores, const SkillParams& params,
+                        const Pose& current);
 /// The paper's grasp at the mean of the selected points, approached against each of up to
 /// `maxCount` dominant normals of the part (faces more than 45 degrees apart, each held by at
 /// least a tenth of its points), most supported first: a part seen from above shows its top face most, yet a

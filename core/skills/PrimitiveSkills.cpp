@@ -1,6 +1,6 @@
-#include "skills/PrimitiveSkills.h"
-#include "common/Error.h"
-#include "skills/SkillApi.h"
+#include "core/skills/PrimitiveSkills.h"
+#include "core/common/Error.h"
+#include "core/skills/SkillApi.h"
 
 #include <Eigen/SVD>
 
@@ -75,13 +75,15 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
     bool unwound;
   };
   const bool unwind = grasp && heldAt_ &&
-                      Eigen::AngleAxisd(arm_.endEffector().orientation * heldAt_->orientation.conjugate()).angle() > kUnwindTurn;
+                      Eigen::AngleAxisd(arm_.endEffector().orientation * heldAt_->orientation.conjugate()).angle() >
+                          kUnwindTurn;
   std::vector<Attempt> attempts;
   for (std::size_t c = 0; c < candidates.size(); ++c) {
     if (unwind && candidates[c].symmetry == 0) {
       GraspChoice rolled = candidates[c];
       rolled.pose = arm_.roomiestRoll(rolled.pose, rolled.symmetry);
-      if (Eigen::AngleAxisd(rolled.pose.orientation * candidates[c].pose.orientation.conjugate()).angle() > kUnwindTurn / 2)
+      if (Eigen::AngleAxisd(rolled.pose.orientation * candidates[c].pose.orientation.conjugate()).angle() >
+          kUnwindTurn / 2)
         attempts.push_back({rolled, c, true});
     }
     attempts.push_back({candidates[c], c, false});
@@ -108,8 +110,10 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
       m = arm_.moveFree(pre, p_.motionSeconds);
     }
     std::string label = c == 0 ? std::string() : "normal " + std::to_string(c + 1);
-    if (attempts[a].unwound) label += label.empty() ? "with the wrist unwound" : " with the wrist unwound";
-    else if (a > 0 && attempts[a - 1].face == c) label += label.empty() ? "as held" : " as held";
+    if (attempts[a].unwound)
+      label += label.empty() ? "with the wrist unwound" : " with the wrist unwound";
+    else if (a > 0 && attempts[a - 1].face == c)
+      label += label.empty() ? "as held" : " as held";
     const std::string which = std::string(a == 0 ? "" : "; ") + (label.empty() ? "" : label + ": ");
     if (!m.reached) {
       arm_.holdHere();
@@ -125,10 +129,13 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
       continue;
     }
     approached = true;
-    if (c > 0) face = " (approached along normal " + std::to_string(c + 1) + " of " + std::to_string(candidates.size()) +
-                      " after: " + misses + ")";
-    else if (attempts[a].unwound) face = " (with the wrist unwound)";
-    else if (a > 0) face = " (after: " + misses + ")";
+    if (c > 0)
+      face = " (approached along normal " + std::to_string(c + 1) + " of " + std::to_string(candidates.size()) +
+             " after: " + misses + ")";
+    else if (attempts[a].unwound)
+      face = " (with the wrist unwound)";
+    else if (a > 0)
+      face = " (after: " + misses + ")";
   }
   if (!approached) {
     note = "pre-grasp not reached: " + misses;

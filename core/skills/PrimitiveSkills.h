@@ -2,13 +2,13 @@
 /// The primitive skills of the policy API, written against the Arm interface: grasp or touch
 /// at the affordance-selected pose, release, and six atomic end-effector-frame actions, each
 /// returning a success flag measured on the robot.
-#include "affordance/AffordanceModel.h"
-#include "geometry/PartCloud.h"
-#include "policy/PolicyRunner.h"
-#include "robot/Arm.h"
-#include "skills/GraspGeometry.h"
-#include "skills/SkillApi.h"
-#include "skills/SkillParams.h"
+#include "core/affordance/AffordanceModel.h"
+#include "core/geometry/PartCloud.h"
+#include "core/policy/PolicyRunner.h"
+#include "core/robot/Arm.h"
+#include "core/skills/GraspGeometry.h"
+#include "core/skills/SkillApi.h"
+#include "core/skills/SkillParams.h"
 
 #include <functional>
 #include <optional>
@@ -28,8 +28,8 @@ struct LocatedPart {
 struct SkillEvent {
   SkillCall call;
   bool result = false;
-  std::string note;       ///< what was measured or why it failed
-  double ms = 0;          ///< wall-clock time the skill took
+  std::string note;                 ///< what was measured or why it failed
+  double ms = 0;                    ///< wall-clock time the skill took
   std::optional<GraspChoice> grasp; ///< the pose chosen by this grasp_part / touch_part call
 };
 

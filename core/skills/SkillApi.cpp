@@ -1,5 +1,5 @@
-#include "skills/SkillApi.h"
-#include "policy/PolicyRunner.h"
+#include "core/skills/SkillApi.h"
+#include "core/policy/PolicyRunner.h"
 
 #include <algorithm>
 
@@ -59,17 +59,14 @@ std::string signatureOf(const SkillSpec& skill) {
   return std::string(skill.name) + "(" + params + ")";
 }
 
-std::string signatureOf(const HelperSpec& helper) {
-  return std::string(helper.name) + "(" + helper.parameters + ")";
-}
+std::string signatureOf(const HelperSpec& helper) { return std::string(helper.name) + "(" + helper.parameters + ")"; }
 
 std::string argumentsOf(const SkillCall& call) {
   const SkillSpec* spec = findSkill(call.name);
   if (!spec) return {};
   std::string args;
   if (spec->takesPart && !call.part.empty()) args = "part=\"" + call.part + "\"";
-  if (spec->flagName)
-    args += std::string(args.empty() ? "" : ", ") + spec->flagName + (call.flag ? "=True" : "=False");
+  if (spec->flagName) args += std::string(args.empty() ? "" : ", ") + spec->flagName + (call.flag ? "=True" : "=False");
   return args;
 }
 

@@ -16,18 +16,18 @@ enum class Skill { Grasp, Touch, Release, Push, Pull, Rotate, Move };
 /// One primitive skill of the policy API.
 struct SkillSpec {
   Skill id;
-  const char* name;          ///< the Python function's name, e.g. "rotate_part"
-  bool takesPart;            ///< takes `part=None`: text naming the part, None for the described one
-  const char* flagName;      ///< the boolean parameter (`clockwise`, `positive`); nullptr: none
-  bool flagDefault;          ///< the flag's value when the policy leaves it out
-  bool needsHeldPart;        ///< fails without moving when nothing is in the gripper
-  const char* summary;       ///< one line on what the skill does
+  const char* name;     ///< the Python function's name, e.g. "rotate_part"
+  bool takesPart;       ///< takes `part=None`: text naming the part, None for the described one
+  const char* flagName; ///< the boolean parameter (`clockwise`, `positive`); nullptr: none
+  bool flagDefault;     ///< the flag's value when the policy leaves it out
+  bool needsHeldPart;   ///< fails without moving when nothing is in the gripper
+  const char* summary;  ///< one line on what the skill does
 };
 
 /// A function the policy may call besides the skills; the sandbox implements these itself.
 struct HelperSpec {
-  const char* name;          ///< e.g. "log"
-  const char* parameters;    ///< as Python writes them, e.g. "message"
+  const char* name;       ///< e.g. "log"
+  const char* parameters; ///< as Python writes them, e.g. "message"
   const char* summary;
 };
 

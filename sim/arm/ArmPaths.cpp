@@ -1,4 +1,4 @@
-#include "arm/ArmPaths.h"
+#include "sim/arm/ArmPaths.h"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 /// The arm's paths, planned with inverse kinematics over its chain: waypoints along a
 /// straight Cartesian line, and the posture a joint-space motion should end in. Nothing here
 /// touches the simulation; the controller (SimArm) tracks what it plans.
-#include "arm/KinematicChain.h"
+#include "sim/arm/KinematicChain.h"
 
 #include <optional>
 #include <string>

@@ -1,5 +1,5 @@
-#include "arm/GraspAssist.h"
-#include "physics/World.h"
+#include "sim/arm/GraspAssist.h"
+#include "sim/physics/World.h"
 
 #include <BulletDynamics/Featherstone/btMultiBodyFixedConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
@@ -62,8 +62,8 @@ bool GraspAssist::tryAttach() {
       if (!world_.touching(arm_, fingerLinks_[0], *b, link) || !world_.touching(arm_, fingerLinks_[1], *b, link))
         continue;
       const btTransform handCom = arm_.mb->getLink(handLink_).m_collider->getWorldTransform();
-      const btTransform objCom =
-          link < 0 ? b->mb->getBaseWorldTransform() : b->mb->getLink(link).m_collider->getWorldTransform();
+      const btTransform objCom = link < 0 ? b->mb->getBaseWorldTransform()
+                                          : b->mb->getLink(link).m_collider->getWorldTransform();
       const btTransform rel = handCom.inverse() * objCom;
       assist_ = std::make_unique<btMultiBodyFixedConstraint>(arm_.mb, handLink_, b->mb, link, rel.getOrigin(),
                                                              btVector3(0, 0, 0), rel.getBasis(),

@@ -1,6 +1,6 @@
-#include "arm/KinematicChain.h"
-#include "common/Error.h"
-#include "physics/UrdfPose.h"
+#include "sim/arm/KinematicChain.h"
+#include "core/common/Error.h"
+#include "sim/physics/UrdfPose.h"
 
 #include <urdf_model/model.h>
 
@@ -97,7 +97,9 @@ KinematicChain::IkResult KinematicChain::inverse(const Eigen::Isometry3d& target
       // In refinement, damping grows only near a singularity (smallest singular value below 0.05).
       const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
       const double smin = svd.singularValues()(svd.singularValues().size() - 1);
-      const double lambda = !refine ? 0.05 : smin < 0.05 ? 0.05 * std::sqrt(1 - (smin / 0.05) * (smin / 0.05)) + 0.005 : 0.005;
+      const double lambda = !refine       ? 0.05
+                            : smin < 0.05 ? 0.05 * std::sqrt(1 - (smin / 0.05) * (smin / 0.05)) + 0.005
+                                          : 0.005;
       const Eigen::MatrixXd JJt = J * J.transpose() + lambda * lambda * Eigen::MatrixXd::Identity(6, 6);
       const Eigen::MatrixXd Jpinv = J.transpose() * JJt.ldlt().solve(Eigen::MatrixXd::Identity(6, 6));
       Eigen::MatrixXd N = Eigen::MatrixXd::Identity(dof(), dof()) - Jpinv * J;
@@ -106,7 +108,8 @@ KinematicChain::IkResult KinematicChain::inverse(const Eigen::Isometry3d& target
       dq = Jpinv * (scale * e) + N * (pull * (posture - r.q));
       bool changed = false;
       for (int i = 0; i < dof(); ++i)
-        if (!frozen[std::size_t(i)] && ((r.q[i] + dq[i] > hi[i] && dq[i] > 0) || (r.q[i] + dq[i] < lo[i] && dq[i] < 0)) &&
+        if (!frozen[std::size_t(i)] &&
+            ((r.q[i] + dq[i] > hi[i] && dq[i] > 0) || (r.q[i] + dq[i] < lo[i] && dq[i] < 0)) &&
             (r.q[i] >= hi[i] - 1e-6 || r.q[i] <= lo[i] + 1e-6)) {
           frozen[std::size_t(i)] = true;
           J.col(i).setZero();

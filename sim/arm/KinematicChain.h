@@ -6,7 +6,9 @@
 #include <string>
 #include <vector>
 
-namespace urdf { class ModelInterface; }
+namespace urdf {
+class ModelInterface;
+}
 
 namespace adarpg::sim {
 
@@ -14,8 +16,7 @@ class KinematicChain {
 public:
   /// Chain of the movable joints from the model's root to `tipLink`; `tool` is the tool
   /// frame in the tip link's frame. Throws adarpg::Error when `tipLink` is missing.
-  KinematicChain(const urdf::ModelInterface& model, const std::string& tipLink,
-                 const Eigen::Isometry3d& tool);
+  KinematicChain(const urdf::ModelInterface& model, const std::string& tipLink, const Eigen::Isometry3d& tool);
 
   int dof() const { return static_cast<int>(joints_.size()); }
   const std::vector<std::string>& jointNames() const { return names_; }
@@ -38,8 +39,8 @@ public:
   /// inside the joint limits. Tracking (small steps along a path) keeps the pull and strong
   /// damping throughout; `reach` (a far target) ends with a light, unpulled refinement that
   /// lands on the target exactly.
-  IkResult inverse(const Eigen::Isometry3d& target, const Eigen::VectorXd& seed,
-                   const Eigen::VectorXd& posture, int iterations = 200, bool reach = false) const;
+  IkResult inverse(const Eigen::Isometry3d& target, const Eigen::VectorXd& seed, const Eigen::VectorXd& posture,
+                   int iterations = 200, bool reach = false) const;
 
 private:
   struct Joint {

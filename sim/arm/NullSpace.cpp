@@ -1,4 +1,4 @@
-#include "arm/NullSpace.h"
+#include "sim/arm/NullSpace.h"
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 
@@ -22,8 +22,7 @@ Eigen::MatrixXd inverseMassMatrix(const btMultiBody& mb, const std::vector<int>&
   return 0.5 * (Minv + Minv.transpose()); // symmetric up to rounding
 }
 
-Eigen::MatrixXd dynamicallyConsistentNullSpace(const Eigen::MatrixXd& J, const Eigen::MatrixXd& Minv,
-                                               double damping) {
+Eigen::MatrixXd dynamicallyConsistentNullSpace(const Eigen::MatrixXd& J, const Eigen::MatrixXd& Minv, double damping) {
   const Eigen::Index m = J.rows(), n = J.cols();
   const Eigen::MatrixXd lambdaInv = J * Minv * J.transpose() + damping * Eigen::MatrixXd::Identity(m, m);
   const Eigen::MatrixXd Jbar = Minv * J.transpose() * lambdaInv.ldlt().solve(Eigen::MatrixXd::Identity(m, m));

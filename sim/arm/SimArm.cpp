@@ -1,10 +1,10 @@
-#include "arm/SimArm.h"
-#include "arm/ArmPaths.h"
-#include "arm/GraspAssist.h"
-#include "arm/KinematicChain.h"
-#include "arm/NullSpace.h"
-#include "common/Error.h"
-#include "physics/World.h"
+#include "sim/arm/SimArm.h"
+#include "sim/arm/ArmPaths.h"
+#include "sim/arm/GraspAssist.h"
+#include "sim/arm/KinematicChain.h"
+#include "sim/arm/NullSpace.h"
+#include "core/common/Error.h"
+#include "sim/physics/World.h"
 
 #include <BulletDynamics/Featherstone/btMultiBodyGearConstraint.h>
 #include <QFile>
@@ -185,9 +185,9 @@ SimArm::SimArm(World& world, const ArmGains& gains) : d(std::make_unique<Impl>(w
   for (int f : d->fingerLink) d->arm->mb->setJointPos(f, btScalar(kFingerOpen));
   // The fingers move together, as a parallel gripper's rack does: a finger that touches first
   // does not shove the hand aside while the other is still closing.
-  d->fingerGear = std::make_unique<btMultiBodyGearConstraint>(
-      d->arm->mb, d->fingerLink[0], d->arm->mb, d->fingerLink[1], btVector3(0, 0, 0), btVector3(0, 0, 0),
-      btMatrix3x3::getIdentity(), btMatrix3x3::getIdentity());
+  d->fingerGear = std::make_unique<btMultiBodyGearConstraint>(d->arm->mb, d->fingerLink[0], d->arm->mb,
+                                                              d->fingerLink[1], btVector3(0, 0, 0), btVector3(0, 0, 0),
+                                                              btMatrix3x3::getIdentity(), btMatrix3x3::getIdentity());
   d->fingerGear->setGearRatio(-1);
   d->fingerGear->setErp(0.2);
   d->fingerGear->setMaxAppliedImpulse(btScalar(200 * World::kTimeStep));
@@ -235,7 +235,6 @@ double SimArm::Impl::postureCost(const Eigen::VectorXd& qq) const { return sim::
 std::optional<Eigen::VectorXd> SimArm::Impl::freeGoal(const Eigen::Isometry3d& goal) const {
   return sim::freeGoal(*chain, goal, {qDes, posture, homePosture()}, q());
 }
-
 
 MotionResult SimArm::Impl::execute(const std::vector<Eigen::VectorXd>& path, double duration, double maxSeconds,
                                    const Eigen::Isometry3d& goal) {
@@ -285,8 +284,8 @@ MotionResult SimArm::Impl::execute(const std::vector<Eigen::VectorXd>& path, dou
   r.reached = posErr < 0.01 && angErr < 0.06;
   if (!r.reached && r.note.empty()) {
     r.collided = true;
-    r.note = "blocked " + std::to_string(int(posErr * 1000)) + " mm / " +
-             std::to_string(int(angErr * 180 / M_PI)) + " deg short of the target";
+    r.note = "blocked " + std::to_string(int(posErr * 1000)) + " mm / " + std::to_string(int(angErr * 180 / M_PI)) +
+             " deg short of the target";
   }
   r.seconds = world.time() - t0;
   return r;
@@ -359,8 +358,8 @@ MotionResult SimArm::Impl::jointMotion(const Eigen::VectorXd& q1, double maxSeco
     length += (b.translation() - a.translation()).norm();
     turn += Eigen::AngleAxisd(b.linear() * a.linear().transpose()).angle();
   }
-  const double duration =
-      std::max({0.3, span / gains.maxJointSpeed, length / gains.maxLinearSpeed, turn / gains.maxAngularSpeed});
+  const double duration = std::max(
+      {0.3, span / gains.maxJointSpeed, length / gains.maxLinearSpeed, turn / gains.maxAngularSpeed});
   return execute(path, duration, maxSeconds, goal);
 }
 

@@ -2,7 +2,7 @@
 /// The simulated 7-DoF arm: Cartesian (or joint-space) impedance control with gravity
 /// compensation, straight-line Cartesian motions through IK, and a parallel gripper with a
 /// grasp assist.
-#include "robot/Arm.h"
+#include "core/robot/Arm.h"
 
 #include <memory>
 #include <string>
@@ -20,13 +20,13 @@ struct ArmGains {
   double rotationalStiffness = 60;      ///< N m/rad (Cartesian)
   double dampingRatio = 1.0;            ///< of critical damping, per Cartesian axis, for a unit-ish effective mass
   double nullSpaceStiffness = 20;       ///< N m/rad per joint toward the IK posture (Cartesian)
-  double stiffnessScale = 1.0;   ///< multiplies every stiffness (damping by its root)
-  double graspBreakForce = 140;  ///< N: two fingers at 70 N with friction 1 slip above this
-  double maxHeldForce = 60;      ///< N: a motion stops when the held part resists harder (wrist force sensing)
-  double maxHeldTorque = 6;      ///< N m: ...or when the arm twists against more than this (Cartesian)
-  double maxLinearSpeed = 0.2;   ///< m/s along a Cartesian path
-  double maxAngularSpeed = 1.0;  ///< rad/s along a Cartesian path
-  double maxJointSpeed = 0.8;    ///< rad/s of the fastest joint on a joint-space path
+  double stiffnessScale = 1.0;          ///< multiplies every stiffness (damping by its root)
+  double graspBreakForce = 140;         ///< N: two fingers at 70 N with friction 1 slip above this
+  double maxHeldForce = 60;             ///< N: a motion stops when the held part resists harder (wrist force sensing)
+  double maxHeldTorque = 6;             ///< N m: ...or when the arm twists against more than this (Cartesian)
+  double maxLinearSpeed = 0.2;          ///< m/s along a Cartesian path
+  double maxAngularSpeed = 1.0;         ///< rad/s along a Cartesian path
+  double maxJointSpeed = 0.8;           ///< rad/s of the fastest joint on a joint-space path
 };
 
 class SimArm : public Arm {
@@ -48,7 +48,6 @@ public:
   void setGripper(bool closed) override;
   bool holding() const override;
   void holdHere() override;
-
 
 private:
   struct Impl;

@@ -1,7 +1,7 @@
 #pragma once
 /// An articulated object on the table: its bodies in the world, its hidden mechanism (which
 /// only the simulator reads), its declared functional parts, and its success check.
-#include "robot/Environment.h"
+#include "core/robot/Environment.h"
 
 #include <Eigen/Geometry>
 #include <string>
@@ -13,8 +13,8 @@ class World;
 
 /// A part the object declares: ground truth for masks and affordance comes from here.
 struct FunctionalPart {
-  std::string link;  ///< link name in the object's model, e.g. "cap"
-  std::string kind;  ///< handle, knob, cap, lid, button, switch
+  std::string link; ///< link name in the object's model, e.g. "cap"
+  std::string kind; ///< handle, knob, cap, lid, button, switch
   /// The affordance surface a human would name: the face of the link's bounding box whose
   /// outward normal is this axis of the link frame ("+x", "-x", "+y", "-y", "+z", "-z").
   std::string surface = "+z";
@@ -23,8 +23,8 @@ struct FunctionalPart {
 /// Where a functional part is now: the ground truth that masks and affordance labels use.
 struct PartGeometry {
   Eigen::Isometry3d T_world_link = Eigen::Isometry3d::Identity();
-  Eigen::AlignedBox3d localBox;              ///< bounding box of the link's shapes, link frame
-  Eigen::Vector3d surfaceNormal{0, 0, 1};    ///< outward normal of the affordance surface, link frame
+  Eigen::AlignedBox3d localBox;           ///< bounding box of the link's shapes, link frame
+  Eigen::Vector3d surfaceNormal{0, 0, 1}; ///< outward normal of the affordance surface, link frame
   /// Affordance surface plane in the world frame: points x with n.dot(x) == offset.
   Eigen::Vector3d worldNormal() const { return T_world_link.linear() * surfaceNormal; }
   double worldOffset() const {

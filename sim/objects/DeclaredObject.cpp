@@ -1,10 +1,10 @@
-#include "objects/DeclaredObject.h"
-#include "common/Error.h"
-#include "objects/Mechanism.h"
-#include "objects/ObjectDescription.h"
-#include "objects/UrdfWriter.h"
-#include "physics/UrdfGeometry.h"
-#include "physics/World.h"
+#include "sim/objects/DeclaredObject.h"
+#include "core/common/Error.h"
+#include "sim/objects/Mechanism.h"
+#include "sim/objects/ObjectDescription.h"
+#include "sim/objects/UrdfWriter.h"
+#include "sim/physics/UrdfGeometry.h"
+#include "sim/physics/World.h"
 
 #include <QFile>
 #include <urdf_model/model.h>

@@ -4,7 +4,7 @@
 /// shapes (or a URDF model with meshes that the file names: a sidecar), joints, the functional
 /// parts, the hidden mechanism as rules over joint positions, and the success check. A new
 /// object needs a new file, not new code.
-#include "objects/ArticulatedObject.h"
+#include "sim/objects/ArticulatedObject.h"
 
 #include <cstdint>
 #include <map>

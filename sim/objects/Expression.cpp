@@ -1,5 +1,5 @@
-#include "objects/Expression.h"
-#include "common/Error.h"
+#include "sim/objects/Expression.h"
+#include "core/common/Error.h"
 
 #include <cctype>
 #include <cmath>
@@ -45,54 +45,78 @@ private:
   }
   bool accept(char c) {
     skipSpace();
-    if (pos_ < text_.size() && text_[pos_] == c) { ++pos_; return true; }
+    if (pos_ < text_.size() && text_[pos_] == c) {
+      ++pos_;
+      return true;
+    }
     return false;
   }
   // Comparisons and logic give 1 or 0, so mechanism rules and success checks are expressions too.
   double logicalOr() {
     double v = logicalAnd();
-    while (accept2("||")) { const double r = logicalAnd(); v = (v != 0 || r != 0) ? 1 : 0; }
+    while (accept2("||")) {
+      const double r = logicalAnd();
+      v = (v != 0 || r != 0) ? 1 : 0;
+    }
     return v;
   }
   double logicalAnd() {
     double v = comparison();
-    while (accept2("&&")) { const double r = comparison(); v = (v != 0 && r != 0) ? 1 : 0; }
+    while (accept2("&&")) {
+      const double r = comparison();
+      v = (v != 0 && r != 0) ? 1 : 0;
+    }
     return v;
   }
   double comparison() {
     double v = sum();
     for (;;) {
-      if (accept2("<=")) v = v <= sum() ? 1 : 0;
-      else if (accept2(">=")) v = v >= sum() ? 1 : 0;
-      else if (accept2("==")) v = v == sum() ? 1 : 0;
-      else if (accept2("!=")) v = v != sum() ? 1 : 0;
-      else if (accept('<')) v = v < sum() ? 1 : 0;
-      else if (accept('>')) v = v > sum() ? 1 : 0;
-      else return v;
+      if (accept2("<="))
+        v = v <= sum() ? 1 : 0;
+      else if (accept2(">="))
+        v = v >= sum() ? 1 : 0;
+      else if (accept2("=="))
+        v = v == sum() ? 1 : 0;
+      else if (accept2("!="))
+        v = v != sum() ? 1 : 0;
+      else if (accept('<'))
+        v = v < sum() ? 1 : 0;
+      else if (accept('>'))
+        v = v > sum() ? 1 : 0;
+      else
+        return v;
     }
   }
   bool accept2(const char* op) {
     skipSpace();
-    if (text_.compare(pos_, 2, op) == 0) { pos_ += 2; return true; }
+    if (text_.compare(pos_, 2, op) == 0) {
+      pos_ += 2;
+      return true;
+    }
     return false;
   }
   double sum() {
     double v = product();
     for (;;) {
-      if (accept('+')) v += product();
-      else if (accept('-')) v -= product();
-      else return v;
+      if (accept('+'))
+        v += product();
+      else if (accept('-'))
+        v -= product();
+      else
+        return v;
     }
   }
   double product() {
     double v = power();
     for (;;) {
-      if (accept('*')) v *= power();
+      if (accept('*'))
+        v *= power();
       else if (accept('/')) {
         const double d = power();
         if (d == 0) fail("division by zero");
         v /= d;
-      } else return v;
+      } else
+        return v;
     }
   }
   double power() {
@@ -104,7 +128,8 @@ private:
   double unary() {
     const Nested level(*this);
     if (accept('-')) return -unary();
-    if (text_.compare(pos_ < text_.size() ? pos_ : text_.size(), 2, "!=") != 0 && accept('!')) return unary() == 0 ? 1 : 0;
+    if (text_.compare(pos_ < text_.size() ? pos_ : text_.size(), 2, "!=") != 0 && accept('!'))
+      return unary() == 0 ? 1 : 0;
     if (accept('+')) return unary();
     return atom();
   }
@@ -146,14 +171,39 @@ private:
     auto need = [&](std::size_t n) {
       if (args.size() != n) fail(f + " takes " + std::to_string(n) + " argument(s)");
     };
-    if (f == "sin") { need(1); return std::sin(args[0]); }
-    if (f == "cos") { need(1); return std::cos(args[0]); }
-    if (f == "tan") { need(1); return std::tan(args[0]); }
-    if (f == "sqrt") { need(1); if (args[0] < 0) fail("sqrt of a negative number"); return std::sqrt(args[0]); }
-    if (f == "abs") { need(1); return std::abs(args[0]); }
-    if (f == "floor") { need(1); return std::floor(args[0]); }
-    if (f == "min") { need(2); return std::min(args[0], args[1]); }
-    if (f == "max") { need(2); return std::max(args[0], args[1]); }
+    if (f == "sin") {
+      need(1);
+      return std::sin(args[0]);
+    }
+    if (f == "cos") {
+      need(1);
+      return std::cos(args[0]);
+    }
+    if (f == "tan") {
+      need(1);
+      return std::tan(args[0]);
+    }
+    if (f == "sqrt") {
+      need(1);
+      if (args[0] < 0) fail("sqrt of a negative number");
+      return std::sqrt(args[0]);
+    }
+    if (f == "abs") {
+      need(1);
+      return std::abs(args[0]);
+    }
+    if (f == "floor") {
+      need(1);
+      return std::floor(args[0]);
+    }
+    if (f == "min") {
+      need(2);
+      return std::min(args[0], args[1]);
+    }
+    if (f == "max") {
+      need(2);
+      return std::max(args[0], args[1]);
+    }
     if (f == "uniform") {
       need(2);
       if (!(args[0] <= args[1]) || !std::isfinite(args[0]) || !std::isfinite(args[1]))

@@ -1,6 +1,6 @@
-#include "objects/Mechanism.h"
-#include "common/Error.h"
-#include "physics/World.h"
+#include "sim/objects/Mechanism.h"
+#include "core/common/Error.h"
+#include "sim/physics/World.h"
 
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>

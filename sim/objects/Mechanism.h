@@ -2,7 +2,7 @@
 /// The hidden mechanism of a declared object at run time: joint limits held as constraints,
 /// Coulomb friction as bounded motors, springs as joint torques, and the lock and set rules
 /// evaluated after every physics step. Internal to sim/objects.
-#include "objects/ObjectDescription.h"
+#include "sim/objects/ObjectDescription.h"
 
 #include <map>
 #include <memory>

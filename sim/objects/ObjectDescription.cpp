@@ -1,6 +1,6 @@
-#include "objects/ObjectDescription.h"
-#include "physics/UrdfGeometry.h"
-#include "physics/World.h"
+#include "sim/objects/ObjectDescription.h"
+#include "sim/physics/UrdfGeometry.h"
+#include "sim/physics/World.h"
 
 #include <QDir>
 #include <QFile>
@@ -64,8 +64,10 @@ void DescriptionReader::read(const std::string& text) {
   d_.instruction = rd_.str(j, "instruction", "(document)");
   readParameters(j);
   readPlacement(j);
-  if (j.contains("urdf")) readUrdf(j);
-  else readLinks(j);
+  if (j.contains("urdf"))
+    readUrdf(j);
+  else
+    readLinks(j);
   readParts(j);
   readMechanism(j);
   if (!j.contains("success") || !j["success"].is_object())
@@ -96,8 +98,7 @@ void DescriptionReader::readPlacement(const Json& j) {
   if (j.contains("pose") && !j["pose"].is_object()) rd_.fail("pose", "expected an object with 'xyz' and 'yaw'");
   const Json& place = j.contains("pose") ? j["pose"] : Json::object();
   d_.pose.translation() = rd_.vec3(place, "xyz", "pose", Eigen::Vector3d(0.5, 0, 0));
-  d_.pose.linear() =
-      Eigen::AngleAxisd(rd_.num(place, "yaw", "pose", 0.0), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  d_.pose.linear() = Eigen::AngleAxisd(rd_.num(place, "yaw", "pose", 0.0), Eigen::Vector3d::UnitZ()).toRotationMatrix();
   d_.lookAt = d_.pose * rd_.vec3(j, "look_at", "(document)", Eigen::Vector3d(0, 0, 0.1));
   // Above and in front of the object, looking down at about 64 degrees, clear of the arm.
   d_.cameraOffset = rd_.vec3(j, "camera", "(document)", Eigen::Vector3d(0.22, 0.10, 0.50));
@@ -123,8 +124,10 @@ void DescriptionReader::readParts(const Json& j) {
 
 void DescriptionReader::readMechanism(const Json& j) {
   if (!j.contains("mechanism")) return;
-  static const std::map<std::string, Rule::Kind> kinds = {
-      {"lock", Rule::Kind::Lock}, {"friction", Rule::Kind::Friction}, {"spring", Rule::Kind::Spring}, {"set", Rule::Kind::Set}};
+  static const std::map<std::string, Rule::Kind> kinds = {{"lock", Rule::Kind::Lock},
+                                                          {"friction", Rule::Kind::Friction},
+                                                          {"spring", Rule::Kind::Spring},
+                                                          {"set", Rule::Kind::Set}};
   for (std::size_t i = 0; i < j["mechanism"].size(); ++i) {
     const Json& mj = j["mechanism"][i];
     const std::string field = "mechanism[" + std::to_string(i) + "]";
@@ -136,7 +139,8 @@ void DescriptionReader::readMechanism(const Json& j) {
     if (r.kind != Rule::Kind::Set) {
       r.joint = rd_.str(mj, "joint", field);
       if (!joints_.count(r.joint)) rd_.fail(field + ".joint", "no joint named '" + r.joint + "'");
-      if (std::none_of(d_.links.begin(), d_.links.end(), [&](const LinkSpec& l) { return l.joint == r.joint && l.movable(); }))
+      if (std::none_of(d_.links.begin(), d_.links.end(),
+                       [&](const LinkSpec& l) { return l.joint == r.joint && l.movable(); }))
         rd_.fail(field + ".joint", "joint '" + r.joint + "' is fixed: a " + type + " acts on a movable joint");
     }
     switch (r.kind) {
@@ -164,7 +168,8 @@ void DescriptionReader::readMechanism(const Json& j) {
 }
 
 void DescriptionReader::readLinks(const Json& j) {
-  if (!j.contains("links") || !j["links"].is_array() || j["links"].empty()) rd_.fail("links", "expected a non-empty array");
+  if (!j.contains("links") || !j["links"].is_array() || j["links"].empty())
+    rd_.fail("links", "expected a non-empty array");
   for (std::size_t i = 0; i < j["links"].size(); ++i) {
     const Json& lj = j["links"][i];
     const std::string field = "links[" + std::to_string(i) + "]";
@@ -200,7 +205,8 @@ void DescriptionReader::readLinks(const Json& j) {
       if (l.jointType != "revolute" && l.jointType != "prismatic" && l.jointType != "fixed")
         rd_.fail(jf + ".type", "'" + l.jointType + "' is not revolute, prismatic or fixed");
       l.parent = rd_.str(jj, "parent", jf);
-      if (!names_.count(l.parent) || l.parent == l.name) rd_.fail(jf + ".parent", "'" + l.parent + "' is not a link declared before");
+      if (!names_.count(l.parent) || l.parent == l.name)
+        rd_.fail(jf + ".parent", "'" + l.parent + "' is not a link declared before");
       l.jointXyz = rd_.vec3(jj, "xyz", jf, Eigen::Vector3d::Zero());
       l.jointRpy = rd_.vec3(jj, "rpy", jf, Eigen::Vector3d::Zero());
       l.axis = rd_.vec3(jj, "axis", jf, Eigen::Vector3d::UnitZ());
@@ -212,7 +218,7 @@ void DescriptionReader::readLinks(const Json& j) {
         l.upper = rd_.num(jj["upper"], jf + ".upper");
         if (!(l.lower <= 0 && 0 <= l.upper) || !(l.lower < l.upper))
           rd_.fail(jf, "limits must satisfy lower <= 0 <= upper and lower < upper (got " + std::to_string(l.lower) +
-                          ", " + std::to_string(l.upper) + "); objects start at 0, closed");
+                           ", " + std::to_string(l.upper) + "); objects start at 0, closed");
       }
     }
     d_.links.push_back(std::move(l));
@@ -222,9 +228,12 @@ void DescriptionReader::readLinks(const Json& j) {
 void DescriptionReader::readUrdf(const Json& j) {
   if (j.contains("links")) rd_.fail("urdf", "give the object's links or a URDF file, not both");
   if (rd_.source().rfind(":/", 0) == 0) rd_.fail("urdf", "only an object file on disk can name a URDF file");
-  const QString path = QFileInfo(QString::fromStdString(rd_.source())).dir().filePath(QString::fromStdString(rd_.str(j, "urdf", "(document)")));
+  const QString path = QFileInfo(QString::fromStdString(rd_.source()))
+                           .dir()
+                           .filePath(QString::fromStdString(rd_.str(j, "urdf", "(document)")));
   QFile f(path);
-  if (!f.open(QIODevice::ReadOnly)) rd_.fail("urdf", "cannot read " + path.toStdString() + ": " + f.errorString().toStdString());
+  if (!f.open(QIODevice::ReadOnly))
+    rd_.fail("urdf", "cannot read " + path.toStdString() + ": " + f.errorString().toStdString());
   d_.externalUrdf = f.readAll().toStdString();
   d_.meshDir = QFileInfo(path).absolutePath().toStdString();
   const double scale = rd_.num(j, "scale", "(document)", 1.0);
@@ -277,7 +286,7 @@ void DescriptionReader::readUrdf(const Json& j) {
         l.upper = jt->limits->upper;
         if (!(l.lower <= 0 && 0 <= l.upper) || !(l.lower < l.upper))
           rd_.fail(jf, "limits [" + std::to_string(l.lower) + ", " + std::to_string(l.upper) +
-                          "] must contain 0 and be ordered; objects start at 0, closed");
+                           "] must contain 0 and be ordered; objects start at 0, closed");
       }
       if (l.jointType != "fixed") {
         const double norm = std::sqrt(jt->axis.x * jt->axis.x + jt->axis.y * jt->axis.y + jt->axis.z * jt->axis.z);
@@ -299,14 +308,16 @@ Shape DescriptionReader::readShape(const Json& sj, const std::string& sf) {
   } else if (sj.contains("cylinder")) {
     s.kind = Shape::Kind::Cylinder;
     const Json& c = sj["cylinder"];
-    s.size = Eigen::Vector3d(rd_.num(c, "radius", sf + ".cylinder", 0.0), rd_.num(c, "length", sf + ".cylinder", 0.0), 0);
+    s.size = Eigen::Vector3d(rd_.num(c, "radius", sf + ".cylinder", 0.0), rd_.num(c, "length", sf + ".cylinder", 0.0),
+                             0);
   } else if (sj.contains("sphere")) {
     s.kind = Shape::Kind::Sphere;
     s.size = Eigen::Vector3d(rd_.num(sj["sphere"], sf + ".sphere"), 0, 0);
   } else {
     rd_.fail(sf, "a shape is a 'box', a 'cylinder' or a 'sphere'");
   }
-  if ((s.kind == Shape::Kind::Box && s.size.minCoeff() <= 0) || (s.kind != Shape::Kind::Box && (s.size.x() <= 0 || (s.kind == Shape::Kind::Cylinder && s.size.y() <= 0))))
+  if ((s.kind == Shape::Kind::Box && s.size.minCoeff() <= 0) ||
+      (s.kind != Shape::Kind::Box && (s.size.x() <= 0 || (s.kind == Shape::Kind::Cylinder && s.size.y() <= 0))))
     rd_.fail(sf, "shape dimensions must be positive");
   s.xyz = rd_.vec3(sj, "xyz", sf, Eigen::Vector3d::Zero());
   s.rpy = rd_.vec3(sj, "rpy", sf, Eigen::Vector3d::Zero());
@@ -314,7 +325,6 @@ Shape DescriptionReader::readShape(const Json& sj, const std::string& sf) {
   s.collide = sj.value("collide", true);
   return s;
 }
-
 
 } // namespace
 

@@ -3,8 +3,8 @@
 /// model a sidecar names), functional parts, mechanism rules and success check. Reading is
 /// all of the validation; building the object in a world (DeclaredObject) and running its
 /// mechanism (Mechanism) trust what it gives. Internal to sim/objects.
-#include "objects/ArticulatedObject.h"
-#include "objects/ObjectReader.h"
+#include "sim/objects/ArticulatedObject.h"
+#include "sim/objects/ObjectReader.h"
 
 #include <Eigen/Geometry>
 #include <memory>
@@ -51,7 +51,7 @@ struct Rule {
 
 struct ObjectDescription {
   std::string task, instruction;
-  std::vector<LinkSpec> links; ///< parents before children; from the file's links or its URDF
+  std::vector<LinkSpec> links;                    ///< parents before children; from the file's links or its URDF
   std::shared_ptr<urdf::ModelInterface> external; ///< the model a sidecar file names
   std::string externalUrdf;                       ///< that model's text, as read
   std::string meshDir;                            ///< where that model's meshes are

@@ -1,9 +1,9 @@
-#include "objects/ObjectExport.h"
-#include "common/AtomicFolder.h"
-#include "common/Error.h"
-#include "objects/DeclaredObject.h"
-#include "objects/UrdfWriter.h"
-#include "physics/World.h"
+#include "sim/objects/ObjectExport.h"
+#include "core/common/AtomicFolder.h"
+#include "core/common/Error.h"
+#include "sim/objects/DeclaredObject.h"
+#include "sim/objects/UrdfWriter.h"
+#include "sim/physics/World.h"
 
 #include <QSaveFile>
 #include <nlohmann/json.hpp>
@@ -65,8 +65,7 @@ void writeMesh(const urdf::Geometry& g, const QString& path) {
     place->SetInputConnection(s->GetOutputPort());
     break;
   }
-  default:
-    throw Error("object", "export: only box, cylinder and sphere shapes are exported");
+  default: throw Error("object", "export: only box, cylinder and sphere shapes are exported");
   }
   place->SetTransform(turn);
   vtkNew<vtkTriangleFilter> triangles;
@@ -89,7 +88,8 @@ std::string shapeKey(const urdf::Geometry& g) {
     break;
   }
   case urdf::Geometry::CYLINDER:
-    k << "cylinder " << static_cast<const urdf::Cylinder&>(g).radius << ' ' << static_cast<const urdf::Cylinder&>(g).length;
+    k << "cylinder " << static_cast<const urdf::Cylinder&>(g).radius << ' '
+      << static_cast<const urdf::Cylinder&>(g).length;
     break;
   case urdf::Geometry::SPHERE: k << "sphere " << static_cast<const urdf::Sphere&>(g).radius; break;
   default: k << "other";
@@ -99,7 +99,8 @@ std::string shapeKey(const urdf::Geometry& g) {
 
 void save(const QString& path, const std::string& bytes) {
   QSaveFile f(path);
-  if (!f.open(QIODevice::WriteOnly) || f.write(bytes.data(), qint64(bytes.size())) != qint64(bytes.size()) || !f.commit())
+  if (!f.open(QIODevice::WriteOnly) || f.write(bytes.data(), qint64(bytes.size())) != qint64(bytes.size()) ||
+      !f.commit())
     throw Error("object", "export: cannot write " + path.toStdString() + ": " + f.errorString().toStdString());
 }
 
@@ -122,7 +123,8 @@ void exportObject(const DeclaredObject& object, const std::string& description, 
   const auto model = World::parseUrdf(object.urdf(), source);
 
   replaceFolder(dir, {"adarpg.json", "mobility.urdf", "textured_objs"}, "object", [&](const QDir& out) {
-    if (!out.mkpath("textured_objs")) throw Error("object", "export: cannot create " + out.filePath("textured_objs").toStdString());
+    if (!out.mkpath("textured_objs"))
+      throw Error("object", "export: cannot create " + out.filePath("textured_objs").toStdString());
     std::map<std::string, std::string> meshes; // shape key -> file name in the folder
     auto meshFor = [&](const urdf::Geometry& g) {
       const std::string key = shapeKey(g);
@@ -147,7 +149,8 @@ void exportObject(const DeclaredObject& object, const std::string& description, 
       UrdfLink& link = doc.links.emplace_back();
       link.name = l->name;
       if (const auto& in = l->inertial)
-        link.inertial = UrdfInertial{originOf(in->origin), in->mass, in->ixx, in->ixy, in->ixz, in->iyy, in->iyz, in->izz};
+        link.inertial = UrdfInertial{
+            originOf(in->origin), in->mass, in->ixx, in->ixy, in->ixz, in->iyy, in->iyz, in->izz};
       for (const auto& v : l->visual_array) {
         UrdfVisual& visual = link.visuals.emplace_back();
         visual.origin = originOf(v->origin);

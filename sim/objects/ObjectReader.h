@@ -1,8 +1,8 @@
 #pragma once
 /// Reading values out of an object file's JSON, naming the field of every problem. Internal to
 /// sim/objects: the reading of the file, and the success check evaluated at run time.
-#include "common/Error.h"
-#include "objects/Expression.h"
+#include "core/common/Error.h"
+#include "sim/objects/Expression.h"
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>

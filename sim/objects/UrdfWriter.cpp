@@ -1,4 +1,4 @@
-#include "objects/UrdfWriter.h"
+#include "sim/objects/UrdfWriter.h"
 
 #include <QXmlStreamWriter>
 

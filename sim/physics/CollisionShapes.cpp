@@ -1,4 +1,4 @@
-#include "physics/CollisionShapes.h"
+#include "sim/physics/CollisionShapes.h"
 
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletCollision/CollisionShapes/btConvexHullShape.h>
@@ -21,7 +21,8 @@ constexpr int kMaxHullPoints = 64;
 /// bounding box): exact, and boxes get Bullet's multi-point box contacts.
 std::unique_ptr<btCollisionShape> boxOf(const std::vector<double>& coords) {
   Eigen::AlignedBox3d b;
-  for (std::size_t i = 0; i + 2 < coords.size(); i += 3) b.extend(Eigen::Vector3d(coords[i], coords[i + 1], coords[i + 2]));
+  for (std::size_t i = 0; i + 2 < coords.size(); i += 3)
+    b.extend(Eigen::Vector3d(coords[i], coords[i + 1], coords[i + 2]));
   const double tol = 1e-6 + 1e-4 * b.sizes().maxCoeff();
   if (!b.center().isZero(tol) || b.sizes().minCoeff() <= 2 * tol) return nullptr;
   for (std::size_t i = 0; i + 2 < coords.size(); i += 3)
@@ -59,8 +60,7 @@ std::unique_ptr<btCollisionShape> hullOf(const TriangleMesh& mesh, const Eigen::
 
 std::unique_ptr<btCollisionShape> collisionShapeOf(const VisualShape& p) {
   switch (p.kind) {
-  case VisualShape::Kind::Box:
-    return std::make_unique<btBoxShape>(bt(p.size / 2));
+  case VisualShape::Kind::Box: return std::make_unique<btBoxShape>(bt(p.size / 2));
   case VisualShape::Kind::Cylinder: {
     // A 32-sided prism: convex-hull contacts stay reliable where Bullet's implicit
     // cylinder let thin finger pads sink into small caps.
@@ -68,15 +68,14 @@ std::unique_ptr<btCollisionShape> collisionShapeOf(const VisualShape& p) {
     for (int k = 0; k < 32; ++k) {
       const double a = 2 * M_PI * k / 32;
       for (double z : {-p.size.y() / 2, p.size.y() / 2})
-        hull->addPoint(btVector3(btScalar(p.size.x() * std::cos(a)), btScalar(p.size.x() * std::sin(a)), btScalar(z)), false);
+        hull->addPoint(btVector3(btScalar(p.size.x() * std::cos(a)), btScalar(p.size.x() * std::sin(a)), btScalar(z)),
+                       false);
     }
     hull->recalcLocalAabb();
     return hull;
   }
-  case VisualShape::Kind::Sphere:
-    return std::make_unique<btSphereShape>(btScalar(p.size.x()));
-  case VisualShape::Kind::Mesh:
-    return hullOf(*p.mesh, p.size);
+  case VisualShape::Kind::Sphere: return std::make_unique<btSphereShape>(btScalar(p.size.x()));
+  case VisualShape::Kind::Mesh: return hullOf(*p.mesh, p.size);
   }
   return nullptr;
 }

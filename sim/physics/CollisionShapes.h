@@ -1,7 +1,7 @@
 #pragma once
 /// Bullet collision shapes of the visual shapes a URDF model's links are made of. Internal to
 /// sim/physics (it includes Bullet).
-#include "render/Visuals.h"
+#include "sim/render/Visuals.h"
 
 #include <BulletCollision/CollisionShapes/btCollisionShape.h>
 #include <memory>

@@ -1,5 +1,5 @@
-#include "physics/MeshFile.h"
-#include "common/Error.h"
+#include "sim/physics/MeshFile.h"
+#include "core/common/Error.h"
 
 #include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
@@ -55,7 +55,8 @@ void checkObjVertices(const std::string& path) {
   }
 }
 
-template <class Reader> vtkSmartPointer<vtkPolyDataAlgorithm> readerOf(const std::string& path) {
+template <class Reader>
+vtkSmartPointer<vtkPolyDataAlgorithm> readerOf(const std::string& path) {
   auto r = vtkSmartPointer<Reader>::New();
   r->SetFileName(path.c_str());
   return r;
@@ -118,11 +119,13 @@ std::shared_ptr<const TriangleMesh> read(const QFileInfo& info) {
   while (polys->GetNextCell(count, ids)) {
     if (count != 3) continue;
     for (int k = 0; k < 3; ++k)
-      if (ids[k] < 0 || ids[k] >= n) throw Error("object", path + ": a face names vertex " + std::to_string(ids[k] + 1) + " of " + std::to_string(n));
+      if (ids[k] < 0 || ids[k] >= n)
+        throw Error("object", path + ": a face names vertex " + std::to_string(ids[k] + 1) + " of " + std::to_string(n));
     mesh->triangles.push_back({std::uint32_t(ids[0]), std::uint32_t(ids[1]), std::uint32_t(ids[2])});
   }
   if (mesh->triangles.empty())
-    throw Error("object", path + ": the mesh holds no triangles (an unreadable or empty " + ext.toStdString() + " file)");
+    throw Error("object",
+                path + ": the mesh holds no triangles (an unreadable or empty " + ext.toStdString() + " file)");
   return mesh;
 }
 
@@ -163,8 +166,8 @@ std::string resolveMeshPath(const std::string& filename, const std::string& urdf
   }
   for (const auto& c : candidates)
     if (QFileInfo(c).isFile()) return QDir::cleanPath(c).toStdString();
-  throw Error("object", field + ": mesh '" + filename + "' not found (looked for " +
-                            candidates.join(", ").toStdString() + ")");
+  throw Error("object",
+              field + ": mesh '" + filename + "' not found (looked for " + candidates.join(", ").toStdString() + ")");
 }
 
 } // namespace adarpg::sim

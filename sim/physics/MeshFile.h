@@ -1,7 +1,7 @@
 #pragma once
 /// Mesh files named by URDF models: OBJ, STL and PLY read through VTK, triangulated, and
 /// kept while the process runs (a benchmark builds the same object for every seed).
-#include "geometry/TriangleMesh.h"
+#include "core/geometry/TriangleMesh.h"
 
 #include <memory>
 #include <string>

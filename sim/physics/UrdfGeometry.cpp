@@ -1,7 +1,7 @@
-#include "physics/UrdfGeometry.h"
-#include "common/Error.h"
-#include "physics/MeshFile.h"
-#include "physics/UrdfPose.h"
+#include "sim/physics/UrdfGeometry.h"
+#include "core/common/Error.h"
+#include "sim/physics/MeshFile.h"
+#include "sim/physics/UrdfPose.h"
 
 #include <QXmlStreamReader>
 #include <QXmlStreamWriter>
@@ -63,14 +63,14 @@ std::optional<VisualShape> shapeOf(const urdf::GeometrySharedPtr& g, const std::
     s.mesh = loadMesh(resolveMeshPath(m->filename, meshDir, field));
     break;
   }
-  default:
-    return std::nullopt;
+  default: return std::nullopt;
   }
   // A primitive with no extent renders nothing and collides with nothing: the first camera
   // frame would be empty, far from the file's mistake.
   const int extents = s.kind == VisualShape::Kind::Box ? 3 : s.kind == VisualShape::Kind::Cylinder ? 2 : 1;
   if (s.kind != VisualShape::Kind::Mesh && !(s.size.head(extents).minCoeff() > 0 && s.size.allFinite()))
-    throw Error("object", field + ": a box's size, a cylinder's radius and length and a sphere's radius must be positive");
+    throw Error("object",
+                field + ": a box's size, a cylinder's radius and length and a sphere's radius must be positive");
   return s;
 }
 
@@ -132,7 +132,8 @@ void boxInertia(const Eigen::AlignedBox3d& box, double mass, Eigen::Vector3d& co
   }
   com = box.center();
   const Eigen::Vector3d d = box.sizes();
-  inertia = Eigen::Vector3d(d.y() * d.y() + d.z() * d.z(), d.x() * d.x() + d.z() * d.z(), d.x() * d.x() + d.y() * d.y()) *
+  inertia = Eigen::Vector3d(d.y() * d.y() + d.z() * d.z(), d.x() * d.x() + d.z() * d.z(),
+                            d.x() * d.x() + d.y() * d.y()) *
             (mass / 12.0);
   inertia = inertia.cwiseMax(Eigen::Vector3d::Constant(1e-3));
 }
@@ -149,8 +150,10 @@ void fillMissingInertia(urdf::ModelInterface& model, const std::string& meshDir,
           box.extend(boundsInLink(*shape));
         }
     };
-    if (!link->collision_array.empty()) extendBy(link->collision_array, "collision");
-    else extendBy(link->visual_array, "visual");
+    if (!link->collision_array.empty())
+      extendBy(link->collision_array, "collision");
+    else
+      extendBy(link->visual_array, "visual");
     const double mass = massOf(name);
     Eigen::Vector3d com, inertia;
     boxInertia(box, mass, com, inertia);

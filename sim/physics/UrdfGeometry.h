@@ -2,7 +2,7 @@
 /// What a URDF model's geometry means to this simulator: shapes for the camera and the
 /// colliders, the uniform scale a PartNet-Mobility model needs, and mass properties for links
 /// that declare none.
-#include "render/Visuals.h"
+#include "sim/render/Visuals.h"
 
 #include <functional>
 #include <memory>

@@ -1,8 +1,8 @@
-#include "physics/World.h"
-#include "common/Error.h"
-#include "physics/CollisionShapes.h"
-#include "physics/UrdfGeometry.h"
-#include "physics/UrdfPose.h"
+#include "sim/physics/World.h"
+#include "core/common/Error.h"
+#include "sim/physics/CollisionShapes.h"
+#include "sim/physics/UrdfGeometry.h"
+#include "sim/physics/UrdfPose.h"
 
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
@@ -35,9 +35,9 @@ Eigen::Isometry3d toEigen(const btTransform& t) {
 
 btTransform toBullet(const Eigen::Isometry3d& t) {
   const Eigen::Quaterniond q(t.rotation());
-  return btTransform(btQuaternion(btScalar(q.x()), btScalar(q.y()), btScalar(q.z()), btScalar(q.w())),
-                     btVector3(btScalar(t.translation().x()), btScalar(t.translation().y()),
-                               btScalar(t.translation().z())));
+  return btTransform(
+      btQuaternion(btScalar(q.x()), btScalar(q.y()), btScalar(q.z()), btScalar(q.w())),
+      btVector3(btScalar(t.translation().x()), btScalar(t.translation().y()), btScalar(t.translation().z())));
 }
 
 namespace {
@@ -86,8 +86,8 @@ int Body::joint(const std::string& n) const {
 }
 
 World::World() : own_(std::make_unique<Owned>()) {
-  own_->world = std::make_unique<btMultiBodyDynamicsWorld>(&own_->dispatcher, &own_->broadphase,
-                                                            &own_->solver, &own_->config);
+  own_->world = std::make_unique<btMultiBodyDynamicsWorld>(&own_->dispatcher, &own_->broadphase, &own_->solver,
+                                                           &own_->config);
   world_ = own_->world.get();
   world_->setGravity(btVector3(0, 0, btScalar(-9.81)));
   world_->getSolverInfo().m_numIterations = 150;
@@ -153,9 +153,8 @@ std::shared_ptr<urdf::ModelInterface> World::parseUrdf(const std::string& xml, c
   return model;
 }
 
-Body& World::addUrdf(const std::string& name, const urdf::ModelInterface& model,
-                     const Eigen::Isometry3d& basePose, bool fixedBase, CollisionGroup group,
-                     const std::string& meshDir) {
+Body& World::addUrdf(const std::string& name, const urdf::ModelInterface& model, const Eigen::Isometry3d& basePose,
+                     bool fixedBase, CollisionGroup group, const std::string& meshDir) {
   auto root = model.getRoot();
   if (!root) throw Error("sim", name + ": URDF has no root link");
 
@@ -189,8 +188,7 @@ Body& World::addUrdf(const std::string& name, const urdf::ModelInterface& model,
   }
 
   auto mbOwned = std::make_unique<btMultiBody>(nLinks, btScalar(fixedBase ? 0 : masses[0]),
-                                               bt(fixedBase ? Eigen::Vector3d::Zero() : inertias[0]),
-                                               fixedBase, false);
+                                               bt(fixedBase ? Eigen::Vector3d::Zero() : inertias[0]), fixedBase, false);
   btMultiBody* mb = mbOwned.get();
   mb->setBaseWorldTransform(toBullet(basePose * body->linkToCom[0]));
 
@@ -208,20 +206,21 @@ Body& World::addUrdf(const std::string& name, const urdf::ModelInterface& model,
     switch (j->type) {
     case urdf::Joint::REVOLUTE:
     case urdf::Joint::CONTINUOUS:
-      mb->setupRevolute(i - 1, m, bt(inertias[i]), parent, rotParentToThis, bt(axis),
-                        bt(offsetInA.translation()), bt(-offsetInB.translation()), true);
+      mb->setupRevolute(i - 1, m, bt(inertias[i]), parent, rotParentToThis, bt(axis), bt(offsetInA.translation()),
+                        bt(-offsetInB.translation()), true);
       break;
     case urdf::Joint::PRISMATIC:
-      mb->setupPrismatic(i - 1, m, bt(inertias[i]), parent, rotParentToThis, bt(axis),
-                         bt(offsetInA.translation()), bt(-offsetInB.translation()), true);
+      mb->setupPrismatic(i - 1, m, bt(inertias[i]), parent, rotParentToThis, bt(axis), bt(offsetInA.translation()),
+                         bt(-offsetInB.translation()), true);
       break;
     case urdf::Joint::FIXED:
-      mb->setupFixed(i - 1, m, bt(inertias[i]), parent, rotParentToThis,
-                     bt(offsetInA.translation()), bt(-offsetInB.translation()));
+      mb->setupFixed(i - 1, m, bt(inertias[i]), parent, rotParentToThis, bt(offsetInA.translation()),
+                     bt(-offsetInB.translation()));
       break;
     default:
-      throw Error("sim", name + ": joint '" + j->name + "' has a type this simulator does not support "
-                                "(revolute, continuous, prismatic and fixed are)");
+      throw Error("sim", name + ": joint '" + j->name +
+                             "' has a type this simulator does not support "
+                             "(revolute, continuous, prismatic and fixed are)");
     }
   }
   mb->finalizeMultiDof();
@@ -259,8 +258,10 @@ Body& World::addUrdf(const std::string& name, const urdf::ModelInterface& model,
     col->setRollingFriction(0.0);
     const CollisionGroup g = collides ? group : kGroupNone;
     world_->addCollisionObject(col.get(), g, collides ? collisionMask(group) : 0);
-    if (linkIdx < 0) mb->setBaseCollider(col.get());
-    else mb->getLink(linkIdx).m_collider = col.get();
+    if (linkIdx < 0)
+      mb->setBaseCollider(col.get());
+    else
+      mb->getLink(linkIdx).m_collider = col.get();
     own_->colliders.push_back(std::move(col));
     own_->shapes.push_back(std::move(compound));
 

@@ -2,7 +2,7 @@
 /// The Bullet world: a Featherstone multibody dynamics world stepped at 1/240 s, a table,
 /// the articulated bodies loaded from URDF, and the registry of drawable links.
 /// Internal to adarpg_sim (it includes Bullet); nothing outside sim/ sees it.
-#include "render/Visuals.h"
+#include "sim/render/Visuals.h"
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
@@ -16,7 +16,9 @@
 class btMultiBodyConstraint;
 class btCollisionObject;
 
-namespace urdf { class ModelInterface; }
+namespace urdf {
+class ModelInterface;
+}
 
 namespace adarpg::sim {
 
@@ -25,12 +27,12 @@ enum CollisionGroup : int { kGroupStatic = 1, kGroupArm = 2, kGroupObject = 4, k
 
 /// One articulated body built from a URDF model.
 struct Body {
-  std::string name;                       ///< e.g. "arm", "bottle"
-  btMultiBody* mb = nullptr;              ///< owned by the World
-  std::map<std::string, int> linkIndex;   ///< link name -> multibody link index (base = -1)
-  std::map<std::string, int> jointIndex;  ///< joint name -> index of its child link
+  std::string name;                         ///< e.g. "arm", "bottle"
+  btMultiBody* mb = nullptr;                ///< owned by the World
+  std::map<std::string, int> linkIndex;     ///< link name -> multibody link index (base = -1)
+  std::map<std::string, int> jointIndex;    ///< joint name -> index of its child link
   std::vector<Eigen::Isometry3d> linkToCom; ///< per link index + 1: pose of the COM frame in the link frame
-  std::vector<std::int32_t> visualIds;    ///< per link index + 1: id in the camera's link ids
+  std::vector<std::int32_t> visualIds;      ///< per link index + 1: id in the camera's link ids
 
   int link(const std::string& linkName) const;   ///< throws when unknown
   int joint(const std::string& jointName) const; ///< throws when unknown
@@ -48,12 +50,10 @@ public:
   /// Builds a multibody from a URDF model: box, cylinder, sphere and mesh geometry (OBJ, STL,
   /// PLY, resolved against `meshDir`; a mesh collides as its convex hull). A missing or broken
   /// mesh is refused with the link's name.
-  Body& addUrdf(const std::string& name, const urdf::ModelInterface& model,
-                const Eigen::Isometry3d& basePose, bool fixedBase, CollisionGroup group,
-                const std::string& meshDir = {});
+  Body& addUrdf(const std::string& name, const urdf::ModelInterface& model, const Eigen::Isometry3d& basePose,
+                bool fixedBase, CollisionGroup group, const std::string& meshDir = {});
   /// Parses URDF text (adarpg::Error naming `source` when it does not parse).
-  static std::shared_ptr<urdf::ModelInterface> parseUrdf(const std::string& xml,
-                                                        const std::string& source);
+  static std::shared_ptr<urdf::ModelInterface> parseUrdf(const std::string& xml, const std::string& source);
 
   Body& body(const std::string& name);
   const std::vector<std::unique_ptr<Body>>& bodies() const { return bodies_; }

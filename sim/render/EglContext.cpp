@@ -1,5 +1,5 @@
-#include "render/EglContext.h"
-#include "common/Error.h"
+#include "sim/render/EglContext.h"
+#include "core/common/Error.h"
 
 #include <EGL/eglext.h>
 
@@ -32,7 +32,8 @@ EGLDisplay acquireDisplay() {
       eglGetProcAddress("eglGetPlatformDisplayEXT"));
   if (!getPlatformDisplay)
     throw Error("camera", "headless rendering: eglGetPlatformDisplayEXT is not available (EGL "
-                          "error " + hex(eglGetError()) + "); install Mesa's EGL (libegl-mesa0)");
+                          "error " +
+                              hex(eglGetError()) + "); install Mesa's EGL (libegl-mesa0)");
   EGLDisplay dpy = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
   if (dpy == EGL_NO_DISPLAY) eglFail("opening the Mesa surfaceless EGL display");
   EGLint major = 0, minor = 0;
@@ -50,9 +51,16 @@ void releaseDisplay(EGLDisplay dpy) {
 
 EglContext::EglContext() {
   display_ = acquireDisplay();
-  const EGLint configAttribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
-                                  EGL_SURFACE_TYPE, EGL_PBUFFER_BIT,
-                                  EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8,
+  const EGLint configAttribs[] = {EGL_RENDERABLE_TYPE,
+                                  EGL_OPENGL_BIT,
+                                  EGL_SURFACE_TYPE,
+                                  EGL_PBUFFER_BIT,
+                                  EGL_RED_SIZE,
+                                  8,
+                                  EGL_GREEN_SIZE,
+                                  8,
+                                  EGL_BLUE_SIZE,
+                                  8,
                                   EGL_NONE};
   EGLConfig config = nullptr;
   EGLint count = 0;
@@ -68,11 +76,9 @@ EglContext::EglContext() {
     releaseDisplay(display_);
     eglFail("eglBindAPI(EGL_OPENGL_API)", err);
   }
-  const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3,
-                                   EGL_CONTEXT_MINOR_VERSION, 2,
-                                   EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                   EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                                   EGL_NONE};
+  const EGLint contextAttribs[] = {
+      EGL_CONTEXT_MAJOR_VERSION,           3,       EGL_CONTEXT_MINOR_VERSION, 2, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
   context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, contextAttribs);
   if (context_ == EGL_NO_CONTEXT) {
     const EGLint err = eglGetError();

@@ -1,8 +1,8 @@
-#include "render/OffscreenRenderer.h"
-#include "common/Error.h"
-#include "render/EglContext.h"
-#include "render/ShapeSource.h"
-#include "render/VtkOutputFilter.h"
+#include "sim/render/OffscreenRenderer.h"
+#include "core/common/Error.h"
+#include "sim/render/EglContext.h"
+#include "sim/render/ShapeSource.h"
+#include "sim/render/VtkOutputFilter.h"
 
 #include <vtkActor.h>
 #include <vtkCallbackCommand.h>
@@ -33,8 +33,12 @@ constexpr double kFar = 6.0;
 // Three bytes of (id + 1): zero stays free for the background.
 constexpr std::int64_t kMaxId = (std::int64_t(1) << 24) - 2;
 
-template <class T> using Ptr = vtkSmartPointer<T>;
-template <class T> Ptr<T> make() { return Ptr<T>::New(); }
+template <class T>
+using Ptr = vtkSmartPointer<T>;
+template <class T>
+Ptr<T> make() {
+  return Ptr<T>::New();
+}
 
 void encodeId(std::int32_t id, double rgb[3]) {
   const auto code = static_cast<std::uint32_t>(id) + 1u;
@@ -151,8 +155,7 @@ void OffscreenRenderer::Impl::readRgb(std::vector<std::uint8_t>& out) {
 
 OffscreenRenderer::OffscreenRenderer(int width, int height) : d(std::make_unique<Impl>()) {
   if (width <= 0 || height <= 0 || width > 16384 || height > 16384)
-    throw Error("camera", "invalid render size " + std::to_string(width) + "x" +
-                              std::to_string(height));
+    throw Error("camera", "invalid render size " + std::to_string(width) + "x" + std::to_string(height));
   d->width = width;
   d->height = height;
   installOutputFilter();
@@ -192,12 +195,12 @@ void OffscreenRenderer::setLinks(const std::vector<VisualLink>& links) {
     for (const auto& s : link.shapes) {
       const bool ok = s.kind == VisualShape::Kind::Box || s.kind == VisualShape::Kind::Mesh
                           ? positive(s.size.x()) && positive(s.size.y()) && positive(s.size.z())
-                      : s.kind == VisualShape::Kind::Cylinder
-                          ? positive(s.size.x()) && positive(s.size.y())
-                          : positive(s.size.x());
+                      : s.kind == VisualShape::Kind::Cylinder ? positive(s.size.x()) && positive(s.size.y())
+                                                              : positive(s.size.x());
       if (!ok)
-        throw Error("camera", "visual link '" + link.name + "' has a shape with a size that is "
-                              "not positive");
+        throw Error("camera", "visual link '" + link.name +
+                                  "' has a shape with a size that is "
+                                  "not positive");
       if (s.kind == VisualShape::Kind::Mesh && (!s.mesh || s.mesh->triangles.empty()))
         throw Error("camera", "visual link '" + link.name + "' has a mesh without triangles");
     }
@@ -258,16 +261,14 @@ void OffscreenRenderer::setLinks(const std::vector<VisualLink>& links) {
   }
 }
 
-void OffscreenRenderer::setView(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
-                                const Eigen::Vector3d& up, double verticalFovDeg) {
+void OffscreenRenderer::setView(const Eigen::Vector3d& eye, const Eigen::Vector3d& target, const Eigen::Vector3d& up,
+                                double verticalFovDeg) {
   if (!eye.allFinite() || !target.allFinite() || !up.allFinite())
     throw Error("camera", "the camera view has a non-finite eye, target or up vector");
   if (!(verticalFovDeg > 1.0 && verticalFovDeg < 170.0))
-    throw Error("camera", "vertical field of view " + std::to_string(verticalFovDeg) +
-                              " deg is outside 1..170 deg");
+    throw Error("camera", "vertical field of view " + std::to_string(verticalFovDeg) + " deg is outside 1..170 deg");
   const Eigen::Vector3d forward = target - eye;
-  if (forward.norm() < 1e-9)
-    throw Error("camera", "the camera eye and target coincide");
+  if (forward.norm() < 1e-9) throw Error("camera", "the camera eye and target coincide");
   const Eigen::Vector3d z = forward.normalized();
   const Eigen::Vector3d x = z.cross(up);
   if (x.norm() < 1e-6 * up.norm() || up.norm() < 1e-12)
@@ -299,8 +300,7 @@ Frame OffscreenRenderer::render(const std::function<Eigen::Isometry3d(std::int32
   // Poses first: a throwing callback leaves the GL state untouched.
   std::vector<Eigen::Isometry3d> poses;
   poses.reserve(d->links.size());
-  for (const auto& l : d->links) poses.push_back(linkPose ? linkPose(l.id)
-                                                          : Eigen::Isometry3d::Identity());
+  for (const auto& l : d->links) poses.push_back(linkPose ? linkPose(l.id) : Eigen::Isometry3d::Identity());
 
   Frame f;
   f.width = w;
@@ -344,8 +344,7 @@ Frame OffscreenRenderer::render(const std::function<Eigen::Isometry3d(std::int32
   f.linkIds.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint8_t* c = codes.data() + 3 * i;
-    const std::uint32_t code = std::uint32_t(c[0]) | (std::uint32_t(c[1]) << 8) |
-                               (std::uint32_t(c[2]) << 16);
+    const std::uint32_t code = std::uint32_t(c[0]) | (std::uint32_t(c[1]) << 8) | (std::uint32_t(c[2]) << 16);
     f.linkIds[i] = static_cast<std::int32_t>(code) - 1;
   }
 

@@ -1,7 +1,7 @@
 #pragma once
 /// Headless RGB-D rendering with VTK on a Mesa surfaceless EGL context (no X server).
-#include "geometry/Camera.h"
-#include "render/Visuals.h"
+#include "core/geometry/Camera.h"
+#include "sim/render/Visuals.h"
 #include <functional>
 #include <memory>
 #include <vector>
@@ -20,8 +20,8 @@ public:
   /// Replaces the drawn links.
   void setLinks(const std::vector<VisualLink>& links);
   /// Look-at camera pose; `verticalFovDeg` is the full vertical field of view.
-  void setView(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
-               const Eigen::Vector3d& up, double verticalFovDeg);
+  void setView(const Eigen::Vector3d& eye, const Eigen::Vector3d& target, const Eigen::Vector3d& up,
+               double verticalFovDeg);
   /// Renders with each link at `linkPose(id)` (world frame) and returns RGB, metric depth
   /// (NaN for background), link ids (-1 background), labels, intrinsics and T_world_cam.
   Frame render(const std::function<Eigen::Isometry3d(std::int32_t)>& linkPose);

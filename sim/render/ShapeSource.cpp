@@ -1,5 +1,5 @@
-#include "render/ShapeSource.h"
-#include "geometry/MeshPolyData.h"
+#include "sim/render/ShapeSource.h"
+#include "core/geometry/MeshPolyData.h"
 
 #include <vtkCubeSource.h>
 #include <vtkCylinderSource.h>

@@ -1,7 +1,7 @@
 #pragma once
 /// The VTK source of a visual shape's polygons, for the offscreen renderer. Internal to
 /// sim/render.
-#include "render/Visuals.h"
+#include "sim/render/Visuals.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkSmartPointer.h>

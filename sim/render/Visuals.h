@@ -1,7 +1,7 @@
 #pragma once
 /// What the camera draws: links made of primitive shapes and meshes, posed by the simulator
 /// at capture.
-#include "geometry/TriangleMesh.h"
+#include "core/geometry/TriangleMesh.h"
 
 #include <Eigen/Geometry>
 #include <cstdint>
@@ -17,9 +17,9 @@ struct VisualShape {
   /// Box: full extents (x, y, z). Cylinder: (radius, length, unused), axis along local z
   /// (URDF convention). Sphere: (radius, unused, unused). Mesh: scale per axis.
   Eigen::Vector3d size = Eigen::Vector3d::Ones();
-  std::shared_ptr<const TriangleMesh> mesh;                  ///< Mesh only
+  std::shared_ptr<const TriangleMesh> mesh;                 ///< Mesh only
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity(); ///< shape pose in the link frame
-  Eigen::Vector3f rgb = Eigen::Vector3f(0.7f, 0.7f, 0.7f);   ///< 0..1
+  Eigen::Vector3f rgb = Eigen::Vector3f(0.7f, 0.7f, 0.7f);  ///< 0..1
 };
 
 /// Bounding box of a shape in the frame of its link.
@@ -41,8 +41,8 @@ inline Eigen::AlignedBox3d boundsInLink(const VisualShape& s) {
 }
 
 struct VisualLink {
-  std::int32_t id = -1;  ///< unique, >= 0; written into Frame::linkIds
-  std::string name;      ///< "object/link", e.g. "bottle/cap", "arm/link3", "table/top"
+  std::int32_t id = -1; ///< unique, >= 0; written into Frame::linkIds
+  std::string name;     ///< "object/link", e.g. "bottle/cap", "arm/link3", "table/top"
   std::vector<VisualShape> shapes;
 };
 

@@ -1,4 +1,4 @@
-#include "render/VtkOutputFilter.h"
+#include "sim/render/VtkOutputFilter.h"
 
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
@@ -13,16 +13,14 @@ namespace {
 
 // Debian's VTK tries GLEW through GLX on every render with an external EGL context; the
 // message is harmless, so it is dropped while everything else still reaches stderr.
-bool isGlewNoise(const char* text) {
-  return text && std::strstr(text, "GLEW could not be initialized");
-}
+bool isGlewNoise(const char* text) { return text && std::strstr(text, "GLEW could not be initialized"); }
 
 class FilteredOutputWindow : public vtkOutputWindow {
 public:
   static FilteredOutputWindow* New();
   vtkTypeMacro(FilteredOutputWindow, vtkOutputWindow)
 
-  void DisplayText(const char* text) override {
+      void DisplayText(const char* text) override {
     if (!text || isGlewNoise(text)) return;
     std::cerr << text;
     const std::size_t n = std::strlen(text);
@@ -41,8 +39,7 @@ vtkStandardNewMacro(FilteredOutputWindow);
 void installOutputFilter() {
   static std::once_flag once;
   std::call_once(once, [] {
-    if (std::strcmp(vtkOutputWindow::GetInstance()->GetClassName(), "vtkOutputWindow") != 0)
-      return;
+    if (std::strcmp(vtkOutputWindow::GetInstance()->GetClassName(), "vtkOutputWindow") != 0) return;
     auto w = vtkSmartPointer<FilteredOutputWindow>::New();
     vtkOutputWindow::SetInstance(w);
   });

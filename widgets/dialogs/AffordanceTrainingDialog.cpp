@@ -1,8 +1,8 @@
-#include "dialogs/AffordanceTrainingDialog.h"
+#include "widgets/dialogs/AffordanceTrainingDialog.h"
 
-#include "session/AffordanceTrainingJob.h"
-#include "panels/LossChart.h"
-#include "session/SettingsKeys.h"
+#include "widgets/session/AffordanceTrainingJob.h"
+#include "widgets/panels/LossChart.h"
+#include "widgets/session/SettingsKeys.h"
 
 #include <QCheckBox>
 #include <QDialogButtonBox>
@@ -143,9 +143,8 @@ AffordanceTrainingDialog::AffordanceTrainingDialog(QWidget* parent) : QDialog(pa
     setStatus(tr("trained in %1 s; weights written to %2").arg(seconds, 0, 'f', 0).arg(file));
     Q_EMIT trained(file);
   });
-  connect(job_, &AffordanceTrainingJob::cancelled, this, [this] {
-    setStatus(tr("cancelled; the weights file was left as it was"));
-  });
+  connect(job_, &AffordanceTrainingJob::cancelled, this,
+          [this] { setStatus(tr("cancelled; the weights file was left as it was")); });
   connect(job_, &AffordanceTrainingJob::failed, this, [this](const QString& message) {
     setStatus(tr("failed: %1").arg(message));
     Q_EMIT errorOccurred(QStringLiteral("train"), message);
@@ -225,9 +224,10 @@ QString AffordanceTrainingDialog::statusText() const { return statusRaw_; }
 
 void AffordanceTrainingDialog::retranslate() {
   setWindowTitle(tr("Train affordance model"));
-  const QString labels[] = {tr("Weights file"),  tr("Part set folder"), tr("Views per part"),
-                            tr("Whole-object baseline"), tr("Epochs"), tr("Batch"),
-                            tr("Points per cloud"), tr("Learning rate"), tr("Seed"), tr("Threads")};
+  const QString labels[] = {
+      tr("Weights file"), tr("Part set folder"), tr("Views per part"),   tr("Whole-object baseline"),
+      tr("Epochs"),       tr("Batch"),           tr("Points per cloud"), tr("Learning rate"),
+      tr("Seed"),         tr("Threads")};
   for (int i = 0; i < form_->rowCount(); ++i)
     if (auto* item = form_->itemAt(i, QFormLayout::LabelRole))
       if (auto* label = qobject_cast<QLabel*>(item->widget())) label->setText(labels[i]);

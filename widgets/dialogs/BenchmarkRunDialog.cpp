@@ -1,7 +1,7 @@
-#include "dialogs/BenchmarkRunDialog.h"
+#include "widgets/dialogs/BenchmarkRunDialog.h"
 
-#include "panels/BenchmarkPanel.h"
-#include "session/BenchmarkRunJob.h"
+#include "widgets/panels/BenchmarkPanel.h"
+#include "widgets/session/BenchmarkRunJob.h"
 
 #include <QComboBox>
 #include <QDialogButtonBox>
@@ -48,8 +48,8 @@ BenchmarkRunDialog::BenchmarkRunDialog(const QStringList& tasks, QWidget* parent
   variant_->addItems({QStringLiteral("full"), QStringLiteral("no-prompt"), QStringLiteral("no-affordance")});
   grounder_ = new QComboBox(this);
   grounder_->setObjectName(QStringLiteral("benchmarkGrounder"));
-  grounder_->addItems({QStringLiteral("embedded"), QStringLiteral("oracle"), QStringLiteral("torchscript"),
-                       QStringLiteral("http")});
+  grounder_->addItems(
+      {QStringLiteral("embedded"), QStringLiteral("oracle"), QStringLiteral("torchscript"), QStringLiteral("http")});
   timeout_ = new QDoubleSpinBox(this);
   timeout_->setObjectName(QStringLiteral("benchmarkTimeout"));
   timeout_->setRange(1, 86400);
@@ -186,9 +186,12 @@ void BenchmarkRunDialog::showProgress() {
   const BenchResult& r = job_->result();
   const int done = int(r.outcomes.size());
   QString origin;
-  if (job_->running()) origin = tr("running (%1 of %2 episodes)").arg(done).arg(job_->total());
-  else if (job_->partial()) origin = tr("partial result, cancelled (%1 of %2 episodes)").arg(done).arg(job_->total());
-  else origin = tr("finished (%1 episodes)").arg(done);
+  if (job_->running())
+    origin = tr("running (%1 of %2 episodes)").arg(done).arg(job_->total());
+  else if (job_->partial())
+    origin = tr("partial result, cancelled (%1 of %2 episodes)").arg(done).arg(job_->total());
+  else
+    origin = tr("finished (%1 episodes)").arg(done);
   panel_->showResult(r, origin);
 }
 
@@ -199,12 +202,11 @@ bool BenchmarkRunDialog::saveResult(const QString& path) {
     Q_EMIT errorOccurred(QStringLiteral("benchmark"), tr("cannot write %1: %2").arg(path, f.errorString()));
     return false;
   }
-  Q_EMIT message(QStringLiteral("benchmark"),
-                 job_->partial() ? tr("partial result (%1 of %2 episodes) saved to %3")
-                                       .arg(job_->result().outcomes.size())
-                                       .arg(job_->total())
-                                       .arg(path)
-                                 : tr("result saved to %1").arg(path));
+  Q_EMIT message(QStringLiteral("benchmark"), job_->partial() ? tr("partial result (%1 of %2 episodes) saved to %3")
+                                                                    .arg(job_->result().outcomes.size())
+                                                                    .arg(job_->total())
+                                                                    .arg(path)
+                                                              : tr("result saved to %1").arg(path));
   return true;
 }
 
@@ -226,8 +228,8 @@ QString BenchmarkRunDialog::statusText() const { return statusRaw_; }
 
 void BenchmarkRunDialog::retranslate() {
   setWindowTitle(tr("Run benchmark"));
-  const QString labels[] = {tr("Tasks"), tr("Episodes per task"), tr("Workers"), tr("Variant"), tr("Grounder"),
-                            tr("Timeout per episode (s)")};
+  const QString labels[] = {tr("Tasks"),   tr("Episodes per task"), tr("Workers"),
+                            tr("Variant"), tr("Grounder"),          tr("Timeout per episode (s)")};
   for (int i = 0; i < form_->rowCount(); ++i)
     if (auto* item = form_->itemAt(i, QFormLayout::LabelRole))
       if (auto* label = qobject_cast<QLabel*>(item->widget())) label->setText(labels[i]);

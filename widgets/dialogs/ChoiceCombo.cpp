@@ -1,4 +1,4 @@
-#include "dialogs/ChoiceCombo.h"
+#include "widgets/dialogs/ChoiceCombo.h"
 
 #include <QComboBox>
 
@@ -10,7 +10,9 @@ QStringList grounderNames() {
   return {QStringLiteral("embedded"), QStringLiteral("oracle"), QStringLiteral("torchscript"), QStringLiteral("http")};
 }
 
-QStringList variantNames() { return {QStringLiteral("full"), QStringLiteral("no-prompt"), QStringLiteral("no-affordance")}; }
+QStringList variantNames() {
+  return {QStringLiteral("full"), QStringLiteral("no-prompt"), QStringLiteral("no-affordance")};
+}
 
 QComboBox* choiceCombo(const QString& objectName, const QStringList& items, QWidget* parent) {
   auto* c = new QComboBox(parent);

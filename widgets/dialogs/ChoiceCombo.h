@@ -10,9 +10,9 @@ class QWidget;
 
 namespace adarpg::widgets {
 
-QStringList reasonerNames();  ///< offline, openai
-QStringList grounderNames();  ///< embedded, oracle, torchscript, http
-QStringList variantNames();   ///< full, no-prompt, no-affordance
+QStringList reasonerNames(); ///< offline, openai
+QStringList grounderNames(); ///< embedded, oracle, torchscript, http
+QStringList variantNames();  ///< full, no-prompt, no-affordance
 
 /// A non-editable combo named `objectName` offering `items`.
 QComboBox* choiceCombo(const QString& objectName, const QStringList& items, QWidget* parent);

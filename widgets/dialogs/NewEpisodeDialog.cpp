@@ -1,6 +1,6 @@
-#include "dialogs/NewEpisodeDialog.h"
+#include "widgets/dialogs/NewEpisodeDialog.h"
 
-#include "dialogs/ChoiceCombo.h"
+#include "widgets/dialogs/ChoiceCombo.h"
 
 #include <QComboBox>
 #include <QDialogButtonBox>

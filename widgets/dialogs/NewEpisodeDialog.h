@@ -2,7 +2,7 @@
 /// Episode > New episode with backends… : the task, the seed, the reasoner, the grounder and
 /// the variant of the next episode in one dialog (the rest of the backends' settings, endpoints
 /// and model files, stay in Settings).
-#include "episode/BackendFactory.h"
+#include "core/episode/BackendFactory.h"
 
 #include <QDialog>
 

@@ -1,6 +1,6 @@
-#include "dialogs/SettingsDialog.h"
+#include "widgets/dialogs/SettingsDialog.h"
 
-#include "dialogs/ChoiceCombo.h"
+#include "widgets/dialogs/ChoiceCombo.h"
 
 #include <QComboBox>
 #include <QDialogButtonBox>

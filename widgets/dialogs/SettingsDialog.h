@@ -4,7 +4,7 @@
 /// and step sizes. It edits values only; SettingsReaction stores and applies them. There is
 /// no field for the API key: it is read from OPENAI_API_KEY, and the dialog says whether
 /// that is set.
-#include "episode/BackendFactory.h"
+#include "core/episode/BackendFactory.h"
 
 #include <QDialog>
 

@@ -1,4 +1,4 @@
-#include "dialogs/ShortcutsDialog.h"
+#include "widgets/dialogs/ShortcutsDialog.h"
 
 #include <QAction>
 #include <QDialogButtonBox>

@@ -1,7 +1,7 @@
-#include "measure/AffordanceViewBench.h"
+#include "widgets/measure/AffordanceViewBench.h"
 
-#include "views/AffordanceView.h"
-#include "views/VtkView.h"
+#include "widgets/views/AffordanceView.h"
+#include "widgets/views/VtkView.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>

@@ -1,7 +1,7 @@
-#include "measure/EventLoopProbe.h"
+#include "widgets/measure/EventLoopProbe.h"
 
-#include "session/EpisodeSession.h"
-#include "measure/ThreadCpuTime.h"
+#include "widgets/session/EpisodeSession.h"
+#include "widgets/measure/ThreadCpuTime.h"
 
 namespace adarpg::widgets {
 

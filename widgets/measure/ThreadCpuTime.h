@@ -24,7 +24,9 @@ inline double threadCpuMs() {
 inline double threadRunQueueWaitMs() {
   thread_local const struct Schedstat {
     int fd = ::open("/proc/thread-self/schedstat", O_RDONLY | O_CLOEXEC);
-    ~Schedstat() { if (fd >= 0) ::close(fd); }
+    ~Schedstat() {
+      if (fd >= 0) ::close(fd);
+    }
   } file;
   const int fd = file.fd;
   if (fd < 0) return 0;

@@ -1,5 +1,5 @@
-#include "measure/TimedApplication.h"
-#include "measure/ThreadCpuTime.h"
+#include "widgets/measure/TimedApplication.h"
+#include "widgets/measure/ThreadCpuTime.h"
 
 #include <QEvent>
 #include <QJsonObject>

@@ -1,6 +1,6 @@
-#include "panels/BenchmarkPanel.h"
+#include "widgets/panels/BenchmarkPanel.h"
 
-#include "common/Error.h"
+#include "core/common/Error.h"
 
 #include <QBarCategoryAxis>
 #include <QBarSeries>
@@ -84,7 +84,8 @@ void BenchmarkPanel::showResult(const BenchResult& r, const QString& origin) {
     const int row = table_->rowCount();
     table_->insertRow(row);
     QStringList failures;
-    for (const auto& [reason, n] : s.failures) failures << QStringLiteral("%1 × %2").arg(n).arg(QString::fromStdString(reason));
+    for (const auto& [reason, n] : s.failures)
+      failures << QStringLiteral("%1 × %2").arg(n).arg(QString::fromStdString(reason));
     const QStringList cells = {QString::fromStdString(task),
                                QString::number(s.episodes),
                                QString::number(s.successes),

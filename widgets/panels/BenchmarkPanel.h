@@ -3,7 +3,7 @@
 /// (episodes, successes, success rate with its spread over repeats, median wall time,
 /// failure reasons) beside a bar chart of the success rates (Qt Charts), under the exact
 /// configuration the result names: the backend of every stage and the content hashes.
-#include "episode/BenchTable.h"
+#include "core/episode/BenchTable.h"
 
 #include <QString>
 #include <QWidget>

@@ -1,6 +1,6 @@
-#include "panels/CameraPanel.h"
+#include "widgets/panels/CameraPanel.h"
 
-#include "views/CameraView.h"
+#include "widgets/views/CameraView.h"
 
 #include <QAction>
 #include <QActionGroup>
@@ -41,9 +41,8 @@ CameraPanel::CameraPanel(QWidget* parent) : QWidget(parent) {
 
   connect(rgb_, &QAction::triggered, this, [this] { view_->setChannel(CameraView::Channel::Rgb); });
   connect(depth_, &QAction::triggered, this, [this] { view_->setChannel(CameraView::Channel::Depth); });
-  connect(view_, &CameraView::channelChanged, this, [this](CameraView::Channel c) {
-    (c == CameraView::Channel::Depth ? depth_ : rgb_)->setChecked(true);
-  });
+  connect(view_, &CameraView::channelChanged, this,
+          [this](CameraView::Channel c) { (c == CameraView::Channel::Depth ? depth_ : rgb_)->setChecked(true); });
   retranslate();
 }
 

@@ -1,4 +1,4 @@
-#include "panels/DescriptionPanel.h"
+#include "widgets/panels/DescriptionPanel.h"
 
 #include <QEvent>
 #include <QLabel>

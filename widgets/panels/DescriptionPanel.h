@@ -1,7 +1,7 @@
 #pragma once
 /// The part description panel: the reasoner's description, editable, and a button that makes
 /// the edited text the grounding prompt (the next step grounds it again).
-#include "episode/Episode.h"
+#include "core/episode/Episode.h"
 
 #include <QWidget>
 

@@ -1,4 +1,4 @@
-#include "panels/LogPanel.h"
+#include "widgets/panels/LogPanel.h"
 
 #include <QFontDatabase>
 #include <QTime>
@@ -27,8 +27,8 @@ void LogPanel::appendLine(const QString& stage, const QString& message, bool err
                              : tr("%1  %2: %3").arg(time, stage, message);
   // Rich text only for the colour; the message itself is escaped.
   const QString colour = error ? QStringLiteral("#c00000") : palette().color(QPalette::Text).name();
-  appendHtml(QStringLiteral("<span style=\"color:%1; white-space:pre-wrap\">%2</span>")
-                 .arg(colour, text.toHtmlEscaped()));
+  appendHtml(
+      QStringLiteral("<span style=\"color:%1; white-space:pre-wrap\">%2</span>").arg(colour, text.toHtmlEscaped()));
 }
 
 } // namespace adarpg::widgets

@@ -1,4 +1,4 @@
-#include "panels/LossChart.h"
+#include "widgets/panels/LossChart.h"
 
 #include <QChart>
 #include <QChartView>

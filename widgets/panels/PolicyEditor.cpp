@@ -1,5 +1,5 @@
-#include "panels/PolicyEditor.h"
-#include "panels/PythonHighlighter.h"
+#include "widgets/panels/PolicyEditor.h"
+#include "widgets/panels/PythonHighlighter.h"
 
 #include <algorithm>
 
@@ -29,8 +29,10 @@ protected:
     if (e->type() == QEvent::ToolTip) {
       auto* help = static_cast<QHelpEvent*>(e);
       const QString message = editor_->errorMessageAt(help->pos().y());
-      if (message.isEmpty()) QToolTip::hideText();
-      else QToolTip::showText(help->globalPos(), message, this);
+      if (message.isEmpty())
+        QToolTip::hideText();
+      else
+        QToolTip::showText(help->globalPos(), message, this);
       return true;
     }
     return QWidget::event(e);
@@ -63,9 +65,7 @@ PolicyEditor::PolicyEditor(QWidget* parent) : QPlainTextEdit(parent) {
   retranslate();
 }
 
-void PolicyEditor::retranslate() {
-  setPlaceholderText(tr("The policy code appears here after the plan stage."));
-}
+void PolicyEditor::retranslate() { setPlaceholderText(tr("The policy code appears here after the plan stage.")); }
 
 void PolicyEditor::changeEvent(QEvent* event) {
   if (event->type() == QEvent::LanguageChange) retranslate();
@@ -81,8 +81,10 @@ int PolicyEditor::gutterWidth() const {
 void PolicyEditor::updateGutterWidth() { setViewportMargins(gutterWidth(), 0, 0, 0); }
 
 void PolicyEditor::updateGutter(const QRect& rect, int dy) {
-  if (dy) gutter_->scroll(0, dy);
-  else gutter_->update(0, rect.y(), gutter_->width(), rect.height());
+  if (dy)
+    gutter_->scroll(0, dy);
+  else
+    gutter_->update(0, rect.y(), gutter_->width(), rect.height());
   if (rect.contains(viewport()->rect())) updateGutterWidth();
 }
 
@@ -131,8 +133,10 @@ bool PolicyEditor::viewportEvent(QEvent* event) {
   if (event->type() == QEvent::ToolTip) {
     auto* help = static_cast<QHelpEvent*>(event);
     const QString message = errorMessageAt(help->pos().y());
-    if (message.isEmpty()) QToolTip::hideText();
-    else QToolTip::showText(help->globalPos(), message, viewport());
+    if (message.isEmpty())
+      QToolTip::hideText();
+    else
+      QToolTip::showText(help->globalPos(), message, viewport());
     return true;
   }
   return QPlainTextEdit::viewportEvent(event);

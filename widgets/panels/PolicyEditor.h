@@ -3,7 +3,7 @@
 /// the cursor line shaded and, while the policy executes, the line of the current skill call
 /// marked (so the skill-call list and the code can be read side by side), and the lines a
 /// failed run blamed (a traceback, a sandbox refusal) marked with their message as tooltip.
-#include "policy/PolicyRunner.h"
+#include "core/policy/PolicyRunner.h"
 
 #include <QMap>
 #include <QPlainTextEdit>

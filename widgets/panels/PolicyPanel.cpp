@@ -1,6 +1,6 @@
-#include "panels/PolicyPanel.h"
-#include "panels/PolicyEditor.h"
-#include "views/StatusLine.h"
+#include "widgets/panels/PolicyPanel.h"
+#include "widgets/panels/PolicyEditor.h"
+#include "widgets/views/StatusLine.h"
 
 #include <QEvent>
 #include <QHBoxLayout>
@@ -39,9 +39,12 @@ void PolicyPanel::retranslate() {
   apply_->setToolTip(tr("Run this code at the execute stage instead of the generated plan"));
   revert_->setText(tr("Revert to generated"));
   revert_->setToolTip(tr("Put the code the reasoner wrote back in the editor (Ctrl+Z undoes it)"));
-  if (shown_.empty()) origin_->setLine({});
-  else if (codeSource_ == "file") origin_->setLine(tr("From a policy file"));
-  else if (codeSource_ == "operator") origin_->setLine(tr("Edited by the operator"));
+  if (shown_.empty())
+    origin_->setLine({});
+  else if (codeSource_ == "file")
+    origin_->setLine(tr("From a policy file"));
+  else if (codeSource_ == "operator")
+    origin_->setLine(tr("Edited by the operator"));
   else
     origin_->setLine(tr("Written by the %1 reasoner")
                          .arg(policyBackend_.empty() ? tr("unknown") : QString::fromStdString(policyBackend_)));

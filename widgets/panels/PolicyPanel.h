@@ -2,7 +2,7 @@
 /// The policy panel: the code the reasoner wrote, editable, a button that makes the edited
 /// code the one the execute stage runs, and one that puts the generated code back in the editor
 /// (an edit like any other: Ctrl+Z takes it back). The lines a failed run blamed are marked.
-#include "episode/Episode.h"
+#include "core/episode/Episode.h"
 
 #include <QWidget>
 

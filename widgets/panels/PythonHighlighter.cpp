@@ -1,5 +1,5 @@
-#include "panels/PythonHighlighter.h"
-#include "skills/SkillApi.h"
+#include "widgets/panels/PythonHighlighter.h"
+#include "core/skills/SkillApi.h"
 
 #include <QRegularExpression>
 
@@ -7,19 +7,17 @@ namespace adarpg::widgets {
 namespace {
 
 const QSet<QString>& keywords() {
-  static const QSet<QString> k = {
-      "False", "None",   "True",    "and",    "as",       "assert", "async",  "await",
-      "break", "class",  "continue", "def",   "del",      "elif",   "else",   "except",
-      "finally", "for",  "from",    "global", "if",       "import", "in",     "is",
-      "lambda", "nonlocal", "not",  "or",     "pass",     "raise",  "return", "try",
-      "while", "with",   "yield"};
+  static const QSet<QString> k = {"False",  "None",   "True",    "and",      "as",       "assert", "async",
+                                  "await",  "break",  "class",   "continue", "def",      "del",    "elif",
+                                  "else",   "except", "finally", "for",      "from",     "global", "if",
+                                  "import", "in",     "is",      "lambda",   "nonlocal", "not",    "or",
+                                  "pass",   "raise",  "return",  "try",      "while",    "with",   "yield"};
   return k;
 }
 
 const QSet<QString>& builtins() {
-  static const QSet<QString> b = {"abs", "all",  "any",   "bool",  "dict", "enumerate", "float",
-                                  "int", "len",  "list",  "max",   "min",  "print",     "range",
-                                  "round", "str", "sum",  "tuple", "zip"};
+  static const QSet<QString> b = {"abs", "all", "any",   "bool",  "dict",  "enumerate", "float", "int",   "len", "list",
+                                  "max", "min", "print", "range", "round", "str",       "sum",   "tuple", "zip"};
   return b;
 }
 
@@ -78,8 +76,8 @@ int PythonHighlighter::string(const QString& text, int start, int quote) {
 }
 
 void PythonHighlighter::highlightBlock(const QString& text) {
-  static const QRegularExpression number(
-      QStringLiteral(R"((0[xX][0-9a-fA-F_]+|0[oO][0-7_]+|0[bB][01_]+|(\d[\d_]*\.?[\d_]*|\.\d[\d_]*)([eE][+-]?\d+)?[jJ]?))"));
+  static const QRegularExpression number(QStringLiteral(
+      R"((0[xX][0-9a-fA-F_]+|0[oO][0-7_]+|0[bB][01_]+|(\d[\d_]*\.?[\d_]*|\.\d[\d_]*)([eE][+-]?\d+)?[jJ]?))"));
   setCurrentBlockState(Normal);
   int i = 0;
   const int prev = previousBlockState();
@@ -115,10 +113,14 @@ void PythonHighlighter::highlightBlock(const QString& text) {
         if (currentBlockState() != Normal) return;
         continue;
       }
-      if (afterDef) setFormat(i, j - i, definition_);
-      else if (keywords().contains(word)) setFormat(i, j - i, keyword_);
-      else if (skillNames().contains(word)) setFormat(i, j - i, skill_);
-      else if (builtins().contains(word)) setFormat(i, j - i, builtin_);
+      if (afterDef)
+        setFormat(i, j - i, definition_);
+      else if (keywords().contains(word))
+        setFormat(i, j - i, keyword_);
+      else if (skillNames().contains(word))
+        setFormat(i, j - i, skill_);
+      else if (builtins().contains(word))
+        setFormat(i, j - i, builtin_);
       afterDef = word == QLatin1String("def") || word == QLatin1String("class");
       i = j;
       continue;

@@ -1,6 +1,6 @@
-#include "panels/ReasoningPanel.h"
+#include "widgets/panels/ReasoningPanel.h"
 
-#include "panels/DescriptionPanel.h"
+#include "widgets/panels/DescriptionPanel.h"
 
 #include <QEvent>
 #include <QLabel>
@@ -98,12 +98,11 @@ void ReasoningPanel::retranslate() {
                                               : tr("stage %1").arg(ms(s));
     return tr("%1: %2, %3").arg(who, tokens, latency);
   };
-  summary_->setText(tr("<b>Describe</b> %1<br><b>Plan</b> %2<br><b>Grounder</b> %3 &mdash; %4"
-                       "<br><b>Code from</b> %5")
-                        .arg(answer(Stage::Describe), answer(Stage::Plan),
-                             backendOf(r, "grounder").toHtmlEscaped(), ms(Stage::Ground),
-                             r.codeSource.empty() ? QStringLiteral("-")
-                                                  : QString::fromStdString(r.codeSource).toHtmlEscaped()));
+  summary_->setText(
+      tr("<b>Describe</b> %1<br><b>Plan</b> %2<br><b>Grounder</b> %3 &mdash; %4"
+         "<br><b>Code from</b> %5")
+          .arg(answer(Stage::Describe), answer(Stage::Plan), backendOf(r, "grounder").toHtmlEscaped(), ms(Stage::Ground),
+               r.codeSource.empty() ? QStringLiteral("-") : QString::fromStdString(r.codeSource).toHtmlEscaped()));
   QString sent;
   if (!r.instruction.empty()) sent += tr("Instruction: %1").arg(QString::fromStdString(r.instruction));
   if (!r.groundingPrompt.empty())

@@ -2,7 +2,7 @@
 /// The reasoning panel: which backend answered each reasoning stage and how long it took, the
 /// instruction and the text sent to the grounder, and the part description (editable: apply
 /// grounds it again, see DescriptionPanel).
-#include "episode/Episode.h"
+#include "core/episode/Episode.h"
 
 #include <QWidget>
 

@@ -1,5 +1,5 @@
-#include "panels/SkillCallsPanel.h"
-#include "skills/SkillApi.h"
+#include "widgets/panels/SkillCallsPanel.h"
+#include "core/skills/SkillApi.h"
 
 #include <QEvent>
 #include <QHeaderView>
@@ -25,9 +25,7 @@ void SkillCallsPanel::changeEvent(QEvent* event) {
   QTreeWidget::changeEvent(event);
 }
 
-QString SkillCallsPanel::argumentsOf(const SkillCall& c) {
-  return QString::fromStdString(adarpg::argumentsOf(c));
-}
+QString SkillCallsPanel::argumentsOf(const SkillCall& c) { return QString::fromStdString(adarpg::argumentsOf(c)); }
 
 void SkillCallsPanel::append(const SkillEvent& e) {
   auto* item = new QTreeWidgetItem(this);

@@ -1,7 +1,7 @@
 #pragma once
 /// The skill calls the policy made: source line, skill, arguments, the True/False feedback it
 /// got, and what was measured. Filled live while the policy executes.
-#include "episode/Episode.h"
+#include "core/episode/Episode.h"
 
 #include <QTreeWidget>
 

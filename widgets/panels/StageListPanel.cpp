@@ -1,4 +1,4 @@
-#include "panels/StageListPanel.h"
+#include "widgets/panels/StageListPanel.h"
 
 #include <QCoreApplication>
 #include <QEvent>
@@ -36,28 +36,28 @@ StageListPanel::StageListPanel(QWidget* parent) : QTreeWidget(parent) {
 QString StageListPanel::title(Stage stage) {
   // The paper's stage names; the command line and the records keep the English identifiers.
   switch (stage) {
-    case Stage::Capture: return tr("capture");
-    case Stage::Describe: return tr("describe");
-    case Stage::Ground: return tr("ground");
-    case Stage::Segment: return tr("segment");
-    case Stage::Lift: return tr("lift");
-    case Stage::Afford: return tr("afford");
-    case Stage::Plan: return tr("plan");
-    case Stage::Execute: return tr("execute");
-    case Stage::Judge: return tr("judge");
-    case Stage::Done: return tr("done");
+  case Stage::Capture: return tr("capture");
+  case Stage::Describe: return tr("describe");
+  case Stage::Ground: return tr("ground");
+  case Stage::Segment: return tr("segment");
+  case Stage::Lift: return tr("lift");
+  case Stage::Afford: return tr("afford");
+  case Stage::Plan: return tr("plan");
+  case Stage::Execute: return tr("execute");
+  case Stage::Judge: return tr("judge");
+  case Stage::Done: return tr("done");
   }
   return QString::fromUtf8(toString(stage));
 }
 
 QString StageListPanel::statusText(Status status) {
   switch (status) {
-    case Status::None: return {};
-    case Status::Next: return tr("next");
-    case Status::Running: return tr("running");
-    case Status::Failed: return tr("failed");
-    case Status::Done: return tr("done");
-    case Status::Skipped: return tr("skipped");
+  case Status::None: return {};
+  case Status::Next: return tr("next");
+  case Status::Running: return tr("running");
+  case Status::Failed: return tr("failed");
+  case Status::Done: return tr("done");
+  case Status::Skipped: return tr("skipped");
   }
   return {};
 }
@@ -107,7 +107,9 @@ QString StageListPanel::statusOf(Stage stage) const {
   return item ? item->text(StatusColumn) : QString();
 }
 
-void StageListPanel::markRunning(Stage stage) { setStatus(stage, Status::Running, palette().color(QPalette::Highlight)); }
+void StageListPanel::markRunning(Stage stage) {
+  setStatus(stage, Status::Running, palette().color(QPalette::Highlight));
+}
 
 void StageListPanel::showRecord(const EpisodeRecord& r, Stage next, bool haveEpisode) {
   const int nextIndex = next == Stage::Done ? indexOf(Stage::Done) : indexOf(next);

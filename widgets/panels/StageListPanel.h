@@ -1,7 +1,7 @@
 #pragma once
 /// The stage list: every stage of the episode with its status (done, next, running, failed,
 /// skipped) and how long it took.
-#include "episode/Episode.h"
+#include "core/episode/Episode.h"
 
 #include <QTreeWidget>
 

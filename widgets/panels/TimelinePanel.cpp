@@ -1,7 +1,7 @@
-#include "panels/TimelinePanel.h"
+#include "widgets/panels/TimelinePanel.h"
 
-#include "panels/SkillCallsPanel.h"
-#include "panels/StageListPanel.h"
+#include "widgets/panels/SkillCallsPanel.h"
+#include "widgets/panels/StageListPanel.h"
 
 #include <QLabel>
 #include <QSplitter>
@@ -30,7 +30,8 @@ TimelinePanel::TimelinePanel(QWidget* parent) : QWidget(parent) {
 
   connect(stages_, &QTreeWidget::itemClicked, this, [this](QTreeWidgetItem* item) {
     const int i = stages_->indexOfTopLevelItem(item);
-    if (i >= 0 && i < static_cast<int>(allStages().size())) Q_EMIT stageActivated(allStages()[static_cast<std::size_t>(i)]);
+    if (i >= 0 && i < static_cast<int>(allStages().size()))
+      Q_EMIT stageActivated(allStages()[static_cast<std::size_t>(i)]);
   });
   connect(calls_, &QTreeWidget::itemClicked, this, [this](QTreeWidgetItem* item) {
     const int i = calls_->indexOfTopLevelItem(item);

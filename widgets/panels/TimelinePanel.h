@@ -1,8 +1,8 @@
 #pragma once
 /// The episode timeline: the stages with their status and time above, the policy's skill
 /// calls with their feedback below. Clicking a stage or a call asks for its artifacts.
-#include "episode/Episode.h"
-#include "session/EpisodeMetaTypes.h"
+#include "core/episode/Episode.h"
+#include "widgets/session/EpisodeMetaTypes.h"
 
 #include <QWidget>
 

@@ -1,6 +1,6 @@
-#include "reactions/BenchmarkReaction.h"
+#include "widgets/reactions/BenchmarkReaction.h"
 
-#include "panels/BenchmarkPanel.h"
+#include "widgets/panels/BenchmarkPanel.h"
 
 #include <QAction>
 #include <QDialog>

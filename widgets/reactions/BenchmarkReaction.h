@@ -2,7 +2,7 @@
 /// File > Open benchmark result (Ctrl+B): reads a result of `adarpg bench --json` and shows it
 /// in a BenchmarkPanel window beside the console (not modal). A file that is not a result is
 /// reported through errorOccurred (the log panel).
-#include "reactions/Reaction.h"
+#include "widgets/reactions/Reaction.h"
 
 class QDialog;
 

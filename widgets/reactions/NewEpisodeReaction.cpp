@@ -1,11 +1,11 @@
-#include "reactions/NewEpisodeReaction.h"
+#include "widgets/reactions/NewEpisodeReaction.h"
 
-#include "session/ConsoleSettings.h"
-#include "session/EpisodeSession.h"
-#include "session/SessionActivity.h"
-#include "window/EpisodeToolBar.h"
-#include "dialogs/NewEpisodeDialog.h"
-#include "reactions/SettingsReaction.h"
+#include "widgets/session/ConsoleSettings.h"
+#include "widgets/session/EpisodeSession.h"
+#include "widgets/session/SessionActivity.h"
+#include "widgets/window/EpisodeToolBar.h"
+#include "widgets/dialogs/NewEpisodeDialog.h"
+#include "widgets/reactions/SettingsReaction.h"
 
 #include <QAction>
 #include <QSettings>

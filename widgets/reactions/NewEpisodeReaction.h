@@ -3,7 +3,7 @@
 /// toolbar's task and seed and the stored backends; on OK the backends are made and stored as
 /// Settings would (SettingsReaction::apply) and the episode starts. A backend that cannot be
 /// made starts nothing and says why in the log.
-#include "reactions/Reaction.h"
+#include "widgets/reactions/Reaction.h"
 
 #include <QStringList>
 
@@ -20,8 +20,8 @@ class SettingsReaction;
 class NewEpisodeReaction : public Reaction {
   Q_OBJECT
 public:
-  NewEpisodeReaction(EpisodeToolBar& toolBar, SettingsReaction& settings, EpisodeSession& session,
-                     QStringList tasks, QWidget* dialogParent);
+  NewEpisodeReaction(EpisodeToolBar& toolBar, SettingsReaction& settings, EpisodeSession& session, QStringList tasks,
+                     QWidget* dialogParent);
   void retranslate() override;
 
   /// What OK does: apply the backends (made off the GUI thread), then start `task` with `seed`

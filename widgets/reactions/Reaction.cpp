@@ -1,6 +1,6 @@
-#include "reactions/Reaction.h"
+#include "widgets/reactions/Reaction.h"
 
-#include "session/SessionActivity.h"
+#include "widgets/session/SessionActivity.h"
 
 #include <QAction>
 #include <QKeySequence>

@@ -27,8 +27,7 @@ protected:
   /// An action named `objectName` with `shortcut`, parented to `dialogParent`, which also
   /// parents the reaction's dialogs. `activity`: what the action waits for; null for one that
   /// never waits. Subclasses call retranslate() and updateState() once they are built.
-  Reaction(const char* objectName, const QKeySequence& shortcut, QWidget* dialogParent,
-           const SessionActivity* activity);
+  Reaction(const char* objectName, const QKeySequence& shortcut, QWidget* dialogParent, const SessionActivity* activity);
 
   /// What a trigger of action() does while mayAct().
   virtual void act() = 0;

@@ -1,8 +1,8 @@
-#include "reactions/RecordFolderReaction.h"
+#include "widgets/reactions/RecordFolderReaction.h"
 
-#include "session/EpisodeSession.h"
-#include "session/SessionActivity.h"
-#include "episode/EpisodeFolder.h"
+#include "widgets/session/EpisodeSession.h"
+#include "widgets/session/SessionActivity.h"
+#include "core/episode/EpisodeFolder.h"
 
 #include <QAction>
 #include <QFileDialog>
@@ -60,7 +60,8 @@ void RecordFolderReaction::setBusy(bool busy) {
 
 void RecordFolderReaction::openFolder(const QString& dir) {
   if (!mayAct()) {
-    Q_EMIT errorOccurred(QStringLiteral("record"), tr("%1 was not opened: wait until the running work is done").arg(dir));
+    Q_EMIT errorOccurred(QStringLiteral("record"),
+                         tr("%1 was not opened: wait until the running work is done").arg(dir));
     return;
   }
   setBusy(true);

@@ -3,8 +3,8 @@
 /// EpisodeFolder.h writes and reads them. Reading and writing run on a pool thread, so the
 /// window never waits on the disk; failures are reported through errorOccurred (the log panel),
 /// never by a modal box.
-#include "episode/Episode.h"
-#include "reactions/Reaction.h"
+#include "core/episode/Episode.h"
+#include "widgets/reactions/Reaction.h"
 
 #include <QString>
 

@@ -1,8 +1,8 @@
-#include "reactions/RerunReaction.h"
+#include "widgets/reactions/RerunReaction.h"
 
-#include "panels/StageListPanel.h"
-#include "session/EpisodeSession.h"
-#include "session/SessionActivity.h"
+#include "widgets/panels/StageListPanel.h"
+#include "widgets/session/EpisodeSession.h"
+#include "widgets/session/SessionActivity.h"
 
 #include <QAction>
 

@@ -3,7 +3,7 @@
 /// stage selected in the timeline, in a fresh scene, with the earlier stages' recorded
 /// artifacts (StageRerun.h). Enabled when the worker is idle, no backends are being made, a
 /// record is shown and a stage is selected.
-#include "reactions/Reaction.h"
+#include "widgets/reactions/Reaction.h"
 
 namespace adarpg::widgets {
 

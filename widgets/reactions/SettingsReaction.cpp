@@ -1,11 +1,11 @@
-#include "reactions/SettingsReaction.h"
+#include "widgets/reactions/SettingsReaction.h"
 
-#include "session/ConsoleSettings.h"
-#include "session/EpisodeSession.h"
-#include "session/SessionActivity.h"
-#include "dialogs/SettingsDialog.h"
-#include "common/Error.h"
-#include "episode/BackendFactory.h"
+#include "widgets/session/ConsoleSettings.h"
+#include "widgets/session/EpisodeSession.h"
+#include "widgets/session/SessionActivity.h"
+#include "widgets/dialogs/SettingsDialog.h"
+#include "core/common/Error.h"
+#include "core/episode/BackendFactory.h"
 
 #include <QAction>
 #include <QFutureWatcher>

@@ -5,8 +5,8 @@
 /// many seconds), so the window keeps drawing and taking input; while they are made the
 /// reaction is busy and the main window starts nothing. A backend that cannot be made keeps
 /// the stored choice and says why in the log; episodes go on with the backends they had.
-#include "episode/Episode.h"
-#include "reactions/Reaction.h"
+#include "core/episode/Episode.h"
+#include "widgets/reactions/Reaction.h"
 
 #include <functional>
 

@@ -1,12 +1,12 @@
-#include "session/AffordanceTrainingJob.h"
+#include "widgets/session/AffordanceTrainingJob.h"
 
-#include "session/ThreadPriority.h"
+#include "widgets/session/ThreadPriority.h"
 
-#include "affordance/AffordanceTraining.h"
-#include "affordance/PartDataset.h"
-#include "affordance/PartLibrary.h"
-#include "affordance/PointNet2.h"
-#include "common/Error.h"
+#include "core/affordance/AffordanceTraining.h"
+#include "core/affordance/PartDataset.h"
+#include "core/affordance/PartLibrary.h"
+#include "core/affordance/PointNet2.h"
+#include "core/common/Error.h"
 
 #include <QCoreApplication>
 #include <QFile>
@@ -54,8 +54,10 @@ QString AffordanceTrainingJob::partialPath(const QString& weightsFile) {
 
 bool AffordanceTrainingJob::start(const TrainingRequest& request) {
   QString problem;
-  if (running_) problem = tr("a training is already running");
-  else if (request.weightsFile.trimmed().isEmpty()) problem = tr("no weights file was given");
+  if (running_)
+    problem = tr("a training is already running");
+  else if (request.weightsFile.trimmed().isEmpty())
+    problem = tr("no weights file was given");
   else if (request.epochs < 1 || request.batch < 1 || request.threads < 1 || request.views < 0 ||
            !(request.learningRate > 0))
     problem = tr("epochs, batch and threads must be positive, views not negative and the learning rate above 0");

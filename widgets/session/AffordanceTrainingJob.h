@@ -19,16 +19,16 @@ namespace adarpg::widgets {
 /// What to train: the options of `adarpg affordance train`, with its defaults (those of
 /// TrainingOptions; test_training_dialog checks they agree).
 struct TrainingRequest {
-  QString weightsFile;        ///< replaced when training finishes; its "_loss.csv" beside it too
-  QString dataDir;            ///< a part set of `affordance generate`; empty: generate one
-  int views = 4;              ///< views per part when generating
-  bool wholeObject = false;   ///< the whole-object baseline's data
+  QString weightsFile;      ///< replaced when training finishes; its "_loss.csv" beside it too
+  QString dataDir;          ///< a part set of `affordance generate`; empty: generate one
+  int views = 4;            ///< views per part when generating
+  bool wholeObject = false; ///< the whole-object baseline's data
   int epochs = 8;
   int batch = 8;
   int points = 2048;
   double learningRate = 5e-3;
   quint64 seed = 1;
-  int threads = 1;            ///< libtorch and OpenBLAS threads (1: repeatable)
+  int threads = 1; ///< libtorch and OpenBLAS threads (1: repeatable)
 };
 
 class AffordanceTrainingJob : public QObject {

@@ -1,10 +1,10 @@
-#include "session/BenchmarkRunJob.h"
+#include "widgets/session/BenchmarkRunJob.h"
 
-#include "session/ThreadPriority.h"
+#include "widgets/session/ThreadPriority.h"
 
-#include "common/Error.h"
-#include "episode/BenchWorkers.h"
-#include "episode/ContentHashes.h"
+#include "core/common/Error.h"
+#include "core/episode/BenchWorkers.h"
+#include "core/episode/ContentHashes.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -69,37 +69,39 @@ bool BenchmarkRunJob::start(const BenchmarkRequest& request) {
   clock_.start();
   Q_EMIT runningChanged(true);
 
-  const QStringList extra = {QStringLiteral("--variant"), QString::fromStdString(request.settings.variant),
+  const QStringList extra = {QStringLiteral("--variant"),  QString::fromStdString(request.settings.variant),
                              QStringLiteral("--reasoner"), QString::fromStdString(request.settings.reasoner),
                              QStringLiteral("--grounder"), QString::fromStdString(request.settings.grounder)};
   auto shared = shared_;
-  thread_ = QThread::create([this, shared, jobs, extra, program, workers = request.workers,
-                             timeoutS = request.settings.timeoutS] {
-    // The workers inherit this nice value: the window is scheduled before them.
-    yieldToGuiThread(kLongJobNice);
-    WorkerPoolOptions o;
-    o.program = program;
-    o.extraArgs = extra;
-    o.workers = workers;
-    o.timeoutS = timeoutS;
-    o.cancelled = [shared] { return shared->cancel.load(); };
-    o.progress = [this, shared](const BenchOutcome& outcome, int done, int total) {
-      QMetaObject::invokeMethod(
-          this, [this, shared, outcome, done, total] {
-            if (shared == shared_) addOutcome(outcome, done, total);
-          },
-          Qt::QueuedConnection);
-    };
-    try {
-      shared->pool = runWorkerPool(jobs, o);
-    } catch (const std::exception& e) {
-      shared->error = QString::fromUtf8(e.what());
-    }
-  });
+  thread_ = QThread::create(
+      [this, shared, jobs, extra, program, workers = request.workers, timeoutS = request.settings.timeoutS] {
+        // The workers inherit this nice value: the window is scheduled before them.
+        yieldToGuiThread(kLongJobNice);
+        WorkerPoolOptions o;
+        o.program = program;
+        o.extraArgs = extra;
+        o.workers = workers;
+        o.timeoutS = timeoutS;
+        o.cancelled = [shared] { return shared->cancel.load(); };
+        o.progress = [this, shared](const BenchOutcome& outcome, int done, int total) {
+          QMetaObject::invokeMethod(
+              this,
+              [this, shared, outcome, done, total] {
+                if (shared == shared_) addOutcome(outcome, done, total);
+              },
+              Qt::QueuedConnection);
+        };
+        try {
+          shared->pool = runWorkerPool(jobs, o);
+        } catch (const std::exception& e) {
+          shared->error = QString::fromUtf8(e.what());
+        }
+      });
   thread_->setObjectName(QStringLiteral("benchmark-run"));
   thread_->setParent(this); // deleted with the job, after the destructor has waited for it
   // Queued after every progress report the thread posted, so end() sees all of them.
-  connect(thread_, &QThread::finished, this, [this, shared] { end(shared); }, Qt::QueuedConnection);
+  connect(
+      thread_, &QThread::finished, this, [this, shared] { end(shared); }, Qt::QueuedConnection);
   thread_->start();
   return true;
 }
@@ -136,9 +138,12 @@ void BenchmarkRunJob::end(std::shared_ptr<Shared> shared) {
     return !e.success && e.reason == out.front().reason &&
            (e.configError || e.reason.rfind("worker did not start", 0) == 0);
   });
-  if (refused) return Q_EMIT failed(tr("every episode failed the same way: %1").arg(QString::fromStdString(out.front().reason)));
-  if (partial_) Q_EMIT cancelled();
-  else Q_EMIT finished();
+  if (refused)
+    return Q_EMIT failed(tr("every episode failed the same way: %1").arg(QString::fromStdString(out.front().reason)));
+  if (partial_)
+    Q_EMIT cancelled();
+  else
+    Q_EMIT finished();
 }
 
 } // namespace adarpg::widgets

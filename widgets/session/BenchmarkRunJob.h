@@ -4,7 +4,7 @@
 /// on a thread of its own. Every finished episode is added to result() at once, so a table can
 /// fill while the run goes on; cancel() kills the running workers (with their children) and
 /// keeps what had finished as a partial result.
-#include "episode/BenchTable.h"
+#include "core/episode/BenchTable.h"
 
 #include <QElapsedTimer>
 #include <QObject>
@@ -19,9 +19,9 @@ namespace adarpg::widgets {
 
 /// What to run: the options of `adarpg bench`.
 struct BenchmarkRequest {
-  BenchSettings settings;  ///< tasks, episodes, variant, reasoner, grounder, timeout
+  BenchSettings settings; ///< tasks, episodes, variant, reasoner, grounder, timeout
   int workers = 1;
-  QString program;         ///< the adarpg binary; empty: workerProgram()
+  QString program; ///< the adarpg binary; empty: workerProgram()
 };
 
 class BenchmarkRunJob : public QObject {

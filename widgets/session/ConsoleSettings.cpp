@@ -1,6 +1,6 @@
-#include "session/ConsoleSettings.h"
+#include "widgets/session/ConsoleSettings.h"
 
-#include "session/SettingsKeys.h"
+#include "widgets/session/SettingsKeys.h"
 
 #include <QCoreApplication>
 #include <QFileInfo>
@@ -99,7 +99,8 @@ QStringList unreadableModelFiles(const BackendChoice& c) {
     const QFileInfo info(p);
     const QString name = QCoreApplication::translate("adarpg::widgets::SettingsDialog", what);
     if (!info.exists())
-      problems << QCoreApplication::translate("adarpg::widgets::SettingsDialog", "%1 file %2 does not exist").arg(name, p);
+      problems
+          << QCoreApplication::translate("adarpg::widgets::SettingsDialog", "%1 file %2 does not exist").arg(name, p);
     else if (!info.isFile() || !info.isReadable())
       problems << QCoreApplication::translate("adarpg::widgets::SettingsDialog", "%1 file %2 is not a readable file")
                       .arg(name, p);

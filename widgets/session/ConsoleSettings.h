@@ -1,7 +1,7 @@
 #pragma once
 /// The console's backend choice and skill parameters as stored in QSettings (SettingsKeys.h),
 /// with the built-in defaults for keys never written. The API key is not among them.
-#include "episode/BackendFactory.h"
+#include "core/episode/BackendFactory.h"
 
 #include <QStringList>
 

@@ -2,7 +2,7 @@
 /// The episode types that the console's signals carry (EpisodeWorker.h registers them for
 /// queued connections). Every header whose signals name one includes this one, so its moc
 /// output sees the declarations whatever the order the moc files are compiled in.
-#include "episode/Episode.h"
+#include "core/episode/Episode.h"
 
 #include <QMetaType>
 

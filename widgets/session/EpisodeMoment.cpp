@@ -1,6 +1,6 @@
-#include "session/EpisodeMoment.h"
+#include "widgets/session/EpisodeMoment.h"
 
-#include "panels/SkillCallsPanel.h"
+#include "widgets/panels/SkillCallsPanel.h"
 
 #include <QCoreApplication>
 
@@ -74,7 +74,8 @@ EpisodeMoment momentAtCall(const EpisodeRecord& r, int index) {
 
 QString describeCall(const EpisodeRecord& r, const EpisodeMoment& m, int index) {
   const SkillEvent& e = r.skillEvents.at(static_cast<std::size_t>(index));
-  const QString call = QStringLiteral("%1(%2)").arg(QString::fromStdString(e.call.name), SkillCallsPanel::argumentsOf(e.call));
+  const QString call = QStringLiteral("%1(%2)").arg(QString::fromStdString(e.call.name),
+                                                    SkillCallsPanel::argumentsOf(e.call));
   QString text = MomentText::tr("Call %1, line %2: %3 returned %4 in %5 ms")
                      .arg(index + 1)
                      .arg(e.call.line)
@@ -83,10 +84,11 @@ QString describeCall(const EpisodeRecord& r, const EpisodeMoment& m, int index) 
   if (!e.note.empty()) text += QStringLiteral(" (%1)").arg(QString::fromStdString(e.note));
   if (m.partGrounding >= 0) {
     const PartGrounding& g = r.partGroundings[static_cast<std::size_t>(m.partGrounding)];
-    text += QStringLiteral("\n") + MomentText::tr("Showing the part \"%1\" grounded at line %2%3")
-                                       .arg(QString::fromStdString(g.text))
-                                       .arg(g.line)
-                                       .arg(g.error.empty() ? QString() : MomentText::tr(": %1").arg(QString::fromStdString(g.error)));
+    text += QStringLiteral("\n") +
+            MomentText::tr("Showing the part \"%1\" grounded at line %2%3")
+                .arg(QString::fromStdString(g.text))
+                .arg(g.line)
+                .arg(g.error.empty() ? QString() : MomentText::tr(": %1").arg(QString::fromStdString(g.error)));
   } else {
     text += QStringLiteral("\n") + MomentText::tr("Showing the episode's capture, mask and cloud");
   }

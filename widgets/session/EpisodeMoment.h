@@ -2,7 +2,7 @@
 /// The artifacts of an episode at one moment of its timeline: after a stage, or at one skill
 /// call of the policy. The console shows them when a stage or a call is clicked, so that the
 /// operator can look back at the image, mask and cloud that a step worked from.
-#include "episode/Episode.h"
+#include "core/episode/Episode.h"
 
 #include <QString>
 

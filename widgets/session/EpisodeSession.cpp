@@ -1,8 +1,8 @@
-#include "session/EpisodeSession.h"
+#include "widgets/session/EpisodeSession.h"
 
-#include "session/SessionActivity.h"
-#include "session/StageRerun.h"
-#include "session/ThreadPriority.h"
+#include "widgets/session/SessionActivity.h"
+#include "widgets/session/StageRerun.h"
+#include "widgets/session/ThreadPriority.h"
 
 #include <QThread>
 
@@ -10,8 +10,7 @@
 
 namespace adarpg::widgets {
 
-EpisodeSession::EpisodeSession(EnvironmentFactory factory, Backends backends, EpisodeConfig config,
-                               QObject* parent)
+EpisodeSession::EpisodeSession(EnvironmentFactory factory, Backends backends, EpisodeConfig config, QObject* parent)
     : QObject(parent), config_(config), view_(makeRecordView(EpisodeRecord{})) {
   registerEpisodeMetaTypes();
   activity_ = new SessionActivity(this);
@@ -62,7 +61,8 @@ EpisodeSession::EpisodeSession(EnvironmentFactory factory, Backends backends, Ep
   connect(worker_, &EpisodeWorker::message, this, &EpisodeSession::message);
   connect(worker_, &EpisodeWorker::sceneChanged, this, &EpisodeSession::sceneChanged);
   // Runs on the new thread: the simulation, its camera and the policy sandbox yield to the GUI.
-  connect(thread_, &QThread::started, thread_, [] { yieldToGuiThread(kBackgroundNice); }, Qt::DirectConnection);
+  connect(
+      thread_, &QThread::started, thread_, [] { yieldToGuiThread(kBackgroundNice); }, Qt::DirectConnection);
   thread_->start();
 }
 
@@ -72,7 +72,8 @@ EpisodeSession::~EpisodeSession() {
   thread_->wait();
 }
 
-template <class F> void EpisodeSession::post(F&& call) {
+template <class F>
+void EpisodeSession::post(F&& call) {
   if (++pending_ == 1) {
     activity_->setBusy(SessionActivity::Work::Episode, true);
     Q_EMIT busyChanged(true);

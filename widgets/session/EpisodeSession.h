@@ -1,8 +1,8 @@
 #pragma once
 /// The GUI thread's handle on the episode: it owns the worker thread, forwards requests to
 /// it without blocking, keeps the latest copy of the record and knows whether work is pending.
-#include "session/EpisodeWorker.h"
-#include "episode/EpisodeRerun.h"
+#include "widgets/session/EpisodeWorker.h"
+#include "core/episode/EpisodeRerun.h"
 
 #include <QObject>
 
@@ -17,8 +17,7 @@ class SessionActivity;
 class EpisodeSession : public QObject {
   Q_OBJECT
 public:
-  EpisodeSession(EnvironmentFactory factory, Backends backends, EpisodeConfig config,
-                 QObject* parent = nullptr);
+  EpisodeSession(EnvironmentFactory factory, Backends backends, EpisodeConfig config, QObject* parent = nullptr);
   /// Stops a running stage and waits for the worker thread, which destroys the scene.
   ~EpisodeSession() override;
 
@@ -90,7 +89,8 @@ Q_SIGNALS:
   void sceneChanged(const adarpg::SceneSnapshot& snapshot);
 
 private:
-  template <class F> void post(F&& call);
+  template <class F>
+  void post(F&& call);
   void rerun(const EpisodeConfig& config);
   void finishRequest();
   void adopt(SharedRecordView view, Stage next);
@@ -105,7 +105,7 @@ private:
   int pending_ = 0;
   bool hasEpisode_ = false;
   bool loaded_ = false;
-  EpisodeConfig config_; ///< the template every episode starts from
+  EpisodeConfig config_;  ///< the template every episode starts from
   SharedRecordView view_; ///< shared with the worker's thread, which made it; never modified
   Stage next_ = Stage::Capture;
   bool executing_ = false; ///< the execute stage has started and not finished

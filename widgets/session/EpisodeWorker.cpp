@@ -1,4 +1,4 @@
-#include "session/EpisodeWorker.h"
+#include "widgets/session/EpisodeWorker.h"
 
 #include <exception>
 
@@ -16,9 +16,7 @@ EpisodeWorker::EpisodeWorker(EnvironmentFactory factory, Backends backends, Epis
     : factory_(std::move(factory)), backends_(std::move(backends)), config_(std::move(config)) {
   registerEpisodeMetaTypes();
   // Called on this thread, inside the policy run, as a call starts to wait.
-  gate_->setWaitingObserver([this](const SkillCall& c) {
-    Q_EMIT callWaiting(c.line, QString::fromStdString(c.name));
-  });
+  gate_->setWaitingObserver([this](const SkillCall& c) { Q_EMIT callWaiting(c.line, QString::fromStdString(c.name)); });
 }
 
 EpisodeWorker::~EpisodeWorker() {
@@ -153,8 +151,7 @@ void EpisodeWorker::runToEnd() {
 }
 
 void EpisodeWorker::runStages() {
-  while (!stopped() && !pause_ && runOneStage()) {
-  }
+  while (!stopped() && !pause_ && runOneStage()) {}
   if (episode_ && !episode_->finished() && (cancel_ || pause_))
     Q_EMIT message(QStringLiteral("episode"), cancel_ ? tr("stopped by the operator") : tr("paused by the operator"));
 }

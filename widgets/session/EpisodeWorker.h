@@ -2,10 +2,10 @@
 /// The episode's own thread of work: it owns the Environment and the Episode and runs every
 /// stage there. Rendering contexts (EGL) belong to the thread that made them, so the scene is
 /// created, captured from and destroyed on this object's thread only.
-#include "views/RecordView.h"
-#include "episode/Episode.h"
-#include "policy/StepGate.h"
-#include "session/EpisodeMetaTypes.h"
+#include "widgets/views/RecordView.h"
+#include "core/episode/Episode.h"
+#include "core/policy/StepGate.h"
+#include "widgets/session/EpisodeMetaTypes.h"
 
 #include <QElapsedTimer>
 #include <QMetaType>
@@ -21,8 +21,7 @@
 namespace adarpg::widgets {
 
 /// Makes the scene of `task` for `seed`. Called on the worker thread; may throw.
-using EnvironmentFactory =
-    std::function<std::unique_ptr<Environment>(const std::string& task, std::uint64_t seed)>;
+using EnvironmentFactory = std::function<std::unique_ptr<Environment>(const std::string& task, std::uint64_t seed)>;
 
 /// Registers the types the worker's signals carry across threads (idempotent).
 void registerEpisodeMetaTypes();
@@ -113,7 +112,10 @@ private:
   std::unique_ptr<Environment> env_;
   std::unique_ptr<Episode> episode_;
   bool stopped() const { return closing_ || cancel_; }
-  void beginRequest() { cancel_ = false; pause_ = false; }
+  void beginRequest() {
+    cancel_ = false;
+    pause_ = false;
+  }
   std::atomic<bool> closing_{false}, cancel_{false}, pause_{false};
   QElapsedTimer sinceScene_;
   SharedRecordView lastView_; ///< touched on this object's thread only

@@ -1,4 +1,4 @@
-#include "session/SessionActivity.h"
+#include "widgets/session/SessionActivity.h"
 
 namespace adarpg::widgets {
 

@@ -16,11 +16,11 @@ inline constexpr char kLastSeed[] = "episode/lastSeed";
 
 // Backends and their endpoints (Settings dialog; read by ConsoleSettings.h). The API key is
 // never a setting: it comes from the environment variable OPENAI_API_KEY only.
-inline constexpr char kReasoner[] = "backends/reasoner";       ///< offline | openai
-inline constexpr char kGrounder[] = "backends/grounder";       ///< oracle | embedded | ...
-inline constexpr char kPython[] = "backends/python";           ///< sandbox interpreter; empty: python3
-inline constexpr char kVariant[] = "backends/variant";         ///< full | no-prompt | no-affordance
-inline constexpr char kGrounderUrl[] = "grounder/serverUrl";   ///< grounder http; empty: $ADARPG_GROUNDER_URL
+inline constexpr char kReasoner[] = "backends/reasoner";     ///< offline | openai
+inline constexpr char kGrounder[] = "backends/grounder";     ///< oracle | embedded | ...
+inline constexpr char kPython[] = "backends/python";         ///< sandbox interpreter; empty: python3
+inline constexpr char kVariant[] = "backends/variant";       ///< full | no-prompt | no-affordance
+inline constexpr char kGrounderUrl[] = "grounder/serverUrl"; ///< grounder http; empty: $ADARPG_GROUNDER_URL
 // Model files (TorchScriptChoice; an empty path falls back to the environment variable named in
 // core/episode/BackendFactory.h) and the part affordance weights (empty: the embedded ones).
 inline constexpr char kSamEncoder[] = "models/samEncoder";
@@ -30,12 +30,12 @@ inline constexpr char kBertVocab[] = "models/bertVocab";
 inline constexpr char kBoxThreshold[] = "models/boxThreshold";
 inline constexpr char kTextThreshold[] = "models/textThreshold";
 inline constexpr char kAffordanceWeights[] = "models/affordanceWeights";
-inline constexpr char kLlmBaseUrl[] = "llm/baseUrl";           ///< empty: $OPENAI_BASE_URL or OpenAI
+inline constexpr char kLlmBaseUrl[] = "llm/baseUrl"; ///< empty: $OPENAI_BASE_URL or OpenAI
 inline constexpr char kLlmModel[] = "llm/model";
 inline constexpr char kLlmTimeoutS[] = "llm/timeoutSeconds";
-inline constexpr char kLlmMode[] = "llm/mode";                 ///< live | record | replay
-inline constexpr char kLlmStoreDir[] = "llm/storeDir";         ///< response store (record/replay)
-inline constexpr char kLlmPromptDir[] = "llm/promptDir";       ///< edited prompt files; empty: embedded
+inline constexpr char kLlmMode[] = "llm/mode";           ///< live | record | replay
+inline constexpr char kLlmStoreDir[] = "llm/storeDir";   ///< response store (record/replay)
+inline constexpr char kLlmPromptDir[] = "llm/promptDir"; ///< edited prompt files; empty: embedded
 // Skill thresholds and step sizes (SkillParams).
 inline constexpr char kScoreThreshold[] = "skills/scoreThreshold";
 inline constexpr char kSuccessFraction[] = "skills/successFraction";

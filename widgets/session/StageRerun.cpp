@@ -1,4 +1,4 @@
-#include "session/StageRerun.h"
+#include "widgets/session/StageRerun.h"
 
 namespace adarpg::widgets {
 

@@ -3,7 +3,7 @@
 /// their recorded artifacts, the selected stage and every later one run afresh through their
 /// backends, in a fresh scene of the same task and seed (the arm has acted in the old one).
 /// Built on core's rerunConfig(), which handles operator edits.
-#include "episode/EpisodeRerun.h"
+#include "core/episode/EpisodeRerun.h"
 
 namespace adarpg::widgets {
 

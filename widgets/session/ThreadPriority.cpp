@@ -1,4 +1,4 @@
-#include "session/ThreadPriority.h"
+#include "widgets/session/ThreadPriority.h"
 
 #if defined(__linux__)
 #include <sys/resource.h>

@@ -1,7 +1,7 @@
-#include "views/AffordanceView.h"
+#include "widgets/views/AffordanceView.h"
 
-#include "views/StatusLine.h"
-#include "views/VtkView.h"
+#include "widgets/views/StatusLine.h"
+#include "widgets/views/VtkView.h"
 
 #include <QEvent>
 #include <QPointer>
@@ -189,7 +189,12 @@ AffordanceView::AffordanceView(QWidget* parent) : QWidget(parent), d(std::make_u
   view_->setClickHandler([self, p = d.get()](vtkRenderer* r, int x, int y) {
     if (!p->picker->Pick(x, y, 0, r) || p->picker->GetPointId() < 0) return;
     const int id = static_cast<int>(p->picker->GetPointId());
-    QMetaObject::invokeMethod(self.data(), [self, id] { if (self) self->selectPoint(id); }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        self.data(),
+        [self, id] {
+          if (self) self->selectPoint(id);
+        },
+        Qt::QueuedConnection);
   });
   setThreshold(threshold_);
   updateInfo();
@@ -238,10 +243,9 @@ void AffordanceView::showRecord(std::shared_ptr<const EpisodeRecord> shared) {
             if (!std::isfinite(z) || z <= 0) continue;
             const Eigen::Vector3d q = backProjectPixel(f, u, v, z);
             pts->InsertNextPoint(q.x(), q.y(), q.z());
-            const unsigned char c[3] = {
-                static_cast<unsigned char>((haveRgb ? f.rgb[3 * i] : 160) * 0.45),
-                static_cast<unsigned char>((haveRgb ? f.rgb[3 * i + 1] : 160) * 0.45),
-                static_cast<unsigned char>((haveRgb ? f.rgb[3 * i + 2] : 160) * 0.45)};
+            const unsigned char c[3] = {static_cast<unsigned char>((haveRgb ? f.rgb[3 * i] : 160) * 0.45),
+                                        static_cast<unsigned char>((haveRgb ? f.rgb[3 * i + 1] : 160) * 0.45),
+                                        static_cast<unsigned char>((haveRgb ? f.rgb[3 * i + 2] : 160) * 0.45)};
             rgb->InsertNextTypedTuple(c);
           }
       p->scene->Initialize();
@@ -283,7 +287,8 @@ void AffordanceView::showPart(const PartCloud& cloud, const std::vector<float>& 
 bool AffordanceView::updatePart(const PartCloud& cloud, const std::vector<float>& scores,
                                 const std::optional<Pose>& grasp) {
   std::ostringstream k;
-  k << cloud.size() << ':' << scores.size() << ':' << (grasp ? Eigen::Vector3d(grasp->position) : Eigen::Vector3d::Zero()).transpose();
+  k << cloud.size() << ':' << scores.size() << ':'
+    << (grasp ? Eigen::Vector3d(grasp->position) : Eigen::Vector3d::Zero()).transpose();
   if (!cloud.points.empty()) k << ':' << cloud.points.front().transpose() << ':' << cloud.points.back().transpose();
   if (!scores.empty()) k << ':' << scores.front() << ':' << scores.back();
   if (k.str() == shownKey_) return false;
@@ -296,49 +301,50 @@ bool AffordanceView::updatePart(const PartCloud& cloud, const std::vector<float>
   if (selected_ >= static_cast<int>(points_.size())) selected_ = -1;
   updateInfo();
 
-  view_->change([p = d.get(), points = cloud.points, values = values_, grasp, alone = scenePoints_ == 0](vtkRenderer* r) {
-    const auto n = static_cast<vtkIdType>(points.size());
-    vtkNew<vtkPoints> pts;
-    pts->SetDataTypeToFloat();
-    pts->SetNumberOfPoints(n);
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    for (vtkIdType i = 0; i < n; ++i) {
-      pts->SetPoint(i, points[std::size_t(i)].data());
-      sum += points[std::size_t(i)].cast<double>();
-    }
-    p->haveCentroid = n > 0;
-    if (n > 0) p->centroid = sum / double(n);
-    p->part->Initialize();
-    p->part->SetPoints(pts);
-    setVertices(p->part, n);
-    const bool scored = !values.empty();
-    p->scores->SetNumberOfValues(scored ? n : 0);
-    for (vtkIdType i = 0; scored && i < n; ++i) p->scores->SetValue(i, values[std::size_t(i)]);
-    p->scores->Modified();
-    if (scored) {
-      p->part->GetPointData()->SetScalars(p->scores);
-      p->partMapper->ScalarVisibilityOn();
-    } else {
-      // Lifted but not yet scored: a neutral colour, not a misleading heatmap.
-      p->partMapper->ScalarVisibilityOff();
-      p->partActor->GetProperty()->SetColor(0.85, 0.85, 0.85);
-    }
-    p->bar->SetVisibility(scored);
-    p->gripperActor->SetVisibility(grasp.has_value());
-    if (grasp) {
-      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-      T.linear() = grasp->orientation.normalized().toRotationMatrix();
-      T.translation() = grasp->position;
-      vtkNew<vtkMatrix4x4> m;
-      for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 4; ++j) m->SetElement(i, j, T.matrix()(i, j));
-      p->gripperActor->SetUserMatrix(m);
-    }
-    if (!p->cameraPlaced && n > 0 && alone && p->scenePoints == 0) {
-      r->ResetCamera(); // a part shown on its own (measurements): frame it
-      p->cameraPlaced = true;
-    }
-  });
+  view_->change(
+      [p = d.get(), points = cloud.points, values = values_, grasp, alone = scenePoints_ == 0](vtkRenderer* r) {
+        const auto n = static_cast<vtkIdType>(points.size());
+        vtkNew<vtkPoints> pts;
+        pts->SetDataTypeToFloat();
+        pts->SetNumberOfPoints(n);
+        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+        for (vtkIdType i = 0; i < n; ++i) {
+          pts->SetPoint(i, points[std::size_t(i)].data());
+          sum += points[std::size_t(i)].cast<double>();
+        }
+        p->haveCentroid = n > 0;
+        if (n > 0) p->centroid = sum / double(n);
+        p->part->Initialize();
+        p->part->SetPoints(pts);
+        setVertices(p->part, n);
+        const bool scored = !values.empty();
+        p->scores->SetNumberOfValues(scored ? n : 0);
+        for (vtkIdType i = 0; scored && i < n; ++i) p->scores->SetValue(i, values[std::size_t(i)]);
+        p->scores->Modified();
+        if (scored) {
+          p->part->GetPointData()->SetScalars(p->scores);
+          p->partMapper->ScalarVisibilityOn();
+        } else {
+          // Lifted but not yet scored: a neutral colour, not a misleading heatmap.
+          p->partMapper->ScalarVisibilityOff();
+          p->partActor->GetProperty()->SetColor(0.85, 0.85, 0.85);
+        }
+        p->bar->SetVisibility(scored);
+        p->gripperActor->SetVisibility(grasp.has_value());
+        if (grasp) {
+          Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+          T.linear() = grasp->orientation.normalized().toRotationMatrix();
+          T.translation() = grasp->position;
+          vtkNew<vtkMatrix4x4> m;
+          for (int i = 0; i < 4; ++i)
+            for (int j = 0; j < 4; ++j) m->SetElement(i, j, T.matrix()(i, j));
+          p->gripperActor->SetUserMatrix(m);
+        }
+        if (!p->cameraPlaced && n > 0 && alone && p->scenePoints == 0) {
+          r->ResetCamera(); // a part shown on its own (measurements): frame it
+          p->cameraPlaced = true;
+        }
+      });
   return true;
 }
 

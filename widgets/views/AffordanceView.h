@@ -3,7 +3,7 @@
 /// the grasp threshold marked), the chosen grasp pose as a gripper glyph, and the whole scene
 /// (the depth image back-projected) dimmed around it. Orbit, pan and zoom with the mouse
 /// (trackball camera); a click on a part point reads its score.
-#include "episode/Episode.h"
+#include "core/episode/Episode.h"
 
 #include <QWidget>
 
@@ -59,9 +59,9 @@ private:
 
   struct Pipeline; ///< VTK objects, used on the view's render thread
   std::unique_ptr<Pipeline> d;
-  struct Heatmap;                   ///< a copy of the colour bar's table, for heatColour() here
+  struct Heatmap; ///< a copy of the colour bar's table, for heatColour() here
   std::unique_ptr<Heatmap> heat_;
-  std::vector<Eigen::Vector3f> points_;  ///< the part shown, for describePoint()
+  std::vector<Eigen::Vector3f> points_; ///< the part shown, for describePoint()
   std::vector<float> values_;
   int scenePoints_ = 0;
   bool hasGrasp_ = false;

@@ -1,4 +1,4 @@
-#include "views/CameraView.h"
+#include "widgets/views/CameraView.h"
 
 #include <QMouseEvent>
 #include <QPainter>
@@ -57,8 +57,7 @@ void CameraView::setChannel(Channel channel) {
 
 float CameraView::depthAt(const QPointF& pixel) const {
   const int u = static_cast<int>(std::floor(pixel.x())), v = static_cast<int>(std::floor(pixel.y()));
-  if (depth_.image.isNull() || !record_ || u < 0 || v < 0 || u >= depth_.image.width() ||
-      v >= depth_.image.height())
+  if (depth_.image.isNull() || !record_ || u < 0 || v < 0 || u >= depth_.image.width() || v >= depth_.image.height())
     return std::numeric_limits<float>::quiet_NaN();
   const float d = record_->frame.depth[static_cast<std::size_t>(v) * depth_.image.width() + u];
   return DepthColouring::isValid(d) ? d : std::numeric_limits<float>::quiet_NaN();
@@ -119,8 +118,10 @@ void CameraView::wheelEvent(QWheelEvent* e) {
 void CameraView::mousePressEvent(QMouseEvent* e) {
   if (image_.isNull()) return e->ignore();
   dragStart_ = dragNow_ = e->position();
-  if (e->button() == Qt::LeftButton) drag_ = Drag::Box;
-  else if (e->button() == Qt::RightButton || e->button() == Qt::MiddleButton) drag_ = Drag::Pan;
+  if (e->button() == Qt::LeftButton)
+    drag_ = Drag::Box;
+  else if (e->button() == Qt::RightButton || e->button() == Qt::MiddleButton)
+    drag_ = Drag::Pan;
   e->accept();
 }
 
@@ -195,7 +196,8 @@ void CameraView::drawDepthScale(QPainter& p) const {
   }
   const QString farText = tr("%1 m").arg(depth_.farM, 0, 'f', 2), nearText = tr("%1 m").arg(depth_.nearM, 0, 'f', 2);
   const QString missingText = tr("no depth");
-  const int textW = std::max({fm.horizontalAdvance(farText), fm.horizontalAdvance(nearText), fm.horizontalAdvance(missingText)});
+  const int textW = std::max(
+      {fm.horizontalAdvance(farText), fm.horizontalAdvance(nearText), fm.horizontalAdvance(missingText)});
   const int barW = 14, barH = std::max(40, std::min(height() - 3 * fm.height() - 40, 240));
   const QRect panel(width() - barW - textW - 26, 10, barW + textW + 18, barH + 2 * fm.height() + 22);
   p.fillRect(panel, QColor(0, 0, 0, 170));
@@ -211,7 +213,7 @@ void CameraView::drawDepthScale(QPainter& p) const {
       p.fillRect(QRect(swatch.left() + x, swatch.top() + y, std::min(DepthColouring::kMissingTile, swatch.width() - x),
                        std::min(DepthColouring::kMissingTile, swatch.height() - y)),
                  ((x + y) / DepthColouring::kMissingTile) & 1 ? DepthColouring::missingLight()
-                                                               : DepthColouring::missingDark());
+                                                              : DepthColouring::missingDark());
   p.drawText(QPoint(swatch.right() + 6, swatch.top() + fm.ascent()), missingText);
 }
 
@@ -230,8 +232,8 @@ void CameraView::drawBoxes(QPainter& p, const QRectF& target) const {
     p.drawRect(r);
 
     const QString label = boxLabel(static_cast<int>(i));
-    const QRectF tag(r.left(), std::max(target.top(), r.top() - fm.height() - 4),
-                     fm.horizontalAdvance(label) + 8, fm.height() + 4);
+    const QRectF tag(r.left(), std::max(target.top(), r.top() - fm.height() - 4), fm.horizontalAdvance(label) + 8,
+                     fm.height() + 4);
     p.fillRect(tag, c);
     p.setPen(Qt::black);
     p.drawText(tag, Qt::AlignCenter, label);

@@ -5,9 +5,9 @@
 /// platform plugin.
 /// The wheel zooms about the cursor, a right- or middle-button drag pans, a double click fits
 /// the image again; a left-button drag draws a box that replaces the grounded one (boxDrawn).
-#include "views/DepthColouring.h"
-#include "views/RecordView.h"
-#include "episode/Episode.h"
+#include "widgets/views/DepthColouring.h"
+#include "widgets/views/RecordView.h"
+#include "core/episode/Episode.h"
 
 #include <QImage>
 #include <QWidget>

@@ -1,4 +1,4 @@
-#include "views/DepthColouring.h"
+#include "widgets/views/DepthColouring.h"
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>

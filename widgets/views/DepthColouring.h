@@ -11,11 +11,11 @@
 namespace adarpg::widgets {
 
 struct DepthColouring {
-  QImage image;        ///< width x height, RGB32; null when the depth does not match the size
-  float nearM = 0;     ///< the colour map's ends, metres (0 and 0 when no pixel has depth)
+  QImage image;    ///< width x height, RGB32; null when the depth does not match the size
+  float nearM = 0; ///< the colour map's ends, metres (0 and 0 when no pixel has depth)
   float farM = 0;
-  int missing = 0;     ///< pixels without a reading
-  int valid = 0;       ///< pixels with one
+  int missing = 0; ///< pixels without a reading
+  int valid = 0;   ///< pixels with one
 
   /// The colour map's colour of `depthM` (clamped to [nearM, farM]).
   QColor colourOf(float depthM) const;

@@ -1,4 +1,4 @@
-#include "views/RecordView.h"
+#include "widgets/views/RecordView.h"
 
 namespace adarpg::widgets {
 namespace {
@@ -13,8 +13,7 @@ QImage frameImage(const Frame& f) {
 }
 
 QImage toOverlay(const Mask& m, int width, int height) {
-  if (m.width != width || m.height != height || m.data.size() != static_cast<std::size_t>(width) * height)
-    return {};
+  if (m.width != width || m.height != height || m.data.size() != static_cast<std::size_t>(width) * height) return {};
   QImage out(width, height, QImage::Format_ARGB32_Premultiplied);
   out.fill(Qt::transparent);
   const QRgb c = qPremultiply(kMaskColour.rgba());
@@ -35,9 +34,7 @@ bool sameFrameImages(const Frame& a, const Frame& b) {
   return a.width == b.width && a.height == b.height && a.rgb == b.rgb && a.depth == b.depth;
 }
 
-bool sameMask(const Mask& a, const Mask& b) {
-  return a.width == b.width && a.height == b.height && a.data == b.data;
-}
+bool sameMask(const Mask& a, const Mask& b) { return a.width == b.width && a.height == b.height && a.data == b.data; }
 
 } // namespace
 
@@ -60,7 +57,8 @@ SharedRecordView makeRecordView(std::shared_ptr<const EpisodeRecord> record, con
     if (!view->rgb.isNull()) view->depth = colourDepth(f.depth, f.width, f.height);
   }
   if (!view->rgb.isNull()) {
-    if (before && !previous->rgb.isNull() && previous->rgb.size() == view->rgb.size() && sameMask(before->mask, record->mask))
+    if (before && !previous->rgb.isNull() && previous->rgb.size() == view->rgb.size() &&
+        sameMask(before->mask, record->mask))
       view->maskOverlay = previous->maskOverlay;
     else
       view->maskOverlay = toOverlay(record->mask, view->rgb.width(), view->rgb.height());

@@ -3,8 +3,8 @@
 /// episode thread), so that the GUI thread neither copies the record nor converts its images:
 /// the record itself, shared and immutable, beside the camera image, the colour-mapped depth
 /// and the mask overlay as QImages (implicitly shared: showing them costs a reference count).
-#include "views/DepthColouring.h"
-#include "episode/Episode.h"
+#include "widgets/views/DepthColouring.h"
+#include "core/episode/Episode.h"
 
 #include <QColor>
 #include <QImage>
@@ -16,9 +16,9 @@ namespace adarpg::widgets {
 
 struct RecordView {
   std::shared_ptr<const EpisodeRecord> record; ///< never null in a view made by makeRecordView()
-  QImage rgb;          ///< the frame's RGB image; null without a frame
-  DepthColouring depth; ///< its depth, colour-mapped; image null without depth
-  QImage maskOverlay;  ///< the mask tinted in maskOverlayColour(); null without a mask
+  QImage rgb;                                  ///< the frame's RGB image; null without a frame
+  DepthColouring depth;                        ///< its depth, colour-mapped; image null without depth
+  QImage maskOverlay;                          ///< the mask tinted in maskOverlayColour(); null without a mask
 };
 using SharedRecordView = std::shared_ptr<const RecordView>;
 

@@ -1,8 +1,8 @@
-#include "views/SceneView.h"
+#include "widgets/views/SceneView.h"
 
-#include "views/StatusLine.h"
-#include "views/VtkView.h"
-#include "geometry/MeshPolyData.h"
+#include "widgets/views/StatusLine.h"
+#include "widgets/views/VtkView.h"
+#include "core/geometry/MeshPolyData.h"
 
 #include <QEvent>
 #include <QVBoxLayout>
@@ -67,8 +67,7 @@ vtkSmartPointer<vtkActor> makeActor(const ScenePrimitive& p) {
 void setPose(vtkActor* actor, const ScenePrimitive& p) {
   Eigen::Isometry3d T = p.pose;
   // vtkCylinderSource's axis is y; the snapshot's (URDF) cylinder axis is z.
-  if (p.kind == ScenePrimitive::Kind::Cylinder)
-    T = T * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX());
+  if (p.kind == ScenePrimitive::Kind::Cylinder) T = T * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX());
   vtkNew<vtkMatrix4x4> m;
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) m->SetElement(i, j, T.matrix()(i, j));

@@ -2,7 +2,7 @@
 /// The scene view: the simulated world (arm, object, table) drawn from its primitive shapes,
 /// updated live from the episode thread while the policy runs. Orbit, pan and zoom as in every
 /// 3D view of the console.
-#include "robot/SceneSnapshot.h"
+#include "core/robot/SceneSnapshot.h"
 
 #include <QWidget>
 

@@ -1,4 +1,4 @@
-#include "views/StatusLine.h"
+#include "widgets/views/StatusLine.h"
 
 namespace adarpg::widgets {
 

@@ -1,6 +1,6 @@
-#include "views/VtkRenderThread.h"
+#include "widgets/views/VtkRenderThread.h"
 
-#include "session/ThreadPriority.h"
+#include "widgets/session/ThreadPriority.h"
 
 #include <QOpenGLFunctions>
 #include <QSurfaceFormat>

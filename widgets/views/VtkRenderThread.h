@@ -1,7 +1,7 @@
 #pragma once
 /// VtkView's render thread (VtkView.h): private to the view, included by its sources only, so
 /// the VTK and OpenGL headers it needs stay out of the view's own header.
-#include "views/VtkView.h"
+#include "widgets/views/VtkView.h"
 
 #include <QOffscreenSurface>
 #include <QOpenGLContext>

@@ -1,6 +1,6 @@
-#include "views/VtkView.h"
+#include "widgets/views/VtkView.h"
 
-#include "views/VtkRenderThread.h"
+#include "widgets/views/VtkRenderThread.h"
 
 #include <QEvent>
 #include <QGuiApplication>
@@ -36,8 +36,7 @@ QString VtkView::glUnavailableReason() {
   static const QString reason = [] {
     const QString platform = QGuiApplication::platformName();
     if (platform == QLatin1String("offscreen") || platform == QLatin1String("minimal"))
-      return tr("3D views need OpenGL 3.2, which the \"%1\" window-system platform does not provide.")
-          .arg(platform);
+      return tr("3D views need OpenGL 3.2, which the \"%1\" window-system platform does not provide.").arg(platform);
     QOpenGLContext ctx;
     ctx.setFormat(QSurfaceFormat::defaultFormat());
     if (!ctx.create()) return tr("No OpenGL context could be created on this display.");
@@ -124,7 +123,11 @@ void VtkView::requestFrame() {
   thread_->requestFrame(size() * dpr, size(), dpr, [self](const QImage& image, quint64 number) {
     // From the render thread: shown by the GUI thread, unless the view has gone meanwhile.
     QMetaObject::invokeMethod(
-        self.data(), [self, image, number] { if (self) self->showFrame(image, number); }, Qt::QueuedConnection);
+        self.data(),
+        [self, image, number] {
+          if (self) self->showFrame(image, number);
+        },
+        Qt::QueuedConnection);
   });
 }
 
@@ -145,8 +148,9 @@ bool VtkView::renderNow() {
   dirty_ = false;
   sinceFrame_.restart();
   const double dpr = devicePixelRatioF();
-  thread_->requestFrame(size() * dpr, size(), dpr,
-                        [done](const QImage& image, quint64 number) { done->set_value({image, number}); });
+  thread_->requestFrame(size() * dpr, size(), dpr, [done](const QImage& image, quint64 number) {
+    done->set_value({image, number});
+  });
   const auto [image, number] = result.get();
   showFrame(image, number);
   return !image.isNull();
@@ -154,7 +158,9 @@ bool VtkView::renderNow() {
 
 QString VtkView::glRendererName() { return thread_ ? thread_->rendererName() : QString(); }
 
-void VtkView::setClickHandler(std::function<void(vtkRenderer*, int, int)> handler) { clickHandler_ = std::move(handler); }
+void VtkView::setClickHandler(std::function<void(vtkRenderer*, int, int)> handler) {
+  clickHandler_ = std::move(handler);
+}
 
 void VtkView::paintEvent(QPaintEvent*) {
   if (!hasGl_) return;

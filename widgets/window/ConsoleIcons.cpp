@@ -1,4 +1,4 @@
-#include "window/ConsoleIcons.h"
+#include "widgets/window/ConsoleIcons.h"
 
 #include <QImageReader>
 
@@ -17,8 +17,6 @@ QIcon consoleIcon(const QString& name, QStyle::StandardPixmap fallback, const QS
   return style ? style->standardIcon(fallback) : QIcon();
 }
 
-QIcon applicationIcon() {
-  return svgDrawable() ? QIcon(QStringLiteral(":/icons/adarpg-console.svg")) : QIcon();
-}
+QIcon applicationIcon() { return svgDrawable() ? QIcon(QStringLiteral(":/icons/adarpg-console.svg")) : QIcon(); }
 
 } // namespace adarpg::widgets

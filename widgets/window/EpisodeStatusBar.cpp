@@ -1,4 +1,4 @@
-#include "window/EpisodeStatusBar.h"
+#include "widgets/window/EpisodeStatusBar.h"
 
 #include <QEvent>
 #include <QLabel>

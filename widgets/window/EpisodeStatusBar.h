@@ -1,7 +1,7 @@
 #pragma once
 /// The status bar: the verdict as judged by the simulator, and which backends the episode
 /// uses, so that stand-ins (offline reasoner, oracle grounder) are always visible.
-#include "episode/Episode.h"
+#include "core/episode/Episode.h"
 
 #include <QStatusBar>
 

@@ -1,6 +1,6 @@
-#include "window/EpisodeToolBar.h"
+#include "widgets/window/EpisodeToolBar.h"
 
-#include "window/ConsoleIcons.h"
+#include "widgets/window/ConsoleIcons.h"
 
 #include <QAction>
 #include <QComboBox>

@@ -1,6 +1,6 @@
-#include "window/LanguageMenu.h"
+#include "widgets/window/LanguageMenu.h"
 
-#include "session/SettingsKeys.h"
+#include "widgets/session/SettingsKeys.h"
 
 #include <QActionGroup>
 #include <QCoreApplication>
@@ -50,7 +50,8 @@ bool installLanguage(const QLocale& locale) {
     return false;
   }
   auto* qt = new QTranslator;
-  if (qt->load(locale, QStringLiteral("qtbase"), QStringLiteral("_"), QLibraryInfo::path(QLibraryInfo::TranslationsPath))) {
+  if (qt->load(locale, QStringLiteral("qtbase"), QStringLiteral("_"),
+               QLibraryInfo::path(QLibraryInfo::TranslationsPath))) {
     QCoreApplication::installTranslator(qt);
     qtTranslator() = qt;
   } else {

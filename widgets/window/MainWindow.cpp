@@ -1,31 +1,31 @@
-#include "window/MainWindow.h"
+#include "widgets/window/MainWindow.h"
 
-#include "dialogs/AffordanceTrainingDialog.h"
-#include "dialogs/BenchmarkRunDialog.h"
-#include "dialogs/ShortcutsDialog.h"
-#include "panels/CameraPanel.h"
-#include "panels/DescriptionPanel.h"
-#include "panels/LogPanel.h"
-#include "panels/PolicyEditor.h"
-#include "panels/PolicyPanel.h"
-#include "panels/ReasoningPanel.h"
-#include "panels/SkillCallsPanel.h"
-#include "panels/StageListPanel.h"
-#include "panels/TimelinePanel.h"
-#include "reactions/BenchmarkReaction.h"
-#include "reactions/NewEpisodeReaction.h"
-#include "reactions/RecordFolderReaction.h"
-#include "reactions/RerunReaction.h"
-#include "reactions/SettingsReaction.h"
-#include "session/EpisodeSession.h"
-#include "session/SettingsKeys.h"
-#include "views/AffordanceView.h"
-#include "views/CameraView.h"
-#include "views/SceneView.h"
-#include "window/ConsoleIcons.h"
-#include "window/EpisodeStatusBar.h"
-#include "window/EpisodeToolBar.h"
-#include "window/LanguageMenu.h"
+#include "widgets/dialogs/AffordanceTrainingDialog.h"
+#include "widgets/dialogs/BenchmarkRunDialog.h"
+#include "widgets/dialogs/ShortcutsDialog.h"
+#include "widgets/panels/CameraPanel.h"
+#include "widgets/panels/DescriptionPanel.h"
+#include "widgets/panels/LogPanel.h"
+#include "widgets/panels/PolicyEditor.h"
+#include "widgets/panels/PolicyPanel.h"
+#include "widgets/panels/ReasoningPanel.h"
+#include "widgets/panels/SkillCallsPanel.h"
+#include "widgets/panels/StageListPanel.h"
+#include "widgets/panels/TimelinePanel.h"
+#include "widgets/reactions/BenchmarkReaction.h"
+#include "widgets/reactions/NewEpisodeReaction.h"
+#include "widgets/reactions/RecordFolderReaction.h"
+#include "widgets/reactions/RerunReaction.h"
+#include "widgets/reactions/SettingsReaction.h"
+#include "widgets/session/EpisodeSession.h"
+#include "widgets/session/SettingsKeys.h"
+#include "widgets/views/AffordanceView.h"
+#include "widgets/views/CameraView.h"
+#include "widgets/views/SceneView.h"
+#include "widgets/window/ConsoleIcons.h"
+#include "widgets/window/EpisodeStatusBar.h"
+#include "widgets/window/EpisodeToolBar.h"
+#include "widgets/window/LanguageMenu.h"
 
 #include <QAction>
 #include <QCloseEvent>
@@ -42,9 +42,12 @@ struct DockInfo {
   const char* objectName;
 };
 constexpr DockInfo kDocks[] = {
-    {MainWindow::Dock::Camera, "cameraDock"},     {MainWindow::Dock::Reasoning, "reasoningDock"},
-    {MainWindow::Dock::Affordance, "affordanceDock"}, {MainWindow::Dock::Policy, "policyDock"},
-    {MainWindow::Dock::Scene, "sceneDock"},       {MainWindow::Dock::Timeline, "timelineDock"},
+    {MainWindow::Dock::Camera, "cameraDock"},
+    {MainWindow::Dock::Reasoning, "reasoningDock"},
+    {MainWindow::Dock::Affordance, "affordanceDock"},
+    {MainWindow::Dock::Policy, "policyDock"},
+    {MainWindow::Dock::Scene, "sceneDock"},
+    {MainWindow::Dock::Timeline, "timelineDock"},
     {MainWindow::Dock::Log, "logDock"},
 };
 
@@ -137,10 +140,13 @@ MainWindow::~MainWindow() {
 }
 
 void MainWindow::buildDocks() {
-  const std::map<Dock, QWidget*> content = {
-      {Dock::Camera, cameraPanel_},   {Dock::Reasoning, reasoning_}, {Dock::Affordance, affordance_},
-      {Dock::Policy, policy_},   {Dock::Scene, scene_},         {Dock::Timeline, timeline_},
-      {Dock::Log, log_}};
+  const std::map<Dock, QWidget*> content = {{Dock::Camera, cameraPanel_},
+                                            {Dock::Reasoning, reasoning_},
+                                            {Dock::Affordance, affordance_},
+                                            {Dock::Policy, policy_},
+                                            {Dock::Scene, scene_},
+                                            {Dock::Timeline, timeline_},
+                                            {Dock::Log, log_}};
   for (const DockInfo& info : kDocks) {
     auto* d = new QDockWidget(this);
     d->setObjectName(QString::fromLatin1(info.objectName)); // saveState() restores docks by name

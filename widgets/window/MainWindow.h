@@ -3,9 +3,9 @@
 /// editor, Scene, Timeline, Log), the episode toolbar and the menus. It only builds and wires
 /// the parts; each panel is its own class, each user action beyond wiring is a small
 /// "reaction" class, and the episode runs on EpisodeSession's thread.
-#include "session/EpisodeWorker.h"
-#include "reactions/SettingsReaction.h"
-#include "episode/BackendFactory.h"
+#include "widgets/session/EpisodeWorker.h"
+#include "widgets/reactions/SettingsReaction.h"
+#include "core/episode/BackendFactory.h"
 
 #include <QMainWindow>
 #include <QStringList>
@@ -41,7 +41,7 @@ class TimelinePanel;
 struct ConsoleSetup {
   EnvironmentFactory environment; ///< called on the episode thread
   Backends backends;
-  EpisodeConfig config;           ///< template of every episode (variant, skill parameters)
+  EpisodeConfig config; ///< template of every episode (variant, skill parameters)
   QStringList tasks{QStringLiteral("bottle")};
   BackendMaker makeBackends = adarpg::makeBackends; ///< for Settings and New episode with backends
 };

@@ -1,26 +1,26 @@
 // The main window's side of the episode: what it shows as the session reports, the edits it
 // sends back, and which of its actions the session's state allows.
-#include "window/MainWindow.h"
+#include "widgets/window/MainWindow.h"
 
-#include "panels/DescriptionPanel.h"
-#include "panels/LogPanel.h"
-#include "panels/PolicyEditor.h"
-#include "panels/PolicyPanel.h"
-#include "panels/ReasoningPanel.h"
-#include "panels/SkillCallsPanel.h"
-#include "panels/StageListPanel.h"
-#include "panels/TimelinePanel.h"
-#include "reactions/BenchmarkReaction.h"
-#include "reactions/RecordFolderReaction.h"
-#include "reactions/SettingsReaction.h"
-#include "session/EpisodeMoment.h"
-#include "session/EpisodeSession.h"
-#include "session/SessionActivity.h"
-#include "views/AffordanceView.h"
-#include "views/CameraView.h"
-#include "views/SceneView.h"
-#include "window/EpisodeStatusBar.h"
-#include "window/EpisodeToolBar.h"
+#include "widgets/panels/DescriptionPanel.h"
+#include "widgets/panels/LogPanel.h"
+#include "widgets/panels/PolicyEditor.h"
+#include "widgets/panels/PolicyPanel.h"
+#include "widgets/panels/ReasoningPanel.h"
+#include "widgets/panels/SkillCallsPanel.h"
+#include "widgets/panels/StageListPanel.h"
+#include "widgets/panels/TimelinePanel.h"
+#include "widgets/reactions/BenchmarkReaction.h"
+#include "widgets/reactions/RecordFolderReaction.h"
+#include "widgets/reactions/SettingsReaction.h"
+#include "widgets/session/EpisodeMoment.h"
+#include "widgets/session/EpisodeSession.h"
+#include "widgets/session/SessionActivity.h"
+#include "widgets/views/AffordanceView.h"
+#include "widgets/views/CameraView.h"
+#include "widgets/views/SceneView.h"
+#include "widgets/window/EpisodeStatusBar.h"
+#include "widgets/window/EpisodeToolBar.h"
 
 #include <QDockWidget>
 
@@ -48,11 +48,11 @@ void MainWindow::connectSession() {
     // The stage's error names the first issue; the others, marked in the editor too, go here.
     if (s == Stage::Execute && !r.policy.ok())
       for (std::size_t i = 1; i < r.policy.issues.size(); ++i)
-        log_->appendError(QStringLiteral("policy"), r.policy.issues[i].line > 0
-                                                        ? tr("line %1: %2")
-                                                              .arg(r.policy.issues[i].line)
-                                                              .arg(QString::fromStdString(r.policy.issues[i].message))
-                                                        : QString::fromStdString(r.policy.issues[i].message));
+        log_->appendError(
+            QStringLiteral("policy"),
+            r.policy.issues[i].line > 0
+                ? tr("line %1: %2").arg(r.policy.issues[i].line).arg(QString::fromStdString(r.policy.issues[i].message))
+                : QString::fromStdString(r.policy.issues[i].message));
   });
   connect(session_, &EpisodeSession::skillEvent, this, [this](const SkillEvent& e) {
     timeline_->skillCalls()->append(e);
@@ -61,7 +61,8 @@ void MainWindow::connectSession() {
   connect(session_, &EpisodeSession::callWaitingChanged, this, [this](int line, const QString& skill) {
     if (line > 0) {
       policy_->editor()->markExecutingLine(line);
-      statusBar_->showMessage(tr("Line %1: %2 waits. Step (Space) runs it, Run (F5) runs the rest.").arg(line).arg(skill));
+      statusBar_->showMessage(
+          tr("Line %1: %2 waits. Step (Space) runs it, Run (F5) runs the rest.").arg(line).arg(skill));
     }
     updateActions();
   });
@@ -76,8 +77,10 @@ void MainWindow::connectSession() {
   });
   connect(settings_, &SettingsReaction::busyChanged, this, [this](bool busy) {
     const QString making = tr("Making the backends…");
-    if (busy) statusBar_->showMessage(making);
-    else if (statusBar_->currentMessage() == making) statusBar_->clearMessage(); // not a message shown since
+    if (busy)
+      statusBar_->showMessage(making);
+    else if (statusBar_->currentMessage() == making)
+      statusBar_->clearMessage(); // not a message shown since
   });
   connect(folders_, &RecordFolderReaction::opened, this, [this](const QString& dir) {
     timeline_->skillCalls()->clear();
@@ -91,8 +94,9 @@ void MainWindow::connectSession() {
   connect(session_, &EpisodeSession::message, log_, &LogPanel::appendInfo);
   connect(session_, &EpisodeSession::episodeFinished, this, [this](const EpisodeRecord& r) {
     if (r.verdict)
-      log_->appendInfo(tr("judge"), tr("the simulator judges the episode a %1")
-                                        .arg(r.verdict->success ? tr("success") : tr("failure")));
+      log_->appendInfo(
+          tr("judge"),
+          tr("the simulator judges the episode a %1").arg(r.verdict->success ? tr("success") : tr("failure")));
   });
 }
 

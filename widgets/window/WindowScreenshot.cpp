@@ -1,6 +1,6 @@
-#include "window/WindowScreenshot.h"
+#include "widgets/window/WindowScreenshot.h"
 
-#include "views/VtkView.h"
+#include "widgets/views/VtkView.h"
 
 #include <QCoreApplication>
 #include <QEvent>
