@@ -30,6 +30,8 @@ pkg_check_modules(PCL REQUIRED IMPORTED_TARGET pcl_common pcl_features pcl_searc
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+# The robot bridge (core/robot): ZeroMQ, with cppzmq's header-only C++ API.
+pkg_check_modules(ZMQ REQUIRED IMPORTED_TARGET libzmq)
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonTransforms FiltersSources RenderingCore RenderingOpenGL2
   # URDF mesh files (sim/physics/MeshFile.cpp)

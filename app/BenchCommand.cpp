@@ -136,6 +136,8 @@ int runBench(const QStringList& argsIn) {
                 {"policy-file", "Every worker runs this policy instead of generating one.", "F"},
                 {"object", "Object file on disk every worker builds instead of the task's own; its task is the only one run.", "FILE"},
                 {"affordance-weights", "Part affordance weights every worker loads (default: the embedded ones).", "F"},
+                {"robot", "Run every episode through the robot bridge: 'spawn' (each worker starts its own robot-server "
+                          "for its task and seed) or tcp://HOST:PORT (one server; a single episode only).", "URL"},
                 {"repeats", "Split the seeds into R groups; std is over their rates.", "R", "1"},
                 {"shard", "Run only shard i of n (episodes whose index mod n is i).", "i/n"},
                 {"timeout", "Seconds an episode may take before its worker is killed.", "S", "300"},
@@ -182,6 +184,12 @@ int runBench(const QStringList& argsIn) {
     const std::string weightsSha256 = passFile("affordance-weights", "affordance weights file");
     const std::string objectSha256 = passFile("object", "object file");
     const std::vector<BenchJob> jobs = benchJobs(s);
+    if (p.isSet("robot")) {
+      // One server holds one scene: a shared one serves one episode; otherwise every worker its own.
+      if (p.value("robot") != "spawn" && jobs.size() != 1)
+        return usageError("--robot tcp://HOST:PORT serves a single episode (one task, --episodes 1); use --robot spawn");
+      extra << "--robot" << p.value("robot");
+    }
 
     WorkerPoolOptions o;
     // ADARPG_BENCH_WORKER replaces the worker binary (a wrapper, a container entry point).

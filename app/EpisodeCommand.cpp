@@ -1,11 +1,13 @@
 #include "EpisodeCommand.h"
 #include "CommandLine.h"
+#include "RobotServerCommand.h"
 
 #include "SimScene.h"
 #include "common/Error.h"
 #include "episode/BackendFactory.h"
 #include "episode/EpisodeJson.h"
 #include "policy/PolicyBench.h"
+#include "robot/RobotBridgeEnvironment.h"
 
 #include <QCommandLineParser>
 #include <QFile>
@@ -60,6 +62,8 @@ int runEpisode(const QStringList& args) {
                 {"policy-file", "Run this Python policy instead of generating one.", "F"},
                 {"object", "Object file on disk to build instead of the task's own (its task names the episode).", "FILE"},
                 {"out", "Write the episode record folder here.", "DIR"},
+                {"robot", "Run the episode through a robot bridge server at tcp://HOST:PORT (its scene and task), "
+                          "or 'spawn': start a robot-server child for --task and --seed.", "URL"},
                 {"python", "Interpreter for the policy sandbox.", "PATH"},
                 {"llm-base-url", "OpenAI-compatible server (default $OPENAI_BASE_URL or https://api.openai.com/v1).", "URL"},
                 {"llm-model", "Model name.", "NAME", "gpt-4o"},
@@ -107,16 +111,36 @@ int runEpisode(const QStringList& args) {
     Backends backends = makeBackends(choice);
     std::string task = p.value("task").toStdString();
     if (auto bad = readObjectTask(p, "task", task)) return usageError(*bad);
-    sim::SceneOptions sceneOptions;
-    sceneOptions.objectFile = p.value("object").toStdString();
-    sim::SimScene scene(task, seed, sceneOptions);
-    Episode episode(scene, backends, cfg);
+    // The scene: simulated here, or behind the robot bridge (a server of its own or a spawned child).
+    std::unique_ptr<SpawnedRobotServer> spawned;
+    std::unique_ptr<Environment> scene;
+    const std::string robot = p.value("robot").toStdString();
+    if (p.isSet("robot")) {
+      if (robot != "spawn" && p.isSet("object"))
+        return usageError("--object builds the scene here; a robot server at --robot builds its own");
+      std::string url = robot;
+      if (robot == "spawn") {
+        spawned = std::make_unique<SpawnedRobotServer>(task, seed, p.value("object"));
+        url = spawned->endpoint();
+      }
+      auto bridge = std::make_unique<RobotBridgeEnvironment>(url);
+      if (p.isSet("task") && bridge->task() != task)
+        return usageError(QString::fromStdString("the robot at " + url + " serves task '" + bridge->task() +
+                                                 "', not '" + task + "'"));
+      scene = std::move(bridge);
+    } else {
+      sim::SceneOptions sceneOptions;
+      sceneOptions.objectFile = p.value("object").toStdString();
+      scene = std::make_unique<sim::SimScene>(task, seed, sceneOptions);
+    }
+    Episode episode(*scene, backends, cfg);
     episode.runToEnd();
     EpisodeRecord rec = episode.record();
     // How the episode was asked for, so `adarpg replay` can rebuild the same backends.
     rec.configuration = {{"reasoner", choice.reasoner}, {"grounder", choice.grounder}, {"variant", toString(choice.variant)}};
     if (choice.reasoner == "openai") rec.configuration["llm_model"] = choice.llm.model;
     if (p.isSet("object")) rec.configuration["object"] = QFileInfo(p.value("object")).absoluteFilePath().toStdString();
+    if (p.isSet("robot")) rec.configuration["robot"] = robot;
     if (p.isSet("out")) writeEpisodeFolder(rec, p.value("out").toStdString());
     if (p.isSet("json")) std::cout << episodeJson(rec) << std::endl;
     else printHuman(rec);
@@ -127,7 +151,7 @@ int runEpisode(const QStringList& args) {
     return 0;
   } catch (const Error& e) {
     std::cerr << "adarpg: " << e.stage() << ": " << e.what() << "\n";
-    return 2;
+    return e.stage() == "robot" ? 3 : 2; // no robot to talk to: the episode could not run
   }
 }
 

@@ -4,6 +4,7 @@
 #include "EpisodeCommand.h"
 #include "ObjectCommand.h"
 #include "ReplayCommand.h"
+#include "RobotServerCommand.h"
 #include "SimCheckCommand.h"
 #include "PerceptionEvalCommand.h"
 #include "OpenMpWaitPolicy.h"
@@ -57,6 +58,7 @@ int main(int argc, char** argv) {
   }
   const QString command = args.takeAt(1);
   if (command == "episode") return adarpg::cli::runEpisode(args);
+  if (command == "robot-server") return adarpg::cli::runRobotServer(args);
   if (command == "sim-check") return adarpg::cli::runSimCheck(args);
   if (command == "replay") return adarpg::cli::runReplay(args);
   if (command == "bench") return adarpg::cli::runBench(args);

@@ -9,3 +9,7 @@ target_include_directories(adarpg_toy_torchscript PUBLIC ${CMAKE_CURRENT_SOURCE_
 target_link_libraries(adarpg_toy_torchscript PRIVATE ${TORCH_LIBRARIES})
 add_executable(adarpg-torchscript-bench torchscript_bench.cpp)
 target_link_libraries(adarpg-torchscript-bench PRIVATE adarpg_core adarpg_toy_torchscript Qt6::Core nlohmann_json::nlohmann_json ${TORCH_LIBRARIES})
+
+# The robot bridge's capture rate, skill-step overhead and stop latency (docs/robot.md).
+add_executable(adarpg-robot-bridge-bench robot_bridge_bench.cpp)
+target_link_libraries(adarpg-robot-bridge-bench PRIVATE adarpg_sim adarpg_core Qt6::Core PkgConfig::ZMQ nlohmann_json::nlohmann_json)

@@ -39,6 +39,9 @@ add_library(adarpg_core STATIC
   reasoning/Prompts.h reasoning/Prompts.cpp
   reasoning/OpenAiReasoner.h reasoning/OpenAiReasoner.cpp
   robot/Arm.h robot/Environment.h
+  robot/BridgeProtocol.h robot/BridgeProtocol.cpp
+  robot/RobotBridgeEnvironment.h robot/RobotBridgeEnvironment.cpp
+  robot/RobotBridgeServer.h robot/RobotBridgeServer.cpp
   policy/PolicyRunner.h policy/PolicyRunner.cpp
   policy/StepGate.h policy/StepGate.cpp
   policy/PolicyBench.h policy/PolicyBench.cpp
@@ -56,6 +59,7 @@ target_include_directories(adarpg_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(adarpg_core
   PUBLIC Qt6::Core Eigen3::Eigen adarpg_common adarpg_geometry
   PRIVATE adarpg_affordance Qt6::Gui PkgConfig::PCL nlohmann_json::nlohmann_json CURL::libcurl opencv_core opencv_imgproc
+          PkgConfig::ZMQ
           ${TORCH_LIBRARIES})
 # The policy sandbox runner, the embedded policies and the prompts ship inside the binary.
 set(ADARPG_TASKS bottle pen pressure_cooker coffee_machine window door lamp microwave safe)

@@ -66,3 +66,7 @@ adarpg_add_test(test_torchscript_perception SOURCES test_torchscript_perception.
                 LIBS adarpg_core adarpg_toy_torchscript)
 adarpg_add_test(test_affordance SOURCES test_affordance.cpp LIBS adarpg_affordance adarpg_core)
 adarpg_add_test(test_set_abstraction SOURCES test_set_abstraction.cpp LIBS adarpg_affordance ${TORCH_LIBRARIES})
+# The robot bridge: the real `adarpg robot-server` on free loopback ports, and test doubles.
+adarpg_add_test(test_robot_bridge SOURCES test_robot_bridge.cpp
+                LIBS adarpg_core PkgConfig::ZMQ nlohmann_json::nlohmann_json ENV "ADARPG_BIN=$<TARGET_FILE:adarpg>")
+add_dependencies(test_robot_bridge adarpg)

@@ -137,8 +137,8 @@ bool Episode::step() {
   } catch (const LlmError& e) { // no answer at all (key, quota, network) means it could not run
     fail(s, e.what(), !e.modelAnswered());
     ok = false;
-  } catch (const Error& e) { // cut short by a cancel (a server request), it could not run either
-    fail(s, e.what(), s == Stage::Capture || (cancel_ && cancel_()));
+  } catch (const Error& e) { // cut short by a cancel (a server request) or a lost robot, it could not run either
+    fail(s, e.what(), s == Stage::Capture || e.stage() == "robot" || (cancel_ && cancel_()));
     ok = false;
   } catch (const std::exception& e) {
     fail(s, std::string("unexpected failure: ") + e.what(), true);
@@ -146,6 +146,7 @@ bool Episode::step() {
   }
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   rec_.timings.push_back({s, ms});
+  rec_.safetyEvents = env_.safetyEvents();
   if (s == Stage::Judge) next_ = Stage::Done;
   else if (!ok || !rec_.error.empty()) next_ = Stage::Judge; // the simulator still judges
   else next_ = static_cast<Stage>(static_cast<int>(s) + 1);

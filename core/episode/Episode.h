@@ -106,6 +106,7 @@ struct EpisodeRecord {
   std::vector<PartGrounding> partGroundings; ///< parts named by the policy, in call order
   std::map<std::string, std::string> inputs; ///< stage -> "operator"/"recorded" where given, not computed
   std::map<std::string, std::string> configuration; ///< how it was asked for (reasoner, grounder...), for replay
+  std::vector<std::string> safetyEvents; ///< limit hits, refusals and stops the robot reported, with reasons
 
   std::vector<StageTiming> timings;
   std::string error;             ///< first failure, empty when none

@@ -93,6 +93,7 @@ json toJson(const EpisodeRecord& r) {
   j["error"] = r.error.empty() ? json(nullptr) : json(r.errorStage + ": " + r.error);
   j["error_stage"] = r.errorStage.empty() ? json(nullptr) : json(r.errorStage);
   j["infrastructure_failure"] = r.infrastructureFailure;
+  if (!r.safetyEvents.empty()) j["safety_events"] = r.safetyEvents; // only a robot that enforces limits reports any
   return j;
 }
 
@@ -279,6 +280,8 @@ EpisodeRecord episodeFromJson(const std::string& text, const std::string& origin
       }
     }
     r.infrastructureFailure = j.value("infrastructure_failure", false);
+    if (j.contains("safety_events") && j.at("safety_events").is_array())
+      for (const auto& e : j.at("safety_events")) r.safetyEvents.push_back(e.is_string() ? e.get<std::string>() : e.dump());
   } catch (const json::exception& e) { // a field of the wrong type deep inside
     throw Error("record", origin + ": " + e.what());
   }

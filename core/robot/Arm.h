@@ -54,6 +54,10 @@ public:
   virtual bool holding() const = 0;
   /// Lets the controller settle at the measured pose (after a blocked motion).
   virtual void holdHere() = 0;
+  /// Ends the motion under way at the next control tick, with the note "stopped: <why>", and
+  /// holds the arm where it is. Called from the thread that steps the arm (a step observer);
+  /// arms that cannot be interrupted ignore it and their motion runs to its end.
+  virtual void requestStop(const std::string& why) { (void)why; }
 };
 
 } // namespace adarpg

@@ -6,6 +6,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace adarpg {
 
@@ -40,6 +41,9 @@ public:
   /// Adds a function called on the stepping thread after every physics step, so that a viewer
   /// can sample sceneSnapshot() while a skill runs. Scenes without steps never call it.
   virtual void addStepObserver(std::function<void()> observer) { (void)observer; }
+  /// Every limit hit, refusal and stop the robot reported so far, each with its reason, for the
+  /// episode record. Empty for a scene that enforces no limits of its own (the simulator).
+  virtual std::vector<std::string> safetyEvents() const { return {}; }
 };
 
 } // namespace adarpg

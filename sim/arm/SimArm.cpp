@@ -65,6 +65,7 @@ struct SimArm::Impl {
   std::unique_ptr<btMultiBodyFixedConstraint> assist;
   std::unique_ptr<btMultiBodyGearConstraint> fingerGear;
   double assistForce = 0; ///< filtered force the grasp assist carries, N
+  std::string stopReason; ///< set by requestStop(): the motion under way ends at the next tick
   btCollisionObject* heldCollider = nullptr;
   btQuaternion heldTurn; ///< the held link's orientation in the hand's frame when grasped
 
@@ -372,6 +373,7 @@ std::optional<Eigen::VectorXd> SimArm::Impl::freeGoal(const Eigen::Isometry3d& g
 MotionResult SimArm::Impl::execute(const std::vector<Eigen::VectorXd>& path, double duration, double maxSeconds,
                                    const Eigen::Isometry3d& goal) {
   MotionResult r;
+  stopReason.clear(); // a stop asked for between motions is the caller's to refuse the next one
   const double t0 = world.time();
   const int n = int(path.size()) - 1;
   // Execute: the impedance controller tracks the interpolated joint targets.
@@ -394,6 +396,12 @@ MotionResult SimArm::Impl::execute(const std::vector<Eigen::VectorXd>& path, dou
     qDesVel = (next - qDes) / World::kTimeStep;
     qDes = next;
     world.step();
+    if (!stopReason.empty()) { // an emergency stop seen at this tick: hold where the arm is
+      r.note = "stopped: " + stopReason;
+      stopReason.clear();
+      qDes = q();
+      break;
+    }
     if (world.time() - t0 > maxSeconds) {
       r.note = "time limit reached";
       break;
@@ -509,6 +517,8 @@ void SimArm::setGripper(bool closed) {
   if (!closed) d->restoreFingerCollisions();
   if (closed && !d->assist) d->tryAttach();
 }
+
+void SimArm::requestStop(const std::string& why) { d->stopReason = why.empty() ? "stop requested" : why; }
 
 bool SimArm::holding() const { return d->assist != nullptr; }
 

@@ -48,6 +48,7 @@ public:
   void setGripper(bool closed) override;
   bool holding() const override;
   void holdHere() override;
+  void requestStop(const std::string& why) override;
 
 
 private:
