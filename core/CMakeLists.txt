@@ -14,6 +14,7 @@ add_library(adarpg_core STATIC
   geometry/TriangleMesh.h geometry/MeshPolyData.h
   geometry/PartCloud.h geometry/PartCloud.cpp
   geometry/FramePng.h geometry/FramePng.cpp
+  geometry/FrameFolder.h geometry/FrameFolder.cpp
   perception/Grounding.h
   perception/OraclePerception.h perception/OraclePerception.cpp
   perception/PartRegions.h perception/PartRegions.cpp
@@ -58,7 +59,7 @@ add_library(adarpg_core STATIC
 target_include_directories(adarpg_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(adarpg_core
   PUBLIC Qt6::Core Eigen3::Eigen adarpg_common adarpg_geometry
-  PRIVATE adarpg_affordance Qt6::Gui PkgConfig::PCL nlohmann_json::nlohmann_json CURL::libcurl opencv_core opencv_imgproc
+  PRIVATE adarpg_affordance Qt6::Gui PkgConfig::PCL nlohmann_json::nlohmann_json CURL::libcurl opencv_core opencv_imgproc opencv_imgcodecs
           PkgConfig::ZMQ
           ${TORCH_LIBRARIES})
 # The policy sandbox runner, the embedded policies and the prompts ship inside the binary.

@@ -70,3 +70,4 @@ adarpg_add_test(test_set_abstraction SOURCES test_set_abstraction.cpp LIBS adarp
 adarpg_add_test(test_robot_bridge SOURCES test_robot_bridge.cpp
                 LIBS adarpg_core PkgConfig::ZMQ nlohmann_json::nlohmann_json ENV "ADARPG_BIN=$<TARGET_FILE:adarpg>")
 add_dependencies(test_robot_bridge adarpg)
+adarpg_add_test(test_frame_folder SOURCES test_frame_folder.cpp LIBS adarpg_sim opencv_core opencv_imgcodecs)
