@@ -231,7 +231,7 @@ private Q_SLOTS:
   void malformedAndOversizedRequestsGetAnErrorReply() {
     Server server;
     Raw raw(server.endpoint);
-    for (const std::string bad : {std::string("not json"), std::string("[1, 2]"), std::string("{\"op\": 3}"),
+    for (const std::string& bad : {std::string("not json"), std::string("[1, 2]"), std::string("{\"op\": 3}"),
                                   std::string("{\"op\": \"fly\"}"), std::string("{\"op\": \"move_to\", \"pose\": 1}"),
                                   std::string(200 * 1024, 'x')}) {
       const json j = raw.ask(bad);
