@@ -197,7 +197,7 @@ private Q_SLOTS:
     o.serverSilentS = 1;
     RobotBridgeEnvironment env(server->endpoint, o);
     EpisodeConfig cfg;
-    cfg.policyCode = "grasp_part()\nmove_up()\nmove_up()\nrelease_part()\n";
+    cfg.policyCode = "grasp_part()\npull_part()\npull_part()\nrelease_part()\n";
     Episode ep(env, makeBackends({}), cfg);
     int calls = 0;
     // The server goes away after the first skill: the arm's next request must fail.
