@@ -4,6 +4,7 @@
 #include "app/EpisodeCommand.h"
 #include "app/ObjectCommand.h"
 #include "app/ReplayCommand.h"
+#include "app/RobotServerCommand.h"
 #include "app/SimCheckCommand.h"
 #include "app/PerceptionEvalCommand.h"
 #include "app/OpenMpWaitPolicy.h"
@@ -59,6 +60,7 @@ int main(int argc, char** argv) {
   }
   const QString command = args.takeAt(1);
   if (command == "episode") return adarpg::cli::runEpisode(args);
+  if (command == "robot-server") return adarpg::cli::runRobotServer(args);
   if (command == "sim-check") return adarpg::cli::runSimCheck(args);
   if (command == "replay") return adarpg::cli::runReplay(args);
   if (command == "bench") return adarpg::cli::runBench(args);

@@ -15,6 +15,7 @@ add_library(adarpg_core STATIC
   geometry/TriangleMesh.h geometry/MeshPolyData.h
   geometry/PartCloud.h geometry/PartCloud.cpp
   geometry/FramePng.h geometry/FramePng.cpp
+  geometry/FrameFolder.h geometry/FrameFolder.cpp
   perception/Grounding.h
   perception/OraclePerception.h perception/OraclePerception.cpp
   perception/PartRegions.h perception/PartRegions.cpp perception/PartRegionSteps.h perception/PartFacets.cpp
@@ -40,6 +41,9 @@ add_library(adarpg_core STATIC
   reasoning/Prompts.h reasoning/Prompts.cpp
   reasoning/OpenAiReasoner.h reasoning/OpenAiReasoner.cpp
   robot/Arm.h robot/Environment.h
+  robot/BridgeProtocol.h robot/BridgeProtocol.cpp
+  robot/RobotBridgeEnvironment.h robot/RobotBridgeEnvironment.cpp
+  robot/RobotBridgeServer.h robot/RobotBridgeServer.cpp
   policy/PolicyRunner.h policy/PolicyRunner.cpp
   policy/SandboxProcess.h policy/SandboxProcess.cpp
   policy/PolicySession.h policy/PolicySession.cpp
@@ -60,7 +64,8 @@ add_library(adarpg_core STATIC
 target_include_directories(adarpg_core PUBLIC ${PROJECT_SOURCE_DIR}) # includes name their library: "core/...", "sim/..."
 target_link_libraries(adarpg_core
   PUBLIC Qt6::Core Eigen3::Eigen adarpg_common adarpg_geometry
-  PRIVATE adarpg_affordance Qt6::Gui PkgConfig::PCL nlohmann_json::nlohmann_json CURL::libcurl opencv_core opencv_imgproc
+  PRIVATE adarpg_affordance Qt6::Gui PkgConfig::PCL nlohmann_json::nlohmann_json CURL::libcurl opencv_core opencv_imgproc opencv_imgcodecs
+          PkgConfig::ZMQ
           ${TORCH_LIBRARIES})
 # The policy sandbox runner, the embedded policies and the prompts ship inside the binary.
 set(ADARPG_TASKS bottle pen pressure_cooker coffee_machine window door lamp microwave safe)

@@ -74,6 +74,11 @@ adarpg_add_test(test_affordance SOURCES test_affordance.cpp LIBS adarpg_affordan
 adarpg_add_test(test_part_annotation SOURCES test_part_annotation.cpp LIBS adarpg_affordance adarpg_core)
 adarpg_add_test(test_affordance_training SOURCES test_affordance_training.cpp LIBS adarpg_affordance adarpg_core)
 adarpg_add_test(test_set_abstraction SOURCES test_set_abstraction.cpp LIBS adarpg_affordance ${TORCH_LIBRARIES})
+# The robot bridge: the real `adarpg robot-server` on free loopback ports, and test doubles.
+adarpg_add_test(test_robot_bridge SOURCES test_robot_bridge.cpp
+                LIBS adarpg_core PkgConfig::ZMQ nlohmann_json::nlohmann_json ENV "ADARPG_BIN=$<TARGET_FILE:adarpg>")
+add_dependencies(test_robot_bridge adarpg)
+adarpg_add_test(test_frame_folder SOURCES test_frame_folder.cpp LIBS adarpg_sim opencv_core opencv_imgcodecs)
 
 # Every relative link of the README, the changelog and docs/ resolves (no build needed).
 find_program(ADARPG_PYTHON3 python3)

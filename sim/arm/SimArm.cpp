@@ -62,6 +62,7 @@ struct SimArm::Impl {
   double fingerSetpoint = kFingerOpen;
   std::unique_ptr<btMultiBodyGearConstraint> fingerGear;
   std::unique_ptr<GraspAssist> grasp;
+  std::string stopReason; ///< set by requestStop(): the motion under way ends at the next tick
 
   Impl(World& w, const ArmGains& g) : world(w), gains(g) {}
 
@@ -239,6 +240,7 @@ std::optional<Eigen::VectorXd> SimArm::Impl::freeGoal(const Eigen::Isometry3d& g
 MotionResult SimArm::Impl::execute(const std::vector<Eigen::VectorXd>& path, double duration, double maxSeconds,
                                    const Eigen::Isometry3d& goal) {
   MotionResult r;
+  stopReason.clear(); // a stop asked for between motions is the caller's to refuse the next one
   const double t0 = world.time();
   const int n = int(path.size()) - 1;
   // Execute: the impedance controller tracks the interpolated joint targets.
@@ -261,6 +263,12 @@ MotionResult SimArm::Impl::execute(const std::vector<Eigen::VectorXd>& path, dou
     qDesVel = (next - qDes) / World::kTimeStep;
     qDes = next;
     world.step();
+    if (!stopReason.empty()) { // an emergency stop seen at this tick: hold where the arm is
+      r.note = "stopped: " + stopReason;
+      stopReason.clear();
+      qDes = q();
+      break;
+    }
     if (world.time() - t0 > maxSeconds) {
       r.note = "time limit reached";
       break;
@@ -376,6 +384,8 @@ void SimArm::setGripper(bool closed) {
   if (!closed) d->grasp->restoreFingerCollisions();
   if (closed && !d->grasp->holding()) d->tryAttach();
 }
+
+void SimArm::requestStop(const std::string& why) { d->stopReason = why.empty() ? "stop requested" : why; }
 
 bool SimArm::holding() const { return d->grasp->holding(); }
 
