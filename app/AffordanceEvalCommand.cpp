@@ -1,4 +1,5 @@
 // `adarpg affordance eval`: part F1 of the part model against the whole-object baseline on
+#include "common/FileRead.h"
 // the simulator's objects of the seven evaluation tasks (held out from training: the part
 // library never sees them).
 #include "AffordanceCommand.h"
@@ -31,9 +32,13 @@ namespace {
 const std::vector<std::string> kEvaluationTasks{"bottle", "pen", "pressure_cooker", "coffee_machine", "window", "door", "lamp"};
 
 std::string describeWeights(const std::string& path) {
-  QFile f(QString::fromStdString(path));
-  if (!f.open(QIODevice::ReadOnly)) return path;
-  return path + " sha256:" + QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha256).toHex().left(16).toStdString();
+  QByteArray bytes;
+  try {
+    bytes = QByteArray::fromStdString(readRegularFile(path, kMaxWeightsFileBytes, "a weights file", "affordance"));
+  } catch (const Error&) {
+    return path; // the load that follows names the problem
+  }
+  return path + " sha256:" + QCryptographicHash::hash(bytes, QCryptographicHash::Sha256).toHex().left(16).toStdString();
 }
 
 Mask maskOf(const Frame& f, const std::vector<std::int32_t>& ids) {

@@ -1,4 +1,5 @@
 #include "BenchCommand.h"
+#include "common/FileRead.h"
 #include "BenchReport.h"
 #include "CommandLine.h"
 
@@ -34,11 +35,8 @@ QString ownExecutable() {
   return QFileInfo::exists(self) ? self : QCoreApplication::applicationFilePath();
 }
 
-QByteArray readFile(const QString& path, const char* what) {
-  QFile f(path);
-  if (!f.open(QIODevice::ReadOnly))
-    throw Error("config", std::string("cannot read ") + what + " " + path.toStdString() + ": " + f.errorString().toStdString());
-  return f.readAll();
+QByteArray readFile(const QString& path, const char* what, std::uint64_t maxBytes) {
+  return QByteArray::fromStdString(readRegularFile(path.toStdString(), maxBytes, std::string("a ") + what, "config"));
 }
 
 std::vector<std::string> parseTasks(const QString& arg) {
@@ -108,7 +106,7 @@ int runMerge(const QStringList& args) {
   try {
     std::vector<BenchResult> shards;
     for (const QString& f : p.positionalArguments())
-      shards.push_back(benchResultFromJson(readFile(f, "shard result").toStdString(), f.toStdString()));
+      shards.push_back(benchResultFromJson(readFile(f, "shard result", kMaxJsonFileBytes).toStdString(), f.toStdString()));
     return emit(mergeBenchResults(shards), p);
   } catch (const Error& e) {
     std::cerr << "adarpg: " << e.stage() << ": " << e.what() << "\n";
@@ -171,15 +169,15 @@ int runBench(const QStringList& argsIn) {
     QStringList extra = {"--variant", QString::fromStdString(s.variant), "--reasoner",
                          QString::fromStdString(s.reasoner), "--grounder", QString::fromStdString(s.grounder)};
     // A file option every worker gets by its absolute path; its hash goes into the table.
-    const auto passFile = [&](const QString& option, const char* what) -> std::string {
+    const auto passFile = [&](const QString& option, const char* what, std::uint64_t maxBytes) -> std::string {
       if (!p.isSet(option)) return {};
-      const QByteArray content = readFile(p.value(option), what);
+      const QByteArray content = readFile(p.value(option), what, maxBytes);
       extra << "--" + option << QFileInfo(p.value(option)).absoluteFilePath();
       return QCryptographicHash::hash(content, QCryptographicHash::Sha256).toHex().toStdString();
     };
-    s.policyFileSha256 = passFile("policy-file", "policy file");
+    s.policyFileSha256 = passFile("policy-file", "policy file", kMaxPolicyFileBytes);
     // Of --affordance-weights, which then stands for the embedded weights.
-    const std::string weightsSha256 = passFile("affordance-weights", "affordance weights file");
+    const std::string weightsSha256 = passFile("affordance-weights", "affordance weights file", kMaxWeightsFileBytes);
     const std::string objectSha256 = passFile("object", "object file");
     const std::vector<BenchJob> jobs = benchJobs(s);
 

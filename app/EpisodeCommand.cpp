@@ -1,4 +1,5 @@
 #include "EpisodeCommand.h"
+#include "common/FileRead.h"
 #include "CommandLine.h"
 
 #include "SimScene.h"
@@ -21,15 +22,7 @@ namespace {
 std::string readText(const QString& path, const char* what) {
   // A policy is a short program: a bigger file (or a device such as /dev/zero, which never
   // ends) is refused, not read into memory whole.
-  constexpr qint64 kMaxBytes = 1 << 20;
-  QFile f(path);
-  if (!f.open(QIODevice::ReadOnly))
-    throw Error("config", std::string("cannot read ") + what + " " + path.toStdString() + ": " +
-                              f.errorString().toStdString());
-  const QByteArray text = f.read(kMaxBytes + 1);
-  if (text.size() > kMaxBytes)
-    throw Error("config", std::string(what) + " " + path.toStdString() + " is larger than 1 MiB");
-  return text.toStdString();
+  return readRegularFile(path.toStdString(), kMaxPolicyFileBytes, std::string("a ") + what, "config");
 }
 
 void printHuman(const EpisodeRecord& r) {

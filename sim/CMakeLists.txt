@@ -3,6 +3,7 @@ add_library(adarpg_sim STATIC
   ObjectFiles.h ObjectFiles.cpp
   physics/World.h physics/World.cpp physics/UrdfPose.h
   physics/MeshFile.h physics/MeshFile.cpp physics/UrdfGeometry.h physics/UrdfGeometry.cpp
+  physics/MeshHeader.h physics/MeshHeader.cpp
   arm/KinematicChain.h arm/KinematicChain.cpp
   arm/SimArm.h arm/SimArm.cpp
   arm/NullSpace.h arm/NullSpace.cpp

@@ -1,4 +1,5 @@
 #include "BenchmarkPanel.h"
+#include "common/FileRead.h"
 
 #include "common/Error.h"
 
@@ -111,13 +112,16 @@ void BenchmarkPanel::showResult(const BenchResult& r, const QString& origin) {
 }
 
 bool BenchmarkPanel::load(const QString& path, QString* error) {
-  QFile f(path);
-  if (!f.open(QIODevice::ReadOnly)) {
-    if (error) *error = tr("cannot read %1: %2").arg(path, f.errorString());
+  std::string text;
+  try {
+    text = readRegularFile(path.toStdString(), kMaxJsonFileBytes, "a benchmark result", "bench");
+  } catch (const std::exception& e) { // "cannot read PATH: why"
+    const std::string prefix = "cannot read " + path.toStdString() + ": ", what = e.what();
+    if (error) *error = tr("cannot read %1: %2").arg(path, QString::fromStdString(what.substr(what.rfind(prefix, 0) == 0 ? prefix.size() : 0)));
     return false;
   }
   try {
-    const BenchResult r = benchResultFromJson(f.readAll().toStdString(), path.toStdString());
+    const BenchResult r = benchResultFromJson(text, path.toStdString());
     showResult(r, path);
     return true;
   } catch (const std::exception& e) {

@@ -1,4 +1,6 @@
 #include "affordance/PartDataset.h"
+#include "common/FileRead.h"
+#include "common/JsonRead.h"
 #include "affordance/Annotation.h"
 #include "common/AtomicFolder.h"
 #include "common/Error.h"
@@ -177,11 +179,10 @@ void saveDataset(const std::string& dirPath, const std::vector<LabelledPart>& pa
 
 LabelledPart loadPart(const std::string& jsonPath) {
   const QString jp = QString::fromStdString(jsonPath);
-  QFile f(jp);
-  if (!f.open(QIODevice::ReadOnly)) throw Error("dataset", "cannot read '" + jsonPath + "'");
+  const std::string text = readRegularFile(jsonPath, kMaxJsonFileBytes, "a part's JSON file", "dataset");
   json j;
   try {
-    j = json::parse(f.readAll().toStdString());
+    j = parseJson(text);
   } catch (const json::exception& e) {
     throw Error("dataset", "'" + jsonPath + "' is not valid JSON: " + e.what());
   }
@@ -212,12 +213,21 @@ LabelledPart loadPart(const std::string& jsonPath) {
   if (j.contains("whole_object") && !j["whole_object"].is_boolean())
     throw Error("dataset", "'" + jsonPath + "': field 'whole_object' must be true or false");
   const bool whole = j.value("whole_object", false);
+  // The header is read before PCL and PCL reads the file itself: a FIFO or a device there
+  // would hang both, or feed them without end.
+  checkRegularFile(ply, kMaxCloudFileBytes, "a point cloud", "dataset");
   const PlyVertexHeader header = plyVertexHeader(ply);
   if (header.present) checkPlyHeader(ply, header, QFileInfo(QString::fromStdString(ply)).size(), whole);
   pcl::PointCloud<pcl::PointXYZLNormal> c;
   {
     const PclErrorsOnly quiet;
-    if (pcl::io::loadPLYFile(ply, c) != 0) throw Error("dataset", "cloud '" + ply + "' is not a readable PLY file");
+    bool read = false;
+    try {
+      read = pcl::io::loadPLYFile(ply, c) == 0;
+    } catch (const std::exception& e) { // PCL's own exceptions and an allocation it cannot make
+      throw Error("dataset", "cloud '" + ply + "' is not a readable PLY file: " + e.what());
+    }
+    if (!read) throw Error("dataset", "cloud '" + ply + "' is not a readable PLY file");
   }
   if (c.empty()) throw Error("dataset", "cloud '" + ply + "' has no points");
   // PCL sizes the cloud from a 'camera' element's viewport when the file has one: a file whose
@@ -263,10 +273,11 @@ std::vector<LabelledPart> loadDataset(const std::string& dirPath) {
   if (!dir.exists()) throw Error("dataset", "folder '" + dirPath + "' does not exist");
   QStringList files;
   QFile idx(dir.filePath("index.json"));
-  if (idx.open(QIODevice::ReadOnly)) {
+  if (pathExists(idx.fileName().toStdString())) {
+    const std::string text = readRegularFile(idx.fileName().toStdString(), kMaxJsonFileBytes, "a part set's index", "dataset");
     json j;
     try {
-      j = json::parse(idx.readAll().toStdString());
+      j = parseJson(text);
       if (!j.at("parts").is_array()) throw Error("dataset", "'" + idx.fileName().toStdString() + "': 'parts' must be an array");
       for (const auto& e : j.at("parts")) {
         const QString name = QString::fromStdString(e.at("json").get<std::string>());

@@ -1,4 +1,5 @@
 #include "affordance/PointNet2.h"
+#include "common/FileRead.h"
 #include "affordance/PointOps.h"
 #include "affordance/ViewFrame.h"
 #include "affordance/SetAbstraction.h"
@@ -470,12 +471,9 @@ void PointNet2::save(const std::string& path, const std::string& note) const {
 }
 
 PointNet2 PointNet2::load(const std::string& path) {
-  QFile f(QString::fromStdString(path));
-  if (!f.exists())
+  if (!pathExists(path))
     throw Error("affordance", "weights file '" + path + "' does not exist (train one with 'adarpg affordance train')");
-  if (!f.open(QIODevice::ReadOnly)) throw Error("affordance", "cannot read weights file '" + path + "'");
-  const QByteArray bytes = f.readAll();
-  return loadBytes(std::string(bytes.constData(), std::size_t(bytes.size())), path);
+  return loadBytes(readRegularFile(path, kMaxWeightsFileBytes, "a weights file", "affordance"), path);
 }
 
 PointNet2 PointNet2::loadBytes(const std::string& bytes, const std::string& path) {

@@ -1,4 +1,5 @@
 #include "episode/BenchTable.h"
+#include "common/JsonRead.h"
 #include "common/Error.h"
 
 #include <nlohmann/json.hpp>
@@ -126,7 +127,7 @@ std::string benchResultJson(const BenchResult& r, int indent) {
 BenchResult benchResultFromJson(const std::string& text, const std::string& origin) {
   BenchResult r;
   try {
-    const json j = json::parse(text);
+    const json j = parseJson(text);
     const json& s = j.at("settings");
     r.settings.tasks = s.at("tasks").get<std::vector<std::string>>();
     r.settings.episodes = s.at("episodes").get<int>();

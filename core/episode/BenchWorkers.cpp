@@ -1,4 +1,5 @@
 #include "episode/BenchWorkers.h"
+#include "common/JsonRead.h"
 
 #include <QElapsedTimer>
 #include <QEventLoop>
@@ -45,7 +46,7 @@ std::string failureReason(const std::string& text, bool* success, bool* parsed,
   *parsed = false;
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(text);
+    j = parseJson(text);
   } catch (const nlohmann::json::exception&) {
     return "garbled worker output (not JSON)";
   }

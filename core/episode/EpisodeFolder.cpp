@@ -1,7 +1,9 @@
 #include "episode/EpisodeFolder.h"
+#include "common/FileRead.h"
 #include "common/AtomicFolder.h"
 #include "common/Error.h"
 #include "episode/EpisodeJson.h"
+#include "geometry/FramePng.h"
 
 #include <QDir>
 #include <QFile>
@@ -72,10 +74,8 @@ std::string plyText(const PartCloud& c, const std::vector<float>& scores) {
 
 /// Reads what plyText() wrote; throws naming the file when it is not that.
 void readPly(const QString& path, PartCloud& cloud, std::vector<float>& scores) {
-  QFile f(path);
-  if (!f.exists()) return; // a record without a part cloud
-  if (!f.open(QIODevice::ReadOnly)) throw Error("record", "cannot read " + path.toStdString() + ": " + f.errorString().toStdString());
-  std::istringstream in(f.readAll().toStdString());
+  if (!pathExists(path.toStdString())) return; // a record without a part cloud
+  std::istringstream in(readRegularFile(path.toStdString(), kMaxCloudFileBytes, "a part cloud", "record"));
   std::string line;
   std::size_t n = 0;
   bool header = false;
@@ -182,16 +182,16 @@ EpisodeRecord readEpisodeFolder(const std::string& dirPath) {
   const QDir dir(QString::fromStdString(dirPath));
   if (!dir.exists()) throw Error("record", "no record folder " + dirPath);
   const QString manifestPath = dir.filePath("manifest.json");
-  QFile mf(manifestPath);
-  if (!mf.open(QIODevice::ReadOnly))
-    throw Error("record", "cannot read " + manifestPath.toStdString() + ": " + mf.errorString().toStdString());
-  EpisodeRecord r = episodeFromJson(mf.readAll().toStdString(), manifestPath.toStdString());
+  EpisodeRecord r = episodeFromJson(
+      readRegularFile(manifestPath.toStdString(), kMaxJsonFileBytes, "a record manifest", "record"), manifestPath.toStdString());
   // An image the record does not have (an episode that ended before capture) is absent; one
   // that is there but does not decode is a damaged record, not an empty frame.
   const auto loadIfPresent = [&](const char* name, QImage& img) {
-    const QString path = dir.filePath(name);
-    if (!QFileInfo::exists(path)) return false;
-    if (!img.load(path)) throw Error("record", path.toStdString() + " is not a readable PNG image");
+    const std::string path = dir.filePath(name).toStdString();
+    if (!pathExists(path)) return false;
+    const std::string bytes = readRegularFile(path, kMaxImageFileBytes, "a PNG image", "record");
+    if (const std::string why = decodePng(QByteArray::fromStdString(bytes), &img); !why.empty())
+      throw Error("record", path + " is not a readable PNG image: it " + why);
     return true;
   };
   QImage rgb;

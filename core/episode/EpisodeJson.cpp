@@ -1,4 +1,5 @@
 #include "episode/EpisodeJson.h"
+#include "common/JsonRead.h"
 #include "common/Error.h"
 
 #include <nlohmann/json.hpp>
@@ -173,7 +174,7 @@ std::string episodeJson(const EpisodeRecord& rec, int indent) { return toJson(re
 EpisodeRecord episodeFromJson(const std::string& text, const std::string& origin) {
   json j;
   try {
-    j = json::parse(text);
+    j = parseJson(text);
   } catch (const json::parse_error& e) {
     throw Error("record", origin + " is not valid JSON: " + e.what());
   }

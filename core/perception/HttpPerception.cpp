@@ -1,4 +1,5 @@
 #include "perception/HttpPerception.h"
+#include "common/JsonRead.h"
 #include "common/Error.h"
 #include "geometry/FramePng.h"
 #include "reasoning/HttpTransport.h"
@@ -35,13 +36,16 @@ std::string pngBase64(const Frame& f) {
 Mask decodeMask(const json& v, std::size_t i, const Frame& f) {
   const std::string field = "masks[" + std::to_string(i) + "]";
   if (!v.is_string()) malformed(field + " is not a base64 string");
+  // A PNG mask of the frame's size is far smaller than 8 bytes a pixel (16-bit RGBA): a string
+  // beyond that is refused before it is decoded.
+  const std::size_t most = (std::size_t(f.width) * f.height * 8 + (1u << 20)) / 3 * 4 + 4;
+  if (v.get_ref<const std::string&>().size() > most)
+    malformed(field + " is " + std::to_string(v.get_ref<const std::string&>().size()) + " characters, more than a mask of " +
+              std::to_string(f.width) + "x" + std::to_string(f.height) + " can be");
   const auto raw = QByteArray::fromBase64Encoding(QByteArray::fromStdString(v.get<std::string>()));
   if (!raw) malformed(field + " is not valid base64");
   QImage img;
-  if (!img.loadFromData(*raw, "PNG")) malformed(field + " is not a PNG image");
-  if (img.width() != f.width || img.height() != f.height)
-    malformed(field + " is " + std::to_string(img.width()) + "x" + std::to_string(img.height()) + ", the image " +
-              std::to_string(f.width) + "x" + std::to_string(f.height));
+  if (const std::string why = decodePng(*raw, &img, f.width, f.height); !why.empty()) malformed(field + " " + why);
   img = img.convertToFormat(QImage::Format_Grayscale8);
   Mask m;
   m.width = f.width, m.height = f.height;
@@ -56,9 +60,9 @@ Mask decodeMask(const json& v, std::size_t i, const Frame& f) {
 std::vector<GroundedMask> parseReply(const std::string& body, const Frame& f) {
   json r;
   try {
-    r = json::parse(body);
-  } catch (const json::exception&) {
-    malformed("not JSON");
+    r = parseJson(body);
+  } catch (const json::exception& e) {
+    malformed(std::string("not JSON (") + e.what() + ")");
   }
   if (!r.is_object()) malformed("not a JSON object");
   if (!r.contains("success") || !r["success"].is_boolean()) malformed("'success' is missing or not a boolean");
@@ -100,7 +104,7 @@ std::vector<GroundedMask> parseReply(const std::string& body, const Frame& f) {
 
 std::string serverMessage(const std::string& body) {
   try {
-    const json r = json::parse(body);
+    const json r = parseJson(body);
     for (const char* k : {"error", "message", "detail"})
       if (r.contains(k) && r[k].is_string()) return r[k].get<std::string>();
   } catch (const json::exception&) {

@@ -1,10 +1,11 @@
 #include "perception/TorchModelFile.h"
+#include "common/FileRead.h"
 #include "common/Error.h"
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include <filesystem>
+#include <sstream>
 #include <functional>
 #include <string_view>
 
@@ -20,11 +21,18 @@ std::string firstLine(const std::string& s) {
 
 torch::jit::Module loadModule(const std::string& path, const std::string& what, const std::string& flag) {
   if (path.empty()) throw Error("config", "the " + what + " TorchScript file is not set (" + flag + " FILE)");
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw Error("config", "the " + what + " TorchScript file does not exist: " + path);
+  if (!pathExists(path)) throw Error("config", "the " + what + " TorchScript file does not exist: " + path);
+  // Read here, bounded, rather than by torch from the path: a FIFO or a device there would
+  // hang it or feed it until memory runs out.
+  std::string bytes;
   try {
-    torch::jit::Module m = torch::jit::load(path, torch::kCPU);
+    bytes = readRegularFile(path, kMaxWeightsFileBytes, "a TorchScript file", "config");
+  } catch (const Error& e) {
+    throw Error("config", "the " + what + " TorchScript file: " + e.what());
+  }
+  try {
+    std::istringstream in(std::move(bytes));
+    torch::jit::Module m = torch::jit::load(in, torch::kCPU);
     m.eval();
     return m;
   } catch (const c10::Error& e) {

@@ -1,4 +1,5 @@
 #include "perception/WordPiece.h"
+#include "common/FileRead.h"
 #include "common/Error.h"
 
 #include <QChar>
@@ -52,6 +53,8 @@ std::u32string codePoints(const QString& s) {
 WordPieceTokenizer WordPieceTokenizer::fromFile(const std::string& vocabPath) {
   QFile f(QString::fromStdString(vocabPath));
   if (!f.exists()) throw Error("config", "the BERT vocabulary file does not exist: " + vocabPath);
+  // Read line by line below: a FIFO or a device there would hang it or never end.
+  checkRegularFile(vocabPath, kMaxTextFileBytes, "a BERT vocabulary", "config");
   if (!f.open(QIODevice::ReadOnly)) throw Error("config", "cannot read the BERT vocabulary file " + vocabPath);
   std::vector<std::string> vocab;
   while (!f.atEnd()) {

@@ -1,4 +1,5 @@
 #include "policy/PolicyRunner.h"
+#include "common/JsonRead.h"
 #include "policy/StepGate.h"
 
 #include <QByteArray>
@@ -328,7 +329,7 @@ private:
         childEnded(0);
         return false;
     }
-    *msg = json::parse(line, nullptr, false);
+    *msg = parseJsonOrDiscarded(line);
     if (msg->is_discarded() || !msg->is_object()) {
       fail(Status::Crashed, 0, "unreadable message from the sandbox");
       return false;

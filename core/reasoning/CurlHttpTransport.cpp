@@ -16,9 +16,13 @@
 namespace adarpg {
 namespace {
 
+/// Far more than any real reply's headers (curl refuses a single header over 100 KiB).
+constexpr std::size_t kMaxHeaderBytes = std::size_t(1) << 20;
+
 struct Transfer {
   HttpResponse* response;
   std::size_t maxBytes;
+  std::size_t headerBytes = 0; ///< bounded too: a server could send headers without end
   bool tooLarge = false;
   const std::function<bool()>* cancelled;
   bool wasCancelled = false;
@@ -45,6 +49,11 @@ std::string trimmed(std::string s) {
 std::size_t onHeader(char* data, std::size_t size, std::size_t count, void* user) {
   auto* t = static_cast<Transfer*>(user);
   const std::size_t n = size * count;
+  t->headerBytes += n;
+  if (t->headerBytes > kMaxHeaderBytes) {
+    t->tooLarge = true;
+    return 0; // as for the body: curl stops
+  }
   const std::string line(data, n);
   if (line.rfind("HTTP/", 0) == 0) {
     t->response->headers.clear(); // a new status line (after 100 Continue): start over
@@ -139,7 +148,9 @@ public:
       response.failureText = "cancelled";
     } else if (t.tooLarge) {
       response.failure = HttpResponse::Failure::TooLarge;
-      response.failureText = "the reply is larger than " + std::to_string(req.maxResponseBytes >> 20) + " MiB";
+      response.failureText = t.headerBytes > kMaxHeaderBytes
+                                 ? "the reply's headers are larger than " + std::to_string(kMaxHeaderBytes >> 20) + " MiB"
+                                 : "the reply is larger than " + std::to_string(req.maxResponseBytes >> 20) + " MiB";
     } else {
       response.failure = classify(code);
       response.failureText = errorText[0] ? errorText : curl_easy_strerror(code);

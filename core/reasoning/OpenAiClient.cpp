@@ -1,4 +1,5 @@
 #include "reasoning/OpenAiClient.h"
+#include "common/JsonRead.h"
 #include "reasoning/LlmError.h"
 
 #include <QByteArray>
@@ -46,7 +47,7 @@ struct ServerError {
 
 ServerError readServerError(const std::string& body) {
   ServerError e;
-  const json j = json::parse(body, nullptr, false);
+  const json j = parseJsonOrDiscarded(body);
   if (j.is_discarded() || !j.is_object()) {
     e.message = body;
     return e;
@@ -238,7 +239,7 @@ void OpenAiClient::failTransport(const HttpResponse& r, const std::string& stage
 }
 
 ChatReply OpenAiClient::interpret(const std::string& body, const std::string& stage) const {
-  const json j = json::parse(body, nullptr, false);
+  const json j = parseJsonOrDiscarded(body);
   if (j.is_discarded() || !j.is_object())
     throw LlmError(stage, LlmFailure::Malformed,
                    "the server's reply is not JSON: \"" + redact(shortText(body, 80)) + "\"");

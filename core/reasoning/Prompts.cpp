@@ -1,4 +1,5 @@
 #include "reasoning/Prompts.h"
+#include "common/FileRead.h"
 #include "common/Error.h"
 
 #include <QDir>
@@ -10,10 +11,11 @@ namespace adarpg {
 namespace {
 
 std::string readPrompt(const QString& path) {
-  QFile f(path);
-  if (!f.open(QIODevice::ReadOnly))
-    throw Error("config", "cannot read the prompt " + path.toStdString() + ": " + f.errorString().toStdString());
-  return f.readAll().toStdString();
+  try {
+    return readRegularFile(path.toStdString(), kMaxTextFileBytes, "a prompt", "config");
+  } catch (const Error& e) {
+    throw Error("config", std::string("the prompt: ") + e.what());
+  }
 }
 
 std::string trimmedLines(const std::string& s) {

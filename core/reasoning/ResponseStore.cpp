@@ -1,4 +1,6 @@
 #include "reasoning/ResponseStore.h"
+#include "common/FileRead.h"
+#include "common/JsonRead.h"
 #include "reasoning/LlmError.h"
 
 #include <QCryptographicHash>
@@ -72,11 +74,14 @@ std::string ResponseStore::pathOf(const std::string& key) const {
 
 std::optional<std::string> ResponseStore::load(const std::string& key, const std::string& stage) const {
   const QString path = QString::fromStdString(pathOf(key));
-  QFile f(path);
-  if (!f.exists()) return std::nullopt;
-  if (!f.open(QIODevice::ReadOnly))
-    throw LlmError(stage, LlmFailure::Store, "cannot read " + path.toStdString() + ": " + f.errorString().toStdString());
-  const json j = json::parse(f.readAll().toStdString(), nullptr, false);
+  if (!pathExists(path.toStdString())) return std::nullopt;
+  std::string text;
+  try {
+    text = readRegularFile(path.toStdString(), kMaxJsonFileBytes, "a stored reply", stage);
+  } catch (const Error& e) {
+    throw LlmError(stage, LlmFailure::Store, e.what());
+  }
+  const json j = parseJsonOrDiscarded(text);
   if (j.is_discarded() || !j.is_object() || j.value("format", "") != kFormat || !j.contains("reply") ||
       j.value("key", "") != key)
     throw LlmError(stage, LlmFailure::Store, path.toStdString() + " is not a stored reply for this request");
@@ -89,10 +94,10 @@ void ResponseStore::save(const std::string& key, const std::string& requestBody,
   const QString dir = QString::fromStdString(dir_);
   if (!QDir().mkpath(dir))
     throw LlmError(stage, LlmFailure::Store, "cannot create the response store folder " + dir_);
-  json request = json::parse(requestBody, nullptr, false);
+  json request = parseJsonOrDiscarded(requestBody);
   if (request.is_discarded()) request = "<not JSON>";
   summariseImages(request);
-  json reply = json::parse(replyBody, nullptr, false);
+  json reply = parseJsonOrDiscarded(replyBody);
   json record = {{"format", kFormat},
                  {"key", key},
                  {"recorded_at", QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString()},

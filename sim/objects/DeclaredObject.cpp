@@ -1,6 +1,9 @@
 #include "objects/DeclaredObject.h"
+#include "common/FileRead.h"
+#include "common/JsonRead.h"
 #include "common/Error.h"
 #include "objects/Expression.h"
+#include "physics/MeshFile.h"
 #include "physics/UrdfGeometry.h"
 #include "physics/World.h"
 
@@ -29,9 +32,7 @@ std::string embeddedObjectFile(const std::string& task) {
 }
 
 std::string readObjectFile(const std::string& path) {
-  QFile f(QString::fromStdString(path));
-  if (!f.open(QIODevice::ReadOnly)) throw Error("object", path + ": cannot read: " + f.errorString().toStdString());
-  return f.readAll().toStdString();
+  return readRegularFile(path, kMaxJsonFileBytes, "an object file", "object");
 }
 
 namespace {
@@ -205,7 +206,7 @@ Eigen::AlignedBox3d DeclaredObject::Impl::partBox(const std::string& link) const
 void DeclaredObject::Impl::parse(const std::string& text) {
   Json j;
   try {
-    j = Json::parse(text);
+    j = parseJson<Json>(text);
   } catch (const Json::parse_error& e) {
     rd.fail("(document)", std::string("malformed JSON: ") + e.what());
   }
@@ -350,11 +351,15 @@ void DeclaredObject::Impl::readLinks(const Json& j, std::set<std::string>& names
 void DeclaredObject::Impl::readUrdf(const Json& j, std::set<std::string>& names, std::set<std::string>& joints) {
   if (j.contains("links")) rd.fail("urdf", "give the object's links or a URDF file, not both");
   if (source.rfind(":/", 0) == 0) rd.fail("urdf", "only an object file on disk can name a URDF file");
-  const QString path = QFileInfo(QString::fromStdString(source)).dir().filePath(QString::fromStdString(rd.str(j, "urdf", "(document)")));
-  QFile f(path);
-  if (!f.open(QIODevice::ReadOnly)) rd.fail("urdf", "cannot read " + path.toStdString() + ": " + f.errorString().toStdString());
-  urdf = f.readAll().toStdString();
-  meshDir = QFileInfo(path).absolutePath().toStdString();
+  const std::string objectDir = QFileInfo(QString::fromStdString(source)).absolutePath().toStdString();
+  std::string path = QDir(QString::fromStdString(objectDir)).filePath(QString::fromStdString(rd.str(j, "urdf", "(document)"))).toStdString();
+  try { // the model, like its meshes, is one of the object's own files
+    if (pathExists(path)) path = pathInsideFolder(path, objectDir, "the URDF file");
+    urdf = readRegularFile(path, kMaxTextFileBytes, "a URDF file", "object");
+  } catch (const Error& e) {
+    rd.fail("urdf", e.what());
+  }
+  meshDir = QFileInfo(QString::fromStdString(path)).absolutePath().toStdString();
   const double scale = rd.num(j, "scale", "(document)", 1.0);
   if (!(scale > 0)) rd.fail("scale", "must be positive");
   const double linkMass = rd.num(j, "link_mass", "(document)", 0.5);
@@ -368,7 +373,7 @@ void DeclaredObject::Impl::readUrdf(const Json& j, std::set<std::string>& names,
     }
   }
   try {
-    external = World::parseUrdf(withCompleteJointLimits(urdf), path.toStdString());
+    external = World::parseUrdf(withCompleteJointLimits(urdf), path);
     scaleModel(*external, scale);
     fillMissingInertia(*external, meshDir, [&](const std::string& link) {
       auto it = masses.find(link);

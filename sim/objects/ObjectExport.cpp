@@ -1,4 +1,5 @@
 #include "objects/ObjectExport.h"
+#include "common/JsonRead.h"
 #include "common/AtomicFolder.h"
 #include "common/Error.h"
 #include "objects/DeclaredObject.h"
@@ -115,7 +116,7 @@ const char* jointType(int t) {
 
 void exportObject(const DeclaredObject& object, const std::string& description, const std::string& source,
                   std::uint64_t seed, const std::string& dir) {
-  auto sidecar = nlohmann::ordered_json::parse(description, nullptr, false);
+  auto sidecar = parseJsonOrDiscarded<nlohmann::ordered_json>(description);
   if (sidecar.is_discarded() || !sidecar.is_object() || !sidecar.contains("links"))
     throw Error("object", "export: " + source + " is not an object file with links");
   const auto model = World::parseUrdf(object.urdf(), source);

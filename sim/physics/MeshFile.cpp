@@ -1,5 +1,7 @@
 #include "physics/MeshFile.h"
 #include "common/Error.h"
+#include "common/FileRead.h"
+#include "physics/MeshHeader.h"
 
 #include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
@@ -64,6 +66,10 @@ template <class Reader> vtkSmartPointer<vtkPolyDataAlgorithm> readerOf(const std
 std::shared_ptr<const TriangleMesh> read(const QFileInfo& info) {
   const std::string path = info.absoluteFilePath().toStdString();
   const QString ext = info.suffix().toLower();
+  // Only a regular file of bounded size whose header its size can hold reaches VTK.
+  std::uint64_t size = 0;
+  const std::string head = readRegularFileStart(path, kMaxMeshFileBytes, kMeshHeadBytes, "a mesh file", "object", &size);
+  checkMeshHeader(path, ext.toStdString(), head, size);
   vtkSmartPointer<vtkPolyDataAlgorithm> reader;
   if (ext == "obj") {
     checkObjVertices(path);
@@ -85,7 +91,12 @@ std::shared_ptr<const TriangleMesh> read(const QFileInfo& info) {
     if (text.empty() && callData) text = static_cast<const char*>(callData);
   });
   reader->AddObserver(vtkCommand::ErrorEvent, onError);
-  reader->Update();
+  vtkNew<vtkTriangleFilter> triangles; // quads and polygons become triangles; lines and points go
+  try { // an allocation the reader cannot make, or a library's own exception
+    reader->Update();
+  } catch (const std::exception& e) {
+    throw Error("object", path + ": not a readable mesh (" + printable(e.what(), 80) + ")");
+  }
   if (!complaint.empty()) {
     while (!complaint.empty() && (complaint.back() == '\n' || complaint.back() == ' ')) complaint.pop_back();
     const auto cut = complaint.rfind(": ");
@@ -93,11 +104,14 @@ std::shared_ptr<const TriangleMesh> read(const QFileInfo& info) {
                               printable(cut == std::string::npos ? complaint : complaint.substr(cut + 2), 80) + ")");
   }
 
-  vtkNew<vtkTriangleFilter> triangles; // quads and polygons become triangles; lines and points go
   triangles->SetInputConnection(reader->GetOutputPort());
   triangles->PassLinesOff();
   triangles->PassVertsOff();
-  triangles->Update();
+  try {
+    triangles->Update();
+  } catch (const std::exception& e) {
+    throw Error("object", path + ": not a readable mesh (" + printable(e.what(), 80) + ")");
+  }
   vtkPolyData* poly = triangles->GetOutput();
 
   auto mesh = std::make_shared<TriangleMesh>();
@@ -130,7 +144,7 @@ std::shared_ptr<const TriangleMesh> read(const QFileInfo& info) {
 
 std::shared_ptr<const TriangleMesh> loadMesh(const std::string& path) {
   const QFileInfo info(QString::fromStdString(path));
-  if (!info.isFile()) throw Error("object", path + ": no such mesh file");
+  if (!pathExists(path)) throw Error("object", path + ": no such mesh file");
   static std::mutex mutex;
   static std::map<std::string, std::shared_ptr<const TriangleMesh>> cache;
   const std::string key = info.absoluteFilePath().toStdString() + "|" +
@@ -146,25 +160,29 @@ std::shared_ptr<const TriangleMesh> loadMesh(const std::string& path) {
   return mesh;
 }
 
+std::string pathInsideFolder(const std::string& path, const std::string& folder, const std::string& what) {
+  const QString file = QFileInfo(QString::fromStdString(path)).canonicalFilePath();
+  const QString root = QFileInfo(QString::fromStdString(folder)).canonicalFilePath();
+  if (file.isEmpty() || root.isEmpty())
+    throw Error("object", what + " " + path + " does not resolve to a file (a dangling link?)");
+  if (!file.startsWith(root + "/"))
+    throw Error("object", what + " " + path + " lies outside the object's folder " + root.toStdString() +
+                              " (it resolves to " + file.toStdString() + "): an object may name only its own files");
+  return file.toStdString();
+}
+
 std::string resolveMeshPath(const std::string& filename, const std::string& urdfDir, const std::string& field) {
   QString name = QString::fromStdString(filename);
-  QStringList candidates;
   const QDir base(QString::fromStdString(urdfDir));
   if (name.startsWith("file://")) name = name.mid(7);
-  if (name.startsWith("package://")) {
-    const QString rest = name.mid(10).section('/', 1); // drop the package name
-    QDir dir = base;
-    for (int up = 0; up <= 3; ++up) {
-      candidates << dir.filePath(rest);
-      if (!dir.cdUp()) break;
-    }
-  } else {
-    candidates << (QFileInfo(name).isAbsolute() ? name : base.filePath(name));
-  }
-  for (const auto& c : candidates)
-    if (QFileInfo(c).isFile()) return QDir::cleanPath(c).toStdString();
-  throw Error("object", field + ": mesh '" + filename + "' not found (looked for " +
-                            candidates.join(", ").toStdString() + ")");
+  QString candidate;
+  if (name.startsWith("package://"))
+    candidate = base.filePath(name.mid(10).section('/', 1)); // drop the package name: the folder is the package
+  else
+    candidate = QFileInfo(name).isAbsolute() ? name : base.filePath(name);
+  if (!pathExists(candidate.toStdString()))
+    throw Error("object", field + ": mesh '" + filename + "' not found (looked for " + candidate.toStdString() + ")");
+  return pathInsideFolder(QDir::cleanPath(candidate).toStdString(), urdfDir, field + ": mesh '" + filename + "':");
 }
 
 } // namespace adarpg::sim

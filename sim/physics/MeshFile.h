@@ -9,12 +9,18 @@
 namespace adarpg::sim {
 
 /// Reads `path` (.obj, .stl or .ply). Throws adarpg::Error("object", ...) naming the file when
-/// it is missing, of another kind, holds no triangles or has coordinates that are not finite.
+/// it is missing, not a regular file, over kMaxMeshFileBytes, of another kind, has a header
+/// that its size cannot hold, holds no triangles or has coordinates that are not finite.
 std::shared_ptr<const TriangleMesh> loadMesh(const std::string& path);
 
-/// The file a URDF `<mesh filename>` means, relative to the folder of the URDF file:
-/// "file://" and "package://<package>/" prefixes are dropped, and a package path is looked for
-/// in that folder and up to three above it. Throws naming `field` when nothing is there.
+/// The file a URDF `<mesh filename>` means, relative to the folder of the URDF file: "file://"
+/// and "package://<package>/" prefixes are dropped (a package path is looked for in that folder
+/// only). Throws naming `field` when nothing is there, or when the file lies outside that folder
+/// once `..` and symbolic links are resolved: an object's files are its own folder's.
 std::string resolveMeshPath(const std::string& filename, const std::string& urdfDir, const std::string& field);
+
+/// The canonical form of the existing `path` when it lies inside `folder` (both resolved:
+/// `..`, symbolic links). Throws adarpg::Error("object", ...) naming `what` and the path otherwise.
+std::string pathInsideFolder(const std::string& path, const std::string& folder, const std::string& what);
 
 } // namespace adarpg::sim
