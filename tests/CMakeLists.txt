@@ -66,3 +66,9 @@ adarpg_add_test(test_torchscript_perception SOURCES test_torchscript_perception.
                 LIBS adarpg_core adarpg_toy_torchscript)
 adarpg_add_test(test_affordance SOURCES test_affordance.cpp LIBS adarpg_affordance adarpg_core)
 adarpg_add_test(test_set_abstraction SOURCES test_set_abstraction.cpp LIBS adarpg_affordance ${TORCH_LIBRARIES})
+# Hostile files and replies (special files, oversized, truncated, nested too deep), through
+# the readers and the real binary; the HTTP cases use the loopback server.
+adarpg_add_test(test_hostile_files SOURCES test_hostile_files.cpp
+                LIBS adarpg_sim adarpg_core adarpg_affordance adarpg_loopback_llm Qt6::Gui nlohmann_json::nlohmann_json
+                ENV "ADARPG_BIN=$<TARGET_FILE:adarpg>")
+add_dependencies(test_hostile_files adarpg)
