@@ -178,7 +178,7 @@ int runBench(const QStringList& argsIn) {
     s.policyFileSha256 = passFile("policy-file", "policy file", kMaxPolicyFileBytes);
     // Of --affordance-weights, which then stands for the embedded weights.
     const std::string weightsSha256 = passFile("affordance-weights", "affordance weights file", kMaxWeightsFileBytes);
-    const std::string objectSha256 = passFile("object", "object file");
+    const std::string objectSha256 = passFile("object", "object file", kMaxJsonFileBytes);
     const std::vector<BenchJob> jobs = benchJobs(s);
 
     WorkerPoolOptions o;

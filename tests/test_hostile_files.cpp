@@ -38,6 +38,7 @@ namespace {
 
 void write(const QString& path, const QByteArray& bytes) {
   QDir().mkpath(QFileInfo(path).absolutePath());
+  QFile::remove(path); // a FIFO or link left by an earlier case is replaced, not written through
   QFile f(path);
   QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
   f.write(bytes);
@@ -70,7 +71,7 @@ struct Run {
   qint64 ms = 0;
 };
 
-Run adarpg(const QStringList& args) {
+Run runAdarpg(const QStringList& args) {
   QProcess p;
   QElapsedTimer t;
   t.start();
@@ -130,10 +131,10 @@ QString writeObject(const QDir& dir, const QString& mesh = "meshes/knob.obj") {
   <parent link="base"/><child link="knob"/><limit lower="0" upper="1.5"/></joint>
 </robot>
 )");
-  write(dir.filePath("object.json"), R"({"task": "knob", "instruction": "turn the knob", "urdf": "model.urdf",
+  write(dir.filePath("object.json"), R"J({"task": "knob", "instruction": "turn the knob", "urdf": "model.urdf",
     "pose": {"xyz": [0.75, 0, 0], "yaw": 0},
     "parts": [{"link": "knob", "kind": "knob", "surface": "+x"}],
-    "success": {"when": "turn > 0.5", "value": "turn", "threshold": 0.5, "quantity": "knob angle (rad)"}})");
+    "success": {"when": "turn > 0.5", "value": "turn", "threshold": 0.5, "quantity": "knob angle (rad)"}})J");
   return dir.filePath("object.json");
 }
 
@@ -196,7 +197,7 @@ private Q_SLOTS:
     const auto replayFails = [&](const QString& expected) {
       const QString lib = errorOf([&] { readEpisodeFolder(rec); });
       QVERIFY2(lib.contains(expected), qPrintable(lib));
-      const Run run = adarpg({"replay", QString::fromStdString(rec)});
+      const Run run = runAdarpg({"replay", QString::fromStdString(rec)});
       QVERIFY2(run.status == 1 || run.status == 2, run.err.constData());
       QVERIFY2(QString::fromUtf8(run.err).contains(expected), run.err.constData());
       QVERIFY2(run.ms < 10000, qPrintable(QString::number(run.ms)));
@@ -225,12 +226,12 @@ private Q_SLOTS:
     QTemporaryDir dir;
     const QString object = writeObject(QDir(dir.path()));
     const auto checkFails = [&](const QString& path, const QString& expected) {
-      const Run run = adarpg({"object", "check", path});
+      const Run run = runAdarpg({"object", "check", path});
       QVERIFY2(run.status == 1 || run.status == 2, run.err.constData());
       QVERIFY2(QString::fromUtf8(run.err).contains(expected), run.err.constData());
       QVERIFY2(run.ms < 10000, qPrintable(QString::number(run.ms)));
     };
-    const Run ok = adarpg({"object", "check", object});
+    const Run ok = runAdarpg({"object", "check", object});
     QVERIFY2(ok.status == 0, ok.err.constData());
 
     linkToZero(dir.filePath("zero.json"));
@@ -251,7 +252,7 @@ private Q_SLOTS:
     writeObject(QDir(dir.path()), "meshes/link.obj");
     checkFails(object, "lies outside the object's folder");
     writeObject(QDir(dir.path()), "package://knob_box/meshes/knob.obj");
-    QVERIFY2(adarpg({"object", "check", object}).status == 0, "package:// inside the folder");
+    QVERIFY2(runAdarpg({"object", "check", object}).status == 0, "package:// inside the folder");
     writeObject(QDir(dir.path()));
     fifo(dir.filePath("model.urdf"));
     checkFails(object, "urdf: cannot read " + dir.filePath("model.urdf") + ": is a FIFO");
@@ -314,7 +315,7 @@ private Q_SLOTS:
     e = errorOf([&] { PointNet2::load(dir.filePath("folder.pt").toStdString()); });
     QVERIFY2(e.contains("folder.pt: is a folder"), qPrintable(e));
     QVERIFY(t.elapsed() < 2000);
-    const Run run = adarpg({"episode", "--task", "bottle", "--affordance-weights", dir.filePath("zero.pt")});
+    const Run run = runAdarpg({"episode", "--task", "bottle", "--affordance-weights", dir.filePath("zero.pt")});
     QVERIFY2(run.status == 1 || run.status == 2, run.err.constData());
     QVERIFY2(run.err.contains("zero.pt: is a character device"), run.err.constData());
   }

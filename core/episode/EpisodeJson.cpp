@@ -258,7 +258,8 @@ EpisodeRecord episodeFromJson(const std::string& text, const std::string& origin
     if (j.contains("exchanges") && j.at("exchanges").is_array())
       for (const auto& x : j.at("exchanges"))
       {
-        TextExchange e{rd.str(x, "stage"), rd.str(x, "backend"), rd.str(x, "sent"), rd.str(x, "received")};
+        TextExchange e;
+        e.stage = rd.str(x, "stage"), e.backend = rd.str(x, "backend"), e.sent = rd.str(x, "sent"), e.received = rd.str(x, "received");
         e.model = rd.str(x, "model");
         e.promptTokens = int(rd.num(x, "prompt_tokens", -1));
         e.completionTokens = int(rd.num(x, "completion_tokens", -1));

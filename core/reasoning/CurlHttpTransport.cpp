@@ -22,10 +22,10 @@ constexpr std::size_t kMaxHeaderBytes = std::size_t(1) << 20;
 struct Transfer {
   HttpResponse* response;
   std::size_t maxBytes;
-  std::size_t headerBytes = 0; ///< bounded too: a server could send headers without end
   bool tooLarge = false;
   const std::function<bool()>* cancelled;
   bool wasCancelled = false;
+  std::size_t headerBytes = 0; ///< bounded too: a server could send headers without end
 };
 
 std::size_t onBody(char* data, std::size_t size, std::size_t count, void* user) {
@@ -115,7 +115,7 @@ public:
     // Without this curl waits for "100 Continue" before sending a large body.
     headers = curl_slist_append(headers, "Expect:");
 
-    Transfer t{&response, req.maxResponseBytes, false, &cancelled};
+    Transfer t{&response, req.maxResponseBytes, false, &cancelled, false, 0};
     char errorText[CURL_ERROR_SIZE] = {0};
     curl_easy_setopt(curl, CURLOPT_URL, req.url.c_str());
     curl_easy_setopt(curl, CURLOPT_PROTOCOLS_STR, "http,https");
