@@ -4,6 +4,7 @@ add_library(adarpg_sim STATIC
   physics/World.h physics/World.cpp physics/UrdfPose.h
   physics/CollisionShapes.h physics/CollisionShapes.cpp
   physics/MeshFile.h physics/MeshFile.cpp physics/UrdfGeometry.h physics/UrdfGeometry.cpp
+  physics/MeshHeader.h physics/MeshHeader.cpp
   arm/KinematicChain.h arm/KinematicChain.cpp
   arm/ArmPaths.h arm/ArmPaths.cpp
   arm/GraspAssist.h arm/GraspAssist.cpp

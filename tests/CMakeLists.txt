@@ -74,6 +74,12 @@ adarpg_add_test(test_affordance SOURCES test_affordance.cpp LIBS adarpg_affordan
 adarpg_add_test(test_part_annotation SOURCES test_part_annotation.cpp LIBS adarpg_affordance adarpg_core)
 adarpg_add_test(test_affordance_training SOURCES test_affordance_training.cpp LIBS adarpg_affordance adarpg_core)
 adarpg_add_test(test_set_abstraction SOURCES test_set_abstraction.cpp LIBS adarpg_affordance ${TORCH_LIBRARIES})
+# Hostile files and replies (special files, oversized, truncated, nested too deep), through
+# the readers and the real binary; the HTTP cases use the loopback server.
+adarpg_add_test(test_hostile_files SOURCES test_hostile_files.cpp
+                LIBS adarpg_sim adarpg_core adarpg_affordance adarpg_loopback_llm Qt6::Gui nlohmann_json::nlohmann_json
+                ENV "ADARPG_BIN=$<TARGET_FILE:adarpg>")
+add_dependencies(test_hostile_files adarpg)
 # The robot bridge: the real `adarpg robot-server` on free loopback ports, and test doubles.
 adarpg_add_test(test_robot_bridge SOURCES test_robot_bridge.cpp
                 LIBS adarpg_core PkgConfig::ZMQ nlohmann_json::nlohmann_json ENV "ADARPG_BIN=$<TARGET_FILE:adarpg>")

@@ -1,4 +1,5 @@
 #include "core/affordance/PointNet2.h"
+#include "core/common/FileRead.h"
 #include "core/affordance/PointOps.h"
 #include "core/affordance/ViewFrame.h"
 #include "core/affordance/SetAbstraction.h"
@@ -481,12 +482,9 @@ void PointNet2::save(const std::string& path, const std::string& note) const {
 }
 
 PointNet2 PointNet2::load(const std::string& path) {
-  QFile f(QString::fromStdString(path));
-  if (!f.exists())
+  if (!pathExists(path))
     throw Error("affordance", "weights file '" + path + "' does not exist (train one with 'adarpg affordance train')");
-  if (!f.open(QIODevice::ReadOnly)) throw Error("affordance", "cannot read weights file '" + path + "'");
-  const QByteArray bytes = f.readAll();
-  return loadBytes(std::string(bytes.constData(), std::size_t(bytes.size())), path);
+  return loadBytes(readRegularFile(path, kMaxWeightsFileBytes, "a weights file", "affordance"), path);
 }
 
 PointNet2 PointNet2::loadBytes(const std::string& bytes, const std::string& path) {

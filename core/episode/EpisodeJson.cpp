@@ -1,4 +1,5 @@
 #include "core/episode/EpisodeJson.h"
+#include "core/common/JsonRead.h"
 #include "core/common/Error.h"
 #include "core/skills/SkillApi.h"
 
@@ -183,7 +184,7 @@ std::string episodeJson(const EpisodeRecord& rec, int indent) { return toJson(re
 EpisodeRecord episodeFromJson(const std::string& text, const std::string& origin) {
   json j;
   try {
-    j = json::parse(text);
+    j = parseJson(text);
   } catch (const json::parse_error& e) {
     throw Error("record", origin + " is not valid JSON: " + e.what());
   }

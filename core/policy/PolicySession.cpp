@@ -1,4 +1,5 @@
 #include "core/policy/PolicySession.h"
+#include "core/common/JsonRead.h"
 #include "core/policy/SandboxProcess.h"
 #include "core/policy/StepGate.h"
 #include "core/skills/SkillApi.h"
@@ -152,7 +153,7 @@ private:
     case SandboxProcess::Read::Cancelled: cancelChild(Status::Cancelled, "cancelled by the operator"); return false;
     case SandboxProcess::Read::Ended: childEnded(0); return false;
     }
-    *msg = json::parse(line, nullptr, false);
+    *msg = parseJsonOrDiscarded(line);
     if (msg->is_discarded() || !msg->is_object()) {
       fail(Status::Crashed, 0, "unreadable message from the sandbox");
       return false;

@@ -1,4 +1,6 @@
 #include "sim/objects/DeclaredObject.h"
+#include "core/common/FileRead.h"
+#include "core/common/JsonRead.h"
 #include "core/common/Error.h"
 #include "sim/objects/Mechanism.h"
 #include "sim/objects/ObjectDescription.h"
@@ -20,9 +22,7 @@ std::string embeddedObjectFile(const std::string& task) {
 }
 
 std::string readObjectFile(const std::string& path) {
-  QFile f(QString::fromStdString(path));
-  if (!f.open(QIODevice::ReadOnly)) throw Error("object", path + ": cannot read: " + f.errorString().toStdString());
-  return f.readAll().toStdString();
+  return readRegularFile(path, kMaxJsonFileBytes, "an object file", "object");
 }
 
 namespace {

@@ -1,4 +1,7 @@
 #include "sim/objects/ObjectDescription.h"
+#include "core/common/FileRead.h"
+#include "core/common/JsonRead.h"
+#include "sim/physics/MeshFile.h"
 #include "sim/physics/UrdfGeometry.h"
 #include "sim/physics/World.h"
 
@@ -55,7 +58,7 @@ private:
 void DescriptionReader::read(const std::string& text) {
   Json j;
   try {
-    j = Json::parse(text);
+    j = parseJson<Json>(text);
   } catch (const Json::parse_error& e) {
     rd_.fail("(document)", std::string("malformed JSON: ") + e.what());
   }
@@ -228,14 +231,17 @@ void DescriptionReader::readLinks(const Json& j) {
 void DescriptionReader::readUrdf(const Json& j) {
   if (j.contains("links")) rd_.fail("urdf", "give the object's links or a URDF file, not both");
   if (rd_.source().rfind(":/", 0) == 0) rd_.fail("urdf", "only an object file on disk can name a URDF file");
-  const QString path = QFileInfo(QString::fromStdString(rd_.source()))
-                           .dir()
-                           .filePath(QString::fromStdString(rd_.str(j, "urdf", "(document)")));
-  QFile f(path);
-  if (!f.open(QIODevice::ReadOnly))
-    rd_.fail("urdf", "cannot read " + path.toStdString() + ": " + f.errorString().toStdString());
-  d_.externalUrdf = f.readAll().toStdString();
-  d_.meshDir = QFileInfo(path).absolutePath().toStdString();
+  const std::string objectDir = QFileInfo(QString::fromStdString(rd_.source())).absolutePath().toStdString();
+  std::string path = QDir(QString::fromStdString(objectDir))
+                         .filePath(QString::fromStdString(rd_.str(j, "urdf", "(document)")))
+                         .toStdString();
+  try { // the model, like its meshes, is one of the object's own files
+    if (pathExists(path)) path = pathInsideFolder(path, objectDir, "the URDF file");
+    d_.externalUrdf = readRegularFile(path, kMaxTextFileBytes, "a URDF file", "object");
+  } catch (const Error& e) {
+    rd_.fail("urdf", e.what());
+  }
+  d_.meshDir = QFileInfo(QString::fromStdString(path)).absolutePath().toStdString();
   const double scale = rd_.num(j, "scale", "(document)", 1.0);
   if (!(scale > 0)) rd_.fail("scale", "must be positive");
   const double linkMass = rd_.num(j, "link_mass", "(document)", 0.5);
@@ -249,7 +255,7 @@ void DescriptionReader::readUrdf(const Json& j) {
     }
   }
   try {
-    d_.external = World::parseUrdf(withCompleteJointLimits(d_.externalUrdf), path.toStdString());
+    d_.external = World::parseUrdf(withCompleteJointLimits(d_.externalUrdf), path);
     scaleModel(*d_.external, scale);
     fillMissingInertia(*d_.external, d_.meshDir, [&](const std::string& link) {
       auto it = masses.find(link);
