@@ -3,6 +3,7 @@
 #include "app/BenchCommand.h"
 #include "app/EpisodeCommand.h"
 #include "app/ObjectCommand.h"
+#include "app/PerceiveCommand.h"
 #include "app/ReplayCommand.h"
 #include "app/RobotServerCommand.h"
 #include "app/SimCheckCommand.h"
@@ -24,7 +25,11 @@ const char* kUsage =
     "embedded|oracle|http|torchscript]\n"
     "          [--sam-encoder F --sam-decoder F --grounding-dino F --bert-vocab F]\n"
     "          [--llm-base-url URL] [--llm-model M] [--llm-mode live|record|replay] [--llm-store DIR]\n"
-    "          [--object FILE] [--policy-file F] [--out DIR] [--json]\n"
+    "          [--object FILE] [--policy-file F] [--robot tcp://HOST:PORT|spawn] [--out DIR] [--json]\n"
+    "  perceive --frame DIR [--description TEXT | --instruction TEXT --reasoner offline|openai] [--grounder G]\n"
+    "           [--variant V] [--out DIR] [--json]\n"
+    "  robot-server --task T --seed S [--bind tcp://HOST:PORT] [--control URL] [--heartbeat-timeout S]\n"
+    "               [--max-speed V] [--max-force F] [--object FILE] [--json]\n"
     "  policy check FILE [--json]\n"
     "  policy bench [--calls N] [--runs N] [--json]\n"
     "  sim-check --task T --policy oracle|naive --episodes N [--object FILE] [--json]\n"
@@ -32,7 +37,7 @@ const char* kUsage =
     "  object export --task T --seed S --out DIR [--json]\n"
     "  replay DIR [--out DIR2] [--json]\n"
     "  bench --tasks all|T1,T2 --episodes N [--workers K] [--variant V] [--repeats R] [--shard i/n] [--object FILE]\n"
-    "        [--timeout S] [--out FILE] [--report DIR] [--json]\n"
+    "        [--timeout S] [--robot spawn|tcp://HOST:PORT] [--out FILE] [--report DIR] [--json]\n"
     "  bench merge FILE... [--out FILE] [--report DIR] [--json]\n"
     "  perception eval [--tasks all|T1,T2] [--scenes N] [--grounder embedded|oracle|http|torchscript] [--dump DIR] "
     "[--json]\n"
@@ -60,6 +65,7 @@ int main(int argc, char** argv) {
   }
   const QString command = args.takeAt(1);
   if (command == "episode") return adarpg::cli::runEpisode(args);
+  if (command == "perceive") return adarpg::cli::runPerceive(args);
   if (command == "robot-server") return adarpg::cli::runRobotServer(args);
   if (command == "sim-check") return adarpg::cli::runSimCheck(args);
   if (command == "replay") return adarpg::cli::runReplay(args);

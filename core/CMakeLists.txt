@@ -60,6 +60,7 @@ add_library(adarpg_core STATIC
   episode/BenchWorkers.h episode/BenchWorkers.cpp
   episode/ContentHashes.h episode/ContentHashes.cpp
   episode/BackendFactory.h episode/BackendFactory.cpp
+  episode/FramePerception.h episode/FramePerception.cpp
 )
 target_include_directories(adarpg_core PUBLIC ${PROJECT_SOURCE_DIR}) # includes name their library: "core/...", "sim/..."
 target_link_libraries(adarpg_core

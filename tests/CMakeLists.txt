@@ -79,6 +79,8 @@ adarpg_add_test(test_robot_bridge SOURCES test_robot_bridge.cpp
                 LIBS adarpg_core PkgConfig::ZMQ nlohmann_json::nlohmann_json ENV "ADARPG_BIN=$<TARGET_FILE:adarpg>")
 add_dependencies(test_robot_bridge adarpg)
 adarpg_add_test(test_frame_folder SOURCES test_frame_folder.cpp LIBS adarpg_sim opencv_core opencv_imgcodecs)
+adarpg_add_test(test_perceive SOURCES test_perceive.cpp LIBS adarpg_sim ENV "ADARPG_BIN=$<TARGET_FILE:adarpg>")
+add_dependencies(test_perceive adarpg)
 
 # Every relative link of the README, the changelog and docs/ resolves (no build needed).
 find_program(ADARPG_PYTHON3 python3)
