@@ -87,3 +87,12 @@ find_program(ADARPG_PYTHON3 python3)
 if(ADARPG_PYTHON3)
   add_test(NAME doc_links COMMAND ${ADARPG_PYTHON3} ${CMAKE_SOURCE_DIR}/scripts/check-doc-links.py ${CMAKE_SOURCE_DIR})
 endif()
+
+# The robot-side reference server in Python (robot-server/) with its stand-in driver; the system
+# interpreter, whose python3-zmq scripts/install-deps.sh installs.
+find_program(ADARPG_SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+adarpg_add_test(test_python_robot_server SOURCES test_python_robot_server.cpp
+                LIBS adarpg_core ENV "ADARPG_PYTHON_ZMQ=${ADARPG_SYSTEM_PYTHON3}")
+target_compile_definitions(test_python_robot_server PRIVATE ADARPG_SOURCE_TREE="${CMAKE_SOURCE_DIR}")
+add_test(NAME test_robot_server_calibration
+         COMMAND ${ADARPG_SYSTEM_PYTHON3} -m unittest discover -s ${CMAKE_SOURCE_DIR}/robot-server/tests -t ${CMAKE_SOURCE_DIR}/robot-server)
