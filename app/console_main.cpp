@@ -7,6 +7,7 @@
 #include "widgets/measure/AffordanceViewBench.h"
 #include "widgets/measure/TimedApplication.h"
 #include "widgets/session/ConsoleSettings.h"
+#include "widgets/session/RobotEnvironment.h"
 #include "widgets/session/SettingsKeys.h"
 #include "widgets/views/VtkView.h"
 #include "widgets/window/ConsoleIcons.h"
@@ -112,11 +113,13 @@ std::optional<adarpg::widgets::ConsoleSetup> simulatorSetup(const QString& objec
       return std::nullopt;
     }
   }
-  setup.environment = [objectScene, objectTask](const std::string& task,
-                                                std::uint64_t s) -> std::unique_ptr<adarpg::Environment> {
-    if (!objectTask.empty() && task == objectTask) return std::make_unique<adarpg::sim::SimScene>(task, s, objectScene);
-    return std::make_unique<adarpg::sim::SimScene>(task, s);
-  };
+  // The robot URL in Settings, read as each episode's scene is made, sends it to a robot.
+  setup.environment = adarpg::widgets::robotOrSimulator(
+      [objectScene, objectTask](const std::string& task, std::uint64_t s) -> std::unique_ptr<adarpg::Environment> {
+        if (!objectTask.empty() && task == objectTask)
+          return std::make_unique<adarpg::sim::SimScene>(task, s, objectScene);
+        return std::make_unique<adarpg::sim::SimScene>(task, s);
+      });
   setup.tasks.clear();
   for (const auto& t : adarpg::sim::simulatedTasks()) setup.tasks << QString::fromStdString(t);
   if (!objectTask.empty() && !setup.tasks.contains(QString::fromStdString(objectTask)))

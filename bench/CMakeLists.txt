@@ -13,3 +13,6 @@ target_link_libraries(adarpg-torchscript-bench PRIVATE adarpg_core adarpg_toy_to
 # The robot bridge's capture rate, skill-step overhead and stop latency (docs/robot.md).
 add_executable(adarpg-robot-bridge-bench robot_bridge_bench.cpp)
 target_link_libraries(adarpg-robot-bridge-bench PRIVATE adarpg_sim adarpg_core Qt6::Core PkgConfig::ZMQ nlohmann_json::nlohmann_json)
+# The console's emergency stop through the bridge: Esc to the simulated arm at rest (docs/robot.md).
+add_executable(adarpg-console-estop-latency console_estop_latency.cpp)
+target_link_libraries(adarpg-console-estop-latency PRIVATE adarpg_widgets adarpg_sim adarpg_core Qt6::Widgets Qt6::Test)

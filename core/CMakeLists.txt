@@ -44,6 +44,7 @@ add_library(adarpg_core STATIC
   robot/BridgeProtocol.h robot/BridgeProtocol.cpp
   robot/RobotBridgeEnvironment.h robot/RobotBridgeEnvironment.cpp
   robot/RobotBridgeServer.h robot/RobotBridgeServer.cpp
+  robot/RobotProbe.h robot/RobotProbe.cpp
   policy/PolicyRunner.h policy/PolicyRunner.cpp
   policy/SandboxProcess.h policy/SandboxProcess.cpp
   policy/PolicySession.h policy/PolicySession.cpp

@@ -96,3 +96,6 @@ adarpg_add_test(test_python_robot_server SOURCES test_python_robot_server.cpp
 target_compile_definitions(test_python_robot_server PRIVATE ADARPG_SOURCE_TREE="${CMAKE_SOURCE_DIR}")
 add_test(NAME test_robot_server_calibration
          COMMAND ${ADARPG_SYSTEM_PYTHON3} -m unittest discover -s ${CMAKE_SOURCE_DIR}/robot-server/tests -t ${CMAKE_SOURCE_DIR}/robot-server)
+adarpg_add_test(test_console_robot SOURCES test_console_robot.cpp LIBS adarpg_widgets adarpg_sim
+                ENV "ADARPG_BIN=$<TARGET_FILE:adarpg>")
+add_dependencies(test_console_robot adarpg)

@@ -35,11 +35,14 @@ add_library(adarpg_widgets STATIC
   reactions/Reaction.h reactions/Reaction.cpp
   reactions/RerunReaction.h reactions/RerunReaction.cpp
   reactions/SettingsReaction.h reactions/SettingsReaction.cpp
+  reactions/RobotReaction.h reactions/RobotReaction.cpp
   reactions/NewEpisodeReaction.h reactions/NewEpisodeReaction.cpp
   reactions/BenchmarkReaction.h reactions/BenchmarkReaction.cpp
   reactions/RecordFolderReaction.h reactions/RecordFolderReaction.cpp
   # session: the episode thread, its state, stored settings and long jobs (no widgets)
   session/EpisodeSession.h session/EpisodeSession.cpp
+  session/RobotLink.h session/RobotLink.cpp
+  session/RobotEnvironment.h session/RobotEnvironment.cpp
   session/SessionActivity.h session/SessionActivity.cpp
   session/EpisodeWorker.h session/EpisodeWorker.cpp
   session/EpisodeMetaTypes.h

@@ -148,6 +148,7 @@ bool Episode::step() {
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   rec_.timings.push_back({s, ms});
   rec_.safetyEvents = env_.safetyEvents();
+  rec_.safetyEvents.insert(rec_.safetyEvents.end(), ownSafetyEvents_.begin(), ownSafetyEvents_.end());
   if (s == Stage::Judge)
     next_ = Stage::Done;
   else if (!ok || !rec_.error.empty())
@@ -239,6 +240,12 @@ void Episode::setPolicyCode(const std::string& code) {
   } else if (next_ == Stage::Plan) {
     next_ = Stage::Execute;
   }
+}
+
+void Episode::addSafetyEvent(const std::string& event) {
+  ownSafetyEvents_.push_back(event);
+  rec_.safetyEvents = env_.safetyEvents();
+  rec_.safetyEvents.insert(rec_.safetyEvents.end(), ownSafetyEvents_.begin(), ownSafetyEvents_.end());
 }
 
 LocatedPart Episode::locate(const std::string& text) {

@@ -142,6 +142,10 @@ public:
   /// Observer of every skill call while executing (called on the executing thread).
   void setSkillObserver(std::function<void(const SkillEvent&)> o) { skillObserver_ = std::move(o); }
   void setCancel(std::function<bool()> c) { cancel_ = std::move(c); }
+  /// Records a stop or limit the robot did not report itself (an operator's emergency stop
+  /// reaching an arm in process) in `safetyEvents`, after the robot's own. Call on the thread
+  /// that steps the episode.
+  void addSafetyEvent(const std::string& event);
 
   const EpisodeRecord& record() const { return rec_; }
 
@@ -172,6 +176,7 @@ private:
   bool executed_ = false; ///< the arm has acted: earlier stages can no longer be re-run
   std::function<void(const SkillEvent&)> skillObserver_;
   std::function<bool()> cancel_;
+  std::vector<std::string> ownSafetyEvents_;
 };
 
 } // namespace adarpg

@@ -285,7 +285,11 @@ struct RobotBridgeServer::Impl {
     if (op == "hello") return hello(req);
     if (op == "heartbeat") return {{"ok", true}};
     if (op == "task" || op == "instruction")
-      return {{"ok", true}, {"task", env.task()}, {"instruction", env.instruction()}};
+      return {{"ok", true},
+              {"task", env.task()},
+              {"instruction", env.instruction()},
+              {"server", opt.name},
+              {"control", ctlEndpoint}};
     if (op == "capture") {
       const Frame f = env.camera().capture();
       std::vector<bridge::Plane> planes;

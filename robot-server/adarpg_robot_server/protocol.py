@@ -160,7 +160,8 @@ class BridgeServer:
             return {"ok": True}
         info = self.driver.info()
         if op in ("task", "instruction"):
-            return {"ok": True, "task": info.task, "instruction": info.instruction}
+            return {"ok": True, "task": info.task, "instruction": info.instruction, "server": info.server,
+                    "control": self.control_endpoint}
         if op == "capture":
             return self.capture()
         if op == "state":

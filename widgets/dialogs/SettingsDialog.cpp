@@ -54,6 +54,12 @@ SettingsDialog::SettingsDialog(QWidget* parent) : QDialog(parent) {
   grounderUrl_->setObjectName(QStringLiteral("grounderUrlEdit"));
   grounderUrl_->setPlaceholderText(tr("$ADARPG_GROUNDER_URL"));
   bf->addRow(tr("Grounded-SAM server (grounder http)"), grounderUrl_);
+  robotUrl_ = new QLineEdit(backends);
+  robotUrl_->setObjectName(QStringLiteral("robotUrlEdit"));
+  robotUrl_->setPlaceholderText(tr("the simulator in process"));
+  robotUrl_->setToolTip(tr("A robot bridge server, tcp://HOST:PORT (as adarpg episode --robot): new episodes run "
+                           "on it, each one's first motion waits for Confirm motion"));
+  bf->addRow(tr("Robot (tcp://HOST:PORT)"), robotUrl_);
 
   auto* models = new QGroupBox(tr("Model files (grounder torchscript; variants full and no-prompt)"), this);
   auto* mf = new QFormLayout(models);
@@ -182,6 +188,10 @@ void SettingsDialog::setValues(const BackendChoice& c, const SkillParams& p) {
   translationStep_->setValue(p.translationStep * 100);
   rotationStep_->setValue(p.rotationStep * 180 / M_PI);
 }
+
+void SettingsDialog::setRobotUrl(const QString& url) { robotUrl_->setText(url); }
+
+QString SettingsDialog::robotUrl() const { return robotUrl_->text().trimmed(); }
 
 BackendChoice SettingsDialog::choice() const {
   BackendChoice c;

@@ -24,6 +24,9 @@ public:
   BackendChoice choice() const;
   /// `base` with the dialog's thresholds and step sizes.
   SkillParams params(SkillParams base) const;
+  /// The robot URL field: empty (the simulator in process) or tcp://HOST:PORT.
+  void setRobotUrl(const QString& url);
+  QString robotUrl() const;
   /// "OPENAI_API_KEY is set ..." or "... is not set ...", as shown.
   QString apiKeyStatus() const;
 
@@ -34,6 +37,7 @@ private:
   QComboBox* grounder_ = nullptr;
   QComboBox* variant_ = nullptr;
   QLineEdit* grounderUrl_ = nullptr;
+  QLineEdit* robotUrl_ = nullptr;
   QLineEdit* python_ = nullptr;
   QLineEdit* samEncoder_ = nullptr;
   QLineEdit* samDecoder_ = nullptr;

@@ -1,4 +1,5 @@
 #include "widgets/reactions/SettingsReaction.h"
+#include "widgets/session/SettingsKeys.h"
 
 #include "widgets/session/ConsoleSettings.h"
 #include "widgets/session/EpisodeSession.h"
@@ -39,7 +40,10 @@ void SettingsReaction::act() {
   SettingsDialog dialog(dialogParent());
   QSettings s;
   dialog.setValues(backendChoiceFrom(s), skillParamsFrom(s, session_.config().skills));
-  if (dialog.exec() == QDialog::Accepted) apply(dialog.choice(), dialog.params(session_.config().skills));
+  dialog.setRobotUrl(s.value(settings::kRobotUrl).toString());
+  if (dialog.exec() != QDialog::Accepted) return;
+  applyRobotUrl(dialog.robotUrl());
+  apply(dialog.choice(), dialog.params(session_.config().skills));
 }
 
 void SettingsReaction::retranslate() { action()->setText(tr("S&ettings…")); }
@@ -50,6 +54,13 @@ void SettingsReaction::setBusy(bool busy) {
   // The activity enables the actions that wait for the backends, this one among them.
   session_.activity().setBusy(SessionActivity::Work::Backends, busy);
   Q_EMIT busyChanged(busy);
+}
+
+void SettingsReaction::applyRobotUrl(const QString& url) {
+  QSettings s;
+  if (s.value(settings::kRobotUrl).toString() == url) return;
+  s.setValue(settings::kRobotUrl, url);
+  Q_EMIT robotUrlChanged(url);
 }
 
 bool SettingsReaction::apply(const BackendChoice& choice, const SkillParams& params, std::function<void(bool)> then) {

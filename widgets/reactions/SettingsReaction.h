@@ -39,7 +39,12 @@ public:
   /// newer build's values, read back as defaults, must not overwrite).
   bool adopt(const BackendChoice& choice, const SkillParams& params, std::function<void(bool ok)> then = {});
 
+  /// Stores the robot URL (empty: the simulator in process) for the episodes started from now on.
+  void applyRobotUrl(const QString& url);
+
 Q_SIGNALS:
+  /// The stored robot URL changed.
+  void robotUrlChanged(const QString& url);
   /// New episodes will run with these.
   void applied(const adarpg::Backends& backends, const adarpg::EpisodeConfig& config);
   void errorOccurred(const QString& stage, const QString& message);

@@ -112,7 +112,26 @@ void EpisodeSession::freeRun() {
   clearWaiting();
 }
 
+void EpisodeSession::runFreelyAfterConfirmation() {
+  if (confirmFirst_ && !motionConfirmed_)
+    worker_->stepGate()->setStepping(true); // the first call waits; a call waiting already stays
+  else
+    freeRun();
+}
+
+void EpisodeSession::confirmMotion() {
+  motionConfirmed_ = true;
+  if (waiting_) freeRun(); // lets the waiting call go and the rest run
+}
+
+void EpisodeSession::emergencyStop(const QString& reason) {
+  worker_->requestEmergencyStop(reason.toStdString());
+  stop();
+  post([w = worker_, reason] { w->recordStop(reason); });
+}
+
 void EpisodeSession::start(const QString& task, quint64 seed) {
+  motionConfirmed_ = false;
   freeRun();
   post([w = worker_, task, seed] { w->start(task, seed); });
 }
@@ -120,7 +139,9 @@ void EpisodeSession::start(const QString& task, quint64 seed) {
 void EpisodeSession::step() {
   if (waiting_) {
     // The policy waits inside the running execute stage: the worker's queue is blocked
-    // behind it, so the call is let go here, through the thread-safe gate.
+    // behind it, so the call is let go here, through the thread-safe gate. Stepping a call
+    // is the operator's confirmation of it.
+    motionConfirmed_ = true;
     waiting_.reset();
     worker_->stepGate()->step();
     Q_EMIT callWaitingChanged(0, QString());
@@ -134,7 +155,7 @@ void EpisodeSession::step() {
 }
 
 void EpisodeSession::runToEnd() {
-  freeRun();
+  runFreelyAfterConfirmation();
   post([w = worker_] { w->runToEnd(); });
 }
 
@@ -161,7 +182,8 @@ void EpisodeSession::setPolicyCode(const QString& code) {
 namespace adarpg::widgets {
 
 void EpisodeSession::rerun(const EpisodeConfig& config) {
-  freeRun();
+  motionConfirmed_ = false;
+  runFreelyAfterConfirmation();
   post([w = worker_, v = view_, config] { w->rerun(*v->record, config); });
 }
 

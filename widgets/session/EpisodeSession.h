@@ -71,6 +71,18 @@ public Q_SLOTS:
   /// Ends a run after the running stage; while the policy executes it also holds the next
   /// skill call, which then waits for step() as in step mode.
   void pause();
+  /// Emergency stop: cancels at once like stop(), stops an arm in process at its next control
+  /// tick and holds it, and records the stop and `reason` in the episode's safety events. (A
+  /// robot behind the bridge is stopped by RobotLink::emergencyStop() on its control channel.)
+  void emergencyStop(const QString& reason);
+  /// On (a real robot): the first skill call of each episode's execute stage waits for
+  /// confirmMotion() even under Run.
+  void setConfirmFirstMotion(bool on) { confirmFirst_ = on; }
+  bool confirmsFirstMotion() const { return confirmFirst_; }
+  /// True while the first motion of this episode waits for the operator's confirmation.
+  bool motionNeedsConfirmation() const { return confirmFirst_ && !motionConfirmed_ && waiting_.has_value(); }
+  /// Lets the waiting first motion go, and the rest of a run after it.
+  void confirmMotion();
 
 Q_SIGNALS:
   void busyChanged(bool busy);
@@ -96,6 +108,8 @@ private:
   void adopt(SharedRecordView view, Stage next);
   /// Step mode off (a waiting call goes) and the waiting call forgotten.
   void freeRun();
+  /// freeRun(), except that a first motion still to be confirmed keeps waiting for it.
+  void runFreelyAfterConfirmation();
   void clearWaiting();
   void setShown(bool hasEpisode, bool loaded);
 
@@ -110,6 +124,8 @@ private:
   Stage next_ = Stage::Capture;
   bool executing_ = false; ///< the execute stage has started and not finished
   std::optional<WaitingCall> waiting_;
+  bool confirmFirst_ = false;
+  bool motionConfirmed_ = false; ///< this episode's first motion was confirmed (or stepped)
 };
 
 } // namespace adarpg::widgets

@@ -43,6 +43,24 @@ void EpisodeWorker::rerun(const EpisodeRecord& record, const EpisodeConfig& conf
   Q_EMIT requestFinished();
 }
 
+void EpisodeWorker::requestEmergencyStop(const std::string& reason) {
+  {
+    std::lock_guard<std::mutex> l(emergencyMutex_);
+    emergencyReason_ = reason;
+  }
+  emergency_ = true;
+  cancel_ = true;
+}
+
+void EpisodeWorker::recordStop(const QString& reason) {
+  emergency_ = false; // a stop pressed between motions must not stop the next episode's first one
+  if (episode_) {
+    episode_->addSafetyEvent("stop: emergency stop (" + reason.toStdString() + ")");
+    Q_EMIT recordEdited(shareRecord(), episode_->next());
+  }
+  Q_EMIT requestFinished();
+}
+
 void EpisodeWorker::close() {
   episode_.reset();
   env_.reset();
@@ -76,6 +94,11 @@ bool EpisodeWorker::open(const QString& task, quint64 seed, EpisodeConfig cfg) {
     // reads the world while it moves, and the simulation never waits for the GUI.
     sinceScene_.start();
     env_->addStepObserver([this] {
+      // The arm is stepped here: an emergency stop reaches it at the next control tick.
+      if (emergency_.exchange(false)) {
+        std::lock_guard<std::mutex> l(emergencyMutex_);
+        env_->arm().requestStop("emergency stop: " + emergencyReason_);
+      }
       if (sinceScene_.elapsed() >= 1000 / kSceneRateHz) publishScene();
     });
     Q_EMIT episodeClosed();

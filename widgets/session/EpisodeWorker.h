@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <string>
 
 namespace adarpg::widgets {
@@ -41,6 +42,10 @@ public:
   void requestCancel() { cancel_ = true; }
   /// Thread-safe. Ends a run-to-end after the running stage. Cleared by the next request.
   void requestPause() { pause_ = true; }
+  /// Thread-safe. An emergency stop: cancels like requestCancel() and, for an arm in process,
+  /// asks it to stop at its next control tick (from the step observer) and hold. recordStop()
+  /// then writes it into the record.
+  void requestEmergencyStop(const std::string& reason);
   /// Thread-safe. The gate every skill call of this worker's episodes passes (step mode of the
   /// execute stage: EpisodeSession turns stepping on and lets calls go from the GUI thread).
   const std::shared_ptr<StepGate>& stepGate() const { return gate_; }
@@ -64,6 +69,9 @@ public Q_SLOTS:
   void reconfigure(const adarpg::Backends& backends, const adarpg::EpisodeConfig& config);
   /// Replaces the grounded box with the operator's and segments it again at once.
   void setBox(const adarpg::Box& box);
+  /// Records the emergency stop in the open episode's safety events (after the stage it ended)
+  /// and clears it, so later motions run again.
+  void recordStop(const QString& reason);
 
 Q_SIGNALS:
   /// The previous episode and its scene are gone (emitted by start() before building anew).
@@ -117,6 +125,9 @@ private:
     pause_ = false;
   }
   std::atomic<bool> closing_{false}, cancel_{false}, pause_{false};
+  std::atomic<bool> emergency_{false}; ///< an emergency stop not yet passed to the arm in process
+  std::mutex emergencyMutex_;
+  std::string emergencyReason_; ///< guarded by emergencyMutex_
   QElapsedTimer sinceScene_;
   SharedRecordView lastView_; ///< touched on this object's thread only
   std::shared_ptr<StepGate> gate_ = std::make_shared<StepGate>();

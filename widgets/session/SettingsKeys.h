@@ -36,6 +36,9 @@ inline constexpr char kLlmTimeoutS[] = "llm/timeoutSeconds";
 inline constexpr char kLlmMode[] = "llm/mode";           ///< live | record | replay
 inline constexpr char kLlmStoreDir[] = "llm/storeDir";   ///< response store (record/replay)
 inline constexpr char kLlmPromptDir[] = "llm/promptDir"; ///< edited prompt files; empty: embedded
+/// The robot the console's episodes run on: empty for the simulator in process, or a robot
+/// bridge server's tcp://HOST:PORT (docs/robot.md; `adarpg episode --robot`).
+inline constexpr char kRobotUrl[] = "robot/url";
 // Skill thresholds and step sizes (SkillParams).
 inline constexpr char kScoreThreshold[] = "skills/scoreThreshold";
 inline constexpr char kSuccessFraction[] = "skills/successFraction";

@@ -25,6 +25,9 @@ EpisodeStatusBar::EpisodeStatusBar(QWidget* parent) : QStatusBar(parent) {
   verdict_->setObjectName(QStringLiteral("verdictLabel"));
   backends_ = new QLabel(this);
   backends_->setObjectName(QStringLiteral("backendsLabel"));
+  robot_ = new QLabel(this);
+  robot_->setObjectName(QStringLiteral("robotLinkLabel"));
+  addPermanentWidget(robot_);
   addPermanentWidget(verdict_);
   addPermanentWidget(backends_);
   showRecord({}, false);
@@ -80,6 +83,13 @@ void EpisodeStatusBar::changeEvent(QEvent* event) {
   if (event->type() == QEvent::LanguageChange) retranslate();
   QStatusBar::changeEvent(event);
 }
+
+void EpisodeStatusBar::showRobotLink(const QString& text, bool alarm) {
+  robot_->setText(text);
+  robot_->setStyleSheet(alarm ? QStringLiteral("color: #c00000") : QString());
+}
+
+QString EpisodeStatusBar::robotLinkText() const { return robot_->text(); }
 
 QString EpisodeStatusBar::verdictText() const { return verdict_->text(); }
 

@@ -23,6 +23,10 @@ public:
   void showBackends(const Backends& backends, Variant variant);
   void showRecord(const EpisodeRecord& record, bool haveEpisode);
 
+  /// The robot link's state line (RobotLink::text()); `alarm` shows it in red (a lost link).
+  void showRobotLink(const QString& text, bool alarm = false);
+  QString robotLinkText() const;
+
   QString verdictText() const;
   QString backendsText() const;
 
@@ -34,6 +38,7 @@ private:
 
   QLabel* verdict_ = nullptr;
   QLabel* backends_ = nullptr;
+  QLabel* robot_ = nullptr;
   // What the labels show, kept so that a change of language can say it again.
   bool haveEpisode_ = false;
   std::string task_;

@@ -16,6 +16,7 @@
 #include "widgets/reactions/NewEpisodeReaction.h"
 #include "widgets/reactions/RecordFolderReaction.h"
 #include "widgets/reactions/RerunReaction.h"
+#include "widgets/reactions/RobotReaction.h"
 #include "widgets/reactions/SettingsReaction.h"
 #include "widgets/session/EpisodeSession.h"
 #include "widgets/session/SettingsKeys.h"
@@ -103,6 +104,15 @@ MainWindow::MainWindow(ConsoleSetup setup, QWidget* parent) : QMainWindow(parent
   settings_ = new SettingsReaction(*session_, this, std::move(setup.makeBackends));
   newEpisode_ = new NewEpisodeReaction(*toolBar_, *settings_, *session_, tasks_, this);
   benchmark_ = new BenchmarkReaction(this);
+  robot_ = new RobotReaction(*session_, *statusBar_, this);
+  robot_->emergencyStopAction()->setIcon(consoleIcon(QStringLiteral("stop"), QStyle::SP_BrowserStop, style()));
+  toolBar_->addSeparator();
+  toolBar_->addAction(robot_->emergencyStopAction());
+  toolBar_->addAction(robot_->confirmMotionAction());
+  connect(settings_, &SettingsReaction::robotUrlChanged, robot_, &RobotReaction::setRobotUrl);
+  connect(robot_, &RobotReaction::errorOccurred, this, &MainWindow::reportError);
+  connect(robot_, &RobotReaction::message, this,
+          [this](const QString& stage, const QString& text) { log_->appendInfo(stage, text); });
   buildDocks();
   buildMenus();
 
@@ -186,6 +196,9 @@ void MainWindow::buildMenus() {
   for (QAction* a : {toolBar_->stepAction(), toolBar_->runAction(), toolBar_->pauseAction(), toolBar_->stopAction()})
     episodeMenu_->addAction(a);
   episodeMenu_->addAction(rerun_->action());
+  episodeMenu_->addSeparator();
+  for (QAction* a : {robot_->connectAction(), robot_->emergencyStopAction(), robot_->confirmMotionAction()})
+    episodeMenu_->addAction(a);
 
   viewMenu_ = menuBar()->addMenu(QString());
   for (const DockInfo& info : kDocks) viewMenu_->addAction(dock(info.dock)->toggleViewAction());
@@ -214,6 +227,7 @@ void MainWindow::retranslate() {
   setWindowTitle(tr("AdaRPG Console"));
   fileMenu_->setTitle(tr("&File"));
   folders_->retranslate();
+  robot_->retranslate();
   settings_->retranslate();
   newEpisode_->retranslate();
   benchmark_->retranslate();

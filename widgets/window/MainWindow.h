@@ -33,6 +33,7 @@ class PolicyPanel;
 class ReasoningPanel;
 class RecordFolderReaction;
 class RerunReaction;
+class RobotReaction;
 class SettingsReaction;
 class SceneView;
 class TimelinePanel;
@@ -67,6 +68,8 @@ public:
   SettingsReaction* settingsReaction() const { return settings_; }
   /// Episode > New episode with backends… and what its OK does.
   NewEpisodeReaction* newEpisodeReaction() const { return newEpisode_; }
+  /// Connect to robot, Emergency stop (Esc) and Confirm motion.
+  RobotReaction* robot() const { return robot_; }
   /// File > Open benchmark result and its window.
   BenchmarkReaction* benchmark() const { return benchmark_; }
   /// Tools > Train affordance model: the dialog, made on first use (null before).
@@ -125,6 +128,7 @@ private:
   SettingsReaction* settings_ = nullptr;
   NewEpisodeReaction* newEpisode_ = nullptr;
   BenchmarkReaction* benchmark_ = nullptr;
+  RobotReaction* robot_ = nullptr;
   EpisodeStatusBar* statusBar_ = nullptr;
   std::map<Dock, QDockWidget*> docks_;
   QMenu* fileMenu_ = nullptr;
