@@ -86,6 +86,7 @@ private Q_SLOTS:
     window_ = std::make_unique<MainWindow>(robotSetup());
     window_->show();
     QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    QVERIFY(QTest::qWaitForWindowActive(window_.get())); // Esc is a shortcut of the active window
   }
 
   void cleanup() {

@@ -19,8 +19,9 @@ RobotReaction::RobotReaction(EpisodeSession& session, EpisodeStatusBar& statusBa
   estop_ = new QAction(actionParent);
   estop_->setObjectName(QStringLiteral("actionEmergencyStop"));
   estop_->setShortcut(Qt::Key_Escape);
-  // Reachable from any dock or editor of the window, whatever has the focus.
-  estop_->setShortcutContext(Qt::ApplicationShortcut);
+  // Reachable from any dock or editor of the window, whatever has the focus there (not from a
+  // dialog, where Esc closes the dialog).
+  estop_->setShortcutContext(Qt::WindowShortcut);
   confirm_ = new QAction(actionParent);
   confirm_->setObjectName(QStringLiteral("actionConfirmMotion"));
   confirm_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Return));

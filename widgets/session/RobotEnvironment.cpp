@@ -6,6 +6,8 @@
 
 #include <QSettings>
 
+#include <stdexcept>
+
 namespace adarpg::widgets {
 
 EnvironmentFactory robotOrSimulator(EnvironmentFactory simulator) {
