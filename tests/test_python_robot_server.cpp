@@ -3,6 +3,7 @@
 // on the control channel mid-motion, and the heartbeat timeout.
 #include "core/common/Error.h"
 #include "core/robot/RobotBridgeEnvironment.h"
+#include "core/robot/RobotProbe.h"
 
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -51,6 +52,9 @@ private Q_SLOTS:
     RobotBridgeEnvironment env(server.endpoint);
     QVERIFY2(QString::fromStdString(env.serverName()).contains("stand-in"), env.serverName().c_str());
     QCOMPARE(env.task(), std::string("stand-in"));
+    const RobotProbe probe = probeRobot(server.endpoint, 5); // who is there, without a session
+    QVERIFY2(probe.ok, probe.error.c_str());
+    QCOMPARE(probe.control, server.control);
     const Frame f = env.camera().capture();
     QCOMPARE(f.width, 64);
     QCOMPARE(f.height, 48);
@@ -82,13 +86,12 @@ private Q_SLOTS:
     target.position.z() += 0.4; // two seconds at the stand-in's 0.2 m/s
     MotionResult result;
     std::thread mover([&] { result = env.arm().moveTo(target, 20); });
-    // A motion under way says so in the control channel's heartbeat replies; poll until it does.
-    bool stopped = false;
-    for (int i = 0; i < 400 && !stopped; ++i) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-      stopped = env.emergencyStop("test");
-    }
+    // A motion under way says so in the control channel's heartbeat replies: stop once it does.
+    bool moving = false;
+    for (int i = 0; i < 2000 && !moving; ++i) moving = controlHeartbeat(server.control, 5).moving;
+    const bool stopped = env.emergencyStop("test");
     mover.join();
+    QVERIFY(moving);
     QVERIFY(stopped);
     QVERIFY(!result.reached);
     QVERIFY2(QString::fromStdString(result.note).startsWith("stopped: emergency stop: test"), result.note.c_str());
