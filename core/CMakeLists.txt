@@ -46,6 +46,7 @@ add_library(adarpg_core STATIC
   robot/BridgeProtocol.h robot/BridgeProtocol.cpp
   robot/RobotBridgeEnvironment.h robot/RobotBridgeEnvironment.cpp
   robot/RobotBridgeServer.h robot/RobotBridgeServer.cpp
+  robot/RobotProbe.h robot/RobotProbe.cpp
   policy/PolicyRunner.h policy/PolicyRunner.cpp
   policy/SandboxProcess.h policy/SandboxProcess.cpp
   policy/PolicySession.h policy/PolicySession.cpp
@@ -62,6 +63,7 @@ add_library(adarpg_core STATIC
   episode/BenchWorkers.h episode/BenchWorkers.cpp
   episode/ContentHashes.h episode/ContentHashes.cpp
   episode/BackendFactory.h episode/BackendFactory.cpp
+  episode/FramePerception.h episode/FramePerception.cpp
 )
 target_include_directories(adarpg_core PUBLIC ${PROJECT_SOURCE_DIR}) # includes name their library: "core/...", "sim/..."
 target_link_libraries(adarpg_core
