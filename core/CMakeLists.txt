@@ -1,8 +1,10 @@
 find_package(CURL REQUIRED)
 # Errors and atomic folder writes, shared by every stage (the part library writes part sets).
-add_library(adarpg_common STATIC common/Error.h common/AtomicFolder.h common/AtomicFolder.cpp)
+# Bounded reading of files and JSON that may be hostile, too.
+add_library(adarpg_common STATIC common/Error.h common/AtomicFolder.h common/AtomicFolder.cpp
+  common/FileRead.h common/FileRead.cpp common/JsonRead.h common/JsonRead.cpp)
 target_include_directories(adarpg_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(adarpg_common PUBLIC Qt6::Core)
+target_link_libraries(adarpg_common PUBLIC Qt6::Core nlohmann_json::nlohmann_json)
 # Normal estimation (PCL), shared by the perception stages and the part library.
 add_library(adarpg_geometry STATIC geometry/CloudNormals.h geometry/CloudNormals.cpp)
 target_include_directories(adarpg_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
