@@ -4,6 +4,7 @@
 
 #include "SimScene.h"
 #include "common/Error.h"
+#include "common/PrintableText.h"
 #include "episode/BenchTable.h"
 #include "episode/BenchWorkers.h"
 #include "episode/ContentHashes.h"
@@ -72,9 +73,9 @@ int emit(const BenchResult& r, const QCommandLineParser& p) {
     std::cout << json << std::endl;
   } else {
     for (const auto& [task, s] : summarize(r)) {
-      std::printf("%-16s %3d episodes  rate %.3f  std %.3f  median %.1f s\n", task.c_str(), s.episodes, s.rate, s.std,
+      std::printf("%-16s %3d episodes  rate %.3f  std %.3f  median %.1f s\n", printable(task).c_str(), s.episodes, s.rate, s.std,
                   s.medianWallS);
-      for (const auto& [reason, n] : s.failures) std::printf("    %3d x %s\n", n, reason.c_str());
+      for (const auto& [reason, n] : s.failures) std::printf("    %3d x %s\n", n, printable(reason).c_str());
     }
     std::printf("%d workers, %.1f s wall, %.1f s cpu, peak %.0f MB per worker\n", r.workers, r.wallS, r.cpuS,
                 r.peakRssMbPerWorker);
@@ -111,7 +112,7 @@ int runMerge(const QStringList& args) {
       shards.push_back(benchResultFromJson(readFile(f, "shard result").toStdString(), f.toStdString()));
     return emit(mergeBenchResults(shards), p);
   } catch (const Error& e) {
-    std::cerr << "adarpg: " << e.stage() << ": " << e.what() << "\n";
+    std::cerr << "adarpg: " << printable(e.stage()) << ": " << printable(e.what()) << "\n";
     return 2;
   }
 }
@@ -194,8 +195,8 @@ int runBench(const QStringList& argsIn) {
     o.workers = workers;
     o.timeoutS = s.timeoutS;
     o.progress = [](const BenchOutcome& e, int done, int total) {
-      std::fprintf(stderr, "[%d/%d] %s seed %llu: %s (%.1f s)\n", done, total, e.task.c_str(),
-                   static_cast<unsigned long long>(e.seed), e.success ? "success" : ("failed: " + e.reason).c_str(),
+      std::fprintf(stderr, "[%d/%d] %s seed %llu: %s (%.1f s)\n", done, total, printable(e.task).c_str(),
+                   static_cast<unsigned long long>(e.seed), e.success ? "success" : printable("failed: " + e.reason).c_str(),
                    e.wallS);
     };
     std::fprintf(stderr, "adarpg bench: %zu episodes on %d workers (variant %s)\n", jobs.size(), workers,
@@ -227,12 +228,12 @@ int runBench(const QStringList& argsIn) {
       return e.configError || e.reason.rfind("worker did not start", 0) == 0;
     });
     if (allSame && refused) {
-      std::cerr << "adarpg: bench: every episode failed the same way: " << r.outcomes.front().reason << "\n";
+      std::cerr << "adarpg: bench: every episode failed the same way: " << printable(r.outcomes.front().reason) << "\n";
       return 2;
     }
     return emit(r, p);
   } catch (const Error& e) {
-    std::cerr << "adarpg: " << e.stage() << ": " << e.what() << "\n";
+    std::cerr << "adarpg: " << printable(e.stage()) << ": " << printable(e.what()) << "\n";
     return 2;
   }
 }

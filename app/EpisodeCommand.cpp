@@ -3,9 +3,12 @@
 
 #include "SimScene.h"
 #include "common/Error.h"
+#include "common/FileRead.h"
+#include "common/PrintableText.h"
 #include "episode/BackendFactory.h"
 #include "episode/EpisodeJson.h"
 #include "policy/PolicyBench.h"
+#include "policy/PolicySource.h"
 
 #include <QCommandLineParser>
 #include <QFile>
@@ -18,32 +21,29 @@
 namespace adarpg::cli {
 namespace {
 
-std::string readText(const QString& path, const char* what) {
-  // A policy is a short program: a bigger file (or a device such as /dev/zero, which never
-  // ends) is refused, not read into memory whole.
-  constexpr qint64 kMaxBytes = 1 << 20;
-  QFile f(path);
-  if (!f.open(QIODevice::ReadOnly))
-    throw Error("config", std::string("cannot read ") + what + " " + path.toStdString() + ": " +
-                              f.errorString().toStdString());
-  const QByteArray text = f.read(kMaxBytes + 1);
-  if (text.size() > kMaxBytes)
-    throw Error("config", std::string(what) + " " + path.toStdString() + " is larger than 1 MiB");
-  return text.toStdString();
+// A policy is a short program: a bigger file, or anything but a regular file (a FIFO, a
+// device such as /dev/zero, which never ends), is refused unread; its bytes are decoded once,
+// here, as Python would read the file.
+std::string readPolicyFile(const QString& path) {
+  const std::string name = path.toStdString();
+  return decodePolicySource(readRegularFile(name, kMaxPolicyFileBytes, "a policy file", "config"), "policy file " + name);
 }
 
+// Everything below but the numbers comes from the policy, a model, a backend or a file:
+// printed through printable(), so a control sequence in it is shown, never obeyed.
 void printHuman(const EpisodeRecord& r) {
-  std::cout << "task " << r.task << ", seed " << r.seed << ", variant " << toString(r.variant) << "\n";
-  for (const auto& [stage, name] : r.backends) std::cout << "  " << stage << ": " << name << "\n";
+  std::cout << "task " << printable(r.task) << ", seed " << r.seed << ", variant " << toString(r.variant) << "\n";
+  for (const auto& [stage, name] : r.backends) std::cout << "  " << printable(stage) << ": " << printable(name) << "\n";
   for (const auto& t : r.timings) std::printf("  stage %-9s %8.1f ms\n", toString(t.stage), t.ms);
+  std::cout << std::flush;
   for (const auto& e : r.skillEvents)
-    std::cout << "  line " << e.call.line << " " << e.call.name << (e.call.name == "rotate_part" ? (e.call.flag ? "(cw)" : "(ccw)") : "")
-              << " -> " << (e.result ? "True" : "False") << "  [" << e.note << "]\n";
-  if (!r.error.empty()) std::cout << "  error in " << r.errorStage << ": " << r.error << "\n";
+    std::cout << "  line " << e.call.line << " " << printable(e.call.name) << (e.call.name == "rotate_part" ? (e.call.flag ? "(cw)" : "(ccw)") : "")
+              << " -> " << (e.result ? "True" : "False") << "  [" << printable(e.note) << "]\n";
+  if (!r.error.empty()) std::cout << "  error in " << printable(r.errorStage) << ": " << printable(r.error) << "\n";
   if (r.verdict)
     std::cout << "result (judged by the simulator): " << (r.verdict->success ? "SUCCESS" : "FAILURE") << ", "
-              << r.verdict->quantity << " = " << r.verdict->progress << " (needs > " << r.verdict->threshold << ")\n"
-              << "  hidden mechanism: " << r.verdict->mechanism << "\n";
+              << printable(r.verdict->quantity) << " = " << r.verdict->progress << " (needs > " << r.verdict->threshold << ")\n"
+              << "  hidden mechanism: " << printable(r.verdict->mechanism) << "\n";
 }
 
 } // namespace
@@ -103,7 +103,7 @@ int runEpisode(const QStringList& args) {
     EpisodeConfig cfg;
     cfg.seed = seed;
     cfg.variant = choice.variant;
-    if (p.isSet("policy-file")) cfg.policyCode = readText(p.value("policy-file"), "policy file");
+    if (p.isSet("policy-file")) cfg.policyCode = readPolicyFile(p.value("policy-file"));
     Backends backends = makeBackends(choice);
     std::string task = p.value("task").toStdString();
     if (auto bad = readObjectTask(p, "task", task)) return usageError(*bad);
@@ -121,12 +121,12 @@ int runEpisode(const QStringList& args) {
     if (p.isSet("json")) std::cout << episodeJson(rec) << std::endl;
     else printHuman(rec);
     if (rec.infrastructureFailure) {
-      std::cerr << "adarpg: the episode could not run: " << rec.errorStage << ": " << rec.error << "\n";
+      std::cerr << "adarpg: the episode could not run: " << printable(rec.errorStage) << ": " << printable(rec.error) << "\n";
       return 3;
     }
     return 0;
   } catch (const Error& e) {
-    std::cerr << "adarpg: " << e.stage() << ": " << e.what() << "\n";
+    std::cerr << "adarpg: " << printable(e.stage()) << ": " << printable(e.what()) << "\n";
     return 2;
   }
 }
@@ -139,7 +139,7 @@ int runPolicyCheck(const QStringList& args) {
   if (auto done = parseCommand(p, args)) return *done;
   if (p.positionalArguments().size() != 1) return usageError("policy check needs one FILE");
   try {
-    const std::string code = readText(p.positionalArguments().front(), "policy file");
+    const std::string code = readPolicyFile(p.positionalArguments().front());
     PolicyRunner runner(p.value("python").toStdString());
     const auto issues = runner.check(code);
     if (p.isSet("json")) {
@@ -147,12 +147,12 @@ int runPolicyCheck(const QStringList& args) {
       for (const auto& i : issues) j["errors"].push_back({{"line", i.line}, {"message", i.message}});
       std::cout << j.dump() << std::endl;
     } else {
-      for (const auto& i : issues) std::cout << "line " << i.line << ": " << i.message << "\n";
+      for (const auto& i : issues) std::cout << "line " << i.line << ": " << printable(i.message) << "\n";
       std::cout << (issues.empty() ? "ok\n" : "rejected\n");
     }
     return issues.empty() ? 0 : 1;
   } catch (const Error& e) {
-    std::cerr << "adarpg: " << e.what() << "\n";
+    std::cerr << "adarpg: " << printable(e.what()) << "\n";
     return 2;
   }
 }
@@ -176,7 +176,7 @@ int runPolicyBench(const QStringList& args) {
   }
   const SandboxBenchResult r = benchSandbox(runner, calls, runs);
   if (!r.error.empty()) {
-    std::cerr << "adarpg: the sandbox benchmark failed: " << r.error << "\n";
+    std::cerr << "adarpg: the sandbox benchmark failed: " << printable(r.error) << "\n";
     return 3;
   }
   if (p.isSet("json")) {

@@ -3,6 +3,7 @@
 
 #include "SimScene.h"
 #include "common/Error.h"
+#include "common/PrintableText.h"
 #include "episode/BackendFactory.h"
 #include "episode/EpisodeFolder.h"
 #include "episode/EpisodeJson.h"
@@ -108,22 +109,23 @@ int runReplay(const QStringList& args) {
         {"error", rec.error.empty() ? nlohmann::json(nullptr) : nlohmann::json(rec.errorStage + ": " + rec.error)},
         {"out", p.isSet("out") ? nlohmann::json(p.value("out").toStdString()) : nlohmann::json(nullptr)}};
     if (p.isSet("json")) {
-      std::cout << j.dump() << std::endl;
+      std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << std::endl;
     } else {
-      std::cout << "replayed " << rec.task << " seed " << rec.seed << " from " << dir.toStdString() << "\n"
-                << "  recorded: " << j["recorded"].dump() << "\n  replayed: " << j["replayed"].dump() << "\n";
+      std::cout << "replayed " << printable(rec.task) << " seed " << rec.seed << " from " << printable(dir.toStdString()) << "\n"
+                << "  recorded: " << printable(j["recorded"].dump(-1, ' ', false, nlohmann::json::error_handler_t::replace))
+                << "\n  replayed: " << printable(j["replayed"].dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)) << "\n";
       const auto measure = [](const nlohmann::json& v) { return v.is_null() ? std::string("none recorded") : std::to_string(v.get<double>()); };
       std::printf("  identical image pixels %s, mask IoU %s, skill calls %zu -> %zu\n", measure(j["same_image_pixels"]).c_str(),
                   measure(j["mask_iou"]).c_str(), recorded.skillEvents.size(), rec.skillEvents.size());
       std::cout << (matches ? "verdict matches\n" : "VERDICT DIFFERS\n");
     }
     if (rec.infrastructureFailure) {
-      std::cerr << "adarpg: the replay could not run: " << rec.errorStage << ": " << rec.error << "\n";
+      std::cerr << "adarpg: the replay could not run: " << printable(rec.errorStage) << ": " << printable(rec.error) << "\n";
       return 3;
     }
     return matches ? 0 : 1;
   } catch (const Error& e) {
-    std::cerr << "adarpg: " << e.stage() << ": " << e.what() << "\n";
+    std::cerr << "adarpg: " << printable(e.stage()) << ": " << printable(e.what()) << "\n";
     return 2;
   }
 }

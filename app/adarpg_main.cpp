@@ -7,6 +7,7 @@
 #include "SimCheckCommand.h"
 #include "PerceptionEvalCommand.h"
 #include "OpenMpWaitPolicy.h"
+#include "common/PrintableText.h"
 
 #include <QCoreApplication>
 #include <QGuiApplication>
@@ -41,7 +42,7 @@ const char* kUsage =
 
 } // namespace
 
-int main(int argc, char** argv) {
+static int dispatch(int argc, char** argv) {
   adarpg::cli::ensurePassiveOpenMpWaiting(argv);
   // `bench --report` draws its chart with QPainter, which needs a GUI application; the
   // offscreen platform needs no display.
@@ -99,4 +100,15 @@ int main(int argc, char** argv) {
   }
   std::cerr << "adarpg: unknown command '" << command.toStdString() << "'\n" << kUsage;
   return 2;
+}
+
+// Whatever a command lets escape is reported and ends the process with the could-not-run
+// status, never an abort (which a bench counts as a crashed worker).
+int main(int argc, char** argv) {
+  try {
+    return dispatch(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "adarpg: internal error: " << adarpg::printable(e.what()) << "\n";
+    return 3;
+  }
 }

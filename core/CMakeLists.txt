@@ -2,7 +2,8 @@ find_package(CURL REQUIRED)
 # Errors and atomic folder writes, shared by every stage (the part library writes part sets).
 # Bounded reading of files and JSON that may be hostile, too.
 add_library(adarpg_common STATIC common/Error.h common/AtomicFolder.h common/AtomicFolder.cpp
-  common/FileRead.h common/FileRead.cpp common/JsonRead.h common/JsonRead.cpp)
+  common/FileRead.h common/FileRead.cpp common/JsonRead.h common/JsonRead.cpp
+  common/PrintableText.h common/PrintableText.cpp common/StaleFolders.h common/StaleFolders.cpp)
 target_include_directories(adarpg_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(adarpg_common PUBLIC Qt6::Core nlohmann_json::nlohmann_json)
 # Normal estimation (PCL), shared by the perception stages and the part library.
@@ -47,6 +48,7 @@ add_library(adarpg_core STATIC
   policy/PolicySession.h policy/PolicySession.cpp
   policy/StepGate.h policy/StepGate.cpp
   policy/PolicyBench.h policy/PolicyBench.cpp
+  policy/PolicySource.h policy/PolicySource.cpp
   skills/SkillApi.h skills/SkillApi.cpp
   skills/GraspGeometry.h skills/GraspGeometry.cpp
   skills/PrimitiveSkills.h skills/PrimitiveSkills.cpp

@@ -158,6 +158,8 @@ private Q_SLOTS:
     rejected("null byte", QString::fromLatin1("x = 1\0\n", 7), -1, "null bytes");
     rejected("deep parentheses", "x = " + QString(300, '(') + "1" + QString(300, ')') + "\n", 1, "nested");
     rejected("deep unary", "x = " + QString(50000, '-') + "1\n", -1, "too deeply nested");
+    rejected("deep additions", "pass\nx = " + QString("1+").repeated(2500) + "1\n", 2, "too deeply nested");
+    rejected("deep inversions", "pass\nx = " + QString(2500, '~') + "1\n", 2, "too deeply nested");
     rejected("huge source", "x = 1\n" + QString("# padding padding padding\n").repeated(20000), 0, "larger than");
 
     // Resource exhaustion while running.
@@ -179,6 +181,10 @@ private Q_SLOTS:
     stopped("open by name", "f = open\n", 1, "NameError");
     stopped("open through def", "def f():\n    pass\nf = open\nf('/tmp/adarpg-hostile-canary', 'w')\n", 3, "NameError");
     stopped("string key trick", "d = {}\nx = d['__' + 'class__']\n", 2, "KeyError");
+    // Values whose formatting would bring the runner's own error report down.
+    stopped("deep tuple key", "t = ()\nfor i in range(400):\n    t = (t,)\nd = {}\nx = d[t]\n", 5, "KeyError: ((((((");
+    stopped("huge assertion message", "pass\nassert False, 'a' * 120_000_000\n", 2, "AssertionError: aaaa");
+    stopped("huge list in assertion", "assert False, [[0] * 1000] * 1000\n", 1, "AssertionError: [[0, 0,");
     stopped("bad skill argument", "grasp_part()\nrotate_part(clockwise='left')\n", 2, "True or False");
   }
 
@@ -210,6 +216,26 @@ private Q_SLOTS:
     for (const PolicyIssue& i : r.issues) said = said || QString::fromStdString(i.message).contains(words, Qt::CaseInsensitive);
     QVERIFY2(said, qPrintable(summary));
     QVERIFY2(t.elapsed() < 20000, "containment took far too long");
+  }
+
+  // A policy stopped mid-computation (compute limit) is named by the line it was executing,
+  // even inside one long C call.
+  void stoppedPolicyNamesItsLine() {
+    CountingSkills skills;
+    const PolicyResult power = runner_.run("grasp_part()\nx = 10 ** (10 ** 8)\n", skills, hostileLimits());
+    QCOMPARE(power.status, Status::Timeout);
+    QCOMPARE(power.issues.front().line, 2);
+    const PolicyResult loop = runner_.run("grasp_part()\nx = 0\nwhile True:\n    x += 1\n", skills, hostileLimits());
+    QCOMPARE(loop.status, Status::Timeout);
+    QVERIFY2(loop.issues.front().line == 3 || loop.issues.front().line == 4, loop.summary().c_str());
+  }
+
+  // A byte-order mark, which some editors write first, is not a syntax error.
+  void byteOrderMarkIsAccepted() {
+    CountingSkills skills;
+    const PolicyResult r = runner_.run("\xEF\xBB\xBFpush_part()\n", skills, hostileLimits());
+    QVERIFY2(r.ok(), r.summary().c_str());
+    QCOMPARE(skills.calls, 1);
   }
 
   // Text shaped like the host protocol stays text: the channel is JSON, one object a line.

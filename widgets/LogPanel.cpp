@@ -1,4 +1,5 @@
 #include "LogPanel.h"
+#include "common/PrintableText.h"
 
 #include <QFontDatabase>
 #include <QTime>
@@ -21,7 +22,9 @@ void LogPanel::appendError(const QString& stage, const QString& message) { appen
 
 void LogPanel::appendInfo(const QString& stage, const QString& message) { appendLine(stage, message, false); }
 
-void LogPanel::appendLine(const QString& stage, const QString& message, bool error) {
+void LogPanel::appendLine(const QString& stage, const QString& rawMessage, bool error) {
+  // The message may come from a policy or a model: control characters are shown, not obeyed.
+  const QString message = QString::fromStdString(printable(rawMessage.toStdString(), true));
   const QString time = QTime::currentTime().toString(QStringLiteral("HH:mm:ss"));
   const QString text = error ? tr("%1  error in %2: %3").arg(time, stage, message)
                              : tr("%1  %2: %3").arg(time, stage, message);

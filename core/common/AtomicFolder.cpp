@@ -1,5 +1,6 @@
 #include "common/AtomicFolder.h"
 #include "common/Error.h"
+#include "common/StaleFolders.h"
 
 #include <QFile>
 #include <QFileInfo>
@@ -25,7 +26,11 @@ void replaceFolder(const std::string& dirPath, const QStringList& ownNames, cons
   }
   const QString parent = target.absolutePath();
   if (!QDir().mkpath(parent)) throw Error(stage, "cannot create folder " + parent.toStdString());
-  QTemporaryDir tmp(parent + "/." + target.fileName() + ".tmp-XXXXXX");
+  // A writer killed mid-write leaves its temporary folder; the next writer of the same folder
+  // removes those whose process is gone.
+  const QString tmpName = "." + target.fileName() + ".tmp-";
+  removeStaleFolders(parent, tmpName);
+  QTemporaryDir tmp(ownedPrefix(parent + "/" + tmpName) + "XXXXXX");
   if (!tmp.isValid()) throw Error(stage, "cannot create a temporary folder in " + parent.toStdString());
   write(QDir(tmp.path()));
   QFile::setPermissions(tmp.path(), QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner |

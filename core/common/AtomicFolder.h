@@ -14,7 +14,8 @@ namespace adarpg {
 /// allowed): a folder of someone else's, or one a user added files to at its top, is never
 /// deleted (what is inside a matching subfolder is not looked at). A path that is a
 /// file is refused. Errors are adarpg::Error(stage, ...), and on any error the old folder
-/// stays as it was.
+/// stays as it was. The temporary sibling is named after this process, and one left by a writer
+/// that was killed (its process gone) is removed by the next write to the same folder.
 void replaceFolder(const std::string& dirPath, const QStringList& ownNames, const std::string& stage,
                    const std::function<void(const QDir&)>& write);
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <set>
 #include <sstream>
 
 namespace adarpg {
@@ -245,20 +246,40 @@ LocatedPart Episode::locate(const std::string& text) {
     return {rec_.description.text, rec_.cloud, rec_.scores};
   }
   // A named part: perceive it afresh from a new capture, through the same backends as the
-  // episode's own part, and keep every artifact.
+  // episode's own part, and keep its artifacts, within the episode's bounds.
+  std::set<std::string> texts;
+  for (const PartGrounding& g : rec_.partGroundings) texts.insert(g.text);
+  if (!texts.count(text) && texts.size() >= kMaxPartTexts)
+    throw PartRefused("ground", "not grounded: at most " + std::to_string(kMaxPartTexts) +
+                                    " distinct part texts are grounded per episode, and \"" + text.substr(0, 200) +
+                                    "\" would be one more");
   PartGrounding& g = rec_.partGroundings.emplace_back();
   g.text = text;
+  LocatedPart found;
   try {
     capture(g.frame);
     ground(g.frame, text, g.boxes);
     segment(g.frame, g.boxes.front(), text, g.mask);
     lift(g.frame, g.mask, g.cloud);
     afford(g.cloud, g.scores);
+    found = {text, g.cloud, g.scores};
   } catch (const Error& e) {
     g.error = e.stage() + ": " + e.what();
+    dropArtifactsPastBound(g);
     throw;
   }
-  return {text, g.cloud, g.scores};
+  dropArtifactsPastBound(g);
+  return found;
+}
+
+void Episode::dropArtifactsPastBound(PartGrounding& g) const {
+  if (rec_.partGroundings.size() <= kMaxKeptGroundings) return;
+  g.artifactsKept = false;
+  g.frame = Frame();
+  g.mask = Mask();
+  g.cloud = PartCloud();
+  g.scores.clear();
+  g.scores.shrink_to_fit();
 }
 
 // Each link keeps what its backend answered in `out` before checking it, so the record

@@ -73,9 +73,18 @@ struct TextExchange {
 
 /// A part named by the policy mid-episode (grasp_part("the door handle")): grounded afresh
 /// through the grounder, segmenter and affordance model on a new capture.
+/// What one episode grounds for the parts its policy names, bounded: a policy within its call
+/// limit could otherwise name 400 parts and make the host perceive and keep 400 captures.
+/// At most this many distinct part texts are grounded; a call naming another answers False.
+constexpr std::size_t kMaxPartTexts = 8;
+/// The first this many groundings keep their frame, mask, cloud and scores in the record; later
+/// ones keep their text, line, boxes and error (artifactsKept false).
+constexpr std::size_t kMaxKeptGroundings = 16;
+
 struct PartGrounding {
   std::string text;
   int line = 0;                 ///< policy line of the skill call that named it
+  bool artifactsKept = true;    ///< false past kMaxKeptGroundings: frame, mask, cloud, scores dropped
   Frame frame;
   std::vector<Box> boxes;
   Mask mask;
@@ -155,6 +164,8 @@ private:
   void lift(const Frame& frame, const Mask& mask, PartCloud& out);
   void afford(const PartCloud& cloud, std::vector<float>& out);
   LocatedPart locate(const std::string& text);
+  /// Past kMaxKeptGroundings, empties the grounding's frame, mask, cloud and scores.
+  void dropArtifactsPastBound(PartGrounding& g) const;
   void fail(Stage s, const std::string& message, bool infrastructure = false);
   void clearFailure();
   void beginEdit(Stage edited, const char* what);

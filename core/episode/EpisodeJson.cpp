@@ -75,6 +75,7 @@ json toJson(const EpisodeRecord& r) {
   for (const auto& g : r.partGroundings)
     parts.push_back({{"text", g.text}, {"line", g.line}, {"boxes", boxesJson(g.boxes)},
                      {"mask_pixels", g.mask.count()}, {"part_points", g.cloud.size()},
+                     {"artifacts_kept", g.artifactsKept},
                      {"error", g.error.empty() ? json(nullptr) : json(g.error)}});
   j["part_groundings"] = parts;
   json ex = json::array();
@@ -168,7 +169,11 @@ struct Reader {
 
 } // namespace
 
-std::string episodeJson(const EpisodeRecord& rec, int indent) { return toJson(rec).dump(indent); }
+// Text in a record may come from anywhere (a backend's error, a server's reply, a file name);
+// an ill-formed UTF-8 sequence is written as U+FFFD, so a record is always valid JSON.
+std::string episodeJson(const EpisodeRecord& rec, int indent) {
+  return toJson(rec).dump(indent, ' ', false, json::error_handler_t::replace);
+}
 
 EpisodeRecord episodeFromJson(const std::string& text, const std::string& origin) {
   json j;
@@ -252,6 +257,7 @@ EpisodeRecord episodeFromJson(const std::string& text, const std::string& origin
         pg.line = int(rd.num(g, "line"));
         pg.boxes = rd.boxes(g, "boxes");
         pg.error = rd.str(g, "error");
+        if (g.contains("artifacts_kept") && g.at("artifacts_kept").is_boolean()) pg.artifactsKept = g.at("artifacts_kept").get<bool>();
         r.partGroundings.push_back(pg);
       }
     if (j.contains("exchanges") && j.at("exchanges").is_array())

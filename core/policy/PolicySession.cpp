@@ -18,6 +18,9 @@ namespace {
 using json = nlohmann::json;
 using Status = PolicyResult::Status;
 
+// How long a policy being stopped gets to say where it is.
+constexpr int kLocateMs = 1000;
+
 QString runnerScript() {
   QFile f(QStringLiteral(":/policy/sandbox_runner.py"));
   if (!f.open(QIODevice::ReadOnly)) return {};
@@ -81,7 +84,7 @@ public:
     started_ = true;
 
     for (;;) {
-      if (!next(earlier(deadlineIn(limits_.computeSeconds), wall_), &msg)) return take();
+      if (!next(earlier(deadlineIn(limits_.computeSeconds), wall_), &msg, true)) return take();
       if (msg.contains("call")) {
         if (!handleCall(msg)) return take();
       } else if (msg.contains("log")) {
@@ -135,31 +138,44 @@ private:
   }
 
   // Reads and parses the next message; on failure the result is set and the child stopped.
-  bool next(const QDeadlineTimer& deadline, json* msg) {
+  // `computing`: the policy runs between two messages, so the compute limit applies.
+  bool next(QDeadlineTimer deadline, json* msg, bool computing = false) {
     std::string line;
     const auto cancelled = [this] { return skills_ && skills_->cancelled(); };
-    switch (process_.readLine(deadline, cancelled, &line)) {
-      case SandboxProcess::Read::Line: break;
-      case SandboxProcess::Read::Timeout:
-        if (!started_)
-          fail(Status::Crashed, 0, "the sandbox did not answer within " + seconds(kStartupMs / 1000.0));
-        else if (wall_.hasExpired())
-          fail(Status::Timeout, 0, "the policy ran longer than the wall-clock limit of " +
-                                       seconds(limits_.wallSeconds));
-        else
-          fail(Status::Timeout, 0, "the policy computed for more than " +
-                                       seconds(limits_.computeSeconds) + " without calling a skill");
-        return false;
-      case SandboxProcess::Read::TooLong:
-        fail(Status::OutputLimit, 0, "the policy wrote a line longer than the output limit");
-        return false;
-      case SandboxProcess::Read::Cancelled:
-        cancelChild(Status::Cancelled, "cancelled by the operator");
-        return false;
-      case SandboxProcess::Read::Ended:
-        childEnded(0);
-        return false;
+    for (bool read = false; !read;) {
+      switch (process_.readLine(deadline, cancelled, &line)) {
+        case SandboxProcess::Read::Line: read = true; break;
+        case SandboxProcess::Read::Timeout:
+          if (!started_) {
+            fail(Status::Crashed, 0, "the sandbox did not answer within " + seconds(kStartupMs / 1000.0));
+          } else if (wall_.hasExpired()) {
+            fail(Status::Timeout, process_.stopAt(kLocateMs), "the policy ran longer than the wall-clock limit of " +
+                                                                  seconds(limits_.wallSeconds));
+          } else {
+            // The compute limit counts the child's CPU time: on a loaded machine a policy that
+            // was given little of it has not computed for long, however long it waited.
+            const double now = process_.cpuSeconds();
+            if (computing && now >= 0 && cpuMark_ >= 0 && now - cpuMark_ < limits_.computeSeconds) {
+              deadline = earlier(deadlineIn(std::max(0.05, limits_.computeSeconds - (now - cpuMark_))), wall_);
+              continue;
+            }
+            fail(Status::Timeout, process_.stopAt(kLocateMs), "the policy computed for more than " +
+                                                                  seconds(limits_.computeSeconds) + " without calling a skill");
+          }
+          return false;
+        case SandboxProcess::Read::TooLong:
+          fail(Status::OutputLimit, started_ ? process_.stopAt(kLocateMs) : 0,
+               "the policy wrote a line longer than the output limit");
+          return false;
+        case SandboxProcess::Read::Cancelled:
+          cancelChild(Status::Cancelled, "cancelled by the operator", started_ ? process_.stopAt(kLocateMs) : 0);
+          return false;
+        case SandboxProcess::Read::Ended:
+          childEnded(0);
+          return false;
+      }
     }
+    cpuMark_ = process_.cpuSeconds(); // the policy computes afresh from here
     *msg = json::parse(line, nullptr, false);
     if (msg->is_discarded() || !msg->is_object()) {
       fail(Status::Crashed, 0, "unreadable message from the sandbox");
@@ -187,7 +203,7 @@ private:
         call.flag = args[spec->flagName].get<bool>();
     }
     if (skills_ && skills_->cancelled()) {
-      cancelChild(Status::Cancelled, "cancelled by the operator");
+      cancelChild(Status::Cancelled, "cancelled by the operator", call.line);
       return false;
     }
     if (result_.skillCalls >= limits_.maxSkillCalls) {
@@ -210,7 +226,7 @@ private:
     ++result_.skillCalls;
     const bool ok = skills_ ? skills_->invoke(call) : false;
     if (skills_ && skills_->cancelled()) {
-      cancelChild(Status::Cancelled, "cancelled by the operator");
+      cancelChild(Status::Cancelled, "cancelled by the operator", call.line);
       return false;
     }
     if (wall_.hasExpired()) {
@@ -258,11 +274,11 @@ private:
   }
 
   // Asks the child to stop at its pending call, then kills it anyway after a short grace.
-  void cancelChild(Status status, const std::string& why) {
+  void cancelChild(Status status, const std::string& why, int line = 0) {
     process_.send(dumpLine(json{{"cancel", true}}), QDeadlineTimer(500));
     process_.finish(500);
     result_.status = status;
-    if (!why.empty()) result_.issues.push_back({0, why});
+    if (!why.empty()) result_.issues.push_back({line, why});
   }
 
   // The child died by itself. Once the policy runs, that is the policy's doing (a crash of
@@ -308,6 +324,7 @@ private:
   SandboxProcess process_;
   QDeadlineTimer wall_;
   std::size_t outputBytes_ = 0;
+  double cpuMark_ = -1; // the child's CPU seconds when it last sent a message
   bool started_ = false; // the policy itself is running (past start-up and the check)
   PolicyResult result_;
 };

@@ -1,7 +1,9 @@
 #include "policy/SandboxProcess.h"
+#include "common/StaleFolders.h"
 
 #include <QDir>
 #include <QElapsedTimer>
+#include <QFile>
 #include <QProcessEnvironment>
 #include <QRegularExpression>
 #include <QThread>
@@ -9,17 +11,31 @@
 #include <algorithm>
 #include <cmath>
 #include <csignal>
+#include <mutex>
+#include <sys/prctl.h>
+#include <unistd.h>
 
 namespace adarpg::sandbox {
 namespace {
 
-constexpr qsizetype kStderrTail = 2000;
+// Enough for a stack dump of 100 frames (faulthandler's most), innermost first; messages quote
+// only the last kStderrQuoted bytes.
+constexpr qsizetype kStderrTail = 16 * 1024;
+constexpr qsizetype kStderrQuoted = 2000;
 constexpr std::size_t kChunk = 64 * 1024;
 
 int remainingMs(const QDeadlineTimer& d) {
   const qint64 ms = d.remainingTime();
   if (ms < 0) return kPollMs; // forever
   return static_cast<int>(std::min<qint64>(ms, kPollMs));
+}
+
+// The working folders are named after the host's process id; those of hosts that were killed
+// (SIGKILL runs no destructor) are removed the first time a host of this user starts a sandbox.
+QString workFolderTemplate() {
+  static std::once_flag cleaned;
+  std::call_once(cleaned, [] { removeStaleFolders(QDir::tempPath(), QStringLiteral("adarpg-sandbox-")); });
+  return ownedPrefix(QDir::tempPath() + QStringLiteral("/adarpg-sandbox-")) + QStringLiteral("XXXXXX");
 }
 
 } // namespace
@@ -34,7 +50,7 @@ QDeadlineTimer earlier(const QDeadlineTimer& a, const QDeadlineTimer& b) {
 }
 
 SandboxProcess::SandboxProcess(std::size_t lineCap)
-    : workDir_(QDir::tempPath() + QStringLiteral("/adarpg-sandbox-XXXXXX")), lineCap_(lineCap), chunk_(kChunk) {}
+    : workDir_(workFolderTemplate()), lineCap_(lineCap), chunk_(kChunk) {}
 
 SandboxProcess::~SandboxProcess() { stop(); }
 
@@ -58,6 +74,14 @@ bool SandboxProcess::start(const QString& python, const QString& script, std::st
   proc_.setProcessChannelMode(QProcess::SeparateChannels);
   proc_.setProgram(python);
   proc_.setArguments({QStringLiteral("-I"), QStringLiteral("-S"), QStringLiteral("-c"), script});
+  // The child dies with the thread that started it: a host killed outright (SIGKILL, a bench
+  // worker's timeout) must not leave a busy policy running until its CPU limit. Should the
+  // host have died between fork and prctl, the child sees a new parent and leaves at once.
+  const pid_t host = ::getpid();
+  proc_.setChildProcessModifier([host] {
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != host) ::_exit(125);
+  });
   proc_.start(QIODevice::ReadWrite);
   if (!proc_.waitForStarted(kStartupMs)) {
     *error = "could not start " + python.toStdString() + ": " + proc_.errorString().toStdString();
@@ -121,12 +145,65 @@ void SandboxProcess::stop() {
   drainStderr();
 }
 
+int SandboxProcess::policyLineIn(const QByteArray& text) {
+  // The last dump or traceback is the one that ended the child; a faulthandler dump lists the
+  // innermost frame first, a Python traceback last.
+  static const QRegularExpression where(QStringLiteral("File \"<policy>\", line (\\d+)"));
+  const QString s = QString::fromUtf8(text);
+  const qsizetype dump = s.lastIndexOf(QStringLiteral("(most recent call first)"));
+  const qsizetype traceback = s.lastIndexOf(QStringLiteral("(most recent call last)"));
+  if (traceback > dump) {
+    int at = 0;
+    for (auto it = where.globalMatch(s, traceback); it.hasNext();) at = it.next().captured(1).toInt();
+    return at;
+  }
+  const QRegularExpressionMatch m = where.match(s, std::max<qsizetype>(dump, 0));
+  return m.hasMatch() ? m.captured(1).toInt() : 0;
+}
+
+int SandboxProcess::stopAt(int waitMs) {
+  int at = 0;
+  if (proc_.state() == QProcess::Running && proc_.processId() > 0) {
+    drainStderr();
+    const QByteArray before = stderr_;
+    stderr_.clear();
+    if (::kill(static_cast<pid_t>(proc_.processId()), SIGUSR1) == 0) {
+      static const QRegularExpression complete(QStringLiteral("File \"<policy>\", line \\d+ in "));
+      QElapsedTimer waited;
+      waited.start();
+      while (waited.elapsed() < waitMs && proc_.state() == QProcess::Running) {
+        proc_.waitForReadyRead(10); // stdout stays pending; stderr is read meanwhile
+        drainStderr();
+        if (complete.match(QString::fromUtf8(stderr_)).hasMatch()) break;
+      }
+      at = policyLineIn(stderr_);
+    }
+    stderr_ = before + stderr_;
+    if (stderr_.size() > kStderrTail) stderr_ = stderr_.right(kStderrTail);
+  }
+  stop();
+  return at;
+}
+
+double SandboxProcess::cpuSeconds() const {
+  if (proc_.state() != QProcess::Running || proc_.processId() <= 0) return -1;
+  QFile f(QStringLiteral("/proc/%1/stat").arg(proc_.processId()));
+  if (!f.open(QIODevice::ReadOnly)) return -1;
+  const QByteArray stat = f.read(4096);
+  // Fields after the command name (which is in parentheses and may hold spaces): state is
+  // field 3, utime and stime are fields 14 and 15.
+  const qsizetype close = stat.lastIndexOf(')');
+  if (close < 0) return -1;
+  const QList<QByteArray> fields = stat.mid(close + 2).split(' ');
+  if (fields.size() < 13) return -1;
+  static const long ticks = ::sysconf(_SC_CLK_TCK);
+  return double(fields[11].toLongLong() + fields[12].toLongLong()) / double(ticks > 0 ? ticks : 100);
+}
+
 std::string SandboxProcess::describeExit(int* line) {
   stop();
-  const QString tail = QString::fromUtf8(stderr_).trimmed();
-  static const QRegularExpression where(QStringLiteral("File \"<policy>\", line (\\d+)"));
-  const QRegularExpressionMatch m = where.match(tail);
-  const int at = m.hasMatch() ? m.captured(1).toInt() : 0;
+  const QString tail = QString::fromUtf8(stderr_.right(kStderrQuoted)).trimmed();
+  const int at = policyLineIn(stderr_);
   if (line) *line = at;
   std::string s;
   if (proc_.exitStatus() == QProcess::CrashExit) {

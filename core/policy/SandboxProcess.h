@@ -49,6 +49,13 @@ public:
   void finish(int graceMs);
   /// Kills the child if it runs, and reaps it.
   void stop();
+  /// Stops a child that is running policy code: first asks its interpreter where it is
+  /// (SIGUSR1, on which the runner's faulthandler writes the stack to stderr, even inside a
+  /// long C call), waits up to `waitMs` for that, then kills and reaps it. Returns the policy
+  /// line it was executing, 0 when it did not say.
+  int stopAt(int waitMs);
+  /// CPU seconds the child has used so far (user and system); negative when unknown.
+  double cpuSeconds() const;
 
   /// Why the child ended by itself. `line` gets the policy line named by the interpreter's
   /// fatal-error traceback (the runner enables faulthandler), 0 when there is none.
@@ -58,6 +65,9 @@ public:
 
 private:
   void drainStderr();
+  /// The policy line of the innermost policy frame in the last stack dump or traceback
+  /// in `text`, 0 when none names one.
+  static int policyLineIn(const QByteArray& text);
 
   // The child's working folder: empty, private, and removed with whatever is in it.
   QTemporaryDir workDir_;

@@ -44,6 +44,10 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
   LocatedPart located;
   try {
     located = locate_(part);
+  } catch (const PartRefused& e) {
+    note = e.what();
+    logLines_.push_back("line " + std::to_string(line_) + ": " + note);
+    return false;
   } catch (const Error& e) {
     // The arm left where a failed approach stopped may hide the part: clear the camera's view
     // and look once more, unless the arm was out of the view already.
@@ -204,6 +208,11 @@ bool PrimitiveSkills::translate(const Eigen::Vector3d& localDir, std::string& no
     const double along = (here.position - start.position).dot(dir);
     Pose target = here; // the orientation too follows the part (a door turns the hand it pulls)
     target.position += (k * p_.translationStep / n - along) * dir;
+    if (!inWorkspace(target.position)) { // the hand may have drifted sideways since the start
+      m.reached = false;
+      m.note = "target outside the workspace";
+      break;
+    }
     m = arm_.moveTo(target, p_.motionSeconds / n);
     // The hand may lag the increments by one and a half (a heavy lid follows the compliant
     // hand a few millimetres behind), not more: a soft stop that gives way a little per
@@ -271,6 +280,11 @@ bool PrimitiveSkills::rotate(double angle, std::string& note) {
     } else {
       target.orientation = start.orientation * Eigen::AngleAxisd(k * angle / n, Eigen::Vector3d::UnitZ());
     }
+    if (!inWorkspace(target.position)) { // an arc about a remote axis may leave the box
+      m.reached = false;
+      m.note = "target outside the workspace";
+      break;
+    }
     m = arm_.moveTo(target, p_.motionSeconds / n);
     // A turn may lag half an increment, less than a part turns in the fingers before it slips.
     if (m.reached && turnedAbout(arm_.endEffector()) < (k - 0.5) * increment) {
@@ -295,6 +309,7 @@ bool PrimitiveSkills::rotate(double angle, std::string& note) {
 
 bool PrimitiveSkills::invoke(const SkillCall& call) {
   const auto t0 = std::chrono::steady_clock::now();
+  line_ = call.line;
   SkillEvent ev;
   ev.call = call;
   std::string& note = ev.note;
@@ -326,7 +341,12 @@ bool PrimitiveSkills::execute(Skill skill, const SkillCall& call, std::string& n
   case Skill::Touch: return approach(call.part, false, note, chosen);
   case Skill::Release: {
     arm_.setGripper(false);
-    const auto m = arm_.moveTo(backedOff(arm_.endEffector(), p_.approachDistance), p_.motionSeconds);
+    const Pose back = backedOff(arm_.endEffector(), p_.approachDistance);
+    if (!inWorkspace(back.position)) {
+      note = "released; back-off target outside the workspace";
+      return false;
+    }
+    const auto m = arm_.moveTo(back, p_.motionSeconds);
     note = m.reached ? "released and backed off" : "released; back-off blocked: " + m.note;
     return m.reached;
   }

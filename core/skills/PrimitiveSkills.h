@@ -9,6 +9,7 @@
 #include "skills/GraspGeometry.h"
 #include "skills/SkillApi.h"
 #include "skills/SkillParams.h"
+#include "common/Error.h"
 
 #include <functional>
 #include <optional>
@@ -22,6 +23,13 @@ struct LocatedPart {
   std::string text;
   PartCloud cloud;
   std::vector<float> scores;
+};
+
+/// Thrown by a Locator that will not ground a part at all (a bound of the episode): the skill
+/// answers False with this message, without looking again.
+class PartRefused : public Error {
+public:
+  using Error::Error;
 };
 
 /// One executed skill, for the episode record.
@@ -65,6 +73,7 @@ private:
   std::vector<std::string> logLines_;
   std::optional<GraspChoice> lastGrasp_;
   std::optional<Pose> heldAt_; ///< the hand when it last closed on a part
+  int line_ = 0;               ///< policy line of the call being executed
   std::function<bool()> cancel_;
   std::function<void(const SkillEvent&)> observer_;
 };

@@ -20,6 +20,7 @@ import json
 import keyword
 import os
 import random as _random_module
+import reprlib
 import resource
 import signal
 import sys
@@ -33,6 +34,9 @@ NAME_CHARS = frozenset("abcdefghijklmnopqrstuvwxyz0123456789_")
 MAX_ISSUES = 50
 MAX_TEXT = 4000
 RECURSION_LIMIT = 200
+# Deepest nesting of statements and expressions a policy may have: far beyond any real policy,
+# far below what the recursive parts of ast and the compiler can walk.
+MAX_NESTING = 100
 MAX_OPEN_FILES = 16
 
 # Node types a policy may contain; everything else is rejected with its line.
@@ -73,6 +77,57 @@ REJECTED_WORDS = {
 def _short(text, limit=MAX_TEXT):
     text = str(text)
     return text if len(text) <= limit else text[:limit] + "..."
+
+
+# Values a policy built may be nested hundreds deep or hold millions of items: shown bounded.
+_BOUNDED = reprlib.Repr()
+_BOUNDED.maxlevel = 6
+_BOUNDED.maxstring = 200
+_BOUNDED.maxother = 200
+
+
+def _describe(exc):
+    """'Kind: message' of an exception the policy raised, bounded in size and never raising:
+    a message may be a 120-million-character string, a KeyError's key a tuple 400 deep, and
+    formatting either must not bring the runner down."""
+    name = type(exc).__name__  # a built-in exception: policies cannot define classes
+    try:
+        args = exc.args
+        if isinstance(exc, KeyError) and len(args) == 1:
+            detail = _BOUNDED.repr(args[0])
+        elif len(args) == 1 and type(args[0]) is str:
+            detail = args[0][:MAX_TEXT + 1]
+        elif all(type(a) in (bool, float, type(None)) or (type(a) is str and len(a) <= MAX_TEXT)
+                 or (type(a) is int and a.bit_length() < 1000) for a in args):
+            detail = str(exc)
+        else:
+            detail = _BOUNDED.repr(args[0] if len(args) == 1 else args)
+        detail = _clean_text(_short(detail))
+    except BaseException:  # RecursionError, MemoryError, the CPU-limit signal, anything
+        detail = "(its message could not be shown)"
+    return name + (": " + detail if detail else "")
+
+
+def _deepest_line(code):
+    """The line where brackets or chained unary operators nest deepest: the line to name when
+    the parser itself gives up on nesting without saying where."""
+    best_line, best, depth, run, line = 1, -1, 0, 0, 1
+    for ch in code:
+        if ch == "\n":
+            line += 1
+            run = 0
+            continue
+        if ch in "([{":
+            depth += 1
+        elif ch in ")]}":
+            depth = max(0, depth - 1)
+        if ch in "-+~":
+            run += 1
+        elif ch not in " \t":
+            run = 0
+        if depth + run > best:
+            best, best_line = depth + run, line
+    return best_line
 
 
 def _is_dunder_name(name):
@@ -118,13 +173,15 @@ def check_source(code, skill_names):
     def add(line, message):
         issues.append({"line": int(line or 0), "message": message})
 
+    if code.startswith("\ufeff"):  # a byte-order mark, which some editors write first
+        code = code[1:]
     try:
         tree = ast.parse(code, filename=POLICY_FILE, mode="exec")
     except SyntaxError as e:
         add(e.lineno, "syntax error: " + _short(e.msg, 300))
         return issues, None
     except (RecursionError, MemoryError):
-        add(0, "the code is too deeply nested or too large to parse")
+        add(_deepest_line(code), "the code is too deeply nested or too large to parse")
         return issues, None
     except ValueError as e:  # e.g. null bytes in the source
         add(0, "cannot parse the code: " + _short(e, 300))
@@ -134,12 +191,21 @@ def check_source(code, skill_names):
     callable_names = set(skill_names) | set(HELPERS) | defined
     allowed_text = ", ".join(tuple(skill_names) + HELPERS)
 
-    # Iterative walk that remembers the nearest enclosing line for nodes without one.
-    stack = [(tree, 0)]
+    # Iterative walk that remembers the nearest enclosing line for nodes without one, and how
+    # deep each node is: what nests deeper is refused here, before the recursive walks below
+    # (ast.fix_missing_locations, the compiler) would overflow on it.
+    stack = [(tree, 0, 0)]
+    too_deep = False
     while stack:
-        node, line = stack.pop()
+        node, line, depth = stack.pop()
         line = getattr(node, "lineno", None) or line
         kind = type(node).__name__
+        if depth > MAX_NESTING:
+            if not too_deep:  # once: every branch below would say the same
+                add(line, "the code is too deeply nested: more than %d levels of statements and "
+                          "expressions" % MAX_NESTING)
+            too_deep = True
+            continue
         if not isinstance(node, ALLOWED_NODES):
             add(line, REJECTED_WORDS.get(kind, "'%s' is not allowed" % kind))
             continue  # its children would only repeat the same offence
@@ -172,7 +238,7 @@ def check_source(code, skill_names):
                 add(line, "call of '%s' is not allowed (allowed: %s and functions defined "
                           "with def)" % (node.func.id, allowed_text))
         for child in ast.iter_child_nodes(node):
-            stack.append((child, line))
+            stack.append((child, line, depth + 1))
 
     if issues:
         issues.sort(key=lambda i: i["line"])
@@ -324,7 +390,7 @@ def _make_api(send, receive, seed, skills):
             return {}
         if not isinstance(value, str):
             raise TypeError("%s(part=...) expects text or None, got %s" % (fn, type(value).__name__))
-        return {"part": _short(value, 500)}
+        return {"part": _clean_text(_short(value, 500))}
 
     def flag_arg(fn, key, value):
         if not isinstance(value, bool):
@@ -428,8 +494,9 @@ def _run(send, receive, message, tree, skills):
               "line": _error_line(e)})
         return 0
     except BaseException as e:
-        text = type(e).__name__ + (": " + str(e) if str(e) else "")
-        send({"error": _clean_text(_short(text)), "kind": type(e).__name__, "line": _error_line(e)})
+        line, kind, text = _error_line(e), type(e).__name__, _describe(e)
+        e = None  # the exception may hold a huge value: let it go before replying
+        send({"error": text, "kind": kind, "line": line})
         return 0
     send({"done": True})
     return 0
@@ -440,12 +507,19 @@ def main():
     # A crash of the interpreter itself (a C stack overflow on a deeply nested value) then
     # leaves a traceback naming the policy line on stderr, which the host reports.
     faulthandler.enable(file=sys.stderr, all_threads=False)
+    # The host asks with SIGUSR1 where a policy it is about to stop is (a compute or wall-clock
+    # timeout, a cancel): the stack goes to stderr from the signal handler itself, so even a
+    # policy inside one long C call (a huge power, a string doubling) answers.
+    faulthandler.register(signal.SIGUSR1, file=sys.stderr, all_threads=False, chain=False)
     try:
         message = receive()
     except (_ChannelClosed, ValueError):
         return 2
     # Limits apply to the check too: parsing hostile text must not exhaust the machine.
     signal.signal(signal.SIGXCPU, _on_cpu_limit)
+    # Each SIGXCPU also leaves the stack on stderr: when the hard limit's SIGKILL follows (a
+    # C call the Python handler cannot interrupt), the host still learns the policy's line.
+    faulthandler.register(signal.SIGXCPU, file=sys.stderr, all_threads=False, chain=True)
     signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # writes fail with EFBIG instead of killing
     try:
         _apply_limits(message.get("limits") or {})
@@ -457,10 +531,16 @@ def main():
     except ValueError as e:
         send({"fatal": _clean_text(_short("malformed skill table from the host: %s" % e))})
         return 4
+    code = str(message.get("code", ""))
     try:
-        issues, tree = check_source(str(message.get("code", "")), [s[0] for s in skills])
+        issues, tree = check_source(code, [s[0] for s in skills])
     except _CpuLimit:
         issues, tree = [{"line": 0, "message": "checking the code took too long"}], None
+    except (RecursionError, MemoryError):
+        issues, tree = [{"line": _deepest_line(code),
+                         "message": "the code is too deeply nested or too large to check"}], None
+    except BaseException as e:  # whatever the text did to the checker, it is the text's fault
+        issues, tree = [{"line": 0, "message": "cannot check the code: " + _describe(e)}], None
     if message.get("mode") != "run" or issues:
         send({"issues": issues})
         return 0
@@ -469,7 +549,9 @@ def main():
     except (_ChannelClosed, BrokenPipeError):
         return 3
     except BaseException as e:  # a fault of the sandbox itself, never of the policy
-        send({"fatal": _clean_text(_short("%s: %s" % (type(e).__name__, e)))})
+        text = _describe(e)
+        e = None
+        send({"fatal": text})
         return 4
 
 
