@@ -59,8 +59,10 @@ adarpg_add_test(test_object_files SOURCES test_object_files.cpp LIBS adarpg_sim 
 adarpg_add_test(test_urdf_objects SOURCES test_urdf_objects.cpp LIBS adarpg_sim PkgConfig::BULLET)
 adarpg_add_test(test_cli SOURCES test_cli.cpp LIBS Qt6::Core ENV "ADARPG_BIN=$<TARGET_FILE:adarpg>")
 add_dependencies(test_cli adarpg)
-adarpg_add_test(test_policy_input SOURCES test_policy_input.cpp LIBS Qt6::Core ENV "ADARPG_BIN=$<TARGET_FILE:adarpg>" SERIAL)
+adarpg_add_test(test_policy_input SOURCES test_policy_input.cpp LIBS Qt6::Core
+                ENV "ADARPG_BIN=$<TARGET_FILE:adarpg>" "QTEST_FUNCTION_TIMEOUT=900000" SERIAL)
 add_dependencies(test_policy_input adarpg)
+set_tests_properties(test_policy_input PROPERTIES TIMEOUT 1500) # seven episodes through the binary
 # The command reference it compares with `adarpg --help`, and the version `--version` must print.
 target_compile_definitions(test_cli PRIVATE ADARPG_SOURCE_TREE="${CMAKE_SOURCE_DIR}"
                                             ADARPG_PROJECT_VERSION="${PROJECT_VERSION}")

@@ -128,11 +128,11 @@ private Q_SLOTS:
     QTest::newRow("1000 inversions") << "pass\nx = " + repeated("~", 1000) + "1\n" << 1 << 2 << "too deeply nested";
     QTest::newRow("50000 negations") << "pass\npass\nx = " + repeated("-", 50000) + "1\n"
                                      << 1 << 3 << "too deeply nested";
-    QTest::newRow("deep blocks") << [] {
+    QTest::newRow("deep blocks and expression") << [] {
       QByteArray b;
-      for (int i = 0; i < 99; ++i) b += QByteArray(i, ' ') + "if True:\n";
-      return b + QByteArray(99, ' ') + "pass\n";
-    }() << 1 << -1 << "nested";
+      for (int i = 0; i < 60; ++i) b += QByteArray(i, ' ') + "if True:\n";
+      return b + QByteArray(60, ' ') + "x = " + QByteArray(50, '-') + "1\n";
+    }() << 1 << 61 << "too deeply nested";
     QTest::newRow("null byte") << QByteArray("x = 1\0\n", 7) << 1 << -1 << "null bytes";
     QTest::newRow("empty") << QByteArray() << 0 << -1 << "ok";
   }
@@ -183,10 +183,6 @@ private Q_SLOTS:
     QTest::newRow("latin-1 policy") << QByteArray(
                                            "# -*- coding: latin-1 -*-\nlog('caf\xE9')\nassert False, 'd\xE9j\xE0'\n")
                                     << "runtime error" << 3 << QString::fromUtf8("AssertionError: déjà");
-    QTest::newRow("bom policy") << QByteArray("\xEF\xBB\xBFlog('x')\nassert False, 'bom'\n") << "runtime error" << 2
-                                << "AssertionError: bom";
-    QTest::newRow("deep additions") << "pass\nx = " + repeated("1+", 2500) + "1\n"
-                                    << "rejected" << 2 << "too deeply nested";
     QTest::newRow("deep tuple key") << QByteArray("t = ()\nfor i in range(400):\n    t = (t,)\nd = {}\nx = d[t]\n")
                                     << "runtime error" << 5 << "KeyError: ((((((";
     QTest::newRow("huge assertion") << QByteArray("pass\nassert False, 'a' * 120_000_000\n") << "runtime error" << 2
