@@ -5,6 +5,7 @@
 
 #include "sim/SimScene.h"
 #include "core/common/Error.h"
+#include "core/common/PrintableText.h"
 #include "core/episode/BenchTable.h"
 #include "core/episode/BenchWorkers.h"
 #include "core/episode/ContentHashes.h"
@@ -70,9 +71,9 @@ int emit(const BenchResult& r, const QCommandLineParser& p) {
     std::cout << json << std::endl;
   } else {
     for (const auto& [task, s] : summarize(r)) {
-      std::printf("%-16s %3d episodes  rate %.3f  std %.3f  median %.1f s\n", task.c_str(), s.episodes, s.rate, s.std,
-                  s.medianWallS);
-      for (const auto& [reason, n] : s.failures) std::printf("    %3d x %s\n", n, reason.c_str());
+      std::printf("%-16s %3d episodes  rate %.3f  std %.3f  median %.1f s\n", printable(task).c_str(), s.episodes,
+                  s.rate, s.std, s.medianWallS);
+      for (const auto& [reason, n] : s.failures) std::printf("    %3d x %s\n", n, printable(reason).c_str());
     }
     std::printf("%d workers, %.1f s wall, %.1f s cpu, peak %.0f MB per worker\n", r.workers, r.wallS, r.cpuS,
                 r.peakRssMbPerWorker);
@@ -110,7 +111,7 @@ int runMerge(const QStringList& args) {
           benchResultFromJson(readFile(f, "shard result", kMaxJsonFileBytes).toStdString(), f.toStdString()));
     return emit(mergeBenchResults(shards), p);
   } catch (const Error& e) {
-    std::cerr << "adarpg: " << e.stage() << ": " << e.what() << "\n";
+    std::cerr << "adarpg: " << printable(e.stage()) << ": " << printable(e.what()) << "\n";
     return 2;
   }
 }
@@ -207,9 +208,9 @@ int runBench(const QStringList& argsIn) {
     o.workers = workers;
     o.timeoutS = s.timeoutS;
     o.progress = [](const BenchOutcome& e, int done, int total) {
-      std::fprintf(stderr, "[%d/%d] %s seed %llu: %s (%.1f s)\n", done, total, e.task.c_str(),
-                   static_cast<unsigned long long>(e.seed), e.success ? "success" : ("failed: " + e.reason).c_str(),
-                   e.wallS);
+      std::fprintf(stderr, "[%d/%d] %s seed %llu: %s (%.1f s)\n", done, total, printable(e.task).c_str(),
+                   static_cast<unsigned long long>(e.seed),
+                   e.success ? "success" : printable("failed: " + e.reason).c_str(), e.wallS);
     };
     std::fprintf(stderr, "adarpg bench: %zu episodes on %d workers (variant %s)\n", jobs.size(), workers,
                  s.variant.c_str());
@@ -241,12 +242,12 @@ int runBench(const QStringList& argsIn) {
       return e.configError || e.reason.rfind("worker did not start", 0) == 0;
     });
     if (allSame && refused) {
-      std::cerr << "adarpg: bench: every episode failed the same way: " << r.outcomes.front().reason << "\n";
+      std::cerr << "adarpg: bench: every episode failed the same way: " << printable(r.outcomes.front().reason) << "\n";
       return 2;
     }
     return emit(r, p);
   } catch (const Error& e) {
-    std::cerr << "adarpg: " << e.stage() << ": " << e.what() << "\n";
+    std::cerr << "adarpg: " << printable(e.stage()) << ": " << printable(e.what()) << "\n";
     return 2;
   }
 }

@@ -3,6 +3,7 @@
 
 #include "sim/SimScene.h"
 #include "core/common/Error.h"
+#include "core/common/PrintableText.h"
 #include "core/episode/BackendFactory.h"
 #include "core/episode/EpisodeFolder.h"
 #include "core/episode/EpisodeJson.h"
@@ -111,10 +112,14 @@ int runReplay(const QStringList& args) {
         {"error", rec.error.empty() ? nlohmann::json(nullptr) : nlohmann::json(rec.errorStage + ": " + rec.error)},
         {"out", p.isSet("out") ? nlohmann::json(p.value("out").toStdString()) : nlohmann::json(nullptr)}};
     if (p.isSet("json")) {
-      std::cout << j.dump() << std::endl;
+      std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << std::endl;
     } else {
-      std::cout << "replayed " << rec.task << " seed " << rec.seed << " from " << dir.toStdString() << "\n"
-                << "  recorded: " << j["recorded"].dump() << "\n  replayed: " << j["replayed"].dump() << "\n";
+      std::cout << "replayed " << printable(rec.task) << " seed " << rec.seed << " from "
+                << printable(dir.toStdString()) << "\n"
+                << "  recorded: "
+                << printable(j["recorded"].dump(-1, ' ', false, nlohmann::json::error_handler_t::replace))
+                << "\n  replayed: "
+                << printable(j["replayed"].dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)) << "\n";
       const auto measure = [](const nlohmann::json& v) {
         return v.is_null() ? std::string("none recorded") : std::to_string(v.get<double>());
       };
@@ -124,12 +129,13 @@ int runReplay(const QStringList& args) {
       std::cout << (matches ? "verdict matches\n" : "VERDICT DIFFERS\n");
     }
     if (rec.infrastructureFailure) {
-      std::cerr << "adarpg: the replay could not run: " << rec.errorStage << ": " << rec.error << "\n";
+      std::cerr << "adarpg: the replay could not run: " << printable(rec.errorStage) << ": " << printable(rec.error)
+                << "\n";
       return 3;
     }
     return matches ? 0 : 1;
   } catch (const Error& e) {
-    std::cerr << "adarpg: " << e.stage() << ": " << e.what() << "\n";
+    std::cerr << "adarpg: " << printable(e.stage()) << ": " << printable(e.what()) << "\n";
     return 2;
   }
 }

@@ -9,6 +9,7 @@
 #include "app/SimCheckCommand.h"
 #include "app/PerceptionEvalCommand.h"
 #include "app/OpenMpWaitPolicy.h"
+#include "core/common/PrintableText.h"
 
 #include <QCoreApplication>
 #include <QGuiApplication>
@@ -49,7 +50,7 @@ const char* kUsage =
 
 } // namespace
 
-int main(int argc, char** argv) {
+static int dispatch(int argc, char** argv) {
   adarpg::cli::ensurePassiveOpenMpWaiting(argv);
   // `bench --report` draws its chart with QPainter, which needs a GUI application; the
   // offscreen platform needs no display.
@@ -109,4 +110,15 @@ int main(int argc, char** argv) {
   }
   std::cerr << "adarpg: unknown command '" << command.toStdString() << "'\n" << kUsage;
   return 2;
+}
+
+// Whatever a command lets escape is reported and ends the process with the could-not-run
+// status, never an abort (which a bench counts as a crashed worker).
+int main(int argc, char** argv) {
+  try {
+    return dispatch(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "adarpg: internal error: " << adarpg::printable(e.what()) << "\n";
+    return 3;
+  }
 }
