@@ -1,4 +1,5 @@
 #include "BenchCommand.h"
+#include "BenchObjects.h"
 #include "BenchReport.h"
 #include "CommandLine.h"
 
@@ -135,6 +136,8 @@ int runBench(const QStringList& argsIn) {
                 {"grounder", "embedded, oracle, torchscript or http.", "G", "embedded"},
                 {"policy-file", "Every worker runs this policy instead of generating one.", "F"},
                 {"object", "Object file on disk every worker builds instead of the task's own; its task is the only one run.", "FILE"},
+                {"objects", "Run every object file in this folder (DIR/*/adarpg.json, DIR/*.json), one row each, "
+                            "variants full and no-affordance side by side (or --variant's only).", "DIR"},
                 {"affordance-weights", "Part affordance weights every worker loads (default: the embedded ones).", "F"},
                 {"repeats", "Split the seeds into R groups; std is over their rates.", "R", "1"},
                 {"shard", "Run only shard i of n (episodes whose index mod n is i).", "i/n"},
@@ -153,6 +156,36 @@ int runBench(const QStringList& argsIn) {
     if (!ok[0] || !ok[1] || !ok[2] || !ok[3] || workers < 1 || !(s.timeoutS > 0))
       return usageError("--episodes, --workers, --repeats and --timeout take positive numbers");
     if (auto bad = unwritableOut(p)) return usageError(*bad);
+    if (p.isSet("objects")) {
+      if (p.isSet("object") || p.isSet("tasks") || p.isSet("shard") || p.isSet("report") || p.isSet("repeats"))
+        return usageError("--objects runs a folder of objects; leave out --object, --tasks, --shard, --repeats and --report");
+      if (!QFileInfo(p.value("objects")).isDir()) return usageError("--objects " + p.value("objects") + " is not a folder");
+      ObjectBenchOptions ob;
+      ob.dir = p.value("objects");
+      ob.episodes = s.episodes;
+      if (p.isSet("variant")) ob.variants = {toString(parseVariant(p.value("variant").toStdString()))};
+      ob.reasoner = p.value("reasoner").toStdString();
+      ob.grounder = p.value("grounder").toStdString();
+      ob.json = p.isSet("json");
+      ob.out = p.value("out");
+      ob.pool.program = qEnvironmentVariableIsSet("ADARPG_BENCH_WORKER") ? qEnvironmentVariable("ADARPG_BENCH_WORKER")
+                                                                         : ownExecutable();
+      ob.pool.extraArgs = {"--reasoner", p.value("reasoner"), "--grounder", p.value("grounder")};
+      for (const char* option : {"policy-file", "affordance-weights"})
+        if (p.isSet(option)) {
+          readFile(p.value(option), option); // a missing file is named before any episode
+          ob.pool.extraArgs << QString("--") + option << QFileInfo(p.value(option)).absoluteFilePath();
+        }
+      ob.pool.workers = workers;
+      ob.pool.timeoutS = s.timeoutS;
+      ob.pool.progress = [](const BenchOutcome& e, int done, int total) {
+        std::fprintf(stderr, "[%d/%d] %s seed %llu: %s (%.1f s)
+", done, total, e.task.c_str(),
+                     static_cast<unsigned long long>(e.seed), e.success ? "success" : ("failed: " + e.reason).c_str(),
+                     e.wallS);
+      };
+      return runObjectBench(ob);
+    }
     std::string objectTask; // --object: one task, the object file's own
     if (auto bad = readObjectTask(p, "tasks", objectTask)) return usageError(*bad);
     s.tasks = objectTask.empty() ? parseTasks(p.value("tasks")) : std::vector<std::string>{objectTask};

@@ -228,6 +228,12 @@ int main(int argc, char** argv) {
       std::cerr << "{\"startup_ms\": " << sinceStart.nsecsElapsed() / 1e6 << "}\n";
     });
 
+  // --object alone starts an episode of the file's task, as --task would; a --task that names
+  // another task is refused rather than quietly building the embedded object.
+  if (!objectTask.empty() && p.isSet("task") && p.value("task").toStdString() != objectTask) {
+    std::cerr << "adarpg-console: --object builds task '" << objectTask << "'; leave --task out or give that\n";
+    return 2;
+  }
   const bool scripted = p.isSet("task") || p.isSet("seed") || p.isSet("run");
   if (const QStringList dirs = p.positionalArguments(); !dirs.isEmpty()) {
     if (scripted || dirs.size() > 1) {
@@ -249,7 +255,10 @@ int main(int argc, char** argv) {
     return app.exec();
   }
   const bool report = p.isSet("screenshot") || p.isSet("quit");
-  const QString task = p.isSet("task") ? p.value("task") : QStringLiteral("bottle");
+  const bool startAtLaunch = scripted || !objectTask.empty();
+  const QString task = p.isSet("task")        ? p.value("task")
+                       : !objectTask.empty() ? QString::fromStdString(objectTask)
+                                             : QStringLiteral("bottle");
   // Once the scripted episode's requests have finished: judge the outcome, save and maybe quit.
   const auto reportOutcome = [&] {
     const auto& session = window.session();
@@ -264,12 +273,12 @@ int main(int argc, char** argv) {
     }
     if (p.isSet("quit")) QCoreApplication::exit(ran ? (ok ? 0 : 1) : 3);
   };
-  if (scripted || report) {
+  if (startAtLaunch || report) {
     new FirstPaint(window, [&] {
       if (p.isSet("report-timing"))
         std::cerr << "{\"window_painted_ms\": " << sinceStart.nsecsElapsed() / 1e6 << "}\n";
       onceBackendsStand([&] {
-        if (!scripted) {
+        if (!startAtLaunch) {
           // Nothing to run: report on the window as it opened.
           if (p.isSet("screenshot") && !saveScreenshot(window, p.value("screenshot")) && p.isSet("quit"))
             QCoreApplication::exit(1);

@@ -68,6 +68,8 @@ set(ADARPG_POLICY_FILES "")
 foreach(task IN LISTS ADARPG_TASKS)
   list(APPEND ADARPG_POLICY_FILES ${CMAKE_SOURCE_DIR}/resources/policies/${task}.py)
 endforeach()
+# The general policy the offline reasoner writes for objects that are none of the nine tasks.
+list(APPEND ADARPG_POLICY_FILES ${CMAKE_SOURCE_DIR}/resources/policies/general.py)
 qt_add_resources(adarpg_core "adarpg_resources"
   PREFIX "/"
   BASE ${CMAKE_SOURCE_DIR}/resources

@@ -101,6 +101,11 @@ std::string SimScene::instruction() const { return d->object->instruction(); }
 RgbdCamera& SimScene::camera() { return *d->camera; }
 Arm& SimScene::arm() { return *d->arm; }
 Verdict SimScene::judge() { return d->object->judge(); }
+std::vector<DeclaredPart> SimScene::declaredParts() const {
+  std::vector<DeclaredPart> out;
+  for (const auto& p : d->object->parts()) out.push_back({p.link, p.kind, {}, {}});
+  return out;
+}
 World& SimScene::world() { return *d->world; }
 ArticulatedObject& SimScene::object() { return *d->object; }
 

@@ -51,6 +51,7 @@ adarpg_add_test(test_openai_client SOURCES test_openai_client.cpp
                 LIBS adarpg_core adarpg_loopback_llm Qt6::Network nlohmann_json::nlohmann_json)
 adarpg_add_test(test_hostile_policies SOURCES test_hostile_policies.cpp LIBS adarpg_core SERIAL)
 adarpg_add_test(test_offline_reasoner SOURCES test_offline_reasoner.cpp LIBS adarpg_core)
+adarpg_add_test(test_novel_objects SOURCES test_novel_objects.cpp LIBS adarpg_core)
 adarpg_add_test(test_openai_episode SOURCES test_openai_episode.cpp
                 LIBS adarpg_sim adarpg_core adarpg_loopback_llm nlohmann_json::nlohmann_json)
 adarpg_add_test(test_policy_stepping SOURCES test_policy_stepping.cpp LIBS adarpg_core)

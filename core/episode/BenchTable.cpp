@@ -116,9 +116,12 @@ std::string benchResultJson(const BenchResult& r, int indent) {
                    : json(nullptr);
   if (r.shardsMerged.size() > 1) j["merged_shards"] = r.shardsMerged;
   json eps = json::array();
-  for (const auto& o : r.outcomes)
-    eps.push_back({{"task", o.task}, {"seed", o.seed}, {"index", o.index}, {"success", o.success},
-                   {"reason", o.reason}, {"config_error", o.configError}, {"wall_s", o.wallS}});
+  for (const auto& o : r.outcomes) {
+    json e = {{"task", o.task},     {"seed", o.seed},   {"index", o.index},       {"success", o.success},
+              {"reason", o.reason}, {"config_error", o.configError}, {"wall_s", o.wallS}};
+    if (!o.policy.empty()) e["policy"] = o.policy;
+    eps.push_back(std::move(e));
+  }
   j["episodes"] = eps;
   return j.dump(indent, ' ', false, json::error_handler_t::replace); // a worker's words may be any bytes
 }
@@ -149,7 +152,8 @@ BenchResult benchResultFromJson(const std::string& text, const std::string& orig
     for (const auto& e : j.at("episodes"))
       r.outcomes.push_back({e.at("task").get<std::string>(), e.at("seed").get<std::uint64_t>(), e.at("index").get<int>(),
                             e.at("success").get<bool>(), e.at("reason").get<std::string>(),
-                            e.value("config_error", false), e.at("wall_s").get<double>()});
+                            e.value("config_error", false), e.at("wall_s").get<double>(),
+                            e.value("policy", std::string())});
   } catch (const json::exception& e) {
     throw Error("bench", origin + " is not an adarpg bench result: " + e.what());
   }

@@ -27,6 +27,9 @@ struct BenchJob {
   std::string task;
   std::uint64_t seed = 0;
   int index = 0;
+  /// Appended to this job's worker arguments after the pool's own (bench --objects: the
+  /// object file and the variant of this row).
+  std::vector<std::string> args;
 };
 
 /// The episodes of `s`'s shard, task-major. Throws adarpg::Error("config", ...) for no tasks,
@@ -44,6 +47,7 @@ struct BenchOutcome {
   std::string reason;        ///< why it failed: the error stage, the verdict, or the worker's fate
   bool configError = false;  ///< the worker refused its configuration (exit status 2)
   double wallS = 0;
+  std::string policy;        ///< the record's policy_name: which stand-in policy ran; empty if none
 };
 
 struct TaskSummary {

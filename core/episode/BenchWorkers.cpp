@@ -69,6 +69,16 @@ std::string failureReason(const std::string& text, bool* success, bool* parsed,
   return v.value("quantity", std::string("progress")) + " not above " + buf;
 }
 
+std::string policyName(const std::string& episodeJson) {
+  try {
+    const auto j = nlohmann::json::parse(episodeJson);
+    if (j.is_object() && j.contains("policy_name") && j.at("policy_name").is_string())
+      return j.at("policy_name").get<std::string>();
+  } catch (const nlohmann::json::exception&) {
+  }
+  return {};
+}
+
 WorkerPoolResult runWorkerPool(const std::vector<BenchJob>& jobs, const WorkerPoolOptions& o) {
   WorkerPoolResult result;
   result.outcomes.resize(jobs.size());
@@ -114,6 +124,7 @@ WorkerPoolResult runWorkerPool(const std::vector<BenchJob>& jobs, const WorkerPo
       out.reason = failureReason(stdoutText.toStdString(), &success, &parsed,
                                  result.backends.empty() ? &result.backends : nullptr);
       out.success = success;
+      out.policy = policyName(stdoutText.toStdString());
     }
     ++done;
     if (o.progress) o.progress(out, done, int(jobs.size()));
@@ -131,6 +142,7 @@ WorkerPoolResult runWorkerPool(const std::vector<BenchJob>& jobs, const WorkerPo
       QStringList args = {"episode", "--task", QString::fromStdString(jobs[r->job].task), "--seed",
                           QString::number(jobs[r->job].seed), "--json"};
       args += o.extraArgs;
+      for (const auto& a : jobs[r->job].args) args << QString::fromStdString(a);
       Running* raw = r.get();
       QObject::connect(p, &QProcess::finished, &loop, [&, raw]() {
         finish(*raw, true);

@@ -43,4 +43,8 @@ WorkerPoolResult runWorkerPool(const std::vector<BenchJob>& jobs, const WorkerPo
 std::string failureReason(const std::string& episodeJson, bool* success, bool* parsed,
                           std::map<std::string, std::string>* backends = nullptr);
 
+/// The policy_name of an episode record (which stand-in policy ran); empty when it has none
+/// or the text is no record.
+std::string policyName(const std::string& episodeJson);
+
 } // namespace adarpg

@@ -84,6 +84,10 @@ Episode::Episode(Environment& env, Backends backends, EpisodeConfig config)
   rec_.instruction = env.instruction();
   rec_.seed = cfg_.seed;
   rec_.variant = cfg_.variant;
+  // What a model would see in the image, for the reasoners and grounders that read it.
+  const std::vector<DeclaredPart> parts = env.declaredParts();
+  be_.reasoner->setScene(rec_.task, parts);
+  be_.grounder->setDeclaredParts(parts);
   rec_.backends = {{"camera", env.camera().name()},
                    {"reasoner", be_.reasoner->name()},
                    {"grounder", be_.grounder->name()},
@@ -229,7 +233,7 @@ void Episode::setPolicyCode(const std::string& code) {
   // The operator's code replaces the plan, now and if planning runs again.
   cfg_.policyCode = code;
   cfg_.policyCodeSource = "operator";
-  rec_.code.code = code;
+  rec_.code = {code, {}};
   rec_.codeSource = "operator";
   if (next_ == Stage::Judge || next_ == Stage::Done) { // a failure sent it to judging: go back
     clearFailure();
@@ -335,7 +339,7 @@ void Episode::runStage(Stage s) {
     break;
   case Stage::Plan:
     if (cfg_.policyCode) {
-      rec_.code.code = *cfg_.policyCode;
+      rec_.code = {*cfg_.policyCode, {}};
       rec_.codeSource = cfg_.policyCodeSource;
     } else {
       rec_.code = be_.reasoner->writePolicy(rec_.instruction, rec_.description);

@@ -61,6 +61,8 @@ json toJson(const EpisodeRecord& r) {
   if (r.grasp) j["grasp"] = graspJson(*r.grasp);
   j["policy_source"] = r.codeSource;
   j["policy_code"] = r.code.code;
+  // Which embedded policy a stand-in reasoner wrote ("general", "task:door"); absent otherwise.
+  if (!r.code.policy.empty()) j["policy_name"] = r.code.policy;
   j["policy_status"] = toString(r.policy.status);
   json calls = json::array();
   for (const auto& e : r.skillEvents) {
@@ -229,6 +231,7 @@ EpisodeRecord episodeFromJson(const std::string& text, const std::string& origin
     if (j.contains("grasp")) r.grasp = rd.grasp(j.at("grasp"));
     r.codeSource = rd.str(j, "policy_source");
     r.code.code = rd.str(j, "policy_code");
+    if (j.contains("policy_name")) r.code.policy = rd.str(j, "policy_name");
     if (j.contains("primitive_calls")) {
       if (!j.at("primitive_calls").is_array()) rd.bad("primitive_calls", "must be an array");
       for (const auto& c : j.at("primitive_calls")) {

@@ -3,6 +3,7 @@
 #include "geometry/Box.h"
 #include "geometry/Camera.h"
 #include "geometry/Mask.h"
+#include "robot/Environment.h"
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -20,6 +21,9 @@ public:
   /// Polled during a remote request (and its retries), which stops when it returns true; an
   /// empty function cancels nothing. Backends that compute locally ignore it.
   virtual void setCancel(std::function<bool()> cancelled) { (void)cancelled; }
+  /// The scene's declared parts, for a grounder that reads ground truth (oracle); models that
+  /// see only the image ignore it.
+  virtual void setDeclaredParts(const std::vector<DeclaredPart>& parts) { (void)parts; }
 };
 
 /// Box-prompted segmentation: image + box -> mask.

@@ -18,11 +18,73 @@ std::string partOf(const std::string& labelName) {
   return slash == std::string::npos ? labelName : labelName.substr(slash + 1);
 }
 
+// Lower-case words separated by single spaces, with a space at each end for whole-word search;
+// '_' separates words, so a link name reads as words.
+std::string words(const std::string& text) {
+  std::string out = " ";
+  for (unsigned char c : text) {
+    if (std::isalnum(c)) out += static_cast<char>(std::tolower(c));
+    else if (out.back() != ' ') out += ' ';
+  }
+  if (out.back() != ' ') out += ' ';
+  return out;
+}
+
+Box boxOf(const Frame& frame, std::int32_t id, const std::string& phrase) {
+  int x0 = frame.width, y0 = frame.height, x1 = -1, y1 = -1;
+  for (int v = 0; v < frame.height; ++v)
+    for (int u = 0; u < frame.width; ++u)
+      if (frame.linkIds[static_cast<std::size_t>(v) * frame.width + u] == id) {
+        x0 = std::min(x0, u); y0 = std::min(y0, v);
+        x1 = std::max(x1, u); y1 = std::max(y1, v);
+      }
+  Box b;
+  if (x1 < 0) return b; // declared but not visible from this camera
+  b.x0 = x0; b.y0 = y0; b.x1 = x1 + 1; b.y1 = y1 + 1;
+  b.score = 1.0;
+  b.phrase = phrase;
+  return b;
+}
+
 } // namespace
+
+int OracleGrounder::namedPart(const std::string& text, const std::vector<DeclaredPart>& parts) {
+  const std::string t = words(text);
+  int best = -1;
+  std::size_t bestPos = std::string::npos, bestLength = 0;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    std::vector<std::string> phrases = parts[i].aliases;
+    phrases.push_back(parts[i].name);
+    phrases.push_back(parts[i].kind);
+    phrases.push_back(parts[i].link);
+    for (const auto& phrase : phrases) {
+      const std::string w = words(phrase);
+      if (w.size() <= 2) continue; // no words at all
+      const auto pos = t.find(w);
+      if (pos != std::string::npos && (pos < bestPos || (pos == bestPos && w.size() > bestLength))) {
+        bestPos = pos;
+        bestLength = w.size();
+        best = int(i);
+      }
+    }
+  }
+  return best;
+}
 
 std::vector<Box> OracleGrounder::ground(const Frame& frame, const std::string& text) {
   if (!frame.hasGroundTruth())
     throw Error("ground", "the oracle grounder needs simulator link ids, and this frame has none");
+  if (!parts_.empty()) {
+    const int k = namedPart(text, parts_);
+    if (k < 0) return {};
+    const std::string& link = parts_[std::size_t(k)].link;
+    for (const auto& l : frame.labels) {
+      if (l.name.rfind("arm/", 0) == 0 || partOf(l.name) != link) continue;
+      const Box b = boxOf(frame, l.id, link);
+      if (b.area() > 0) return {b};
+    }
+    return {};
+  }
   const std::string t = lower(text);
   // The earliest-mentioned declared part wins: "the cap, not the body" means the cap; of
   // names found at the same place the longest: "the door handle" is the handle, not the door.
@@ -40,18 +102,8 @@ std::vector<Box> OracleGrounder::ground(const Frame& frame, const std::string& t
     }
   }
   if (!best) return {};
-  int x0 = frame.width, y0 = frame.height, x1 = -1, y1 = -1;
-  for (int v = 0; v < frame.height; ++v)
-    for (int u = 0; u < frame.width; ++u)
-      if (frame.linkIds[static_cast<std::size_t>(v) * frame.width + u] == best->id) {
-        x0 = std::min(x0, u); y0 = std::min(y0, v);
-        x1 = std::max(x1, u); y1 = std::max(y1, v);
-      }
-  if (x1 < 0) return {}; // declared but not visible from this camera
-  Box b;
-  b.x0 = x0; b.y0 = y0; b.x1 = x1 + 1; b.y1 = y1 + 1;
-  b.score = 1.0;
-  b.phrase = partOf(best->name);
+  const Box b = boxOf(frame, best->id, partOf(best->name));
+  if (!(b.area() > 0)) return {};
   return {b};
 }
 

@@ -5,11 +5,22 @@
 
 namespace adarpg {
 
-/// Maps the words of a part description to a declared link and returns that link's box.
+/// Maps the words of a part description to a declared part and returns its link's box.
+/// With the scene's declared parts it grounds only those, by their name, aliases, kind or
+/// link name found in the text as whole words (never a fixture such as the table); a scene
+/// that declares none is grounded by the text's words against every link name.
 class OracleGrounder : public Grounder {
 public:
   std::string name() const override { return "oracle"; }
   std::vector<Box> ground(const Frame& frame, const std::string& text) override;
+  void setDeclaredParts(const std::vector<DeclaredPart>& parts) override { parts_ = parts; }
+
+  /// The declared part `text` names: the earliest-mentioned (of names at the same place the
+  /// longest, then the earliest declared); -1 when it names none.
+  static int namedPart(const std::string& text, const std::vector<DeclaredPart>& parts);
+
+private:
+  std::vector<DeclaredPart> parts_;
 };
 
 /// Returns the pixels inside the box that belong to the link filling most of it.

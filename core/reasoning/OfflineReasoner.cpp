@@ -84,14 +84,69 @@ const Answer* find(const std::string& instruction) {
   return nullptr;
 }
 
-const Answer& answerFor(const std::string& instruction, const char* stage) {
-  if (const Answer* a = find(instruction)) return *a;
-  throw Error(stage, "the offline reasoner has no answer for \"" + instruction +
-                         "\" (it knows bottle, pen, pressure cooker, coffee machine, window, door, lamp, "
-                         "microwave and safe); use --reasoner openai for other instructions");
+const Answer* byTask(const std::string& task) {
+  for (const auto& a : kAnswers)
+    if (task == a.task) return &a;
+  return nullptr;
 }
 
+std::string readPolicy(const std::string& name) {
+  const QString path = QStringLiteral(":/policies/%1.py").arg(QString::fromStdString(name));
+  QFile f(path);
+  if (!f.open(QIODevice::ReadOnly))
+    throw Error("plan", "the embedded policy " + path.toStdString() + " is missing from this build");
+  return f.readAll().toStdString();
+}
+
+// A Python string literal of plain text (the policy language has no escapes to worry about
+// beyond quotes and backslashes, which part names do not need).
+std::string pyText(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text)
+    if (c != '"' && c != '\\' && c != '\n') out += c;
+  return out + "\"";
+}
+
+const char kSceneBegin[] = "# --- scene: written for the object in front of the robot ---";
+const char kSceneEnd[] = "# --- end of scene ---";
+
 } // namespace
+
+int OfflineReasoner::namedPart(const std::string& instruction, const std::vector<DeclaredPart>& parts) {
+  if (parts.empty()) return -1;
+  const std::string w = words(instruction);
+  int best = 0;
+  std::size_t bestLength = 0;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    std::vector<std::string> phrases = parts[i].aliases;
+    phrases.push_back(parts[i].name);
+    phrases.push_back(parts[i].kind);
+    for (const auto& p : phrases) {
+      const std::string pw = words(p);
+      if (pw.size() <= 2 || pw.size() <= bestLength) continue;
+      if (w.find(pw) != std::string::npos) {
+        best = int(i);
+        bestLength = pw.size();
+      }
+    }
+  }
+  return best;
+}
+
+std::string OfflineReasoner::partLabel(const DeclaredPart& part) {
+  return part.name.empty() ? part.kind : part.name;
+}
+
+void OfflineReasoner::setScene(const std::string& task, const std::vector<DeclaredPart>& parts) {
+  sceneSet_ = true;
+  sceneTask_ = task;
+  parts_ = parts;
+}
+
+std::string OfflineReasoner::answerTask(const std::string& instruction) const {
+  if (!sceneSet_) return taskOf(instruction);
+  return byTask(sceneTask_) ? sceneTask_ : std::string();
+}
 
 std::string OfflineReasoner::taskOf(const std::string& instruction) {
   const Answer* a = find(instruction);
@@ -101,17 +156,60 @@ std::string OfflineReasoner::taskOf(const std::string& instruction) {
 std::vector<std::string> OfflineReasoner::tasks() { return {std::begin(kOrder), std::end(kOrder)}; }
 
 PartDescription OfflineReasoner::describePart(const Frame&, const std::string& instruction) {
-  const Answer& a = answerFor(instruction, "describe");
-  return {a.description, a.partName};
+  const std::string task = answerTask(instruction);
+  if (!task.empty()) {
+    const Answer& a = *byTask(task);
+    return {a.description, a.partName};
+  }
+  const int k = namedPart(instruction, parts_);
+  if (k < 0)
+    throw Error("describe", "the offline reasoner has no answer for \"" + instruction + "\"" +
+                                (sceneSet_ ? " (the scene declares no functional part to describe)"
+                                           : " (it knows bottle, pen, pressure cooker, coffee machine, window, door, "
+                                             "lamp, microwave and safe)") +
+                                "; use --reasoner openai for other instructions");
+  // What a model would say from the image: the part first (a grounder takes the earliest
+  // part it recognises), then the others that may hold its mechanism.
+  const DeclaredPart& p = parts_[std::size_t(k)];
+  const std::string label = partLabel(p);
+  std::string text = "The functional part is the " + label;
+  if (label != p.kind) text += ", a " + p.kind + ",";
+  text += " of the object in front of the robot arm, not the object's body or the table.";
+  std::string others;
+  for (std::size_t i = 0; i < parts_.size(); ++i)
+    if (int(i) != k && partLabel(parts_[i]) != label)
+      others += (others.empty() ? "the " : " or the ") + partLabel(parts_[i]);
+  if (!others.empty()) text += " It may be held by a lock that " + others + " releases.";
+  return {text, label};
 }
 
-PolicyCode OfflineReasoner::writePolicy(const std::string& instruction, const PartDescription&) {
-  const Answer& a = answerFor(instruction, "plan");
-  const QString path = QStringLiteral(":/policies/%1.py").arg(QString::fromLatin1(a.task));
-  QFile f(path);
-  if (!f.open(QIODevice::ReadOnly))
-    throw Error("plan", "the embedded policy " + path.toStdString() + " is missing from this build");
-  return {f.readAll().toStdString()};
+PolicyCode OfflineReasoner::writePolicy(const std::string& instruction, const PartDescription& part) {
+  const std::string task = answerTask(instruction);
+  if (!task.empty()) return {readPolicy(task), "task:" + task};
+  if (parts_.empty())
+    throw Error("plan", "the offline reasoner has no answer for \"" + instruction + "\"" +
+                            (sceneSet_ ? " (the scene declares no functional part)" : "") +
+                            "; use --reasoner openai for other instructions");
+  const int k = namedPart(instruction, parts_);
+  const DeclaredPart& target = parts_[std::size_t(k)];
+  // The general policy with its scene block written for these parts: the target's kind picks
+  // the order of the strategies it tries, the other parts are the locks it may try to release.
+  std::string scene = std::string(kSceneBegin) + "\n";
+  scene += "PART = " + pyText(part.partName.empty() ? partLabel(target) : part.partName) + "\n";
+  scene += "KIND = " + pyText(target.kind) + "\n";
+  std::string others;
+  for (std::size_t i = 0; i < parts_.size(); ++i)
+    if (int(i) != k && partLabel(parts_[i]) != partLabel(target))
+      others += (others.empty() ? "" : ", ") + std::string("[") + pyText("the " + partLabel(parts_[i])) + ", " +
+                pyText(parts_[i].kind) + "]";
+  scene += "OTHER_PARTS = [" + others + "]\n";
+  scene += std::string(kSceneEnd) + "\n";
+  std::string code = readPolicy("general");
+  const auto b = code.find(kSceneBegin), e = code.find(kSceneEnd);
+  if (b == std::string::npos || e == std::string::npos || e < b)
+    throw Error("plan", "the embedded policy :/policies/general.py has no scene block");
+  code.replace(b, e + std::string(kSceneEnd).size() + 1 - b, scene);
+  return {code, "general"};
 }
 
 } // namespace adarpg

@@ -1,8 +1,10 @@
 #pragma once
 /// The method's two language-model calls: describe the functional part, write the policy.
 #include "geometry/Camera.h"
+#include "robot/Environment.h"
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace adarpg {
 
@@ -13,6 +15,9 @@ struct PartDescription {
 
 struct PolicyCode {
   std::string code;     ///< Python source calling the skill API
+  /// Which of a stand-in's embedded policies this is ("general", "task:door"); empty for code
+  /// a language model wrote.
+  std::string policy;
 };
 
 /// The texts of one request to a reasoner and of its reply, as the episode record keeps them.
@@ -34,6 +39,12 @@ public:
   /// Polled while a call waits on something slow (a server); true abandons the call with an
   /// adarpg::Error. Reasoners that answer at once ignore it.
   virtual void setCancel(std::function<bool()> cancelled) { (void)cancelled; }
+  /// The scene the next calls are about: its task name and its declared parts (what a model
+  /// would see in the image). Reasoners that only read the instruction and the frame ignore it.
+  virtual void setScene(const std::string& task, const std::vector<DeclaredPart>& parts) {
+    (void)task;
+    (void)parts;
+  }
   /// The last request and reply in text; empty for a backend that exchanges no text.
   virtual ReasonerExchange lastExchange() const { return {}; }
 };

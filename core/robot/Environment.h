@@ -6,6 +6,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace adarpg {
 
@@ -25,6 +26,13 @@ struct Verdict {
   std::string mechanism;    ///< the hidden mechanism and its final state (diagnostics only)
 };
 
+/// A functional part the scene declares (an object file's `parts[]`): the link it is, its kind
+/// (handle, knob, cap, lid, button, switch) and the words a person would call it by.
+struct DeclaredPart {
+  std::string link, kind, name;
+  std::vector<std::string> aliases;
+};
+
 class Environment {
 public:
   virtual ~Environment() = default;
@@ -40,6 +48,9 @@ public:
   /// Adds a function called on the stepping thread after every physics step, so that a viewer
   /// can sample sceneSnapshot() while a skill runs. Scenes without steps never call it.
   virtual void addStepObserver(std::function<void()> observer) { (void)observer; }
+  /// The scene's functional parts as its object declares them; empty where it declares none
+  /// (a real robot without a model of the object).
+  virtual std::vector<DeclaredPart> declaredParts() const { return {}; }
 };
 
 } // namespace adarpg

@@ -1,0 +1,35 @@
+#pragma once
+/// `adarpg bench --objects DIR`: every object file in a folder, one row per object, the full
+/// method and the no-affordance variant side by side, and which of its parts the affordance
+/// model never saw the like of in training (a part category or kind outside the part library).
+#include "episode/BenchWorkers.h"
+
+#include <QString>
+#include <QStringList>
+#include <string>
+#include <vector>
+
+namespace adarpg::cli {
+
+/// The object files of `dir`: DIR/*/adarpg.json and DIR/*.json, sorted by path.
+QStringList objectFilesIn(const QString& dir);
+
+/// Whether the part library trains on a category (an object file's task, '_' read as a
+/// space, case ignored) and on a part kind (handle, knob, ...: a word of a library part's kind).
+bool categoryInTraining(const std::string& task);
+bool kindInTraining(const std::string& kind);
+
+struct ObjectBenchOptions {
+  QString dir;
+  int episodes = 5; ///< seeds 0..episodes-1 per object and variant
+  std::vector<std::string> variants = {"full", "no-affordance"};
+  WorkerPoolOptions pool; ///< program, common worker arguments, workers, timeout
+  std::string reasoner, grounder;
+  bool json = false;
+  QString out; ///< also write the JSON result here when not empty
+};
+
+/// Runs the benchmark, prints the table (or JSON) and returns the exit status.
+int runObjectBench(const ObjectBenchOptions& options);
+
+} // namespace adarpg::cli

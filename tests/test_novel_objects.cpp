@@ -1,0 +1,238 @@
+// Objects that are none of the nine tasks: the offline reasoner describes a declared part and
+// writes the general policy (labelled "general", the nine keep "task:<name>"), the general
+// policy opens small stand-ins of every kind of hidden mechanism the simulator models from
+// the skills' feedback alone, and the oracle grounds declared parts only, never a fixture.
+#include "common/Error.h"
+#include "perception/OraclePerception.h"
+#include "policy/PolicyRunner.h"
+#include "reasoning/OfflineReasoner.h"
+
+#include <QtTest>
+
+#include <memory>
+#include <random>
+
+using namespace adarpg;
+
+namespace {
+
+bool mentions(const std::string& text, const std::string& word) { return text.find(word) != std::string::npos; }
+
+/// An object with a target part (a handle, lid, button...) and maybe a release part. The
+/// default part (grasp_part()) is the target.
+class StandIn : public SkillHandler {
+public:
+  enum Open { Pull, MovePositive, MoveNegative, Push, Press };
+  std::string target = "handle", release; // the words the policy names them by
+  Open open = Pull;
+  int turnRange = 0;     ///< turns of the target before it opens (0: no turn needed)
+  bool clockwise = true; ///< the way the target (or the release lever) turns
+  bool releaseIsButton = true;
+  int releaseTurns = 3; ///< turns of a release lever to unlock
+  bool locked = false;
+  int turned = 0, leverTurned = 0, moved = 0, calls = 0;
+  std::string held, touched, lines;
+
+  bool invoke(const SkillCall& c) override {
+    ++calls;
+    const std::string part = c.part.empty() ? target : c.part;
+    if (c.name == "grasp_part") {
+      touched.clear();
+      held = part;
+      return true;
+    }
+    if (c.name == "touch_part") {
+      held.clear();
+      touched = part;
+      return true;
+    }
+    if (c.name == "release_part") {
+      held.clear();
+      touched.clear();
+      return true;
+    }
+    const bool onTarget = mentions(held, target) || mentions(touched, target);
+    const bool onRelease = !release.empty() && (mentions(held, release) || mentions(touched, release));
+    if (c.name == "push_part" && onRelease && releaseIsButton && !touched.empty()) return !(locked = false);
+    if (c.name == "rotate_part" && onRelease && !releaseIsButton && !held.empty()) {
+      if (c.flag != clockwise || leverTurned >= releaseTurns) return false;
+      if (++leverTurned >= releaseTurns) locked = false;
+      return true;
+    }
+    if (!onTarget) return false;
+    if (open == Press) {
+      if (c.name == "push_part" && !touched.empty() && !locked) return ++moved > 0;
+      return false;
+    }
+    if (held.empty()) return false;
+    if (c.name == "rotate_part") {
+      if (c.flag != clockwise || turned >= turnRange) return false;
+      ++turned;
+      return true;
+    }
+    const bool matches = (c.name == "pull_part" && open == Pull) || (c.name == "push_part" && open == Push) ||
+                         (c.name == "move_part" && c.flag && open == MovePositive) ||
+                         (c.name == "move_part" && !c.flag && open == MoveNegative);
+    if (!matches || locked || turned < turnRange) return false;
+    ++moved;
+    return true;
+  }
+  void log(const std::string& m, int) override { lines += m + "\n"; }
+  bool opened() const { return moved >= (open == Press ? 1 : 4); }
+};
+
+Frame labelledFrame() {
+  // Three links side by side: the table (a fixture), a drawer handle and a button.
+  Frame f;
+  f.width = 30;
+  f.height = 10;
+  f.rgb.assign(std::size_t(f.width * f.height * 3), 0);
+  f.linkIds.assign(std::size_t(f.width * f.height), 0);
+  for (int v = 0; v < f.height; ++v)
+    for (int u = 0; u < f.width; ++u) f.linkIds[std::size_t(v * f.width + u)] = u / 10;
+  f.labels = {{0, "table/top"}, {1, "cabinet/link_2"}, {2, "cabinet/link_5"}};
+  return f;
+}
+
+} // namespace
+
+class TestNovelObjects : public QObject {
+  Q_OBJECT
+  PolicyRunner runner_;
+  const std::vector<DeclaredPart> cabinet_ = {{"link_2", "handle", "drawer handle", {"top drawer"}},
+                                              {"link_5", "button", "release button", {}}};
+
+private Q_SLOTS:
+  void describesTheDeclaredPartTheInstructionNames() {
+    OfflineReasoner r;
+    r.setScene("cabinet", cabinet_);
+    const PartDescription d = r.describePart(Frame{}, "press the release button");
+    QCOMPARE(d.partName, std::string("release button"));
+    QVERIFY(d.text.find("release button") < d.text.find("drawer handle"));
+    const PartDescription top = r.describePart(Frame{}, "open the top drawer");
+    QCOMPARE(top.partName, std::string("drawer handle"));
+    // Named by none: the first declared part.
+    QCOMPARE(r.describePart(Frame{}, "open it").partName, std::string("drawer handle"));
+  }
+
+  void writesTheGeneralPolicyForANovelObject() {
+    OfflineReasoner r;
+    r.setScene("cabinet", cabinet_);
+    // A noun of the nine in the instruction does not pick that task's policy: the object does.
+    const std::string instruction = "open the cabinet door";
+    const PolicyCode code = r.writePolicy(instruction, r.describePart(Frame{}, instruction));
+    QCOMPARE(code.policy, std::string("general"));
+    QVERIFY(mentions(code.code, "KIND = \"handle\""));
+    QVERIFY(mentions(code.code, "\"the release button\", \"button\""));
+    const auto issues = runner_.check(code.code);
+    for (const auto& i : issues) qWarning("line %d: %s", i.line, i.message.c_str());
+    QVERIFY(issues.empty());
+  }
+
+  void theNineTasksKeepTheirPolicies() {
+    OfflineReasoner r;
+    r.setScene("microwave", cabinet_);
+    const PolicyCode code = r.writePolicy("open the cabinet door", r.describePart(Frame{}, "open the cabinet door"));
+    QCOMPARE(code.policy, std::string("task:microwave"));
+    OfflineReasoner none; // no scene: the instruction's noun, as before
+    QCOMPARE(none.writePolicy("open the door", {}).policy, std::string("task:door"));
+  }
+
+  void refusesAnObjectWithoutDeclaredParts() {
+    OfflineReasoner r;
+    r.setScene("kettle", {});
+    QVERIFY_THROWS_EXCEPTION(Error, r.describePart(Frame{}, "open the kettle"));
+    QVERIFY_THROWS_EXCEPTION(Error, r.writePolicy("open the kettle", {}));
+  }
+
+  void generalPolicyOpensEveryKindOfMechanism_data() {
+    QTest::addColumn<int>("family");
+    QTest::newRow("plain pull (drawer)") << 0;
+    QTest::newRow("slide") << 1;
+    QTest::newRow("push") << 2;
+    QTest::newRow("turn then pull, unknown way and extent") << 3;
+    QTest::newRow("lid turned then lifted") << 4;
+    QTest::newRow("lock released by a button") << 5;
+    QTest::newRow("lock released by a lever") << 6;
+    QTest::newRow("a button to press") << 7;
+  }
+  void generalPolicyOpensEveryKindOfMechanism() {
+    QFETCH(int, family);
+    std::mt19937 rng(7);
+    const auto coin = [&] { return std::uniform_int_distribution<int>(0, 1)(rng) == 1; };
+    const auto between = [&](int a, int b) { return std::uniform_int_distribution<int>(a, b)(rng); };
+    int opened = 0, worst = 0;
+    const int trials = 10;
+    for (int trial = 0; trial < trials; ++trial) {
+      StandIn m;
+      std::vector<DeclaredPart> parts = {{"link_1", "handle", "", {}}};
+      m.clockwise = coin();
+      switch (family) {
+      case 1: m.open = coin() ? StandIn::MovePositive : StandIn::MoveNegative; break;
+      case 2: m.open = StandIn::Push; break;
+      case 3: m.turnRange = between(1, 5); break;
+      case 4:
+        parts = {{"link_1", "lid", "", {}}};
+        m.target = "lid";
+        m.turnRange = between(2, 6);
+        break;
+      case 5:
+        parts.push_back({"link_2", "button", "", {}});
+        m.release = "button";
+        m.locked = true;
+        break;
+      case 6:
+        parts.push_back({"link_2", "knob", "", {}});
+        m.release = "knob";
+        m.releaseIsButton = false;
+        m.releaseTurns = between(1, 5);
+        m.locked = true;
+        break;
+      case 7:
+        parts = {{"link_1", "button", "", {}}};
+        m.target = "button";
+        m.open = StandIn::Press;
+        break;
+      default: break;
+      }
+      OfflineReasoner r;
+      r.setScene("novel_object", parts);
+      const std::string code = r.writePolicy("operate it", r.describePart(Frame{}, "operate it")).code;
+      PolicyLimits l;
+      l.seed = std::uint64_t(trial);
+      l.wallSeconds = 60;
+      const PolicyResult res = runner_.run(code, m, l);
+      QVERIFY2(res.ok(), res.summary().c_str());
+      worst = std::max(worst, res.skillCalls);
+      if (m.opened())
+        ++opened;
+      else
+        qWarning("trial %d did not open:\n%s", trial, m.lines.c_str());
+    }
+    qInfo("%d/%d opened, at most %d skill calls", opened, trials, worst);
+    QCOMPARE(opened, trials);
+    QVERIFY(worst <= 130);
+  }
+
+  void oracleGroundsDeclaredPartsOnly() {
+    const Frame f = labelledFrame();
+    OracleGrounder g;
+    g.setDeclaredParts(cabinet_);
+    // "top" names the table's link, but the table is a fixture: the drawer's alias wins.
+    auto boxes = g.ground(f, "the handle of the top drawer");
+    QCOMPARE(int(boxes.size()), 1);
+    QCOMPARE(boxes[0].phrase, std::string("link_2"));
+    QCOMPARE(int(boxes[0].x0), 10);
+    QCOMPARE(int(boxes[0].x1), 20);
+    boxes = g.ground(f, "the button");
+    QCOMPARE(int(boxes.size()), 1);
+    QCOMPARE(boxes[0].phrase, std::string("link_5"));
+    QVERIFY(g.ground(f, "the top of the table").empty());
+    const Mask m = OracleSegmenter().segment(f, g.ground(f, "the release button").front());
+    QCOMPARE(int(m.count()), 100);
+    QCOMPARE(int(m.data[std::size_t(25)]), 1);
+  }
+};
+
+QTEST_GUILESS_MAIN(TestNovelObjects)
+#include "test_novel_objects.moc"
