@@ -179,8 +179,7 @@ int runBench(const QStringList& argsIn) {
       ob.pool.workers = workers;
       ob.pool.timeoutS = s.timeoutS;
       ob.pool.progress = [](const BenchOutcome& e, int done, int total) {
-        std::fprintf(stderr, "[%d/%d] %s seed %llu: %s (%.1f s)
-", done, total, e.task.c_str(),
+        std::fprintf(stderr, "[%d/%d] %s seed %llu: %s (%.1f s)\n", done, total, e.task.c_str(),
                      static_cast<unsigned long long>(e.seed), e.success ? "success" : ("failed: " + e.reason).c_str(),
                      e.wallS);
       };

@@ -219,6 +219,8 @@ int runPerceptionEval(const QStringList& args) {
         sim::SimScene scene(task, std::uint64_t(s));
         const Frame f = scene.camera().capture();
         const auto parts = scene.object().parts();
+        reasoner.setScene(scene.task(), scene.declaredParts());
+        backends.grounder->setDeclaredParts(scene.declaredParts());
         if (parts.empty()) throw Error("eval", "task '" + task + "' declares no functional part");
         const Mask truth = truthMask(f, parts.front().link);
         if (truth.count() == 0) throw Error("eval", task + " seed " + std::to_string(s) + ": the target part is not visible");

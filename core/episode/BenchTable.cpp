@@ -45,7 +45,7 @@ std::vector<BenchJob> benchJobs(const BenchSettings& s) {
   int index = 0;
   for (const auto& t : s.tasks)
     for (int e = 0; e < s.episodes; ++e, ++index)
-      if (index % s.shardCount == s.shardIndex) jobs.push_back({t, std::uint64_t(e), index});
+      if (index % s.shardCount == s.shardIndex) jobs.push_back({t, std::uint64_t(e), index, {}});
   return jobs;
 }
 

@@ -144,7 +144,7 @@ PolicyCode OpenAiReasoner::writePolicy(const std::string& instruction, const Par
                    "the model's reply has no fenced Python code block (```python ... ```): \"" + start +
                        (reply.content.size() > 120 ? "...\"" : "\""));
   }
-  return {*code};
+  return {*code, {}}; // a model wrote it: no embedded policy
 }
 
 } // namespace adarpg
