@@ -86,8 +86,9 @@ void installChosenLanguage(const QCommandLineParser& p) {
 }
 
 // The simulator's tasks, and with --object (`objectFile` not empty) that file's task built from
-// it; nullopt, said on stderr, when the file or the built-in backends cannot be made.
-std::optional<adarpg::widgets::ConsoleSetup> simulatorSetup(const QString& objectFile) {
+// it (its task in `objectTask`); nullopt, said on stderr, when the file or the built-in backends
+// cannot be made.
+std::optional<adarpg::widgets::ConsoleSetup> simulatorSetup(const QString& objectFile, std::string& objectTask) {
   adarpg::widgets::ConsoleSetup setup;
   // The window opens with the built-in backends (offline reasoner, embedded grounder, variant
   // full); those of the settings dialog are made once it shows, off the GUI thread (a TorchScript
@@ -103,7 +104,7 @@ std::optional<adarpg::widgets::ConsoleSetup> simulatorSetup(const QString& objec
   setup.config.skills = adarpg::widgets::skillParamsFrom(QSettings());
   // --object: that file's task is built from it (checked here, so a bad file is named at once).
   adarpg::sim::SceneOptions objectScene;
-  std::string objectTask;
+  objectTask.clear();
   if (!objectFile.isEmpty()) {
     objectScene.objectFile = objectFile.toStdString();
     try {
@@ -163,8 +164,15 @@ int main(int argc, char** argv) {
     std::cerr << "adarpg-console: --seed must be a non-negative integer\n";
     return 2;
   }
-  auto setup = simulatorSetup(p.isSet("object") ? p.value("object") : QString());
+  std::string objectTask;
+  auto setup = simulatorSetup(p.isSet("object") ? p.value("object") : QString(), objectTask);
   if (!setup) return 2;
+  // --object alone starts an episode of the file's task, as --task would; a --task that names
+  // another task is refused rather than quietly building the embedded object.
+  if (!objectTask.empty() && p.isSet("task") && p.value("task").toStdString() != objectTask) {
+    std::cerr << "adarpg-console: --object builds task '" << objectTask << "'; leave --task out or give that\n";
+    return 2;
+  }
   request.scripted = p.isSet("task") || p.isSet("seed") || p.isSet("run");
   if (const QStringList dirs = p.positionalArguments(); !dirs.isEmpty()) {
     if (request.scripted || dirs.size() > 1) {
@@ -172,8 +180,12 @@ int main(int argc, char** argv) {
       return 2;
     }
     request.folder = dirs.first();
+  } else if (!objectTask.empty()) {
+    request.scripted = true;
   }
-  request.task = p.isSet("task") ? p.value("task") : QStringLiteral("bottle");
+  request.task = p.isSet("task")       ? p.value("task")
+                 : !objectTask.empty() ? QString::fromStdString(objectTask)
+                                       : QStringLiteral("bottle");
   request.run = p.isSet("run");
   if (p.isSet("screenshot")) request.screenshot = p.value("screenshot");
   request.quit = p.isSet("quit");

@@ -51,7 +51,7 @@ std::vector<BenchJob> benchJobs(const BenchSettings& s) {
   int index = 0;
   for (const auto& t : s.tasks)
     for (int e = 0; e < s.episodes; ++e, ++index)
-      if (index % s.shardCount == s.shardIndex) jobs.push_back({t, std::uint64_t(e), index});
+      if (index % s.shardCount == s.shardIndex) jobs.push_back({t, std::uint64_t(e), index, {}});
   return jobs;
 }
 
@@ -124,14 +124,13 @@ std::string benchResultJson(const BenchResult& r, int indent) {
                    : json(nullptr);
   if (r.shardsMerged.size() > 1) j["merged_shards"] = r.shardsMerged;
   json eps = json::array();
-  for (const auto& o : r.outcomes)
-    eps.push_back({{"task", o.task},
-                   {"seed", o.seed},
-                   {"index", o.index},
-                   {"success", o.success},
-                   {"reason", o.reason},
-                   {"config_error", o.configError},
-                   {"wall_s", o.wallS}});
+  for (const auto& o : r.outcomes) {
+    json e = {{"task", o.task},       {"seed", o.seed},     {"index", o.index},
+              {"success", o.success}, {"reason", o.reason}, {"config_error", o.configError},
+              {"wall_s", o.wallS}};
+    if (!o.policy.empty()) e["policy"] = o.policy;
+    eps.push_back(std::move(e));
+  }
   j["episodes"] = eps;
   return j.dump(indent, ' ', false, json::error_handler_t::replace); // a worker's words may be any bytes
 }
@@ -162,7 +161,8 @@ BenchResult benchResultFromJson(const std::string& text, const std::string& orig
     for (const auto& e : j.at("episodes"))
       r.outcomes.push_back({e.at("task").get<std::string>(), e.at("seed").get<std::uint64_t>(),
                             e.at("index").get<int>(), e.at("success").get<bool>(), e.at("reason").get<std::string>(),
-                            e.value("config_error", false), e.at("wall_s").get<double>()});
+                            e.value("config_error", false), e.at("wall_s").get<double>(),
+                            e.value("policy", std::string())});
   } catch (const json::exception& e) {
     throw Error("bench", origin + " is not an adarpg bench result: " + e.what());
   }

@@ -26,6 +26,13 @@ struct Verdict {
   std::string mechanism; ///< the hidden mechanism and its final state (diagnostics only)
 };
 
+/// A functional part the scene declares (an object file's `parts[]`): the link it is, its kind
+/// (handle, knob, cap, lid, button, switch) and the words a person would call it by.
+struct DeclaredPart {
+  std::string link, kind, name;
+  std::vector<std::string> aliases;
+};
+
 class Environment {
 public:
   virtual ~Environment() = default;
@@ -44,6 +51,9 @@ public:
   /// Every limit hit, refusal and stop the robot reported so far, each with its reason, for the
   /// episode record. Empty for a scene that enforces no limits of its own (the simulator).
   virtual std::vector<std::string> safetyEvents() const { return {}; }
+  /// The scene's functional parts as its object declares them; empty where it declares none
+  /// (a real robot without a model of the object).
+  virtual std::vector<DeclaredPart> declaredParts() const { return {}; }
 };
 
 } // namespace adarpg
