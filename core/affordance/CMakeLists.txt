@@ -15,6 +15,10 @@ add_library(adarpg_affordance STATIC
   PointNet2.h PointNet2.cpp
   SetAbstraction.h SetAbstraction.cpp
   PartDataset.h PartDataset.cpp
+  BoxFit.h BoxFit.cpp
+  AnnotationSession.h AnnotationSession.cpp
+  DatasetFolder.h DatasetFolder.cpp
+  CloudFile.h CloudFile.cpp
   AffordanceTraining.h AffordanceTraining.cpp
   PointNetAffordance.h PointNetAffordance.cpp
 )

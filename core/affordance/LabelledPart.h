@@ -24,6 +24,16 @@ struct SurfacePlane {
   float distance(const Eigen::Vector3f& p) const { return normal.dot(p) - offset; }
 };
 
+/// What a person decided beyond the box and the surface, kept in the part's JSON so that a
+/// part can be annotated again when the algorithm's parameters change: which box face is the
+/// surface (-1: a plane placed freely) and the points the brush forced on or off.
+struct ManualLabels {
+  int face = -1;
+  std::vector<std::uint32_t> added;   ///< labelled 1 whatever the algorithm says
+  std::vector<std::uint32_t> removed; ///< labelled 0 whatever the algorithm says
+  bool empty() const { return face < 0 && added.empty() && removed.empty(); }
+};
+
 struct LabelledPart {
   std::string category;   ///< object category, e.g. "Bottle"
   std::string kind;       ///< part kind, e.g. "cap", "bar_handle"
@@ -35,6 +45,7 @@ struct LabelledPart {
   /// Whole-object clouds only: 1 on the part's own points, 0 on the object body around it.
   /// Empty: every point belongs to the part.
   std::vector<std::uint8_t> partMask;
+  ManualLabels manual; ///< empty for generated parts
 };
 
 } // namespace adarpg

@@ -79,6 +79,16 @@ void checkPlyHeader(const std::string& ply, const PlyVertexHeader& h, qint64 byt
   }
 }
 
+} // namespace
+
+void checkPlyFile(const std::string& ply) {
+  const PlyVertexHeader header = plyVertexHeader(ply);
+  if (!header.present) throw Error("dataset", "cloud '" + ply + "' has no 'element vertex' in its header");
+  checkPlyHeader(ply, header, QFileInfo(QString::fromStdString(ply)).size(), false);
+}
+
+namespace {
+
 /// PCL warns of every element and property it does not map (7 lines for each file it wrote
 /// itself): while it reads a part, errors only, so that a real one is seen. The checks above
 /// cover what those warnings would have told.
@@ -137,12 +147,19 @@ const json& field(const json& j, const char* name, const std::string& file) {
   return j.at(name);
 }
 
-void writeDataset(const QDir& dir, const std::vector<LabelledPart>& parts, const std::string& note) {
-  json index = json::array();
-  for (std::size_t k = 0; k < parts.size(); ++k) {
-    const LabelledPart& p = parts[k];
-    const QString base = QString("%1").arg(k, 4, 10, QChar('0'));
-    writePly(dir.filePath(base + ".ply"), p);
+json indexArray(const std::vector<std::uint32_t>& v) {
+  json a = json::array();
+  for (const auto i : v) a.push_back(i);
+  return a;
+}
+
+} // namespace
+
+void writePartFiles(const std::string& dirPath, const std::string& base, const LabelledPart& p) {
+  const QDir dir(QString::fromStdString(dirPath));
+  const QString b = QString::fromStdString(base);
+  {
+    writePly(dir.filePath(b + ".ply"), p);
     json j;
     j["category"] = p.category;
     j["kind"] = p.kind;
@@ -160,7 +177,21 @@ void writeDataset(const QDir& dir, const std::vector<LabelledPart>& parts, const
         if (p.labels[i]) pos.push_back(i);
       j["positives"] = pos;
     }
-    writeText(dir.filePath(base + ".json"), j.dump(1));
+    if (!p.manual.empty())
+      j["annotation"] = {{"face", p.manual.face}, {"added", indexArray(p.manual.added)},
+                         {"removed", indexArray(p.manual.removed)}};
+    writeText(dir.filePath(b + ".json"), j.dump(1));
+  }
+}
+
+namespace {
+
+void writeDataset(const QDir& dir, const std::vector<LabelledPart>& parts, const std::string& note) {
+  json index = json::array();
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    const LabelledPart& p = parts[k];
+    const QString base = QString("%1").arg(k, 4, 10, QChar('0'));
+    writePartFiles(dir.absolutePath().toStdString(), base.toStdString(), p);
     index.push_back({{"json", (base + ".json").toStdString()}, {"category", p.category}, {"kind", p.kind}});
   }
   writeText(dir.filePath("index.json"), json{{"format", "adarpg-part-set 1"}, {"note", note}, {"parts", index}}.dump(1));
@@ -203,6 +234,19 @@ LabelledPart loadPart(const std::string& jsonPath) {
     p.surface.normal = readVec(field(s, "normal", jsonPath), jsonPath, "surface.normal");
     p.surface.offset = field(s, "offset", jsonPath).get<float>();
     if (j.contains("viewpoint")) p.cloud.viewpoint = readVec(j.at("viewpoint"), jsonPath, "viewpoint");
+    if (j.contains("annotation")) {
+      const json& a = j.at("annotation");
+      p.manual.face = a.value("face", -1);
+      for (const char* name : {"added", "removed"}) {
+        const json& list = a.value(name, json::array());
+        if (!list.is_array()) throw Error("dataset", "'" + jsonPath + "': field 'annotation." + name + "' must be an array of point indices");
+        for (const auto& v : list) {
+          if (!v.is_number_unsigned()) throw Error("dataset", "'" + jsonPath + "': field 'annotation." + name + "' must be an array of point indices");
+          (std::string(name) == "added" ? p.manual.added : p.manual.removed).push_back(v.get<std::uint32_t>());
+        }
+      }
+      if (p.manual.face < -1 || p.manual.face > 5) throw Error("dataset", "'" + jsonPath + "': field 'annotation.face' must be -1 or a box face 0-5");
+    }
   } catch (const json::exception& e) {
     throw Error("dataset", "'" + jsonPath + "': a field has the wrong type: " + e.what());
   }
@@ -238,6 +282,10 @@ LabelledPart loadPart(const std::string& jsonPath) {
   // A cloud saved without normals (a sensor's bare xyz) gets them as backProject() gives them.
   if (std::any_of(p.cloud.normals.begin(), p.cloud.normals.end(), [](const Eigen::Vector3f& n) { return n.isZero(); }))
     estimateNormals(p.cloud);
+  for (const auto* list : {&p.manual.added, &p.manual.removed})
+    for (const auto i : *list)
+      if (i >= p.cloud.size())
+        throw Error("dataset", "'" + jsonPath + "': 'annotation' holds an index outside the " + std::to_string(p.cloud.size()) + " points");
   if (j.contains("positives")) {
     if (!j["positives"].is_array())
       throw Error("dataset", "'" + jsonPath + "': field 'positives' must be an array of point indices");
