@@ -1,6 +1,6 @@
 add_executable(adarpg adarpg_main.cpp CommandLine.h EpisodeCommand.h EpisodeCommand.cpp SimCheckCommand.h SimCheckCommand.cpp ObjectCommand.h ObjectCommand.cpp
   PerceptionEvalCommand.h PerceptionEvalCommand.cpp
-  AffordanceCommand.h AffordanceCommand.cpp AffordanceEvalCommand.cpp LossPlot.h LossPlot.cpp
+  AffordanceCommand.h AffordanceCommand.cpp AffordanceEvalCommand.cpp AnnotateCommand.h AnnotateCommand.cpp LossPlot.h LossPlot.cpp
   ReplayCommand.h ReplayCommand.cpp BenchCommand.h BenchCommand.cpp BenchReport.h BenchReport.cpp OpenMpWaitPolicy.h OpenMpWaitPolicy.cpp)
 target_link_libraries(adarpg PRIVATE adarpg_sim adarpg_core adarpg_affordance Qt6::Core Qt6::Gui nlohmann_json::nlohmann_json
   opencv_core opencv_imgcodecs)

@@ -1,5 +1,6 @@
 // adarpg: the headless command-line twin of the console.
 #include "AffordanceCommand.h"
+#include "AnnotateCommand.h"
 #include "BenchCommand.h"
 #include "EpisodeCommand.h"
 #include "ObjectCommand.h"
@@ -37,6 +38,8 @@ const char* kUsage =
     "  affordance train [--epochs N] [--out FILE] [--seed S] [--whole-object] [--data DIR] [--json]\n"
     "  affordance eval [--weights FILE] [--baseline-weights FILE] [--scenes N] [--json]\n"
     "  affordance bench [--points N] [--threads N] [--runs N] [--json]\n"
+    "  affordance annotate --cloud FILE|--urdf FILE --link L [--box fit|FILE] [--face F|--plane n,d] --category C [--kind K] --out DIR [--json]\n"
+    "  affordance dataset list|check DIR [--category C] [--json]\n"
     "Run 'adarpg <command> --help' for the options of a command, 'adarpg --version' for the version.\n";
 
 } // namespace
@@ -70,7 +73,9 @@ int main(int argc, char** argv) {
     if (sub == "train") return adarpg::cli::runAffordanceTrain(args);
     if (sub == "eval") return adarpg::cli::runAffordanceEval(args);
     if (sub == "bench") return adarpg::cli::runAffordanceBench(args);
-    std::cerr << "adarpg: unknown affordance command '" << sub.toStdString() << "' (generate, train, eval, bench)\n";
+    if (sub == "annotate") return adarpg::cli::runAffordanceAnnotate(args);
+    if (sub == "dataset") return adarpg::cli::runAffordanceDataset(args);
+    std::cerr << "adarpg: unknown affordance command '" << sub.toStdString() << "' (generate, train, eval, bench, annotate, dataset)\n";
     return 2;
   }
   if (command == "object" && args.size() >= 2) {

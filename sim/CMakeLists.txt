@@ -10,6 +10,7 @@ add_library(adarpg_sim STATIC
   objects/Expression.h objects/Expression.cpp
   objects/DeclaredObject.h objects/DeclaredObject.cpp
   objects/ObjectExport.h objects/ObjectExport.cpp
+  objects/LinkSurface.h objects/LinkSurface.cpp
   render/Visuals.h
   render/OffscreenRenderer.h render/OffscreenRenderer.cpp
 )
