@@ -51,6 +51,13 @@ add_library(adarpg_widgets STATIC
   NewEpisodeDialog.h NewEpisodeDialog.cpp
   NewEpisodeReaction.h NewEpisodeReaction.cpp
 )
+# The annotation workbench: a part cloud, its box and surface, the brush, the part set.
+target_sources(adarpg_widgets PRIVATE
+  annotate/AnnotationCamera.h
+  annotate/AnnotationDocument.h annotate/AnnotationDocument.cpp
+  annotate/AnnotationView.h annotate/AnnotationView.cpp
+  annotate/AnnotationWorkbench.h annotate/AnnotationWorkbench.cpp
+)
 target_include_directories(adarpg_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Qt6 REQUIRED COMPONENTS OpenGL OpenGLWidgets Test Concurrent Charts)
 # The 3D views draw through VTK's generic OpenGL window into a framebuffer object on a render thread; VTK's own Qt

@@ -1,0 +1,160 @@
+#include "annotate/AnnotationDocument.h"
+#include "annotate/AnnotationCamera.h"
+
+#include "affordance/BoxFit.h"
+#include "affordance/CloudFile.h"
+#include "affordance/DatasetFolder.h"
+#include "affordance/PartDataset.h"
+#include "common/Error.h"
+
+#include <QDir>
+#include <QUndoCommand>
+
+namespace adarpg::widgets {
+
+/// One step on the undo stack: the edit, and the edit that undoes it (filled when it runs).
+class AnnotationEditCommand : public QUndoCommand {
+public:
+  AnnotationEditCommand(AnnotationDocument* doc, AnnotationEdit edit, const QString& text)
+      : QUndoCommand(text), doc_(doc), edit_(std::move(edit)) {}
+  void redo() override { undo_ = doc_->applyNow(edit_); }
+  void undo() override { doc_->applyNow(undo_); }
+
+private:
+  AnnotationDocument* doc_;
+  AnnotationEdit edit_, undo_;
+};
+
+AnnotationDocument::AnnotationDocument(QObject* parent) : QObject(parent) {}
+AnnotationDocument::~AnnotationDocument() = default;
+
+bool AnnotationDocument::openCloud(const PartCloud& cloud, const QString& what) {
+  LabelledPart part;
+  part.cloud = cloud;
+  part.source = "annotated:" + what.toStdString();
+  try {
+    auto s = std::make_unique<AnnotationSession>(std::move(part), what.toStdString());
+    undo_.clear();
+    session_ = std::move(s);
+    what_ = what;
+    replacing_.clear();
+    Q_EMIT changed();
+    return true;
+  } catch (const Error& e) {
+    Q_EMIT failed(QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
+bool AnnotationDocument::openCloudFile(const QString& path) {
+  try {
+    return openCloud(readCloudFile(path.toStdString()), path);
+  } catch (const Error& e) {
+    Q_EMIT failed(QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
+bool AnnotationDocument::openDatasetPart(const QString& dir, const QString& json) {
+  const QString path = QDir(dir).filePath(json);
+  try {
+    LabelledPart part = loadPart(path.toStdString());
+    const QString category = QString::fromStdString(part.category), kind = QString::fromStdString(part.kind);
+    auto s = std::make_unique<AnnotationSession>(std::move(part), path.toStdString());
+    undo_.clear();
+    session_ = std::move(s);
+    what_ = path;
+    dir_ = dir;
+    category_ = category;
+    kind_ = kind;
+    replacing_ = json;
+    Q_EMIT changed();
+    return true;
+  } catch (const Error& e) {
+    Q_EMIT failed(QString::fromStdString(e.what()));
+    return false;
+  }
+}
+
+AnnotationEdit AnnotationDocument::applyNow(const AnnotationEdit& edit) {
+  AnnotationEdit undo = session_->apply(edit);
+  Q_EMIT changed();
+  return undo;
+}
+
+void AnnotationDocument::applyEdit(const AnnotationEdit& edit, const QString& text) {
+  if (!session_) return;
+  undo_.push(new AnnotationEditCommand(this, edit, text));
+}
+
+void AnnotationDocument::fitBox() {
+  if (!session_) return;
+  const PartBox box = fitOrientedBox(session_->part().cloud);
+  const int face = session_->face() >= 0 ? session_->face() : 5;
+  applyEdit(AnnotationEdit::onFace(box, face), tr("Fit box"));
+}
+
+void AnnotationDocument::chooseFace(int face) {
+  if (!session_ || face < 0 || face >= kBoxFaces) return;
+  applyEdit(AnnotationEdit::onFace(session_->part().box, face),
+            tr("Surface on face %1").arg(QString::fromStdString(boxFaceName(face))));
+}
+
+void AnnotationDocument::placePlane(const SurfacePlane& plane) {
+  if (!session_) return;
+  applyEdit(AnnotationEdit::onPlane(session_->part().box, plane), tr("Place surface plane"));
+}
+
+void AnnotationDocument::setBox(const PartBox& box) {
+  if (!session_) return;
+  AnnotationEdit e = session_->face() >= 0 ? AnnotationEdit::onFace(box, session_->face())
+                                           : AnnotationEdit::onPlane(box, session_->part().surface);
+  applyEdit(e, tr("Move box"));
+}
+
+int AnnotationDocument::brush(const AnnotationCamera& camera, const QSize& size, const QPointF& centre, double radius,
+                              bool add) {
+  if (!session_) return 0;
+  const auto& part = session_->part();
+  std::vector<std::uint32_t> hit;
+  const double r2 = radius * radius;
+  for (std::size_t i = 0; i < part.cloud.size(); ++i) {
+    const QPointF d = camera.project(part.cloud.points[i], size) - centre;
+    // Only the points whose label would change count as a step.
+    if (d.x() * d.x() + d.y() * d.y() <= r2 && (part.labels[i] != 0) != add) hit.push_back(std::uint32_t(i));
+  }
+  if (hit.empty()) return 0;
+  const int n = int(hit.size());
+  applyEdit(AnnotationEdit::brush(std::move(hit), add ? 1 : -1), add ? tr("Brush on") : tr("Brush off"));
+  return n;
+}
+
+void AnnotationDocument::setTarget(const QString& dir, const QString& category, const QString& kind) {
+  if (dir != dir_) replacing_.clear(); // a corrected part goes back to its own set only
+  dir_ = dir;
+  category_ = category.trimmed();
+  kind_ = kind.trimmed();
+}
+
+QString AnnotationDocument::save() {
+  if (!session_) return {};
+  try {
+    if (dir_.isEmpty()) throw Error("annotate", "choose a part set folder to save into");
+    const LabelledPart part = session_->annotatedPart(category_.toStdString(), kind_.toStdString());
+    QString name = replacing_;
+    if (name.isEmpty())
+      name = QString::fromStdString(appendPart(dir_.toStdString(), part));
+    else
+      replacePart(dir_.toStdString(), name.toStdString(), part);
+    replacing_ = name;
+    undo_.setClean();
+    const QString path = QDir(dir_).filePath(name);
+    Q_EMIT saved(path);
+    return path;
+  } catch (const Error& e) {
+    Q_EMIT failed(QString::fromStdString(e.what()));
+    return {};
+  }
+}
+
+} // namespace adarpg::widgets

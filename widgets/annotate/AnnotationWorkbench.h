@@ -1,0 +1,76 @@
+#pragma once
+/// The annotation workbench: open a part cloud, fit or adjust its bounding box, choose the
+/// affordance surface, correct labels with the brush, save it into a part set, and browse
+/// that set. Every step goes through AnnotationDocument (undo/redo); the labels are redrawn
+/// after each.
+#include <QWidget>
+
+class QAction;
+class QComboBox;
+class QLabel;
+class QLineEdit;
+class QSpinBox;
+class QTreeWidget;
+
+namespace adarpg {
+struct PartCloud;
+}
+
+namespace adarpg::widgets {
+
+class AnnotationDocument;
+class AnnotationView;
+
+class AnnotationWorkbench : public QWidget {
+  Q_OBJECT
+public:
+  explicit AnnotationWorkbench(QWidget* parent = nullptr);
+  ~AnnotationWorkbench() override;
+
+  AnnotationDocument* document() const { return doc_; }
+  AnnotationView* view() const { return view_; }
+
+  /// The workbench's actions by object name: "open", "fit", "face+x" ... "face-z", "brushOn",
+  /// "brushOff", "undo", "redo", "save", "refresh".
+  QAction* action(const QString& name) const;
+
+  /// Opens a cloud the console already has (the episode's part cloud).
+  void openCloud(const PartCloud& cloud, const QString& what);
+  /// Shows the part set `dir` in the browser and makes it the save target.
+  void setDatasetFolder(const QString& dir);
+
+  QLineEdit* categoryEdit() const;
+  QLineEdit* kindEdit() const { return kind_; }
+  QSpinBox* brushRadius() const { return radius_; }
+  /// "positives N, negatives M" as the panel shows it.
+  QString countsText() const;
+  /// The last message of the panel (an error names the file or field).
+  QString messageText() const;
+  QTreeWidget* datasetTree() const { return tree_; }
+
+protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
+private:
+  void refresh();
+  void refreshDataset();
+  void showMessage(const QString& text, bool error);
+  void applyTarget();
+
+  AnnotationDocument* doc_ = nullptr;
+  AnnotationView* view_ = nullptr;
+  QComboBox* category_ = nullptr;
+  QLineEdit* kind_ = nullptr;
+  QLineEdit* folder_ = nullptr;
+  QLineEdit* filter_ = nullptr;
+  QComboBox* face_ = nullptr;
+  QSpinBox* radius_ = nullptr;
+  QLabel* counts_ = nullptr;
+  QLabel* message_ = nullptr;
+  QLabel* perCategory_ = nullptr;
+  QTreeWidget* tree_ = nullptr;
+  int brushMode_ = 0; ///< 1 on, -1 off, 0 no brush (the mouse turns the view)
+  QPoint lastDrag_;
+};
+
+} // namespace adarpg::widgets
