@@ -77,3 +77,8 @@ find_program(ADARPG_PYTHON3 python3)
 if(ADARPG_PYTHON3)
   add_test(NAME doc_links COMMAND ${ADARPG_PYTHON3} ${CMAKE_SOURCE_DIR}/scripts/check-doc-links.py ${CMAKE_SOURCE_DIR})
 endif()
+
+# Annotation by a person: the session, part sets, URDF links, the command line (logic tier).
+adarpg_add_test(test_annotation SOURCES test_annotation.cpp AnnotationClouds.h LIBS adarpg_sim adarpg_affordance
+                ENV "ADARPG_BIN=$<TARGET_FILE:adarpg>")
+add_dependencies(test_annotation adarpg)
