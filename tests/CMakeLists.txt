@@ -82,3 +82,6 @@ endif()
 adarpg_add_test(test_annotation SOURCES test_annotation.cpp AnnotationClouds.h LIBS adarpg_sim adarpg_affordance
                 ENV "ADARPG_BIN=$<TARGET_FILE:adarpg>")
 add_dependencies(test_annotation adarpg)
+adarpg_add_test(test_annotation_workbench SOURCES test_annotation_workbench.cpp AnnotationClouds.h
+                LIBS adarpg_widgets adarpg_affordance ENV "ADARPG_BIN=$<TARGET_FILE:adarpg>")
+add_dependencies(test_annotation_workbench adarpg)

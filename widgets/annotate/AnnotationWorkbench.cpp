@@ -76,7 +76,8 @@ AnnotationWorkbench::AnnotationWorkbench(QWidget* parent) : QWidget(parent), doc
   undo->setShortcut(QKeySequence::Undo);
   QAction* redo = doc_->undoStack()->createRedoAction(this, tr("Redo"));
   redo->setObjectName("redo");
-  redo->setShortcut(QKeySequence::Redo);
+  // Ctrl+Shift+Z on every platform theme, beside the theme's own redo key.
+  redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(QKeySequence::Redo)});
   for (QAction* a : {undo, redo}) {
     a->setShortcutContext(Qt::WidgetWithChildrenShortcut);
     bar->addAction(a);

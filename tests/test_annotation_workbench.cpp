@@ -1,0 +1,142 @@
+// The annotation workbench driven as an operator drives it, offscreen: its actions, keys and
+// mouse for the brush, undo and save; the files it saves equal the command line's.
+#include "AnnotationClouds.h"
+
+#include "affordance/DatasetFolder.h"
+#include "affordance/PartDataset.h"
+#include "annotate/AnnotationDocument.h"
+#include "annotate/AnnotationView.h"
+#include "annotate/AnnotationWorkbench.h"
+#include "VtkView.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QFile>
+#include <QLineEdit>
+#include <QProcess>
+#include <QSpinBox>
+#include <QTemporaryDir>
+#include <QTreeWidget>
+#include <QtTest>
+
+using namespace adarpg;
+using namespace adarpg::widgets;
+
+namespace {
+
+QByteArray bytes(const QString& path) {
+  QFile f(path);
+  return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+// The cloud as a file, so that the workbench and the command line read the same one.
+QString writeCloud(const QTemporaryDir& dir, std::size_t n) {
+  LabelledPart p;
+  p.cloud = test::boxSurfaceCloud(n);
+  p.labels.assign(n, 0);
+  appendPart(dir.filePath("src").toStdString(), p);
+  return dir.filePath("src/0000.ply");
+}
+
+} // namespace
+
+class TestAnnotationWorkbench : public QObject {
+  Q_OBJECT
+private Q_SLOTS:
+  void operatorAnnotatesSavesAndMatchesTheCommandLine() {
+    QTemporaryDir dir;
+    const QString cloud = writeCloud(dir, 3000);
+    AnnotationWorkbench w;
+    w.resize(1200, 800);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    // 1: open the cloud (the file dialog's answer); the fitted box and its +z face are there.
+    QVERIFY(w.document()->openCloudFile(cloud));
+    QVERIFY(w.countsText().startsWith("positives "));
+    const QString onTop = w.countsText();
+    // 2: the surface is the box's +x face (key 2).
+    QTest::keyClick(&w, Qt::Key_2);
+    QCOMPARE(w.document()->session().face(), 1);
+    QVERIFY(w.countsText() != onTop);
+    // 3, 4: category and kind; 5: save.
+    w.setDatasetFolder(dir.filePath("gui"));
+    w.categoryEdit()->setText("Door");
+    w.kindEdit()->setText("handle");
+    w.action("save")->trigger();
+    QVERIFY2(w.messageText().startsWith("Saved"), qPrintable(w.messageText()));
+    QCOMPARE(w.datasetTree()->topLevelItemCount(), 1);
+
+    QProcess p;
+    p.start(qEnvironmentVariable("ADARPG_BIN"),
+            {"affordance", "annotate", "--cloud", cloud, "--face", "+x", "--category", "Door", "--kind", "handle",
+             "--out", dir.filePath("cli")});
+    QVERIFY(p.waitForFinished(120000));
+    QCOMPARE(p.exitCode(), 0);
+    for (const char* f : {"0000.json", "0000.ply", "index.json"})
+      QCOMPARE(bytes(dir.filePath(QString("gui/") + f)), bytes(dir.filePath(QString("cli/") + f)));
+  }
+
+  void brushByMouseAndUndoByKey() {
+    QTemporaryDir dir;
+    AnnotationWorkbench w;
+    w.resize(1200, 800);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.document()->openCloudFile(writeCloud(dir, 3000)));
+    const std::size_t before = w.document()->session().positives();
+    QWidget* view = w.view()->vtkView();
+    // The part is framed in the middle of the view: a brush stroke there adds points.
+    QTest::keyClick(&w, Qt::Key_B);
+    QVERIFY(w.action("brushOn")->isChecked());
+    w.brushRadius()->setValue(40);
+    QTest::mousePress(view, Qt::LeftButton, {}, view->rect().center());
+    QTest::mouseRelease(view, Qt::LeftButton, {}, view->rect().center());
+    const std::size_t added = w.document()->session().positives();
+    QVERIFY(added > before);
+    QCOMPARE(w.countsText(), QString("positives %1, negatives %2").arg(added).arg(3000 - added));
+    // Remove mode takes points off again.
+    QTest::keyClick(&w, Qt::Key_E);
+    QTest::mousePress(view, Qt::LeftButton, {}, view->rect().center());
+    QVERIFY(w.document()->session().positives() < added);
+    // Undo twice gives back the first labels; redo once the added ones.
+    QTest::keyClick(&w, Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(w.document()->session().positives(), added);
+    QTest::keyClick(&w, Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(w.document()->session().positives(), before);
+    QTest::keyClick(&w, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+    QCOMPARE(w.document()->session().positives(), added);
+  }
+
+  void badInputSaysWhatAndKeepsWorking() {
+    QTemporaryDir dir;
+    AnnotationWorkbench w;
+    w.show();
+    QVERIFY(!w.document()->openCloudFile(dir.filePath("missing.ply")));
+    QVERIFY(w.messageText().contains("missing.ply"));
+    QVERIFY(!w.document()->isOpen());
+    QVERIFY(!w.document()->openCloudFile(writeCloud(dir, 300)));
+    QVERIFY(w.messageText().contains("fewer than the model's first sampling level"));
+    QVERIFY(w.document()->openCloudFile(dir.filePath("src/0000.ply")) == false); // still 300 points
+    QTemporaryDir ok;
+    QVERIFY(w.document()->openCloudFile(writeCloud(ok, 2000)));
+    // No category: nothing is written, the panel says why.
+    w.setDatasetFolder(dir.filePath("out"));
+    w.action("save")->trigger();
+    QVERIFY(w.messageText().contains("category"));
+    QVERIFY(!QFile::exists(dir.filePath("out/index.json")));
+    // A corrupt entry in the browsed set is named with its file.
+    w.categoryEdit()->setText("Door");
+    w.action("save")->trigger();
+    QFile::remove(dir.filePath("out/0000.ply"));
+    w.setDatasetFolder(dir.filePath("out"));
+    QVERIFY(w.messageText().contains("0000.ply"));
+  }
+};
+
+int main(int argc, char** argv) {
+  VtkView::setDefaultSurfaceFormat();
+  QApplication app(argc, argv);
+  TestAnnotationWorkbench t;
+  return QTest::qExec(&t, argc, argv);
+}
+#include "test_annotation_workbench.moc"
