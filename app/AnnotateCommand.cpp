@@ -12,6 +12,7 @@
 #include <QFile>
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <iostream>
 
 namespace adarpg::cli {
@@ -138,7 +139,10 @@ int runAffordanceAnnotate(const QStringList& args) {
     const PartBox box = p.value("box") == "fit" ? fitOrientedBox(part.cloud)
                                                 : readBoxFile(p.value("box").toStdString());
     AnnotationSession session(part, what);
+    // The time of one relabelling after a box or surface change, as the workbench pays it live.
+    const auto t0 = std::chrono::steady_clock::now();
     session.apply(plane ? AnnotationEdit::onPlane(box, *plane) : AnnotationEdit::onFace(box, face));
+    const double relabelMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     const LabelledPart done = session.annotatedPart(p.value("category").trimmed().toStdString(),
                                                     p.value("kind").trimmed().toStdString());
     const std::string out = p.value("out").toStdString();
@@ -155,7 +159,8 @@ int runAffordanceAnnotate(const QStringList& args) {
                         {"radius", a.radius},
                         {"band", a.band},
                         {"category", done.category},
-                        {"kind", done.kind}}
+                        {"kind", done.kind},
+                        {"relabel_ms", relabelMs}}
                        .dump()
                 << std::endl;
     } else {
