@@ -18,6 +18,7 @@ add_library(adarpg_sim STATIC
   objects/Mechanism.h objects/Mechanism.cpp
   objects/DeclaredObject.h objects/DeclaredObject.cpp
   objects/ObjectExport.h objects/ObjectExport.cpp
+  objects/LinkSurface.h objects/LinkSurface.cpp
   render/Visuals.h
   render/EglContext.h render/EglContext.cpp
   render/ShapeSource.h render/ShapeSource.cpp

@@ -110,3 +110,10 @@ add_test(NAME test_robot_server_calibration
 adarpg_add_test(test_console_robot SOURCES test_console_robot.cpp LIBS adarpg_widgets adarpg_sim
                 ENV "ADARPG_BIN=$<TARGET_FILE:adarpg>")
 add_dependencies(test_console_robot adarpg)
+# Annotation by a person: the session, part sets, URDF links, the command line (logic tier).
+adarpg_add_test(test_annotation SOURCES test_annotation.cpp AnnotationClouds.h LIBS adarpg_sim adarpg_affordance
+                ENV "ADARPG_BIN=$<TARGET_FILE:adarpg>")
+add_dependencies(test_annotation adarpg)
+adarpg_add_test(test_annotation_workbench SOURCES test_annotation_workbench.cpp AnnotationClouds.h
+                LIBS adarpg_widgets adarpg_affordance ENV "ADARPG_BIN=$<TARGET_FILE:adarpg>")
+add_dependencies(test_annotation_workbench adarpg)
