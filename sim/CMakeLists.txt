@@ -12,6 +12,9 @@ add_library(adarpg_sim STATIC
   objects/ArticulatedObject.h
   objects/Expression.h objects/Expression.cpp
   objects/ObjectReader.h
+  objects/FieldCheck.h objects/FieldCheck.cpp
+  objects/JointOverrides.h objects/JointOverrides.cpp
+  objects/Placement.h objects/Placement.cpp
   objects/ObjectDescription.h objects/ObjectDescription.cpp
   objects/UrdfWriter.h objects/UrdfWriter.cpp
   objects/Mechanism.h objects/Mechanism.cpp

@@ -104,4 +104,11 @@ Verdict SimScene::judge() { return d->object->judge(); }
 World& SimScene::world() { return *d->world; }
 ArticulatedObject& SimScene::object() { return *d->object; }
 
+std::vector<DeclaredPart> SimScene::declaredParts() const {
+  std::vector<DeclaredPart> out;
+  for (const auto& p : d->object->parts())
+    out.push_back({p.link, p.kind, p.name.empty() ? p.kind : p.name, p.aliases});
+  return out;
+}
+
 } // namespace adarpg::sim

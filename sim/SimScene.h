@@ -40,6 +40,8 @@ public:
   /// Every drawable link's shapes at the world's current pose (sim/SceneSnapshot.cpp).
   SceneSnapshot sceneSnapshot() override;
   void addStepObserver(std::function<void()> observer) override;
+  /// The object's declared parts (its file's `parts`, named by their kind where unnamed).
+  std::vector<DeclaredPart> declaredParts() const override;
 
   World& world();
   ArticulatedObject& object();

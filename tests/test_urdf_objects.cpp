@@ -2,6 +2,7 @@
 // sidecar, loaded as is; the export of a task's object, which must behave as its source; and
 // broken folders refused naming the file and the field.
 #include "ObjectFiles.h"
+#include "UrdfFixtures.h"
 #include "OracleEpisode.h"
 #include "SimScene.h"
 #include "common/Error.h"
@@ -22,76 +23,9 @@
 using namespace adarpg;
 using namespace adarpg::sim;
 
+using namespace adarpg::test;
+
 namespace {
-
-void write(const QString& path, const std::string& text) {
-  QDir().mkpath(QFileInfo(path).absolutePath());
-  QFile f(path);
-  if (!f.open(QIODevice::WriteOnly)) qFatal("cannot write %s", qPrintable(path));
-  f.write(text.data(), qint64(text.size()));
-}
-
-/// An axis-aligned box as OBJ text with quad faces (the reader must triangulate them).
-std::string boxObj(double x, double y, double z) {
-  std::ostringstream o;
-  o << "# box\n";
-  for (int k = 0; k < 8; ++k)
-    o << "v " << ((k & 1) ? x / 2 : -x / 2) << ' ' << ((k & 2) ? y / 2 : -y / 2) << ' ' << ((k & 4) ? z / 2 : -z / 2) << "\n";
-  o << "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
-  return o.str();
-}
-
-/// A cabinet with a drawer and its handle as PartNet-Mobility writes them: y up (the base's
-/// fixed joint turns it z up), meshes under textured_objs/, one through package://, no
-/// inertial elements. Sizes are in the model's units; the sidecar scales them by 0.5.
-std::string cabinetUrdf(const std::string& handleMesh = "package://partnet/textured_objs/handle.obj",
-                        const std::string& limits = "lower=\"0\" upper=\"0.4\"") {
-  return R"(<?xml version="1.0"?>
-<robot name="partnet_cabinet">
- <link name="base"/>
- <link name="link_0">
-  <visual><origin xyz="0 0.3 0"/><geometry><mesh filename="textured_objs/body.obj"/></geometry></visual>
-  <collision><origin xyz="0 0.3 0"/><geometry><mesh filename="textured_objs/body.obj"/></geometry></collision>
- </link>
- <joint name="joint_fixed" type="fixed"><origin rpy="1.570796326794897 0 -1.570796326794897" xyz="0 0 0"/>
-  <parent link="base"/><child link="link_0"/></joint>
- <link name="link_1">
-  <visual><origin xyz="0 0 0"/><geometry><mesh filename="textured_objs/drawer.obj"/></geometry></visual>
-  <collision><origin xyz="0 0 0"/><geometry><mesh filename="textured_objs/drawer.obj"/></geometry></collision>
- </link>
- <joint name="joint_0" type="prismatic"><origin xyz="0 0.3 0.42"/><axis xyz="0 0 1"/>
-  <parent link="link_0"/><child link="link_1"/><limit )" + limits + R"(/></joint>
- <link name="link_2">
-  <visual><origin xyz="0 0 0"/><geometry><mesh filename=")" + handleMesh + R"("/></geometry></visual>
-  <collision><origin xyz="0 0 0"/><geometry><mesh filename=")" + handleMesh + R"("/></geometry></collision>
- </link>
- <joint name="joint_1" type="fixed"><origin xyz="0 0 0.04"/><parent link="link_1"/><child link="link_2"/></joint>
-</robot>
-)";
-}
-
-std::string cabinetSidecar(const std::string& extra = "") {
-  return R"J({
-  "task": "cabinet", "instruction": "open the drawer",
-  "urdf": "mobility.urdf", "scale": 0.5, )J" + extra + R"J(
-  "pose": {"xyz": [0.75, 0, 0], "yaw": 0}, "look_at": [-0.1, 0, 0.2], "camera": [-0.45, 0.1, 0.3],
-  "state": {"locked": 1},
-  "parts": [{"link": "link_2", "kind": "handle", "surface": "+z"}],
-  "mechanism": [{"type": "lock", "joint": "joint_0", "while": "locked == 1"}],
-  "success": {"when": "joint_0 > 0.05", "value": "joint_0", "threshold": 0.05, "quantity": "drawer travel (m)"}
-})J";
-}
-
-/// Writes the cabinet folder into `dir` and returns the sidecar's path.
-std::string writeCabinet(const QDir& dir, const std::string& urdf = cabinetUrdf(), const std::string& sidecar = cabinetSidecar()) {
-  write(dir.filePath("textured_objs/body.obj"), boxObj(0.8, 0.6, 0.8));
-  write(dir.filePath("textured_objs/drawer.obj"), boxObj(0.7, 0.2, 0.05));
-  write(dir.filePath("textured_objs/handle.obj"), boxObj(0.24, 0.04, 0.06));
-  write(dir.filePath("textured_objs/handle.dae"), "<COLLADA/>");
-  write(dir.filePath("mobility.urdf"), urdf);
-  write(dir.filePath("adarpg.json"), sidecar);
-  return dir.filePath("adarpg.json").toStdString();
-}
 
 /// The same box as ASCII STL (twelve triangles) and as ASCII PLY (eight vertices, six quads).
 std::string boxStl(double x, double y, double z) {
@@ -164,8 +98,9 @@ private Q_SLOTS:
     QVERIFY2((span - Eigen::Vector3d(0.35, 0.1, 0.025)).cwiseAbs().maxCoeff() < 0.004,
              qPrintable(QString("drawer hull %1 %2 %3").arg(span.x()).arg(span.y()).arg(span.z())));
 
-    // Links without <inertial> get the default link mass; the prismatic limit is scaled.
-    QCOMPARE(double(body.mb->getLinkMass(body.link("link_1"))), 0.5);
+    // Links without <inertial> get their mass from their collision volume at the default
+    // density (300 kg/m^3; the drawer is 0.35 x 0.1 x 0.025 m); the prismatic limit is scaled.
+    QVERIFY(std::abs(double(body.mb->getLinkMass(body.link("link_1"))) - 300 * 0.35 * 0.1 * 0.025) < 1e-4);
     const int slide = body.joint("joint_0");
     for (int k = 0; k < 240; ++k) {
       body.mb->addJointTorque(slide, 5.0);
@@ -327,8 +262,10 @@ private Q_SLOTS:
     QTest::newRow("mesh of another kind") << QString::fromStdString(cabinetUrdf("textured_objs/handle.dae")) << okSidecar
                                           << "handle.dae: mesh files are read as .obj, .stl or .ply";
     QTest::newRow("malformed urdf") << "<robot name='x'><link name='a'>" << okSidecar << "urdf: ";
-    QTest::newRow("limits without 0") << QString::fromStdString(cabinetUrdf("package://p/textured_objs/handle.obj", "lower=\"0.1\" upper=\"0.4\""))
-                                      << okSidecar << "urdf: joint 'joint_0': limits [0.050000, 0.200000] must contain 0";
+    // Limits that do not contain 0 are PartNet-Mobility's own and load (the joint starts inside
+    // them); unordered ones are refused.
+    QTest::newRow("unordered limits") << QString::fromStdString(cabinetUrdf("package://p/textured_objs/handle.obj", "lower=\"0.4\" upper=\"0.1\""))
+                                      << okSidecar << "urdf: joint 'joint_0': limits [0.200000, 0.050000] must be ordered";
     QTest::newRow("links and urdf") << okUrdf << QString(okSidecar).replace("\"scale\"", "\"links\": [], \"scale\"")
                                     << "urdf: give the object's links or a URDF file, not both";
     QTest::newRow("urdf file missing") << okUrdf << QString(okSidecar).replace("mobility.urdf", "other.urdf")

@@ -6,6 +6,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace adarpg {
 
@@ -25,6 +26,15 @@ struct Verdict {
   std::string mechanism;    ///< the hidden mechanism and its final state (diagnostics only)
 };
 
+/// A functional part the scene declares (ground truth of the simulator, or a real cell's
+/// annotation): what a person may call it, for grounding an instruction to a link.
+struct DeclaredPart {
+  std::string link;                 ///< link name in the object's model, e.g. "link_2"
+  std::string kind;                 ///< handle, knob, cap, lid, button, switch
+  std::string name;                 ///< e.g. "power button"; the kind when the file gives none
+  std::vector<std::string> aliases; ///< other words a person would use, e.g. {"start button"}
+};
+
 class Environment {
 public:
   virtual ~Environment() = default;
@@ -40,6 +50,8 @@ public:
   /// Adds a function called on the stepping thread after every physics step, so that a viewer
   /// can sample sceneSnapshot() while a skill runs. Scenes without steps never call it.
   virtual void addStepObserver(std::function<void()> observer) { (void)observer; }
+  /// The functional parts the scene's object declares; empty where nothing is declared.
+  virtual std::vector<DeclaredPart> declaredParts() const { return {}; }
 };
 
 } // namespace adarpg

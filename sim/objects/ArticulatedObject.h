@@ -18,6 +18,11 @@ struct FunctionalPart {
   /// The affordance surface a human would name: the face of the link's bounding box whose
   /// outward normal is this axis of the link frame ("+x", "-x", "+y", "-y", "+z", "-z").
   std::string surface = "+z";
+  /// "link" (default): `surface` is an axis of the link frame; "object": of the object's own
+  /// frame (the model's root), turned into the link's axis nearest to it when the object is built.
+  std::string surfaceFrame = "link";
+  std::string name;                 ///< what a person calls it, e.g. "power button"; kind when not given
+  std::vector<std::string> aliases; ///< other words for it
 };
 
 /// Where a functional part is now: the ground truth that masks and affordance labels use.

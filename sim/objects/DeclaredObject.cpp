@@ -137,11 +137,26 @@ DeclaredObject::DeclaredObject(World& world, const std::string& json, const std:
   } catch (const Error& e) {
     throw Error("object", source + ": " + (desc.external ? "urdf: " : "links: ") + e.what());
   }
-  for (std::size_t i = 0; i < desc.parts.size(); ++i)
-    if ((d->partBoxes[desc.parts[i].link] = d->partBox(desc.parts[i].link)).isEmpty())
-      throw Error("object", source + ": parts[" + std::to_string(i) + "].link: link '" + desc.parts[i].link +
-                                "' has no visual geometry to see or annotate");
   d->mechanism = std::make_unique<Mechanism>(world, *d->body, desc.links, desc.rules, d->ctx);
+  for (std::size_t i = 0; i < desc.parts.size(); ++i) {
+    FunctionalPart& p = d->desc.parts[i];
+    const std::string field = source + ": parts[" + std::to_string(i) + "]";
+    if ((d->partBoxes[p.link] = d->partBox(p.link)).isEmpty())
+      throw Error("object", field + ".link: link '" + p.link + "' has no visual geometry to see or annotate");
+    const Eigen::Isometry3d T = world.linkPose(*d->body, d->body->link(p.link));
+    if (p.surfaceFrame == "object") { // the link axis nearest to the named object axis, at the start
+      const Eigen::Vector3d inLink = T.linear().transpose() * desc.pose.linear() * surfaceAxis(p.surface);
+      Eigen::Index k = 0;
+      inLink.cwiseAbs().maxCoeff(&k);
+      p.surface = std::string(inLink[k] < 0 ? "-" : "+") + "xyz"[k];
+    }
+    // A face that looks into the table is no surface a hand can reach: the frame was mistaken.
+    const Eigen::Vector3d worldNormal = T.linear() * surfaceAxis(p.surface);
+    if (worldNormal.z() < -0.7)
+      throw Error("object", field + ".surface: '" + p.surface + "' of link '" + p.link +
+                                "' faces down into the table (" + (p.surfaceFrame == "object" ? "object" : "link") +
+                                " frame); name the face a hand reaches, or set 'surface_frame'");
+  }
   if (!d->mechanism->ruleError().empty()) throw Error("object", source + ": mechanism: " + d->mechanism->ruleError());
   try {
     judge(); // a success check that cannot be evaluated is a broken file, not a failed episode

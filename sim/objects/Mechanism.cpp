@@ -2,6 +2,7 @@
 #include "common/Error.h"
 #include "physics/World.h"
 
+#include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 
@@ -19,6 +20,10 @@ Mechanism::Mechanism(World& world, Body& body, const std::vector<LinkSpec>& link
     const int link = body_.joint(l.joint);
     jointLink_[l.joint] = link;
     range_[l.joint] = {l.lower, l.upper};
+    start_[l.joint] = l.start;
+    mb->setJointPos(link, btScalar(l.start));
+    mb->setJointVel(link, 0);
+    if (l.damping > 0) damping_.push_back({link, l.damping});
     // Limits in Bullet are soft constraints: give them a large impulse budget.
     auto c = std::make_unique<btMultiBodyJointLimitConstraint>(mb, link, btScalar(l.lower), btScalar(l.upper));
     c->setMaxAppliedImpulse(btScalar(500 * World::kTimeStep));
@@ -33,6 +38,20 @@ Mechanism::Mechanism(World& world, Body& body, const std::vector<LinkSpec>& link
       world_.addConstraint(m.get());
       frictions_.push_back(std::move(m));
     }
+  // A joint's own friction (a URDF model's <dynamics> or its default), where no rule sets one.
+  for (const auto& l : links) {
+    if (!l.movable() || !(l.friction > 0)) continue;
+    if (std::any_of(rules_.begin(), rules_.end(), [&](const RuleState& s) {
+          return s.rule.kind == Rule::Kind::Friction && s.rule.joint == l.joint;
+        }))
+      continue;
+    auto m = std::make_unique<btMultiBodyJointMotor>(mb, jointLink_.at(l.joint), 0, btScalar(l.friction * World::kTimeStep));
+    world_.addConstraint(m.get());
+    frictions_.push_back(std::move(m));
+  }
+  btAlignedObjectArray<btQuaternion> w2l; // the colliders follow the start positions now
+  btAlignedObjectArray<btVector3> origin;
+  mb->updateCollisionObjectWorldTransforms(w2l, origin);
   updateJointVariables();
   applyRules();
   world_.addPreStepHook([this] { applySprings(); });
@@ -60,6 +79,7 @@ bool Mechanism::locked(const std::string& joint) const {
 }
 
 void Mechanism::applySprings() {
+  for (const auto& [link, c] : damping_) body_.mb->addJointTorque(link, btScalar(-c * body_.mb->getJointVel(link)));
   for (const auto& s : rules_)
     if (const Rule& r = s.rule; r.kind == Rule::Kind::Spring) {
       const int link = jointLink_.at(r.joint);
@@ -97,8 +117,9 @@ void Mechanism::applyRules() {
         auto& c = *limits_.at(r.joint);
         const auto [lo, hi] = range_.at(r.joint);
         // A lock closes the joint at its start position; released, the declared limits return.
-        c.setLowerBound(btScalar(hold ? 0.0 : lo));
-        c.setUpperBound(btScalar(hold ? 0.0 : hi));
+        const double at = start_.at(r.joint);
+        c.setLowerBound(btScalar(hold ? at : lo));
+        c.setUpperBound(btScalar(hold ? at : hi));
         isLocked_[r.joint] = hold;
         break;
       }

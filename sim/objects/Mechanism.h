@@ -43,7 +43,7 @@ public:
 
 private:
   void applyRules();
-  void applySprings();
+  void applySprings(); ///< and the joints' own damping
   void projectOntoLimits();
 
   struct RuleState {
@@ -59,6 +59,8 @@ private:
   std::map<std::string, std::unique_ptr<btMultiBodyJointLimitConstraint>> limits_;
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> frictions_;
   std::map<std::string, std::pair<double, double>> range_; ///< joint -> declared limits
+  std::map<std::string, double> start_;                    ///< joint -> start position, where a lock holds it
+  std::vector<std::pair<int, double>> damping_;            ///< link -> viscous damping of its joint
   std::map<std::string, bool> isLocked_;
   std::string ruleError_;
 };

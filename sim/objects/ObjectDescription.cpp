@@ -1,4 +1,7 @@
 #include "objects/ObjectDescription.h"
+#include "objects/FieldCheck.h"
+#include "objects/JointOverrides.h"
+#include "objects/Placement.h"
 #include "physics/UrdfGeometry.h"
 #include "physics/World.h"
 
@@ -28,6 +31,18 @@ namespace {
 
 /// Range given to a continuous joint: free for any turn a policy can make.
 constexpr double kFreeTurn = 1e4;
+/// Density (kg/m^3) that gives a URDF link without `<inertial>` its mass from the volume of its
+/// collision hulls: between wood and plastic, and low because hulls close hollow parts.
+constexpr double kDefaultDensity = 300;
+/// Lightest link a computed mass gives (kg): the solver stays stable with the inertia floor.
+constexpr double kMassFloor = 0.02;
+
+/// A task name: it names record folders and benchmark rows.
+bool isIdentifier(const std::string& s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+  });
+}
 
 /// Reads one file into its description; the names of links and joints seen so far are kept
 /// for the checks of the fields that refer to them.
@@ -60,18 +75,38 @@ void DescriptionReader::read(const std::string& text) {
     rd_.fail("(document)", std::string("malformed JSON: ") + e.what());
   }
   if (!j.is_object()) rd_.fail("(document)", "expected a JSON object");
+  if (j.contains("urdf") && j.contains("links")) rd_.fail("urdf", "give the object's links or a URDF file, not both");
+  if (j.contains("urdf"))
+    checkKnownFields(rd_, j, "(document)",
+                     {"task", "instruction", "parameters", "state", "hidden", "pose", "placement", "look_at", "camera",
+                      "urdf", "scale", "link_mass", "masses", "density", "start", "limits", "joint_friction",
+                      "joint_damping", "parts", "mechanism", "success", "exported"});
+  else
+    checkKnownFields(rd_, j, "(document)",
+                     {"task", "instruction", "parameters", "state", "hidden", "pose", "look_at", "camera", "links",
+                      "start", "limits", "parts", "mechanism", "success"});
   d_.task = rd_.str(j, "task", "(document)");
+  if (!isIdentifier(d_.task))
+    rd_.fail("task", "'" + d_.task + "' is not a task name (lower-case letters, digits, '_' and '-')");
   d_.instruction = rd_.str(j, "instruction", "(document)");
   readParameters(j);
   readPlacement(j);
-  if (j.contains("urdf")) readUrdf(j);
-  else readLinks(j);
+  if (j.contains("urdf")) {
+    readUrdf(j);
+  } else {
+    readLinks(j);
+    applyJointOverrides(rd_, j, d_.links);
+  }
   readParts(j);
   readMechanism(j);
   if (!j.contains("success") || !j["success"].is_object())
     rd_.fail("success", "expected an object with 'when', 'value', 'threshold', 'quantity'");
   d_.success = j["success"];
+  checkKnownFields(rd_, d_.success, "success", {"when", "value", "threshold", "quantity"});
   rd_.str(d_.success, "when", "success");
+  for (const char* key : {"value", "threshold"})
+    if (!d_.success.contains(key))
+      rd_.fail(std::string("success.") + key, "missing: the check reports its measured value and the threshold it must pass");
 }
 
 void DescriptionReader::readParameters(const Json& j) {
@@ -95,9 +130,9 @@ void DescriptionReader::readParameters(const Json& j) {
 void DescriptionReader::readPlacement(const Json& j) {
   if (j.contains("pose") && !j["pose"].is_object()) rd_.fail("pose", "expected an object with 'xyz' and 'yaw'");
   const Json& place = j.contains("pose") ? j["pose"] : Json::object();
+  checkKnownFields(rd_, place, "pose", {"xyz", "yaw", "rpy", "up"});
   d_.pose.translation() = rd_.vec3(place, "xyz", "pose", Eigen::Vector3d(0.5, 0, 0));
-  d_.pose.linear() =
-      Eigen::AngleAxisd(rd_.num(place, "yaw", "pose", 0.0), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  d_.pose.linear() = readOrientation(rd_, place);
   d_.lookAt = d_.pose * rd_.vec3(j, "look_at", "(document)", Eigen::Vector3d(0, 0, 0.1));
   // Above and in front of the object, looking down at about 64 degrees, clear of the arm.
   d_.cameraOffset = rd_.vec3(j, "camera", "(document)", Eigen::Vector3d(0.22, 0.10, 0.50));
@@ -110,13 +145,30 @@ void DescriptionReader::readParts(const Json& j) {
     rd_.fail("parts", "expected a non-empty array");
   for (std::size_t i = 0; i < j["parts"].size(); ++i) {
     const std::string field = "parts[" + std::to_string(i) + "]";
-    FunctionalPart p{rd_.str(j["parts"][i], "link", field), rd_.str(j["parts"][i], "kind", field)};
+    checkKnownFields(rd_, j["parts"][i], field, {"link", "kind", "surface", "surface_frame", "name", "aliases"});
+    FunctionalPart p;
+    p.link = rd_.str(j["parts"][i], "link", field);
+    p.kind = rd_.str(j["parts"][i], "kind", field);
     if (!names_.count(p.link)) rd_.fail(field + ".link", "no link named '" + p.link + "'");
     p.surface = rd_.str(j["parts"][i], "surface", field, "+z");
     if (surfaceAxis(p.surface).isZero())
       rd_.fail(field + ".surface", "'" + p.surface + "' is not one of +x, -x, +y, -y, +z, -z");
     if (!kinds.count(p.kind))
       rd_.fail(field + ".kind", "unknown part kind '" + p.kind + "' (handle, knob, cap, lid, button, switch)");
+    p.surfaceFrame = rd_.str(j["parts"][i], "surface_frame", field, "link");
+    if (p.surfaceFrame != "link" && p.surfaceFrame != "object")
+      rd_.fail(field + ".surface_frame", "'" + p.surfaceFrame + "' is not 'link' or 'object'");
+    p.name = rd_.str(j["parts"][i], "name", field, p.kind);
+    if (p.name.empty()) rd_.fail(field + ".name", "must not be empty");
+    if (j["parts"][i].contains("aliases")) {
+      const Json& a = j["parts"][i]["aliases"];
+      if (!a.is_array()) rd_.fail(field + ".aliases", "expected an array of strings");
+      for (std::size_t k = 0; k < a.size(); ++k) {
+        if (!a[k].is_string() || a[k].get<std::string>().empty())
+          rd_.fail(field + ".aliases[" + std::to_string(k) + "]", "expected a non-empty string");
+        p.aliases.push_back(a[k].get<std::string>());
+      }
+    }
     d_.parts.push_back(p);
   }
 }
@@ -128,6 +180,7 @@ void DescriptionReader::readMechanism(const Json& j) {
   for (std::size_t i = 0; i < j["mechanism"].size(); ++i) {
     const Json& mj = j["mechanism"][i];
     const std::string field = "mechanism[" + std::to_string(i) + "]";
+    checkKnownFields(rd_, mj, field, {"type", "joint", "while", "latch", "force", "stiffness", "rest", "name", "when", "value"});
     const std::string type = rd_.str(mj, "type", field);
     const auto kind = kinds.find(type);
     if (kind == kinds.end()) rd_.fail(field + ".type", "unknown rule '" + type + "' (lock, friction, spring, set)");
@@ -168,6 +221,7 @@ void DescriptionReader::readLinks(const Json& j) {
   for (std::size_t i = 0; i < j["links"].size(); ++i) {
     const Json& lj = j["links"][i];
     const std::string field = "links[" + std::to_string(i) + "]";
+    checkKnownFields(rd_, lj, field, {"name", "mass", "shapes", "joint"});
     LinkSpec l;
     l.name = rd_.str(lj, "name", field);
     if (!names_.insert(l.name).second) rd_.fail(field + ".name", "link '" + l.name + "' is declared twice");
@@ -194,6 +248,7 @@ void DescriptionReader::readLinks(const Json& j) {
       if (!lj.contains("joint")) rd_.fail(field + ".joint", "missing: every link after the first needs a joint");
       const Json& jj = lj["joint"];
       const std::string jf = field + ".joint";
+      checkKnownFields(rd_, jj, jf, {"name", "type", "parent", "xyz", "rpy", "axis", "lower", "upper"});
       l.joint = rd_.str(jj, "name", jf);
       if (!joints_.insert(l.joint).second) rd_.fail(jf + ".name", "joint '" + l.joint + "' is declared twice");
       l.jointType = rd_.str(jj, "type", jf);
@@ -210,9 +265,9 @@ void DescriptionReader::readLinks(const Json& j) {
         if (!jj.contains("lower") || !jj.contains("upper")) rd_.fail(jf, "a movable joint needs 'lower' and 'upper'");
         l.lower = rd_.num(jj["lower"], jf + ".lower");
         l.upper = rd_.num(jj["upper"], jf + ".upper");
-        if (!(l.lower <= 0 && 0 <= l.upper) || !(l.lower < l.upper))
-          rd_.fail(jf, "limits must satisfy lower <= 0 <= upper and lower < upper (got " + std::to_string(l.lower) +
-                          ", " + std::to_string(l.upper) + "); objects start at 0, closed");
+        if (!(l.lower < l.upper))
+          rd_.fail(jf, "limits must satisfy lower < upper (got " + std::to_string(l.lower) + ", " +
+                          std::to_string(l.upper) + ")");
       }
     }
     d_.links.push_back(std::move(l));
@@ -229,8 +284,10 @@ void DescriptionReader::readUrdf(const Json& j) {
   d_.meshDir = QFileInfo(path).absolutePath().toStdString();
   const double scale = rd_.num(j, "scale", "(document)", 1.0);
   if (!(scale > 0)) rd_.fail("scale", "must be positive");
-  const double linkMass = rd_.num(j, "link_mass", "(document)", 0.5);
-  if (!(linkMass > 0)) rd_.fail("link_mass", "must be positive");
+  const double linkMass = rd_.num(j, "link_mass", "(document)", 0.0); // 0: from the volume
+  if (j.contains("link_mass") && !(linkMass > 0)) rd_.fail("link_mass", "must be positive");
+  const double density = rd_.num(j, "density", "(document)", kDefaultDensity);
+  if (!(density > 0)) rd_.fail("density", "must be positive");
   std::map<std::string, double> masses;
   if (j.contains("masses")) {
     if (!j["masses"].is_object()) rd_.fail("masses", "expected an object of link: mass");
@@ -242,9 +299,10 @@ void DescriptionReader::readUrdf(const Json& j) {
   try {
     d_.external = World::parseUrdf(withCompleteJointLimits(d_.externalUrdf), path.toStdString());
     scaleModel(*d_.external, scale);
-    fillMissingInertia(*d_.external, d_.meshDir, [&](const std::string& link) {
+    fillMissingInertia(*d_.external, d_.meshDir, [&](const std::string& link, double volume) {
       auto it = masses.find(link);
-      return it != masses.end() ? it->second : linkMass;
+      if (it != masses.end()) return it->second;
+      return linkMass > 0 ? linkMass : std::max(kMassFloor, density * volume);
     });
   } catch (const Error& e) {
     rd_.fail("urdf", e.what());
@@ -275,9 +333,9 @@ void DescriptionReader::readUrdf(const Json& j) {
       } else if (l.jointType != "fixed") {
         l.lower = jt->limits->lower;
         l.upper = jt->limits->upper;
-        if (!(l.lower <= 0 && 0 <= l.upper) || !(l.lower < l.upper))
+        if (!(l.lower < l.upper))
           rd_.fail(jf, "limits [" + std::to_string(l.lower) + ", " + std::to_string(l.upper) +
-                          "] must contain 0 and be ordered; objects start at 0, closed");
+                          "] must be ordered (lower < upper); give them in the sidecar's 'limits'");
       }
       if (l.jointType != "fixed") {
         const double norm = std::sqrt(jt->axis.x * jt->axis.x + jt->axis.y * jt->axis.y + jt->axis.z * jt->axis.z);
@@ -289,9 +347,30 @@ void DescriptionReader::readUrdf(const Json& j) {
   };
   if (!d_.external->getRoot()) rd_.fail("urdf", "the URDF has no root link");
   visit(d_.external->getRoot());
+  applyJointOverrides(rd_, j, d_.links);
+
+  // On the table unless the file says where the model's origin goes: the lowest point at
+  // pose.xyz's height, the footprint centred on it.
+  const std::string placement = rd_.str(j, "placement", "(document)", "table");
+  if (placement != "table" && placement != "origin")
+    rd_.fail("placement", "'" + placement + "' is not 'table' (on the table from its bounds) or 'origin'");
+  const auto poses = linkPosesAtStart(*d_.external, d_.links);
+  try {
+    Eigen::Isometry3d turned = Eigen::Isometry3d::Identity();
+    turned.linear() = d_.pose.linear();
+    const Eigen::AlignedBox3d box = modelBounds(*d_.external, d_.meshDir, poses, turned);
+    if (placement == "table" && !box.isEmpty())
+      d_.pose.translation() -= Eigen::Vector3d(box.center().x(), box.center().y(), box.min().z());
+    d_.worldBounds = box.isEmpty() ? box : box.translated(d_.pose.translation());
+  } catch (const Error& e) {
+    rd_.fail("urdf", e.what());
+  }
+  applyJointDynamics(rd_, j, *d_.external, d_.links,
+                     [&](const std::string& joint) { return gravityLoad(*d_.external, joint, poses, d_.pose); });
 }
 
 Shape DescriptionReader::readShape(const Json& sj, const std::string& sf) {
+  checkKnownFields(rd_, sj, sf, {"box", "cylinder", "sphere", "xyz", "rpy", "rgb", "collide", "when", "repeat"});
   Shape s;
   if (sj.contains("box")) {
     s.kind = Shape::Kind::Box;

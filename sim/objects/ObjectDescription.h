@@ -34,6 +34,10 @@ struct LinkSpec {
   std::string joint, jointType, parent; ///< jointType: revolute, prismatic, continuous, fixed
   Eigen::Vector3d jointXyz = Eigen::Vector3d::Zero(), jointRpy = Eigen::Vector3d::Zero(), axis{0, 0, 1};
   double lower = 0, upper = 0;
+  double start = 0; ///< where the joint stands when the object is built (inside [lower, upper])
+  /// Coulomb friction (N m or N) and viscous damping (N m s/rad or N s/m) the joint has with no
+  /// mechanism rule; negative: none (declared objects) or the sidecar's default (URDF models).
+  double friction = 0, damping = 0;
   bool movable() const { return !joint.empty() && jointType != "fixed"; }
 };
 
@@ -59,7 +63,10 @@ struct ObjectDescription {
   std::vector<Rule> rules;
   std::vector<std::string> stateNames;
   std::vector<std::string> hidden; ///< parameters that make up the hidden mechanism
+  /// Where the base stands: for a sidecar placed on the table, already moved so that the model's
+  /// lowest point is at pose.xyz's height and its footprint is centred on pose.xyz.
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  Eigen::AlignedBox3d worldBounds; ///< the model's visual bounds at its start positions, world frame (sidecars)
   Eigen::Vector3d lookAt = Eigen::Vector3d::Zero();
   Eigen::Vector3d cameraOffset = Eigen::Vector3d::Zero();
   Json success; ///< evaluated at run time by the reader

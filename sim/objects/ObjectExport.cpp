@@ -180,6 +180,7 @@ void exportObject(const DeclaredObject& object, const std::string& description, 
     if (sidecar.contains("parameters"))
       for (auto& [name, value] : sidecar["parameters"].items()) value = object.value(name);
     sidecar["urdf"] = "mobility.urdf";
+    sidecar["placement"] = "origin"; // the base stands where the source's did, not moved onto its bounds
     sidecar["exported"] = {{"from", source}, {"seed", seed}};
     save(out.filePath("adarpg.json"), sidecar.dump(2) + "\n");
   });

@@ -105,6 +105,11 @@ void writeJoint(QXmlStreamWriter& x, const UrdfJoint& j) {
     x.writeAttribute("upper", number((*j.limit)[1]));
     x.writeAttribute("effort", number((*j.limit)[2]));
     x.writeAttribute("velocity", number((*j.limit)[3]));
+    // Said outright: a model without <dynamics> gets a loader's default friction and damping,
+    // while this joint's resistance is all in the mechanism's rules.
+    x.writeEmptyElement("dynamics");
+    x.writeAttribute("damping", "0");
+    x.writeAttribute("friction", "0");
   }
   x.writeEndElement();
 }

@@ -7,6 +7,8 @@
 #include <LinearMath/btConvexHullComputer.h>
 
 #include <cmath>
+#include <map>
+#include <mutex>
 #include <vector>
 
 namespace adarpg::sim {
@@ -30,29 +32,102 @@ std::unique_ptr<btCollisionShape> boxOf(const std::vector<double>& coords) {
   return std::make_unique<btBoxShape>(bt(b.max()));
 }
 
-/// The collision shape of a scaled mesh: a box when it is one, otherwise its convex hull with
-/// the faces moved in by the collision margin (which Bullet adds back outside, so contacts lie
-/// on the mesh's own hull), reduced to at most about kMaxHullPoints vertices.
-std::unique_ptr<btCollisionShape> hullOf(const TriangleMesh& mesh, const Eigen::Vector3d& scale) {
+/// What a scaled mesh collides as, worked out once: PartNet-Mobility names every mesh twice
+/// (visual and collision) and a benchmark builds the same object for every seed, and the hull
+/// of a large mesh takes far longer than reading it.
+struct Hull {
+  bool box = false;
+  btVector3 halfExtents{0, 0, 0};
+  std::vector<btVector3> points; ///< the hull's vertices, faces moved in by the margin
+  double volume = 0;             ///< of the hull at the mesh's own faces (m^3)
+};
+
+/// Volume and area of the hull computer's polyhedron, by fanning each face from its first vertex.
+void measure(const btConvexHullComputer& c, double& volume, double& area) {
+  volume = area = 0;
+  for (int f = 0; f < c.faces.size(); ++f) {
+    const btConvexHullComputer::Edge* first = &c.edges[c.faces[f]];
+    const btVector3 a = c.vertices[first->getSourceVertex()];
+    for (const btConvexHullComputer::Edge* e = first->getNextEdgeOfFace(); e->getTargetVertex() != first->getSourceVertex();
+         e = e->getNextEdgeOfFace()) {
+      const btVector3 b = c.vertices[e->getSourceVertex()], d = c.vertices[e->getTargetVertex()];
+      volume += double(a.dot(b.cross(d))) / 6.0;
+      area += double((b - a).cross(d - a).length()) / 2.0;
+    }
+  }
+  volume = std::abs(volume);
+}
+
+Hull computeHull(const TriangleMesh& mesh, const Eigen::Vector3d& scale) {
+  Hull h;
   std::vector<double> coords;
   coords.reserve(mesh.vertices.size() * 3);
   for (const auto& v : mesh.vertices)
     for (int k = 0; k < 3; ++k) coords.push_back(double(v[k]) * scale[k]);
-  if (auto box = boxOf(coords)) return box;
+  if (auto box = boxOf(coords)) {
+    h.box = true;
+    h.halfExtents = static_cast<btBoxShape*>(box.get())->getHalfExtentsWithMargin();
+    h.volume = 8.0 * double(h.halfExtents.x()) * double(h.halfExtents.y()) * double(h.halfExtents.z());
+    return h;
+  }
   btConvexHullComputer computer;
   computer.compute(coords.data(), int(3 * sizeof(double)), int(mesh.vertices.size()), kShapeMargin, btScalar(0.5));
-  auto hull = std::make_unique<btConvexHullShape>();
-  hull->setMargin(kShapeMargin); // before the bounding box is cached
-  for (int i = 0; i < computer.vertices.size(); ++i) hull->addPoint(computer.vertices[i], false);
-  hull->recalcLocalAabb();
-  if (hull->getNumPoints() <= kMaxHullPoints) return hull;
-  btShapeHull reduced(hull.get());
+  double area = 0;
+  measure(computer, h.volume, area);
+  h.volume += area * double(kShapeMargin); // the faces were moved in by the margin
+  btConvexHullShape hull;
+  hull.setMargin(kShapeMargin);
+  for (int i = 0; i < computer.vertices.size(); ++i) hull.addPoint(computer.vertices[i], false);
+  hull.recalcLocalAabb();
+  if (hull.getNumPoints() <= kMaxHullPoints) {
+    for (int i = 0; i < hull.getNumPoints(); ++i) h.points.push_back(hull.getUnscaledPoints()[i]);
+    return h;
+  }
+  btShapeHull reduced(&hull);
   reduced.buildHull(0);
-  auto small = std::make_unique<btConvexHullShape>();
-  small->setMargin(kShapeMargin);
-  for (int i = 0; i < reduced.numVertices(); ++i) small->addPoint(reduced.getVertexPointer()[i], false);
-  small->recalcLocalAabb();
-  return small;
+  for (int i = 0; i < reduced.numVertices(); ++i) h.points.push_back(reduced.getVertexPointer()[i]);
+  return h;
+}
+
+/// The hull of `mesh` at `scale`, computed at its first use. Meshes are shared by the file
+/// cache, so their address names them while someone holds them (the weak pointer checks it).
+std::shared_ptr<const Hull> hullFor(const std::shared_ptr<const TriangleMesh>& mesh, const Eigen::Vector3d& scale) {
+  struct Entry {
+    std::weak_ptr<const TriangleMesh> mesh;
+    Eigen::Vector3d scale;
+    std::shared_ptr<const Hull> hull;
+  };
+  static std::mutex mutex;
+  static std::multimap<const TriangleMesh*, Entry> cache;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    auto [lo, hi] = cache.equal_range(mesh.get());
+    for (auto it = lo; it != hi;) {
+      if (it->second.mesh.expired()) {
+        it = cache.erase(it);
+        continue;
+      }
+      if (it->second.scale == scale) return it->second.hull;
+      ++it;
+    }
+  }
+  auto hull = std::make_shared<const Hull>(computeHull(*mesh, scale));
+  std::lock_guard<std::mutex> lock(mutex);
+  cache.insert({mesh.get(), Entry{mesh, scale, hull}});
+  return hull;
+}
+
+/// The collision shape of a scaled mesh: a box when it is one, otherwise its convex hull with
+/// the faces moved in by the collision margin (which Bullet adds back outside, so contacts lie
+/// on the mesh's own hull), reduced to at most about kMaxHullPoints vertices.
+std::unique_ptr<btCollisionShape> hullOf(const std::shared_ptr<const TriangleMesh>& mesh, const Eigen::Vector3d& scale) {
+  const auto h = hullFor(mesh, scale);
+  if (h->box) return std::make_unique<btBoxShape>(h->halfExtents);
+  auto shape = std::make_unique<btConvexHullShape>();
+  shape->setMargin(kShapeMargin); // before the bounding box is cached
+  for (const auto& p : h->points) shape->addPoint(p, false);
+  shape->recalcLocalAabb();
+  return shape;
 }
 
 } // namespace
@@ -76,9 +151,19 @@ std::unique_ptr<btCollisionShape> collisionShapeOf(const VisualShape& p) {
   case VisualShape::Kind::Sphere:
     return std::make_unique<btSphereShape>(btScalar(p.size.x()));
   case VisualShape::Kind::Mesh:
-    return hullOf(*p.mesh, p.size);
+    return hullOf(p.mesh, p.size);
   }
   return nullptr;
+}
+
+double collisionVolume(const VisualShape& p) {
+  switch (p.kind) {
+  case VisualShape::Kind::Box: return p.size.prod();
+  case VisualShape::Kind::Cylinder: return M_PI * p.size.x() * p.size.x() * p.size.y();
+  case VisualShape::Kind::Sphere: return 4.0 / 3.0 * M_PI * std::pow(p.size.x(), 3);
+  case VisualShape::Kind::Mesh: return p.mesh ? hullFor(p.mesh, p.size)->volume : 0.0;
+  }
+  return 0;
 }
 
 } // namespace adarpg::sim

@@ -15,4 +15,8 @@ constexpr btScalar kShapeMargin = btScalar(0.001);
 /// cylinder, a sphere, or a mesh's convex hull (a box when the mesh is one).
 std::unique_ptr<btCollisionShape> collisionShapeOf(const VisualShape& p);
 
+/// Volume (m^3) of what the shape collides as: the primitive, or the mesh's convex hull. A
+/// mesh's hull is computed once per mesh and scale and shared with collisionShapeOf.
+double collisionVolume(const VisualShape& p);
+
 } // namespace adarpg::sim

@@ -1,5 +1,6 @@
 #include "physics/UrdfGeometry.h"
 #include "common/Error.h"
+#include "physics/CollisionShapes.h"
 #include "physics/MeshFile.h"
 #include "physics/UrdfPose.h"
 
@@ -138,20 +139,22 @@ void boxInertia(const Eigen::AlignedBox3d& box, double mass, Eigen::Vector3d& co
 }
 
 void fillMissingInertia(urdf::ModelInterface& model, const std::string& meshDir,
-                        const std::function<double(const std::string&)>& massOf) {
+                        const std::function<double(const std::string&, double)>& massOf) {
   for (auto& [name, link] : model.links_) {
     if (link->inertial) continue;
     Eigen::AlignedBox3d box;
+    double volume = 0;
     auto extendBy = [&](const auto& elements, const char* what) { // collisions or visuals
       for (const auto& e : elements)
         if (auto shape = shapeOf(e->geometry, meshDir, "link '" + name + "' " + what)) {
           shape->origin = toEigen(e->origin);
           box.extend(boundsInLink(*shape));
+          volume += collisionVolume(*shape);
         }
     };
     if (!link->collision_array.empty()) extendBy(link->collision_array, "collision");
     else extendBy(link->visual_array, "visual");
-    const double mass = massOf(name);
+    const double mass = massOf(name, volume);
     Eigen::Vector3d com, inertia;
     boxInertia(box, mass, com, inertia);
     auto in = std::make_shared<urdf::Inertial>();

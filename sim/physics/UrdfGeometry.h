@@ -33,9 +33,10 @@ void scaleModel(urdf::ModelInterface& model, double s);
 /// with a floor that keeps small links stable in the solver.
 void boxInertia(const Eigen::AlignedBox3d& box, double mass, Eigen::Vector3d& com, Eigen::Vector3d& inertia);
 
-/// Gives every link without an `<inertial>` one: mass `massOf(link)`, inertia of the bounding
-/// box of its collision shapes (or of its visuals when it has none).
+/// Gives every link without an `<inertial>` one: mass `massOf(link, volume)`, where volume is
+/// that of its collision shapes (m^3: the primitives, meshes' convex hulls; of its visuals when
+/// it has no collision), and the inertia of those shapes' bounding box.
 void fillMissingInertia(urdf::ModelInterface& model, const std::string& meshDir,
-                        const std::function<double(const std::string&)>& massOf);
+                        const std::function<double(const std::string&, double)>& massOf);
 
 } // namespace adarpg::sim
