@@ -26,11 +26,13 @@ struct Verdict {
   std::string mechanism; ///< the hidden mechanism and its final state (diagnostics only)
 };
 
-/// A functional part the scene declares (an object file's `parts[]`): the link it is, its kind
-/// (handle, knob, cap, lid, button, switch) and the words a person would call it by.
+/// A functional part the scene declares (ground truth of the simulator, or a real cell's
+/// annotation): what a person may call it, for grounding an instruction to a link.
 struct DeclaredPart {
-  std::string link, kind, name;
-  std::vector<std::string> aliases;
+  std::string link;                 ///< link name in the object's model, e.g. "link_2"
+  std::string kind;                 ///< handle, knob, cap, lid, button, switch
+  std::string name;                 ///< e.g. "power button"; the kind when the file gives none
+  std::vector<std::string> aliases; ///< other words a person would use, e.g. {"start button"}
 };
 
 class Environment {
@@ -51,8 +53,7 @@ public:
   /// Every limit hit, refusal and stop the robot reported so far, each with its reason, for the
   /// episode record. Empty for a scene that enforces no limits of its own (the simulator).
   virtual std::vector<std::string> safetyEvents() const { return {}; }
-  /// The scene's functional parts as its object declares them; empty where it declares none
-  /// (a real robot without a model of the object).
+  /// The functional parts the scene's object declares; empty where nothing is declared.
   virtual std::vector<DeclaredPart> declaredParts() const { return {}; }
 };
 
