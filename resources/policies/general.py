@@ -159,12 +159,6 @@ def turn_fully(part):
     return turns
 
 
-def press_or_turn(part, kind):
-    if press(part):
-        return True
-    return turn_fully(part) > 0
-
-
 def operate_target():
     # The part itself is a button or a switch: press it, else turn or slide it.
     if press(None):
@@ -182,10 +176,13 @@ else:
             break
         log(f"the part does not move: it may be locked; trying {other[0]}")
         if other[1] == "button" or other[1] == "switch":
-            released = press_or_turn(other[0], other[1])
-        else:
-            released = turn_fully(other[0]) > 0
-        if released:
+            # A button's travel may be shorter than a step: a push reported as blocked may still
+            # have released the lock, so the part is tried again either way before turning it.
+            press(other[0])
+            moved = try_target(False)
+            if moved == 0 and budget_left() and turn_fully(other[0]) > 0:
+                moved = try_target(False)
+        elif turn_fully(other[0]) > 0:
             moved = try_target(False)
     if moved == 0 and budget_left() and len(OTHER_PARTS) == 0:
         log("nothing gave; one more try from a fresh grasp")
