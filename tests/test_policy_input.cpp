@@ -235,7 +235,7 @@ private Q_SLOTS:
   // the bound in their note and the policy log.
   void distinctPartTextsAreBounded() {
     const QString file = write(QStringLiteral("parts.py"),
-                               "for i in range(12):\n    touch_part('part number ' + str(i))\n"
+                               "for i in range(12):\n    touch_part(f'part number {i}')\n"
                                "touch_part('part number 0')\n");
     const Run r = adarpg({"episode", "--task", "bottle", "--seed", "1", "--policy-file", file, "--json"}, tmp());
     QVERIFY2(!r.signalled, r.err.constData());
