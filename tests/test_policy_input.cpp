@@ -283,7 +283,8 @@ private Q_SLOTS:
     }
     QVERIFY2(sandbox, "the sandbox never started");
     QThread::msleep(300); // busy in its loop by now
-    ::kill(pid_t(host.processId()), SIGKILL);
+    const qint64 hostPid = host.processId(); // 0 once the process is gone
+    ::kill(pid_t(hostPid), SIGKILL);
     host.waitForFinished();
     QElapsedTimer gone;
     gone.start();
@@ -293,7 +294,7 @@ private Q_SLOTS:
     const QStringList left = QDir(tmp()).entryList({QStringLiteral("adarpg-sandbox-*")}, QDir::Dirs);
     QVERIFY2(!left.isEmpty(), "the killed host's working folder was expected to stay until the next start");
     // A later host removes it, and the temporary folder of a killed --out writer too.
-    const QString stale = dir_.filePath(QStringLiteral(".rec-stale.tmp-%1-AbCdEf").arg(host.processId()));
+    const QString stale = dir_.filePath(QStringLiteral(".rec-stale.tmp-%1-AbCdEf").arg(hostPid));
     QVERIFY(QDir().mkpath(stale));
     const QString ok = write(QStringLiteral("ok.py"), "pass\n");
     QCOMPARE(adarpg({"policy", "check", ok}, tmp()).status, 0);
