@@ -28,7 +28,9 @@ adarpg_add_test(test_episode SOURCES test_episode.cpp LIBS adarpg_sim)
 adarpg_add_test(test_sim_tasks SOURCES test_sim_tasks.cpp LIBS adarpg_sim)
 adarpg_add_test(test_episode_record SOURCES test_episode_record.cpp LIBS adarpg_sim Qt6::Gui)
 adarpg_add_test(test_bench SOURCES test_bench.cpp LIBS adarpg_core)
-adarpg_add_test(test_console SOURCES test_console.cpp LIBS adarpg_widgets adarpg_sim)
+adarpg_add_test(test_console SOURCES test_console.cpp ConsoleFixture.h LIBS adarpg_widgets adarpg_sim)
+adarpg_add_test(test_console_settings SOURCES test_console_settings.cpp ConsoleFixture.h LIBS adarpg_widgets adarpg_sim)
+adarpg_add_test(test_console_stepping SOURCES test_console_stepping.cpp ConsoleFixture.h LIBS adarpg_widgets adarpg_sim)
 add_dependencies(test_console adarpg-console) # its launch test starts the console binary beside it
 # Tier 3: the window with live GL views; needs an X display (scripts/test.sh runs ctest under
 # xvfb-run) and exits with 77, reported as skipped, without one.

@@ -234,9 +234,8 @@ private Q_SLOTS:
   // One episode grounds at most 8 distinct part texts: the 9th and later answer False with
   // the bound in their note and the policy log.
   void distinctPartTextsAreBounded() {
-    const QString file = write(QStringLiteral("parts.py"),
-                               "for i in range(12):\n    touch_part('part number ' + str(i))\n"
-                               "touch_part('part number 0')\n");
+    const QString file = write(QStringLiteral("parts.py"), "for i in range(12):\n    touch_part(f'part number {i}')\n"
+                                                           "touch_part('part number 0')\n");
     const Run r = adarpg({"episode", "--task", "bottle", "--seed", "1", "--policy-file", file, "--json"}, tmp());
     QVERIFY2(!r.signalled, r.err.constData());
     const QJsonObject j = onlyObject(r.out);
@@ -282,8 +281,9 @@ private Q_SLOTS:
       if (!sandbox) QThread::msleep(50);
     }
     QVERIFY2(sandbox, "the sandbox never started");
-    QThread::msleep(300); // busy in its loop by now
-    ::kill(pid_t(host.processId()), SIGKILL);
+    QThread::msleep(300);                    // busy in its loop by now
+    const qint64 hostPid = host.processId(); // 0 once the process is gone
+    ::kill(pid_t(hostPid), SIGKILL);
     host.waitForFinished();
     QElapsedTimer gone;
     gone.start();
@@ -293,7 +293,7 @@ private Q_SLOTS:
     const QStringList left = QDir(tmp()).entryList({QStringLiteral("adarpg-sandbox-*")}, QDir::Dirs);
     QVERIFY2(!left.isEmpty(), "the killed host's working folder was expected to stay until the next start");
     // A later host removes it, and the temporary folder of a killed --out writer too.
-    const QString stale = dir_.filePath(QStringLiteral(".rec-stale.tmp-%1-AbCdEf").arg(host.processId()));
+    const QString stale = dir_.filePath(QStringLiteral(".rec-stale.tmp-%1-AbCdEf").arg(hostPid));
     QVERIFY(QDir().mkpath(stale));
     const QString ok = write(QStringLiteral("ok.py"), "pass\n");
     QCOMPARE(adarpg({"policy", "check", ok}, tmp()).status, 0);
