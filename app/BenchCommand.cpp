@@ -181,9 +181,10 @@ int runBench(const QStringList& argsIn) {
       ob.pool.program = qEnvironmentVariableIsSet("ADARPG_BENCH_WORKER") ? qEnvironmentVariable("ADARPG_BENCH_WORKER")
                                                                          : ownExecutable();
       ob.pool.extraArgs = {"--reasoner", p.value("reasoner"), "--grounder", p.value("grounder")};
-      for (const char* option : {"policy-file", "affordance-weights"})
+      for (const auto& [option, maxBytes] :
+           {std::pair{"policy-file", kMaxPolicyFileBytes}, std::pair{"affordance-weights", kMaxWeightsFileBytes}})
         if (p.isSet(option)) {
-          readFile(p.value(option), option); // a missing file is named before any episode
+          readFile(p.value(option), option, maxBytes); // a missing file is named before any episode
           ob.pool.extraArgs << QString("--") + option << QFileInfo(p.value(option)).absoluteFilePath();
         }
       ob.pool.workers = workers;

@@ -7,7 +7,7 @@
 #include "widgets/annotate/AnnotationDocument.h"
 #include "widgets/annotate/AnnotationView.h"
 #include "widgets/annotate/AnnotationWorkbench.h"
-#include "widgets/VtkView.h"
+#include "widgets/views/VtkView.h"
 
 #include <QAction>
 #include <QApplication>

@@ -317,12 +317,11 @@ private Q_SLOTS:
     EpisodeRecord r;
     r.backends = {{"reasoner", "openai:gpt-4o"}, {"grounder", "oracle"}};
     r.timings = {{Stage::Describe, 900.0}, {Stage::Plan, 1500.0}};
-    TextExchange describe{"describe", "openai:gpt-4o", "[system]\nDescribe the part", "The cap."};
-    describe.model = "gpt-4o-2024-08-06";
+    TextExchange describe{"describe", "openai:gpt-4o", "[system]\nDescribe the part", "The cap.", "gpt-4o-2024-08-06"};
     describe.promptTokens = 1200;
     describe.completionTokens = 30;
     describe.latencyMs = 873;
-    TextExchange plan{"plan", "openai:gpt-4o", "[system]\nWrite code", "rotate_part()"};
+    TextExchange plan{"plan", "openai:gpt-4o", "[system]\nWrite code", "rotate_part()", ""};
     r.exchanges = {describe, plan};
     auto* panel = find<ReasoningPanel>("reasoningPanel");
     panel->showRecord(r);

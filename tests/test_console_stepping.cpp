@@ -150,6 +150,7 @@ private Q_SLOTS:
     b.call.line = 2;
     b.result = true;
     GraspChoice g;
+    g.point = g.normal = Eigen::Vector3d::Zero(); // the moment shows the pose and count, not these
     g.selected = 7;
     b.grasp = g;
     c.call.name = "rotate_part";

@@ -152,8 +152,8 @@ private Q_SLOTS:
     QVERIFY(parseJsonOrDiscarded<nlohmann::ordered_json>(deepJson(100000).toStdString()).is_discarded());
     QVERIFY(t.elapsed() < 2000);
     // Brackets inside strings, escaped quotes included, are not nesting.
-    const std::string text =
-        "{\"a\\\"[[[\": \"" + std::string(2000, '[') + "\", \"b\": " + deepJson(500).toStdString() + "}";
+    const std::string text = "{\"a\\\"[[[\": \"" + std::string(2000, '[') +
+                             "\", \"b\": " + deepJson(500).toStdString() + "}";
     QCOMPARE(parseJson(text)["a\"[[["].get<std::string>().size(), std::size_t(2000));
     QCOMPARE(jsonNestingDepth(deepJson(512).toStdString()), std::size_t(512));
   }
@@ -276,10 +276,10 @@ private Q_SLOTS:
       write(dir.filePath(name), bytes);
       return errorOf([&] { sim::loadMesh(dir.filePath(name).toStdString()); });
     };
-    const QByteArray asciiFaces =
-        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-        "element face 10000000\nproperty list uchar int vertex_indices\nend_header\n"
-        "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 2 1\n";
+    const QByteArray
+        asciiFaces = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                     "element face 10000000\nproperty list uchar int vertex_indices\nend_header\n"
+                     "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 2 1\n";
     QString e = refusal("faces.ply", asciiFaces);
     QVERIFY2(e.contains("faces.ply") && e.contains("10000000 face items"), qPrintable(e));
     QByteArray binary = "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\n"

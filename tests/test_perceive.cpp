@@ -21,7 +21,7 @@ struct Run {
   QByteArray out, err;
 };
 
-Run adarpg(const QStringList& args) {
+Run runAdarpg(const QStringList& args) {
   QProcess p;
   p.start(qEnvironmentVariable("ADARPG_BIN"), args);
   Run r;
@@ -54,7 +54,7 @@ private Q_SLOTS:
 
   void describesGroundsAndScoresAFrameFolder() {
     const QString out = tmp_.filePath("record");
-    const Run r = adarpg({"perceive", "--frame", frame_, "--instruction", "open the bottle", "--out", out, "--json"});
+    const Run r = runAdarpg({"perceive", "--frame", frame_, "--instruction", "open the bottle", "--out", out, "--json"});
     QVERIFY2(r.status == 0, r.err.constData());
     const QJsonObject j = onlyObject(r.out);
     QVERIFY2(!j.isEmpty(), r.out.constData());
@@ -72,7 +72,7 @@ private Q_SLOTS:
   }
 
   void givenDescriptionSkipsTheReasoner() {
-    const Run r = adarpg({"perceive", "--frame", frame_, "--description", "the round cap on top of the bottle"});
+    const Run r = runAdarpg({"perceive", "--frame", frame_, "--description", "the round cap on top of the bottle"});
     QVERIFY2(r.status == 0, r.err.constData());
     QVERIFY2(r.out.contains("part cloud: ") && r.out.contains("affordance: mean"), r.out.constData());
   }
@@ -82,14 +82,14 @@ private Q_SLOTS:
     writeFrameFolder(sim::SimScene("bottle", 1).camera().capture(), broken.toStdString());
     QVERIFY(QFile::remove(broken + "/depth.png"));
     const QString out = tmp_.filePath("not-written");
-    const Run r = adarpg({"perceive", "--frame", broken, "--description", "the cap", "--out", out});
+    const Run r = runAdarpg({"perceive", "--frame", broken, "--description", "the cap", "--out", out});
     QCOMPARE(r.status, 2);
     QVERIFY2(r.err.contains("frame") && r.err.contains("depth.png"), r.err.constData());
     QVERIFY(!QFile::exists(out));
   }
 
   void needsADescriptionOrAnInstruction() {
-    const Run r = adarpg({"perceive", "--frame", frame_});
+    const Run r = runAdarpg({"perceive", "--frame", frame_});
     QCOMPARE(r.status, 2);
     QVERIFY2(r.err.contains("--description"), r.err.constData());
   }

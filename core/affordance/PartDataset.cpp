@@ -340,8 +340,8 @@ std::vector<LabelledPart> loadDataset(const std::string& dirPath) {
   QStringList files;
   QFile idx(dir.filePath("index.json"));
   if (pathExists(idx.fileName().toStdString())) {
-    const std::string text =
-        readRegularFile(idx.fileName().toStdString(), kMaxJsonFileBytes, "a part set's index", "dataset");
+    const std::string text = readRegularFile(idx.fileName().toStdString(), kMaxJsonFileBytes, "a part set's index",
+                                             "dataset");
     json j;
     try {
       j = parseJson(text);

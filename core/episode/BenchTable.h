@@ -29,7 +29,7 @@ struct BenchJob {
   int index = 0;
   /// Appended to this job's worker arguments after the pool's own (bench --objects: the
   /// object file and the variant of this row).
-  std::vector<std::string> args;
+  std::vector<std::string> args = {};
 };
 
 /// The episodes of `s`'s shard, task-major. Throws adarpg::Error("config", ...) for no tasks,

@@ -192,9 +192,9 @@ EpisodeRecord readEpisodeFolder(const std::string& dirPath) {
   const QDir dir(QString::fromStdString(dirPath));
   if (!dir.exists()) throw Error("record", "no record folder " + dirPath);
   const QString manifestPath = dir.filePath("manifest.json");
-  EpisodeRecord r =
-      episodeFromJson(readRegularFile(manifestPath.toStdString(), kMaxJsonFileBytes, "a record manifest", "record"),
-                      manifestPath.toStdString());
+  EpisodeRecord r = episodeFromJson(
+      readRegularFile(manifestPath.toStdString(), kMaxJsonFileBytes, "a record manifest", "record"),
+      manifestPath.toStdString());
   // An image the record does not have (an episode that ended before capture) is absent; one
   // that is there but does not decode is a damaged record, not an empty frame.
   const auto loadIfPresent = [&](const char* name, QImage& img) {

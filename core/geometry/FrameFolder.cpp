@@ -142,8 +142,9 @@ void writeFrameFolder(const Frame& f, const std::string& dirIn) {
   for (int v = 0; v < f.height; ++v)
     for (int u = 0; u < f.width; ++u) {
       const float d = f.depth[std::size_t(v) * f.width + u];
-      depth.at<std::uint16_t>(v, u) =
-          std::isfinite(d) && d > 0 ? std::uint16_t(std::min(65535.0f, std::round(d * 1000))) : 0;
+      depth.at<std::uint16_t>(v, u) = std::isfinite(d) && d > 0
+                                          ? std::uint16_t(std::min(65535.0f, std::round(d * 1000)))
+                                          : 0;
     }
   if (!cv::imwrite(dir.filePath("rgb.png").toStdString(), bgr) ||
       !cv::imwrite(dir.filePath("depth.png").toStdString(), depth))

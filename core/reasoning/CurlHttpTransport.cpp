@@ -144,10 +144,10 @@ public:
       response.failureText = "cancelled";
     } else if (t.tooLarge) {
       response.failure = HttpResponse::Failure::TooLarge;
-      response.failureText =
-          t.headerBytes > kMaxHeaderBytes
-              ? "the reply's headers are larger than " + std::to_string(kMaxHeaderBytes >> 20) + " MiB"
-              : "the reply is larger than " + std::to_string(req.maxResponseBytes >> 20) + " MiB";
+      response.failureText = t.headerBytes > kMaxHeaderBytes
+                                 ? "the reply's headers are larger than " + std::to_string(kMaxHeaderBytes >> 20) +
+                                       " MiB"
+                                 : "the reply is larger than " + std::to_string(req.maxResponseBytes >> 20) + " MiB";
     } else {
       response.failure = classify(code);
       response.failureText = errorText[0] ? errorText : curl_easy_strerror(code);

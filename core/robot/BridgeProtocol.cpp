@@ -105,8 +105,7 @@ Frame frameFromParts(const json& h, const std::vector<std::string>& planes) {
   const std::size_t pixels = std::size_t(f.width) * std::size_t(f.height);
   for (std::size_t i = 0; i < planes.size(); ++i) {
     const json& d = h["planes"][i];
-    if (!d.is_object() || !d.contains("name") || !d["name"].is_string() || !d.contains("type") ||
-        !d["type"].is_string())
+    if (!d.is_object() || !d.contains("name") || !d["name"].is_string() || !d.contains("type") || !d["type"].is_string())
       throw Error("robot", "capture plane " + std::to_string(i) + " has no name or type");
     const std::string name = d["name"].get<std::string>(), type = d["type"].get<std::string>();
     const int channels = d.value("channels", 1);

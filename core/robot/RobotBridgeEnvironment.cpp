@@ -198,8 +198,7 @@ struct RobotBridgeEnvironment::Impl {
   std::string preflight(const Pose* target) {
     if (target) {
       const Eigen::Vector3d& p = target->position;
-      if (!p.allFinite() || (p.array() < opt.workspaceMin.array()).any() ||
-          (p.array() > opt.workspaceMax.array()).any())
+      if (!p.allFinite() || (p.array() < opt.workspaceMin.array()).any() || (p.array() > opt.workspaceMax.array()).any())
         return "refused by the client: target (" + fmt(p.x()) + ", " + fmt(p.y()) + ", " + fmt(p.z()) +
                ") is outside the workspace box";
     }

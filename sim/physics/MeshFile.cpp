@@ -69,8 +69,7 @@ std::shared_ptr<const TriangleMesh> read(const QFileInfo& info) {
   const QString ext = info.suffix().toLower();
   // Only a regular file of bounded size whose header its size can hold reaches VTK.
   std::uint64_t size = 0;
-  const std::string head =
-      readRegularFileStart(path, kMaxMeshFileBytes, kMeshHeadBytes, "a mesh file", "object", &size);
+  const std::string head = readRegularFileStart(path, kMaxMeshFileBytes, kMeshHeadBytes, "a mesh file", "object", &size);
   checkMeshHeader(path, ext.toStdString(), head, size);
   vtkSmartPointer<vtkPolyDataAlgorithm> reader;
   if (ext == "obj") {

@@ -1,5 +1,5 @@
 #include "widgets/annotate/AnnotationView.h"
-#include "widgets/VtkView.h"
+#include "widgets/views/VtkView.h"
 
 #include "core/affordance/AnnotationSession.h"
 #include "core/affordance/BoxFit.h"

@@ -1,7 +1,7 @@
 #include "widgets/annotate/AnnotationWorkbench.h"
 #include "widgets/annotate/AnnotationDocument.h"
 #include "widgets/annotate/AnnotationView.h"
-#include "widgets/VtkView.h"
+#include "widgets/views/VtkView.h"
 
 #include "core/affordance/BoxFit.h"
 #include "core/affordance/DatasetFolder.h"
