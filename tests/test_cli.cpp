@@ -263,7 +263,7 @@ private Q_SLOTS:
     const Run broken = adarpg({"object", "check", sidecar});
     QCOMPARE(broken.status, 2);
     QVERIFY2(broken.err.contains(sidecar.toUtf8() + ": urdf: ") &&
-                 broken.err.contains("link 'door' collision: mesh 'textured_objs/original-1.obj' not found"),
+                 broken.err.contains("link 'door' visual: mesh 'textured_objs/original-1.obj' not found"),
              broken.err.constData());
   }
 };

@@ -83,8 +83,35 @@ std::vector<Box> OracleGrounder::ground(const Frame& frame, const std::string& t
     throw Error("ground", "the oracle grounder needs simulator link ids, and this frame has none");
   if (!parts_.empty()) {
     const int k = namedPart(text, parts_);
-    if (k < 0) return {};
-    const std::string& link = parts_[std::size_t(k)].link;
+    std::string link = k < 0 ? std::string() : parts_[std::size_t(k)].link;
+    // The object's other links ("the body of the bottle") may be named too, when the text names
+    // them before any declared part; scene fixtures (the table) never are: only links of the
+    // object that declares the parts count.
+    std::string object;
+    for (const auto& l : frame.labels)
+      for (const auto& d : parts_)
+        if (partOf(l.name) == d.link && l.name.rfind("arm/", 0) != 0) object = l.name.substr(0, l.name.find('/'));
+    const std::string t = words(text);
+    std::size_t linkPos = link.empty() ? std::string::npos : std::string::npos;
+    if (!link.empty()) {
+      const auto& d = parts_[std::size_t(k)];
+      std::vector<std::string> phrases = d.aliases;
+      phrases.push_back(d.name);
+      phrases.push_back(d.kind);
+      phrases.push_back(d.link);
+      for (const auto& phrase : phrases)
+        if (const std::string w = words(phrase); w.size() > 2) linkPos = std::min(linkPos, t.find(w));
+    }
+    for (const auto& l : frame.labels) {
+      if (object.empty() || l.name.rfind(object + "/", 0) != 0) continue;
+      const std::string w = words(partOf(l.name));
+      const auto pos = w.size() > 2 ? t.find(w) : std::string::npos;
+      if (pos < linkPos) {
+        linkPos = pos;
+        link = partOf(l.name);
+      }
+    }
+    if (link.empty()) return {};
     for (const auto& l : frame.labels) {
       if (l.name.rfind("arm/", 0) == 0 || partOf(l.name) != link) continue;
       const Box b = boxOf(frame, l.id, link);
