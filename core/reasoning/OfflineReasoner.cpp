@@ -144,7 +144,9 @@ void OfflineReasoner::setScene(const std::string& task, const std::vector<Declar
 }
 
 std::string OfflineReasoner::answerTask(const std::string& instruction) const {
-  if (!sceneSet_) return taskOf(instruction);
+  // A scene that names no known task and declares no parts (a captured frame, a robot without a
+  // model of the object) says nothing beyond the instruction: answer by the instruction.
+  if (!sceneSet_ || (!byTask(sceneTask_) && parts_.empty())) return taskOf(instruction);
   return byTask(sceneTask_) ? sceneTask_ : std::string();
 }
 
