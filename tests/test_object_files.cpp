@@ -100,11 +100,11 @@ private Q_SLOTS:
     QTest::addColumn<QString>("expected");
     const std::string d = drawerFile();
     QTest::newRow("malformed JSON") << QString::fromStdString(d.substr(0, 40)) << "malformed JSON";
-    QTest::newRow("missing joint") << QString::fromStdString(
-                                          withReplaced(d,
-                                                       dq("'joint': {'name': 'slide', 'type': 'prismatic', 'parent': "
-                                                          "'cabinet', 'axis': [0, -1, 0], 'lower': 0, 'upper': 0.2}"),
-                                                       dq("'note': 1")))
+    QTest::newRow("missing joint") << QString::fromStdString(withReplaced(
+                                          d,
+                                          dq("],\n     'joint': {'name': 'slide', 'type': 'prismatic', "
+                                             "'parent': 'cabinet', 'axis': [0, -1, 0], 'lower': 0, 'upper': 0.2}"),
+                                          "]"))
                                    << "links[1].joint: missing";
     QTest::newRow("negative limit") << QString::fromStdString(withReplaced(d, dq("'lower': 0, 'upper': 0.2"),
                                                                            dq("'lower': 0.1, 'upper': -0.2")))
