@@ -1,6 +1,7 @@
 // Annotation by a person, without the console: the box fit, the session's edits and their
 // undo, part sets grown one part at a time, URDF links sampled into parts, the command line,
 // and every kind of bad input.
+#include "tests/AdarpgRun.h"
 #include "tests/AnnotationClouds.h"
 
 #include "core/affordance/AnnotationSession.h"
@@ -21,7 +22,11 @@
 
 using namespace adarpg;
 
+using adarpg::testfix::Run;
+
 namespace {
+
+Run runAdarpg(const QStringList& args) { return adarpg::testfix::runAdarpg(args, 120000); }
 
 void writeFile(const QString& path, const QByteArray& bytes) {
   QFile f(path);
@@ -54,22 +59,6 @@ LabelledPart partOf(PartCloud cloud) {
   LabelledPart p;
   p.cloud = std::move(cloud);
   return p;
-}
-
-struct Run {
-  int status = -1;
-  QByteArray out, err;
-};
-
-Run runAdarpg(const QStringList& args) {
-  QProcess p;
-  p.start(qEnvironmentVariable("ADARPG_BIN"), args);
-  Run r;
-  if (!p.waitForFinished(120000)) return r;
-  r.status = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-  r.out = p.readAllStandardOutput();
-  r.err = p.readAllStandardError();
-  return r;
 }
 
 QByteArray bytes(const QString& path) {

@@ -1,5 +1,6 @@
 // The command-line contract of docs/cli.md, through the real `adarpg` binary: one JSON object
 // on stdout with --json, errors on stderr with a non-zero status.
+#include "tests/AdarpgRun.h"
 #include <QCryptographicHash>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -13,23 +14,10 @@
 
 #include <cstdio>
 
+using adarpg::testfix::Run;
+using adarpg::testfix::runAdarpg;
+
 namespace {
-
-struct Run {
-  int status = -1;
-  QByteArray out, err;
-};
-
-Run adarpg(const QStringList& args) {
-  QProcess p;
-  p.start(qEnvironmentVariable("ADARPG_BIN"), args);
-  Run r;
-  if (!p.waitForFinished(300000)) return r;
-  r.status = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-  r.out = p.readAllStandardOutput();
-  r.err = p.readAllStandardError();
-  return r;
-}
 
 QJsonObject onlyObject(const QByteArray& out) {
   QJsonParseError e{};
@@ -68,7 +56,7 @@ class TestCli : public QObject {
   Q_OBJECT
 private Q_SLOTS:
   void helpAndReferenceListTheSameCommands() {
-    const Run help = adarpg({"--help"});
+    const Run help = runAdarpg({"--help"});
     QCOMPARE(help.status, 0);
     QStringList listed = commandsOfUsage(help.out);
     QVERIFY2(listed.contains("episode") && listed.contains("affordance train"), help.out.constData());
@@ -80,13 +68,13 @@ private Q_SLOTS:
     // Compared as text, so a failure names the command one side lacks.
     QCOMPARE(documented.join(QStringLiteral(", ")), listed.join(QStringLiteral(", ")));
     // With no command the usage goes to stderr, as a usage error.
-    const Run none = adarpg({});
+    const Run none = runAdarpg({});
     QCOMPARE(none.status, 2);
     QCOMPARE(commandsOfUsage(none.err), listed);
   }
 
   void versionIsTheProjectVersion() {
-    const Run r = adarpg({"--version"});
+    const Run r = runAdarpg({"--version"});
     QCOMPARE(r.status, 0);
     QCOMPARE(QString::fromUtf8(r.out), QStringLiteral("adarpg " ADARPG_PROJECT_VERSION "\n"));
     QVERIFY(r.err.isEmpty());
@@ -94,7 +82,7 @@ private Q_SLOTS:
 
   void episodePrintsOneJsonObject() {
     QTemporaryDir dir;
-    const Run r = adarpg({"episode", "--task", "bottle", "--seed", "3", "--json", "--out", dir.filePath("ep")});
+    const Run r = runAdarpg({"episode", "--task", "bottle", "--seed", "3", "--json", "--out", dir.filePath("ep")});
     QCOMPARE(r.status, 0);
     const QJsonObject j = onlyObject(r.out);
     QVERIFY2(!j.isEmpty(), r.out.left(300).constData());
@@ -108,27 +96,27 @@ private Q_SLOTS:
   }
 
   void couldNotRunIsAnErrorOnStderr() {
-    const Run unknown = adarpg({"episode", "--task", "toaster", "--json"});
+    const Run unknown = runAdarpg({"episode", "--task", "toaster", "--json"});
     QVERIFY(unknown.status != 0);
     QVERIFY(unknown.out.trimmed().isEmpty());
     QVERIFY(unknown.err.contains("toaster"));
-    const Run badSeed = adarpg({"episode", "--seed", "minus one"});
+    const Run badSeed = runAdarpg({"episode", "--seed", "minus one"});
     QVERIFY(badSeed.status != 0);
     QVERIFY(badSeed.err.contains("--seed"));
-    const Run unavailable = adarpg({"episode", "--grounder", "torchscript"});
+    const Run unavailable = runAdarpg({"episode", "--grounder", "torchscript"});
     QVERIFY(unavailable.status != 0);
     QVERIFY(unavailable.err.contains("torchscript"));
     // The TorchScript backend names the model file it cannot read, and checks its thresholds.
-    const Run noModel = adarpg({"episode", "--grounder", "torchscript", "--bert-vocab", "/nonexistent/vocab.txt"});
+    const Run noModel = runAdarpg({"episode", "--grounder", "torchscript", "--bert-vocab", "/nonexistent/vocab.txt"});
     QVERIFY(noModel.status != 0);
     QVERIFY2(noModel.err.contains("/nonexistent/vocab.txt"), noModel.err.constData());
-    const Run badThreshold = adarpg({"episode", "--grounder", "torchscript", "--box-threshold", "1.5"});
+    const Run badThreshold = runAdarpg({"episode", "--grounder", "torchscript", "--box-threshold", "1.5"});
     QCOMPARE(badThreshold.status, 2);
     QVERIFY(badThreshold.err.contains("--box-threshold"));
   }
 
   void benchLoadsTheAffordanceWeightsItIsGiven() {
-    const Run missing = adarpg(
+    const Run missing = runAdarpg(
         {"bench", "--tasks", "bottle", "--episodes", "1", "--affordance-weights", "/nonexistent/weights.pt", "--json"});
     QCOMPARE(missing.status, 2);
     QVERIFY2(missing.err.contains("/nonexistent/weights.pt"), missing.err.constData());
@@ -139,7 +127,7 @@ private Q_SLOTS:
     QFile f(weights);
     QVERIFY(f.open(QIODevice::ReadOnly));
     const QString sha = QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha256).toHex();
-    const Run r = adarpg(
+    const Run r = runAdarpg(
         {"bench", "--tasks", "bottle", "--episodes", "1", "--workers", "1", "--affordance-weights", weights, "--json"});
     QCOMPARE(r.status, 0);
     const QJsonObject backends = onlyObject(r.out)["backends"].toObject();
@@ -184,41 +172,41 @@ private Q_SLOTS:
     QVERIFY(f.open(QIODevice::WriteOnly));
     f.write("grasp_part()\nimport os\n");
     f.close();
-    const Run r = adarpg({"policy", "check", f.fileName(), "--json"});
+    const Run r = runAdarpg({"policy", "check", f.fileName(), "--json"});
     QVERIFY(r.status != 0);
     const QJsonObject j = onlyObject(r.out);
     QCOMPARE(j["ok"].toBool(true), false);
     QCOMPARE(j["errors"].toArray().at(0).toObject()["line"].toInt(), 2);
 
     // A file no policy could be, or one that never ends, is refused before it fills the memory.
-    const Run endless = adarpg({"policy", "check", "/dev/zero", "--json"});
+    const Run endless = runAdarpg({"policy", "check", "/dev/zero", "--json"});
     QCOMPARE(endless.status, 2);
     QVERIFY2(endless.err.contains("larger than 1 MiB"), endless.err.constData());
   }
 
   void affordanceCommands() {
     QTemporaryDir dir;
-    const Run gen = adarpg({"affordance", "generate", "--out", dir.filePath("parts"), "--views", "0", "--json"});
+    const Run gen = runAdarpg({"affordance", "generate", "--out", dir.filePath("parts"), "--views", "0", "--json"});
     QCOMPARE(gen.status, 0);
     const QJsonObject g = onlyObject(gen.out);
     QCOMPARE(g["parts"].toInt(), 124);
     QCOMPARE(g["samples"].toInt(), 124);
     QVERIFY(QFile::exists(dir.filePath("parts/index.json")) && QFile::exists(dir.filePath("parts/0123.ply")));
-    const Run missing = adarpg({"affordance", "eval", "--weights", dir.filePath("none.pt"), "--json"});
+    const Run missing = runAdarpg({"affordance", "eval", "--weights", dir.filePath("none.pt"), "--json"});
     QVERIFY(missing.status != 0);
     QVERIFY(missing.out.trimmed().isEmpty());
     QVERIFY(missing.err.contains("none.pt"));
-    const Run full = adarpg(
+    const Run full = runAdarpg(
         {"episode", "--task", "bottle", "--variant", "full", "--affordance-weights", dir.filePath("none.pt")});
     QVERIFY(full.status != 0);
     QVERIFY(full.err.contains("none.pt"));
-    const Run noOut = adarpg({"affordance", "generate"});
+    const Run noOut = runAdarpg({"affordance", "generate"});
     QVERIFY(noOut.status != 0);
     QVERIFY(noOut.err.contains("--out"));
   }
 
   void simCheckReportsARate() {
-    const Run r = adarpg({"sim-check", "--task", "bottle", "--policy", "naive", "--episodes", "2", "--json"});
+    const Run r = runAdarpg({"sim-check", "--task", "bottle", "--policy", "naive", "--episodes", "2", "--json"});
     QCOMPARE(r.status, 0);
     const QJsonObject j = onlyObject(r.out);
     QCOMPARE(j["episodes"].toInt(), 2);
@@ -230,12 +218,12 @@ private Q_SLOTS:
   void objectExportThenCheckAndEpisode() {
     QTemporaryDir tmp;
     const QString dir = tmp.filePath("door2");
-    const Run exported = adarpg({"object", "export", "--task", "door", "--seed", "2", "--out", dir, "--json"});
+    const Run exported = runAdarpg({"object", "export", "--task", "door", "--seed", "2", "--out", dir, "--json"});
     QCOMPARE(exported.status, 0);
     const QString sidecar = onlyObject(exported.out)["sidecar"].toString();
     QVERIFY(QFile::exists(sidecar));
 
-    const Run checked = adarpg({"object", "check", sidecar, "--json"});
+    const Run checked = runAdarpg({"object", "check", sidecar, "--json"});
     QCOMPARE(checked.status, 0);
     const QJsonObject j = onlyObject(checked.out);
     QCOMPARE(j["task"].toString(), QString("door"));
@@ -244,23 +232,23 @@ private Q_SLOTS:
 
     // An episode on the exported object names it in its record, so replay rebuilds it.
     const QString record = tmp.filePath("record");
-    const Run ep = adarpg({"episode", "--object", sidecar, "--seed", "2", "--grounder", "oracle", "--variant",
-                           "no-affordance", "--out", record, "--json"});
+    const Run ep = runAdarpg({"episode", "--object", sidecar, "--seed", "2", "--grounder", "oracle", "--variant",
+                              "no-affordance", "--out", record, "--json"});
     QCOMPARE(ep.status, 0);
     QCOMPARE(onlyObject(ep.out)["configuration"].toObject()["object"].toString(), QFileInfo(sidecar).absoluteFilePath());
-    const Run replayed = adarpg({"replay", record, "--json"});
+    const Run replayed = runAdarpg({"replay", record, "--json"});
     QVERIFY2(replayed.status == 0, replayed.err.constData());
 
     // The benchmark runs only the object's task, and names the file in its configuration.
-    const Run bench = adarpg({"bench", "--object", sidecar, "--episodes", "1", "--workers", "1", "--grounder", "oracle",
-                              "--variant", "no-affordance", "--json"});
+    const Run bench = runAdarpg({"bench", "--object", sidecar, "--episodes", "1", "--workers", "1", "--grounder",
+                                 "oracle", "--variant", "no-affordance", "--json"});
     QVERIFY2(bench.status == 0, bench.err.constData());
     const QJsonObject table = onlyObject(bench.out);
     QCOMPARE(table["tasks"].toObject().keys(), QStringList{"door"});
     QCOMPARE(table["backends"].toObject()["object"].toString(), QFileInfo(sidecar).absoluteFilePath());
 
     QFile::remove(dir + "/textured_objs/original-1.obj");
-    const Run broken = adarpg({"object", "check", sidecar});
+    const Run broken = runAdarpg({"object", "check", sidecar});
     QCOMPARE(broken.status, 2);
     QVERIFY2(broken.err.contains(sidecar.toUtf8() + ": urdf: ") &&
                  broken.err.contains("link 'door' visual: mesh 'textured_objs/original-1.obj' not found"),

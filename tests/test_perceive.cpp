@@ -1,6 +1,7 @@
 // `adarpg perceive` through the real binary: a simulator render written as a frame folder is
 // described, grounded, segmented, lifted and scored, and the record folder holds the overlay,
 // the part cloud and the scores; a broken folder is refused, naming the file.
+#include "tests/AdarpgRun.h"
 #include "sim/SimScene.h"
 #include "core/geometry/FrameFolder.h"
 
@@ -14,23 +15,10 @@
 
 using namespace adarpg;
 
+using adarpg::testfix::Run;
+using adarpg::testfix::runAdarpg;
+
 namespace {
-
-struct Run {
-  int status = -1;
-  QByteArray out, err;
-};
-
-Run runAdarpg(const QStringList& args) {
-  QProcess p;
-  p.start(qEnvironmentVariable("ADARPG_BIN"), args);
-  Run r;
-  if (!p.waitForFinished(300000)) return r;
-  r.status = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-  r.out = p.readAllStandardOutput();
-  r.err = p.readAllStandardError();
-  return r;
-}
 
 QJsonObject onlyObject(const QByteArray& out) {
   const QJsonDocument d = QJsonDocument::fromJson(out.trimmed());
