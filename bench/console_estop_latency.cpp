@@ -22,6 +22,7 @@
 #include <QTest>
 
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 
 using namespace adarpg;
