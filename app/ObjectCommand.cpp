@@ -7,6 +7,8 @@
 #include <QCommandLineParser>
 #include <nlohmann/json.hpp>
 
+#include <QString>
+#include <cstdio>
 #include <iostream>
 
 namespace adarpg::cli {
@@ -23,27 +25,56 @@ int runObjectCheck(const QStringList& args) {
   const std::string file = p.positionalArguments().front().toStdString();
   try {
     const sim::ObjectSummary object = sim::inspectObjectFile(file, seed);
+    auto vec = [](const Eigen::Vector3d& v) { return nlohmann::json{v.x(), v.y(), v.z()}; };
     nlohmann::json parts = nlohmann::json::array();
     for (const auto& part : object.parts)
       parts.push_back({{"link", part.link},
                        {"kind", part.kind},
                        {"surface", part.surface},
-                       {"size_m", {part.size.x(), part.size.y(), part.size.z()}}});
-    const nlohmann::json out = {{"file", file},
-                                {"seed", seed},
-                                {"task", object.task},
-                                {"instruction", object.instruction},
-                                {"parts", parts},
-                                {"mechanism", object.mechanism},
-                                {"success_at_rest", object.successAtRest}};
+                       {"size_m", vec(part.size)},
+                       {"surface_centre", vec(part.surfaceCentre)},
+                       {"surface_normal", vec(part.surfaceNormal)},
+                       {"pixels", part.pixels},
+                       {"in_view", part.pixels > 0},
+                       {"reachable", part.reachable}});
+    nlohmann::json masses = nlohmann::json::object();
+    for (const auto& [link, kg] : object.masses) masses[link] = kg;
+    const nlohmann::json out = {
+        {"file", file},
+        {"seed", seed},
+        {"task", object.task},
+        {"instruction", object.instruction},
+        {"parts", parts},
+        {"world_bounds", {{"min", vec(object.worldBounds.min())}, {"max", vec(object.worldBounds.max())}}},
+        {"masses_kg", masses},
+        {"mechanism", object.mechanism},
+        {"success_at_rest", object.successAtRest}};
     if (p.isSet("json")) {
       std::cout << out.dump() << std::endl;
     } else {
-      std::cout << file << ": task " << object.task << " (\"" << object.instruction << "\"), seed " << seed << "\n";
-      for (const auto& part : object.parts)
-        std::cout << "  part " << part.link << ": " << part.kind << ", surface " << part.surface << ", size "
-                  << part.size.x() << " x " << part.size.y() << " x " << part.size.z() << " m\n";
-      std::cout << "  " << object.mechanism << "\n";
+      const auto& b = object.worldBounds;
+      std::printf("%s: task %s (\"%s\"), seed %llu\n", file.c_str(), object.task.c_str(), object.instruction.c_str(),
+                  static_cast<unsigned long long>(seed));
+      std::printf("  stands in x %.3f..%.3f, y %.3f..%.3f, z %.3f..%.3f m (the arm's base is at the origin)\n",
+                  b.min().x(), b.max().x(), b.min().y(), b.max().y(), b.min().z(), b.max().z());
+      std::string massLine;
+      for (const auto& [link, kg] : object.masses)
+        massLine += " " + link + "=" + QString::number(kg, 'g', 3).toStdString();
+      std::printf("  masses (kg):%s\n", massLine.c_str());
+      for (const auto& part : object.parts) {
+        std::printf("  part %s: %s, surface %s, size %.3f x %.3f x %.3f m, surface centre (%.3f, %.3f, %.3f) facing "
+                    "(%.2f, %.2f, %.2f)\n",
+                    part.link.c_str(), part.kind.c_str(), part.surface.c_str(), part.size.x(), part.size.y(),
+                    part.size.z(), part.surfaceCentre.x(), part.surfaceCentre.y(), part.surfaceCentre.z(),
+                    part.surfaceNormal.x(), part.surfaceNormal.y(), part.surfaceNormal.z());
+        std::printf("    %s; %s\n",
+                    part.pixels > 0 ? ("in view (" + std::to_string(part.pixels) + " pixels)").c_str()
+                                    : "NOT in view: set 'look_at' / 'camera', or check 'pose'",
+                    part.reachable ? "reachable from the arm"
+                                   : "NOT reachable against its surface: move it nearer with 'pose.xyz', or check "
+                                     "'surface'");
+      }
+      std::printf("  %s\n", object.mechanism.c_str());
     }
     if (object.successAtRest) {
       std::cerr << "adarpg: object: " << file << ": success: the check holds before anything moved\n";

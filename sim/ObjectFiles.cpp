@@ -2,21 +2,56 @@
 #include "core/common/Error.h"
 #include "sim/objects/DeclaredObject.h"
 #include "sim/objects/ObjectExport.h"
+#include "sim/SimScene.h"
+#include "sim/arm/SimArm.h"
+#include "sim/objects/ArticulatedObject.h"
 #include "sim/physics/World.h"
+#include "sim/render/Visuals.h"
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
 
 #include <QDir>
+#include <algorithm>
 
 namespace adarpg::sim {
 
 ObjectSummary inspectObjectFile(const std::string& path, std::uint64_t seed) {
-  World world;
-  DeclaredObject object(world, readObjectFile(path), path, seed);
+  SceneOptions options;
+  options.objectFile = path;
+  SimScene scene("", seed, options);
+  ArticulatedObject& object = scene.object();
   ObjectSummary s;
   s.task = object.task();
   s.instruction = object.instruction();
   s.mechanism = object.mechanismSummary();
-  for (const auto& part : object.parts())
-    s.parts.push_back({part.link, part.kind, part.surface, object.partGeometry(part.link).localBox.sizes()});
+  const Body& body = scene.world().body(object.task());
+  for (const auto& [link, index] : body.linkIndex) {
+    const std::int32_t id = body.visualIds[std::size_t(index + 1)];
+    if (id < 0) continue;
+    const Eigen::Isometry3d T = scene.world().visualPose(id);
+    for (const auto& shape : scene.world().visuals()[std::size_t(id)].shapes) {
+      const Eigen::AlignedBox3d b = boundsInLink(shape);
+      for (int k = 0; k < 8; ++k) s.worldBounds.extend(T * b.corner(Eigen::AlignedBox3d::CornerType(k)));
+    }
+  }
+  std::vector<std::pair<int, std::string>> byIndex;
+  for (const auto& [link, index] : body.linkIndex) byIndex.emplace_back(index, link);
+  std::sort(byIndex.begin(), byIndex.end());
+  for (const auto& [index, link] : byIndex)
+    s.masses.emplace_back(link, index < 0 ? body.mb->getBaseMass() : body.mb->getLinkMass(index));
+  const Frame frame = scene.camera().capture();
+  auto& arm = static_cast<SimArm&>(scene.arm());
+  for (const auto& part : object.parts()) {
+    const PartGeometry g = object.partGeometry(part.link);
+    ObjectSummary::Part p{part.link, part.kind, part.surface, g.localBox.sizes()};
+    p.surfaceNormal = g.worldNormal();
+    p.surfaceCentre = g.T_world_link * (g.localBox.center() + g.surfaceNormal.cwiseProduct(g.localBox.sizes() / 2));
+    for (const auto& label : frame.labels)
+      if (label.name == object.task() + "/" + part.link)
+        p.pixels += int(std::count(frame.linkIds.begin(), frame.linkIds.end(), label.id));
+    p.reachable = arm.reachesAgainst(p.surfaceCentre, p.surfaceNormal);
+    s.parts.push_back(p);
+  }
   s.successAtRest = object.judge().success;
   return s;
 }

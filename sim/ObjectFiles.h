@@ -2,8 +2,10 @@
 /// Object files from outside the simulator's own code: checking one, and exporting a task's
 /// object as a PartNet-Mobility-style folder (sim/objects/ObjectExport.h).
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace adarpg::sim {
@@ -11,15 +13,23 @@ namespace adarpg::sim {
 struct ObjectSummary {
   struct Part {
     std::string link, kind, surface;
-    Eigen::Vector3d size = Eigen::Vector3d::Zero(); ///< bounding box in the link frame, metres
+    Eigen::Vector3d size = Eigen::Vector3d::Zero();          ///< bounding box in the link frame, metres
+    Eigen::Vector3d surfaceCentre = Eigen::Vector3d::Zero(); ///< its affordance surface's centre, world frame
+    Eigen::Vector3d surfaceNormal = Eigen::Vector3d::Zero(); ///< that surface's outward normal, world frame
+    int pixels = 0;                                          ///< how many of the scene camera's pixels show it
+    bool reachable = false; ///< the arm reaches that centre, approaching against the normal
   };
   std::string task, instruction, mechanism;
   std::vector<Part> parts;
-  bool successAtRest = false; ///< the success check already holds: a broken file
+  Eigen::AlignedBox3d worldBounds;                    ///< the object's visual bounds as it stands
+  std::vector<std::pair<std::string, double>> masses; ///< kg per link, base first
+  bool successAtRest = false;                         ///< the success check already holds: a broken file
 };
 
-/// Builds the object file at `path` for `seed` in a world of its own and describes it. Throws
-/// adarpg::Error("object", "<file>: <field>: <problem>") when the file is refused.
+/// Builds the object file at `path` for `seed` in the scene it runs in (arm, table, camera)
+/// and describes it: its parts, where they stand, whether the camera sees them and the arm
+/// reaches them, its masses. Throws adarpg::Error("object", "<file>: <field>: <problem>") when
+/// the file is refused.
 ObjectSummary inspectObjectFile(const std::string& path, std::uint64_t seed);
 
 /// Writes `task`'s embedded object for `seed` to the folder `dir` (mobility.urdf,

@@ -333,6 +333,24 @@ MotionResult SimArm::moveFree(const Pose& target, double maxSeconds) {
   return d->jointMotion(*q1, maxSeconds, goal);
 }
 
+bool SimArm::reachesAgainst(const Eigen::Vector3d& point, const Eigen::Vector3d& normal) const {
+  const Eigen::Vector3d z = -normal.normalized();
+  const Eigen::Vector3d helper = std::abs(z.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
+  Eigen::Matrix3d R;
+  R.col(0) = helper.cross(z).normalized();
+  R.col(1) = z.cross(R.col(0));
+  R.col(2) = z;
+  for (int quarter = 0; quarter < 4; ++quarter) {
+    Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
+    at.linear() = R * Eigen::AngleAxisd(quarter * M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    at.translation() = point;
+    Eigen::Isometry3d before = at;
+    before.translation() = point + 0.10 * normal.normalized();
+    if (d->freeGoal(at) && d->freeGoal(before)) return true;
+  }
+  return false;
+}
+
 Pose SimArm::roomiestRoll(const Pose& target, double symmetry) const {
   const auto q1 = d->freeGoal(toIsometry(target));
   if (!q1) return target;

@@ -45,6 +45,10 @@ public:
   /// The wrist's roll (the last joint, whose axis is the approach axis) nearest the middle of
   /// its range, at the posture a free motion to `target` would end in.
   Pose roomiestRoll(const Pose& target, double symmetry) const override;
+  /// Whether a free motion could put the tool at `point` approaching against `normal` (the
+  /// tool's z along -normal), with the hand turned any of four quarter turns about it, and
+  /// 10 cm back along the normal (the pre-grasp). Plans only; nothing moves.
+  bool reachesAgainst(const Eigen::Vector3d& point, const Eigen::Vector3d& normal) const;
   void setGripper(bool closed) override;
   bool holding() const override;
   void holdHere() override;

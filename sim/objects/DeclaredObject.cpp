@@ -11,6 +11,8 @@
 #include <QFile>
 #include <urdf_model/model.h>
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace adarpg::sim {
@@ -26,6 +28,9 @@ std::string readObjectFile(const std::string& path) {
 }
 
 namespace {
+
+/// Half the scene camera's default vertical field of view (SceneOptions: 45 degrees).
+constexpr double kFramingHalfFov = 22.5 * 3.14159265358979323846 / 180;
 
 /// Bounding box of a link's colliding shapes in the link frame.
 Eigen::AlignedBox3d collidingBounds(const LinkSpec& l) {
@@ -157,12 +162,30 @@ DeclaredObject::DeclaredObject(World& world, const std::string& json, const std:
                                 "' faces down into the table (" + (p.surfaceFrame == "object" ? "object" : "link") +
                                 " frame); name the face a hand reaches, or set 'surface_frame'");
   }
+  frameFirstPart();
   if (!d->mechanism->ruleError().empty()) throw Error("object", source + ": mechanism: " + d->mechanism->ruleError());
   try {
     judge(); // a success check that cannot be evaluated is a broken file, not a failed episode
   } catch (const Error& e) {
     throw Error("object", source + ": success: " + e.what());
   }
+}
+
+void DeclaredObject::frameFirstPart() {
+  ObjectDescription& desc = d->desc;
+  if (!desc.frameLookAt && !desc.frameCamera) return;
+  const FunctionalPart& p = desc.parts.front();
+  const Eigen::Isometry3d T = d->world.linkPose(*d->body, d->body->link(p.link));
+  const Eigen::AlignedBox3d& box = d->partBoxes.at(p.link);
+  if (desc.frameLookAt) desc.lookAt = T * box.center();
+  if (!desc.frameCamera) return;
+  // Facing the part's affordance surface from above and from the side away from the arm's
+  // reach (+y), far enough for the part's box to fill at most 70% of the default 45-degree view.
+  const Eigen::Vector3d normal = T.linear() * surfaceAxis(p.surface);
+  const Eigen::Vector3d direction = (0.7 * normal + Eigen::Vector3d(-0.2, 0.5, 0.5)).normalized();
+  const double radius = 0.5 * box.sizes().norm();
+  const double distance = std::clamp(radius / (0.7 * std::sin(kFramingHalfFov)), 0.45, 1.5);
+  desc.cameraOffset = distance * direction;
 }
 
 DeclaredObject::~DeclaredObject() = default;

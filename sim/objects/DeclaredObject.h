@@ -40,6 +40,7 @@ public:
   const std::string& urdf() const;
 
 private:
+  void frameFirstPart(); ///< aims a sidecar's camera at its first part when the file does not
   struct Impl;
   std::unique_ptr<Impl> d;
 };

@@ -101,6 +101,7 @@ void DescriptionReader::read(const std::string& text) {
     readLinks(j);
     applyJointOverrides(rd_, j, d_.links);
   }
+  d_.lookAt = d_.pose * d_.lookAt;
   readParts(j);
   readMechanism(j);
   if (!j.contains("success") || !j["success"].is_object())
@@ -138,10 +139,14 @@ void DescriptionReader::readPlacement(const Json& j) {
   checkKnownFields(rd_, place, "pose", {"xyz", "yaw", "rpy", "up"});
   d_.pose.translation() = rd_.vec3(place, "xyz", "pose", Eigen::Vector3d(0.5, 0, 0));
   d_.pose.linear() = readOrientation(rd_, place);
-  d_.lookAt = d_.pose * rd_.vec3(j, "look_at", "(document)", Eigen::Vector3d(0, 0, 0.1));
+  // look_at is in the object's frame: turned into the world once the pose is final (readUrdf
+  // moves a sidecar's model onto the table).
+  d_.lookAt = rd_.vec3(j, "look_at", "(document)", Eigen::Vector3d(0, 0, 0.1));
   // Above and in front of the object, looking down at about 64 degrees, clear of the arm.
   d_.cameraOffset = rd_.vec3(j, "camera", "(document)", Eigen::Vector3d(0.22, 0.10, 0.50));
   if (d_.cameraOffset.norm() < 0.1) rd_.fail("camera", "the camera must stand at least 0.1 m from what it looks at");
+  d_.frameLookAt = j.contains("urdf") && !j.contains("look_at");
+  d_.frameCamera = j.contains("urdf") && !j.contains("camera");
 }
 
 void DescriptionReader::readParts(const Json& j) {

@@ -69,6 +69,9 @@ struct ObjectDescription {
   Eigen::AlignedBox3d worldBounds; ///< the model's visual bounds at its start positions, world frame (sidecars)
   Eigen::Vector3d lookAt = Eigen::Vector3d::Zero();
   Eigen::Vector3d cameraOffset = Eigen::Vector3d::Zero();
+  /// A sidecar that leaves out `look_at` / `camera`: the built object frames its first part
+  /// (DeclaredObject), since a model's own origin says nothing about where its parts are.
+  bool frameLookAt = false, frameCamera = false;
   Json success; ///< evaluated at run time by the reader
 };
 
