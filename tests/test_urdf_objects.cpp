@@ -210,6 +210,35 @@ private Q_SLOTS:
     QCOMPARE(meshes, 3);
   }
 
+  void objectCheckFramesThePartAndSaysWhetherTheArmReachesIt() {
+    // A sidecar that names no camera: the camera frames its first part wherever the model
+    // stands; the check reports the bounds, the masses, the pixels and the reach.
+    auto sidecarAt = [](const std::string& xyz) {
+      std::string s = cabinetSidecar();
+      const std::string
+          camera = R"("pose": {"xyz": [0.75, 0, 0], "yaw": 0}, "look_at": [-0.1, 0, 0.2], "camera": [-0.45, 0.1, 0.3],)";
+      const auto at = s.find(camera);
+      if (at == std::string::npos) qFatal("the cabinet sidecar changed");
+      return s.replace(at, camera.size(), "\"pose\": {\"xyz\": [" + xyz + "]},");
+    };
+    QTemporaryDir near, far;
+    const ObjectSummary s = inspectObjectFile(writeCabinet(QDir(near.path()), cabinetUrdf(), sidecarAt("0.6, 0.25, 0")),
+                                              0);
+    QCOMPARE(int(s.parts.size()), 1);
+    QVERIFY2(s.parts[0].pixels > 500, qPrintable(QString("%1 handle pixels").arg(s.parts[0].pixels)));
+    QVERIFY(s.parts[0].reachable);
+    QVERIFY(s.parts[0].surfaceNormal.isApprox(Eigen::Vector3d(-1, 0, 0), 1e-6)); // the drawer faces the arm
+    QVERIFY(std::abs(s.worldBounds.min().z()) < 1e-6);                           // standing on the table
+    QVERIFY(std::abs(s.worldBounds.center().x() - 0.6) < 1e-6 && std::abs(s.worldBounds.center().y() - 0.25) < 1e-6);
+    QCOMPARE(int(s.masses.size()), 4); // base, body, drawer, handle
+    for (std::size_t i = 1; i < s.masses.size(); ++i) QVERIFY2(s.masses[i].second > 0, s.masses[i].first.c_str());
+    // Two metres out the camera still frames it, and the arm does not reach it.
+    const ObjectSummary out = inspectObjectFile(writeCabinet(QDir(far.path()), cabinetUrdf(), sidecarAt("2.0, 0, 0")),
+                                                0);
+    QVERIFY(out.parts[0].pixels > 100);
+    QVERIFY(!out.parts[0].reachable);
+  }
+
   void exportedObjectBehavesAsItsSource_data() {
     QTest::addColumn<QString>("task");
     QTest::addColumn<int>("seed");

@@ -28,8 +28,9 @@ while grasped and not opened and actions < MAX_ACTIONS:
         if rotations == 0 and failures == 1:
             clockwise = not clockwise
             log(f"the cap does not turn this way; trying clockwise={clockwise}")
-    # The more it has turned, the likelier the cap is loose: pull more often.
-    stuck = not turned and rotations > 0
+    # The more it has turned, the likelier the cap is loose: pull more often. A cap that turns
+    # neither way may be a push-fit one: pull it.
+    stuck = not turned and (rotations > 0 or failures == 2)
     if stuck or random() < min(1.0, 0.2 * rotations):
         actions += 1
         if pull_part():
