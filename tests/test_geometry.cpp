@@ -108,6 +108,13 @@ private Q_SLOTS:
       QCOMPARE(QString::fromStdString(e.stage()), QString("lift"));
       QVERIFY(QString(e.what()).contains("empty"));
     }
+    // Two pixels on good depth: the grounder found almost nothing, which is what the message says.
+    try {
+      backProject(f, fullMask(f, 10, 10, 12, 11));
+      QFAIL("two-pixel mask accepted");
+    } catch (const Error& e) {
+      QVERIFY2(QString(e.what()).contains("only 2 pixels") && !QString(e.what()).contains("missing depth"), e.what());
+    }
     std::fill(f.depth.begin(), f.depth.end(), std::numeric_limits<float>::quiet_NaN());
     try {
       backProject(f, fullMask(f, 10, 10, 20, 20));

@@ -36,6 +36,9 @@ PartCloud backProject(const Frame& frame, const Mask& mask, const PartCloudParam
       cloud->push_back(pcl::PointXYZ(float(p.x()), float(p.y()), float(p.z())));
     }
   if (masked == 0) throw Error("lift", "the part mask is empty: nothing to back-project");
+  if (masked < 3)
+    throw Error("lift", "the part mask has only " + std::to_string(masked) + (masked == 1 ? " pixel" : " pixels") +
+                            ": too little of the part was segmented to lift (is it in view and large enough?)");
   if (cloud->size() < 3)
     throw Error("lift", "the part mask covers " + std::to_string(masked) + " pixels but only " +
                             std::to_string(cloud->size()) + " have valid depth: the part lies on missing depth");
