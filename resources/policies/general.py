@@ -66,19 +66,6 @@ def probe(with_push):
 
 def open_from(way):
     moved = 1 + keep_moving(way, 9)
-    regrips = 0
-    while moved < 10 and regrips < 2 and budget_left():
-        # What moved it stopped (a door swung past the wrist's reach, the hand slipped): grip
-        # the part afresh where it stands now and go on.
-        regrips += 1
-        call(release_part())
-        if not grasp(PART, 2):
-            break
-        more = keep_moving(way, 10 - moved)
-        log(f"gripped again ({regrips}): moved {more} more steps")
-        if more == 0:
-            break
-        moved += more
     log(f"the part gives ({['pull', 'move +', 'move -', 'push'][way]}): moved {moved} steps")
     return moved
 
