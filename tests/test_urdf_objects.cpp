@@ -19,6 +19,8 @@
 #include <QtTest>
 
 #include <array>
+#include <cmath>
+#include <sstream>
 
 using namespace adarpg;
 using namespace adarpg::sim;
@@ -69,9 +71,7 @@ using testing::runOracle;
 } // namespace
 
 class TestUrdfObjects : public QObject {
-  Q_OBJECT
-private Q_SLOTS:
-  void partNetStyleFolderLoadsAsIs() {
+  Q_OBJECT private Q_SLOTS : void partNetStyleFolderLoadsAsIs() {
     QTemporaryDir tmp;
     const std::string sidecar = writeCabinet(QDir(tmp.path()));
     World world;
@@ -237,6 +237,45 @@ private Q_SLOTS:
                                                 0);
     QVERIFY(out.parts[0].pixels > 100);
     QVERIFY(!out.parts[0].reachable);
+  }
+
+  void aLargeMeshWeighsWhatItsVolumeSays() {
+    // A 40,000-vertex sphere (a scan-sized mesh) without <inertial>: its hull comes from its
+    // extreme points, and the mass from that hull is the solid sphere's at the default density.
+    QTemporaryDir tmp;
+    const QDir dir(tmp.path());
+    std::ostringstream obj;
+    const int rings = 200, around = 200;
+    const double r = 0.05;
+    for (int i = 0; i <= rings; ++i)
+      for (int j = 0; j < around; ++j) {
+        const double th = M_PI * i / rings, ph = 2 * M_PI * j / around;
+        obj << "v " << r * std::sin(th) * std::cos(ph) << ' ' << r * std::sin(th) * std::sin(ph) << ' '
+            << r * std::cos(th) << "\n";
+      }
+    for (int i = 0; i < rings; ++i)
+      for (int j = 0; j < around; ++j) {
+        const int a = i * around + j + 1, b = i * around + (j + 1) % around + 1, c = a + around, d = b + around;
+        obj << "f " << a << ' ' << c << ' ' << d << "\nf " << a << ' ' << d << ' ' << b << "\n";
+      }
+    write(dir.filePath("ball.obj"), obj.str());
+    write(dir.filePath("ball.urdf"), R"(<?xml version="1.0"?>
+<robot name="ball"><link name="base"/>
+ <link name="ball"><visual><geometry><mesh filename="ball.obj"/></geometry></visual>
+  <collision><geometry><mesh filename="ball.obj"/></geometry></collision></link>
+ <joint name="fix" type="fixed"><parent link="base"/><child link="ball"/></joint>
+ <link name="knob"><visual><origin xyz="0 0 0.06"/><geometry><box size="0.02 0.02 0.02"/></geometry></visual></link>
+ <joint name="turn" type="revolute"><axis xyz="0 0 1"/><parent link="ball"/><child link="knob"/><limit lower="-1" upper="1"/></joint>
+</robot>)");
+    write(dir.filePath("ball.json"), R"J({"task": "ball", "instruction": "turn the knob", "urdf": "ball.urdf",
+ "parts": [{"link": "knob", "kind": "knob"}],
+ "success": {"when": "turn > 0.5", "value": "turn", "threshold": 0.5, "quantity": "knob angle (rad)"}})J");
+    const ObjectSummary s = inspectObjectFile(dir.filePath("ball.json").toStdString(), 0);
+    double ball = 0;
+    for (const auto& [link, kg] : s.masses)
+      if (link == "ball") ball = kg;
+    const double solid = 300.0 * 4.0 / 3.0 * M_PI * r * r * r; // the default density, 300 kg/m^3
+    QVERIFY2(std::abs(ball - solid) < 0.015 * solid, qPrintable(QString("%1 kg, %2 expected").arg(ball).arg(solid)));
   }
 
   void exportedObjectBehavesAsItsSource_data() {

@@ -7,6 +7,8 @@
 #include <LinearMath/btConvexHullComputer.h>
 
 #include <cmath>
+#include <cstddef>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <vector>
@@ -18,6 +20,9 @@ btVector3 bt(const Eigen::Vector3d& v) { return btVector3(btScalar(v.x()), btSca
 
 /// Largest number of vertices a mesh's collision hull keeps: contact queries cost grows with it.
 constexpr int kMaxHullPoints = 64;
+/// Meshes with more vertices get their hull from extreme points (extremePoints()).
+constexpr std::size_t kHullExactVertices = 4096;
+constexpr int kHullDirections = 2048;
 
 /// A box shape when the mesh is an axis-aligned box (its vertices all on the corners of their
 /// bounding box): exact, and boxes get Bullet's multi-point box contacts.
@@ -59,12 +64,43 @@ void measure(const btConvexHullComputer& c, double& volume, double& area) {
   volume = std::abs(volume);
 }
 
+/// The vertices a large mesh's hull is computed from: those farthest along kHullDirections
+/// directions spread evenly over the sphere (a Fibonacci lattice). The hull of a 100,000-vertex
+/// scan takes seconds, nearly all of it moving the faces of a hull with as many vertices in by
+/// the margin, for a collider that keeps at most kMaxHullPoints of them; these extreme points'
+/// hull is inside the exact one and within a fraction of a percent of its volume.
+std::vector<double> extremePoints(const std::vector<double>& coords) {
+  const std::size_t n = coords.size() / 3;
+  std::vector<char> keep(n, 0);
+  const double golden = M_PI * (3.0 - std::sqrt(5.0));
+  for (int d = 0; d < kHullDirections; ++d) {
+    const double z = 1.0 - (2.0 * d + 1.0) / kHullDirections, r = std::sqrt(1.0 - z * z);
+    const double x = r * std::cos(golden * d), y = r * std::sin(golden * d);
+    std::size_t best = 0;
+    double bestDot = -std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < n; ++i) {
+      const double dot = x * coords[3 * i] + y * coords[3 * i + 1] + z * coords[3 * i + 2];
+      if (dot > bestDot) {
+        bestDot = dot;
+        best = i;
+      }
+    }
+    keep[best] = 1;
+  }
+  std::vector<double> out;
+  for (std::size_t i = 0; i < n; ++i)
+    if (keep[i])
+      out.insert(out.end(), coords.begin() + std::ptrdiff_t(3 * i), coords.begin() + std::ptrdiff_t(3 * i + 3));
+  return out;
+}
+
 Hull computeHull(const TriangleMesh& mesh, const Eigen::Vector3d& scale) {
   Hull h;
   std::vector<double> coords;
   coords.reserve(mesh.vertices.size() * 3);
   for (const auto& v : mesh.vertices)
     for (int k = 0; k < 3; ++k) coords.push_back(double(v[k]) * scale[k]);
+  if (mesh.vertices.size() > kHullExactVertices) coords = extremePoints(coords);
   if (auto box = boxOf(coords)) {
     h.box = true;
     h.halfExtents = static_cast<btBoxShape*>(box.get())->getHalfExtentsWithMargin();
@@ -72,7 +108,7 @@ Hull computeHull(const TriangleMesh& mesh, const Eigen::Vector3d& scale) {
     return h;
   }
   btConvexHullComputer computer;
-  computer.compute(coords.data(), int(3 * sizeof(double)), int(mesh.vertices.size()), kShapeMargin, btScalar(0.5));
+  computer.compute(coords.data(), int(3 * sizeof(double)), int(coords.size() / 3), kShapeMargin, btScalar(0.5));
   double area = 0;
   measure(computer, h.volume, area);
   h.volume += area * double(kShapeMargin); // the faces were moved in by the margin
