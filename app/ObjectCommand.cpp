@@ -48,7 +48,8 @@ int runObjectCheck(const QStringList& args) {
         {"world_bounds", {{"min", vec(object.worldBounds.min())}, {"max", vec(object.worldBounds.max())}}},
         {"masses_kg", masses},
         {"mechanism", object.mechanism},
-        {"success_at_rest", object.successAtRest}};
+        {"success_at_rest", object.successAtRest},
+        {"warnings", object.warnings}};
     if (p.isSet("json")) {
       std::cout << out.dump() << std::endl;
     } else {
@@ -75,6 +76,7 @@ int runObjectCheck(const QStringList& args) {
                                      "'surface'");
       }
       std::printf("  %s\n", object.mechanism.c_str());
+      for (const auto& w : object.warnings) std::printf("  warning: %s\n", w.c_str());
     }
     if (object.successAtRest) {
       std::cerr << "adarpg: object: " << file << ": success: the check holds before anything moved\n";

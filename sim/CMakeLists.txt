@@ -4,7 +4,9 @@ add_library(adarpg_sim STATIC
   physics/World.h physics/World.cpp physics/UrdfPose.h
   physics/CollisionShapes.h physics/CollisionShapes.cpp
   physics/MeshFile.h physics/MeshFile.cpp physics/UrdfGeometry.h physics/UrdfGeometry.cpp
-  physics/MeshHeader.h physics/MeshHeader.cpp
+  physics/MeshHeader.h physics/MeshHeader.cpp physics/FileCache.h
+  physics/MeshMaterials.h physics/MeshMaterials.cpp physics/MtlFile.h physics/MtlFile.cpp
+  physics/TextureFile.h physics/TextureFile.cpp
   arm/KinematicChain.h arm/KinematicChain.cpp
   arm/ArmPaths.h arm/ArmPaths.cpp
   arm/GraspAssist.h arm/GraspAssist.cpp
@@ -31,7 +33,7 @@ add_library(adarpg_sim STATIC
 target_include_directories(adarpg_sim PUBLIC ${PROJECT_SOURCE_DIR}) # includes name their library: "core/...", "sim/..."
 target_link_libraries(adarpg_sim
   PUBLIC adarpg_core
-  PRIVATE PkgConfig::BULLET PkgConfig::URDFDOM PkgConfig::EGL nlohmann_json::nlohmann_json ${VTK_LIBRARIES})
+  PRIVATE Qt6::Gui PkgConfig::BULLET PkgConfig::URDFDOM PkgConfig::EGL nlohmann_json::nlohmann_json ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS adarpg_sim MODULES ${VTK_LIBRARIES})
 qt_add_resources(adarpg_sim "adarpg_sim_resources"
   PREFIX "/"

@@ -53,6 +53,7 @@ ObjectSummary inspectObjectFile(const std::string& path, std::uint64_t seed) {
     s.parts.push_back(p);
   }
   s.successAtRest = object.judge().success;
+  s.warnings = meshWarnings(scene.world().visuals());
   return s;
 }
 

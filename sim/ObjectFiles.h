@@ -24,6 +24,9 @@ struct ObjectSummary {
   Eigen::AlignedBox3d worldBounds;                    ///< the object's visual bounds as it stands
   std::vector<std::pair<std::string, double>> masses; ///< kg per link, base first
   bool successAtRest = false;                         ///< the success check already holds: a broken file
+  /// What the camera cannot draw as the files say (a missing material library or texture,
+  /// one outside the object's folder, an unreadable image), once each; drawn grey instead.
+  std::vector<std::string> warnings;
 };
 
 /// Builds the object file at `path` for `seed` in the scene it runs in (arm, table, camera)

@@ -1,7 +1,9 @@
 #include "sim/physics/MeshFile.h"
 #include "core/common/Error.h"
 #include "core/common/FileRead.h"
+#include "sim/physics/FileCache.h"
 #include "sim/physics/MeshHeader.h"
+#include "sim/physics/MeshMaterials.h"
 
 #include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
@@ -21,8 +23,6 @@
 #include <QFileInfo>
 
 #include <cmath>
-#include <map>
-#include <mutex>
 
 namespace adarpg::sim {
 namespace {
@@ -36,15 +36,17 @@ std::string printable(std::string text, std::size_t most = 60) {
 }
 
 /// vtkOBJReader reads a coordinate it cannot parse ("nan", "1.2.3") as 0 and says nothing, so
-/// the vertex lines are checked first: three finite numbers each.
-void checkObjVertices(const std::string& path) {
+/// the vertex lines are checked first: three finite numbers each. The same pass notes the
+/// material of each face (sim/physics/MeshMaterials.h says why VTK's is not used).
+ObjFaceMaterials scanObj(const std::string& path) {
   QFile f(QString::fromStdString(path));
   if (!f.open(QIODevice::ReadOnly)) throw Error("object", path + ": cannot read: " + f.errorString().toStdString());
+  ObjFaceMaterials materials;
   int lineNo = 0;
   while (!f.atEnd()) {
     const QByteArray line = f.readLine().trimmed();
     ++lineNo;
-    if (!line.startsWith("v ") && !line.startsWith("v\t")) continue;
+    if (materials.read(line) || (!line.startsWith("v ") && !line.startsWith("v\t"))) continue;
     const QList<QByteArray> fields = line.simplified().split(' ');
     bool ok = fields.size() >= 4;
     for (int k = 1; ok && k < 4; ++k) {
@@ -55,6 +57,7 @@ void checkObjVertices(const std::string& path) {
       throw Error("object", path + ": line " + std::to_string(lineNo) + ": a vertex needs three finite coordinates ('" +
                                 printable(line.toStdString()) + "')");
   }
+  return materials;
 }
 
 template <class Reader>
@@ -64,7 +67,7 @@ vtkSmartPointer<vtkPolyDataAlgorithm> readerOf(const std::string& path) {
   return r;
 }
 
-std::shared_ptr<const TriangleMesh> read(const QFileInfo& info) {
+std::shared_ptr<const TriangleMesh> read(const QFileInfo& info, const std::string& materialFolder) {
   const std::string path = info.absoluteFilePath().toStdString();
   const QString ext = info.suffix().toLower();
   // Only a regular file of bounded size whose header its size can hold reaches VTK.
@@ -72,8 +75,9 @@ std::shared_ptr<const TriangleMesh> read(const QFileInfo& info) {
   const std::string head = readRegularFileStart(path, kMaxMeshFileBytes, kMeshHeadBytes, "a mesh file", "object", &size);
   checkMeshHeader(path, ext.toStdString(), head, size);
   vtkSmartPointer<vtkPolyDataAlgorithm> reader;
+  ObjFaceMaterials faceMaterials;
   if (ext == "obj") {
-    checkObjVertices(path);
+    faceMaterials = scanObj(path);
     reader = readerOf<vtkOBJReader>(path);
   } else if (ext == "stl") {
     reader = readerOf<vtkSTLReader>(path);
@@ -105,7 +109,10 @@ std::shared_ptr<const TriangleMesh> read(const QFileInfo& info) {
                               printable(cut == std::string::npos ? complaint : complaint.substr(cut + 2), 80) + ")");
   }
 
-  triangles->SetInputConnection(reader->GetOutputPort());
+  if (ext == "obj")
+    triangles->SetInputData(withFaceMaterials(reader->GetOutput(), faceMaterials));
+  else
+    triangles->SetInputConnection(reader->GetOutputPort());
   triangles->PassLinesOff();
   triangles->PassVertsOff();
   try {
@@ -130,8 +137,10 @@ std::shared_ptr<const TriangleMesh> read(const QFileInfo& info) {
   polys->InitTraversal();
   vtkIdType count = 0;
   const vtkIdType* ids = nullptr;
-  while (polys->GetNextCell(count, ids)) {
+  std::vector<vtkIdType> cells; // the cell of each triangle, for the materials
+  for (vtkIdType cell = 0; polys->GetNextCell(count, ids); ++cell) {
     if (count != 3) continue;
+    cells.push_back(cell);
     for (int k = 0; k < 3; ++k)
       if (ids[k] < 0 || ids[k] >= n)
         throw Error("object", path + ": a face names vertex " + std::to_string(ids[k] + 1) + " of " + std::to_string(n));
@@ -140,27 +149,18 @@ std::shared_ptr<const TriangleMesh> read(const QFileInfo& info) {
   if (mesh->triangles.empty())
     throw Error("object",
                 path + ": the mesh holds no triangles (an unreadable or empty " + ext.toStdString() + " file)");
+  if (ext == "obj") readObjMaterials(poly, cells, faceMaterials, path, materialFolder, *mesh);
   return mesh;
 }
 
 } // namespace
 
-std::shared_ptr<const TriangleMesh> loadMesh(const std::string& path) {
+std::shared_ptr<const TriangleMesh> loadMesh(const std::string& path, const std::string& materialFolder) {
   const QFileInfo info(QString::fromStdString(path));
   if (!pathExists(path)) throw Error("object", path + ": no such mesh file");
-  static std::mutex mutex;
-  static std::map<std::string, std::shared_ptr<const TriangleMesh>> cache;
-  const std::string key = info.absoluteFilePath().toStdString() + "|" +
-                          std::to_string(info.lastModified().toMSecsSinceEpoch()) + "|" + std::to_string(info.size());
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    auto it = cache.find(key);
-    if (it != cache.end()) return it->second;
-  }
-  auto mesh = read(info);
-  std::lock_guard<std::mutex> lock(mutex);
-  cache[key] = mesh;
-  return mesh;
+  const std::string folder = materialFolder.empty() ? info.absolutePath().toStdString() : materialFolder;
+  static FileCache<TriangleMesh> cache;
+  return cache.get(path, folder, [&] { return read(info, folder); });
 }
 
 std::string pathInsideFolder(const std::string& path, const std::string& folder, const std::string& what) {

@@ -11,7 +11,10 @@ namespace adarpg::sim {
 /// Reads `path` (.obj, .stl or .ply). Throws adarpg::Error("object", ...) naming the file when
 /// it is missing, not a regular file, over kMaxMeshFileBytes, of another kind, has a header
 /// that its size cannot hold, holds no triangles or has coordinates that are not finite.
-std::shared_ptr<const TriangleMesh> loadMesh(const std::string& path);
+/// An OBJ's materials (`usemtl`, its `.mtl` libraries and their `map_Kd` textures, which must
+/// lie inside `materialFolder`: the object's folder, or the mesh's own when empty) come with
+/// it; a material file that cannot be used leaves a warning in the mesh, never an error.
+std::shared_ptr<const TriangleMesh> loadMesh(const std::string& path, const std::string& materialFolder = {});
 
 /// The file a URDF `<mesh filename>` means, relative to the folder of the URDF file: "file://"
 /// and "package://<package>/" prefixes are dropped (a package path is looked for in that folder

@@ -61,7 +61,7 @@ std::optional<VisualShape> shapeOf(const urdf::GeometrySharedPtr& g, const std::
     s.kind = VisualShape::Kind::Mesh;
     s.size = Eigen::Vector3d(m->scale.x, m->scale.y, m->scale.z);
     if (!(s.size.minCoeff() > 0)) throw Error("object", field + ": mesh scale must be positive");
-    s.mesh = loadMesh(resolveMeshPath(m->filename, meshDir, field));
+    s.mesh = loadMesh(resolveMeshPath(m->filename, meshDir, field), meshDir);
     break;
   }
   default: return std::nullopt;

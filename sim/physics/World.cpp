@@ -269,7 +269,15 @@ Body& World::addUrdf(const std::string& name, const urdf::ModelInterface& model,
       auto prim = shapeOf(v->geometry, meshDir, name + ": link '" + l->name + "' visual");
       if (!prim) continue;
       prim->origin = toEigen(v->origin);
-      if (v->material) prim->rgb = Eigen::Vector3f(v->material->color.r, v->material->color.g, v->material->color.b);
+      // A URDF colour wins over the mesh file's materials; urdfdom leaves a material that gives
+      // only a texture (not drawn) at its default black.
+      const auto& m = v->material;
+      const bool onlyTexture = m && !m->texture_filename.empty() && m->color.r == 0 && m->color.g == 0 &&
+                               m->color.b == 0 && m->color.a == 1;
+      if (m && !onlyTexture) {
+        prim->rgb = Eigen::Vector3f(m->color.r, m->color.g, m->color.b);
+        prim->meshMaterials = false;
+      }
       vis.shapes.push_back(*prim);
     }
     if (!vis.shapes.empty()) {

@@ -11,16 +11,19 @@
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkLight.h>
 #include <vtkMatrix4x4.h>
+#include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
+#include <vtkTexture.h>
 #include <vtkTransform.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <map>
 #include <sstream>
 
 namespace adarpg::sim {
@@ -61,10 +64,12 @@ struct OffscreenRenderer::Impl {
   Ptr<vtkUnsignedCharArray> pixels;
   std::vector<float> zbuffer;
 
-  // The lit actor and the flat id actor of a shape have their own mappers, so neither pass
-  // changes the other's shader state; both follow one transform.
+  // The lit actors (one per colour and texture of a mesh's materials) and the flat id actor of
+  // a shape have their own mappers, so neither pass changes the other's shader state; all
+  // follow one transform.
   struct ShapeActors {
-    Ptr<vtkActor> lit, flat;
+    std::vector<Ptr<vtkActor>> lit;
+    Ptr<vtkActor> flat;
     Ptr<vtkTransform> transform;
     Eigen::Isometry3d local = Eigen::Isometry3d::Identity(); // origin (and cylinder axis fix)
   };
@@ -74,6 +79,8 @@ struct OffscreenRenderer::Impl {
   };
   std::vector<LinkActors> links;
   std::vector<LinkLabel> labels;
+  /// One VTK texture per image, however many materials use it (uploaded to GL once).
+  std::map<const MeshTexture*, std::pair<std::shared_ptr<const MeshTexture>, Ptr<vtkTexture>>> textures;
 
   Eigen::Isometry3d T_world_cam = Eigen::Isometry3d::Identity();
   double verticalFovDeg = 60.0;
@@ -130,12 +137,13 @@ void OffscreenRenderer::Impl::createPipeline() {
 void OffscreenRenderer::Impl::clearActors() {
   renderer->RemoveAllViewProps();
   links.clear();
+  textures.clear();
 }
 
 void OffscreenRenderer::Impl::setPass(bool ids) {
   for (auto& l : links)
     for (auto& s : l.shapes) {
-      s.lit->SetVisibility(!ids);
+      for (auto& lit : s.lit) lit->SetVisibility(!ids);
       s.flat->SetVisibility(ids);
     }
   if (ids)
@@ -222,19 +230,17 @@ void OffscreenRenderer::setLinks(const std::vector<VisualLink>& links) {
       source->Update();
       sa.transform = make<vtkTransform>();
 
-      auto litMapper = make<vtkPolyDataMapper>();
-      litMapper->SetInputConnection(source->GetOutputPort());
-      litMapper->ScalarVisibilityOff();
-      sa.lit = make<vtkActor>();
-      sa.lit->SetMapper(litMapper);
-      sa.lit->SetUserTransform(sa.transform);
-      auto* lp = sa.lit->GetProperty();
-      lp->SetColor(s.rgb.x(), s.rgb.y(), s.rgb.z());
-      lp->SetAmbient(0.25);
-      lp->SetDiffuse(0.8);
-      lp->SetSpecular(0.15);
-      lp->SetSpecularPower(25.0);
-      lp->SetInterpolationToGouraud();
+      const std::vector<ShapeSurface> surfaces = materialSurfaces(s);
+      if (surfaces.empty()) sa.lit.push_back(litActor(source->GetOutputPort(), nullptr, s.rgb, nullptr, sa.transform));
+      for (const auto& surface : surfaces) {
+        vtkTexture* texture = nullptr;
+        if (const MeshTexture* t = surface.texture.get()) {
+          auto& slot = d->textures[t];
+          if (!slot.second) slot = {surface.texture, textureOf(*t)};
+          texture = slot.second;
+        }
+        sa.lit.push_back(litActor(nullptr, surface.polys, surface.rgb, texture, sa.transform));
+      }
 
       auto flatMapper = make<vtkPolyDataMapper>();
       flatMapper->SetInputConnection(source->GetOutputPort());
@@ -253,7 +259,7 @@ void OffscreenRenderer::setLinks(const std::vector<VisualLink>& links) {
       fp->SetOpacity(1.0);
       fp->SetInterpolationToFlat();
 
-      d->renderer->AddActor(sa.lit);
+      for (auto& lit : sa.lit) d->renderer->AddActor(lit);
       d->renderer->AddActor(sa.flat);
       la.shapes.push_back(std::move(sa));
     }

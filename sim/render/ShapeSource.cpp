@@ -1,12 +1,22 @@
 #include "sim/render/ShapeSource.h"
 #include "core/geometry/MeshPolyData.h"
 
+#include <vtkActor.h>
+#include <vtkAlgorithmOutput.h>
 #include <vtkCubeSource.h>
 #include <vtkCylinderSource.h>
+#include <vtkImageData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
 #include <vtkSphereSource.h>
+#include <vtkTexture.h>
+#include <vtkTransform.h>
 #include <vtkTrivialProducer.h>
 
 #include <cmath>
+#include <cstring>
+#include <map>
+#include <tuple>
 
 namespace adarpg::sim {
 namespace {
@@ -53,6 +63,73 @@ vtkSmartPointer<vtkAlgorithm> shapeSource(const VisualShape& s, Eigen::Isometry3
   }
   }
   return source;
+}
+
+std::vector<ShapeSurface> materialSurfaces(const VisualShape& s) {
+  if (s.kind != VisualShape::Kind::Mesh || !s.meshMaterials || !s.mesh || s.mesh->materials.empty()) return {};
+  const TriangleMesh& mesh = *s.mesh;
+  // Triangles by what they look like, in the order the looks first appear (the same draw order
+  // every run): (texture, r, g, b).
+  using Look = std::tuple<const MeshTexture*, float, float, float>;
+  const Look plain{nullptr, s.rgb.x(), s.rgb.y(), s.rgb.z()};
+  std::map<Look, std::size_t> slot;
+  std::vector<ShapeSurface> out;
+  std::vector<std::vector<std::uint32_t>> triangles;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const std::int32_t m = t < mesh.triangleMaterials.size() ? mesh.triangleMaterials[t] : -1;
+    const MeshMaterial* mat = m >= 0 && std::size_t(m) < mesh.materials.size() ? &mesh.materials[std::size_t(m)]
+                                                                               : nullptr;
+    const bool own = mat && mat->defined;
+    const Look look = own ? Look{mat->texture.get(), mat->rgb.x(), mat->rgb.y(), mat->rgb.z()} : plain;
+    auto [it, added] = slot.emplace(look, out.size());
+    if (added) {
+      ShapeSurface surface;
+      surface.rgb = own ? mat->rgb : s.rgb;
+      if (own) surface.texture = mat->texture;
+      out.push_back(std::move(surface));
+      triangles.emplace_back();
+    }
+    triangles[it->second].push_back(std::uint32_t(t));
+  }
+  if (out.size() == 1 && slot.begin()->first == plain) return {};
+  for (std::size_t k = 0; k < out.size(); ++k) out[k].polys = meshPolyData(mesh, s.size, &triangles[k]);
+  return out;
+}
+
+/// A texture image as VTK's texture (bilinear, repeated outside 0..1).
+vtkSmartPointer<vtkTexture> textureOf(const MeshTexture& t) {
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(t.width, t.height, 1);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  std::memcpy(image->GetScalarPointer(), t.rgb.data(), t.rgb.size());
+  auto texture = vtkSmartPointer<vtkTexture>::New();
+  texture->SetInputData(image);
+  texture->InterpolateOn();
+  texture->RepeatOn();
+  return texture;
+}
+
+/// The lit look of a shape's polygons: `rgb` (times `texture`, where given), shaded.
+vtkSmartPointer<vtkActor> litActor(vtkAlgorithmOutput* port, vtkPolyData* polys, const Eigen::Vector3f& rgb,
+                                   vtkTexture* texture, vtkTransform* transform) {
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  if (port)
+    mapper->SetInputConnection(port);
+  else
+    mapper->SetInputData(polys);
+  mapper->ScalarVisibilityOff();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->SetUserTransform(transform);
+  if (texture) actor->SetTexture(texture);
+  auto* lp = actor->GetProperty();
+  lp->SetColor(rgb.x(), rgb.y(), rgb.z());
+  lp->SetAmbient(0.25);
+  lp->SetDiffuse(0.8);
+  lp->SetSpecular(0.15);
+  lp->SetSpecularPower(25.0);
+  lp->SetInterpolationToGouraud();
+  return actor;
 }
 
 } // namespace adarpg::sim

@@ -1,10 +1,19 @@
 #pragma once
-/// The VTK source of a visual shape's polygons, for the offscreen renderer. Internal to
-/// sim/render.
+/// The VTK pieces of a visual shape for the offscreen renderer: the source of its polygons,
+/// the surfaces of a mesh's materials, and the lit actor of each. Internal to sim/render.
 #include "sim/render/Visuals.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkSmartPointer.h>
+
+#include <memory>
+#include <vector>
+
+class vtkActor;
+class vtkAlgorithmOutput;
+class vtkPolyData;
+class vtkTexture;
+class vtkTransform;
 
 namespace adarpg::sim {
 
@@ -12,5 +21,25 @@ namespace adarpg::sim {
 /// source runs along its y axis, URDF's along z: `local` (the shape's pose in its link) is
 /// turned to match.
 vtkSmartPointer<vtkAlgorithm> shapeSource(const VisualShape& s, Eigen::Isometry3d& local);
+
+/// Polygons of a shape drawn in one colour, with one texture or none.
+struct ShapeSurface {
+  vtkSmartPointer<vtkPolyData> polys;
+  Eigen::Vector3f rgb = Eigen::Vector3f::Ones();
+  std::shared_ptr<const MeshTexture> texture;
+};
+
+/// What the lit pass draws of a mesh shown with its file's materials: one surface per distinct
+/// colour and texture, the triangles without a defined material in s.rgb; in the frame of
+/// shapeSource()'s polygons. Empty where the shape has one colour, s.rgb (shapeSource() serves).
+std::vector<ShapeSurface> materialSurfaces(const VisualShape& s);
+
+/// A texture image as VTK's texture (bilinear, repeated outside 0..1).
+vtkSmartPointer<vtkTexture> textureOf(const MeshTexture& t);
+
+/// The lit look of polygons (from `port`, or `polys` where it is null): `rgb` (times `texture`,
+/// where given), shaded, placed by `transform`.
+vtkSmartPointer<vtkActor> litActor(vtkAlgorithmOutput* port, vtkPolyData* polys, const Eigen::Vector3f& rgb,
+                                   vtkTexture* texture, vtkTransform* transform);
 
 } // namespace adarpg::sim

@@ -4,6 +4,7 @@
 #include "core/geometry/TriangleMesh.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -20,6 +21,9 @@ struct VisualShape {
   std::shared_ptr<const TriangleMesh> mesh;                 ///< Mesh only
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity(); ///< shape pose in the link frame
   Eigen::Vector3f rgb = Eigen::Vector3f(0.7f, 0.7f, 0.7f);  ///< 0..1
+  /// Mesh only: draw the mesh file's own materials (TriangleMesh::materials), with `rgb` for
+  /// triangles that have none; false draws `rgb` everywhere (the URDF gave the visual a colour).
+  bool meshMaterials = true;
 };
 
 /// Bounding box of a shape in the frame of its link.
@@ -45,5 +49,16 @@ struct VisualLink {
   std::string name;     ///< "object/link", e.g. "bottle/cap", "arm/link3", "table/top"
   std::vector<VisualShape> shapes;
 };
+
+/// The warnings of the links' meshes (TriangleMesh::warnings), each once, in order.
+inline std::vector<std::string> meshWarnings(const std::vector<VisualLink>& links) {
+  std::vector<std::string> out;
+  for (const auto& link : links)
+    for (const auto& s : link.shapes)
+      if (s.mesh)
+        for (const auto& w : s.mesh->warnings)
+          if (std::find(out.begin(), out.end(), w) == out.end()) out.push_back(w);
+  return out;
+}
 
 } // namespace adarpg::sim
