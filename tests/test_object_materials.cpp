@@ -134,10 +134,11 @@ class ObjectMaterials : public QObject {
   std::shared_ptr<const TriangleMesh> load(const QString& name) const {
     return loadMesh(obj(name).toStdString(), folder_.absolutePath().toStdString());
   }
-  Frame render(const std::vector<VisualLink>& links) {
+  /// The links at kQuadAt, turned by `yaw` about the vertical.
+  Frame render(const std::vector<VisualLink>& links, double yaw = 0) {
     renderer_->setLinks(links);
-    return renderer_->render([](std::int32_t) {
-      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    return renderer_->render([yaw](std::int32_t) {
+      Eigen::Isometry3d T(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
       T.translation() = kQuadAt;
       return T;
     });
@@ -204,6 +205,23 @@ private Q_SLOTS:
       const Rgb want{lit.r * kQuadrant[k].red() / 255, lit.g * kQuadrant[k].green() / 255,
                      lit.b * kQuadrant[k].blue() / 255};
       QVERIFY2(near(got, want, 8), qPrintable(QString("quadrant %1: %2, expected %3").arg(k).arg(str(got), str(want))));
+    }
+  }
+
+  void aDoubleSidedFaceShowsTheSideFacingTheCamera() {
+    needCamera();
+    // Each face twice, as PartNet-Mobility writes them: the front red, its reversed back blue.
+    write(obj("sides.obj"), "mtllib two.mtl\nv 0 0.4 -0.3\nv 0 -0.4 -0.3\nv 0 -0.4 0.3\nv 0 0.4 0.3\n"
+                            "usemtl red\nf 1 2 3 4\nusemtl blue\nf 4 3 2 1\n");
+    const auto mesh = load("sides.obj");
+    QCOMPARE(mesh->twinned, (std::vector<bool>(4, true)));
+    const Rgb red = pixelAt(render({boxOf({0.9f, 0.1f, 0.1f})}), kQuadAt);
+    const Rgb blue = pixelAt(render({boxOf({0.1f, 0.2f, 0.9f})}), kQuadAt);
+    const Frame front = render({linkOf(mesh)}), back = render({linkOf(mesh)}, M_PI);
+    // Not a mix of the two over the same pixels: the whole face in one colour.
+    for (const auto& at : {kLeft, kQuadAt, kRight}) {
+      QVERIFY2(near(pixelAt(front, at), red, 4), qPrintable(str(pixelAt(front, at)) + " vs " + str(red)));
+      QVERIFY2(near(pixelAt(back, at), blue, 4), qPrintable(str(pixelAt(back, at)) + " vs " + str(blue)));
     }
   }
 

@@ -19,9 +19,12 @@ namespace adarpg {
 
 /// The mesh scaled per axis by `scale`, with smooth normals split at creases sharper than 40°,
 /// and the texture coordinates of mesh.uv where it has them. With `subset` (indices into
-/// mesh.triangles), only those triangles and the vertices they use.
+/// mesh.triangles), only those triangles and the vertices they use. `asWound` leaves the
+/// triangles as the file winds them and computes no normals (VTK then shades each triangle flat,
+/// facing the viewer), for triangles drawn only from their front.
 inline vtkSmartPointer<vtkPolyData> meshPolyData(const TriangleMesh& mesh, const Eigen::Vector3d& scale,
-                                                 const std::vector<std::uint32_t>* subset = nullptr) {
+                                                 const std::vector<std::uint32_t>* subset = nullptr,
+                                                 bool asWound = false) {
   const bool withUv = mesh.uv.size() == mesh.vertices.size();
   std::vector<vtkIdType> index(mesh.vertices.size(), -1); // vertex -> point, -1 when unused
   vtkIdType used = 0;
@@ -55,6 +58,7 @@ inline vtkSmartPointer<vtkPolyData> meshPolyData(const TriangleMesh& mesh, const
   raw->SetPoints(points);
   raw->SetPolys(cells);
   if (withUv) raw->GetPointData()->SetTCoords(uv);
+  if (asWound) return raw;
   vtkNew<vtkPolyDataNormals> normals;
   normals->SetInputData(raw);
   normals->SetFeatureAngle(40);

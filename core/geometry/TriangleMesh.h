@@ -40,6 +40,11 @@ struct TriangleMesh {
   std::vector<std::int32_t> triangleMaterials;
   /// Texture coordinates per vertex where a material has a texture; empty otherwise.
   std::vector<Eigen::Vector2f> uv;
+  /// Per triangle where the mesh has materials: true when the mesh holds the same triangle
+  /// reversed as well, its back face (models written double-sided, as PartNet-Mobility's are,
+  /// often give a face and its back different materials). The camera draws such a triangle only
+  /// from its front, so that the pair does not fight over the same pixels. Empty otherwise.
+  std::vector<bool> twinned;
   /// What was wrong with the material files (each is drawn grey); the mesh itself is fine.
   std::vector<std::string> warnings;
 

@@ -9,24 +9,30 @@
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
+#include <vtkCellArray.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <QDir>
 #include <QFileInfo>
 
 #include <algorithm>
 #include <cmath>
+#include <array>
 #include <map>
+#include <set>
 
 namespace adarpg::sim {
 namespace {
 
-/// The cell data that carries each face's material index through triangulation.
+/// The cell data that carry each face's material index, and whether it is twinned, through
+/// triangulation.
 constexpr const char* kFaceMaterial = "FaceMaterial";
+constexpr const char* kFaceTwinned = "FaceTwinned";
 
 std::vector<std::string> stringsOf(vtkPolyData* poly, const char* name) {
   std::vector<std::string> out;
@@ -107,6 +113,35 @@ bool copyUv(vtkPolyData* poly, const std::string& name, std::int32_t m, Triangle
   return true;
 }
 
+/// Per polygon of `faces` (1 or 0, as cell data): whether `faces` also holds it reversed, corner for
+/// corner (TriangleMesh::twinned). A polygon's key is its corners' coordinates from its smallest
+/// corner on, so that a polygon and its rotations match; its twin's key is that of its reverse.
+vtkSmartPointer<vtkUnsignedCharArray> twinsOf(vtkPolyData* faces) {
+  using Key = std::vector<double>;
+  auto keyOf = [&](const vtkIdType* ids, vtkIdType n, bool reversed) {
+    std::vector<std::array<double, 3>> p(static_cast<std::size_t>(n));
+    for (vtkIdType i = 0; i < n; ++i) faces->GetPoint(ids[reversed ? n - 1 - i : i], p[std::size_t(i)].data());
+    const std::size_t first = std::size_t(std::min_element(p.begin(), p.end()) - p.begin());
+    Key k;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      k.insert(k.end(), p[(first + i) % p.size()].begin(), p[(first + i) % p.size()].end());
+    return k;
+  };
+  vtkCellArray* polys = faces->GetPolys();
+  std::set<Key> keys;
+  vtkIdType n = 0;
+  const vtkIdType* ids = nullptr;
+  for (polys->InitTraversal(); polys->GetNextCell(n, ids);) keys.insert(keyOf(ids, n, false));
+  auto twinned = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  twinned->SetName(kFaceTwinned);
+  twinned->SetNumberOfTuples(faces->GetNumberOfCells());
+  twinned->FillValue(0);
+  vtkIdType cell = faces->GetNumberOfVerts() + faces->GetNumberOfLines(); // cells: verts, lines, polys
+  for (polys->InitTraversal(); polys->GetNextCell(n, ids); ++cell)
+    twinned->SetValue(cell, keys.count(keyOf(ids, n, true)) ? 1 : 0);
+  return twinned;
+}
+
 } // namespace
 
 bool ObjFaceMaterials::read(const QByteArray& line) {
@@ -136,6 +171,7 @@ vtkSmartPointer<vtkPolyData> withFaceMaterials(vtkPolyData* faces, const ObjFace
   const vtkIdType first = faces->GetNumberOfVerts() + faces->GetNumberOfLines(); // cells: verts, lines, polys
   for (std::size_t k = 0; k < materials.ofFace.size(); ++k) ids->SetValue(first + vtkIdType(k), materials.ofFace[k]);
   tagged->GetCellData()->AddArray(ids);
+  tagged->GetCellData()->AddArray(twinsOf(faces));
   return tagged;
 }
 
@@ -150,10 +186,13 @@ void readObjMaterials(vtkPolyData* poly, const std::vector<vtkIdType>& cells, co
     return;
   }
   const std::vector<std::string> libs = stringsOf(poly, "MaterialLibraries");
+  vtkDataArray* twins = poly->GetCellData()->GetArray(kFaceTwinned);
   mesh.triangleMaterials.assign(mesh.triangles.size(), -1);
+  mesh.twinned.assign(mesh.triangles.size(), false);
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const double id = ids->GetComponent(cells[t], 0);
     if (id >= 0 && id < double(names.size())) mesh.triangleMaterials[t] = std::int32_t(id);
+    mesh.twinned[t] = twins && twins->GetComponent(cells[t], 0) > 0;
   }
   if (libs.empty()) {
     warn(mesh, objPath + ": names materials (usemtl) but no library (mtllib); drawn grey");

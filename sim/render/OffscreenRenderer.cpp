@@ -239,7 +239,7 @@ void OffscreenRenderer::setLinks(const std::vector<VisualLink>& links) {
           if (!slot.second) slot = {surface.texture, textureOf(*t)};
           texture = slot.second;
         }
-        sa.lit.push_back(litActor(nullptr, surface.polys, surface.rgb, texture, sa.transform));
+        sa.lit.push_back(litActor(nullptr, surface.polys, surface.rgb, texture, sa.transform, surface.frontOnly));
       }
 
       auto flatMapper = make<vtkPolyDataMapper>();

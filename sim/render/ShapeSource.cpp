@@ -68,10 +68,10 @@ vtkSmartPointer<vtkAlgorithm> shapeSource(const VisualShape& s, Eigen::Isometry3
 std::vector<ShapeSurface> materialSurfaces(const VisualShape& s) {
   if (s.kind != VisualShape::Kind::Mesh || !s.meshMaterials || !s.mesh || s.mesh->materials.empty()) return {};
   const TriangleMesh& mesh = *s.mesh;
-  // Triangles by what they look like, in the order the looks first appear (the same draw order
-  // every run): (texture, r, g, b).
-  using Look = std::tuple<const MeshTexture*, float, float, float>;
-  const Look plain{nullptr, s.rgb.x(), s.rgb.y(), s.rgb.z()};
+  // Triangles by how they are drawn, in the order that first appears (the same draw order every
+  // run): (texture, r, g, b, front only).
+  using Look = std::tuple<const MeshTexture*, float, float, float, bool>;
+  const Look plain{nullptr, s.rgb.x(), s.rgb.y(), s.rgb.z(), false};
   std::map<Look, std::size_t> slot;
   std::vector<ShapeSurface> out;
   std::vector<std::vector<std::uint32_t>> triangles;
@@ -80,19 +80,21 @@ std::vector<ShapeSurface> materialSurfaces(const VisualShape& s) {
     const MeshMaterial* mat = m >= 0 && std::size_t(m) < mesh.materials.size() ? &mesh.materials[std::size_t(m)]
                                                                                : nullptr;
     const bool own = mat && mat->defined;
-    const Look look = own ? Look{mat->texture.get(), mat->rgb.x(), mat->rgb.y(), mat->rgb.z()} : plain;
+    ShapeSurface surface;
+    surface.rgb = own ? mat->rgb : s.rgb;
+    if (own) surface.texture = mat->texture;
+    surface.frontOnly = t < mesh.twinned.size() && mesh.twinned[t];
+    const Look look{surface.texture.get(), surface.rgb.x(), surface.rgb.y(), surface.rgb.z(), surface.frontOnly};
     auto [it, added] = slot.emplace(look, out.size());
     if (added) {
-      ShapeSurface surface;
-      surface.rgb = own ? mat->rgb : s.rgb;
-      if (own) surface.texture = mat->texture;
       out.push_back(std::move(surface));
       triangles.emplace_back();
     }
     triangles[it->second].push_back(std::uint32_t(t));
   }
   if (out.size() == 1 && slot.begin()->first == plain) return {};
-  for (std::size_t k = 0; k < out.size(); ++k) out[k].polys = meshPolyData(mesh, s.size, &triangles[k]);
+  for (std::size_t k = 0; k < out.size(); ++k)
+    out[k].polys = meshPolyData(mesh, s.size, &triangles[k], out[k].frontOnly);
   return out;
 }
 
@@ -111,7 +113,7 @@ vtkSmartPointer<vtkTexture> textureOf(const MeshTexture& t) {
 
 /// The lit look of a shape's polygons: `rgb` (times `texture`, where given), shaded.
 vtkSmartPointer<vtkActor> litActor(vtkAlgorithmOutput* port, vtkPolyData* polys, const Eigen::Vector3f& rgb,
-                                   vtkTexture* texture, vtkTransform* transform) {
+                                   vtkTexture* texture, vtkTransform* transform, bool frontOnly) {
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
   if (port)
     mapper->SetInputConnection(port);
@@ -129,6 +131,7 @@ vtkSmartPointer<vtkActor> litActor(vtkAlgorithmOutput* port, vtkPolyData* polys,
   lp->SetSpecular(0.15);
   lp->SetSpecularPower(25.0);
   lp->SetInterpolationToGouraud();
+  lp->SetBackfaceCulling(frontOnly);
   return actor;
 }
 
