@@ -37,7 +37,9 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   # URDF mesh files (sim/physics/MeshFile.cpp)
   IOGeometry IOPLY
   # the console's 3D views (widgets/)
-  CommonColor FiltersCore RenderingUI RenderingAnnotation RenderingFreeType InteractionStyle)
+  CommonColor FiltersCore RenderingUI RenderingAnnotation RenderingFreeType InteractionStyle
+  # the annotation workbench's box handles (vtkBoxWidget2)
+  InteractionWidgets)
 # OpenCV: only these three modules (highgui links Qt5). After VTK: loaded before it, its
 # config leaves VTK's MPI module unresolved.
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)

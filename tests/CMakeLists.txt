@@ -118,6 +118,11 @@ add_dependencies(test_console_robot adarpg)
 adarpg_add_test(test_annotation SOURCES test_annotation.cpp AnnotationClouds.h LIBS adarpg_sim adarpg_affordance
                 ENV "ADARPG_BIN=$<TARGET_FILE:adarpg>")
 add_dependencies(test_annotation adarpg)
+adarpg_add_test(test_box_geometry SOURCES test_box_geometry.cpp LIBS adarpg_affordance)
 adarpg_add_test(test_annotation_workbench SOURCES test_annotation_workbench.cpp AnnotationClouds.h
                 LIBS adarpg_widgets adarpg_affordance ENV "ADARPG_BIN=$<TARGET_FILE:adarpg>")
 add_dependencies(test_annotation_workbench adarpg)
+# Tier 3: the workbench's box widget with a live GL view, under Xvfb; 77 (skipped) without a display.
+adarpg_add_test(test_annotation_gl SOURCES test_annotation_gl.cpp AnnotationClouds.h
+                LIBS adarpg_widgets_measure adarpg_widgets adarpg_affordance LABELS gl ENV "QT_QPA_PLATFORM=xcb")
+set_tests_properties(test_annotation_gl PROPERTIES SKIP_RETURN_CODE 77)

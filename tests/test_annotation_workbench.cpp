@@ -2,14 +2,18 @@
 // mouse for the brush, undo and save; the files it saves equal the command line's.
 #include "tests/AnnotationClouds.h"
 
+#include "core/affordance/AnnotationSession.h"
+#include "core/affordance/BoxGeometry.h"
 #include "core/affordance/DatasetFolder.h"
 #include "core/affordance/PartDataset.h"
 #include "widgets/annotate/AnnotationDocument.h"
 #include "widgets/annotate/AnnotationView.h"
 #include "widgets/annotate/AnnotationWorkbench.h"
+#include "widgets/annotate/BoxFields.h"
 #include "widgets/views/VtkView.h"
 
 #include <QAction>
+#include <QDoubleSpinBox>
 #include <QApplication>
 #include <QFile>
 #include <QLineEdit>
@@ -17,6 +21,7 @@
 #include <QSpinBox>
 #include <QTemporaryDir>
 #include <QTreeWidget>
+#include <QUndoStack>
 #include <QtTest>
 
 using namespace adarpg;
@@ -105,6 +110,68 @@ private Q_SLOTS:
     QCOMPARE(w.document()->session().positives(), before);
     QTest::keyClick(&w, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
     QCOMPARE(w.document()->session().positives(), added);
+  }
+
+  void clickingAFaceChoosesItAndABoxDragIsOneStep() {
+    QTemporaryDir dir;
+    AnnotationWorkbench w;
+    w.resize(1200, 800);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    AnnotationDocument* doc = w.document();
+    QVERIFY(doc->openCloudFile(writeCloud(dir, 3000)));
+    QWidget* view = w.view()->vtkView();
+    QCOMPARE(doc->session().face(), 5);
+    // A click beside the box turns nothing into a step.
+    QTest::mouseClick(view, Qt::LeftButton, {}, QPoint(5, 5));
+    QCOMPARE(doc->undoStack()->count(), 0);
+    // A click on a side face turned toward the camera makes it the surface: one step.
+    const PartBox box = doc->session().part().box;
+    int face = -1;
+    for (int f = 0; f < 4 && face < 0; ++f)
+      if ((f % 2 ? 1.0f : -1.0f) * box.pose.linear().col(f / 2).dot(w.view()->camera().back()) > 0.3f) face = f;
+    QVERIFY(face >= 0);
+    const std::size_t onTop = doc->session().positives();
+    QTest::mouseClick(view, Qt::LeftButton, {}, w.view()->handlePosition(face).toPoint());
+    QCOMPARE(doc->session().face(), face);
+    QCOMPARE(doc->undoStack()->count(), 1);
+    QTest::keyClick(&w, Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(doc->session().face(), 5);
+    QCOMPARE(doc->session().positives(), onTop);
+
+    // A drag relabels at every step and is one undo step when it ends, back to where it began.
+    PartBox wider = box, widest = box;
+    wider.local.max().x() += 0.01f;
+    widest.local.max().x() += 0.02f;
+    doc->previewBox(wider);
+    doc->previewBox(widest);
+    QVERIFY(doc->previewing());
+    QVERIFY(sameBox(doc->session().part().box, widest));
+    QCOMPARE(doc->undoStack()->count(), 1); // the face step, undone, is still there to redo
+    doc->setBox(widest);
+    QVERIFY(!doc->previewing());
+    QCOMPARE(doc->undoStack()->index(), 1);
+    QTest::keyClick(&w, Qt::Key_Z, Qt::ControlModifier);
+    QVERIFY(sameBox(doc->session().part().box, box, 0.0f));
+    QCOMPARE(doc->session().positives(), onTop);
+    // A preview that another edit interrupts is dropped: the box goes back.
+    doc->previewBox(wider);
+    doc->chooseFace(4);
+    QVERIFY(sameBox(doc->session().part().box, box, 0.0f));
+    QCOMPARE(doc->session().face(), 4);
+    // A drop where the drag began is no step.
+    const int steps = doc->undoStack()->count();
+    doc->previewBox(wider);
+    doc->setBox(box);
+    QCOMPARE(doc->undoStack()->count(), steps);
+
+    // A typed side: one step; the other values stay as they were.
+    QDoubleSpinBox* sideX = w.boxFields()->field(1, 0);
+    const float wasX = box.local.sizes().x();
+    sideX->setValue(sideX->value() + 5.0);
+    QCOMPARE(doc->undoStack()->count(), steps + 1);
+    QVERIFY(std::abs(doc->session().part().box.local.sizes().x() - (wasX + 0.005f)) < 1e-4f);
+    QVERIFY(std::abs(doc->session().part().box.local.sizes().y() - box.local.sizes().y()) < 1e-6f);
   }
 
   void badInputSaysWhatAndKeepsWorking() {

@@ -7,6 +7,7 @@
 #include "widgets/window/MainWindow.h"
 #include "widgets/panels/PolicyEditor.h"
 #include "tests/ApplySettings.h"
+#include "tests/GlTestMain.h"
 #include "widgets/reactions/SettingsReaction.h"
 #include "sim/SimScene.h"
 #include "widgets/panels/SkillCallsPanel.h"
@@ -28,7 +29,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <set>
 
@@ -38,7 +38,6 @@ using namespace adarpg::widgets;
 namespace {
 
 constexpr int kStageTimeoutMs = 180000; // llvmpipe and the simulator share 2 cores
-constexpr int kSkipped = 77;            // ctest's SKIP_RETURN_CODE for this test
 
 ConsoleSetup simSetup() {
   ConsoleSetup s;
@@ -328,16 +327,6 @@ private Q_SLOTS:
   }
 };
 
-int main(int argc, char** argv) {
-  if (qEnvironmentVariableIsEmpty("DISPLAY")) {
-    std::printf("SKIP: no X display (run under xvfb-run, as scripts/test.sh does)\n");
-    return kSkipped;
-  }
-  // As adarpg-console does, before QApplication: the VTK bridge needs a 3.2 core context.
-  VtkView::setDefaultSurfaceFormat();
-  QApplication app(argc, argv);
-  TestConsoleGl t;
-  return QTest::qExec(&t, argc, argv);
-}
+int main(int argc, char** argv) { return test::glTestMain<TestConsoleGl>(argc, argv); }
 
 #include "test_console_gl.moc"

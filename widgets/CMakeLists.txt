@@ -66,6 +66,7 @@ target_sources(adarpg_widgets PRIVATE
   annotate/AnnotationCamera.h
   annotate/AnnotationDocument.h annotate/AnnotationDocument.cpp
   annotate/AnnotationView.h annotate/AnnotationView.cpp
+  annotate/BoxFields.h annotate/BoxFields.cpp
   annotate/AnnotationWorkbench.h annotate/AnnotationWorkbench.cpp
 )
 target_include_directories(adarpg_widgets PUBLIC ${PROJECT_SOURCE_DIR}) # includes name their library: "core/...", "sim/..."
@@ -74,7 +75,7 @@ find_package(Qt6 REQUIRED COMPONENTS OpenGL OpenGLWidgets Concurrent Charts)
 # module (Qt 5) is never linked. The modules are found, by name, in the top-level CMakeLists.
 set(ADARPG_WIDGETS_VTK VTK::CommonCore VTK::CommonDataModel VTK::CommonColor VTK::FiltersCore
   VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingUI
-  VTK::RenderingAnnotation VTK::RenderingFreeType VTK::InteractionStyle)
+  VTK::RenderingAnnotation VTK::RenderingFreeType VTK::InteractionStyle VTK::InteractionWidgets VTK::CommonTransforms)
 # adarpg_affordance: the console trains the part affordance model as 'adarpg affordance train' does.
 target_link_libraries(adarpg_widgets PUBLIC adarpg_core Qt6::Widgets Qt6::OpenGLWidgets PRIVATE adarpg_affordance Qt6::Concurrent Qt6::Charts ${ADARPG_WIDGETS_VTK}
   opencv_core opencv_imgproc) # the depth colour map; only these modules: highgui links Qt 5

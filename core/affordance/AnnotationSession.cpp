@@ -83,7 +83,7 @@ AnnotationEdit AnnotationSession::apply(const AnnotationEdit& edit) {
       undo.values[k] = forced_[edit.indices[k]];
       forced_[edit.indices[k]] = edit.values[k];
     }
-    relabel();
+    applyForced(); // the box and surface are as they were: so are the algorithm's labels
     return undo;
   }
   AnnotationEdit undo = AnnotationEdit::onPlane(part_.box, part_.surface);
@@ -101,7 +101,7 @@ void AnnotationSession::setParams(const AnnotationParams& params) {
 }
 
 void AnnotationSession::relabel() {
-  problem_.clear();
+  algorithmProblem_.clear();
   annotation_ = Annotation{};
   try {
     checkBox(part_.box);
@@ -110,10 +110,16 @@ void AnnotationSession::relabel() {
     part_.surface.normal /= n;
     part_.surface.offset /= n;
     annotation_ = annotate(part_, params_);
-    if (annotation_.positives == 0) problem_ = "no point of the cloud touches the affordance surface within its band";
+    if (annotation_.positives == 0)
+      algorithmProblem_ = "no point of the cloud touches the affordance surface within its band";
   } catch (const Error& e) {
-    problem_ = e.what();
+    algorithmProblem_ = e.what();
   }
+  applyForced();
+}
+
+void AnnotationSession::applyForced() {
+  problem_ = algorithmProblem_;
   const std::size_t count = part_.cloud.size();
   part_.labels = annotation_.labels.size() == count ? annotation_.labels : std::vector<std::uint8_t>(count, 0);
   part_.manual.added.clear();

@@ -69,14 +69,17 @@ public:
   void setParams(const AnnotationParams& params);
 
 private:
+  /// Runs the annotation algorithm, then applyForced().
   void relabel();
+  /// The labels: the algorithm's last result with the forced points on top.
+  void applyForced();
 
   LabelledPart part_;
   AnnotationParams params_;
   Annotation annotation_;
   std::vector<std::int8_t> forced_; ///< per point: 1 on, -1 off, 0 the algorithm's
   std::size_t positives_ = 0;
-  std::string problem_;
+  std::string problem_, algorithmProblem_;
   std::string what_;
 };
 

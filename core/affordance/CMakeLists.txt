@@ -16,6 +16,7 @@ add_library(adarpg_affordance STATIC
   SetAbstraction.h SetAbstraction.cpp
   PartDataset.h PartDataset.cpp
   BoxFit.h BoxFit.cpp
+  BoxGeometry.h BoxGeometry.cpp
   AnnotationSession.h AnnotationSession.cpp
   DatasetFolder.h DatasetFolder.cpp
   CloudFile.h CloudFile.cpp

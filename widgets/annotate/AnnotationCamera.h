@@ -6,6 +6,8 @@
 #include <QPointF>
 #include <QSize>
 
+#include <utility>
+
 namespace adarpg::widgets {
 
 struct AnnotationCamera {
@@ -27,6 +29,17 @@ struct AnnotationCamera {
     const float scale = float(size.height()) / (2 * halfHeight);
     return {size.width() / 2.0 + double(d.dot(right()) * scale), size.height() / 2.0 - double(d.dot(up()) * scale)};
   }
+
+  /// The world ray through widget pixel `pixel` of a view of `size`: from the eye's plane (as
+  /// far from the focal point as the VTK camera's eye) along the view direction.
+  std::pair<Eigen::Vector3f, Eigen::Vector3f> ray(const QPointF& pixel, const QSize& size) const {
+    const float scale = float(size.height()) / (2 * halfHeight);
+    const float dx = float(pixel.x() - size.width() / 2.0) / scale, dy = float(size.height() / 2.0 - pixel.y()) / scale;
+    return {focal + dx * right() + dy * up() + kEyeDistance * back(), -back()};
+  }
+
+  /// How far the eye stands back from the focal point (the VTK camera's position).
+  static constexpr float kEyeDistance = 2.0f;
 
   /// Frames a box of `centre` and `radius`.
   void frame(const Eigen::Vector3f& centre, float radius) {

@@ -2,6 +2,7 @@
 #include "widgets/annotate/AnnotationCamera.h"
 
 #include "core/affordance/BoxFit.h"
+#include "core/affordance/BoxGeometry.h"
 #include "core/affordance/CloudFile.h"
 #include "core/affordance/DatasetFolder.h"
 #include "core/affordance/PartDataset.h"
@@ -17,8 +18,14 @@ class AnnotationEditCommand : public QUndoCommand {
 public:
   AnnotationEditCommand(AnnotationDocument* doc, AnnotationEdit edit, const QString& text)
       : QUndoCommand(text), doc_(doc), edit_(std::move(edit)) {}
-  void redo() override { undo_ = doc_->applyNow(edit_); }
-  void undo() override { doc_->applyNow(undo_); }
+  void redo() override {
+    doc_->endPreview();
+    undo_ = doc_->applyNow(edit_);
+  }
+  void undo() override {
+    doc_->endPreview();
+    doc_->applyNow(undo_);
+  }
 
 private:
   AnnotationDocument* doc_;
@@ -34,12 +41,9 @@ bool AnnotationDocument::openCloud(const PartCloud& cloud, const QString& what) 
   part.source = "annotated:" + what.toStdString();
   try {
     auto s = std::make_unique<AnnotationSession>(std::move(part), what.toStdString());
-    undo_.clear();
-    session_ = std::move(s);
     what_ = what;
     replacing_.clear();
-    Q_EMIT changed();
-    return true;
+    return adopt(std::move(s));
   } catch (const Error& e) {
     Q_EMIT failed(QString::fromStdString(e.what()));
     return false;
@@ -61,19 +65,25 @@ bool AnnotationDocument::openDatasetPart(const QString& dir, const QString& json
     LabelledPart part = loadPart(path.toStdString());
     const QString category = QString::fromStdString(part.category), kind = QString::fromStdString(part.kind);
     auto s = std::make_unique<AnnotationSession>(std::move(part), path.toStdString());
-    undo_.clear();
-    session_ = std::move(s);
     what_ = path;
     dir_ = dir;
     category_ = category;
     kind_ = kind;
     replacing_ = json;
-    Q_EMIT changed();
-    return true;
+    return adopt(std::move(s));
   } catch (const Error& e) {
     Q_EMIT failed(QString::fromStdString(e.what()));
     return false;
   }
+}
+
+bool AnnotationDocument::adopt(std::unique_ptr<AnnotationSession> session) {
+  previewing_ = false;
+  undo_.clear();
+  session_ = std::move(session);
+  Q_EMIT opened();
+  Q_EMIT changed();
+  return true;
 }
 
 AnnotationEdit AnnotationDocument::applyNow(const AnnotationEdit& edit) {
@@ -84,11 +94,13 @@ AnnotationEdit AnnotationDocument::applyNow(const AnnotationEdit& edit) {
 
 void AnnotationDocument::applyEdit(const AnnotationEdit& edit, const QString& text) {
   if (!session_) return;
+  endPreview();
   undo_.push(new AnnotationEditCommand(this, edit, text));
 }
 
 void AnnotationDocument::fitBox() {
   if (!session_) return;
+  endPreview();
   const PartBox box = fitOrientedBox(session_->part().cloud);
   const int face = session_->face() >= 0 ? session_->face() : 5;
   applyEdit(AnnotationEdit::onFace(box, face), tr("Fit box"));
@@ -96,32 +108,62 @@ void AnnotationDocument::fitBox() {
 
 void AnnotationDocument::chooseFace(int face) {
   if (!session_ || face < 0 || face >= kBoxFaces) return;
+  endPreview();
   applyEdit(AnnotationEdit::onFace(session_->part().box, face),
             tr("Surface on face %1").arg(QString::fromStdString(boxFaceName(face))));
 }
 
 void AnnotationDocument::placePlane(const SurfacePlane& plane) {
   if (!session_) return;
+  endPreview();
   applyEdit(AnnotationEdit::onPlane(session_->part().box, plane), tr("Place surface plane"));
+}
+
+AnnotationEdit AnnotationDocument::boxEdit(const PartBox& box) const {
+  return session_->face() >= 0 ? AnnotationEdit::onFace(box, session_->face())
+                               : AnnotationEdit::onPlane(box, session_->part().surface);
 }
 
 void AnnotationDocument::setBox(const PartBox& box) {
   if (!session_) return;
-  AnnotationEdit e = session_->face() >= 0 ? AnnotationEdit::onFace(box, session_->face())
-                                           : AnnotationEdit::onPlane(box, session_->part().surface);
-  applyEdit(e, tr("Move box"));
+  endPreview();
+  if (sameBox(box, session_->part().box, 1e-6f)) {
+    Q_EMIT changed(); // a drag that came back where it started: nothing to undo
+    return;
+  }
+  applyEdit(boxEdit(box), tr("Move box"));
+}
+
+void AnnotationDocument::previewBox(const PartBox& box) {
+  if (!session_) return;
+  const AnnotationEdit undo = session_->apply(boxEdit(box));
+  if (!previewing_) beforePreview_ = undo; // later steps of the same drag undo to the first one's start
+  previewing_ = true;
+  Q_EMIT changed();
+}
+
+void AnnotationDocument::endPreview() {
+  if (!previewing_) return;
+  previewing_ = false;
+  session_->apply(beforePreview_);
 }
 
 int AnnotationDocument::brush(const AnnotationCamera& camera, const QSize& size, const QPointF& centre, double radius,
                               bool add) {
   if (!session_) return 0;
+  endPreview();
   const auto& part = session_->part();
   std::vector<std::uint32_t> hit;
   const double r2 = radius * radius;
+  // AnnotationCamera::project() with its axes worked out once, not per point.
+  const Eigen::Vector3f right = camera.right(), up = camera.up();
+  const float scale = float(size.height()) / (2 * camera.halfHeight);
+  const double cx = size.width() / 2.0 - centre.x(), cy = size.height() / 2.0 - centre.y();
   for (std::size_t i = 0; i < part.cloud.size(); ++i) {
-    const QPointF d = camera.project(part.cloud.points[i], size) - centre;
+    const Eigen::Vector3f d = part.cloud.points[i] - camera.focal;
+    const double dx = cx + double(d.dot(right) * scale), dy = cy - double(d.dot(up) * scale);
     // Only the points whose label would change count as a step.
-    if (d.x() * d.x() + d.y() * d.y() <= r2 && (part.labels[i] != 0) != add) hit.push_back(std::uint32_t(i));
+    if (dx * dx + dy * dy <= r2 && (part.labels[i] != 0) != add) hit.push_back(std::uint32_t(i));
   }
   if (hit.empty()) return 0;
   const int n = int(hit.size());

@@ -40,8 +40,14 @@ public:
   void chooseFace(int face);
   /// A freely placed surface plane. One undo step.
   void placePlane(const SurfacePlane& plane);
-  /// The box moved, turned or resized (the surface follows its face). One undo step.
+  /// The box moved, turned or resized (the surface follows its face). One undo step; none when
+  /// the box is where it was. Ends a preview: the step goes from the box before it.
   void setBox(const PartBox& box);
+  /// The box as it is while the operator still drags it: the labels follow, no undo step is
+  /// made. setBox() ends the drag with one step; any other edit, undo or opening ends it too.
+  void previewBox(const PartBox& box);
+  /// Whether previewBox() is showing a box that no undo step holds yet.
+  bool previewing() const { return previewing_; }
   /// Forces on (`add`) or off every point drawn within `radius` pixels of `centre` in a view of
   /// `size` seen through `camera`. One undo step; returns the number of points it changed.
   int brush(const AnnotationCamera& camera, const QSize& size, const QPointF& centre, double radius, bool add);
@@ -59,6 +65,8 @@ public:
   QString save();
 
 Q_SIGNALS:
+  /// Another part was opened (a new cloud); changed() follows.
+  void opened();
   /// The part, the box, the surface or the labels changed.
   void changed();
   /// Something the operator asked for could not be done; the message names the file or field.
@@ -70,9 +78,16 @@ private:
   friend class AnnotationEditCommand;
   void applyEdit(const AnnotationEdit& edit, const QString& text);
   AnnotationEdit applyNow(const AnnotationEdit& edit);
+  /// The edit that puts the box and surface as they are with `box` (the surface follows its face).
+  AnnotationEdit boxEdit(const PartBox& box) const;
+  /// Gives the box back as it was before previewBox(), without a signal.
+  void endPreview();
+  bool adopt(std::unique_ptr<AnnotationSession> session);
 
   std::unique_ptr<AnnotationSession> session_;
   QUndoStack undo_;
+  bool previewing_ = false;
+  AnnotationEdit beforePreview_; ///< undoes the preview
   QString what_, dir_, category_, kind_, replacing_;
 };
 

@@ -1,9 +1,11 @@
 #include "widgets/annotate/AnnotationWorkbench.h"
 #include "widgets/annotate/AnnotationDocument.h"
 #include "widgets/annotate/AnnotationView.h"
+#include "widgets/annotate/BoxFields.h"
 #include "widgets/views/VtkView.h"
 
 #include "core/affordance/BoxFit.h"
+#include "core/affordance/BoxGeometry.h"
 #include "core/affordance/DatasetFolder.h"
 #include "core/affordance/PartShapes.h"
 #include "core/common/Error.h"
@@ -24,6 +26,7 @@
 #include <QPushButton>
 #include <QSpinBox>
 #include <QSplitter>
+#include <QTimer>
 #include <QToolBar>
 #include <QTreeWidget>
 #include <QVBoxLayout>
@@ -88,6 +91,12 @@ AnnotationWorkbench::AnnotationWorkbench(QWidget* parent) : QWidget(parent), doc
 
   view_ = new AnnotationView(this);
   view_->vtkView()->installEventFilter(this);
+  wheelSettle_ = new QTimer(this);
+  wheelSettle_->setSingleShot(true);
+  wheelSettle_->setInterval(300);
+  connect(wheelSettle_, &QTimer::timeout, this, [this] {
+    if (drag_ == Drag::None) view_->setInteracting(false);
+  });
 
   // The side panel: target, counts, messages, the part set.
   category_ = new QComboBox(this);
@@ -114,6 +123,8 @@ AnnotationWorkbench::AnnotationWorkbench(QWidget* parent) : QWidget(parent), doc
   form->addRow(tr("Kind"), kind_);
   form->addRow(tr("Part set"), folderRow);
   form->addRow(tr("Labels"), counts_);
+  boxFields_ = new BoxFields(this);
+  form->addRow(tr("Box"), boxFields_);
 
   filter_ = new QLineEdit(this);
   filter_->setPlaceholderText(tr("filter by category or kind"));
@@ -152,7 +163,12 @@ AnnotationWorkbench::AnnotationWorkbench(QWidget* parent) : QWidget(parent), doc
   layout->addWidget(bar);
   layout->addWidget(split, 1);
 
+  connect(doc_, &AnnotationDocument::opened, this, &AnnotationWorkbench::opened);
   connect(doc_, &AnnotationDocument::changed, this, &AnnotationWorkbench::refresh);
+  // The box widget: every step of a drag relabels, its end is one undo step.
+  connect(view_, &AnnotationView::boxDragged, doc_, &AnnotationDocument::previewBox);
+  connect(view_, &AnnotationView::boxDropped, doc_, &AnnotationDocument::setBox);
+  connect(boxFields_, &BoxFields::edited, doc_, &AnnotationDocument::setBox);
   connect(doc_, &AnnotationDocument::failed, this, [this](const QString& m) { showMessage(m, true); });
   connect(doc_, &AnnotationDocument::saved, this, [this](const QString& path) {
     showMessage(tr("Saved %1").arg(path), false);
@@ -244,6 +260,7 @@ void AnnotationWorkbench::refresh() {
     if (QAction* a = action(name)) a->setEnabled(open);
   face_->setEnabled(open);
   if (!open) {
+    boxFields_->setEnabled(false);
     counts_->setText(tr("no part open"));
     view_->clear();
     return;
@@ -259,12 +276,15 @@ void AnnotationWorkbench::refresh() {
     showMessage(tr("%1 open").arg(doc_->what()), false);
   if (!doc_->category().isEmpty() && category_->currentText().isEmpty()) category_->setCurrentText(doc_->category());
   if (!doc_->kind().isEmpty() && kind_->text().isEmpty()) kind_->setText(doc_->kind());
-  // Frame the part when it first opens (an empty undo stack), not after every edit.
-  if (doc_->undoStack()->count() == 0) {
-    const PartBox& b = s.part().box;
-    view_->camera().frame(b.pose * b.local.center(), b.local.sizes().norm() / 2);
-  }
+  boxFields_->setBox(s.part().box);
   view_->showSession(s);
+}
+
+void AnnotationWorkbench::opened() {
+  // Framed when the part opens, not after every edit; its points are uploaded once.
+  const PartBox& b = doc_->session().part().box;
+  view_->camera().frame(b.pose * b.local.center(), b.local.sizes().norm() / 2);
+  view_->setCloud(doc_->session().part().cloud);
 }
 
 void AnnotationWorkbench::refreshDataset() {
@@ -308,33 +328,75 @@ void AnnotationWorkbench::refreshDataset() {
 
 bool AnnotationWorkbench::eventFilter(QObject* watched, QEvent* event) {
   if (watched != view_->vtkView() || !doc_->isOpen()) return QWidget::eventFilter(watched, event);
-  auto* w = view_->vtkView();
   switch (event->type()) {
   case QEvent::MouseButtonPress:
-  case QEvent::MouseMove: {
-    auto* m = static_cast<QMouseEvent*>(event);
-    if (!(m->buttons() & Qt::LeftButton)) return false;
-    if (brushMode_ != 0) {
-      doc_->brush(view_->camera(), w->size(), m->position(), radius_->value(), brushMode_ > 0);
-      return true;
-    }
-    if (event->type() == QEvent::MouseMove) {
-      const QPoint d = m->position().toPoint() - lastDrag_;
-      view_->camera().azimuth -= float(d.x()) * 0.01f;
-      view_->camera().elevation = std::clamp(view_->camera().elevation + float(d.y()) * 0.01f, -1.5f, 1.5f);
-      view_->applyCamera();
-    }
-    lastDrag_ = m->position().toPoint();
-    return false;
-  }
+  case QEvent::MouseMove:
+  case QEvent::MouseButtonRelease: return viewMouse(event);
   case QEvent::Wheel: {
     auto* wh = static_cast<QWheelEvent*>(event);
+    view_->setInteracting(true);
+    wheelSettle_->start(); // every point again once the wheel rests
     view_->camera().halfHeight *= wh->angleDelta().y() > 0 ? 0.9f : 1.1f;
     view_->applyCamera();
     return true;
   }
   default: return QWidget::eventFilter(watched, event);
   }
+}
+
+// Returns whether the event stops here; the box widget's events go on to the view, which hands
+// them to VTK.
+bool AnnotationWorkbench::viewMouse(QEvent* event) {
+  auto* m = static_cast<QMouseEvent*>(event);
+  const QPoint at = m->position().toPoint();
+  auto* w = view_->vtkView();
+  if (event->type() == QEvent::MouseButtonPress) {
+    pressAt_ = lastDrag_ = at;
+    moved_ = false;
+    view_->setInteracting(true);
+    if (m->button() == Qt::LeftButton && brushMode_ != 0) {
+      drag_ = Drag::Brush;
+      doc_->brush(view_->camera(), w->size(), m->position(), radius_->value(), brushMode_ > 0);
+      return true;
+    }
+    // The right button turns the view anywhere; the left one beside the box.
+    const bool onBox = m->button() == Qt::LeftButton && view_->hitsBox(m->position());
+    drag_ = onBox ? Drag::Box : m->button() == Qt::MiddleButton ? Drag::None : Drag::Orbit;
+    return !onBox;
+  }
+  if (event->type() == QEvent::MouseMove) {
+    moved_ = moved_ || (at - pressAt_).manhattanLength() > 3;
+    switch (drag_) {
+    case Drag::Brush:
+      if (m->buttons() & Qt::LeftButton)
+        doc_->brush(view_->camera(), w->size(), m->position(), radius_->value(), brushMode_ > 0);
+      return true;
+    case Drag::Orbit: orbit(at); return true;
+    case Drag::Box: return !moved_; // a click's jitter does not turn the box
+    case Drag::None: return true;
+    }
+    return true;
+  }
+  // Release.
+  const Drag was = drag_;
+  drag_ = Drag::None;
+  view_->setInteracting(false);
+  if (was != Drag::Box) return true;
+  if (!moved_ && m->button() == Qt::LeftButton) {
+    // A click on the box chooses the face under the cursor as the surface.
+    const auto [origin, direction] = view_->camera().ray(m->position(), w->size());
+    const int face = pickBoxFace(doc_->session().part().box, origin, direction);
+    if (face >= 0 && face != doc_->session().face()) doc_->chooseFace(face);
+  }
+  return false; // the widget ends its interaction
+}
+
+void AnnotationWorkbench::orbit(const QPoint& to) {
+  const QPoint d = to - lastDrag_;
+  lastDrag_ = to;
+  view_->camera().azimuth -= float(d.x()) * 0.01f;
+  view_->camera().elevation = std::clamp(view_->camera().elevation + float(d.y()) * 0.01f, -1.5f, 1.5f);
+  view_->applyCamera();
 }
 
 } // namespace adarpg::widgets

@@ -10,6 +10,7 @@ class QComboBox;
 class QLabel;
 class QLineEdit;
 class QSpinBox;
+class QTimer;
 class QTreeWidget;
 
 namespace adarpg {
@@ -20,6 +21,7 @@ namespace adarpg::widgets {
 
 class AnnotationDocument;
 class AnnotationView;
+class BoxFields;
 
 class AnnotationWorkbench : public QWidget {
   Q_OBJECT
@@ -47,6 +49,8 @@ public:
   /// The last message of the panel (an error names the file or field).
   QString messageText() const;
   QTreeWidget* datasetTree() const { return tree_; }
+  /// The box as typed numbers (centre, sides, turn).
+  BoxFields* boxFields() const { return boxFields_; }
 
 protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
@@ -56,6 +60,9 @@ private:
   void refreshDataset();
   void showMessage(const QString& text, bool error);
   void applyTarget();
+  void opened();
+  bool viewMouse(QEvent* event);
+  void orbit(const QPoint& to);
 
   AnnotationDocument* doc_ = nullptr;
   AnnotationView* view_ = nullptr;
@@ -69,8 +76,14 @@ private:
   QLabel* message_ = nullptr;
   QLabel* perCategory_ = nullptr;
   QTreeWidget* tree_ = nullptr;
+  BoxFields* boxFields_ = nullptr;
   int brushMode_ = 0; ///< 1 on, -1 off, 0 no brush (the mouse turns the view)
-  QPoint lastDrag_;
+  /// What the mouse button held in the view does: the brush, turning the view, or the box
+  /// widget (a handle or a face of the box was pressed; a click without motion picks the face).
+  enum class Drag { None, Brush, Orbit, Box } drag_ = Drag::None;
+  QPoint pressAt_, lastDrag_;
+  bool moved_ = false;
+  QTimer* wheelSettle_ = nullptr;
 };
 
 } // namespace adarpg::widgets

@@ -3,6 +3,7 @@
 # The production library stays free of them; this one links Qt Test for its waits on windows.
 add_library(adarpg_widgets_measure STATIC
   AffordanceViewBench.h AffordanceViewBench.cpp
+  AnnotationDrag.h AnnotationDrag.cpp
   EventLoopProbe.h EventLoopProbe.cpp
   TimedApplication.h TimedApplication.cpp
   ThreadCpuTime.h)

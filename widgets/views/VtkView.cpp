@@ -139,6 +139,7 @@ void VtkView::showFrame(const QImage& image, quint64 number) {
   frame_ = image;
   ++frames_;
   update();
+  Q_EMIT frameShown();
 }
 
 bool VtkView::renderNow() {

@@ -69,6 +69,10 @@ public:
   /// Owners call it first in their destructor, before what their changes refer to is gone.
   void shutdown();
 
+Q_SIGNALS:
+  /// A new frame is shown (frameCount() went up).
+  void frameShown();
+
 protected:
   void paintEvent(QPaintEvent* event) override;
   void resizeEvent(QResizeEvent* event) override;
