@@ -10,6 +10,7 @@
 #include "core/affordance/Annotation.h"
 #include "core/affordance/PartDataset.h"
 #include "core/affordance/PartPieces.h"
+#include "core/affordance/PartSetEvaluation.h"
 #include "core/affordance/PointNet2.h"
 #include "core/affordance/PointNetAffordance.h"
 #include "core/common/Error.h"
@@ -23,6 +24,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <functional>
 #include <map>
 #include <iostream>
 
@@ -137,13 +140,57 @@ void writeScores(const std::string& path, const nlohmann::json& scores) {
     throw Error("eval", "cannot write '" + path + "'");
 }
 
+nlohmann::json categoriesJson(const PartSetF1& r) {
+  nlohmann::json cats = nlohmann::json::object();
+  for (const auto& [c, f] : r.categories)
+    cats[c] = {
+        {"f1", f.counts.f1()}, {"samples", f.samples}, {"tp", f.counts.tp}, {"fp", f.counts.fp}, {"fn", f.counts.fn}};
+  return cats;
+}
+
+/// `eval --data DIR --weights A --weights B ...`: every model on the same part set, per category
+/// side by side (whole-object parts, if any, scored by the baseline for all of them alike).
+int compareOnPartSet(const QCommandLineParser& p, const std::vector<LabelledPart>& set, const QStringList& weights,
+                     PointNetAffordance& wholeModel) {
+  std::vector<PartSetF1> results;
+  nlohmann::json models = nlohmann::json::array();
+  for (const QString& w : weights) {
+    PointNetAffordance model(w.toStdString());
+    results.push_back(evaluatePartSet(set, model, &wholeModel));
+    models.push_back({{"weights", describeWeights(model.weightsFile())},
+                      {"f1", results.back().all.f1()},
+                      {"samples", results.back().samples},
+                      {"categories", categoriesJson(results.back())}});
+  }
+  if (p.isSet("json")) {
+    const nlohmann::json out{{"data", p.value("data").toStdString()}, {"threshold", 0.5}, {"models", models}};
+    std::cout << out.dump() << std::endl;
+    return 0;
+  }
+  for (int k = 0; k < weights.size(); ++k)
+    std::cout << "model " << k + 1 << ": " << models[std::size_t(k)]["weights"].get<std::string>() << "\n";
+  std::printf("%-20s %6s", "category", "parts");
+  for (int k = 0; k < weights.size(); ++k) std::printf(" %8s", ("F1 " + std::to_string(k + 1)).c_str());
+  std::printf("\n");
+  const auto row = [&](const std::string& name, int samples, const std::function<double(const PartSetF1&)>& f1) {
+    std::printf("%-20s %6d", name.c_str(), samples);
+    for (const PartSetF1& r : results) std::printf(" %8.3f", f1(r));
+    std::printf("\n");
+  };
+  for (const auto& [c, f] : results.front().categories)
+    row(c, f.samples, [&c = c](const PartSetF1& r) { return r.categories.at(c).counts.f1(); });
+  row("all", results.front().samples, [](const PartSetF1& r) { return r.all.f1(); });
+  return 0;
+}
+
 } // namespace
 
 int runAffordanceEval(const QStringList& args) {
   QCommandLineParser p;
   p.setApplicationDescription(
       "Per-task point F1 (threshold 0.5) of the part model and the whole-object baseline on the simulator's objects.");
-  p.addOptions({{"weights", "Part model weights.", "FILE", kPartWeightsResource},
+  p.addOptions({{"weights", "Part model weights; with --data, give it more than once to compare models side by side.",
+                 "FILE", kPartWeightsResource},
                 {"baseline-weights", "Whole-object baseline weights.", "FILE", kWholeObjectWeightsResource},
                 {"scenes", "Scenes (seeds) per task.", "N", "10"},
                 {"first-seed", "First seed.", "S", "1000"},
@@ -165,34 +212,31 @@ int runAffordanceEval(const QStringList& args) {
   if (!ok1 || scenes < 1) return usageError("--scenes must be a positive integer");
   if (!ok2 || firstSeed < 0) return usageError("--first-seed must be a non-negative integer");
   if (!ok3 || threads < 1) return usageError("--threads must be a positive integer");
+  const QStringList weights = p.values("weights");
+  if (weights.size() > 1 && !p.isSet("data"))
+    return usageError("several --weights are compared on a part set: give --data DIR");
+  if (weights.size() > 1 && p.isSet("dump")) return usageError("--dump writes the scores of one --weights");
   try {
     const std::string threadLine = setComputeThreads(threads);
-    PointNetAffordance partModel(p.value("weights").toStdString());
+    PointNetAffordance partModel(weights.front().toStdString());
     PointNetAffordance wholeModel(p.value("baseline-weights").toStdString());
     if (p.isSet("data")) {
       const std::vector<LabelledPart> set = loadDataset(p.value("data").toStdString());
-      std::map<std::string, F1Counts> per;
-      std::map<std::string, int> count;
+      if (weights.size() > 1) return compareOnPartSet(p, set, weights, wholeModel);
+      std::vector<std::vector<float>> scores;
+      const PartSetF1 r = evaluatePartSet(set, partModel, &wholeModel, 0.5f, p.isSet("dump") ? &scores : nullptr);
       bool wholeSet = false;
-      nlohmann::json dumpedScores = nlohmann::json::array();
-      for (const auto& lp : set) {
-        wholeSet = wholeSet || !lp.partMask.empty();
-        PointNetAffordance& m = lp.partMask.empty() ? partModel : wholeModel;
-        const std::vector<float> scores = m.score(lp.cloud);
-        per[lp.category].add(scores, lp.labels, 0.5f, lp.partMask.empty() ? nullptr : &lp.partMask);
-        ++count[lp.category];
-        if (p.isSet("dump")) dumpedScores.push_back({{"source", lp.source}, {"scores", scores}});
-      }
+      for (const auto& lp : set) wholeSet = wholeSet || !lp.partMask.empty();
       if (p.isSet("dump")) {
         const std::string dir = p.value("dump").toStdString();
+        nlohmann::json dumpedScores = nlohmann::json::array();
+        for (std::size_t k = 0; k < set.size(); ++k)
+          dumpedScores.push_back({{"source", set[k].source}, {"scores", scores[k]}});
         saveDataset(dir, set, "adarpg affordance eval of " + p.value("data").toStdString());
         writeScores(dir + "/scores.json", dumpedScores);
       }
-      nlohmann::json cats = nlohmann::json::object();
-      for (const auto& [c, f] : per)
-        cats[c] = {{"f1", f.f1()}, {"samples", count[c]}, {"tp", f.tp}, {"fp", f.fp}, {"fn", f.fn}};
       const nlohmann::json out{{"data", p.value("data").toStdString()},
-                               {"categories", cats},
+                               {"categories", categoriesJson(r)},
                                {"weights", describeWeights((wholeSet ? wholeModel : partModel).weightsFile())},
                                {"threshold", 0.5}};
       if (p.isSet("json"))

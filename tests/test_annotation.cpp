@@ -14,6 +14,7 @@
 
 #include <QDir>
 #include <QFile>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
@@ -296,6 +297,43 @@ private Q_SLOTS:
     const Run check = runAdarpg({"affordance", "dataset", "check", dir.filePath("cli")});
     QCOMPARE(check.status, 1);
     QVERIFY(check.out.contains("0000.json"));
+  }
+
+  void commandLineComparesWeightsOnAPartSet() {
+    // Two annotated parts of two categories; the part model and the baseline side by side.
+    QTemporaryDir dir;
+    const QString set = dir.filePath("set");
+    appendPart(set.toStdString(),
+               AnnotationSession(partOf(test::boxSurfaceCloud(3000)), "a").annotatedPart("Door", "handle"));
+    appendPart(set.toStdString(), AnnotationSession(partOf(test::boxSurfaceCloud(2500, {0.01f, 0.01f, 0.03f}, 9)), "b")
+                                      .annotatedPart("Pen", "cap"));
+    const QString part = ":/weights/part_affordance.pt", whole = ":/weights/whole_object_affordance.pt";
+    const Run both = runAdarpg({"affordance", "eval", "--data", set, "--weights", part, "--weights", whole, "--json"});
+    QCOMPARE(both.status, 0);
+    const QJsonArray models = QJsonDocument::fromJson(both.out).object()["models"].toArray();
+    QCOMPARE(models.size(), 2);
+    QVERIFY(models[0].toObject()["weights"].toString().startsWith(part));
+    QVERIFY(models[1].toObject()["weights"].toString().startsWith(whole));
+    for (const auto& m : models) {
+      const QJsonObject cats = m.toObject()["categories"].toObject();
+      QCOMPARE(cats.keys(), QStringList({"Door", "Pen"}));
+      QCOMPARE(cats["Pen"].toObject()["samples"].toInt(), 1);
+      QCOMPARE(m.toObject()["samples"].toInt(), 2);
+    }
+    // The first model's figures are those of the part model evaluated alone.
+    const Run one = runAdarpg({"affordance", "eval", "--data", set, "--json"});
+    QCOMPARE(one.status, 0);
+    QCOMPARE(models[0].toObject()["categories"].toObject()["Door"].toObject()["f1"].toDouble(),
+             QJsonDocument::fromJson(one.out).object()["categories"].toObject()["Door"].toObject()["f1"].toDouble());
+    // The text form is a table: a row per category and one for every part.
+    const Run table = runAdarpg({"affordance", "eval", "--data", set, "--weights", part, "--weights", whole});
+    QCOMPARE(table.status, 0);
+    QVERIFY2(table.out.contains("F1 1") && table.out.contains("F1 2") && table.out.contains("\nall "),
+             table.out.constData());
+    // Several weights need a part set to compare on.
+    const Run refused = runAdarpg({"affordance", "eval", "--weights", part, "--weights", whole});
+    QCOMPARE(refused.status, 2);
+    QVERIFY(refused.err.contains("--data"));
   }
 
   void commandLineRefusesBadInputOnStderr() {

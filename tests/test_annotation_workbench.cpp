@@ -6,10 +6,18 @@
 #include "core/affordance/BoxGeometry.h"
 #include "core/affordance/DatasetFolder.h"
 #include "core/affordance/PartDataset.h"
+#include "core/affordance/PartLibrary.h"
+#include "core/affordance/PartSetEvaluation.h"
+#include "core/affordance/PointNetAffordance.h"
 #include "widgets/annotate/AnnotationDocument.h"
 #include "widgets/annotate/AnnotationView.h"
 #include "widgets/annotate/AnnotationWorkbench.h"
 #include "widgets/annotate/BoxFields.h"
+#include "widgets/annotate/RetrainCompare.h"
+#include "widgets/dialogs/AffordanceComparisonDialog.h"
+#include "widgets/dialogs/AffordanceTrainingDialog.h"
+#include "widgets/session/AffordanceTrainingJob.h"
+#include "widgets/session/SettingsKeys.h"
 #include "widgets/views/VtkView.h"
 
 #include <QAction>
@@ -18,16 +26,25 @@
 #include <QFile>
 #include <QLineEdit>
 #include <QProcess>
+#include <QPushButton>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTableWidget>
 #include <QSpinBox>
 #include <QTemporaryDir>
 #include <QTreeWidget>
 #include <QUndoStack>
 #include <QtTest>
 
+#include <set>
+
 using namespace adarpg;
 using namespace adarpg::widgets;
 
 namespace {
+
+constexpr int kTrainMs = 300000; // a training step and the scoring take seconds on a loaded 2-core machine
 
 QByteArray bytes(const QString& path) {
   QFile f(path);
@@ -172,6 +189,74 @@ private Q_SLOTS:
     QCOMPARE(doc->undoStack()->count(), steps + 1);
     QVERIFY(std::abs(doc->session().part().box.local.sizes().x() - (wasX + 0.005f)) < 1e-4f);
     QVERIFY(std::abs(doc->session().part().box.local.sizes().y() - box.local.sizes().y()) < 1e-6f);
+  }
+
+  void retrainingTakesTheSavedPartAndComparesOnHeldOutParts() {
+    QStandardPaths::setTestModeEnabled(true);
+    QSettings().clear();
+    QTemporaryDir dir;
+    // A part set of three library parts, and two others held out.
+    PartLibraryOptions o;
+    o.viewsPerPart = 0;
+    o.fullPerPart = 1;
+    std::vector<LabelledPart> library = generatePartLibrary(o);
+    const QString train = dir.filePath("train"), heldOut = dir.filePath("heldout");
+    saveDataset(train.toStdString(), {library[0], library[1], library[2]}, "test");
+    saveDataset(heldOut.toStdString(), {library[40], library[90]}, "test");
+    QSettings().setValue(settings::kComparisonHeldOutDir, heldOut);
+
+    AnnotationWorkbench w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.document()->openCloudFile(writeCloud(dir, 3000)));
+    w.setDatasetFolder(train);
+    w.categoryEdit()->setText("Drawer");
+    w.action("save")->trigger();
+    QCOMPARE(w.datasetTree()->topLevelItemCount(), 4);
+
+    w.action("retrain")->trigger();
+    AffordanceTrainingDialog* training = w.retraining()->trainingDialog();
+    QVERIFY(training && training->isVisible());
+    TrainingRequest r = training->request();
+    QCOMPARE(r.dataDir, train);
+    QVERIFY(r.weightsFile.startsWith(train + "_part_affordance_"));
+    r.epochs = 1; // one step of four clouds: the data, not the model, is what is checked
+    r.batch = 4;
+    r.points = 1024;
+    training->setRequest(r);
+    QSignalSpy ready(training->job(), &AffordanceTrainingJob::dataReady);
+    training->startTraining();
+    QVERIFY(QTest::qWaitFor([&] { return !training->job()->running(); }, kTrainMs));
+    QCOMPARE(ready.count(), 1);
+    QCOMPARE(ready.first().at(0).toInt(), 4); // the three parts and the one saved here
+    QVERIFY2(QFile::exists(r.weightsFile), qPrintable(training->statusText()));
+
+    // The comparison opens on the held-out parts by itself, off the GUI thread.
+    AffordanceComparisonDialog* comparison = w.retraining()->comparisonDialog();
+    QVERIFY(comparison && comparison->isVisible());
+    QVERIFY(QTest::qWaitFor([&] { return comparison->table()->rowCount() > 0; }, kTrainMs));
+    QTableWidget* table = comparison->table();
+    const std::vector<LabelledPart> held = loadDataset(heldOut.toStdString());
+    std::set<std::string> categories;
+    for (const auto& p : held) categories.insert(p.category);
+    QCOMPARE(table->rowCount(), int(categories.size()) + 1);
+    QCOMPARE(table->item(table->rowCount() - 1, 0)->text(), QString("all"));
+    QCOMPARE(table->item(table->rowCount() - 1, 1)->text(), QString("2"));
+    // "F1 in use" is the embedded weights' F1 on those parts, as the command line computes it.
+    PointNetAffordance embedded;
+    const double inUse = evaluatePartSet(held, embedded).all.f1();
+    QCOMPARE(table->item(table->rowCount() - 1, 2)->text(), QString::number(inUse, 'f', 3));
+
+    QSignalSpy chosen(&w, &AnnotationWorkbench::affordanceWeightsChosen);
+    QVERIFY(comparison->useButton()->isEnabled());
+    comparison->useButton()->click();
+    QCOMPARE(chosen.count(), 1);
+    QCOMPARE(chosen.first().at(0).toString(), r.weightsFile);
+    QCOMPARE(QSettings().value(settings::kAffordanceWeights).toString(), r.weightsFile);
+    QVERIFY(!comparison->useButton()->isEnabled()); // they are the weights in use now
+    QFile::remove(r.weightsFile);
+    QFile::remove(QFileInfo(r.weightsFile).absolutePath() + "/" + QFileInfo(r.weightsFile).completeBaseName() +
+                  "_loss.csv");
   }
 
   void badInputSaysWhatAndKeepsWorking() {

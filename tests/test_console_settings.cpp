@@ -205,6 +205,29 @@ private Q_SLOTS:
     QVERIFY(QApplication::activeModalWidget() == nullptr);
   }
 
+  // The annotation workbench's "Use for next episode": the stored choice with those weights,
+  // stored and made into the backends new episodes run with.
+  void chosenAffordanceWeightsAreStoredAndApplied() {
+    QSettings().setValue(settings::kVariant, QStringLiteral("full")); // a variant that scores parts
+    QTemporaryDir dir;
+    const QString weights = dir.filePath(QStringLiteral("retrained.pt"));
+    QVERIFY(QFile::copy(QStringLiteral(":/weights/part_affordance.pt"), weights));
+    SettingsReaction* reaction = window_->settingsReaction();
+    QSignalSpy done(reaction, &SettingsReaction::finished);
+    QVERIFY(reaction->applyAffordanceWeights(weights));
+    QVERIFY(done.wait(120000));
+    QVERIFY(done.first().first().toBool());
+    QCOMPARE(QString::fromStdString(backendChoiceFrom(QSettings()).affordanceWeights), weights);
+    QCOMPARE(backendChoiceFrom(QSettings()).variant, Variant::Full);
+    // Weights that are not there: stored (the choice stands), the log names them, the
+    // backends in use stay.
+    done.clear();
+    QVERIFY(reaction->applyAffordanceWeights(dir.filePath(QStringLiteral("gone.pt"))));
+    QVERIFY(done.wait(120000));
+    QVERIFY(!done.first().first().toBool());
+    QVERIFY2(logText().contains("gone.pt"), qPrintable(logText()));
+  }
+
   // New episode with backends: the dialog offers the backends Settings does, filled from the stored
   // choice; its OK stores the choice and opens the episode with those backends and that variant.
   void newEpisodeWithBackendsStartsWithTheChosenVariant() {

@@ -30,6 +30,7 @@ add_library(adarpg_widgets STATIC
   dialogs/ShortcutsDialog.h dialogs/ShortcutsDialog.cpp
   dialogs/BenchmarkRunDialog.h dialogs/BenchmarkRunDialog.cpp
   dialogs/AffordanceTrainingDialog.h dialogs/AffordanceTrainingDialog.cpp
+  dialogs/AffordanceComparisonDialog.h dialogs/AffordanceComparisonDialog.cpp
   dialogs/ChoiceCombo.h dialogs/ChoiceCombo.cpp
   # reactions: the user actions beyond wiring
   reactions/Reaction.h reactions/Reaction.cpp
@@ -52,7 +53,9 @@ add_library(adarpg_widgets STATIC
   session/StageRerun.h session/StageRerun.cpp
   session/BenchmarkRunJob.h session/BenchmarkRunJob.cpp
   session/AffordanceTrainingJob.h session/AffordanceTrainingJob.cpp
+  session/AffordanceComparisonJob.h session/AffordanceComparisonJob.cpp
   session/ThreadPriority.h session/ThreadPriority.cpp
+  session/JobThread.h session/JobThread.cpp
   # window: the main window and its bars and menus
   window/MainWindow.h window/MainWindow.cpp window/MainWindowSession.cpp
   window/EpisodeToolBar.h window/EpisodeToolBar.cpp
@@ -67,6 +70,7 @@ target_sources(adarpg_widgets PRIVATE
   annotate/AnnotationDocument.h annotate/AnnotationDocument.cpp
   annotate/AnnotationView.h annotate/AnnotationView.cpp
   annotate/BoxFields.h annotate/BoxFields.cpp
+  annotate/RetrainCompare.h annotate/RetrainCompare.cpp
   annotate/AnnotationWorkbench.h annotate/AnnotationWorkbench.cpp
 )
 target_include_directories(adarpg_widgets PUBLIC ${PROJECT_SOURCE_DIR}) # includes name their library: "core/...", "sim/..."

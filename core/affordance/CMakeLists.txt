@@ -21,6 +21,7 @@ add_library(adarpg_affordance STATIC
   DatasetFolder.h DatasetFolder.cpp
   CloudFile.h CloudFile.cpp
   AffordanceTraining.h AffordanceTraining.cpp
+  PartSetEvaluation.h PartSetEvaluation.cpp
   PointNetAffordance.h PointNetAffordance.cpp
 )
 # Eigen runs the layers' products on OpenMP threads (setComputeThreads).

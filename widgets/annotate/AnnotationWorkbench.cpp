@@ -2,6 +2,7 @@
 #include "widgets/annotate/AnnotationDocument.h"
 #include "widgets/annotate/AnnotationView.h"
 #include "widgets/annotate/BoxFields.h"
+#include "widgets/annotate/RetrainCompare.h"
 #include "widgets/views/VtkView.h"
 
 #include "core/affordance/BoxFit.h"
@@ -88,6 +89,8 @@ AnnotationWorkbench::AnnotationWorkbench(QWidget* parent) : QWidget(parent), doc
   }
   bar->addSeparator();
   QAction* save = add("save", tr("Save part"), QKeySequence::Save);
+  QAction* retrain = add("retrain", tr("Retrain and compare…"), QKeySequence());
+  retrain->setToolTip(tr("Train the part affordance model on this part set, then compare it with the weights in use"));
 
   view_ = new AnnotationView(this);
   view_->vtkView()->installEventFilter(this);
@@ -188,6 +191,15 @@ AnnotationWorkbench::AnnotationWorkbench(QWidget* parent) : QWidget(parent), doc
     doc_->openDatasetPart(fi.absolutePath(), fi.fileName());
   });
   connect(fit, &QAction::triggered, doc_, &AnnotationDocument::fitBox);
+  retrain_ = new RetrainCompare(this);
+  connect(retrain_, &RetrainCompare::weightsChosen, this, &AnnotationWorkbench::affordanceWeightsChosen);
+  connect(retrain, &QAction::triggered, this, [this] {
+    const QString dir = folder_->text().trimmed();
+    if (dir.isEmpty() || !QDir(dir).exists())
+      showMessage(tr("Choose the part set folder to train on first"), true);
+    else
+      retrain_->open(dir);
+  });
   connect(face_, QOverload<int>::of(&QComboBox::activated), this, [this](int i) { doc_->chooseFace(i); });
   connect(save, &QAction::triggered, this, [this] {
     applyTarget();

@@ -22,6 +22,7 @@ namespace adarpg::widgets {
 class AnnotationDocument;
 class AnnotationView;
 class BoxFields;
+class RetrainCompare;
 
 class AnnotationWorkbench : public QWidget {
   Q_OBJECT
@@ -32,8 +33,8 @@ public:
   AnnotationDocument* document() const { return doc_; }
   AnnotationView* view() const { return view_; }
 
-  /// The workbench's actions by object name: "open", "fit", "face+x" ... "face-z", "brushOn",
-  /// "brushOff", "undo", "redo", "save", "refresh".
+  /// The workbench's actions by object name: "open", "openPart", "fit", "face+x" ... "face-z",
+  /// "brushOn", "brushOff", "undo", "redo", "save", "retrain".
   QAction* action(const QString& name) const;
 
   /// Opens a cloud the console already has (the episode's part cloud).
@@ -51,6 +52,13 @@ public:
   QTreeWidget* datasetTree() const { return tree_; }
   /// The box as typed numbers (centre, sides, turn).
   BoxFields* boxFields() const { return boxFields_; }
+  /// Retrain on the part set and compare with the weights in use (the "retrain" action).
+  RetrainCompare* retraining() const { return retrain_; }
+
+Q_SIGNALS:
+  /// "Use for next episode" in the comparison: `weights` are stored as the part affordance
+  /// weights; the console makes its backends with them (SettingsReaction::applyAffordanceWeights).
+  void affordanceWeightsChosen(const QString& weights);
 
 protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
@@ -77,6 +85,7 @@ private:
   QLabel* perCategory_ = nullptr;
   QTreeWidget* tree_ = nullptr;
   BoxFields* boxFields_ = nullptr;
+  RetrainCompare* retrain_ = nullptr;
   int brushMode_ = 0; ///< 1 on, -1 off, 0 no brush (the mouse turns the view)
   /// What the mouse button held in the view does: the brush, turning the view, or the box
   /// widget (a handle or a face of the box was pressed; a click without motion picks the face).

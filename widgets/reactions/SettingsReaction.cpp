@@ -70,6 +70,13 @@ bool SettingsReaction::apply(const BackendChoice& choice, const SkillParams& par
   return adopt(choice, params, std::move(then));
 }
 
+bool SettingsReaction::applyAffordanceWeights(const QString& weights) {
+  const QSettings s;
+  BackendChoice choice = backendChoiceFrom(s);
+  choice.affordanceWeights = weights.toStdString();
+  return apply(choice, skillParamsFrom(s, session_.config().skills));
+}
+
 bool SettingsReaction::adopt(const BackendChoice& choice, const SkillParams& params, std::function<void(bool)> then) {
   if (busy()) return false;
   // A named model file that is missing is said at once, whether or not these backends use it.

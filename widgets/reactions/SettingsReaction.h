@@ -39,6 +39,10 @@ public:
   /// newer build's values, read back as defaults, must not overwrite).
   bool adopt(const BackendChoice& choice, const SkillParams& params, std::function<void(bool ok)> then = {});
 
+  /// apply() of the stored choice with `weights` as the part affordance weights (the annotation
+  /// workbench's "Use for next episode"): new episodes score parts with them.
+  bool applyAffordanceWeights(const QString& weights);
+
   /// Stores the robot URL (empty: the simulator in process) for the episodes started from now on.
   void applyRobotUrl(const QString& url);
 

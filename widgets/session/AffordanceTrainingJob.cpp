@@ -1,5 +1,6 @@
 #include "widgets/session/AffordanceTrainingJob.h"
 
+#include "widgets/session/JobThread.h"
 #include "widgets/session/ThreadPriority.h"
 
 #include "core/affordance/AffordanceTraining.h"
@@ -12,7 +13,6 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QRegularExpression>
-#include <QThread>
 
 #include <cstdio>
 #include <exception>
@@ -35,18 +35,13 @@ bool replaceFile(const QString& from, const QString& to) {
 
 } // namespace
 
-struct AffordanceTrainingJob::Shared {
-  std::atomic<bool> cancel{false};
-};
-
-AffordanceTrainingJob::AffordanceTrainingJob(QObject* parent) : QObject(parent) {}
-
-AffordanceTrainingJob::~AffordanceTrainingJob() {
-  if (thread_) {
-    cancel();
-    thread_->wait();
-  }
+AffordanceTrainingJob::AffordanceTrainingJob(QObject* parent) : QObject(parent), thread_(new JobThread(this)) {
+  connect(thread_, &JobThread::ended, this, [this] { Q_EMIT runningChanged(false); });
 }
+
+AffordanceTrainingJob::~AffordanceTrainingJob() { thread_->stop(); }
+
+bool AffordanceTrainingJob::running() const { return thread_->running(); }
 
 QString AffordanceTrainingJob::partialPath(const QString& weightsFile) {
   return weightsFile + QStringLiteral(".training");
@@ -54,7 +49,7 @@ QString AffordanceTrainingJob::partialPath(const QString& weightsFile) {
 
 bool AffordanceTrainingJob::start(const TrainingRequest& request) {
   QString problem;
-  if (running_)
+  if (running())
     problem = tr("a training is already running");
   else if (request.weightsFile.trimmed().isEmpty())
     problem = tr("no weights file was given");
@@ -65,30 +60,16 @@ bool AffordanceTrainingJob::start(const TrainingRequest& request) {
     Q_EMIT failed(problem);
     return false;
   }
-  shared_ = std::make_shared<Shared>();
-  running_ = true;
+  thread_->start(QStringLiteral("affordance-training"),
+                 [this, request](const std::atomic<bool>& cancelled) { run(request, cancelled); });
   Q_EMIT runningChanged(true);
-  thread_ = QThread::create([this, request, shared = shared_] { run(request, shared); });
-  thread_->setObjectName(QStringLiteral("affordance-training"));
-  connect(thread_, &QThread::finished, this, &AffordanceTrainingJob::end);
-  thread_->start();
   return true;
 }
 
-void AffordanceTrainingJob::cancel() {
-  if (shared_) shared_->cancel = true;
-}
-
-void AffordanceTrainingJob::end() {
-  thread_->deleteLater();
-  thread_ = nullptr;
-  shared_.reset();
-  running_ = false;
-  Q_EMIT runningChanged(false);
-}
+void AffordanceTrainingJob::cancel() { thread_->cancel(); }
 
 // Runs on the job's thread; its signals reach the GUI queued.
-void AffordanceTrainingJob::run(TrainingRequest rq, std::shared_ptr<Shared> shared) {
+void AffordanceTrainingJob::run(TrainingRequest rq, const std::atomic<bool>& stop) {
   const QString partial = partialPath(rq.weightsFile);
   const QString csv = lossCsvOf(rq.weightsFile), partialCsv = partialPath(csv);
   const auto discardPartial = [&] {
@@ -114,7 +95,7 @@ void AffordanceTrainingJob::run(TrainingRequest rq, std::shared_ptr<Shared> shar
       dataNote = "generated seed=" + std::to_string(rq.seed) + " views=" + std::to_string(rq.views) +
                  (rq.wholeObject ? " whole-object" : " part-only");
     }
-    if (shared->cancel) throw Cancelled{};
+    if (stop) throw Cancelled{};
     const int stepsPerEpoch = int((parts.size() + std::size_t(rq.batch) - 1) / std::size_t(rq.batch));
     const int totalSteps = stepsPerEpoch * rq.epochs;
     Q_EMIT dataReady(int(parts.size()), totalSteps);
@@ -142,11 +123,11 @@ void AffordanceTrainingJob::run(TrainingRequest rq, std::shared_ptr<Shared> shar
                             m.captured(3).toDouble());
       else if (const auto e = epochLine.match(line); e.hasMatch())
         Q_EMIT epochFinished(e.captured(1).toInt(), rq.epochs, e.captured(2).toDouble());
-      if (shared->cancel) throw Cancelled{};
+      if (stop) throw Cancelled{};
     };
     PointNet2 net(PointNet2Config{}, rq.seed);
     const TrainingResult r = trainAffordance(net, parts, o);
-    if (shared->cancel) throw Cancelled{};
+    if (stop) throw Cancelled{};
     if (!replaceFile(partial, rq.weightsFile)) {
       discardPartial();
       Q_EMIT failed(tr("cannot move the trained weights into place at %1").arg(rq.weightsFile));

@@ -12,9 +12,9 @@
 #include <atomic>
 #include <memory>
 
-class QThread;
-
 namespace adarpg::widgets {
+
+class JobThread;
 
 /// What to train: the options of `adarpg affordance train`, with its defaults (those of
 /// TrainingOptions; test_training_dialog checks they agree).
@@ -44,7 +44,7 @@ public:
   /// (every 10 optimiser steps and at the end of every epoch; the data set is generated in
   /// one piece), so it stops at the next one; cancelled() follows.
   void cancel();
-  bool running() const { return running_; }
+  bool running() const;
   /// The file the checkpoints go to while training (beside the weights file).
   static QString partialPath(const QString& weightsFile);
 
@@ -64,13 +64,9 @@ Q_SIGNALS:
   void runningChanged(bool running);
 
 private:
-  struct Shared;
-  void run(TrainingRequest request, std::shared_ptr<Shared> shared);
-  void end();
+  void run(TrainingRequest request, const std::atomic<bool>& stop);
 
-  QThread* thread_ = nullptr;
-  std::shared_ptr<Shared> shared_;
-  bool running_ = false;
+  JobThread* thread_ = nullptr;
 };
 
 } // namespace adarpg::widgets

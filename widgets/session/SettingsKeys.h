@@ -48,6 +48,8 @@ inline constexpr char kRotationStepDeg[] = "skills/rotationStepDegrees";
 // Tools > Train affordance model: the last run's weights file and part set folder.
 inline constexpr char kTrainingWeightsFile[] = "training/weightsFile";
 inline constexpr char kTrainingDataDir[] = "training/dataDir";
+/// The held-out part set the annotation workbench compares retrained weights on.
+inline constexpr char kComparisonHeldOutDir[] = "training/heldOutDir";
 
 /// "en" or "zh_CN", chosen in the Language menu; --language overrides it for one run.
 inline constexpr char kLanguage[] = "ui/language";
