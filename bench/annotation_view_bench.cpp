@@ -99,6 +99,8 @@ int main(int argc, char** argv) {
   p.addOptions({{"points", "Points in the cloud.", "N", "200000"},
                 {"steps", "Mouse moves per interaction (60 a second).", "N", "90"},
                 {"shot", "Save the view's last frame as a PNG.", "FILE"},
+                {"view-width", "Width of the 3D view in pixels.", "N", "900"},
+                {"view-height", "Height of the 3D view in pixels.", "N", "800"},
                 {"json", "Print one JSON object."}});
   p.process(app);
   const int points = p.value("points").toInt(), frames = std::max(2, p.value("steps").toInt());
@@ -110,10 +112,14 @@ int main(int argc, char** argv) {
   }
 
   AnnotationWorkbench w;
-  w.resize(1280, 900);
+  w.resize(1400, 1000);
   w.show();
   if (!QTest::qWaitForWindowExposed(&w)) return 2;
   VtkView* view = w.view()->vtkView();
+  // The 3D view at a set size, whatever the side panel takes: the frame time grows with its pixels.
+  const QSize target(p.value("view-width").toInt(), p.value("view-height").toInt());
+  w.resize(w.size() + (target - view->size()));
+  QTest::qWait(200);
   QElapsedTimer openTimer;
   openTimer.start();
   if (!w.document()->openCloud(test::boxSurfaceCloud(std::size_t(points)), QStringLiteral("bench"))) return 2;
