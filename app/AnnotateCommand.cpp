@@ -7,7 +7,7 @@
 #include "core/affordance/DatasetFolder.h"
 #include "core/affordance/PartShapes.h"
 #include "core/common/Error.h"
-#include "sim/objects/LinkSurface.h"
+#include "sim/objects/ModelLinks.h"
 
 #include <QFile>
 #include <nlohmann/json.hpp>
@@ -75,21 +75,21 @@ int runAffordanceAnnotate(const QStringList& args) {
   p.setApplicationDescription(
       "Annotates one part from a cloud or a URDF link, a bounding box and an affordance surface, "
       "and adds it to a part set (PLY + JSON), as the console's annotation workbench does.");
-  p.addOptions({{"cloud", "Part cloud: a .ply or .pcd file, or a record folder (its part_cloud.ply).", "FILE"},
-                {"urdf", "URDF model whose link is the part (with --link).", "FILE"},
-                {"link", "Link of --urdf to sample.", "NAME"},
-                {"list-links", "With --urdf: print the model's links and stop."},
-                {"view", "With --urdf: sample one depth-camera view instead of the full surface."},
-                {"seed", "With --urdf: seed of the samples and the view's camera.", "S", "1"},
-                {"points", "With --urdf: full-surface samples.", "N", "6000"},
-                {"box", "'fit' (an oriented box from the points) or a JSON file with a box (a part's JSON works).",
-                 "BOX", "fit"},
-                {"face", "Box face that is the affordance surface: -x, +x, -y, +y, -z, +z.", "F", "+z"},
-                {"plane", "A free affordance plane instead of a face: nx,ny,nz,d (n.x = d, world frame).", "PLANE"},
-                {"category", "Object category (the paper's: Window, Bottle, ... or a new one).", "C"},
-                {"kind", "Part kind, e.g. handle, cap, knob.", "K", ""},
-                {"out", "Part set folder to add the part to (created if needed).", "DIR"},
-                {"json", "Print one JSON object on stdout."}});
+  p.addOptions(
+      {{"cloud", "Part cloud: a .ply or .pcd file, or a record folder (its part_cloud.ply).", "FILE"},
+       {"urdf", "Model whose link is the part (with --link): a URDF file, a model folder or an object file.", "FILE"},
+       {"link", "Link of --urdf to sample.", "NAME"},
+       {"list-links", "With --urdf: print the model's links and stop."},
+       {"view", "With --urdf: sample one depth-camera view instead of the full surface."},
+       {"seed", "With --urdf: seed of the samples, the view's camera and a declared object's parameters.", "S", "1"},
+       {"points", "With --urdf: full-surface samples.", "N", "6000"},
+       {"box", "'fit' (an oriented box from the points) or a JSON file with a box (a part's JSON works).", "BOX", "fit"},
+       {"face", "Box face that is the affordance surface: -x, +x, -y, +y, -z, +z.", "F", "+z"},
+       {"plane", "A free affordance plane instead of a face: nx,ny,nz,d (n.x = d, world frame).", "PLANE"},
+       {"category", "Object category (the paper's: Window, Bottle, ... or a new one).", "C"},
+       {"kind", "Part kind, e.g. handle, cap, knob.", "K", ""},
+       {"out", "Part set folder to add the part to (created if needed).", "DIR"},
+       {"json", "Print one JSON object on stdout."}});
   if (auto done = parseCommand(p, args)) return *done;
   if (p.isSet("cloud") == p.isSet("urdf")) return usageError("give one of --cloud FILE and --urdf FILE");
   std::uint64_t seed = 0;
@@ -99,7 +99,7 @@ int runAffordanceAnnotate(const QStringList& args) {
   if (!okPoints || points < 1) return usageError("--points must be a positive integer");
   try {
     if (p.isSet("urdf") && p.isSet("list-links")) {
-      const auto links = sim::urdfLinks(p.value("urdf").toStdString());
+      const auto links = sim::modelLinks(p.value("urdf").toStdString(), seed);
       json out = json::array();
       for (const auto& l : links) {
         if (p.isSet("json"))
@@ -132,8 +132,8 @@ int runAffordanceAnnotate(const QStringList& args) {
       s.seed = seed;
       s.points = std::size_t(points);
       what = p.value("urdf").toStdString() + ":" + p.value("link").toStdString();
-      part.cloud = sim::sampleUrdfLink(p.value("urdf").toStdString(), p.value("link").toStdString(), s);
-      part.source = "urdf:" + what + (s.singleView ? ":view" : ":full") + ":seed=" + std::to_string(seed);
+      part.cloud = sim::sampleModelLink(p.value("urdf").toStdString(), p.value("link").toStdString(), s);
+      part.source = sim::modelLinkSourceName(p.value("urdf").toStdString(), p.value("link").toStdString(), s);
     }
     checkAnnotationCloud(part.cloud, what);
     const PartBox box = p.value("box") == "fit" ? fitOrientedBox(part.cloud)

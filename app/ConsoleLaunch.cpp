@@ -2,12 +2,14 @@
 
 #include "widgets/measure/EventLoopProbe.h"
 #include "widgets/measure/TimedApplication.h"
+#include "widgets/reactions/AnnotatePartReaction.h"
 #include "widgets/reactions/RecordFolderReaction.h"
 #include "widgets/reactions/SettingsReaction.h"
 #include "widgets/session/EpisodeSession.h"
 #include "widgets/window/MainWindow.h"
 #include "widgets/window/WindowScreenshot.h"
 
+#include <QAction>
 #include <QCoreApplication>
 #include <QGuiApplication>
 #include <QJsonDocument>
@@ -113,6 +115,7 @@ void ConsoleLaunch::openFolder() {
   // --screenshot and --quit apply once the folder is shown (or failed).
   auto* folders = window_.recordFolders();
   connect(folders, &widgets::RecordFolderReaction::opened, this, [this] {
+    annotateThePart();
     const bool ok = !request_.screenshot || saveScreenshot();
     if (request_.quit) QCoreApplication::exit(ok ? 0 : 1);
   });
@@ -142,6 +145,7 @@ void ConsoleLaunch::reportOutcome() {
   const bool ran = session.hasEpisode() && !session.record().infrastructureFailure &&
                    (!request_.run || session.record().verdict.has_value());
   bool ok = ran;
+  if (ran) annotateThePart();
   if (request_.screenshot) ok = saveScreenshot() && ok;
   if (request_.reportTiming) {
     QJsonObject r = probe_->report();
@@ -149,6 +153,15 @@ void ConsoleLaunch::reportOutcome() {
     std::cerr << QJsonDocument(r).toJson(QJsonDocument::Compact).toStdString() << "\n";
   }
   if (request_.quit) QCoreApplication::exit(ran ? (ok ? 0 : 1) : 3);
+}
+
+void ConsoleLaunch::annotateThePart() {
+  if (!request_.annotatePart) return;
+  QAction* annotate = window_.annotatePart()->action();
+  if (annotate->isEnabled())
+    annotate->trigger();
+  else
+    sayError(QStringLiteral("--workspace annotate: %1").arg(annotate->toolTip()));
 }
 
 bool ConsoleLaunch::saveScreenshot() {

@@ -34,6 +34,9 @@ struct LaunchRequest {
   std::optional<QString> screenshot; ///< save the window as a PNG here once idle
   bool quit = false;
   bool reportTiming = false; ///< start-up times and the event-loop report on stderr
+  /// --workspace annotate: the episode's (or the record's) part cloud is opened in the
+  /// workbench once the episode is idle (the folder open), before the screenshot.
+  bool annotatePart = false;
 };
 
 class ConsoleLaunch : public QObject {
@@ -59,6 +62,8 @@ private:
   /// Once the episode's requests have finished: judges the outcome, saves and maybe quits.
   void reportOutcome();
   bool saveScreenshot();
+  /// With annotatePart, Annotate this part on the window as it stands.
+  void annotateThePart();
 
   widgets::MainWindow& window_;
   widgets::TimedApplication& app_;

@@ -3,6 +3,7 @@
 #include "app/ConsoleLaunch.h"
 #include "sim/ObjectFiles.h"
 #include "sim/SimScene.h"
+#include "sim/objects/ModelLinks.h"
 #include "core/episode/BackendFactory.h"
 #include "widgets/measure/AffordanceViewBench.h"
 #include "widgets/measure/TimedApplication.h"
@@ -13,6 +14,7 @@
 #include "widgets/window/ConsoleIcons.h"
 #include "widgets/window/LanguageMenu.h"
 #include "widgets/window/MainWindow.h"
+#include "widgets/window/Workspaces.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -43,6 +45,11 @@ void describeOptions(QCommandLineParser& p) {
       {"run", QCoreApplication::translate("main", "Run the episode to the end at launch.")},
       {"screenshot", QCoreApplication::translate("main", "Once the episode is idle, save the window as a PNG."), "FILE"},
       {"quit", QCoreApplication::translate("main", "Quit after that (exit status 3 if the episode could not run).")},
+      {"workspace",
+       QCoreApplication::translate("main", "Open this workspace: episode (the episode's views) or annotate (the "
+                                           "annotation workbench; an episode run or a record folder opened at launch "
+                                           "then opens its part cloud there). Default: the one shown last."),
+       "NAME"},
       {"language",
        QCoreApplication::translate("main", "User interface language, e.g. en or zh_CN (default: the system's)."),
        "LANG"},
@@ -121,6 +128,7 @@ std::optional<adarpg::widgets::ConsoleSetup> simulatorSetup(const QString& objec
           return std::make_unique<adarpg::sim::SimScene>(task, s, objectScene);
         return std::make_unique<adarpg::sim::SimScene>(task, s);
       });
+  setup.modelLinks = adarpg::sim::modelLinkSource(); // Open object/URDF… in the annotate workspace
   setup.tasks.clear();
   for (const auto& t : adarpg::sim::simulatedTasks()) setup.tasks << QString::fromStdString(t);
   if (!objectTask.empty() && !setup.tasks.contains(QString::fromStdString(objectTask)))
@@ -190,8 +198,18 @@ int main(int argc, char** argv) {
   if (p.isSet("screenshot")) request.screenshot = p.value("screenshot");
   request.quit = p.isSet("quit");
   request.reportTiming = p.isSet("report-timing");
+  std::optional<adarpg::widgets::Workspace> workspace;
+  if (p.isSet("workspace")) {
+    workspace = adarpg::widgets::workspaceFromKey(p.value("workspace"));
+    if (!workspace) {
+      std::cerr << "adarpg-console: --workspace must be episode or annotate\n";
+      return 2;
+    }
+    request.annotatePart = *workspace == adarpg::widgets::Workspace::Annotate;
+  }
 
   adarpg::widgets::MainWindow window(std::move(*setup));
+  if (workspace) window.workspaces()->switchTo(*workspace);
   window.show();
   adarpg::console::ConsoleLaunch launch(window, app, request, sinceStart);
   const QSettings stored;

@@ -14,7 +14,7 @@ add_subdirectory(affordance)
 
 add_library(adarpg_core STATIC
   geometry/Camera.h geometry/Camera.cpp
-  geometry/Box.h geometry/Mask.h geometry/Mask.cpp
+  geometry/Box.h geometry/BoxSuppression.h geometry/BoxSuppression.cpp geometry/Mask.h geometry/Mask.cpp
   geometry/TriangleMesh.h geometry/MeshPolyData.h
   geometry/PartCloud.h geometry/PartCloud.cpp
   geometry/FramePng.h geometry/FramePng.cpp

@@ -22,6 +22,7 @@ add_library(adarpg_sim STATIC
   objects/DeclaredObject.h objects/DeclaredObject.cpp
   objects/ObjectExport.h objects/ObjectExport.cpp
   objects/LinkSurface.h objects/LinkSurface.cpp
+  objects/ModelLinks.h objects/ModelLinks.cpp
   render/Visuals.h
   render/EglContext.h render/EglContext.cpp
   render/ShapeSource.h render/ShapeSource.cpp

@@ -32,6 +32,9 @@ adarpg_add_test(test_console SOURCES test_console.cpp ConsoleFixture.h LIBS adar
 adarpg_add_test(test_console_settings SOURCES test_console_settings.cpp ConsoleFixture.h LIBS adarpg_widgets adarpg_sim)
 adarpg_add_test(test_console_stepping SOURCES test_console_stepping.cpp ConsoleFixture.h LIBS adarpg_widgets adarpg_sim)
 add_dependencies(test_console adarpg-console) # its launch test starts the console binary beside it
+adarpg_add_test(test_console_workspaces SOURCES test_console_workspaces.cpp ConsoleFixture.h LIBS adarpg_widgets adarpg_sim
+                ENV "ADARPG_BIN=$<TARGET_FILE:adarpg>")
+add_dependencies(test_console_workspaces adarpg-console adarpg) # launches the console; compares with the command line
 # Tier 3: the window with live GL views; needs an X display (scripts/test.sh runs ctest under
 # xvfb-run) and exits with 77, reported as skipped, without one.
 adarpg_add_test(test_console_gl SOURCES test_console_gl.cpp LIBS adarpg_widgets adarpg_sim
@@ -39,6 +42,7 @@ adarpg_add_test(test_console_gl SOURCES test_console_gl.cpp LIBS adarpg_widgets 
 set_tests_properties(test_console_gl PROPERTIES SKIP_RETURN_CODE 77)
 add_dependencies(test_console_gl adarpg-console) # it starts the console binary beside it
 adarpg_add_test(test_camera_depth SOURCES test_camera_depth.cpp LIBS adarpg_widgets)
+adarpg_add_test(test_camera_overlay SOURCES test_camera_overlay.cpp LIBS adarpg_widgets)
 adarpg_add_test(test_training_dialog SOURCES test_training_dialog.cpp LIBS adarpg_widgets adarpg_affordance)
 adarpg_add_test(test_benchmark_panel SOURCES test_benchmark_panel.cpp LIBS adarpg_widgets)
 add_dependencies(test_benchmark_panel adarpg) # Run benchmark starts the adarpg binary beside the test

@@ -3,6 +3,7 @@
 /// and uniform scores, and the operator's steps on it (start an episode, step, apply code).
 #include "core/episode/BackendFactory.h"
 #include "sim/SimScene.h"
+#include "sim/objects/ModelLinks.h"
 #include "widgets/panels/PolicyEditor.h"
 #include "widgets/panels/StageListPanel.h"
 #include "widgets/session/EpisodeSession.h"
@@ -37,6 +38,7 @@ inline ConsoleSetup simSetup() {
   s.environment = [](const std::string& task, std::uint64_t seed) -> std::unique_ptr<Environment> {
     return std::make_unique<sim::SimScene>(task, seed);
   };
+  s.modelLinks = sim::modelLinkSource(); // as the console's: Open object/URDF… samples with the simulator's code
   return s;
 }
 

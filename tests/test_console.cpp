@@ -87,6 +87,12 @@ private Q_SLOTS:
       QVERIFY2(d->isVisible(), name);
     }
     QVERIFY(window_->centralWidget() == nullptr); // every view is a dock
+    // At the default 1440 x 900 the camera view gets 40% of the width (it had 160 pixels, its
+    // minimum, before the docks were laid out again).
+    QCOMPARE(window_->size(), QSize(1440, 900));
+    QCoreApplication::processEvents();
+    QVERIFY2(find<CameraView>("cameraView")->width() >= 576,
+             qPrintable(QString::number(find<CameraView>("cameraView")->width())));
     QCOMPARE(find<QAction>("actionStep")->shortcut(), QKeySequence(Qt::Key_Space));
     QVERIFY(find<QAction>("actionStep")->shortcuts().contains(QKeySequence(Qt::Key_F10)));
     QCOMPARE(find<QAction>("actionRun")->shortcut(), QKeySequence(Qt::Key_F5));
@@ -107,6 +113,8 @@ private Q_SLOTS:
 
     QVERIFY(step(Stage::Capture, true)); // Space steps
     QVERIFY(camera->hasImage());
+    // The image itself, fitted into the view, is shown about 40% of the window wide.
+    QVERIFY2(camera->imageRect().width() >= 560, qPrintable(QString::number(camera->imageRect().width())));
     QCOMPARE(stages()->statusOf(Stage::Capture), QStringLiteral("done"));
 
     QVERIFY(step(Stage::Describe));

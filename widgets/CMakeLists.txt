@@ -39,6 +39,7 @@ add_library(adarpg_widgets STATIC
   reactions/NewEpisodeReaction.h reactions/NewEpisodeReaction.cpp
   reactions/BenchmarkReaction.h reactions/BenchmarkReaction.cpp
   reactions/RecordFolderReaction.h reactions/RecordFolderReaction.cpp
+  reactions/AnnotatePartReaction.h reactions/AnnotatePartReaction.cpp
   # session: the episode thread, its state, stored settings and long jobs (no widgets)
   session/EpisodeSession.h session/EpisodeSession.cpp
   session/RobotLink.h session/RobotLink.cpp
@@ -54,7 +55,8 @@ add_library(adarpg_widgets STATIC
   session/AffordanceTrainingJob.h session/AffordanceTrainingJob.cpp
   session/ThreadPriority.h session/ThreadPriority.cpp
   # window: the main window and its bars and menus
-  window/MainWindow.h window/MainWindow.cpp window/MainWindowSession.cpp
+  window/MainWindow.h window/MainWindow.cpp window/MainWindowSession.cpp window/MainWindowWorkspaces.cpp
+  window/Workspaces.h window/Workspaces.cpp
   window/EpisodeToolBar.h window/EpisodeToolBar.cpp
   window/EpisodeStatusBar.h window/EpisodeStatusBar.cpp
   window/LanguageMenu.h window/LanguageMenu.cpp
@@ -67,6 +69,8 @@ target_sources(adarpg_widgets PRIVATE
   annotate/AnnotationDocument.h annotate/AnnotationDocument.cpp
   annotate/AnnotationView.h annotate/AnnotationView.cpp
   annotate/AnnotationWorkbench.h annotate/AnnotationWorkbench.cpp
+  annotate/AnnotateWorkspace.h annotate/AnnotateWorkspace.cpp
+  annotate/LinkPickerDialog.h annotate/LinkPickerDialog.cpp
 )
 target_include_directories(adarpg_widgets PUBLIC ${PROJECT_SOURCE_DIR}) # includes name their library: "core/...", "sim/..."
 find_package(Qt6 REQUIRED COMPONENTS OpenGL OpenGLWidgets Concurrent Charts)

@@ -72,7 +72,7 @@ PartCloud sampleUrdfLink(const std::string& path, const std::string& linkName, c
     if (!v || !v->geometry || v->geometry->type != urdf::Geometry::MESH) continue;
     const auto shape = shapeOf(v->geometry, dir, "link '" + linkName + "' visual");
     if (!shape || !shape->mesh) continue;
-    const Eigen::Isometry3f M = (T * toEigen(v->origin)).cast<float>();
+    const Eigen::Affine3f M = Eigen::Scaling(s.scale) * (T * toEigen(v->origin)).cast<float>();
     const Eigen::Vector3f scale = shape->size.cast<float>();
     const auto& mesh = *shape->mesh;
     for (const auto& t : mesh.triangles) {

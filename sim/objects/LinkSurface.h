@@ -28,10 +28,11 @@ struct LinkSampling {
   std::uint64_t seed = 1;     ///< the camera's direction and the samples
   std::size_t points = 6000;  ///< full surface: samples; a view draws more and keeps the visible ones
   float focalPixels = 579.4f; ///< the simulator camera's, as the part library's views
+  float scale = 1.0f;         ///< of every length of the model (an object file's `scale`)
 };
 
 /// Samples the meshes of `link` (the model's rest pose: every joint at 0; frame of the root
-/// link; mesh scales applied). Throws adarpg::Error("object", ...) naming the file and link
+/// link; mesh scales and `sampling.scale` applied). Throws adarpg::Error("object", ...) naming the file and link
 /// when the link does not exist, has no mesh visual, or a mesh file is missing or unreadable.
 PartCloud sampleUrdfLink(const std::string& path, const std::string& link, const LinkSampling& sampling = {});
 

@@ -28,10 +28,10 @@ private:
 AnnotationDocument::AnnotationDocument(QObject* parent) : QObject(parent) {}
 AnnotationDocument::~AnnotationDocument() = default;
 
-bool AnnotationDocument::openCloud(const PartCloud& cloud, const QString& what) {
+bool AnnotationDocument::openCloud(const PartCloud& cloud, const QString& what, const QString& source) {
   LabelledPart part;
   part.cloud = cloud;
-  part.source = "annotated:" + what.toStdString();
+  part.source = source.isEmpty() ? "annotated:" + what.toStdString() : source.toStdString();
   try {
     auto s = std::make_unique<AnnotationSession>(std::move(part), what.toStdString());
     undo_.clear();

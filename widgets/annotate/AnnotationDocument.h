@@ -20,9 +20,10 @@ public:
   explicit AnnotationDocument(QObject* parent = nullptr);
   ~AnnotationDocument() override;
 
-  /// Opens `cloud` (from an episode, a file, a URDF link) named `what`. On a cloud that cannot
-  /// be annotated, emits failed() and keeps what was open; returns whether it opened.
-  bool openCloud(const PartCloud& cloud, const QString& what);
+  /// Opens `cloud` (from an episode, a file, a URDF link) named `what`; a saved part records
+  /// `source` (empty: "annotated:<what>"). On a cloud that cannot be annotated, emits failed()
+  /// and keeps what was open; returns whether it opened.
+  bool openCloud(const PartCloud& cloud, const QString& what, const QString& source = {});
   /// Opens a .ply/.pcd file or a record folder.
   bool openCloudFile(const QString& path);
   /// Opens part `json` of the part set `dir` to review or correct it: saving replaces it.

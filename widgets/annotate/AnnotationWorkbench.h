@@ -47,6 +47,8 @@ public:
   /// The last message of the panel (an error names the file or field).
   QString messageText() const;
   QTreeWidget* datasetTree() const { return tree_; }
+  /// Shows `text` in the panel (red when `error`).
+  void showMessage(const QString& text, bool error);
 
 protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
@@ -54,7 +56,6 @@ protected:
 private:
   void refresh();
   void refreshDataset();
-  void showMessage(const QString& text, bool error);
   void applyTarget();
 
   AnnotationDocument* doc_ = nullptr;

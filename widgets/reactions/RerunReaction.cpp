@@ -29,6 +29,7 @@ bool RerunReaction::mayAct() const {
 
 void RerunReaction::retranslate() {
   action()->setText(tr("Re-run from selected stage"));
+  action()->setIconText(tr("Re-run")); // the toolbar's; the menu names the stage
   action()->setToolTip(tr("Run the episode again in a fresh scene from the stage selected in the timeline; "
                           "earlier stages keep their recorded results"));
 }

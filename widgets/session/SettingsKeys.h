@@ -7,9 +7,16 @@ inline constexpr char kOrganization[] = "AdaRPG";
 inline constexpr char kApplication[] = "adarpg-console";
 
 inline constexpr char kMainWindowGeometry[] = "mainWindow/geometry";
+/// The episode workspace's docks and toolbars (QMainWindow::saveState).
 inline constexpr char kMainWindowState[] = "mainWindow/state";
+/// The annotate workspace's (widgets/window/Workspaces.h).
+inline constexpr char kAnnotateWindowState[] = "mainWindow/annotateState";
+/// The workspace the window shows: "episode" or "annotate".
+inline constexpr char kWorkspace[] = "mainWindow/workspace";
 /// Bumped when the docks or toolbars change, so a stale saved layout is not restored.
-inline constexpr int kMainWindowStateVersion = 2;
+inline constexpr int kMainWindowStateVersion = 3;
+/// View > Show all proposal boxes: the camera draws every grounded box, not the suppressed set.
+inline constexpr char kShowAllBoxes[] = "view/showAllProposalBoxes";
 
 inline constexpr char kLastTask[] = "episode/lastTask";
 inline constexpr char kLastSeed[] = "episode/lastSeed";

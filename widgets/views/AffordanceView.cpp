@@ -3,8 +3,11 @@
 #include "widgets/views/StatusLine.h"
 #include "widgets/views/VtkView.h"
 
+#include <QAction>
 #include <QEvent>
+#include <QHBoxLayout>
 #include <QPointer>
+#include <QToolButton>
 #include <QVBoxLayout>
 
 #include <vtkActor.h>
@@ -134,9 +137,12 @@ AffordanceView::AffordanceView(QWidget* parent) : QWidget(parent), d(std::make_u
   layout->setSpacing(2);
   view_ = new VtkView(this);
   layout->addWidget(view_, 1);
-  info_ = new StatusLine(QStringLiteral("affordanceInfo"), 280, this);
+  info_ = new StatusLine(QStringLiteral("affordanceInfo"), 200, this);
   info_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  layout->addWidget(info_);
+  footer_ = new QHBoxLayout;
+  footer_->setContentsMargins(0, 0, 0, 0);
+  footer_->addWidget(info_, 1);
+  layout->addLayout(footer_);
 
   buildHeatmap(d->lut);
   heat_ = std::make_unique<Heatmap>();
@@ -198,6 +204,14 @@ AffordanceView::AffordanceView(QWidget* parent) : QWidget(parent), d(std::make_u
   });
   setThreshold(threshold_);
   updateInfo();
+}
+
+void AffordanceView::addFooterAction(QAction* action) {
+  auto* button = new QToolButton(this);
+  button->setObjectName(action->objectName() + QStringLiteral("Button"));
+  button->setDefaultAction(action);
+  button->setToolButtonStyle(Qt::ToolButtonTextOnly);
+  footer_->addWidget(button);
 }
 
 AffordanceView::~AffordanceView() {

@@ -10,6 +10,9 @@
 #include <memory>
 #include <optional>
 
+class QAction;
+class QHBoxLayout;
+
 namespace adarpg::widgets {
 
 class StatusLine;
@@ -45,6 +48,8 @@ public:
   /// The part of the view the clouds are drawn in, left of the colour bar and its threshold
   /// annotation, in this widget's coordinates.
   QRect cloudArea() const;
+  /// A button for `action` beside the line under the view (Annotate this part).
+  void addFooterAction(QAction* action);
 
 Q_SIGNALS:
   void pointPicked(int index, double score);
@@ -68,6 +73,7 @@ private:
   std::string sceneKey_;
   VtkView* view_ = nullptr;
   StatusLine* info_ = nullptr;
+  QHBoxLayout* footer_ = nullptr;
   double threshold_ = 0.5;
   int selected_ = -1;
   std::string shownKey_; ///< what is on screen, so that unchanged records are not rebuilt

@@ -1,5 +1,10 @@
 #include "widgets/views/CameraView.h"
 
+#include "core/geometry/BoxSuppression.h"
+
+#include <QAction>
+#include <QContextMenuEvent>
+#include <QMenu>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QWheelEvent>
@@ -14,6 +19,7 @@ namespace {
 const QColor kBoxColour(255, 214, 0);
 constexpr double kMinZoom = 1.0, kMaxZoom = 16.0;
 constexpr double kMinBoxPixels = 3.0; // smaller drags are clicks, not boxes
+constexpr int kFaintAlpha = 110;      // the proposals that are not the chosen box
 
 } // namespace
 
@@ -21,6 +27,24 @@ CameraView::CameraView(QWidget* parent) : QWidget(parent) {
   setObjectName(QStringLiteral("cameraView"));
   setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
   setAutoFillBackground(false);
+  showAll_ = new QAction(this);
+  showAll_->setObjectName(QStringLiteral("actionShowAllBoxes"));
+  showAll_->setCheckable(true);
+  connect(showAll_, &QAction::toggled, this, qOverload<>(&QWidget::update));
+  addAction(showAll_);
+  retranslate();
+}
+
+void CameraView::retranslate() {
+  showAll_->setText(tr("Show all proposal boxes"));
+  showAll_->setToolTip(tr("Draw every box the grounder proposed, not only the chosen one and those that do not "
+                          "overlap it (IoU above %1)")
+                           .arg(kProposalIou));
+}
+
+void CameraView::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) retranslate();
+  QWidget::changeEvent(event);
 }
 
 void CameraView::clear() {
@@ -125,6 +149,18 @@ void CameraView::mousePressEvent(QMouseEvent* e) {
   e->accept();
 }
 
+void CameraView::popUpMenu(const QPoint& globalPos) {
+  QMenu menu(this);
+  menu.addActions(actions());
+  menu.exec(globalPos);
+}
+
+void CameraView::contextMenuEvent(QContextMenuEvent* e) {
+  // A right-button drag pans: the mouse's menu opens on a release without a drag instead.
+  if (e->reason() == QContextMenuEvent::Keyboard) popUpMenu(e->globalPos());
+  e->accept();
+}
+
 void CameraView::mouseMoveEvent(QMouseEvent* e) {
   if (drag_ == Drag::Pan) pan_ += e->position() - dragNow_;
   dragNow_ = e->position();
@@ -136,6 +172,8 @@ void CameraView::mouseReleaseEvent(QMouseEvent* e) {
   drag_ = Drag::None;
   dragNow_ = e->position();
   update();
+  if (was == Drag::Pan && e->button() == Qt::RightButton && (dragNow_ - dragStart_).manhattanLength() < kMinBoxPixels)
+    return popUpMenu(e->globalPosition().toPoint());
   if (was != Drag::Box || image_.isNull()) return;
   const QPointF a = toImage(dragStart_), b = toImage(dragNow_);
   Box box;
@@ -217,24 +255,44 @@ void CameraView::drawDepthScale(QPainter& p) const {
   p.drawText(QPoint(swatch.right() + 6, swatch.top() + fm.ascent()), missingText);
 }
 
+std::vector<CameraView::DrawnBox> CameraView::drawnBoxes() const {
+  std::vector<DrawnBox> out;
+  const bool all = showAll_->isChecked();
+  std::vector<std::size_t> shown;
+  if (all)
+    for (std::size_t i = 0; i < boxes_.size(); ++i) shown.push_back(i);
+  else
+    shown = suppressOverlappingBoxes(boxes_, kProposalIou);
+  for (std::size_t i : shown) {
+    DrawnBox d;
+    d.index = static_cast<int>(i);
+    d.chosen = i == 0;
+    d.labelled = d.chosen || all;
+    QColor c = kBoxColour;
+    if (!d.chosen) c.setAlpha(kFaintAlpha);
+    d.pen = QPen(c, d.chosen ? 2.5 : 1.0, d.chosen ? Qt::SolidLine : Qt::DashLine);
+    out.push_back(d);
+  }
+  return out;
+}
+
 void CameraView::drawBoxes(QPainter& p, const QRectF& target) const {
   const double sx = target.width() / image_.width(), sy = target.height() / image_.height();
-  p.setRenderHint(QPainter::Antialiasing);
   const QFontMetrics fm(font());
-  for (std::size_t i = 0; i < boxes_.size(); ++i) {
-    const Box& b = boxes_[i];
+  // Drawn back to front: the chosen box and its label over the faint ones.
+  const std::vector<DrawnBox> drawn = drawnBoxes();
+  for (auto it = drawn.rbegin(); it != drawn.rend(); ++it) {
+    const Box& b = boxes_[static_cast<std::size_t>(it->index)];
     const QRectF r(target.left() + b.x0 * sx, target.top() + b.y0 * sy, (b.x1 - b.x0) * sx, (b.y1 - b.y0) * sy);
-    // The first box is the one the episode segments; the others are drawn fainter.
-    QColor c = kBoxColour;
-    if (i > 0) c.setAlpha(140);
-    p.setPen(QPen(c, i == 0 ? 2.0 : 1.0));
+    p.setRenderHint(QPainter::Antialiasing, !it->chosen); // the chosen outline in whole, solid pixels
+    p.setPen(it->pen);
     p.setBrush(Qt::NoBrush);
     p.drawRect(r);
-
-    const QString label = boxLabel(static_cast<int>(i));
+    if (!it->labelled) continue;
+    const QString label = boxLabel(it->index);
     const QRectF tag(r.left(), std::max(target.top(), r.top() - fm.height() - 4), fm.horizontalAdvance(label) + 8,
                      fm.height() + 4);
-    p.fillRect(tag, c);
+    p.fillRect(tag, it->pen.color());
     p.setPen(Qt::black);
     p.drawText(tag, Qt::AlignCenter, label);
   }

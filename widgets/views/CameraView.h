@@ -5,15 +5,22 @@
 /// platform plugin.
 /// The wheel zooms about the cursor, a right- or middle-button drag pans, a double click fits
 /// the image again; a left-button drag draws a box that replaces the grounded one (boxDrawn).
+/// The chosen box (the first: the one the segment stage uses) is drawn solid and labelled; the
+/// other proposals faint, dashed and unlabelled, and only those that no box already drawn
+/// covers by more than kProposalIou (non-maximum suppression), unless "Show all proposal boxes"
+/// (showAllBoxesAction(), in the view's context menu: a right click without a drag) is on.
 #include "widgets/views/DepthColouring.h"
 #include "widgets/views/RecordView.h"
 #include "core/episode/Episode.h"
 
 #include <QImage>
+#include <QPen>
 #include <QWidget>
 
 #include <memory>
 #include <vector>
+
+class QAction;
 
 namespace adarpg::widgets {
 
@@ -44,6 +51,21 @@ public:
   /// "phrase score" as drawn on box `i`.
   QString boxLabel(int i) const;
 
+  /// Proposals overlapping a box drawn before them by more than this IoU are not drawn.
+  static constexpr double kProposalIou = 0.5;
+  /// A box as the overlay draws it: its index among the record's boxes, whether it is the
+  /// chosen one, whether its label is drawn, and the pen of its outline.
+  struct DrawnBox {
+    int index = 0;
+    bool chosen = false;
+    bool labelled = false;
+    QPen pen;
+  };
+  /// The boxes drawn now, in drawing order (the chosen one first).
+  std::vector<DrawnBox> drawnBoxes() const;
+  /// Checkable: draw every proposal, each labelled, instead of the suppressed set.
+  QAction* showAllBoxesAction() const { return showAll_; }
+
   /// Zoom factor over the fitted image (1 = fit) and the pan offset in widget pixels.
   double zoom() const { return zoom_; }
   QPointF pan() const { return pan_; }
@@ -73,11 +95,15 @@ protected:
   void mouseMoveEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
   void mouseDoubleClickEvent(QMouseEvent* event) override;
+  void contextMenuEvent(QContextMenuEvent* event) override;
+  void changeEvent(QEvent* event) override;
 
 private:
   QRectF fittedRect() const;
   void drawBoxes(QPainter& p, const QRectF& target) const;
   void drawDepthScale(QPainter& p) const;
+  void popUpMenu(const QPoint& globalPos);
+  void retranslate();
 
   double zoom_ = 1.0;
   QPointF pan_;
@@ -90,6 +116,7 @@ private:
   std::shared_ptr<const EpisodeRecord> record_; ///< the shown record: its depth, for depthAt()
   QImage maskOverlay_;
   std::vector<Box> boxes_;
+  QAction* showAll_ = nullptr;
 };
 
 } // namespace adarpg::widgets

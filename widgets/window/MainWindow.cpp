@@ -20,6 +20,8 @@
 #include "widgets/reactions/SettingsReaction.h"
 #include "widgets/session/EpisodeSession.h"
 #include "widgets/session/SettingsKeys.h"
+#include "widgets/annotate/AnnotateWorkspace.h"
+#include "widgets/reactions/AnnotatePartReaction.h"
 #include "widgets/views/AffordanceView.h"
 #include "widgets/views/CameraView.h"
 #include "widgets/views/SceneView.h"
@@ -32,7 +34,9 @@
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QMenu>
+#include <QLayout>
 #include <QMenuBar>
+#include <QToolBar>
 #include <QSettings>
 
 namespace adarpg::widgets {
@@ -70,7 +74,8 @@ MainWindow::Dock dockOf(Stage s) {
 MainWindow::MainWindow(ConsoleSetup setup, QWidget* parent) : QMainWindow(parent) {
   setObjectName(QStringLiteral("mainWindow"));
   setDockNestingEnabled(true);
-  // Every view is a dock: no central widget, the side docks run the full height.
+  // In the episode workspace every view is a dock and no central widget shows (the annotate
+  // workspace's is hidden there); the side docks run the full height.
   setCorner(Qt::TopLeftCorner, Qt::LeftDockWidgetArea);
   setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
   setCorner(Qt::TopRightCorner, Qt::RightDockWidgetArea);
@@ -114,6 +119,7 @@ MainWindow::MainWindow(ConsoleSetup setup, QWidget* parent) : QMainWindow(parent
   connect(robot_, &RobotReaction::message, this,
           [this](const QString& stage, const QString& text) { log_->appendInfo(stage, text); });
   buildDocks();
+  buildWorkspaces(std::move(setup.modelLinks));
   buildMenus();
 
   connect(toolBar_, &EpisodeToolBar::newEpisodeRequested, session_, &EpisodeSession::start);
@@ -136,7 +142,6 @@ MainWindow::MainWindow(ConsoleSetup setup, QWidget* parent) : QMainWindow(parent
   });
   connectSession();
 
-  resize(1440, 900);
   retranslate();
   restoreSettings();
   updateActions();
@@ -163,24 +168,31 @@ void MainWindow::buildDocks() {
     d->setWidget(content.at(info.dock));
     docks_[info.dock] = d;
   }
-  // Left: the timeline over the reasoning; right: the policy; middle: camera and affordance
-  // above, the live scene and the log below.
+  // Left: the timeline over the reasoning; right: the policy over the log; middle: the camera
+  // above (the widest view: its image is what the operator checks the grounding on), the
+  // affordance cloud and the live scene below it.
   addDockWidget(Qt::LeftDockWidgetArea, dock(Dock::Timeline));
   splitDockWidget(dock(Dock::Timeline), dock(Dock::Reasoning), Qt::Vertical);
   addDockWidget(Qt::RightDockWidgetArea, dock(Dock::Policy));
+  splitDockWidget(dock(Dock::Policy), dock(Dock::Log), Qt::Vertical);
   addDockWidget(Qt::TopDockWidgetArea, dock(Dock::Camera));
-  splitDockWidget(dock(Dock::Camera), dock(Dock::Affordance), Qt::Horizontal);
-  addDockWidget(Qt::BottomDockWidgetArea, dock(Dock::Scene));
-  splitDockWidget(dock(Dock::Scene), dock(Dock::Log), Qt::Horizontal);
-  resizeDocks({dock(Dock::Timeline), dock(Dock::Policy)}, {330, 430}, Qt::Horizontal);
-  resizeDocks({dock(Dock::Camera), dock(Dock::Scene)}, {440, 330}, Qt::Vertical);
-  resizeDocks({dock(Dock::Timeline), dock(Dock::Reasoning)}, {420, 380}, Qt::Vertical);
+  addDockWidget(Qt::BottomDockWidgetArea, dock(Dock::Affordance));
+  splitDockWidget(dock(Dock::Affordance), dock(Dock::Scene), Qt::Horizontal);
+  // The sizes below are of this window: lay it out at its size now, before it is shown, or they
+  // would be taken from the docks' size hints.
+  resize(1440, 900);
+  layout()->setGeometry(QRect(QPoint(0, 0), size()));
+  resizeDocks({dock(Dock::Timeline), dock(Dock::Policy)}, {330, 420}, Qt::Horizontal);
+  resizeDocks({dock(Dock::Camera), dock(Dock::Affordance)}, {480, 300}, Qt::Vertical);
+  resizeDocks({dock(Dock::Timeline), dock(Dock::Reasoning)}, {400, 400}, Qt::Vertical);
+  resizeDocks({dock(Dock::Policy), dock(Dock::Log)}, {560, 240}, Qt::Vertical);
 }
 
 void MainWindow::buildMenus() {
   fileMenu_ = menuBar()->addMenu(QString());
   fileMenu_->addAction(folders_->openAction());
   fileMenu_->addAction(folders_->saveAction());
+  fileMenu_->addAction(annotate_->openModelAction());
   fileMenu_->addAction(benchmark_->action());
   fileMenu_->addSeparator();
   fileMenu_->addAction(settings_->action());
@@ -201,13 +213,20 @@ void MainWindow::buildMenus() {
     episodeMenu_->addAction(a);
 
   viewMenu_ = menuBar()->addMenu(QString());
+  for (Workspace w : {Workspace::Episode, Workspace::Annotate}) viewMenu_->addAction(workspaces_->action(w));
+  viewMenu_->addSeparator();
   for (const DockInfo& info : kDocks) viewMenu_->addAction(dock(info.dock)->toggleViewAction());
   viewMenu_->addAction(toolBar_->toggleViewAction());
+  viewMenu_->addAction(workspaces_->toolBar()->toggleViewAction());
+  viewMenu_->addSeparator();
+  viewMenu_->addAction(camera_->showAllBoxesAction());
   viewMenu_->addSeparator();
   languageMenu_ = new LanguageMenu(this);
   viewMenu_->addMenu(languageMenu_);
 
   toolsMenu_ = menuBar()->addMenu(QString());
+  toolsMenu_->addAction(annotatePart_->action());
+  toolsMenu_->addSeparator();
   train_ = toolsMenu_->addAction(QString(), this, [this] { showTrainingDialog(); });
   train_->setObjectName(QStringLiteral("actionTrainAffordance"));
   runBenchmark_ = toolsMenu_->addAction(QString(), this, [this] { showBenchmarkRunDialog(); });
@@ -240,6 +259,9 @@ void MainWindow::retranslate() {
   quit_->setText(tr("&Quit"));
   shortcuts_->setText(tr("&Keyboard shortcuts"));
   rerun_->retranslate();
+  workspaces_->retranslate();
+  annotate_->retranslate();
+  annotatePart_->retranslate();
   dock(Dock::Camera)->setWindowTitle(tr("Camera"));
   dock(Dock::Reasoning)->setWindowTitle(tr("Reasoning"));
   dock(Dock::Affordance)->setWindowTitle(tr("Affordance 3D"));
@@ -286,14 +308,16 @@ void MainWindow::startEpisode(const QString& task, quint64 seed) {
 void MainWindow::restoreSettings() {
   QSettings s;
   restoreGeometry(s.value(settings::kMainWindowGeometry).toByteArray());
-  restoreState(s.value(settings::kMainWindowState).toByteArray(), settings::kMainWindowStateVersion);
+  camera_->showAllBoxesAction()->setChecked(s.value(settings::kShowAllBoxes, false).toBool());
+  workspaces_->restore(s);
   toolBar_->setChoice(s.value(settings::kLastTask).toString(), s.value(settings::kLastSeed, 0).toULongLong());
 }
 
-void MainWindow::saveSettings() const {
+void MainWindow::saveSettings() {
   QSettings s;
   s.setValue(settings::kMainWindowGeometry, saveGeometry());
-  s.setValue(settings::kMainWindowState, saveState(settings::kMainWindowStateVersion));
+  workspaces_->save(s);
+  s.setValue(settings::kShowAllBoxes, camera_->showAllBoxesAction()->isChecked());
   s.setValue(settings::kLastTask, toolBar_->task());
   s.setValue(settings::kLastSeed, toolBar_->seed());
 }

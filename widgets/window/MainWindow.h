@@ -1,10 +1,13 @@
 #pragma once
 /// The console's main window: one dock per view (Camera, Reasoning, Affordance 3D, Policy
-/// editor, Scene, Timeline, Log), the episode toolbar and the menus. It only builds and wires
+/// editor, Scene, Timeline, Log) in the Episode workspace, the annotation workbench in the
+/// Annotate workspace (Workspaces.h), the episode and workspace toolbars and the menus. It only builds and wires
 /// the parts; each panel is its own class, each user action beyond wiring is a small
 /// "reaction" class, and the episode runs on EpisodeSession's thread.
 #include "widgets/session/EpisodeWorker.h"
 #include "widgets/reactions/SettingsReaction.h"
+#include "widgets/window/Workspaces.h"
+#include "core/affordance/ModelLinkSource.h"
 #include "core/episode/BackendFactory.h"
 
 #include <QMainWindow>
@@ -18,6 +21,8 @@ namespace adarpg::widgets {
 
 class AffordanceTrainingDialog;
 class AffordanceView;
+class AnnotatePartReaction;
+class AnnotateWorkspace;
 class BenchmarkReaction;
 class BenchmarkRunDialog;
 class CameraPanel;
@@ -45,6 +50,7 @@ struct ConsoleSetup {
   EpisodeConfig config; ///< template of every episode (variant, skill parameters)
   QStringList tasks{QStringLiteral("bottle")};
   BackendMaker makeBackends = adarpg::makeBackends; ///< for Settings and New episode with backends
+  ModelLinkSource modelLinks; ///< reads and samples models for Open object/URDF… (the simulator's)
 };
 
 class MainWindow : public QMainWindow {
@@ -61,6 +67,13 @@ public:
   void startEpisode(const QString& task, quint64 seed);
   QDockWidget* dock(Dock which) const { return docks_.at(which); }
   AffordanceView* affordanceView() const { return affordance_; }
+  CameraView* cameraView() const { return camera_; }
+  /// The Episode and Annotate workspaces: the current one, the switch, their layouts.
+  WorkspaceSwitcher* workspaces() const { return workspaces_; }
+  /// The Annotate workspace's workbench, link picker and sampling.
+  AnnotateWorkspace* annotateWorkspace() const { return annotate_; }
+  /// Annotate this part: the affordance view's part cloud into the Annotate workspace.
+  AnnotatePartReaction* annotatePart() const { return annotatePart_; }
   SceneView* sceneView() const { return scene_; }
   /// Open and save of episode record folders (File menu).
   RecordFolderReaction* recordFolders() const { return folders_; }
@@ -90,7 +103,12 @@ protected:
 
 private:
   void buildDocks();
+  void buildWorkspaces(ModelLinkSource modelLinks);
   void buildMenus();
+  /// The record the affordance view shows now (live or looked back at).
+  void showAffordance(std::shared_ptr<const EpisodeRecord> record);
+  /// Shows the actions of workspace `w` (File menu) and hides the other's.
+  void showWorkspaceActions(Workspace w);
   void connectSession();
   void showRecord(const EpisodeRecord& record, Stage next);
   /// The camera and affordance views at a clicked stage or skill call (EpisodeMoment.h).
@@ -111,7 +129,7 @@ private:
   bool startsNothing() const;
   void retranslate();
   void restoreSettings();
-  void saveSettings() const;
+  void saveSettings();
 
   EpisodeSession* session_ = nullptr;
   CameraPanel* cameraPanel_ = nullptr;
@@ -130,6 +148,9 @@ private:
   BenchmarkReaction* benchmark_ = nullptr;
   RobotReaction* robot_ = nullptr;
   EpisodeStatusBar* statusBar_ = nullptr;
+  WorkspaceSwitcher* workspaces_ = nullptr;
+  AnnotateWorkspace* annotate_ = nullptr;
+  AnnotatePartReaction* annotatePart_ = nullptr;
   std::map<Dock, QDockWidget*> docks_;
   QMenu* fileMenu_ = nullptr;
   QMenu* episodeMenu_ = nullptr;

@@ -138,7 +138,7 @@ void MainWindow::showMoment(const EpisodeMoment& moment, const QString& text) {
   // Converted here, on a click: a moment is looked at, not streamed.
   const SharedRecordView view = makeRecordView(moment.record);
   camera_->showView(*view);
-  affordance_->showRecord(view->record);
+  showAffordance(view->record);
   timeline_->showMoment(text);
 }
 
@@ -167,7 +167,7 @@ void MainWindow::showRecord(const EpisodeRecord& r, Stage next) {
   // the camera and the affordance view take references, not copies.
   camera_->showView(*session_->view());
   reasoning_->showRecord(r);
-  affordance_->showRecord(session_->view()->record);
+  showAffordance(session_->view()->record);
   policy_->showRecord(r);
   timeline_->stages()->showRecord(r, next, have);
   timeline_->skillCalls()->showRecord(r);
