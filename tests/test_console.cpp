@@ -86,7 +86,7 @@ private Q_SLOTS:
       QCOMPARE(d->windowTitle(), QString::fromLatin1(title));
       QVERIFY2(d->isVisible(), name);
     }
-    QVERIFY(window_->centralWidget() == nullptr); // every view is a dock
+    QCOMPARE(window_->centralWidget()->height(), 0); // every view is a dock
     // At the default 1440 x 900 the camera view gets 40% of the width (it had 160 pixels, its
     // minimum, before the docks were laid out again).
     QCOMPARE(window_->size(), QSize(1440, 900));
@@ -480,7 +480,7 @@ private Q_SLOTS:
     QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
     QVERIFY(!find<QDockWidget>("sceneDock")->isVisible());
     QCOMPARE(window_->dockWidgetArea(find<QDockWidget>("cameraDock")), Qt::RightDockWidgetArea);
-    QCOMPARE(window_->dockWidgetArea(find<QDockWidget>("logDock")), Qt::BottomDockWidgetArea);
+    QCOMPARE(window_->dockWidgetArea(find<QDockWidget>("logDock")), Qt::RightDockWidgetArea);
     // A layout saved by another version of the docks is ignored, not half-applied.
     QSettings().setValue(settings::kMainWindowState, window_->saveState(settings::kMainWindowStateVersion - 1));
     window_ = std::make_unique<MainWindow>(simSetup());

@@ -132,7 +132,7 @@ private Q_SLOTS:
     press(Qt::Key_2); // Annotate
     QCOMPARE(workspaces()->current(), Workspace::Annotate);
     QVERIFY(find<QAction>("actionAnnotateWorkspace")->isChecked());
-    QCOMPARE(window_->centralWidget(), static_cast<QWidget*>(workbench()));
+    QVERIFY(window_->centralWidget()->isAncestorOf(workbench()));
     QVERIFY(workbench()->isVisible());
     for (const char* d : {"cameraDock", "reasoningDock", "affordanceDock", "policyDock", "timelineDock"}) {
       QVERIFY2(!dock(d)->isVisible(), d);

@@ -74,8 +74,8 @@ MainWindow::Dock dockOf(Stage s) {
 MainWindow::MainWindow(ConsoleSetup setup, QWidget* parent) : QMainWindow(parent) {
   setObjectName(QStringLiteral("mainWindow"));
   setDockNestingEnabled(true);
-  // In the episode workspace every view is a dock and no central widget shows (the annotate
-  // workspace's is hidden there); the side docks run the full height.
+  // In the episode workspace every view is a dock (the central widget is an empty strip,
+  // Workspaces.h); the side docks run the full height.
   setCorner(Qt::TopLeftCorner, Qt::LeftDockWidgetArea);
   setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
   setCorner(Qt::TopRightCorner, Qt::RightDockWidgetArea);
@@ -121,6 +121,8 @@ MainWindow::MainWindow(ConsoleSetup setup, QWidget* parent) : QMainWindow(parent
   buildDocks();
   buildWorkspaces(std::move(setup.modelLinks));
   buildMenus();
+  resize(1440, 900);
+  sizeEpisodeDocks();
 
   connect(toolBar_, &EpisodeToolBar::newEpisodeRequested, session_, &EpisodeSession::start);
   connect(toolBar_, &EpisodeToolBar::resetRequested, session_, &EpisodeSession::start);
@@ -178,9 +180,11 @@ void MainWindow::buildDocks() {
   addDockWidget(Qt::TopDockWidgetArea, dock(Dock::Camera));
   addDockWidget(Qt::BottomDockWidgetArea, dock(Dock::Affordance));
   splitDockWidget(dock(Dock::Affordance), dock(Dock::Scene), Qt::Horizontal);
-  // The sizes below are of this window: lay it out at its size now, before it is shown, or they
-  // would be taken from the docks' size hints.
-  resize(1440, 900);
+}
+
+void MainWindow::sizeEpisodeDocks() {
+  // The sizes are of the window as it is laid out now: before it is shown, lay it out at its
+  // size first, or they would be taken from the docks' size hints.
   layout()->setGeometry(QRect(QPoint(0, 0), size()));
   resizeDocks({dock(Dock::Timeline), dock(Dock::Policy)}, {330, 420}, Qt::Horizontal);
   resizeDocks({dock(Dock::Camera), dock(Dock::Affordance)}, {480, 300}, Qt::Vertical);

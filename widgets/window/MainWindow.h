@@ -104,6 +104,8 @@ protected:
 private:
   void buildDocks();
   void buildWorkspaces(ModelLinkSource modelLinks);
+  /// The episode docks' default sizes at the window's size.
+  void sizeEpisodeDocks();
   void buildMenus();
   /// The record the affordance view shows now (live or looked back at).
   void showAffordance(std::shared_ptr<const EpisodeRecord> record);

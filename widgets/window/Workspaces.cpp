@@ -8,6 +8,7 @@
 #include <QMainWindow>
 #include <QSettings>
 #include <QToolBar>
+#include <QVBoxLayout>
 
 #include <algorithm>
 
@@ -42,6 +43,15 @@ WorkspaceSwitcher::WorkspaceSwitcher(QMainWindow& window, Layout episode, Layout
   episodeAction_ = add("actionEpisodeWorkspace", Qt::Key_1, Workspace::Episode);
   annotateAction_ = add("actionAnnotateWorkspace", Qt::Key_2, Workspace::Annotate);
   episodeAction_->setChecked(true);
+  // Always a central widget, if only an empty strip: without one, a QMainWindow gives the room
+  // left between the side docks to those docks at its next layout (the docks in the middle shrank
+  // to their minimum mid-episode); with one, the middle keeps it.
+  centre_ = new QWidget(&window);
+  centre_->setObjectName(QStringLiteral("workspaceCentre"));
+  auto* centreLayout = new QVBoxLayout(centre_);
+  centreLayout->setContentsMargins(0, 0, 0, 0);
+  centre_->setMaximumHeight(0);
+  window.setCentralWidget(centre_);
   for (QDockWidget* d : annotate_.docks)
     if (std::find(episode_.docks.begin(), episode_.docks.end(), d) == episode_.docks.end()) {
       d->hide();
@@ -81,11 +91,11 @@ void WorkspaceSwitcher::enter(Workspace w) {
   const auto isMine = [&](QDockWidget* d) {
     return std::find(mine.docks.begin(), mine.docks.end(), d) != mine.docks.end();
   };
-  // The central widget first: the docks' saved sizes were taken around it (or without it; a
-  // hidden central widget takes no room).
+  // The central widget first: the docks' saved sizes were taken around it.
   QWidget* central = mine.central ? mine.central() : nullptr;
-  if (central && window_.centralWidget() != central) window_.setCentralWidget(central);
-  if (QWidget* c = window_.centralWidget()) c->setVisible(c == central);
+  if (central && central->parentWidget() != centre_) centre_->layout()->addWidget(central);
+  for (QWidget* c : centre_->findChildren<QWidget*>(Qt::FindDirectChildrenOnly)) c->setVisible(c == central);
+  centre_->setMaximumHeight(central ? QWIDGETSIZE_MAX : 0);
   for (QDockWidget* d : other.docks)
     if (!isMine(d)) d->hide();
   const QByteArray& saved = state(w);

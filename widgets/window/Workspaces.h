@@ -1,5 +1,6 @@
 #pragma once
-/// The main window's workspaces: Episode (every episode view a dock, no central widget) and
+/// The main window's workspaces: Episode (every episode view a dock, the central widget an empty
+/// strip) and
 /// Annotate (the annotation workbench as the central widget, the log below it). Each keeps its
 /// own dock layout: leaving one saves its QMainWindow state, entering one restores its own (or
 /// lays out its default the first time). The toolbar's and the View menu's actions switch
@@ -49,7 +50,7 @@ public:
   QAction* action(Workspace w) const;
 
   /// The layouts and workspace stored in `s`: the episode layout at once, then the stored
-  /// workspace (or `force`, the command line's).
+  /// workspace (or `force`).
   void restore(const QSettings& s, std::optional<Workspace> force = std::nullopt);
   void save(QSettings& s);
   void retranslate();
@@ -67,6 +68,7 @@ private:
   int version_;
   Workspace current_ = Workspace::Episode;
   QByteArray episodeState_, annotateState_;
+  QWidget* centre_ = nullptr; ///< the central widget: holds the workspace's own, or is an empty strip
   QToolBar* toolBar_ = nullptr;
   QActionGroup* group_ = nullptr;
   QAction* episodeAction_ = nullptr;
