@@ -54,6 +54,8 @@ public:
   BoxFields* boxFields() const { return boxFields_; }
   /// Retrain on the part set and compare with the weights in use (the "retrain" action).
   RetrainCompare* retraining() const { return retrain_; }
+  /// Shows `text` in the panel (red when `error`).
+  void showMessage(const QString& text, bool error);
 
 Q_SIGNALS:
   /// "Use for next episode" in the comparison: `weights` are stored as the part affordance
@@ -66,7 +68,6 @@ protected:
 private:
   void refresh();
   void refreshDataset();
-  void showMessage(const QString& text, bool error);
   void applyTarget();
   void opened();
   bool viewMouse(QEvent* event);
