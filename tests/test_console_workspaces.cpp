@@ -13,6 +13,7 @@
 #include "widgets/annotate/LinkPickerDialog.h"
 #include "widgets/panels/LogPanel.h"
 #include "widgets/reactions/AnnotatePartReaction.h"
+#include "widgets/session/ConsoleSettings.h"
 #include "widgets/session/SettingsKeys.h"
 #include "widgets/views/AffordanceView.h"
 #include "widgets/views/CameraView.h"
@@ -213,6 +214,19 @@ private Q_SLOTS:
     const QImage here = window_->grab().toImage().copy(bench);
     QCOMPARE(QImage(annotateShot).convertToFormat(here.format()).copy(bench), here);
     QVERIFY(QImage(episodeShot).convertToFormat(here.format()).copy(bench) != here);
+  }
+
+  // Weights chosen in the workbench (its comparison's Use for next episode) reach the window's
+  // backends, though the workbench is made only when the Annotate workspace is first entered.
+  void weightsChosenInTheWorkbenchMakeTheBackends() {
+    press(Qt::Key_2);
+    QTemporaryDir dir;
+    const QString weights = dir.filePath("retrained.pt");
+    QVERIFY(QFile::copy(":/weights/part_affordance.pt", weights));
+    QSignalSpy done(window_->settingsReaction(), &SettingsReaction::finished);
+    Q_EMIT workbench()->affordanceWeightsChosen(weights);
+    QVERIFY(done.wait(kStageTimeoutMs));
+    QCOMPARE(QString::fromStdString(backendChoiceFrom(QSettings()).affordanceWeights), weights);
   }
 
   void annotateThisPartOpensTheEpisodesCloud() {

@@ -21,12 +21,14 @@ void MainWindow::buildWorkspaces(ModelLinkSource modelLinks) {
   annotate_ = new AnnotateWorkspace(std::move(modelLinks), this);
   connect(annotate_, &AnnotateWorkspace::errorOccurred, this, &MainWindow::reportError);
   connect(annotate_, &AnnotateWorkspace::message, log_, &LogPanel::appendInfo);
-  // Weights retrained in the workbench and chosen there make this window's next episode's backends.
-  connect(annotate_->workbench(), &AnnotationWorkbench::affordanceWeightsChosen, this, [this](const QString& weights) {
-    if (!settings_->applyAffordanceWeights(weights))
-      log_->appendInfo(
-          tr("annotate"),
-          tr("the backends are busy: the chosen weights are stored for New episode with backends and the next start"));
+  // Weights retrained in the workbench and chosen there make this window's next episode's
+  // backends. Connected when the workbench is made: it is made on first use, not at start-up.
+  connect(annotate_, &AnnotateWorkspace::workbenchMade, this, [this](AnnotationWorkbench* workbench) {
+    connect(workbench, &AnnotationWorkbench::affordanceWeightsChosen, this, [this](const QString& weights) {
+      if (!settings_->applyAffordanceWeights(weights))
+        log_->appendInfo(tr("annotate"), tr("the backends are busy: the chosen weights are stored for New episode with "
+                                            "backends and the next start"));
+    });
   });
 
   WorkspaceSwitcher::Layout episode;
