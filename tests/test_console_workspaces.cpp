@@ -13,6 +13,7 @@
 #include "widgets/annotate/LinkPickerDialog.h"
 #include "widgets/panels/LogPanel.h"
 #include "widgets/reactions/AnnotatePartReaction.h"
+#include "widgets/session/ConsoleSettings.h"
 #include "widgets/session/SettingsKeys.h"
 #include "widgets/views/AffordanceView.h"
 #include "widgets/views/CameraView.h"
@@ -214,6 +215,19 @@ private Q_SLOTS:
     // Not compared pixel for pixel with this window: the status bar's labels widen it here
     // (1,516 px against the launched window's 1,440), which moves the workbench's columns.
     QVERIFY(QImage(episodeShot).convertToFormat(here.format()).copy(bench) != here);
+  }
+
+  // Weights chosen in the workbench (its comparison's Use for next episode) reach the window's
+  // backends, though the workbench is made only when the Annotate workspace is first entered.
+  void weightsChosenInTheWorkbenchMakeTheBackends() {
+    press(Qt::Key_2);
+    QTemporaryDir dir;
+    const QString weights = dir.filePath("retrained.pt");
+    QVERIFY(QFile::copy(":/weights/part_affordance.pt", weights));
+    QSignalSpy done(window_->settingsReaction(), &SettingsReaction::finished);
+    Q_EMIT workbench()->affordanceWeightsChosen(weights);
+    QVERIFY(done.wait(kStageTimeoutMs));
+    QCOMPARE(QString::fromStdString(backendChoiceFrom(QSettings()).affordanceWeights), weights);
   }
 
   void annotateThisPartOpensTheEpisodesCloud() {
