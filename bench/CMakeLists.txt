@@ -15,7 +15,8 @@ add_executable(adarpg-robot-bridge-bench robot_bridge_bench.cpp)
 target_link_libraries(adarpg-robot-bridge-bench PRIVATE adarpg_sim adarpg_core Qt6::Core PkgConfig::ZMQ nlohmann_json::nlohmann_json)
 # The console's emergency stop through the bridge: Esc to the simulated arm at rest (docs/robot.md).
 add_executable(adarpg-console-estop-latency console_estop_latency.cpp)
-target_link_libraries(adarpg-console-estop-latency PRIVATE adarpg_widgets adarpg_sim adarpg_core Qt6::Widgets Qt6::Test)
+target_link_libraries(adarpg-console-estop-latency PRIVATE adarpg_widgets adarpg_sim adarpg_core Qt6::Widgets Qt6::Test
+                      PkgConfig::ZMQ nlohmann_json::nlohmann_json)
 # The annotation view's frame time on a large cloud: camera, brush stroke, box handle (docs/annotation.md).
 add_executable(adarpg-annotation-view-bench annotation_view_bench.cpp)
 target_link_libraries(adarpg-annotation-view-bench PRIVATE adarpg_widgets_measure adarpg_widgets adarpg_affordance adarpg_core Qt6::Widgets Qt6::Test)
