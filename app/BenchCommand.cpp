@@ -147,6 +147,9 @@ int runBench(const QStringList& argsIn) {
         "Run every episode through the robot bridge: 'spawn' (each worker starts its own robot-server "
         "for its task and seed) or tcp://HOST:PORT (one server; a single episode only).",
         "URL"},
+       {"confirm-motion", "With --robot tcp://: let the episode move a real arm (its worker has no terminal to ask "
+                          "on)."},
+       {"self-mask", "With --robot: the episodes' self-mask, auto, draw or off (adarpg episode --self-mask).", "MODE"},
        {"repeats", "Split the seeds into R groups; std is over their rates.", "R", "1"},
        {"shard", "Run only shard i of n (episodes whose index mod n is i).", "i/n"},
        {"timeout", "Seconds an episode may take before its worker is killed.", "S", "300"},
@@ -232,6 +235,10 @@ int runBench(const QStringList& argsIn) {
         return usageError(
             "--robot tcp://HOST:PORT serves a single episode (one task, --episodes 1); use --robot spawn");
       extra << "--robot" << p.value("robot");
+      if (p.isSet("confirm-motion")) extra << "--confirm-motion";
+      if (p.isSet("self-mask")) extra << "--self-mask" << p.value("self-mask");
+    } else if (p.isSet("confirm-motion") || p.isSet("self-mask")) {
+      return usageError("--confirm-motion and --self-mask apply to a bench with --robot");
     }
 
     WorkerPoolOptions o;

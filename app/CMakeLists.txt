@@ -1,7 +1,7 @@
 add_executable(adarpg adarpg_main.cpp CommandLine.h EpisodeCommand.h EpisodeCommand.cpp SimCheckCommand.h SimCheckCommand.cpp ObjectCommand.h ObjectCommand.cpp
   PerceptionEvalCommand.h PerceptionEvalCommand.cpp
   AffordanceCommand.h AffordanceCommand.cpp AffordanceEvalCommand.cpp AnnotateCommand.h AnnotateCommand.cpp LossPlot.h LossPlot.cpp
-  ReplayCommand.h ReplayCommand.cpp PerceiveCommand.h PerceiveCommand.cpp RobotServerCommand.h RobotServerCommand.cpp BenchCommand.h BenchCommand.cpp BenchObjects.h BenchObjects.cpp BenchReport.h BenchReport.cpp OpenMpWaitPolicy.h OpenMpWaitPolicy.cpp)
+  ReplayCommand.h ReplayCommand.cpp PerceiveCommand.h PerceiveCommand.cpp RobotServerCommand.h RobotServerCommand.cpp RobotOptions.h RobotOptions.cpp BenchCommand.h BenchCommand.cpp BenchObjects.h BenchObjects.cpp BenchReport.h BenchReport.cpp OpenMpWaitPolicy.h OpenMpWaitPolicy.cpp)
 target_link_libraries(adarpg PRIVATE adarpg_sim adarpg_core adarpg_affordance Qt6::Core Qt6::Gui nlohmann_json::nlohmann_json
   opencv_core opencv_imgcodecs)
 

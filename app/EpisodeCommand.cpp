@@ -1,6 +1,7 @@
 #include "app/EpisodeCommand.h"
 #include "core/common/FileRead.h"
 #include "app/CommandLine.h"
+#include "app/RobotOptions.h"
 #include "app/RobotServerCommand.h"
 
 #include "sim/SimScene.h"
@@ -82,6 +83,7 @@ int runEpisode(const QStringList& args) {
        {"llm-retries", "Retries after a rate limit, server error, timeout or lost connection.", "N", "2"},
        {"llm-max-tokens", "Longest reply, in tokens.", "N", "2048"},
        {"json", "Print one JSON object on stdout."}});
+  addRobotOptions(p);
   addGrounderServerOptions(p);
   addTorchScriptOptions(p);
   if (auto done = parseCommand(p, args)) return *done;
@@ -119,27 +121,34 @@ int runEpisode(const QStringList& args) {
     if (auto bad = readObjectTask(p, "task", task)) return usageError(*bad);
     // The scene: simulated here, or behind the robot bridge (a server of its own or a spawned child).
     std::unique_ptr<SpawnedRobotServer> spawned;
-    std::unique_ptr<Environment> scene;
+    std::unique_ptr<Environment> scene, gate;
+    std::string confirmedBy;
     const std::string robot = p.value("robot").toStdString();
+    if (!p.isSet("robot") && (p.isSet("confirm-motion") || p.isSet("self-mask") || p.isSet("self-mask-urdf")))
+      return usageError("--confirm-motion, --self-mask and --self-mask-urdf apply to an episode with --robot");
     if (p.isSet("robot")) {
       if (robot != "spawn" && p.isSet("object"))
         return usageError("--object builds the scene here; a robot server at --robot builds its own");
+      RobotBridgeOptions bridgeOptions;
+      if (auto bad = readSelfMaskOptions(p, bridgeOptions)) return usageError(*bad);
       std::string url = robot;
       if (robot == "spawn") {
         spawned = std::make_unique<SpawnedRobotServer>(task, seed, p.value("object"));
         url = spawned->endpoint();
       }
-      auto bridge = std::make_unique<RobotBridgeEnvironment>(url);
+      auto bridge = std::make_unique<RobotBridgeEnvironment>(url, bridgeOptions);
       if (p.isSet("task") && bridge->task() != task)
         return usageError(QString::fromStdString("the robot at " + url + " serves task '" + bridge->task() +
                                                  "', not '" + task + "'"));
+      const std::string refusal = guardRealArm(*bridge, p.isSet("confirm-motion"), gate, confirmedBy);
+      if (!refusal.empty()) return usageError(QString::fromStdString(refusal));
       scene = std::move(bridge);
     } else {
       sim::SceneOptions sceneOptions;
       sceneOptions.objectFile = p.value("object").toStdString();
       scene = std::make_unique<sim::SimScene>(task, seed, sceneOptions);
     }
-    Episode episode(*scene, backends, cfg);
+    Episode episode(gate ? *gate : *scene, backends, cfg);
     episode.runToEnd();
     EpisodeRecord rec = episode.record();
     // How the episode was asked for, so `adarpg replay` can rebuild the same backends.
@@ -148,6 +157,7 @@ int runEpisode(const QStringList& args) {
     if (choice.reasoner == "openai") rec.configuration["llm_model"] = choice.llm.model;
     if (p.isSet("object")) rec.configuration["object"] = QFileInfo(p.value("object")).absoluteFilePath().toStdString();
     if (p.isSet("robot")) rec.configuration["robot"] = robot;
+    if (!confirmedBy.empty()) rec.configuration["motion_confirmed_by"] = confirmedBy;
     if (p.isSet("out")) writeEpisodeFolder(rec, p.value("out").toStdString());
     if (p.isSet("json"))
       std::cout << episodeJson(rec) << std::endl;

@@ -39,6 +39,9 @@ int runRobotServer(const QStringList& args) {
                 {"heartbeat-timeout", "Seconds of client silence after which the arm is stopped.", "S", "1"},
                 {"max-speed", "Cartesian speed cap, m/s: faster requests are clamped.", "V", "0.25"},
                 {"max-force", "Force cap, N: higher requests are clamped.", "F", "60"},
+                {"declare-real",
+                 "Say in hello that this server drives a real arm (it does not: for trying the client's real-arm "
+                 "guards, step mode and motion confirmation, against the simulator)."},
                 {"json", "Print the bound endpoints as one JSON line on stdout."}});
   if (auto done = parseCommand(p, args)) return *done;
   try {
@@ -59,6 +62,10 @@ int runRobotServer(const QStringList& args) {
     sceneOptions.objectFile = p.value("object").toStdString();
     sim::SimScene scene(task, seed, sceneOptions);
     o.name = "adarpg-sim " + scene.task() + " seed " + std::to_string(seed);
+    if (p.isSet("declare-real")) {
+      o.hardware = bridge::kHardwareReal;
+      o.name += " (declared a real arm)";
+    }
     RobotBridgeServer server(scene, o);
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);

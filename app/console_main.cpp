@@ -1,6 +1,7 @@
 // adarpg-console: the operator console. Argument parsing and wiring only; what the command
 // line asks for at launch is ConsoleLaunch's.
 #include "app/ConsoleLaunch.h"
+#include "sim/arm/ArmSelfMask.h"
 #include "sim/ObjectFiles.h"
 #include "sim/SimScene.h"
 #include "sim/objects/ModelLinks.h"
@@ -127,7 +128,8 @@ std::optional<adarpg::widgets::ConsoleSetup> simulatorSetup(const QString& objec
         if (!objectTask.empty() && task == objectTask)
           return std::make_unique<adarpg::sim::SimScene>(task, s, objectScene);
         return std::make_unique<adarpg::sim::SimScene>(task, s);
-      });
+      },
+      [] { return std::make_shared<adarpg::sim::ArmSelfMask>(); });
   setup.modelLinks = adarpg::sim::modelLinkSource(); // Open object/URDF… in the annotate workspace
   setup.tasks.clear();
   for (const auto& t : adarpg::sim::simulatedTasks()) setup.tasks << QString::fromStdString(t);

@@ -1,16 +1,19 @@
 #!/usr/bin/env bash
 # Verdict agreement of the robot bridge: the same seeds of bottle, door and microwave run in
 # process and through `--robot spawn` (every worker starts its own robot-server), then every
-# episode's outcome is compared.  usage: bench/robot_bridge_verdicts.sh [ADARPG] [EPISODES] [WORKERS]
+# episode's outcome is compared. SELF_MASK (auto, draw, off) is the bridge run's --self-mask: draw
+# has the client draw the arm into every frame from its joints in place of the simulator's own mask.
+#   usage: bench/robot_bridge_verdicts.sh [ADARPG] [EPISODES] [WORKERS] [SELF_MASK]
 set -euo pipefail
 ADARPG=${1:-build/bin/adarpg}
 EPISODES=${2:-20}
 WORKERS=${3:-2}
+SELF_MASK=${4:-auto}
 OUT=$(mktemp -d)
 trap 'rm -rf "$OUT"' EXIT
 "$ADARPG" bench --tasks bottle,door,microwave --episodes "$EPISODES" --workers "$WORKERS" --out "$OUT/local.json" >/dev/null
 "$ADARPG" bench --tasks bottle,door,microwave --episodes "$EPISODES" --workers "$WORKERS" --robot spawn \
-  --out "$OUT/bridge.json" >/dev/null
+  --self-mask "$SELF_MASK" --out "$OUT/bridge.json" >/dev/null
 python3 - "$OUT/local.json" "$OUT/bridge.json" <<'PY'
 import json, sys
 def outcomes(path):

@@ -45,6 +45,8 @@ add_library(adarpg_core STATIC
   reasoning/OpenAiReasoner.h reasoning/OpenAiReasoner.cpp
   robot/Arm.h robot/Environment.h
   robot/BridgeProtocol.h robot/BridgeProtocol.cpp
+  robot/BridgeSelfMask.h robot/BridgeSelfMask.cpp robot/SelfMask.h
+  robot/FirstMotionGate.h robot/FirstMotionGate.cpp
   robot/RobotBridgeEnvironment.h robot/RobotBridgeEnvironment.cpp
   robot/RobotBridgeServer.h robot/RobotBridgeServer.cpp
   robot/RobotProbe.h robot/RobotProbe.cpp

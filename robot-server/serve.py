@@ -29,15 +29,21 @@ def main():
     ap.add_argument("--max-speed", type=float, default=0.25)
     ap.add_argument("--max-force", type=float, default=60.0)
     ap.add_argument("--json", action="store_true", help="print the bound endpoints as one JSON line")
+    ap.add_argument("--declare-real", action="store_true",
+                    help="stand-in only: say in hello that this is a real arm (it is not), for trying the client's "
+                         "real-arm guards (step mode, motion confirmation) without one")
     a = ap.parse_args()
     try:
         T = read_calibration(a.calibration) if a.calibration else None
     except CalibrationError as e:
         print("robot-server: calibration: %s" % e, file=sys.stderr)
         return 2
+    if a.declare_real and a.driver != "stand-in":
+        print("robot-server: --declare-real is for the stand-in driver", file=sys.stderr)
+        return 2
     if a.driver == "stand-in":
         from adarpg_robot_server.standin import StandInDriver
-        driver = StandInDriver(calibration=T)
+        driver = StandInDriver(calibration=T, declare_real=a.declare_real)
     else:
         if not a.robot_ip or T is None:
             print("robot-server: franka-realsense needs --robot-ip and --calibration", file=sys.stderr)

@@ -12,6 +12,7 @@ add_library(adarpg_sim STATIC
   arm/GraspAssist.h arm/GraspAssist.cpp
   arm/SimArm.h arm/SimArm.cpp
   arm/NullSpace.h arm/NullSpace.cpp
+  arm/ArmSelfMask.h arm/ArmSelfMask.cpp
   objects/ArticulatedObject.h
   objects/Expression.h objects/Expression.cpp
   objects/ObjectReader.h

@@ -97,6 +97,10 @@ add_dependencies(test_hostile_files adarpg)
 adarpg_add_test(test_robot_bridge SOURCES test_robot_bridge.cpp
                 LIBS adarpg_core PkgConfig::ZMQ nlohmann_json::nlohmann_json ENV "ADARPG_BIN=$<TARGET_FILE:adarpg>")
 add_dependencies(test_robot_bridge adarpg)
+# The robot's self-mask drawn from the joints against the simulator behind the bridge (EGL).
+adarpg_add_test(test_robot_self_mask SOURCES test_robot_self_mask.cpp
+                LIBS adarpg_sim nlohmann_json::nlohmann_json ENV "ADARPG_BIN=$<TARGET_FILE:adarpg>")
+add_dependencies(test_robot_self_mask adarpg)
 adarpg_add_test(test_frame_folder SOURCES test_frame_folder.cpp LIBS adarpg_sim opencv_core opencv_imgcodecs)
 adarpg_add_test(test_perceive SOURCES test_perceive.cpp LIBS adarpg_sim ENV "ADARPG_BIN=$<TARGET_FILE:adarpg>")
 add_dependencies(test_perceive adarpg)

@@ -36,10 +36,11 @@ constexpr int kStageTimeoutMs = 120000; // a stage may take tens of seconds on a
 struct RobotServer {
   QProcess process;
   QString endpoint;
-  RobotServer() {
+  explicit RobotServer(const QStringList& extra = {}) {
     process.setProcessChannelMode(QProcess::ForwardedErrorChannel);
-    process.start(qEnvironmentVariable("ADARPG_BIN"),
-                  {"robot-server", "--task", "bottle", "--seed", "0", "--bind", "tcp://127.0.0.1:0", "--json"});
+    process.start(qEnvironmentVariable("ADARPG_BIN"), QStringList{"robot-server", "--task", "bottle", "--seed", "0",
+                                                                  "--bind", "tcp://127.0.0.1:0", "--json"} +
+                                                          extra);
     if (!process.waitForStarted(10000)) return;
     while (!process.canReadLine() && process.state() == QProcess::Running) process.waitForReadyRead(60000);
     endpoint = QJsonDocument::fromJson(process.readLine()).object().value("endpoint").toString();
@@ -79,7 +80,9 @@ private Q_SLOTS:
   }
 
   void init() {
-    server_ = std::make_unique<RobotServer>();
+    // A robot that says it drives a real arm for the test named so (the simulator all the same).
+    const bool real = QString(QTest::currentTestFunction()).contains("RealArm");
+    server_ = std::make_unique<RobotServer>(real ? QStringList{"--declare-real"} : QStringList{});
     QVERIFY2(!server_->endpoint.isEmpty(), "the robot server printed no endpoint");
     QSettings().clear();
     QSettings().setValue(settings::kRobotUrl, server_->endpoint);
@@ -108,9 +111,47 @@ private Q_SLOTS:
     QVERIFY2(bar.robotLinkText().contains("link lost"), qPrintable(bar.robotLinkText()));
   }
 
+  void aRealArmStepsEverySkillCallByDefault() {
+    EpisodeSession& session = window_->session();
+    QAction* stepCalls = window_->robot()->stepCallsAction();
+    QVERIFY(!stepCalls->isChecked()); // off until a link says the arm is real
+    window_->startEpisode(QStringLiteral("bottle"), 0);
+    QTRY_VERIFY_WITH_TIMEOUT(session.hasEpisode() && !session.busy(), kStageTimeoutMs);
+    QTRY_VERIFY_WITH_TIMEOUT(window_->robot()->link().state() == RobotLink::State::Connected, kStageTimeoutMs);
+    QVERIFY(window_->robot()->link().realArm());
+    QTRY_VERIFY_WITH_TIMEOUT(stepCalls->isChecked(), kStageTimeoutMs);
+    QVERIFY(session.stepsCalls());
+    QVERIFY(window_->findChild<EpisodeStatusBar*>()->robotLinkText().contains("a real arm"));
+    QSignalSpy calls(&session, &EpisodeSession::skillEvent);
+    session.runToEnd();
+    QTRY_VERIFY_WITH_TIMEOUT(session.motionNeedsConfirmation(), kStageTimeoutMs);
+    window_->robot()->confirmMotionAction()->trigger();
+    // Confirmed, that call goes alone: the next one waits for Step, under Run too.
+    QTRY_VERIFY_WITH_TIMEOUT(calls.count() == 1 && session.waitingCall().has_value(), kStageTimeoutMs);
+    QVERIFY(!session.motionNeedsConfirmation());
+    QTest::qWait(300);
+    QCOMPARE(calls.count(), 1);
+    window_->findChild<EpisodeToolBar*>()->stepAction()->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(calls.count() == 2 && session.waitingCall().has_value(), kStageTimeoutMs);
+    // The operator turns step mode off; nothing goes by itself, Run then lets the rest go.
+    stepCalls->setChecked(false);
+    QVERIFY(!session.stepsCalls());
+    QTest::qWait(300);
+    QCOMPARE(calls.count(), 2);
+    session.runToEnd();
+    QTRY_VERIFY_WITH_TIMEOUT(!session.busy() && session.next() == Stage::Done, kStageTimeoutMs);
+    QVERIFY(calls.count() > 2);
+    // The operator's choice stands while the link does: a new episode does not turn it on again.
+    window_->startEpisode(QStringLiteral("bottle"), 0);
+    QTRY_VERIFY_WITH_TIMEOUT(session.hasEpisode() && !session.busy(), kStageTimeoutMs);
+    QTest::qWait(1200); // two heartbeats of the link
+    QVERIFY(!stepCalls->isChecked());
+  }
+
   void escDuringARunningEpisodeStopsItThroughTheBridge() {
     EpisodeSession& session = window_->session();
-    QVERIFY(session.confirmsFirstMotion()); // a tcp:// robot: the first motion waits
+    QVERIFY(session.confirmsFirstMotion());                     // a tcp:// robot: the first motion waits
+    QVERIFY(!window_->robot()->stepCallsAction()->isChecked()); // the simulator: Run runs freely
     window_->startEpisode(QStringLiteral("bottle"), 0);
     QTRY_VERIFY_WITH_TIMEOUT(session.hasEpisode() && !session.busy(), kStageTimeoutMs);
     QTRY_VERIFY_WITH_TIMEOUT(window_->robot()->link().state() == RobotLink::State::Connected, kStageTimeoutMs);

@@ -252,6 +252,36 @@ private Q_SLOTS:
     QVERIFY(f.linkIds == frame_.linkIds);
   }
 
+  void calibratedCameraDrawsWhereItsIntrinsicsProject() {
+    // A real camera's K: focal lengths that differ, the principal point off the centre.
+    OffscreenRenderer real(W, H);
+    real.setLinks(scene());
+    adarpg::Intrinsics K{470.0, 500.0, 290.0, 262.0, W, H};
+    real.setCamera(K, frame_.T_world_cam);
+    const Frame f = real.render(poseOf);
+    QCOMPARE(f.K.fx, K.fx);
+    QCOMPARE(f.K.cy, K.cy);
+    QVERIFY(f.T_world_cam.isApprox(frame_.T_world_cam));
+    // The sphere's drawn pixels centre where K projects its centre.
+    double su = 0, sv = 0, n = 0;
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x)
+        if (f.linkIds[at(f, x, y)] == kSphere) su += x, sv += y, ++n;
+    QVERIFY(n > 300);
+    const Eigen::Vector2d c = project(f, poseOf(kSphere).translation());
+    QVERIFY2(
+        std::abs(su / n - c.x()) < 1.0 && std::abs(sv / n - c.y()) < 1.0,
+        qPrintable(QString("drawn at (%1, %2), projected at (%3, %4)").arg(su / n).arg(sv / n).arg(c.x()).arg(c.y())));
+    // Depth stays metric along the optical axis; back-projecting a wall pixel lands on the wall.
+    const int u = 400, v = 300;
+    QCOMPARE(f.linkIds[at(f, u, v)], kWall);
+    const float d = f.depth[at(f, u, v)];
+    QVERIFY2(std::abs(d - kWallDistance) < 0.002, qPrintable(QString("depth %1").arg(d)));
+    QVERIFY(std::abs(adarpg::backProjectPixel(f, u, v, d).x() - kWallDistance) < 0.003);
+    K.width = W / 2;
+    QVERIFY_THROWS_EXCEPTION(adarpg::Error, real.setCamera(K, frame_.T_world_cam));
+  }
+
   void framesPerSecond() {
     constexpr int kFrames = 30;
     QElapsedTimer timer;

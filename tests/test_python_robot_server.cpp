@@ -123,6 +123,47 @@ private Q_SLOTS:
     QVERIFY_THROWS_EXCEPTION(Error, env.judge()); // judge is for simulation only
     QCOMPARE(env.camera().capture().width, 64);
   }
+
+  void helloSaysStandInUnlessDeclaredReal() {
+    PythonServer standIn;
+    QVERIFY(!standIn.endpoint.empty());
+    RobotBridgeEnvironment env(standIn.endpoint);
+    QCOMPARE(QString::fromStdString(env.hardware()), QString("stand-in"));
+    QVERIFY(!env.drivesRealArm());
+    QCOMPARE(QString::fromStdString(probeRobot(standIn.endpoint, 5).hardware), QString("stand-in"));
+    PythonServer declared({"--declare-real"});
+    QVERIFY(!declared.endpoint.empty());
+    RobotBridgeEnvironment arm(declared.endpoint);
+    QVERIFY(arm.drivesRealArm());
+    QCOMPARE(QString::fromStdString(probeRobot(declared.endpoint, 5).hardware), QString("real"));
+  }
+
+  void framesWithoutJointsGetNoSelfMaskAndTheRecordSaysWhy() {
+    // The stand-in's frames come without a self-mask and its state without joint angles.
+    struct Everything : SelfMask {
+      int drawn = 0;
+      std::string name() const override { return "test mask"; }
+      std::vector<std::uint8_t> draw(const Frame& f, const JointState&) override {
+        ++drawn;
+        return std::vector<std::uint8_t>(std::size_t(f.width) * f.height, 1);
+      }
+    };
+    PythonServer server;
+    auto mask = std::make_shared<Everything>();
+    RobotBridgeOptions o;
+    o.selfMask = mask;
+    RobotBridgeEnvironment env(server.endpoint, o);
+    QVERIFY(env.camera().capture().selfMask.empty());
+    env.camera().capture();
+    QCOMPARE(mask->drawn, 0);
+    const auto events = env.safetyEvents();
+    QCOMPARE(int(events.size()), 1); // said once, not at every capture
+    QVERIFY2(QString::fromStdString(events[0]).contains("no self-mask drawn (test mask): the robot reports no joint"),
+             events[0].c_str());
+    o.selfMaskMode = SelfMaskMode::Draw; // a mask that must be drawn: the capture fails, saying why
+    RobotBridgeEnvironment strict(server.endpoint, o);
+    QVERIFY_THROWS_EXCEPTION(Error, strict.camera().capture());
+  }
 };
 
 QTEST_GUILESS_MAIN(TestPythonRobotServer)

@@ -5,10 +5,12 @@
 #include "core/episode/BackendFactory.h"
 #include "core/episode/Episode.h"
 #include "core/robot/RobotBridgeEnvironment.h"
+#include "tests/RobotServerChild.h"
 
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QStandardPaths>
 #include <QtTest>
 #include <nlohmann/json.hpp>
 #include <zmq.hpp>
@@ -19,34 +21,12 @@
 
 using namespace adarpg;
 using nlohmann::json;
+using testfix::EpisodeRun;
+using Server = testfix::RobotServerChild;
 
 namespace {
 
 QString bin() { return qEnvironmentVariable("ADARPG_BIN"); }
-
-/// `adarpg robot-server --json` on a free port, killed when this goes.
-struct Server {
-  QProcess p;
-  std::string endpoint, control;
-  explicit Server(const QString& task = "bottle", int seed = 0, const QStringList& extra = {}) {
-    p.start(bin(), QStringList{"robot-server", "--task", task, "--seed", QString::number(seed), "--bind",
-                               "tcp://127.0.0.1:0", "--json"} +
-                       extra);
-    if (!p.waitForStarted(10000)) return;
-    while (!p.canReadLine() && p.state() == QProcess::Running)
-      if (!p.waitForReadyRead(60000)) break;
-    const json j = json::parse(p.readLine().toStdString(), nullptr, false);
-    if (j.is_object() && j.contains("endpoint")) {
-      endpoint = j["endpoint"].get<std::string>();
-      control = j["control"].get<std::string>();
-    }
-  }
-  ~Server() {
-    if (p.state() == QProcess::NotRunning) return;
-    p.kill();
-    p.waitForFinished(5000);
-  }
-};
 
 /// A raw REQ socket: the test speaks the protocol itself, malformed on purpose where it says so.
 struct Raw {
@@ -85,27 +65,6 @@ std::string closedEndpoint() {
   return e;
 }
 
-struct EpisodeRun {
-  int status = -1;
-  QJsonObject record;
-  QByteArray err;
-};
-
-EpisodeRun episode(const QStringList& args) {
-  QProcess p;
-  p.start(bin(), QStringList{"episode", "--json"} + args);
-  EpisodeRun r;
-  if (!p.waitForFinished(300000)) {
-    p.kill();
-    p.waitForFinished();
-    return r;
-  }
-  r.status = p.exitCode();
-  r.err = p.readAllStandardError();
-  r.record = QJsonDocument::fromJson(p.readAllStandardOutput().trimmed()).object();
-  return r;
-}
-
 } // namespace
 
 class TestRobotBridge : public QObject {
@@ -115,10 +74,10 @@ private Q_SLOTS:
     for (const char* task : {"bottle", "door", "microwave"})
       for (int seed : {0, 1}) {
         const QString t = task, s = QString::number(seed);
-        const EpisodeRun local = episode({"--task", t, "--seed", s});
+        const EpisodeRun local = testfix::runEpisode({"--task", t, "--seed", s});
         Server server(t, seed);
         QVERIFY2(!server.endpoint.empty(), "robot-server did not print its endpoint");
-        const EpisodeRun remote = episode({"--seed", s, "--robot", QString::fromStdString(server.endpoint)});
+        const EpisodeRun remote = testfix::runEpisode({"--seed", s, "--robot", QString::fromStdString(server.endpoint)});
         QCOMPARE(local.status, 0);
         QVERIFY2(remote.status == 0, remote.err.constData());
         const QString what = t + " seed " + s;
@@ -132,8 +91,8 @@ private Q_SLOTS:
   }
 
   void spawnStartsItsOwnServer() {
-    const EpisodeRun local = episode({"--task", "bottle", "--seed", "2"});
-    const EpisodeRun spawned = episode({"--task", "bottle", "--seed", "2", "--robot", "spawn"});
+    const EpisodeRun local = testfix::runEpisode({"--task", "bottle", "--seed", "2"});
+    const EpisodeRun spawned = testfix::runEpisode({"--task", "bottle", "--seed", "2", "--robot", "spawn"});
     QVERIFY2(spawned.status == 0, spawned.err.constData());
     QCOMPARE(spawned.record["verdict"], local.record["verdict"]);
   }
@@ -151,10 +110,10 @@ private Q_SLOTS:
       QVERIFY2(QString(e.what()).contains("hello"), e.what());
     }
     // The CLI: the episode could not run (status 3), and says where it looked.
-    const EpisodeRun r = episode({"--robot", QString::fromStdString(url)});
+    const EpisodeRun r = testfix::runEpisode({"--robot", QString::fromStdString(url)});
     QCOMPARE(r.status, 3);
     QVERIFY2(r.err.contains(QByteArray::fromStdString(url)), r.err.constData());
-    QVERIFY(!episode({"--robot", "http://127.0.0.1:1"}).err.isEmpty());
+    QVERIFY(!testfix::runEpisode({"--robot", "http://127.0.0.1:1"}).err.isEmpty());
   }
 
   void lateAnswerTimesOutAndTheSocketIsReset() {
@@ -300,6 +259,80 @@ private Q_SLOTS:
     QVERIFY(QString::fromStdString(env.arm().moveTo(target, 5).note).startsWith("refused"));
     env.recover();
     QVERIFY(QString::fromStdString(env.arm().moveTo(env.arm().endEffector(), 2).note).indexOf("refused") < 0);
+  }
+
+  void helloSaysWhatTheServerDrivesAndItsJoints() {
+    Server server;
+    Raw raw(server.endpoint);
+    const json h = raw.ask(hello());
+    QCOMPARE(QString::fromStdString(h.value("hardware", std::string())), QString("simulator"));
+    QCOMPARE(int(h["joint_names"].size()), 7);
+    QVERIFY(std::find(h["capabilities"].begin(), h["capabilities"].end(), json("joint_state")) !=
+            h["capabilities"].end());
+    const json st = raw.ask(json{{"op", "state"}});
+    QCOMPARE(int(st["joints"].size()), 7);
+    QVERIFY(st["gripper_width"].get<double>() > 0.07); // open: 2 x 4 cm
+    QCOMPARE(QString::fromStdString(raw.ask(json{{"op", "task"}}).value("hardware", std::string())),
+             QString("simulator"));
+    RobotBridgeEnvironment env(server.endpoint);
+    QVERIFY(!env.drivesRealArm());
+    Server real("bottle", 0, {"--declare-real"});
+    RobotBridgeEnvironment arm(real.endpoint);
+    QCOMPARE(QString::fromStdString(arm.hardware()), QString("real"));
+    QVERIFY(arm.drivesRealArm());
+    QVERIFY(bridge::isRealHardware("")); // a server that does not say is taken for an arm
+  }
+
+  void episodeOnARealArmMovesOnlyOnceConfirmed() {
+    Server server("bottle", 0, {"--declare-real"});
+    QVERIFY2(!server.endpoint.empty(), "robot-server did not print its endpoint");
+    const QString url = QString::fromStdString(server.endpoint);
+    const Pose before = RobotBridgeEnvironment(server.endpoint).arm().endEffector();
+    // No flag, no terminal (the test's stdin is not one): refused before anything moves.
+    const EpisodeRun refused = testfix::runEpisode({"--robot", url});
+    QCOMPARE(refused.status, 2);
+    QVERIFY2(refused.err.contains("drives a real arm") && refused.err.contains("--confirm-motion"),
+             refused.err.constData());
+    QVERIFY(refused.record.isEmpty());
+    const Pose after = RobotBridgeEnvironment(server.endpoint).arm().endEffector();
+    QVERIFY2((after.position - before.position).norm() < 1e-9, "the arm moved without a confirmation");
+    // With the flag the episode runs, and its record says who let it move the arm.
+    const EpisodeRun confirmed = testfix::runEpisode({"--robot", url, "--confirm-motion"});
+    QVERIFY2(confirmed.status == 0, confirmed.err.constData());
+    QVERIFY(!confirmed.record["primitive_calls"].toArray().isEmpty());
+    QCOMPARE(confirmed.record["configuration"].toObject()["motion_confirmed_by"].toString(),
+             QString("--confirm-motion"));
+    // --confirm-motion without --robot is a usage error.
+    QCOMPARE(testfix::runEpisode({"--confirm-motion"}).status, 2);
+  }
+
+  void episodeOnARealArmAsksOnTheTerminal() {
+    if (QStandardPaths::findExecutable("script").isEmpty()) QSKIP("no script(1) to give the episode a terminal");
+    for (const char* answer : {"no", "yes"}) {
+      Server server("bottle", 0, {"--declare-real"});
+      QVERIFY2(!server.endpoint.empty(), "robot-server did not print its endpoint");
+      // script(1) runs the episode on a pseudo-terminal whose input is this process's writes.
+      QProcess p;
+      p.setProcessChannelMode(QProcess::MergedChannels);
+      p.start("script", {"-qec", bin() + " episode --robot " + QString::fromStdString(server.endpoint), "/dev/null"});
+      QVERIFY(p.waitForStarted(10000));
+      QByteArray out;
+      for (int i = 0; i < 600 && !out.contains("Type yes"); ++i) {
+        p.waitForReadyRead(500);
+        out += p.readAll();
+      }
+      QVERIFY2(out.contains("The episode's first motion"), out.constData());
+      p.write(QByteArray(answer) + "\n");
+      QVERIFY(p.waitForFinished(300000));
+      out += p.readAll();
+      if (QByteArray(answer) == "no") {
+        QCOMPARE(p.exitCode(), 3);
+        QVERIFY2(out.contains("the operator did not confirm the first motion"), out.constData());
+      } else {
+        QVERIFY2(p.exitCode() == 0, out.constData());
+        QVERIFY2(out.contains("result (judged by the simulator)"), out.constData());
+      }
+    }
   }
 
   void limitsAreClampedRefusedOrCheckedByTheClient() {

@@ -311,6 +311,13 @@ void Episode::ground(const Frame& frame, const std::string& text, std::vector<Bo
 void Episode::segment(const Frame& frame, const Box& box, const std::string& text, Mask& out) {
   out = be_.segmenter->segment(frame, box);
   if (out.count() == 0) throw Error("segment", "the segmenter returned an empty mask for \"" + text + "\"");
+  // The robot's own pixels are never the part, whatever the segmenter took in.
+  if (frame.selfMask.size() == out.data.size()) {
+    for (std::size_t i = 0; i < out.data.size(); ++i)
+      if (frame.selfMask[i]) out.data[i] = 0;
+    if (out.count() == 0)
+      throw Error("segment", "the mask for \"" + text + "\" lies on the robot's own body (its self-mask)");
+  }
 }
 
 void Episode::lift(const Frame& frame, const Mask& mask, PartCloud& out) {

@@ -24,12 +24,17 @@ PartCloud backProject(const Frame& frame, const Mask& mask, const PartCloudParam
                             " but the frame is " + std::to_string(frame.width) + "x" + std::to_string(frame.height));
   if (frame.K.fx <= 0 || frame.K.fy <= 0) throw Error("lift", "the frame has no valid intrinsics");
   pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
-  std::size_t masked = 0;
+  std::size_t masked = 0, robot = 0;
+  const bool self = frame.selfMask.size() == frame.depth.size();
   for (int v = 0; v < frame.height; ++v)
     for (int u = 0; u < frame.width; ++u) {
       const auto i = static_cast<std::size_t>(v) * frame.width + u;
       if (!mask.data[i]) continue;
       ++masked;
+      if (self && frame.selfMask[i]) { // the robot's own body: never part of the part
+        ++robot;
+        continue;
+      }
       const float d = frame.depth[i];
       if (!std::isfinite(d) || d <= 0) continue;
       const Eigen::Vector3d p = backProjectPixel(frame, u, v, d);
@@ -41,7 +46,8 @@ PartCloud backProject(const Frame& frame, const Mask& mask, const PartCloudParam
                             ": too little of the part was segmented to lift (is it in view and large enough?)");
   if (cloud->size() < 3)
     throw Error("lift", "the part mask covers " + std::to_string(masked) + " pixels but only " +
-                            std::to_string(cloud->size()) + " have valid depth: the part lies on missing depth");
+                            std::to_string(cloud->size()) + " have valid depth: the part lies on missing depth" +
+                            (robot ? " or the robot (" + std::to_string(robot) + " pixels of its self-mask)" : ""));
 
   // Too few points carry no statistics: outlier removal needs a neighbourhood to compare with.
   if (params.outlierNeighbours > 0 && cloud->size() > std::size_t(4 * params.outlierNeighbours)) {

@@ -31,10 +31,11 @@ struct PartCloudParams {
   int normalNeighbours = 16; ///< k nearest neighbours for the normal of each point
 };
 
-/// Back-projects every masked pixel with finite depth, removes statistical outliers (points
+/// Back-projects every masked pixel with finite depth that is not the robot's own (the frame's
+/// selfMask counts as no depth), removes statistical outliers (points
 /// that bled across a depth edge), down-samples on a voxel grid and estimates normals (PCL,
 /// k nearest neighbours) oriented toward the camera. Throws adarpg::Error("lift", ...) when
-/// the mask is empty, the wrong size, or lies only on missing depth.
+/// the mask is empty, the wrong size, or lies only on missing depth or the robot.
 PartCloud backProject(const Frame& frame, const Mask& mask, const PartCloudParams& params = {});
 
 } // namespace adarpg

@@ -3,6 +3,7 @@
 /// targets and a parallel gripper. Implemented by the simulated arm and by a real-arm client.
 #include <Eigen/Geometry>
 #include <string>
+#include <vector>
 
 namespace adarpg {
 
@@ -20,6 +21,14 @@ struct MotionResult {
   bool collided = false; ///< stopped early by an unexpected contact or force limit
   double seconds = 0;    ///< simulated (or real) time spent
   std::string note;      ///< why it stopped, when it did not reach
+};
+
+/// The arm's measured joints, for drawing its model (the camera's self-mask) and for joint checks.
+struct JointState {
+  std::vector<std::string> names; ///< the joints of the arm's model, in the order of `positions` (may be empty)
+  std::vector<double> positions;  ///< radians (metres for a prismatic joint)
+  double gripperWidth = -1;       ///< metres between the fingers; negative where unknown
+  bool empty() const { return positions.empty(); }
 };
 
 class Arm {
@@ -54,6 +63,8 @@ public:
   virtual bool holding() const = 0;
   /// Lets the controller settle at the measured pose (after a blocked motion).
   virtual void holdHere() = 0;
+  /// The measured joint angles; empty where the arm does not report them.
+  virtual JointState jointState() const { return {}; }
   /// Ends the motion under way at the next control tick, with the note "stopped: <why>", and
   /// holds the arm where it is. Called from the thread that steps the arm (a step observer);
   /// arms that cannot be interrupted ignore it and their motion runs to its end.

@@ -24,6 +24,10 @@ std::size_t elementSize(const std::string& type) {
 
 } // namespace
 
+bool isRealHardware(const std::string& hardware) {
+  return hardware != kHardwareSimulator && hardware != kHardwareStandIn;
+}
+
 json poseJson(const Pose& p) {
   const Eigen::Quaterniond& q = p.orientation;
   return {{"p", {p.position.x(), p.position.y(), p.position.z()}}, {"q", {q.w(), q.x(), q.y(), q.z()}}};
@@ -135,6 +139,25 @@ Frame frameFromParts(const json& h, const std::vector<std::string>& planes) {
           l["name"].is_string())
         f.labels.push_back({l["id"].get<std::int32_t>(), l["name"].get<std::string>()});
   return f;
+}
+
+JointState jointStateFromJson(const json& state, const std::vector<std::string>& names) {
+  JointState js;
+  if (state.contains("joints") && state["joints"].is_array()) {
+    for (const auto& q : state["joints"]) js.positions.push_back(finite(q, "a joint angle"));
+    js.names = names;
+    if (state.contains("joint_names") && state["joint_names"].is_array()) {
+      js.names.clear();
+      for (const auto& n : state["joint_names"])
+        if (n.is_string()) js.names.push_back(n.get<std::string>());
+    }
+    if (!js.names.empty() && js.names.size() != js.positions.size())
+      throw Error("robot", "the state names " + std::to_string(js.names.size()) + " joints and reports " +
+                               std::to_string(js.positions.size()) + " angles");
+  }
+  if (state.contains("gripper_width") && state["gripper_width"].is_number())
+    js.gripperWidth = finite(state["gripper_width"], "gripper_width");
+  return js;
 }
 
 json motionJson(const MotionResult& r) {

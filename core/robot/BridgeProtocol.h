@@ -27,6 +27,15 @@ struct MotionLimits {
   double maxForce = 60;   ///< N the arm may push with before the motion stops
 };
 
+/// What a server drives, as its hello and task replies say ("hardware"): a real arm and camera,
+/// the simulator, or a stand-in with no hardware at all. An older server says nothing.
+constexpr const char* kHardwareReal = "real";
+constexpr const char* kHardwareSimulator = "simulator";
+constexpr const char* kHardwareStandIn = "stand-in";
+/// True unless `hardware` says the simulator or a stand-in: a server that does not say what it
+/// drives is taken for a real arm, so that the guards of a real arm apply to it.
+bool isRealHardware(const std::string& hardware);
+
 nlohmann::json poseJson(const Pose& p);
 /// Throws adarpg::Error("robot", ...) when `j` is not {"p": [x,y,z], "q": [w,x,y,z]} of finite
 /// numbers with a non-zero quaternion.
@@ -46,6 +55,11 @@ std::pair<const void*, std::size_t> planeBytes(const Frame& f, const Plane& plan
 /// Rebuilds a frame from a capture header and its planes' bytes. Throws adarpg::Error("robot",
 /// ...) naming what is wrong: sizes, types, intrinsics, missing planes.
 Frame frameFromParts(const nlohmann::json& header, const std::vector<std::string>& planes);
+
+/// A state reply's joints: `joints` (numbers or null) and `gripper_width` (metres or null); the
+/// names, where the reply has none, from `names` (hello's joint_names). Throws
+/// adarpg::Error("robot", ...) for joints that are not finite numbers.
+JointState jointStateFromJson(const nlohmann::json& state, const std::vector<std::string>& names);
 
 nlohmann::json motionJson(const MotionResult& r);
 MotionResult motionFromJson(const nlohmann::json& j);

@@ -1,5 +1,6 @@
 #include "core/robot/RobotBridgeEnvironment.h"
 #include "core/common/Error.h"
+#include "core/robot/BridgeSelfMask.h"
 
 #include <nlohmann/json.hpp>
 #include <zmq.hpp>
@@ -69,6 +70,7 @@ struct RobotBridgeEnvironment::Impl {
   std::thread heartbeat;
   std::unique_ptr<RgbdCamera> camera;
   std::unique_ptr<Arm> arm;
+  bool selfMaskNoted = false; ///< why no self-mask was drawn is recorded once
 
   Impl(std::string u, RobotBridgeOptions o) : url(std::move(u)), opt(std::move(o)) {
     if (url.rfind("tcp://", 0) != 0 || url.find(':', 6) == std::string::npos)
@@ -194,6 +196,25 @@ struct RobotBridgeEnvironment::Impl {
 
   double motionTimeout(double maxSeconds) const { return opt.requestTimeoutS + 4 * maxSeconds; }
 
+  JointState jointState() {
+    std::vector<std::string> names;
+    if (helloReply.contains("joint_names") && helloReply["joint_names"].is_array())
+      for (const auto& n : helloReply["joint_names"])
+        if (n.is_string()) names.push_back(n.get<std::string>());
+    return bridge::jointStateFromJson(request({{"op", "state"}}, opt.requestTimeoutS), names);
+  }
+
+  /// The frame's self-mask, drawn where the options say (the arm cannot move between the
+  /// capture and the state request: a server runs one request at a time).
+  void selfMask(Frame& f) {
+    if (!opt.selfMask) return;
+    const std::string why = drawSelfMask(f, *opt.selfMask, opt.selfMaskMode, [this] { return jointState(); });
+    if (!why.empty() && !selfMaskNoted) {
+      selfMaskNoted = true;
+      event("capture: " + why);
+    }
+  }
+
   /// The client's own checks before a motion is sent; an empty string lets it go.
   std::string preflight(const Pose* target) {
     if (target) {
@@ -240,15 +261,24 @@ namespace {
 class BridgeCamera : public RgbdCamera {
 public:
   explicit BridgeCamera(RobotBridgeEnvironment::Impl& d) : d_(d) {}
-  std::string name() const override { return "robot-bridge:" + d_.helloReply.value("camera", std::string("camera")); }
+  std::string name() const override {
+    std::string n = "robot-bridge:" + d_.helloReply.value("camera", std::string("camera"));
+    if (d_.opt.selfMask && d_.opt.selfMaskMode != SelfMaskMode::Off)
+      n += (d_.opt.selfMaskMode == SelfMaskMode::Draw ? ", self-mask: " : ", self-mask where the server sends none: ") +
+           d_.opt.selfMask->name();
+    return n;
+  }
   Frame capture() override {
     std::vector<std::string> planes;
     const json h = d_.request({{"op", "capture"}}, d_.opt.requestTimeoutS, &planes);
+    Frame f;
     try {
-      return bridge::frameFromParts(h, planes);
+      f = bridge::frameFromParts(h, planes);
     } catch (const Error& e) {
       throw Error("robot", "the capture from " + d_.url + " is unusable: " + e.what());
     }
+    d_.selfMask(f);
+    return f;
   }
 
 private:
@@ -278,6 +308,7 @@ public:
   }
   bool holding() const override { return state().value("holding", false); }
   void holdHere() override { d_.request({{"op", "hold"}}, d_.opt.requestTimeoutS); }
+  JointState jointState() const override { return d_.jointState(); }
 
 private:
   json state() const {
@@ -313,6 +344,9 @@ std::vector<std::string> RobotBridgeEnvironment::capabilities() const {
       if (x.is_string()) c.push_back(x.get<std::string>());
   return c;
 }
+
+std::string RobotBridgeEnvironment::hardware() const { return d->helloReply.value("hardware", std::string()); }
+bool RobotBridgeEnvironment::drivesRealArm() const { return bridge::isRealHardware(hardware()); }
 
 Verdict RobotBridgeEnvironment::judge() {
   const auto caps = capabilities();

@@ -8,6 +8,7 @@
 /// limits the server enforces.
 #include "core/robot/BridgeProtocol.h"
 #include "core/robot/Environment.h"
+#include "core/robot/SelfMask.h"
 
 #include <Eigen/Core>
 #include <memory>
@@ -27,6 +28,10 @@ struct RobotBridgeOptions {
   bridge::MotionLimits limits;
   /// No motion target outside this box (world frame, metres) is sent.
   Eigen::Vector3d workspaceMin{-0.2, -0.9, -0.05}, workspaceMax{1.2, 0.9, 1.3};
+  /// Draws the robot's own pixels into captured frames (from the joints `state` reports), as
+  /// selfMaskMode says; none: frames keep what the server sent.
+  std::shared_ptr<SelfMask> selfMask;
+  SelfMaskMode selfMaskMode = SelfMaskMode::Auto;
 };
 
 class RobotBridgeEnvironment : public Environment {
@@ -48,6 +53,10 @@ public:
   /// The server's name and capabilities, as its hello said.
   std::string serverName() const;
   std::vector<std::string> capabilities() const;
+  /// What the server says it drives (hello's `hardware`; empty from a server that does not say).
+  std::string hardware() const;
+  /// True unless the server says it is the simulator or a stand-in (bridge::isRealHardware).
+  bool drivesRealArm() const;
   /// Sends `stop` on the control channel, so it is seen while a motion runs; callable from
   /// any thread. Returns false when the server did not acknowledge it in time.
   bool emergencyStop(const std::string& reason = "operator");

@@ -266,17 +266,22 @@ struct RobotBridgeServer::Impl {
       heartbeatS = std::clamp(req["heartbeat_s"].get<double>(), 0.05, opt.heartbeatTimeoutS);
     json caps = {"capture", "state", "motion", "gripper", "stop", "heartbeat"};
     if (opt.judge) caps.push_back("judge");
-    return {{"ok", true},
-            {"protocol", bridge::kProtocolVersion},
-            {"server", opt.name},
-            {"capabilities", caps},
-            {"control", ctlEndpoint},
-            {"heartbeat_s", heartbeatS},
-            {"limits", {{"max_speed", opt.caps.maxSpeed}, {"max_force", opt.caps.maxForce}}},
-            {"task", env.task()},
-            {"instruction", env.instruction()},
-            {"camera", env.camera().name()},
-            {"arm", env.arm().name()}};
+    const JointState joints = env.arm().jointState();
+    if (!joints.empty()) caps.push_back("joint_state");
+    json reply = {{"ok", true},
+                  {"protocol", bridge::kProtocolVersion},
+                  {"server", opt.name},
+                  {"capabilities", caps},
+                  {"control", ctlEndpoint},
+                  {"heartbeat_s", heartbeatS},
+                  {"limits", {{"max_speed", opt.caps.maxSpeed}, {"max_force", opt.caps.maxForce}}},
+                  {"task", env.task()},
+                  {"instruction", env.instruction()},
+                  {"camera", env.camera().name()},
+                  {"arm", env.arm().name()},
+                  {"hardware", opt.hardware}};
+    if (!joints.names.empty()) reply["joint_names"] = joints.names;
+    return reply;
   }
 
   /// Answers one command; capture replies go out as several frames here and return null.
@@ -285,11 +290,8 @@ struct RobotBridgeServer::Impl {
     if (op == "hello") return hello(req);
     if (op == "heartbeat") return {{"ok", true}};
     if (op == "task" || op == "instruction")
-      return {{"ok", true},
-              {"task", env.task()},
-              {"instruction", env.instruction()},
-              {"server", opt.name},
-              {"control", ctlEndpoint}};
+      return {{"ok", true},         {"task", env.task()},       {"instruction", env.instruction()},
+              {"server", opt.name}, {"hardware", opt.hardware}, {"control", ctlEndpoint}};
     if (op == "capture") {
       const Frame f = env.camera().capture();
       std::vector<bridge::Plane> planes;
@@ -304,15 +306,17 @@ struct RobotBridgeServer::Impl {
       }
       return nullptr;
     }
-    if (op == "state")
+    if (op == "state") {
+      const JointState joints = env.arm().jointState();
       return {{"ok", true},
               {"pose", bridge::poseJson(env.arm().endEffector())},
               {"holding", env.arm().holding()},
-              {"joints", nullptr}, // the simulated arm's joints are its own (no joint_state capability)
-              {"gripper_width", nullptr},
+              {"joints", joints.empty() ? json(nullptr) : json(joints.positions)},
+              {"gripper_width", joints.gripperWidth >= 0 ? json(joints.gripperWidth) : json(nullptr)},
               {"wrench", nullptr},
               {"stopped", !stopped.empty()},
               {"stop_reason", stopped}};
+    }
     if (op == "move_to" || op == "move_free" || op == "move_clear") return motion(op, req);
     if (op == "gripper") {
       if (!req.contains("close") || !req["close"].is_boolean()) return fail("gripper takes \"close\": true or false");

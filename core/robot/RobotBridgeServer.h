@@ -18,6 +18,9 @@ struct RobotBridgeServerOptions {
   /// Control endpoint; empty: the command host on the next port, or a free one for port 0.
   std::string control;
   std::string name = "adarpg-sim";
+  /// What hello and task say this server drives (bridge::kHardwareSimulator and the like): the
+  /// client takes a real arm's precautions unless it says the simulator or a stand-in.
+  std::string hardware = bridge::kHardwareSimulator;
   /// Seconds of silence from the client after which the arm is stopped; a hello may ask less.
   double heartbeatTimeoutS = 1.0;
   /// The most a motion may ask for: a request above is clamped to these, and the reply says so.

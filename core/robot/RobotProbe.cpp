@@ -80,6 +80,7 @@ RobotProbe probeRobot(const std::string& url, double timeoutS) {
   p.task = text(r, "task");
   p.instruction = text(r, "instruction");
   p.control = text(r, "control");
+  p.hardware = text(r, "hardware");
   if (p.control.empty()) {
     p.error = url + " names no control endpoint in its task reply (a server of an older protocol revision)";
     return p;

@@ -12,6 +12,7 @@ struct RobotProbe {
   bool ok = false;
   std::string error; ///< why not, naming the URL
   std::string server, task, instruction, control;
+  std::string hardware; ///< what the server says it drives (bridge::isRealHardware); empty where it does not say
 };
 
 /// Asks `url` (tcp://HOST:PORT) for `task`, waiting at most `timeoutS`.

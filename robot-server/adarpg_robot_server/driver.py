@@ -57,6 +57,10 @@ class Info:
     task: str = ""
     instruction: str = ""
     joint_limits: Optional[dict] = None  # {"lower": [...], "upper": [...]} radians
+    joint_names: Optional[List[str]] = None  # the URDF names of state().joints, in order
+    # What the server drives (hello's "hardware"): "real", or "stand-in" for no hardware at all;
+    # the client takes a real arm's precautions (step mode, motion confirmation) for "real".
+    hardware: str = "real"
     # What the hardware can do at best: a request below either is refused, as the arm cannot
     # go slower or yield earlier than its controller allows.
     min_speed: float = 0.0

@@ -46,7 +46,8 @@ class FrankaRealSenseDriver(Driver):
 
     def info(self):
         return Info(server="adarpg-robot-server franka-realsense", camera="realsense", arm="franka-panda",
-                    joint_limits={"lower": self.Q_LOWER, "upper": self.Q_UPPER})
+                    joint_limits={"lower": self.Q_LOWER, "upper": self.Q_UPPER},
+                    joint_names=["panda_joint%d" % i for i in range(1, 8)], hardware="real")
 
     def capture(self):
         frames = self.align.process(self.pipeline.wait_for_frames())

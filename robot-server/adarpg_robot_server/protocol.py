@@ -161,7 +161,7 @@ class BridgeServer:
         info = self.driver.info()
         if op in ("task", "instruction"):
             return {"ok": True, "task": info.task, "instruction": info.instruction, "server": info.server,
-                    "control": self.control_endpoint}
+                    "hardware": info.hardware, "control": self.control_endpoint}
         if op == "capture":
             return self.capture()
         if op == "state":
@@ -214,9 +214,12 @@ class BridgeServer:
         reply = {"ok": True, "protocol": PROTOCOL_VERSION, "server": info.server, "capabilities": caps,
                  "control": self.control_endpoint, "heartbeat_s": self.heartbeat_s,
                  "limits": {"max_speed": self.caps.max_speed, "max_force": self.caps.max_force},
-                 "task": info.task, "instruction": info.instruction, "camera": info.camera, "arm": info.arm}
+                 "task": info.task, "instruction": info.instruction, "camera": info.camera, "arm": info.arm,
+                 "hardware": info.hardware}
         if info.joint_limits:
             reply["joint_limits"] = info.joint_limits
+        if info.joint_names:
+            reply["joint_names"] = info.joint_names
         return reply
 
     def capture(self):

@@ -12,17 +12,20 @@ class StandInDriver(Driver):
     TICK_S = 0.01
     SPEED = 0.2  # m/s: requests for less are refused, as a real controller's minimum would be
 
-    def __init__(self, width=64, height=48, calibration=None):
+    def __init__(self, width=64, height=48, calibration=None, declare_real=False):
         self.pose = Pose([0.4, 0.0, 0.5], [0.0, 1.0, 0.0, 0.0])
         self.closed = False
         self.width, self.height = width, height
         # The camera pose in the robot base frame; a calibration file replaces it.
         self.T_world_cam = calibration or [1, 0, 0, 0.4, 0, -1, 0, 0.0, 0, 0, -1, 1.0, 0, 0, 0, 1]
+        # For trying the client's real-arm guards without an arm: hello then says "real".
+        self.declare_real = declare_real
 
     def info(self):
         return Info(server="adarpg-robot-server stand-in (kinematic point arm, synthetic frames)",
                     camera="stand-in-synthetic", arm="stand-in-point-arm", task="stand-in",
-                    instruction="open the box", min_speed=self.SPEED)
+                    instruction="open the box", min_speed=self.SPEED,
+                    hardware="real" if self.declare_real else "stand-in")
 
     def capture(self):
         w, h = self.width, self.height

@@ -79,5 +79,22 @@ class RequestTest(unittest.TestCase):
                 parse_pose(bad)
 
 
+class HelloTest(unittest.TestCase):
+    def test_hello_says_what_the_server_drives(self):
+        from adarpg_robot_server.protocol import BridgeServer
+        from adarpg_robot_server.standin import StandInDriver
+        for declare_real, hardware in [(False, "stand-in"), (True, "real")]:
+            server = BridgeServer(StandInDriver(declare_real=declare_real), "tcp://127.0.0.1:0")
+            try:
+                hello = server.dispatch({"op": "hello", "protocol": 1})
+                self.assertEqual(hello["hardware"], hardware)
+                self.assertEqual(server.dispatch({"op": "task"})["hardware"], hardware)
+                self.assertNotIn("joint_state", hello["capabilities"])  # the point arm has no joints
+            finally:
+                server.cmd.close()
+                server.ctl.close()
+                server.ctx.term()
+
+
 if __name__ == "__main__":
     unittest.main()

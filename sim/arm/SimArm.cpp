@@ -407,6 +407,16 @@ void SimArm::requestStop(const std::string& why) { d->stopReason = why.empty() ?
 
 bool SimArm::holding() const { return d->grasp->holding(); }
 
+JointState SimArm::jointState() const {
+  JointState s;
+  s.names = d->chain->jointNames();
+  const Eigen::VectorXd q = d->q();
+  s.positions.assign(q.data(), q.data() + q.size());
+  s.gripperWidth = 0;
+  for (int f : d->fingerLink) s.gripperWidth += d->arm->mb->getJointPos(f);
+  return s;
+}
+
 void SimArm::holdHere() {
   // Follow the arm for a moment, so whatever resisted the last motion pushes it back to where
   // no strain is left, then hold there.

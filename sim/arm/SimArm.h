@@ -52,6 +52,8 @@ public:
   void setGripper(bool closed) override;
   bool holding() const override;
   void holdHere() override;
+  /// joint1..joint7 of the arm model, and the opening between the fingers.
+  JointState jointState() const override;
   void requestStop(const std::string& why) override;
 
 private:

@@ -84,6 +84,8 @@ struct OffscreenRenderer::Impl {
 
   Eigen::Isometry3d T_world_cam = Eigen::Isometry3d::Identity();
   double verticalFovDeg = 60.0;
+  bool calibrated = false; ///< setCamera(): K below, an explicit projection
+  Intrinsics K;
 
   void createPipeline();
   void clearActors();
@@ -289,6 +291,8 @@ void OffscreenRenderer::setView(const Eigen::Vector3d& eye, const Eigen::Vector3
   d->T_world_cam.linear() = R;
   d->T_world_cam.translation() = eye;
   d->verticalFovDeg = verticalFovDeg;
+  d->calibrated = false;
+  d->camera->SetUseExplicitProjectionTransformMatrix(false);
 
   // vtkCamera holds no GL resources, so no context is needed here.
   d->camera->SetPosition(eye.data());
@@ -297,6 +301,48 @@ void OffscreenRenderer::setView(const Eigen::Vector3d& eye, const Eigen::Vector3
   d->camera->SetViewUp(vtkUp.data());
   d->camera->SetViewAngle(verticalFovDeg);
   d->camera->SetClippingRange(kNear, kFar);
+}
+
+void OffscreenRenderer::setCamera(const Intrinsics& K, const Eigen::Isometry3d& T_world_cam) {
+  if (K.width != d->width || K.height != d->height)
+    throw Error("camera", "the camera is " + std::to_string(K.width) + "x" + std::to_string(K.height) +
+                              ", the renderer " + std::to_string(d->width) + "x" + std::to_string(d->height));
+  if (!positive(K.fx) || !positive(K.fy) || !std::isfinite(K.cx) || !std::isfinite(K.cy))
+    throw Error("camera", "the camera intrinsics need positive focal lengths and a finite principal point");
+  if (!T_world_cam.matrix().allFinite()) throw Error("camera", "the camera pose is not finite");
+  const Eigen::Matrix3d R = T_world_cam.linear();
+  const Eigen::Vector3d eye = T_world_cam.translation(), forward = R.col(2), vtkUp = -R.col(1);
+  d->camera->SetPosition(eye.data());
+  const Eigen::Vector3d focal = eye + forward;
+  d->camera->SetFocalPoint(focal.data());
+  d->camera->SetViewUp(vtkUp.data());
+  d->camera->SetClippingRange(kNear, kFar);
+  // OpenGL's projection of the pinhole: eye coordinates (x right, y up, looking down -z) to clip
+  // coordinates, pixel rows counted from the top, the z range the depth read-back assumes.
+  const double w = d->width, h = d->height;
+  const double P[16] = {2 * K.fx / w,
+                        0,
+                        1 - 2 * K.cx / w,
+                        0,
+                        0,
+                        2 * K.fy / h,
+                        2 * K.cy / h - 1,
+                        0,
+                        0,
+                        0,
+                        -(kFar + kNear) / (kFar - kNear),
+                        -2 * kFar * kNear / (kFar - kNear),
+                        0,
+                        0,
+                        -1,
+                        0};
+  auto m = make<vtkMatrix4x4>();
+  m->DeepCopy(P);
+  d->camera->SetExplicitProjectionTransformMatrix(m);
+  d->camera->SetUseExplicitProjectionTransformMatrix(true);
+  d->calibrated = true;
+  d->K = K;
+  d->T_world_cam = T_world_cam;
 }
 
 Frame OffscreenRenderer::render(const std::function<Eigen::Isometry3d(std::int32_t)>& linkPose) {
@@ -320,6 +366,7 @@ Frame OffscreenRenderer::render(const std::function<Eigen::Isometry3d(std::int32
   f.K.cy = h / 2.0;
   f.K.width = w;
   f.K.height = h;
+  if (d->calibrated) f.K = d->K;
 
   CurrentContext current(*d->egl);
   d->window->SetIsCurrent(true);

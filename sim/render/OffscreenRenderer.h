@@ -22,6 +22,11 @@ public:
   /// Look-at camera pose; `verticalFovDeg` is the full vertical field of view.
   void setView(const Eigen::Vector3d& eye, const Eigen::Vector3d& target, const Eigen::Vector3d& up,
                double verticalFovDeg);
+  /// A calibrated camera instead: pinhole intrinsics `K` (pixels; any principal point, fx may
+  /// differ from fy) and its pose in the world, OpenCV axes (x right, y down, z forward). Frames
+  /// rendered then carry this K and pose. Throws adarpg::Error("camera", ...) for a K of another
+  /// size than the renderer's or non-positive focal lengths.
+  void setCamera(const Intrinsics& K, const Eigen::Isometry3d& T_world_cam);
   /// Renders with each link at `linkPose(id)` (world frame) and returns RGB, metric depth
   /// (NaN for background), link ids (-1 background), labels, intrinsics and T_world_cam.
   Frame render(const std::function<Eigen::Isometry3d(std::int32_t)>& linkPose);

@@ -25,8 +25,18 @@ RobotReaction::RobotReaction(EpisodeSession& session, EpisodeStatusBar& statusBa
   confirm_ = new QAction(actionParent);
   confirm_->setObjectName(QStringLiteral("actionConfirmMotion"));
   confirm_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Return));
+  stepCalls_ = new QAction(actionParent);
+  stepCalls_->setObjectName(QStringLiteral("actionStepCalls"));
+  stepCalls_->setCheckable(true);
+  stepCalls_->setShortcut(Qt::Key_F7);
   actionParent->addAction(estop_);
   actionParent->addAction(confirm_);
+  actionParent->addAction(stepCalls_);
+  connect(stepCalls_, &QAction::toggled, this, [this](bool on) {
+    session_.setStepCalls(on);
+    Q_EMIT message(QStringLiteral("robot"), on ? tr("step skill calls: on (each skill call waits for Step)")
+                                               : tr("step skill calls: off (Run lets the skill calls go)"));
+  });
   connect(connect_, &QAction::triggered, this, &RobotReaction::connectToRobot);
   connect(estop_, &QAction::triggered, this, &RobotReaction::emergencyStop);
   connect(confirm_, &QAction::triggered, this, [this] {
@@ -37,6 +47,15 @@ RobotReaction::RobotReaction(EpisodeSession& session, EpisodeStatusBar& statusBa
   });
   connect(link_, &RobotLink::stateChanged, this, [this](RobotLink::State state, const QString& text) {
     statusBar_.showRobotLink(text, state == RobotLink::State::Lost);
+    // A real arm: skill calls step one at a time unless the operator turns it off (once a link).
+    if (link_->realArm() && steppedFor_ != link_->url()) {
+      steppedFor_ = link_->url();
+      stepCalls_->setChecked(true);
+      statusBar_.showMessage(
+          tr("%1 drives a real arm: each skill call waits for Step (Space); Step skill calls (%2) turns that off")
+              .arg(link_->url(), stepCalls_->shortcut().toString(QKeySequence::NativeText)),
+          10000);
+    }
     updateState();
   });
   connect(&session_, &EpisodeSession::callWaitingChanged, this, [this](int line, const QString& skill) {
@@ -108,6 +127,10 @@ void RobotReaction::retranslate() {
   confirm_->setText(tr("Confirm motion"));
   confirm_->setToolTip(tr("Let the first motion of this episode go on the robot (%1)")
                            .arg(confirm_->shortcut().toString(QKeySequence::NativeText)));
+  stepCalls_->setText(tr("Step skill calls"));
+  stepCalls_->setToolTip(tr("Every skill call waits for Step (Space), under Run too; on by default with a real arm "
+                            "(%1)")
+                             .arg(stepCalls_->shortcut().toString(QKeySequence::NativeText)));
 }
 
 } // namespace adarpg::widgets

@@ -113,15 +113,24 @@ void EpisodeSession::freeRun() {
 }
 
 void EpisodeSession::runFreelyAfterConfirmation() {
-  if (confirmFirst_ && !motionConfirmed_)
-    worker_->stepGate()->setStepping(true); // the first call waits; a call waiting already stays
+  if (stepCalls_ || (confirmFirst_ && !motionConfirmed_))
+    worker_->stepGate()->setStepping(true); // the next call waits; a call waiting already stays
   else
     freeRun();
 }
 
 void EpisodeSession::confirmMotion() {
   motionConfirmed_ = true;
-  if (waiting_) freeRun(); // lets the waiting call go and the rest run
+  if (!waiting_) return;
+  if (stepCalls_)
+    step(); // that call goes; the next one waits
+  else
+    freeRun(); // lets the waiting call go and the rest run
+}
+
+void EpisodeSession::setStepCalls(bool on) {
+  stepCalls_ = on;
+  if (on && executing_) worker_->stepGate()->setStepping(true); // the running policy's next call waits
 }
 
 void EpisodeSession::emergencyStop(const QString& reason) {

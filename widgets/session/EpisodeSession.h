@@ -79,9 +79,14 @@ public Q_SLOTS:
   /// confirmMotion() even under Run.
   void setConfirmFirstMotion(bool on) { confirmFirst_ = on; }
   bool confirmsFirstMotion() const { return confirmFirst_; }
+  /// Step mode for skill calls: on, every skill call of the execute stage waits for step(),
+  /// under Run too (a real arm's default). Turning it on holds the next call of a running
+  /// policy; turning it off lets nothing go by itself: Run then lets the rest go.
+  void setStepCalls(bool on);
+  bool stepsCalls() const { return stepCalls_; }
   /// True while the first motion of this episode waits for the operator's confirmation.
   bool motionNeedsConfirmation() const { return confirmFirst_ && !motionConfirmed_ && waiting_.has_value(); }
-  /// Lets the waiting first motion go, and the rest of a run after it.
+  /// Lets the waiting first motion go, and the rest of a run after it (in step mode, that call alone).
   void confirmMotion();
 
 Q_SIGNALS:
@@ -108,7 +113,8 @@ private:
   void adopt(SharedRecordView view, Stage next);
   /// Step mode off (a waiting call goes) and the waiting call forgotten.
   void freeRun();
-  /// freeRun(), except that a first motion still to be confirmed keeps waiting for it.
+  /// freeRun(), except that a first motion still to be confirmed keeps waiting for it, and in
+  /// step mode every call does.
   void runFreelyAfterConfirmation();
   void clearWaiting();
   void setShown(bool hasEpisode, bool loaded);
@@ -126,6 +132,7 @@ private:
   std::optional<WaitingCall> waiting_;
   bool confirmFirst_ = false;
   bool motionConfirmed_ = false; ///< this episode's first motion was confirmed (or stepped)
+  bool stepCalls_ = false;       ///< step mode: every skill call waits for step()
 };
 
 } // namespace adarpg::widgets

@@ -1,5 +1,6 @@
 #include "widgets/session/RobotLink.h"
 
+#include "core/robot/BridgeProtocol.h"
 #include "core/robot/RobotProbe.h"
 
 #include <QMetaObject>
@@ -45,13 +46,14 @@ void RobotLink::disconnectLink() {
   Q_EMIT stateChanged(state_, text_);
 }
 
-void RobotLink::post(State s, const QString& text) {
+void RobotLink::post(State s, const QString& text, bool realArm) {
   QMetaObject::invokeMethod(
       this,
-      [this, s, text] {
-        if (state_ == s && text_ == text) return;
+      [this, s, text, realArm] {
+        if (state_ == s && text_ == text && realArm_ == realArm) return;
         state_ = s;
         text_ = text;
+        realArm_ = realArm;
         Q_EMIT stateChanged(s, text);
       },
       Qt::QueuedConnection);
@@ -69,7 +71,9 @@ void RobotLink::run(std::string url, std::shared_ptr<std::atomic<bool>> quit) {
     std::lock_guard<std::mutex> l(m_);
     control_ = p.control;
   }
-  const QString who = tr("Robot: %1 at %2").arg(QString::fromStdString(p.server), u);
+  const bool real = bridge::isRealHardware(p.hardware);
+  const QString who = real ? tr("Robot: %1 at %2 (a real arm)").arg(QString::fromStdString(p.server), u)
+                           : tr("Robot: %1 at %2").arg(QString::fromStdString(p.server), u);
   while (!*quit) {
     const RobotControlStatus s = controlHeartbeat(p.control, 2);
     if (*quit) return;
@@ -77,9 +81,11 @@ void RobotLink::run(std::string url, std::shared_ptr<std::atomic<bool>> quit) {
       post(State::Lost, tr("Robot: link lost: %1").arg(QString::fromStdString(s.error)));
       return;
     }
-    post(State::Connected, s.stopped  ? tr("%1, stopped (%2)").arg(who, QString::fromStdString(s.stopReason))
-                           : s.moving ? tr("%1, moving").arg(who)
-                                      : tr("%1, idle").arg(who));
+    post(State::Connected,
+         s.stopped  ? tr("%1, stopped (%2)").arg(who, QString::fromStdString(s.stopReason))
+         : s.moving ? tr("%1, moving").arg(who)
+                    : tr("%1, idle").arg(who),
+         real);
     // Short slices: closing the window or connecting anew ends this thread promptly.
     for (int i = 0; i < int(kHeartbeatS * 20) && !*quit; ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(50));

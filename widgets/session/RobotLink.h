@@ -35,6 +35,9 @@ public:
   QString url() const { return url_; }
   /// The line the status bar shows, e.g. "Robot: adarpg-sim bottle seed 3 at tcp://..., idle".
   QString text() const { return text_; }
+  /// Once connected: whether the server drives a real arm (bridge::isRealHardware of what its
+  /// task reply says; a server that does not say counts as one).
+  bool realArm() const { return state_ == State::Connected && realArm_; }
 
   /// Sends `stop` with `reason` on the control channel now and waits at most `ackTimeoutS` for
   /// the acknowledgement (the server reads the control channel at every control tick). False,
@@ -50,10 +53,11 @@ Q_SIGNALS:
 private:
   void run(std::string url, std::shared_ptr<std::atomic<bool>> quit);
   /// Called on the link's thread: hands the new state to the GUI thread.
-  void post(State s, const QString& text);
+  void post(State s, const QString& text, bool realArm = false);
   void stopThread();
 
   State state_ = State::Off;
+  bool realArm_ = false;
   QString url_, text_;
   std::thread thread_;
   std::shared_ptr<std::atomic<bool>> quit_;

@@ -114,6 +114,7 @@ MainWindow::MainWindow(ConsoleSetup setup, QWidget* parent) : QMainWindow(parent
   toolBar_->addSeparator();
   toolBar_->addAction(robot_->emergencyStopAction());
   toolBar_->addAction(robot_->confirmMotionAction());
+  toolBar_->addAction(robot_->stepCallsAction());
   connect(settings_, &SettingsReaction::robotUrlChanged, robot_, &RobotReaction::setRobotUrl);
   connect(robot_, &RobotReaction::errorOccurred, this, &MainWindow::reportError);
   connect(robot_, &RobotReaction::message, this,
@@ -213,7 +214,8 @@ void MainWindow::buildMenus() {
     episodeMenu_->addAction(a);
   episodeMenu_->addAction(rerun_->action());
   episodeMenu_->addSeparator();
-  for (QAction* a : {robot_->connectAction(), robot_->emergencyStopAction(), robot_->confirmMotionAction()})
+  for (QAction* a : {robot_->connectAction(), robot_->emergencyStopAction(), robot_->confirmMotionAction(),
+                     robot_->stepCallsAction()})
     episodeMenu_->addAction(a);
 
   viewMenu_ = menuBar()->addMenu(QString());

@@ -62,7 +62,12 @@ void MainWindow::connectSession() {
     if (line > 0) {
       policy_->editor()->markExecutingLine(line);
       statusBar_->showMessage(
-          tr("Line %1: %2 waits. Step (Space) runs it, Run (F5) runs the rest.").arg(line).arg(skill));
+          session_->stepsCalls()
+              ? tr("Line %1: %2 waits (Step skill calls is on). Step (Space) runs it; with Step skill calls off, "
+                   "Run (F5) runs the rest.")
+                    .arg(line)
+                    .arg(skill)
+              : tr("Line %1: %2 waits. Step (Space) runs it, Run (F5) runs the rest.").arg(line).arg(skill));
     }
     updateActions();
   });
