@@ -101,6 +101,7 @@ int main(int argc, char** argv) {
                 {"shot", "Save the view's last frame as a PNG.", "FILE"},
                 {"view-width", "Width of the 3D view in pixels.", "N", "900"},
                 {"view-height", "Height of the 3D view in pixels.", "N", "800"},
+                {"max-frame-rate", "The view's frame-rate cap in Hz (0: none; the console's is 30).", "HZ", "30"},
                 {"json", "Print one JSON object."}});
   p.process(app);
   const int points = p.value("points").toInt(), frames = std::max(2, p.value("steps").toInt());
@@ -116,6 +117,8 @@ int main(int argc, char** argv) {
   w.show();
   if (!QTest::qWaitForWindowExposed(&w)) return 2;
   VtkView* view = w.view()->vtkView();
+  const double maxFrameRate = p.value("max-frame-rate").toDouble();
+  view->setMaxFrameRate(maxFrameRate);
   // The 3D view at a set size, whatever the side panel takes: the frame time grows with its pixels.
   const QSize target(p.value("view-width").toInt(), p.value("view-height").toInt());
   w.resize(w.size() + (target - view->size()));
@@ -132,6 +135,7 @@ int main(int argc, char** argv) {
   QJsonObject out{{"points", points},
                   {"load_average_1min", load},
                   {"steps", frames},
+                  {"max_frame_rate_hz", maxFrameRate},
                   {"view", QStringLiteral("%1x%2").arg(view->width()).arg(view->height())},
                   {"gl_renderer", view->glRendererName()},
                   {"open_ms", openMs}};
