@@ -18,11 +18,13 @@
 #include "widgets/views/AffordanceView.h"
 #include "widgets/views/CameraView.h"
 #include "widgets/views/VtkView.h"
+#include "widgets/window/EpisodeStatusBar.h"
 #include "widgets/window/Workspaces.h"
 
 #include <QApplication>
 #include <QDockWidget>
 #include <QFile>
+#include <QLabel>
 #include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
@@ -117,6 +119,29 @@ private Q_SLOTS:
     QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
   }
   void cleanup() { window_.reset(); }
+
+  void theStatusBarNeverWidensTheDefaultWindow() {
+    // The verdict and the backends line are cut, not the window widened: at the default
+    // 1440 x 900 a judged episode with HTTP backends once made it 1,516 pixels wide, moving
+    // every dock. A record with long backend names and a long verdict, as such an episode has.
+    EpisodeRecord r;
+    r.task = "microwave";
+    r.seed = 7;
+    r.backends = {{"reasoner", "openai-compatible http://reasoner.lab.example:8000/v1 (gpt-4o-2024-08-06)"},
+                  {"grounder", "http grounding server http://perception.lab.example:9000/ground"},
+                  {"segmenter", "http segmentation server http://perception.lab.example:9000/segment"},
+                  {"affordance", "torchscript /home/operator/models/part_affordance_20250101-120000.pt"}};
+    r.verdict = Verdict{true, 1.234, 0.45, "door angle of the microwave's door about its hinge (rad)", ""};
+    auto* bar = find<EpisodeStatusBar>("statusBar");
+    bar->showRecord(r, true);
+    QCoreApplication::processEvents();
+    QTest::qWait(200); // the window lays out again on a posted event
+    QCOMPARE(window_->width(), 1440);
+    auto* backends = find<QLabel>("backendsLabel");
+    QVERIFY(bar->backendsText().contains("gpt-4o-2024-08-06")); // the whole line, drawn cut
+    QVERIFY(backends->toolTip().contains("part_affordance_20250101-120000.pt"));
+    QVERIFY(bar->verdictText().contains("about its hinge"));
+  }
 
   void switchingWorkspacesKeepsEachLayout() {
     QCOMPARE(workspaces()->current(), Workspace::Episode);

@@ -1,5 +1,7 @@
 #include "widgets/window/EpisodeStatusBar.h"
 
+#include "widgets/views/StatusLine.h"
+
 #include <QEvent>
 #include <QLabel>
 
@@ -21,10 +23,12 @@ QString backendsLine(const std::map<std::string, std::string>& names, const QStr
 
 EpisodeStatusBar::EpisodeStatusBar(QWidget* parent) : QStatusBar(parent) {
   setObjectName(QStringLiteral("statusBar"));
-  verdict_ = new QLabel(this);
-  verdict_->setObjectName(QStringLiteral("verdictLabel"));
-  backends_ = new QLabel(this);
-  backends_->setObjectName(QStringLiteral("backendsLabel"));
+  // The verdict and the backends line take the width they need while the window has it, and are
+  // cut (with an ellipsis, the whole line in the tool tip) rather than widen the window.
+  verdict_ = new StatusLine(QStringLiteral("verdictLabel"), 180, this);
+  verdict_->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Preferred);
+  backends_ = new StatusLine(QStringLiteral("backendsLabel"), 160, this);
+  backends_->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Preferred);
   robot_ = new QLabel(this);
   robot_->setObjectName(QStringLiteral("robotLinkLabel"));
   addPermanentWidget(robot_);
@@ -61,7 +65,10 @@ void EpisodeStatusBar::showRecord(const EpisodeRecord& r, bool haveEpisode) {
 }
 
 void EpisodeStatusBar::retranslate() {
-  if (!variant_.isEmpty()) backends_->setText(backendsLine(backendNames_, variant_));
+  if (!variant_.isEmpty()) {
+    backends_->setText(backendsLine(backendNames_, variant_));
+    if (!haveEpisode_) backends_->setToolTip(backends_->text());
+  }
   if (!haveEpisode_) {
     verdict_->setText(tr("No episode"));
     verdict_->setStyleSheet({});
