@@ -26,12 +26,13 @@ ObjectSummary inspectObjectFile(const std::string& path, std::uint64_t seed) {
   s.mechanism = object.mechanismSummary();
   const Body& body = scene.world().body(object.task());
   for (const auto& [link, index] : body.linkIndex) {
-    const std::int32_t id = body.visualIds[std::size_t(index + 1)];
-    if (id < 0) continue;
-    const Eigen::Isometry3d T = scene.world().visualPose(id);
-    for (const auto& shape : scene.world().visuals()[std::size_t(id)].shapes) {
-      const Eigen::AlignedBox3d b = boundsInLink(shape);
-      for (int k = 0; k < 8; ++k) s.worldBounds.extend(T * b.corner(Eigen::AlignedBox3d::CornerType(k)));
+    for (const std::int32_t id : {body.visualIds[std::size_t(index + 1)], body.regionIds[std::size_t(index + 1)]}) {
+      if (id < 0) continue;
+      const Eigen::Isometry3d T = scene.world().visualPose(id);
+      for (const auto& shape : scene.world().visuals()[std::size_t(id)].shapes) {
+        const Eigen::AlignedBox3d b = boundsInLink(shape);
+        for (int k = 0; k < 8; ++k) s.worldBounds.extend(T * b.corner(Eigen::AlignedBox3d::CornerType(k)));
+      }
     }
   }
   std::vector<std::pair<int, std::string>> byIndex;
@@ -47,7 +48,7 @@ ObjectSummary inspectObjectFile(const std::string& path, std::uint64_t seed) {
     p.surfaceNormal = g.worldNormal();
     p.surfaceCentre = g.T_world_link * (g.localBox.center() + g.surfaceNormal.cwiseProduct(g.localBox.sizes() / 2));
     for (const auto& label : frame.labels)
-      if (label.name == object.task() + "/" + part.link)
+      if (label.name == object.task() + "/" + part.link + (part.visuals.empty() ? "" : ":" + part.visuals))
         p.pixels += int(std::count(frame.linkIds.begin(), frame.linkIds.end(), label.id));
     p.reachable = arm.reachesAgainst(p.surfaceCentre, p.surfaceNormal);
     s.parts.push_back(p);

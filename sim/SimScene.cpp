@@ -107,7 +107,8 @@ ArticulatedObject& SimScene::object() { return *d->object; }
 
 std::vector<DeclaredPart> SimScene::declaredParts() const {
   std::vector<DeclaredPart> out;
-  for (const auto& p : d->object->parts()) out.push_back({p.link, p.kind, p.name.empty() ? p.kind : p.name, p.aliases});
+  for (const auto& p : d->object->parts())
+    out.push_back({p.link, p.kind, p.name.empty() ? p.kind : p.name, p.aliases, p.visuals});
   return out;
 }
 

@@ -8,6 +8,7 @@
 #include "core/common/Error.h"
 #include "sim/objects/DeclaredObject.h"
 #include "sim/physics/World.h"
+#include "core/perception/OraclePerception.h"
 
 #include <BulletCollision/CollisionDispatch/btCollisionObject.h>
 #include <BulletCollision/CollisionShapes/btCollisionShape.h>
@@ -237,6 +238,63 @@ class TestUrdfObjects : public QObject {
                                                 0);
     QVERIFY(out.parts[0].pixels > 100);
     QVERIFY(!out.parts[0].reachable);
+  }
+
+  void aPartMayBeTheHandleRegionOfItsLink() {
+    // PartNet-Mobility puts a drawer's handle in the drawer's link, its visuals named after
+    // their parts; "visuals": "handle" makes the part the handle alone, for the camera's
+    // labels and the oracle, while the drawer link is what moves.
+    std::string urdf = cabinetUrdf();
+    const std::string drawerVisual =
+        R"(<visual><origin xyz="0 0 0"/><geometry><mesh filename="textured_objs/drawer.obj"/></geometry></visual>)";
+    const auto at = urdf.find(drawerVisual);
+    QVERIFY(at != std::string::npos);
+    urdf.replace(
+        at, drawerVisual.size(),
+        R"(<visual name="drawer_front-3"><origin xyz="0 0 0"/><geometry><mesh filename="textured_objs/drawer.obj"/></geometry></visual>
+  <visual name="handle-4"><origin xyz="0 0 0.04"/><geometry><mesh filename="textured_objs/handle.obj"/></geometry></visual>)");
+    std::string sidecar = cabinetSidecar();
+    const std::string part = R"("parts": [{"link": "link_2", "kind": "handle", "surface": "+z"}])";
+    QVERIFY(sidecar.find(part) != std::string::npos);
+    const auto withPart = [&](const std::string& visuals) {
+      std::string s = sidecar;
+      return s.replace(
+          s.find(part), part.size(),
+          R"("parts": [{"link": "link_1", "kind": "handle", "name": "drawer handle", "surface": "+z", "visuals": ")" +
+              visuals + R"("}])");
+    };
+    QTemporaryDir tmp;
+    SceneOptions options;
+    options.objectFile = writeCabinet(QDir(tmp.path()), urdf, withPart("handle"));
+    SimScene scene("", 0, options);
+    const Frame f = scene.camera().capture();
+    std::int32_t region = -1, drawer = -1;
+    for (const auto& l : f.labels) {
+      if (l.name == "cabinet/link_1:handle") region = l.id;
+      if (l.name == "cabinet/link_1") drawer = l.id;
+    }
+    QVERIFY(region >= 0 && drawer >= 0 && region != drawer);
+    OracleGrounder grounder;
+    grounder.setDeclaredParts(scene.declaredParts());
+    const std::vector<Box> boxes = grounder.ground(f, "the drawer handle");
+    QCOMPARE(int(boxes.size()), 1);
+    const Mask m = OracleSegmenter().segment(f, boxes[0]);
+    int inMask = 0;
+    for (std::size_t i = 0; i < m.data.size(); ++i)
+      if (m.data[i]) {
+        ++inMask;
+        QCOMPARE(f.linkIds[i], region); // the handle's pixels only, not the drawer's front around it
+      }
+    QVERIFY2(inMask > 100, qPrintable(QString("%1 handle pixels").arg(inMask)));
+    // The part's box in its link takes in the handle (object check, the camera's framing).
+    const ObjectSummary s = inspectObjectFile(options.objectFile, 0);
+    QCOMPARE(s.parts[0].pixels, inMask);
+    // A prefix that no visual of the link has is refused, listing the link's visuals.
+    QTemporaryDir bad;
+    const QString why = refusal(writeCabinet(QDir(bad.path()), urdf, withPart("knob")));
+    QVERIFY2(why.contains("parts[0].visuals: link 'link_1' has no visual whose name begins with 'knob' (its visuals: "
+                          "drawer_front-3, handle-4)"),
+             qPrintable(why));
   }
 
   void aLargeMeshWeighsWhatItsVolumeSays() {

@@ -32,6 +32,9 @@ std::string words(const std::string& text) {
   return out;
 }
 
+/// The part of the camera's label that names a declared part: its link, or "link:region".
+std::string labelOf(const DeclaredPart& d) { return d.region.empty() ? d.link : d.link + ":" + d.region; }
+
 Box boxOf(const Frame& frame, std::int32_t id, const std::string& phrase) {
   int x0 = frame.width, y0 = frame.height, x1 = -1, y1 = -1;
   for (int v = 0; v < frame.height; ++v)
@@ -83,14 +86,15 @@ std::vector<Box> OracleGrounder::ground(const Frame& frame, const std::string& t
     throw Error("ground", "the oracle grounder needs simulator link ids, and this frame has none");
   if (!parts_.empty()) {
     const int k = namedPart(text, parts_);
-    std::string link = k < 0 ? std::string() : parts_[std::size_t(k)].link;
+    // A part that is a region of its link (a drawer's handle) is grounded by the region's label.
+    std::string link = k < 0 ? std::string() : labelOf(parts_[std::size_t(k)]);
     // The object's other links ("the body of the bottle") may be named too, when the text names
     // them before any declared part; scene fixtures (the table) never are: only links of the
     // object that declares the parts count.
     std::string object;
     for (const auto& l : frame.labels)
       for (const auto& d : parts_)
-        if (partOf(l.name) == d.link && l.name.rfind("arm/", 0) != 0) object = l.name.substr(0, l.name.find('/'));
+        if (partOf(l.name) == labelOf(d) && l.name.rfind("arm/", 0) != 0) object = l.name.substr(0, l.name.find('/'));
     const std::string t = words(text);
     std::size_t linkPos = link.empty() ? std::string::npos : std::string::npos;
     if (!link.empty()) {

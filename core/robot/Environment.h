@@ -33,6 +33,9 @@ struct DeclaredPart {
   std::string kind;                 ///< handle, knob, cap, lid, button, switch
   std::string name;                 ///< e.g. "power button"; the kind when the file gives none
   std::vector<std::string> aliases; ///< other words a person would use, e.g. {"start button"}
+  /// When not empty: only this region of the link is the part (a drawer's handle); the camera
+  /// labels it "<object>/<link>:<region>".
+  std::string region;
 };
 
 class Environment {

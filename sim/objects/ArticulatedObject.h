@@ -23,6 +23,9 @@ struct FunctionalPart {
   std::string surfaceFrame = "link";
   std::string name;                 ///< what a person calls it, e.g. "power button"; kind when not given
   std::vector<std::string> aliases; ///< other words for it
+  /// When not empty: the part is the link's visuals whose URDF name begins with this (a drawer's
+  /// "handle"), labelled apart by the camera (VisualRegion); the link is still what moves.
+  std::string visuals;
 };
 
 /// Where a functional part is now: the ground truth that masks and affordance labels use.

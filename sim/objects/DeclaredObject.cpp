@@ -115,9 +115,10 @@ struct DeclaredObject::Impl {
   /// Bounding box of a link's visual shapes in its frame.
   Eigen::AlignedBox3d partBox(const std::string& link) const {
     Eigen::AlignedBox3d box;
-    const std::int32_t id = body->visualIds[std::size_t(body->link(link) + 1)];
-    if (id < 0) return box;
-    for (const auto& s : world.visuals()[std::size_t(id)].shapes) box.extend(boundsInLink(s));
+    const std::size_t at = std::size_t(body->link(link) + 1);
+    for (const std::int32_t id : {body->visualIds[at], body->regionIds[at]})
+      if (id >= 0)
+        for (const auto& s : world.visuals()[std::size_t(id)].shapes) box.extend(boundsInLink(s));
     return box;
   }
 };
@@ -138,7 +139,10 @@ DeclaredObject::DeclaredObject(World& world, const std::string& json, const std:
     model = World::parseUrdf(d->urdf, source);
   }
   try {
-    d->body = &world.addUrdf(desc.task, *model, desc.pose, true, kGroupObject, desc.meshDir);
+    std::vector<VisualRegion> regions;
+    for (const auto& p : desc.parts)
+      if (!p.visuals.empty()) regions.push_back({p.link, p.visuals});
+    d->body = &world.addUrdf(desc.task, *model, desc.pose, true, kGroupObject, desc.meshDir, regions);
   } catch (const Error& e) {
     throw Error("object", source + ": " + (desc.external ? "urdf: " : "links: ") + e.what());
   }
@@ -146,6 +150,14 @@ DeclaredObject::DeclaredObject(World& world, const std::string& json, const std:
   for (std::size_t i = 0; i < desc.parts.size(); ++i) {
     FunctionalPart& p = d->desc.parts[i];
     const std::string field = source + ": parts[" + std::to_string(i) + "]";
+    if (!p.visuals.empty() && d->body->regionIds[std::size_t(d->body->link(p.link) + 1)] < 0) {
+      std::string names;
+      if (const auto link = model->getLink(p.link))
+        for (const auto& v : link->visual_array)
+          names += (names.empty() ? "" : ", ") + (v->name.empty() ? "(unnamed)" : v->name);
+      throw Error("object", field + ".visuals: link '" + p.link + "' has no visual whose name begins with '" +
+                                p.visuals + "' (its visuals: " + (names.empty() ? "none" : names) + ")");
+    }
     if ((d->partBoxes[p.link] = d->partBox(p.link)).isEmpty())
       throw Error("object", field + ".link: link '" + p.link + "' has no visual geometry to see or annotate");
     const Eigen::Isometry3d T = world.linkPose(*d->body, d->body->link(p.link));

@@ -155,7 +155,8 @@ void DescriptionReader::readParts(const Json& j) {
     rd_.fail("parts", "expected a non-empty array");
   for (std::size_t i = 0; i < j["parts"].size(); ++i) {
     const std::string field = "parts[" + std::to_string(i) + "]";
-    checkKnownFields(rd_, j["parts"][i], field, {"link", "kind", "surface", "surface_frame", "name", "aliases"});
+    checkKnownFields(rd_, j["parts"][i], field,
+                     {"link", "kind", "surface", "surface_frame", "name", "aliases", "visuals"});
     FunctionalPart p;
     p.link = rd_.str(j["parts"][i], "link", field);
     p.kind = rd_.str(j["parts"][i], "kind", field);
@@ -168,6 +169,8 @@ void DescriptionReader::readParts(const Json& j) {
     p.surfaceFrame = rd_.str(j["parts"][i], "surface_frame", field, "link");
     if (p.surfaceFrame != "link" && p.surfaceFrame != "object")
       rd_.fail(field + ".surface_frame", "'" + p.surfaceFrame + "' is not 'link' or 'object'");
+    p.visuals = rd_.str(j["parts"][i], "visuals", field, "");
+    if (j["parts"][i].contains("visuals") && p.visuals.empty()) rd_.fail(field + ".visuals", "must not be empty");
     p.name = rd_.str(j["parts"][i], "name", field, p.kind);
     if (p.name.empty()) rd_.fail(field + ".name", "must not be empty");
     if (j["parts"][i].contains("aliases")) {

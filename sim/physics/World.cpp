@@ -4,6 +4,7 @@
 #include "sim/physics/UrdfGeometry.h"
 #include "sim/physics/UrdfPose.h"
 
+#include <algorithm>
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
 #include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
@@ -154,7 +155,8 @@ std::shared_ptr<urdf::ModelInterface> World::parseUrdf(const std::string& xml, c
 }
 
 Body& World::addUrdf(const std::string& name, const urdf::ModelInterface& model, const Eigen::Isometry3d& basePose,
-                     bool fixedBase, CollisionGroup group, const std::string& meshDir) {
+                     bool fixedBase, CollisionGroup group, const std::string& meshDir,
+                     const std::vector<VisualRegion>& regions) {
   auto root = model.getRoot();
   if (!root) throw Error("sim", name + ": URDF has no root link");
 
@@ -231,12 +233,15 @@ Body& World::addUrdf(const std::string& name, const urdf::ModelInterface& model,
 
   // Colliders: every link gets one (a link without a collider never moves).
   body->visualIds.assign(order.size(), -1);
+  body->regionIds.assign(order.size(), -1);
   for (std::size_t i = 0; i < order.size(); ++i) {
     const auto& l = order[i];
     const int linkIdx = static_cast<int>(i) - 1;
     auto compound = std::make_unique<btCompoundShape>();
     const Eigen::Isometry3d comToLink = body->linkToCom[i].inverse();
-    VisualLink vis;
+    VisualLink vis, region;
+    const auto regionOf = std::find_if(regions.begin(), regions.end(),
+                                       [&](const VisualRegion& r) { return r.link == l->name; });
     for (const auto& c : l->collision_array) {
       if (!c->geometry) continue;
       const auto prim = shapeOf(c->geometry, meshDir, name + ": link '" + l->name + "' collision");
@@ -278,13 +283,21 @@ Body& World::addUrdf(const std::string& name, const urdf::ModelInterface& model,
         prim->rgb = Eigen::Vector3f(m->color.r, m->color.g, m->color.b);
         prim->meshMaterials = false;
       }
-      vis.shapes.push_back(*prim);
+      const bool inRegion = regionOf != regions.end() && v->name.rfind(regionOf->prefix, 0) == 0;
+      (inRegion ? region : vis).shapes.push_back(*prim);
     }
     if (!vis.shapes.empty()) {
       vis.id = static_cast<std::int32_t>(visuals_.size());
       vis.name = name + "/" + l->name;
       body->visualIds[i] = vis.id;
       visuals_.push_back(std::move(vis));
+      visualOwner_.push_back({body.get(), linkIdx});
+    }
+    if (!region.shapes.empty()) {
+      region.id = static_cast<std::int32_t>(visuals_.size());
+      region.name = name + "/" + l->name + ":" + regionOf->prefix;
+      body->regionIds[i] = region.id;
+      visuals_.push_back(std::move(region));
       visualOwner_.push_back({body.get(), linkIdx});
     }
   }

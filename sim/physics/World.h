@@ -33,9 +33,21 @@ struct Body {
   std::map<std::string, int> jointIndex;    ///< joint name -> index of its child link
   std::vector<Eigen::Isometry3d> linkToCom; ///< per link index + 1: pose of the COM frame in the link frame
   std::vector<std::int32_t> visualIds;      ///< per link index + 1: id in the camera's link ids
+  /// Per link index + 1: id of the link's visual region (VisualRegion), -1 where it has none.
+  std::vector<std::int32_t> regionIds;
 
   int link(const std::string& linkName) const;   ///< throws when unknown
   int joint(const std::string& jointName) const; ///< throws when unknown
+};
+
+/// Visuals of one link that the camera labels apart from the rest of it: those whose URDF
+/// `<visual name>` begins with `prefix` (PartNet-Mobility names its visuals after their parts,
+/// "handle-8", "drawer_front-9"). They move with the link; the camera's link ids give them
+/// their own label, "<body>/<link>:<prefix>", so a drawer's handle can be grounded apart from
+/// the drawer.
+struct VisualRegion {
+  std::string link;
+  std::string prefix;
 };
 
 class World {
@@ -50,8 +62,10 @@ public:
   /// Builds a multibody from a URDF model: box, cylinder, sphere and mesh geometry (OBJ, STL,
   /// PLY, resolved against `meshDir`; a mesh collides as its convex hull). A missing or broken
   /// mesh is refused with the link's name.
+  /// `regions`: visuals labelled apart (a link's region that no visual matches has no id).
   Body& addUrdf(const std::string& name, const urdf::ModelInterface& model, const Eigen::Isometry3d& basePose,
-                bool fixedBase, CollisionGroup group, const std::string& meshDir = {});
+                bool fixedBase, CollisionGroup group, const std::string& meshDir = {},
+                const std::vector<VisualRegion>& regions = {});
   /// Parses URDF text (adarpg::Error naming `source` when it does not parse).
   static std::shared_ptr<urdf::ModelInterface> parseUrdf(const std::string& xml, const std::string& source);
 
