@@ -12,11 +12,24 @@
 #include "app/OpenMpWaitPolicy.h"
 
 #include <cstdlib>
+#include <cstring>
+#include <initializer_list>
 #include <unistd.h>
 
 namespace adarpg::cli {
 
-void ensurePassiveOpenMpWaiting(char** argv) {
+bool runsTorch(int argc, char** argv) {
+  if (argc < 2) return false;
+  const char* command = argv[1];
+  if (std::strcmp(command, "affordance") == 0)
+    return !(argc > 2 && (std::strcmp(argv[2], "annotate") == 0 || std::strcmp(argv[2], "dataset") == 0));
+  for (const char* c : {"episode", "perceive", "replay", "bench", "sim-check", "robot-server", "perception"})
+    if (std::strcmp(command, c) == 0) return true;
+  return false;
+}
+
+void ensurePassiveOpenMpWaiting(int argc, char** argv) {
+  if (!runsTorch(argc, argv)) return;
   if (std::getenv("OMP_WAIT_POLICY") || std::getenv("GOMP_SPINCOUNT")) return; // the user's choice, or already done
   if (setenv("OMP_WAIT_POLICY", "PASSIVE", 1) != 0) return;
   execv("/proc/self/exe", argv);

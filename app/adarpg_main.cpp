@@ -56,7 +56,7 @@ const char* kUsage =
 } // namespace
 
 static int dispatch(int argc, char** argv) {
-  adarpg::cli::ensurePassiveOpenMpWaiting(argv);
+  adarpg::cli::ensurePassiveOpenMpWaiting(argc, argv);
   // `bench --report` draws its chart with QPainter, which needs a GUI application; the
   // offscreen platform needs no display.
   // `affordance train` plots its loss curve the same way.

@@ -205,6 +205,26 @@ private Q_SLOTS:
     QVERIFY(noOut.err.contains("--out"));
   }
 
+  void networkCommandsWaitPassivelyUnlessTheUserChose() {
+    // The commands that run the network re-execute with libgomp's passive wait policy (two
+    // spinning threads made an inference several times slower); the user's own choice stands.
+    // The others start once (half the start-up), which the command list in the program decides.
+    const auto policyOf = [](const QString& userChoice) {
+      QProcess p;
+      QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+      env.remove("OMP_WAIT_POLICY");
+      env.remove("GOMP_SPINCOUNT");
+      if (!userChoice.isEmpty()) env.insert("OMP_WAIT_POLICY", userChoice);
+      p.setProcessEnvironment(env);
+      p.start(qEnvironmentVariable("ADARPG_BIN"),
+              {"affordance", "bench", "--runs", "1", "--train-steps", "0", "--points", "1024", "--json"});
+      if (!p.waitForFinished(120000)) return QString("did not finish");
+      return onlyObject(p.readAllStandardOutput())["threads"].toString();
+    };
+    QVERIFY2(policyOf({}).endsWith("OpenMP wait policy PASSIVE"), qPrintable(policyOf({})));
+    QVERIFY2(policyOf("ACTIVE").endsWith("OpenMP wait policy ACTIVE"), qPrintable(policyOf("ACTIVE")));
+  }
+
   void simCheckReportsARate() {
     const Run r = runAdarpg({"sim-check", "--task", "bottle", "--policy", "naive", "--episodes", "2", "--json"});
     QCOMPARE(r.status, 0);

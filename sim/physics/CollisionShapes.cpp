@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <mutex>
@@ -71,21 +72,41 @@ void measure(const btConvexHullComputer& c, double& volume, double& area) {
 /// hull is inside the exact one and within a fraction of a percent of its volume.
 std::vector<double> extremePoints(const std::vector<double>& coords) {
   const std::size_t n = coords.size() / 3;
+  // The vertices as three float arrays, and the directions eight at a time, so that one pass
+  // over the vertices serves eight directions and the compiler keeps the eight running maxima
+  // in vector registers (2,048 directions over 100,000 vertices took a fifth of a second as
+  // one double-precision pass per direction). Floats only choose the vertex; its coordinates
+  // are kept as they were.
+  std::vector<float> xs(n), ys(n), zs(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    xs[i] = float(coords[3 * i]);
+    ys[i] = float(coords[3 * i + 1]);
+    zs[i] = float(coords[3 * i + 2]);
+  }
+  constexpr int kBlock = 8;
+  static_assert(kHullDirections % kBlock == 0, "directions come in blocks");
   std::vector<char> keep(n, 0);
   const double golden = M_PI * (3.0 - std::sqrt(5.0));
-  for (int d = 0; d < kHullDirections; ++d) {
-    const double z = 1.0 - (2.0 * d + 1.0) / kHullDirections, r = std::sqrt(1.0 - z * z);
-    const double x = r * std::cos(golden * d), y = r * std::sin(golden * d);
-    std::size_t best = 0;
-    double bestDot = -std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < n; ++i) {
-      const double dot = x * coords[3 * i] + y * coords[3 * i + 1] + z * coords[3 * i + 2];
-      if (dot > bestDot) {
-        bestDot = dot;
-        best = i;
-      }
+  for (int d0 = 0; d0 < kHullDirections; d0 += kBlock) {
+    float dx[kBlock], dy[kBlock], dz[kBlock], best[kBlock];
+    std::uint32_t at[kBlock];
+    for (int k = 0; k < kBlock; ++k) {
+      const int d = d0 + k;
+      const double z = 1.0 - (2.0 * d + 1.0) / kHullDirections, r = std::sqrt(1.0 - z * z);
+      dx[k] = float(r * std::cos(golden * d));
+      dy[k] = float(r * std::sin(golden * d));
+      dz[k] = float(z);
+      best[k] = -std::numeric_limits<float>::infinity();
+      at[k] = 0;
     }
-    keep[best] = 1;
+    for (std::size_t i = 0; i < n; ++i)
+      for (int k = 0; k < kBlock; ++k) {
+        const float dot = dx[k] * xs[i] + dy[k] * ys[i] + dz[k] * zs[i];
+        const bool better = dot > best[k];
+        best[k] = better ? dot : best[k];
+        at[k] = better ? std::uint32_t(i) : at[k];
+      }
+    for (int k = 0; k < kBlock; ++k) keep[at[k]] = 1;
   }
   std::vector<double> out;
   for (std::size_t i = 0; i < n; ++i)
