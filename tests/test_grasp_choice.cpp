@@ -162,6 +162,28 @@ private Q_SLOTS:
     QVERIFY2(std::abs(closing.y()) > 0.99, qPrintable(QString::number(closing.y())));
   }
 
+  void theWidthBetweenTheFingersIsTheBarsNotItsLength() {
+    // The same bar: between the fingers closing across it lie its 16 mm, not its 100 mm; a
+    // wall 40 mm beside the grasp point is outside the fingers' reach and does not count.
+    PartCloud c;
+    std::vector<float> s;
+    for (int i = 0; i <= 50; ++i)
+      for (int j = 0; j <= 8; ++j) {
+        c.points.emplace_back(-0.05f + 0.002f * i, -0.008f + 0.002f * j, 0.f);
+        c.normals.emplace_back(0.f, 0.f, 1.f);
+        s.push_back(0.5f);
+      }
+    for (int i = 0; i <= 10; ++i) {
+      c.points.emplace_back(0.f, 0.04f, -0.002f * i);
+      c.normals.emplace_back(0.f, -1.f, 0.f);
+      s.push_back(0.f);
+    }
+    const GraspChoice g = chooseGrasp(c, s, SkillParams{}, lookingDown());
+    const double w = widthBetweenFingers(c, g, 0.03);
+    QVERIFY2(std::abs(w - 0.016) < 0.001, qPrintable(QString::number(w)));
+    QCOMPARE(widthBetweenFingers(PartCloud{}, g, 0.03), 0.0);
+  }
+
   void nothingAboveTheThresholdTakesTheBestTenth() {
     std::vector<bool> top;
     const PartCloud c = cap(0.02, 0.03, top);

@@ -261,6 +261,26 @@ private Q_SLOTS:
     QVERIFY(QString::fromStdString(env.arm().moveTo(env.arm().endEffector(), 2).note).indexOf("refused") < 0);
   }
 
+  void theGripperOpensToAWidthWhenAsked() {
+    // A grasp's fingers shaped to the part: open only so far apart; a width with a close, or
+    // one that is not a positive number, is an error reply.
+    Server server;
+    Raw raw(server.endpoint);
+    raw.ask(hello());
+    QVERIFY(raw.ask(json{{"op", "gripper"}, {"close", false}, {"width", 0.03}}).value("ok", false));
+    const double shaped = raw.ask(json{{"op", "state"}})["gripper_width"].get<double>();
+    QVERIFY2(std::abs(shaped - 0.03) < 0.003, qPrintable(QString::number(shaped)));
+    for (const json& bad : {json{{"op", "gripper"}, {"close", true}, {"width", 0.03}},
+                            json{{"op", "gripper"}, {"close", false}, {"width", -0.01}},
+                            json{{"op", "gripper"}, {"close", false}, {"width", "wide"}}}) {
+      const json r = raw.ask(bad);
+      QVERIFY2(!r.value("ok", true) && QString::fromStdString(r.value("error", std::string())).contains("width"),
+               r.dump().c_str());
+    }
+    raw.ask(json{{"op", "gripper"}, {"close", false}});
+    QVERIFY(raw.ask(json{{"op", "state"}})["gripper_width"].get<double>() > 0.07); // fully open again
+  }
+
   void helloSaysWhatTheServerDrivesAndItsJoints() {
     Server server;
     Raw raw(server.endpoint);

@@ -59,6 +59,14 @@ public:
   virtual Pose roomiestRoll(const Pose& target, double /*symmetry*/) const { return target; }
   /// Opens or closes the gripper; returns once the fingers have stopped.
   virtual void setGripper(bool closed) = 0;
+  /// Opens the fingers to `width` metres between them (at most the hand's full opening): the
+  /// fingers shaped to a part before an approach, so that they pass beside it where fully open
+  /// ones would strike what stands around it. Returns once they have stopped. An arm that
+  /// cannot set its opening opens fully.
+  virtual void openGripperTo(double width) {
+    (void)width;
+    setGripper(false);
+  }
   /// True while the closed gripper holds something (both fingers in contact with it).
   virtual bool holding() const = 0;
   /// Lets the controller settle at the measured pose (after a blocked motion).

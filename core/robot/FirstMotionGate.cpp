@@ -36,6 +36,10 @@ public:
     pass(closed ? "close the gripper" : "open the gripper");
     arm_.setGripper(closed);
   }
+  void openGripperTo(double width) override {
+    pass("open the gripper to the part's width");
+    arm_.openGripperTo(width);
+  }
   bool holding() const override { return arm_.holding(); }
   void holdHere() override {
     pass("hold at the measured pose");

@@ -302,15 +302,17 @@ public:
                               d_.opt.requestTimeoutS);
     return bridge::poseFromJson(r["pose"]);
   }
-  void setGripper(bool closed) override {
-    const json r = d_.request({{"op", "gripper"}, {"close", closed}}, d_.opt.requestTimeoutS);
-    if (r.contains("refused") && r["refused"].is_string()) d_.event("gripper: " + r["refused"].get<std::string>());
-  }
+  void setGripper(bool closed) override { gripper({{"op", "gripper"}, {"close", closed}}); }
+  void openGripperTo(double width) override { gripper({{"op", "gripper"}, {"close", false}, {"width", width}}); }
   bool holding() const override { return state().value("holding", false); }
   void holdHere() override { d_.request({{"op", "hold"}}, d_.opt.requestTimeoutS); }
   JointState jointState() const override { return d_.jointState(); }
 
 private:
+  void gripper(const json& req) {
+    const json r = d_.request(req, d_.opt.requestTimeoutS);
+    if (r.contains("refused") && r["refused"].is_string()) d_.event("gripper: " + r["refused"].get<std::string>());
+  }
   json state() const {
     json s = d_.request({{"op", "state"}}, d_.opt.requestTimeoutS);
     if (!s.contains("pose")) throw Error("robot", "the state from " + d_.url + " has no pose");

@@ -322,7 +322,14 @@ struct RobotBridgeServer::Impl {
       if (!req.contains("close") || !req["close"].is_boolean()) return fail("gripper takes \"close\": true or false");
       if (!stopped.empty())
         return {{"ok", true}, {"holding", env.arm().holding()}, {"refused", "the arm is stopped (" + stopped + ")"}};
-      env.arm().setGripper(req["close"].get<bool>());
+      if (req.contains("width")) { // opening to a width (the fingers shaped to a part)
+        if (req["close"].get<bool>() || !req["width"].is_number() || !std::isfinite(req["width"].get<double>()) ||
+            req["width"].get<double>() <= 0)
+          return fail("gripper \"width\" is a positive number of metres, given only to open");
+        env.arm().openGripperTo(req["width"].get<double>());
+      } else {
+        env.arm().setGripper(req["close"].get<bool>());
+      }
       return {{"ok", true}, {"holding", env.arm().holding()}};
     }
     if (op == "hold") {

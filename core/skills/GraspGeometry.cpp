@@ -1,6 +1,7 @@
 #include "core/skills/GraspGeometry.h"
 #include "core/common/Error.h"
 
+#include <limits>
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
@@ -186,6 +187,18 @@ std::vector<GraspChoice> graspCandidates(const PartCloud& cloud, const std::vect
 GraspChoice chooseGrasp(const PartCloud& cloud, const std::vector<float>& scores, const SkillParams& params,
                         const Pose& current) {
   return graspCandidates(cloud, scores, params, current, 1).front();
+}
+
+double widthBetweenFingers(const PartCloud& cloud, const GraspChoice& grasp, double radius) {
+  const Eigen::Vector3d y = grasp.pose.axis(1), z = grasp.pose.axis(2);
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const auto& q : cloud.points) {
+    const Eigen::Vector3d d = q.cast<double>() - grasp.point;
+    if ((d - d.dot(z) * z).norm() > radius) continue;
+    lo = std::min(lo, d.dot(y));
+    hi = std::max(hi, d.dot(y));
+  }
+  return hi >= lo ? hi - lo : 0.0;
 }
 
 Pose backedOff(const Pose& pose, double distance) {

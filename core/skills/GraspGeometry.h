@@ -36,6 +36,11 @@ GraspChoice chooseGrasp(const PartCloud& cloud, const std::vector<float>& scores
 std::vector<GraspChoice> graspCandidates(const PartCloud& cloud, const std::vector<float>& scores,
                                          const SkillParams& params, const Pose& current, std::size_t maxCount = 3);
 
+/// How wide the part is between the fingers of `grasp`: the spread along its closing axis (the
+/// pose's y) of the part's points that lie within `radius` of the grasp point across the
+/// approach; 0 when none does.
+double widthBetweenFingers(const PartCloud& cloud, const GraspChoice& grasp, double radius);
+
 /// The pose `distance` back from `pose` along its approach axis (its z axis): the pre-grasp
 /// in front of a grasp, the hand backed off after a release.
 Pose backedOff(const Pose& pose, double distance);

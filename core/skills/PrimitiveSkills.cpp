@@ -28,6 +28,11 @@ constexpr double kClearMove = 0.05;
 // A grasp's last approach that stops this far (m) from the grasp pose is blocked by something
 // other than the part; another face is tried.
 constexpr double kShortApproach = 0.03;
+// Fingers that closed on nothing approach once more opened only to the part's width between
+// them (within this radius, m, of the grasp point) and this much room (m) on either side, when
+// that is narrower than the hand's full opening: fully open fingers may strike what stands
+// around a part (the frame above a drawer's handle, the front behind it).
+constexpr double kShapeRadius = 0.03, kShapeRoom = 0.008, kHandOpening = 0.08;
 
 } // namespace
 
@@ -194,6 +199,21 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
   note = "the fingers closed on nothing" + (m.reached ? std::string() : " (" + m.note + ")") + face;
   arm_.setGripper(false);
   arm_.moveTo(pre, p_.motionSeconds);
+  const double width = widthBetweenFingers(located.cloud, g, kShapeRadius) + 2 * kShapeRoom;
+  if (width < kHandOpening - 0.01) {
+    arm_.openGripperTo(width);
+    const MotionResult again = arm_.moveTo(g.pose, p_.motionSeconds);
+    arm_.setGripper(true);
+    if (arm_.holding()) {
+      heldAt_ = arm_.endEffector();
+      note = "holding the part, the fingers opened only " + mm(width) + " (before: " + note + ")";
+      return true;
+    }
+    note += "; again with the fingers opened " + mm(width) + ": closed on nothing" +
+            (again.reached ? std::string() : " (" + again.note + ")");
+    arm_.setGripper(false);
+    arm_.moveTo(pre, p_.motionSeconds);
+  }
   return false;
 }
 

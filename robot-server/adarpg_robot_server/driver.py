@@ -94,8 +94,9 @@ class Driver:
     def move_clear(self, limits: Limits, max_seconds: float, should_stop: StopCheck) -> Motion:
         return Motion(note="this arm has no clear posture")
 
-    def gripper(self, close: bool, force: float) -> bool:
-        """Opens or closes; returns whether something is held."""
+    def gripper(self, close: bool, force: float, width: Optional[float] = None) -> bool:
+        """Opens (to `width` metres between the fingers when given, else fully) or closes;
+        returns whether something is held."""
         raise NotImplementedError
 
     def hold(self) -> None:

@@ -104,11 +104,11 @@ class FrankaRealSenseDriver(Driver):
         finally:
             self.panda.stop_controller()
 
-    def gripper(self, close, force):
+    def gripper(self, close, force, width=None):
         if close:
             self.holding = bool(self.hand.grasp(0.0, 0.05, force, 0.08, 0.08))
         else:
-            self.hand.move(0.08, 0.1)
+            self.hand.move(min(0.08, width) if width else 0.08, 0.1)
             self.holding = False
         return self.holding
 

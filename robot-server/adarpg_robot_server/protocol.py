@@ -178,7 +178,12 @@ class BridgeServer:
             force = req.get("force", 20.0)
             if not isinstance(force, (int, float)) or not force > 0:
                 raise RequestError("gripper force is a positive number of newtons")
-            return {"ok": True, "holding": self.driver.gripper(bool(req.get("close")), min(force, self.caps.max_force))}
+            width = req.get("width")
+            if width is not None and (req.get("close") or isinstance(width, bool) or not isinstance(width, (int, float))
+                                      or not 0 < width < float("inf")):
+                raise RequestError('gripper "width" is a positive number of metres, given only to open')
+            return {"ok": True, "holding": self.driver.gripper(bool(req.get("close")), min(force, self.caps.max_force),
+                                                               width)}
         if op == "hold":
             self.driver.hold()
             return {"ok": True, "pose": pose_json(self.driver.state().pose)}

@@ -61,7 +61,7 @@ class StandInDriver(Driver):
                 return Motion(False, False, elapsed, "timed out after %.3g s" % max_seconds)
             time.sleep(self.TICK_S)
 
-    def gripper(self, close, force):
+    def gripper(self, close, force, width=None):
         self.closed = bool(close)
         return False
 

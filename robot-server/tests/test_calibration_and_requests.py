@@ -96,5 +96,28 @@ class HelloTest(unittest.TestCase):
                 server.ctx.term()
 
 
+class GripperTest(unittest.TestCase):
+    def test_a_width_opens_the_fingers_that_far_and_bad_ones_are_refused(self):
+        from adarpg_robot_server.protocol import BridgeServer
+        from adarpg_robot_server.standin import StandInDriver
+        driver = StandInDriver()
+        seen = []
+        opened = driver.gripper
+        driver.gripper = lambda close, force, width=None: seen.append((close, width)) or opened(close, force, width)
+        server = BridgeServer(driver, "tcp://127.0.0.1:0")
+        try:
+            server.dispatch({"op": "hello", "protocol": 1})
+            self.assertTrue(server.dispatch({"op": "gripper", "close": False, "width": 0.03})["ok"])
+            self.assertEqual(seen[-1], (False, 0.03))
+            for bad in [{"close": True, "width": 0.03}, {"close": False, "width": -1}, {"close": False, "width": "x"},
+                        {"close": False, "width": True}]:
+                with self.assertRaisesRegex(RequestError, "width"):
+                    server.dispatch(dict(bad, op="gripper"))
+        finally:
+            server.cmd.close()
+            server.ctl.close()
+            server.ctx.term()
+
+
 if __name__ == "__main__":
     unittest.main()

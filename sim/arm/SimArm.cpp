@@ -389,9 +389,16 @@ MotionResult SimArm::Impl::jointMotion(const Eigen::VectorXd& q1, double maxSeco
   return execute(path, duration, maxSeconds, goal);
 }
 
-void SimArm::setGripper(bool closed) {
+void SimArm::setGripper(bool closed) { moveFingers(closed ? 0.0 : kFingerOpen); }
+
+void SimArm::openGripperTo(double width) {
+  moveFingers(std::isfinite(width) ? std::clamp(width / 2, 0.0, kFingerOpen) : kFingerOpen);
+}
+
+void SimArm::moveFingers(double each) {
+  const bool closed = each <= 0.0;
   if (!closed) d->grasp->release();
-  d->fingerTarget = closed ? 0.0 : kFingerOpen;
+  d->fingerTarget = each;
   const int steps = int(1.0 / World::kTimeStep);
   for (int s = 0; s < steps; ++s) {
     d->world.step();

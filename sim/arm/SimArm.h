@@ -50,6 +50,7 @@ public:
   /// 10 cm back along the normal (the pre-grasp). Plans only; nothing moves.
   bool reachesAgainst(const Eigen::Vector3d& point, const Eigen::Vector3d& normal) const;
   void setGripper(bool closed) override;
+  void openGripperTo(double width) override;
   bool holding() const override;
   void holdHere() override;
   /// joint1..joint7 of the arm model, and the opening between the fingers.
@@ -57,6 +58,8 @@ public:
   void requestStop(const std::string& why) override;
 
 private:
+  /// Each finger to `each` metres from the middle (0 closes and may take hold of the part).
+  void moveFingers(double each);
   struct Impl;
   std::unique_ptr<Impl> d;
 };
