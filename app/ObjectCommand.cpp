@@ -9,6 +9,7 @@
 
 #include <QString>
 #include <cstdio>
+#include <algorithm>
 #include <iostream>
 
 namespace adarpg::cli {
@@ -76,7 +77,10 @@ int runObjectCheck(const QStringList& args) {
                                      "'surface'");
       }
       std::printf("  %s\n", object.mechanism.c_str());
-      for (const auto& w : object.warnings) std::printf("  warning: %s\n", w.c_str());
+      const std::size_t shown = std::min<std::size_t>(object.warnings.size(), 10);
+      for (std::size_t k = 0; k < shown; ++k) std::printf("  warning: %s\n", object.warnings[k].c_str());
+      if (object.warnings.size() > shown)
+        std::printf("  ... and %zu more warnings (--json lists them all)\n", object.warnings.size() - shown);
     }
     if (object.successAtRest) {
       std::cerr << "adarpg: object: " << file << ": success: the check holds before anything moved\n";

@@ -4,6 +4,7 @@
 #include "core/common/Error.h"
 #include "sim/ObjectFiles.h"
 #include "sim/physics/MeshFile.h"
+#include "sim/physics/MtlFile.h"
 #include "sim/physics/World.h"
 #include "sim/render/OffscreenRenderer.h"
 #include "tests/UrdfFixtures.h"
@@ -328,6 +329,26 @@ private Q_SLOTS:
     QCOMPARE(mesh->materials[0].defined, redDrawn);
     QCOMPARE(mesh->materials[1].defined, blueDrawn);
     if (redDrawn) QVERIFY(mesh->materials[0].rgb.isApprox(Eigen::Vector3f(1, 0, 0)));
+  }
+
+  void libraryStatements() {
+    std::vector<std::string> problems;
+    const auto entries = parseMtl("# a library\nnewmtl a\nKd 0.5\nKa 1 1 1\nmap_Kd -s 2 2 1 -o 0 0 0 wood.png\n"
+                                  "newmtl b c\n  Kd 2 -1 0.25\nmap_Kd my texture.png\n"
+                                  "newmtl a\nKd 0 0 0\nnewmtl d\nKd nan 0 0\nKd 0.1 0.2\nmap_Kd\n",
+                                  problems);
+    QCOMPARE(entries.size(), std::size_t(3)); // the second 'a' is ignored
+    QCOMPARE(entries[0].name, std::string("a"));
+    QVERIFY(entries[0].kd && entries[0].kd->isApprox(Eigen::Vector3f::Constant(0.5f)));
+    QCOMPARE(entries[0].mapKd, std::string("wood.png")); // options dropped
+    QCOMPARE(entries[1].name, std::string("b c"));
+    QVERIFY(entries[1].kd && entries[1].kd->isApprox(Eigen::Vector3f(1, 0, 0.25f))); // clamped to 0..1
+    QCOMPARE(entries[1].mapKd, std::string("my texture.png"));
+    QVERIFY(!entries[2].kd && entries[2].mapKd.empty());
+    QCOMPARE(problems.size(), std::size_t(3));
+    QVERIFY2(problems[0].rfind("line 12: Kd needs", 0) == 0, problems[0].c_str());
+    QVERIFY2(problems[1].rfind("line 13: Kd needs", 0) == 0, problems[1].c_str());
+    QVERIFY2(problems[2].rfind("line 14: map_Kd without a file name", 0) == 0, problems[2].c_str());
   }
 
   void aProblemInManyMeshesIsReportedOnce() {
