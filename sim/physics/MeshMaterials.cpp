@@ -6,10 +6,10 @@
 #include "sim/physics/MtlFile.h"
 #include "sim/physics/TextureFile.h"
 
+#include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
-#include <vtkCellArray.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -21,8 +21,8 @@
 #include <QFileInfo>
 
 #include <algorithm>
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -154,9 +154,9 @@ bool ObjFaceMaterials::read(const QByteArray& line) {
   }
   if (!command("usemtl", 6)) return false;
   const std::string name = line.mid(6).simplified().split(' ').front().toStdString(); // VTK takes one word
-  const auto it = std::find(names.begin(), names.end(), name);
-  current = std::int32_t(it - names.begin());
-  if (it == names.end()) names.push_back(name);
+  const auto [it, added] = indexOf.emplace(name, std::int32_t(names.size()));
+  if (added) names.push_back(name);
+  current = it->second;
   return true;
 }
 

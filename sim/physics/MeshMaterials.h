@@ -13,6 +13,7 @@
 
 #include <QByteArray>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -25,7 +26,8 @@ namespace adarpg::sim {
 struct ObjFaceMaterials {
   std::vector<std::string> names;
   std::vector<std::int32_t> ofFace;
-  std::int32_t current = -1; ///< the one in force at the line read last
+  std::int32_t current = -1;                   ///< the one in force at the line read last
+  std::map<std::string, std::int32_t> indexOf; ///< name -> index into names
   /// Reads one line of the file (trimmed); false when it is neither a `usemtl` nor a face.
   bool read(const QByteArray& line);
 };

@@ -79,8 +79,11 @@ struct OffscreenRenderer::Impl {
   };
   std::vector<LinkActors> links;
   std::vector<LinkLabel> labels;
-  /// One VTK texture per image, however many materials use it (uploaded to GL once).
-  std::map<const MeshTexture*, std::pair<std::shared_ptr<const MeshTexture>, Ptr<vtkTexture>>> textures;
+  /// One VTK texture per image, however many materials use it, kept from one setLinks() to the
+  /// next while the links still use it (the camera sets its links every frame; an image is
+  /// uploaded to GL once).
+  using Textures = std::map<const MeshTexture*, std::pair<std::shared_ptr<const MeshTexture>, Ptr<vtkTexture>>>;
+  Textures textures;
 
   Eigen::Isometry3d T_world_cam = Eigen::Isometry3d::Identity();
   double verticalFovDeg = 60.0;
@@ -137,7 +140,6 @@ void OffscreenRenderer::Impl::createPipeline() {
 void OffscreenRenderer::Impl::clearActors() {
   renderer->RemoveAllViewProps();
   links.clear();
-  textures.clear();
 }
 
 void OffscreenRenderer::Impl::setPass(bool ids) {
@@ -186,6 +188,7 @@ OffscreenRenderer::~OffscreenRenderer() {
   try {
     CurrentContext current(*d->egl);
     d->clearActors();
+    d->textures.clear();
     d->window->Finalize();
     d->renderer = nullptr;
     d->window = nullptr;
@@ -217,6 +220,8 @@ void OffscreenRenderer::setLinks(const std::vector<VisualLink>& links) {
   CurrentContext current(*d->egl); // old actors free GL buffers
   d->clearActors();
   d->labels.clear();
+  Impl::Textures previous;
+  previous.swap(d->textures);
   for (const auto& link : links) {
     d->labels.push_back(LinkLabel{link.id, link.name});
     Impl::LinkActors la;
@@ -236,7 +241,10 @@ void OffscreenRenderer::setLinks(const std::vector<VisualLink>& links) {
         vtkTexture* texture = nullptr;
         if (const MeshTexture* t = surface.texture.get()) {
           auto& slot = d->textures[t];
-          if (!slot.second) slot = {surface.texture, textureOf(*t)};
+          if (!slot.second) {
+            const auto kept = previous.find(t);
+            slot = kept != previous.end() ? kept->second : Impl::Textures::mapped_type{surface.texture, textureOf(*t)};
+          }
           texture = slot.second;
         }
         sa.lit.push_back(litActor(nullptr, surface.polys, surface.rgb, texture, sa.transform, surface.frontOnly));
