@@ -26,7 +26,7 @@ ObjectSummary inspectObjectFile(const std::string& path, std::uint64_t seed) {
   s.mechanism = object.mechanismSummary();
   const Body& body = scene.world().body(object.task());
   for (const auto& [link, index] : body.linkIndex) {
-    for (const std::int32_t id : {body.visualIds[std::size_t(index + 1)], body.regionIds[std::size_t(index + 1)]}) {
+    for (const std::int32_t id : body.visualIdsOf(index)) {
       if (id < 0) continue;
       const Eigen::Isometry3d T = scene.world().visualPose(id);
       for (const auto& shape : scene.world().visuals()[std::size_t(id)].shapes) {
@@ -48,7 +48,7 @@ ObjectSummary inspectObjectFile(const std::string& path, std::uint64_t seed) {
     p.surfaceNormal = g.worldNormal();
     p.surfaceCentre = g.T_world_link * (g.localBox.center() + g.surfaceNormal.cwiseProduct(g.localBox.sizes() / 2));
     for (const auto& label : frame.labels)
-      if (label.name == object.task() + "/" + part.link + (part.visuals.empty() ? "" : ":" + part.visuals))
+      if (label.name == object.task() + "/" + partLabel(part.link, part.visuals))
         p.pixels += int(std::count(frame.linkIds.begin(), frame.linkIds.end(), label.id));
     p.reachable = arm.reachesAgainst(p.surfaceCentre, p.surfaceNormal);
     s.parts.push_back(p);

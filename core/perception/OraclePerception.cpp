@@ -32,8 +32,7 @@ std::string words(const std::string& text) {
   return out;
 }
 
-/// The part of the camera's label that names a declared part: its link, or "link:region".
-std::string labelOf(const DeclaredPart& d) { return d.region.empty() ? d.link : d.link + ":" + d.region; }
+std::string labelOf(const DeclaredPart& d) { return partLabel(d.link, d.region); }
 
 Box boxOf(const Frame& frame, std::int32_t id, const std::string& phrase) {
   int x0 = frame.width, y0 = frame.height, x1 = -1, y1 = -1;

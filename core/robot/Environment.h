@@ -38,6 +38,12 @@ struct DeclaredPart {
   std::string region;
 };
 
+/// The camera's label of a part within its object ("<object>/" precedes it): the link, or
+/// "<link>:<region>" for a region of it.
+inline std::string partLabel(const std::string& link, const std::string& region) {
+  return region.empty() ? link : link + ":" + region;
+}
+
 class Environment {
 public:
   virtual ~Environment() = default;

@@ -115,8 +115,7 @@ struct DeclaredObject::Impl {
   /// Bounding box of a link's visual shapes in its frame.
   Eigen::AlignedBox3d partBox(const std::string& link) const {
     Eigen::AlignedBox3d box;
-    const std::size_t at = std::size_t(body->link(link) + 1);
-    for (const std::int32_t id : {body->visualIds[at], body->regionIds[at]})
+    for (const std::int32_t id : body->visualIdsOf(body->link(link)))
       if (id >= 0)
         for (const auto& s : world.visuals()[std::size_t(id)].shapes) box.extend(boundsInLink(s));
     return box;

@@ -1,5 +1,6 @@
 #include "sim/physics/World.h"
 #include "core/common/Error.h"
+#include "core/robot/Environment.h"
 #include "sim/physics/CollisionShapes.h"
 #include "sim/physics/UrdfGeometry.h"
 #include "sim/physics/UrdfPose.h"
@@ -295,7 +296,7 @@ Body& World::addUrdf(const std::string& name, const urdf::ModelInterface& model,
     }
     if (!region.shapes.empty()) {
       region.id = static_cast<std::int32_t>(visuals_.size());
-      region.name = name + "/" + l->name + ":" + regionOf->prefix;
+      region.name = name + "/" + partLabel(l->name, regionOf->prefix);
       body->regionIds[i] = region.id;
       visuals_.push_back(std::move(region));
       visualOwner_.push_back({body.get(), linkIdx});

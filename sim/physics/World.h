@@ -4,6 +4,7 @@
 /// Internal to adarpg_sim (it includes Bullet); nothing outside sim/ sees it.
 #include "sim/render/Visuals.h"
 
+#include <array>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <Eigen/Geometry>
@@ -36,6 +37,11 @@ struct Body {
   /// Per link index + 1: id of the link's visual region (VisualRegion), -1 where it has none.
   std::vector<std::int32_t> regionIds;
 
+  /// The camera ids of a link's visuals (multibody link index, base = -1): the link's own and
+  /// its region's, each -1 where there is none.
+  std::array<std::int32_t, 2> visualIdsOf(int linkIndex) const {
+    return {visualIds[std::size_t(linkIndex + 1)], regionIds[std::size_t(linkIndex + 1)]};
+  }
   int link(const std::string& linkName) const;   ///< throws when unknown
   int joint(const std::string& jointName) const; ///< throws when unknown
 };
