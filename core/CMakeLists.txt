@@ -17,6 +17,7 @@ add_library(adarpg_core STATIC
   geometry/Box.h geometry/BoxSuppression.h geometry/BoxSuppression.cpp geometry/Mask.h geometry/Mask.cpp
   geometry/TriangleMesh.h geometry/MeshPolyData.h
   geometry/PartCloud.h geometry/PartCloud.cpp
+  geometry/MountSurface.h geometry/MountSurface.cpp
   geometry/FramePng.h geometry/FramePng.cpp
   geometry/FrameFolder.h geometry/FrameFolder.cpp
   perception/Grounding.h

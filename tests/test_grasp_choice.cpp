@@ -193,6 +193,46 @@ private Q_SLOTS:
     QCOMPARE(g.selected, c.size() / 10);
   }
 
+  // A round bar standing upright on a door front (facing -x), seen from a camera off to +y: the
+  // points that face the camera are the most, so the bar's first face leans toward it; the door
+  // front around it (mount) gives the face, unless it lies more than 45 degrees away.
+  void theMountGivesARoundBarsFace() {
+    PartCloud c;
+    for (int k = -60; k <= 120; k += 2) {
+      const double a = k * M_PI / 180;
+      const int seen = int(std::lround(10 * std::max(0.0, std::cos(a - M_PI / 6)))); // pixels per strip
+      for (int m = 0; m < seen; ++m)
+        for (int h = 0; h <= 10; ++h) {
+          c.normals.emplace_back(float(-std::cos(a)), float(std::sin(a)), 0.f);
+          c.points.push_back(c.normals.back() * 0.008f + Eigen::Vector3f(0, 0, 0.01f * h));
+        }
+    }
+    const std::vector<float> s(c.size(), 1.f);
+    const Pose front = lookingDown();
+    const GraspChoice leaning = graspCandidates(c, s, SkillParams{}, front).front();
+    QVERIFY2(leaning.normal.y() > 0.3, qPrintable(QString::number(leaning.normal.y())));
+    QVERIFY(!leaning.onMount);
+    const GraspChoice g = graspCandidates(c, s, SkillParams{}, front, 3, Eigen::Vector3d(-1, 0, 0)).front();
+    QVERIFY(g.onMount);
+    QVERIFY2(g.normal.x() < -0.999, qPrintable(QString::number(g.normal.x())));
+    QVERIFY(g.pose.axis(2).x() > 0.999); // the hand comes along the door's normal
+    QCOMPARE(g.symmetry, M_PI);          // across the bar still
+    const GraspChoice far = graspCandidates(c, s, SkillParams{}, front, 3, Eigen::Vector3d(0, 0, 1)).front();
+    QVERIFY(!far.onMount);
+    QVERIFY(far.normal.isApprox(leaning.normal));
+  }
+
+  // Tilted along the bar, the hand keeps its closing axis and the grasp point.
+  void aTiltAlongTheBarKeepsTheFingersAcrossIt() {
+    std::vector<bool> top;
+    const PartCloud c = cap(0.02, 0.03, top);
+    const GraspChoice g = chooseGrasp(c, std::vector<float>(c.size(), 1.f), SkillParams{}, lookingDown());
+    const GraspChoice t = tiltedAlongBar(g, 0.3, SkillParams{});
+    QVERIFY(t.pose.axis(1).isApprox(g.pose.axis(1)));
+    QVERIFY(std::abs(std::acos(t.pose.axis(2).dot(g.pose.axis(2))) - 0.3) < 1e-9);
+    QVERIFY((t.pose.position - t.point).isApprox(SkillParams{}.graspDepth * t.pose.axis(2)));
+  }
+
   void errors() {
     const Pose p = lookingDown();
     QVERIFY_THROWS_EXCEPTION(Error, chooseGrasp(PartCloud{}, {}, SkillParams{}, p));

@@ -29,8 +29,11 @@ public:
   bool clockwise = true; ///< the way the target (or the release lever) turns
   bool releaseIsButton = true;
   int releaseTurns = 3; ///< turns of a release lever to unlock
+  int reach = 0;        ///< steps one grasp can move the part before the hand cannot follow (0: any)
+  int needed = 4;       ///< steps that open it
   bool locked = false;
-  int turned = 0, leverTurned = 0, moved = 0, calls = 0;
+  bool letGoMoved = false; ///< the part was let go after it had moved
+  int turned = 0, leverTurned = 0, moved = 0, calls = 0, sinceGrasp = 0;
   std::string held, touched, lines;
 
   bool invoke(const SkillCall& c) override {
@@ -39,6 +42,7 @@ public:
     if (c.name == "grasp_part") {
       touched.clear();
       held = part;
+      sinceGrasp = 0;
       return true;
     }
     if (c.name == "touch_part") {
@@ -47,6 +51,7 @@ public:
       return true;
     }
     if (c.name == "release_part") {
+      letGoMoved = letGoMoved || (moved > 0 && mentions(held, target));
       held.clear();
       touched.clear();
       return true;
@@ -73,12 +78,13 @@ public:
     const bool matches = (c.name == "pull_part" && open == Pull) || (c.name == "push_part" && open == Push) ||
                          (c.name == "move_part" && c.flag && open == MovePositive) ||
                          (c.name == "move_part" && !c.flag && open == MoveNegative);
-    if (!matches || locked || turned < turnRange) return false;
+    if (!matches || locked || turned < turnRange || (reach > 0 && sinceGrasp >= reach)) return false;
     ++moved;
+    ++sinceGrasp;
     return true;
   }
   void log(const std::string& m, int) override { lines += m + "\n"; }
-  bool opened() const { return moved >= (open == Press ? 1 : 4); }
+  bool opened() const { return moved >= (open == Press ? 1 : needed); }
 };
 
 Frame labelledFrame() {
@@ -155,6 +161,7 @@ private Q_SLOTS:
     QTest::newRow("lock released by a button") << 5;
     QTest::newRow("lock released by a lever") << 6;
     QTest::newRow("a button to press") << 7;
+    QTest::newRow("a door whose arc leaves the hand's reach") << 8;
   }
   void generalPolicyOpensEveryKindOfMechanism() {
     QFETCH(int, family);
@@ -193,6 +200,10 @@ private Q_SLOTS:
         m.target = "button";
         m.open = StandIn::Press;
         break;
+      case 8: // each grasp swings it 3 steps: opened by grasping afresh
+        m.reach = 3;
+        m.needed = 8;
+        break;
       default: break;
       }
       OfflineReasoner r;
@@ -203,6 +214,7 @@ private Q_SLOTS:
       l.wallSeconds = 60;
       const PolicyResult res = runner_.run(code, m, l);
       QVERIFY2(res.ok(), res.summary().c_str());
+      if (family == 4) QVERIFY(!m.letGoMoved); // a lift let go would fall back
       worst = std::max(worst, res.skillCalls);
       if (m.opened())
         ++opened;

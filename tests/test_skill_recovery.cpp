@@ -23,12 +23,17 @@ public:
   int clears = 0;
   std::function<bool(const Pose&)> holdsAt;      ///< whether closing the gripper here takes hold
   std::function<Pose(const Pose&, double)> roll; ///< roomiestRoll(), when set
+  std::function<bool(const Pose&)> reaches;      ///< whether a target can be held at all, when set
   mutable int rolls = 0;
 
   std::string name() const override { return "scripted"; }
   Pose endEffector() const override { return hand; }
   MotionResult moveTo(const Pose& target, double) override {
     MotionResult r;
+    if (reaches && !reaches(target)) {
+      r.note = "out of reach";
+      return r;
+    }
     const auto stop = blocker ? blocker(hand.position, target.position) : std::nullopt;
     hand.orientation = target.orientation;
     hand.position = stop ? *stop : target.position;
@@ -78,6 +83,19 @@ Pose lookingDown(const Eigen::Vector3d& at) {
   Pose p;
   p.position = at;
   p.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
+  return p;
+}
+
+/// An upright bar 10 cm tall and 12 mm wide facing the arm (normals -x) at `centre`.
+LocatedPart uprightBar(const Eigen::Vector3d& centre) {
+  LocatedPart p;
+  p.text = "the handle";
+  for (int i = -3; i <= 3; ++i)
+    for (int j = -25; j <= 25; ++j) {
+      p.cloud.points.push_back((centre + Eigen::Vector3d(0, 0.002 * i, 0.002 * j)).cast<float>());
+      p.cloud.normals.emplace_back(-1.f, 0.f, 0.f);
+    }
+  p.scores.assign(p.cloud.size(), 1.0f);
   return p;
 }
 
@@ -137,6 +155,28 @@ private Q_SLOTS:
   // A knob turned a long way is grasped again with the wrist unwound: the arm's roll of the
   // grasp is taken once the hand has turned more than a sixth of a turn since it took hold,
   // not on the first grasp; where the unwound pre-grasp is blocked, the grasp as held follows.
+  // An upright handle low on a door that the arm cannot hold with a level hand: the grasp comes
+  // at it tilted 20 degrees down along the bar, the fingers still across it.
+  void aBarNotReachedStraightIsApproachedTilted() {
+    ScriptedArm arm;
+    arm.hand = arm.clear = facingForward({0.4, 0.0, 0.6});
+    arm.reaches = [](const Pose& p) { return std::abs(p.axis(2).z()) > 0.2; };
+    arm.holdsAt = [](const Pose& p) { return (p.position - kHandle).norm() < 0.02; };
+    PrimitiveSkills skills(arm, [](const std::string&) { return uprightBar(kHandle); });
+    QVERIFY(skills.invoke({"grasp_part", "the handle", true, 1}));
+    const SkillEvent& e = skills.events().back();
+    QVERIFY(e.grasp);
+    QVERIFY2(std::abs(e.grasp->pose.axis(2).z() + std::sin(20 * M_PI / 180)) < 1e-6, e.note.c_str());
+    QVERIFY(std::abs(e.grasp->pose.axis(1).z()) < 1e-6); // closing across the bar
+    QVERIFY2(e.note.find("tilted 20 deg down along the part after: out of reach") != std::string::npos, e.note.c_str());
+    // A hand that reaches nothing tilted either: no grasp, every attempt named.
+    arm.hand = facingForward({0.4, 0.0, 0.6});
+    arm.reaches = [](const Pose&) { return false; };
+    QVERIFY(!skills.invoke({"grasp_part", "the handle", true, 2}));
+    QVERIFY2(skills.events().back().note.find("tilted 20 deg up along the part: out of reach") != std::string::npos,
+             skills.events().back().note.c_str());
+  }
+
   void aGraspAfterALongTurnUnwindsTheWrist() {
     const Eigen::Vector3d knob(0.6, 0.0, 0.6);
     ScriptedArm arm;

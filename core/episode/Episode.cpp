@@ -1,5 +1,6 @@
 #include "core/episode/Episode.h"
 #include "core/common/Error.h"
+#include "core/geometry/MountSurface.h"
 #include "core/geometry/PartCloud.h"
 #include "core/reasoning/LlmError.h"
 
@@ -256,7 +257,7 @@ void Episode::addSafetyEvent(const std::string& event) {
 LocatedPart Episode::locate(const std::string& text) {
   if (text.empty()) {
     if (rec_.cloud.size() == 0) throw Error("afford", "no part cloud has been made in this episode");
-    return {rec_.description.text, rec_.cloud, rec_.scores};
+    return {rec_.description.text, rec_.cloud, rec_.scores, mountNormal(rec_.frame, rec_.mask, rec_.cloud)};
   }
   // A named part: perceive it afresh from a new capture, through the same backends as the
   // episode's own part, and keep its artifacts, within the episode's bounds.
@@ -275,7 +276,7 @@ LocatedPart Episode::locate(const std::string& text) {
     segment(g.frame, g.boxes.front(), text, g.mask);
     lift(g.frame, g.mask, g.cloud);
     afford(g.cloud, g.scores);
-    found = {text, g.cloud, g.scores};
+    found = {text, g.cloud, g.scores, mountNormal(g.frame, g.mask, g.cloud)};
   } catch (const Error& e) {
     g.error = e.stage() + ": " + e.what();
     dropArtifactsPastBound(g);

@@ -162,7 +162,8 @@ Eigen::Matrix3d partSpread(const PartCloud& cloud) {
 } // namespace
 
 std::vector<GraspChoice> graspCandidates(const PartCloud& cloud, const std::vector<float>& scores,
-                                         const SkillParams& params, const Pose& current, std::size_t maxCount) {
+                                         const SkillParams& params, const Pose& current, std::size_t maxCount,
+                                         const std::optional<Eigen::Vector3d>& mount) {
   if (cloud.size() == 0) throw Error("afford", "the part cloud is empty: no grasp can be chosen");
   if (scores.size() != cloud.size())
     throw Error("afford", "affordance gave " + std::to_string(scores.size()) + " scores for " +
@@ -178,15 +179,29 @@ std::vector<GraspChoice> graspCandidates(const PartCloud& cloud, const std::vect
   // face the hand meets, which stops the fingers short of it. With every point selected
   // (uniform scores) this is the same rule.
   const Eigen::Matrix3d spread = partSpread(cloud);
+  std::vector<Eigen::Vector3d> faces = normalModes(cloud, std::max<std::size_t>(1, maxCount));
+  // A rounded part (a bar handle, a knob's rim) shows the camera the side that faces it, and its
+  // first face leans that way (32 degrees on a cabinet handle seen from beside the arm); the
+  // surface it stands on does not.
+  const bool onMount = mount && faces.front().dot(*mount) > std::cos(M_PI / 4);
+  if (onMount) faces.front() = mount->normalized();
   std::vector<GraspChoice> out;
-  for (const auto& n : normalModes(cloud, std::max<std::size_t>(1, maxCount)))
+  for (const auto& n : faces)
     out.push_back(orientGrasp(spread, sel.size(), bodyDepthPoint(cloud, sel, mean, n), n, params, current));
+  out.front().onMount = onMount;
   return out;
 }
 
 GraspChoice chooseGrasp(const PartCloud& cloud, const std::vector<float>& scores, const SkillParams& params,
                         const Pose& current) {
   return graspCandidates(cloud, scores, params, current, 1).front();
+}
+
+GraspChoice tiltedAlongBar(const GraspChoice& grasp, double angle, const SkillParams& params) {
+  GraspChoice g = grasp;
+  g.pose.orientation = grasp.pose.orientation * Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitY());
+  g.pose.position = g.point + params.graspDepth * g.pose.axis(2);
+  return g;
 }
 
 double widthBetweenFingers(const PartCloud& cloud, const GraspChoice& grasp, double radius) {

@@ -7,6 +7,7 @@
 #include "core/skills/SkillParams.h"
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 namespace adarpg {
@@ -24,6 +25,7 @@ struct GraspChoice {
   Eigen::Vector3d normal;   ///< outward surface normal the approach follows
   std::size_t selected = 0; ///< points above the threshold
   double symmetry = 0; ///< the turn about the approach that maps the grasp onto itself: pi across a bar, 0 (any) on a round part
+  bool onMount = false; ///< approached against the surface the part stands on (graspCandidates())
 };
 /// Throws adarpg::Error("afford", ...) for an empty cloud or a score count that does not match.
 /// The first of graspCandidates().
@@ -32,9 +34,17 @@ GraspChoice chooseGrasp(const PartCloud& cloud, const std::vector<float>& scores
 /// The paper's grasp at the mean of the selected points, approached against each of up to
 /// `maxCount` dominant normals of the part (faces more than 45 degrees apart, each held by at
 /// least a tenth of its points), most supported first: a part seen from above shows its top face most, yet a
-/// handle on a door may be reachable only from the front. Throws as chooseGrasp().
+/// handle on a door may be reachable only from the front. `mount`, the normal of the surface the
+/// part stands on (mountNormal()), replaces the first face where it lies within 45 degrees of
+/// it: a rounded bar shows the camera the side that faces it, and its first face leans that
+/// way. Throws as chooseGrasp().
 std::vector<GraspChoice> graspCandidates(const PartCloud& cloud, const std::vector<float>& scores,
-                                         const SkillParams& params, const Pose& current, std::size_t maxCount = 3);
+                                         const SkillParams& params, const Pose& current, std::size_t maxCount = 3,
+                                         const std::optional<Eigen::Vector3d>& mount = std::nullopt);
+
+/// `grasp` approached tilted by `angle` (rad) about its closing axis (the pose's y): across a bar
+/// the fingers still close on its width, the hand comes at it along its length.
+GraspChoice tiltedAlongBar(const GraspChoice& grasp, double angle, const SkillParams& params);
 
 /// How wide the part is between the fingers of `grasp`: the spread along its closing axis (the
 /// pose's y) of the part's points that lie within `radius` of the grasp point across the

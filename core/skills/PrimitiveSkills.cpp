@@ -33,6 +33,8 @@ constexpr double kShortApproach = 0.03;
 // that is narrower than the hand's full opening: fully open fingers may strike what stands
 // around a part (the frame above a drawer's handle, the front behind it).
 constexpr double kShapeRadius = 0.03, kShapeRoom = 0.008, kHandOpening = 0.08;
+// A bar's face not reached straight is tried with the approach tilted this far along the bar.
+constexpr double kBarTilt = 20 * M_PI / 180;
 
 } // namespace
 
@@ -69,7 +71,7 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
   }
   std::vector<GraspChoice> candidates;
   try {
-    candidates = graspCandidates(located.cloud, located.scores, p_, arm_.endEffector());
+    candidates = graspCandidates(located.cloud, located.scores, p_, arm_.endEffector(), 3, located.mount);
   } catch (const Error& e) {
     note = e.what();
     return false;
@@ -78,10 +80,14 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
   // grasped again) first tries each face of a round part with its wrist brought back toward the
   // middle of its roll, which leaves it room to turn on; where that pre-grasp is not reached,
   // the face as the hand holds it now.
+  // A bar whose face the arm cannot come at straight (a handle low on a door, where a level hand
+  // folds the wrist onto its limits) is approached next tilted along its length, from above
+  // first: the fingers still close across it.
   struct Attempt {
     GraspChoice grasp;
     std::size_t face;
-    bool unwound;
+    bool unwound = false;
+    double tilt = 0;
   };
   const bool unwind = grasp && heldAt_ &&
                       Eigen::AngleAxisd(arm_.endEffector().orientation * heldAt_->orientation.conjugate()).angle() >
@@ -95,7 +101,12 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
           kUnwindTurn / 2)
         attempts.push_back({rolled, c, true});
     }
-    attempts.push_back({candidates[c], c, false});
+    attempts.push_back({candidates[c], c});
+    if (grasp && candidates[c].symmetry > 0) {
+      // About y the approach z turns toward x: the downward tilt turns it against x's height.
+      const double down = candidates[c].pose.axis(0).z() > 0 ? -kBarTilt : kBarTilt;
+      for (const double t : {down, -down}) attempts.push_back({tiltedAlongBar(candidates[c], t, p_), c, false, t});
+    }
   }
   // The most supported normal first; another face of the part only when the arm cannot reach
   // the pre-grasp in front of this one (out of reach, or blocked on the way), or when a grasp's
@@ -118,11 +129,15 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
       arm_.setGripper(!grasp); // open to grasp, closed to touch
       m = arm_.moveFree(pre, p_.motionSeconds);
     }
-    std::string label = c == 0 ? std::string() : "normal " + std::to_string(c + 1);
+    std::string how; // how this attempt differs from the face's plain approach
     if (attempts[a].unwound)
-      label += label.empty() ? "with the wrist unwound" : " with the wrist unwound";
+      how = "with the wrist unwound";
+    else if (attempts[a].tilt != 0)
+      how = "tilted " + deg(kBarTilt) + (g.pose.axis(2).z() < candidates[c].pose.axis(2).z() ? " down" : " up") +
+            " along the part";
     else if (a > 0 && attempts[a - 1].face == c)
-      label += label.empty() ? "as held" : " as held";
+      how = "as held";
+    std::string label = c == 0 ? how : "normal " + std::to_string(c + 1) + (how.empty() ? "" : " " + how);
     const std::string which = std::string(a == 0 ? "" : "; ") + (label.empty() ? "" : label + ": ");
     if (!m.reached) {
       arm_.holdHere();
@@ -140,11 +155,12 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
     approached = true;
     if (c > 0)
       face = " (approached along normal " + std::to_string(c + 1) + " of " + std::to_string(candidates.size()) +
-             " after: " + misses + ")";
-    else if (attempts[a].unwound)
-      face = " (with the wrist unwound)";
+             (how.empty() || how == "as held" ? "" : ", " + how) + " after: " + misses + ")";
+    else if (attempts[a].unwound || attempts[a].tilt != 0)
+      face = " (" + how + (misses.empty() ? "" : " after: " + misses) + ")";
     else if (a > 0)
       face = " (after: " + misses + ")";
+    if (g.onMount) face += " (against the surface the part stands on)";
   }
   if (!approached) {
     note = "pre-grasp not reached: " + misses;

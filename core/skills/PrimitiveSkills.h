@@ -23,6 +23,7 @@ struct LocatedPart {
   std::string text;
   PartCloud cloud;
   std::vector<float> scores;
+  std::optional<Eigen::Vector3d> mount; ///< normal of the surface the part stands on, where one is seen (mountNormal())
 };
 
 /// Thrown by a Locator that will not ground a part at all (a bound of the episode): the skill

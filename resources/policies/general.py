@@ -67,6 +67,20 @@ def probe(with_push):
 def open_from(way):
     moved = 1 + keep_moving(way, 9)
     log(f"the part gives ({['pull', 'move +', 'move -', 'push'][way]}): moved {moved} steps")
+    # A handle that moved and then stops may have carried the hand out of its reach (a door's
+    # arc turns the hand) or slipped in the fingers: let go, grasp it afresh where it is now and
+    # go on, twice at most. Only a handle: a lid or a cap let go in the air falls back.
+    regrasps = 0
+    while KIND == "handle" and moved < 10 and regrasps < 2 and budget_left():
+        regrasps += 1
+        call(release_part())
+        if not grasp(PART, 1):
+            break
+        more = keep_moving(way, 10 - moved)
+        log(f"grasped afresh: moved {more} more steps")
+        if more == 0:
+            break
+        moved += more
     return moved
 
 
