@@ -69,11 +69,14 @@ def open_from(way):
     log(f"the part gives ({['pull', 'move +', 'move -', 'push'][way]}): moved {moved} steps")
     # A handle that moved and then stops may have carried the hand out of its reach (a door's
     # arc turns the hand) or slipped in the fingers: let go, grasp it afresh where it is now and
-    # go on, twice at most. Only a handle: a lid or a cap let go in the air falls back.
+    # go on, twice at most. Only a handle: a lid or a cap let go in the air falls back. A hand
+    # that cannot back off from it stays: grasping again from there would push the part back.
     regrasps = 0
     while KIND == "handle" and moved < 10 and regrasps < 2 and budget_left():
         regrasps += 1
-        call(release_part())
+        if not call(release_part()):
+            log("the hand cannot back off from the part; it stays")
+            break
         if not grasp(PART, 1):
             break
         more = keep_moving(way, 10 - moved)
