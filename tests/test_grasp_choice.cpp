@@ -212,8 +212,10 @@ private Q_SLOTS:
     const GraspChoice leaning = graspCandidates(c, s, SkillParams{}, front).front();
     QVERIFY2(leaning.normal.y() > 0.3, qPrintable(QString::number(leaning.normal.y())));
     QVERIFY(!leaning.onMount);
-    const GraspChoice g = graspCandidates(c, s, SkillParams{}, front, 3, Eigen::Vector3d(-1, 0, 0)).front();
+    const std::vector<GraspChoice> both = graspCandidates(c, s, SkillParams{}, front, 3, Eigen::Vector3d(-1, 0, 0));
+    const GraspChoice& g = both.front();
     QVERIFY(g.onMount);
+    QVERIFY(both.at(1).normal.isApprox(leaning.normal)); // its own face next
     QVERIFY2(g.normal.x() < -0.999, qPrintable(QString::number(g.normal.x())));
     QVERIFY(g.pose.axis(2).x() > 0.999); // the hand comes along the door's normal
     QCOMPARE(g.symmetry, M_PI);          // across the bar still

@@ -183,8 +183,9 @@ std::vector<GraspChoice> graspCandidates(const PartCloud& cloud, const std::vect
   // A rounded part (a bar handle, a knob's rim) shows the camera the side that faces it, and its
   // first face leans that way (32 degrees on a cabinet handle seen from beside the arm); the
   // surface it stands on does not.
+  // Its own face stays next, where the arm cannot come at the part along the mount's normal.
   const bool onMount = mount && faces.front().dot(*mount) > std::cos(M_PI / 4);
-  if (onMount) faces.front() = mount->normalized();
+  if (onMount) faces.insert(faces.begin(), mount->normalized());
   std::vector<GraspChoice> out;
   for (const auto& n : faces)
     out.push_back(orientGrasp(spread, sel.size(), bodyDepthPoint(cloud, sel, mean, n), n, params, current));

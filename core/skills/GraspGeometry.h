@@ -35,8 +35,8 @@ GraspChoice chooseGrasp(const PartCloud& cloud, const std::vector<float>& scores
 /// `maxCount` dominant normals of the part (faces more than 45 degrees apart, each held by at
 /// least a tenth of its points), most supported first: a part seen from above shows its top face most, yet a
 /// handle on a door may be reachable only from the front. `mount`, the normal of the surface the
-/// part stands on (mountNormal()), replaces the first face where it lies within 45 degrees of
-/// it: a rounded bar shows the camera the side that faces it, and its first face leans that
+/// part stands on (mountNormal()), comes before the first face where it lies within 45 degrees
+/// of it: a rounded bar shows the camera the side that faces it, and its first face leans that
 /// way. Throws as chooseGrasp().
 std::vector<GraspChoice> graspCandidates(const PartCloud& cloud, const std::vector<float>& scores,
                                          const SkillParams& params, const Pose& current, std::size_t maxCount = 3,
