@@ -105,8 +105,8 @@ Frame labelledFrame() {
 class TestNovelObjects : public QObject {
   Q_OBJECT
   PolicyRunner runner_;
-  const std::vector<DeclaredPart> cabinet_ = {{"link_2", "handle", "drawer handle", {"top drawer"}},
-                                              {"link_5", "button", "release button", {}}};
+  const std::vector<DeclaredPart> cabinet_ = {{"link_2", "handle", "drawer handle", {"top drawer"}, {}},
+                                              {"link_5", "button", "release button", {}, {}}};
 
 private Q_SLOTS:
   void describesTheDeclaredPartTheInstructionNames() {
@@ -172,31 +172,31 @@ private Q_SLOTS:
     const int trials = 10;
     for (int trial = 0; trial < trials; ++trial) {
       StandIn m;
-      std::vector<DeclaredPart> parts = {{"link_1", "handle", "", {}}};
+      std::vector<DeclaredPart> parts = {{"link_1", "handle", "", {}, {}}};
       m.clockwise = coin();
       switch (family) {
       case 1: m.open = coin() ? StandIn::MovePositive : StandIn::MoveNegative; break;
       case 2: m.open = StandIn::Push; break;
       case 3: m.turnRange = between(1, 5); break;
       case 4:
-        parts = {{"link_1", "lid", "", {}}};
+        parts = {{"link_1", "lid", "", {}, {}}};
         m.target = "lid";
         m.turnRange = between(2, 6);
         break;
       case 5:
-        parts.push_back({"link_2", "button", "", {}});
+        parts.push_back({"link_2", "button", "", {}, {}});
         m.release = "button";
         m.locked = true;
         break;
       case 6:
-        parts.push_back({"link_2", "knob", "", {}});
+        parts.push_back({"link_2", "knob", "", {}, {}});
         m.release = "knob";
         m.releaseIsButton = false;
         m.releaseTurns = between(1, 5);
         m.locked = true;
         break;
       case 7:
-        parts = {{"link_1", "button", "", {}}};
+        parts = {{"link_1", "button", "", {}, {}}};
         m.target = "button";
         m.open = StandIn::Press;
         break;
