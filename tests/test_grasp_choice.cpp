@@ -162,6 +162,76 @@ private Q_SLOTS:
     QVERIFY2(std::abs(closing.y()) > 0.99, qPrintable(QString::number(closing.y())));
   }
 
+  void fingersCloseAcrossTheBarOnARoundLid() {
+    // A round lid 160 mm across with a handle bar 70 mm long (y) and 6 mm wide standing 30 mm
+    // on it, every point scored alike: the lid is round, yet the fingers, held along the bar
+    // before, turn to close across it.
+    PartCloud c;
+    for (int i = -40; i <= 40; ++i)
+      for (int j = -40; j <= 40; ++j) {
+        const float x = 0.002f * i, y = 0.002f * j;
+        if (std::hypot(x, y) > 0.08f) continue;
+        c.points.emplace_back(x, y, 0.f);
+        c.normals.emplace_back(0.f, 0.f, 1.f);
+      }
+    for (int i = 0; i <= 35; ++i)
+      for (int j = 0; j <= 3; ++j) {
+        c.points.emplace_back(-0.003f + 0.002f * j, -0.035f + 0.002f * i, 0.03f);
+        c.normals.emplace_back(0.f, 0.f, 1.f);
+      }
+    Pose alongTheBar = lookingDown(); // finger axis along world -y, the bar's length
+    const GraspChoice g = chooseGrasp(c, std::vector<float>(c.size(), 1.f), SkillParams{}, alongTheBar);
+    QCOMPARE(g.symmetry, M_PI);
+    const Eigen::Vector3d closing = g.pose.axis(1);
+    QVERIFY2(std::abs(closing.x()) > 0.99, qPrintable(QString::number(closing.x())));
+    // Without the bar the lid is round: the fingers keep their turn.
+    PartCloud bare;
+    for (std::size_t i = 0; i < c.size(); ++i)
+      if (c.points[i].z() < 0.01f) {
+        bare.points.push_back(c.points[i]);
+        bare.normals.push_back(c.normals[i]);
+      }
+    const GraspChoice plain = chooseGrasp(bare, std::vector<float>(bare.size(), 1.f), SkillParams{}, alongTheBar);
+    QCOMPARE(plain.symmetry, 0.0);
+    QVERIFY(std::abs(plain.pose.axis(1).y()) > 0.99);
+  }
+
+  void aLongPartIsOfferedItsFreeEnd() {
+    // A pen's cap 50 mm tall and 6 mm in radius standing on z = 0, seen from the side (+y):
+    // its side, and a little of its top (normals +z); its joined bottom shows nothing. The
+    // faces are the side's; the free end's axis comes last, against the top.
+    const auto capSeenFromTheSide = [](bool withTop) {
+      PartCloud c;
+      for (int k = 0; k <= 18; ++k)
+        for (int m = 0; m <= 25; ++m) {
+          const double a = k * M_PI / 18;
+          c.points.emplace_back(float(0.006 * std::cos(a)), float(0.006 * std::sin(a)), float(0.002 * m));
+          c.normals.emplace_back(float(std::cos(a)), float(std::sin(a)), 0.f);
+        }
+      for (int i = -3; withTop && i <= 3; ++i)
+        for (int j = 0; j <= 5; ++j) {
+          c.points.emplace_back(0.0015f * i, 0.001f * j, 0.05f);
+          c.normals.emplace_back(0.f, 0.f, 1.f);
+        }
+      return c;
+    };
+    const PartCloud c = capSeenFromTheSide(true);
+    const auto faces = graspCandidates(c, std::vector<float>(c.size(), 1.f), SkillParams{}, lookingDown());
+    QVERIFY(faces.size() >= 2);
+    QVERIFY2(faces.front().normal.z() < 0.5, qPrintable(QString::number(faces.front().normal.z())));
+    QVERIFY2(faces.back().normal.z() > 0.99, qPrintable(QString::number(faces.back().normal.z())));
+    QVERIFY(faces.back().pose.axis(2).z() < -0.99); // approached from above
+    // A sleeve open at both ends (no end face seen) has no free end to come along.
+    const PartCloud open = capSeenFromTheSide(false);
+    for (const auto& g : graspCandidates(open, std::vector<float>(open.size(), 1.f), SkillParams{}, lookingDown()))
+      QVERIFY(std::abs(g.normal.z()) < 0.5);
+    // A squat cap is not long: it gets no extra approach beyond its faces.
+    std::vector<bool> top;
+    const PartCloud squat = cap(0.02, 0.03, top);
+    for (const auto& g : graspCandidates(squat, std::vector<float>(squat.size(), 1.f), SkillParams{}, lookingDown()))
+      QVERIFY(g.normal.z() > 0.99 || std::abs(g.normal.z()) < 0.2);
+  }
+
   void theWidthBetweenTheFingersIsTheBarsNotItsLength() {
     // The same bar: between the fingers closing across it lie its 16 mm, not its 100 mm; a
     // wall 40 mm beside the grasp point is outside the fingers' reach and does not count.

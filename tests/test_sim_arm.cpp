@@ -6,6 +6,8 @@
 #include "sim/objects/DeclaredObject.h"
 #include "sim/physics/World.h"
 
+#include <QFile>
+#include <QTemporaryDir>
 #include <QtTest>
 #include <array>
 #include <memory>
@@ -14,9 +16,7 @@ using namespace adarpg;
 using namespace adarpg::sim;
 
 class TestSimArm : public QObject {
-  Q_OBJECT
-private Q_SLOTS:
-  void kinematicsMatchesPhysics() {
+  Q_OBJECT private Q_SLOTS : void kinematicsMatchesPhysics() {
     SimScene scene("bottle", 3);
     auto& world = scene.world();
     const Body& arm = world.body("arm");
@@ -81,6 +81,51 @@ private Q_SLOTS:
       const double half = Eigen::AngleAxisd(bar.orientation * target.orientation.conjugate()).angle();
       QVERIFY2(half < 1e-6 || std::abs(half - M_PI) < 1e-6, qPrintable(QString::number(half)));
     }
+  }
+
+  // Fingers closed on a knob while their tips rest on the body it stands on hold the knob, the
+  // link they squeeze, not the body they touch from above: the hand lifts the knob on its joint.
+  void theFingersHoldTheLinkTheySqueeze() {
+    QTemporaryDir tmp;
+    QVERIFY(tmp.isValid());
+    const QString file = tmp.filePath("knob.json");
+    QFile f(file);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(R"json({"task": "knob", "instruction": "lift the knob", "pose": {"xyz": [0.55, 0, 0]},
+      "links": [
+        {"name": "body", "mass": 2, "shapes": [{"box": [0.2, 0.2, 0.06], "xyz": [0, 0, 0.03]}]},
+        {"name": "knob", "mass": 0.05, "shapes": [{"box": [0.015, 0.06, 0.04], "xyz": [0, 0, 0.02]}],
+         "joint": {"name": "lift", "type": "prismatic", "parent": "body", "xyz": [0, 0, 0.06], "axis": [0, 0, 1],
+                   "lower": 0, "upper": 0.1}}],
+      "parts": [{"link": "knob", "kind": "knob", "surface": "+z"}],
+      "success": {"when": "lift > 0.02", "value": "lift", "threshold": 0.02, "quantity": "lift (m)"}})json");
+    f.close();
+    SceneOptions o;
+    o.objectFile = file.toStdString();
+    SimScene scene("", 0, o);
+    Pose above; // looking down, the fingers closing along x, across the knob
+    above.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX())) *
+                        Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ());
+    above.position = Eigen::Vector3d(0.55, 0, 0.2);
+    scene.arm().setGripper(false);
+    QVERIFY(scene.arm().moveFree(above, 6).reached);
+    Pose down = above;
+    down.position
+        .z() = 0.04; // 2 cm below the body's top: the fingertips come to rest on it's top: the fingertips come to rest on it
+    scene.arm().moveTo(down, 6);
+    scene.arm().setGripper(true);
+    // Both fingers touch both links: the body under their tips, the knob between them.
+    World& w = scene.world();
+    const Body& arm = w.body("arm");
+    const Body& object = w.body("knob");
+    for (int finger : {arm.joint("finger_joint1"), arm.joint("finger_joint2")})
+      QVERIFY(w.touching(arm, finger, object, -1) && w.touching(arm, finger, object, object.link("knob")));
+    QVERIFY(scene.arm().holding());
+    Pose up = scene.arm().endEffector();
+    up.position.z() += 0.05;
+    scene.arm().moveTo(up, 6);
+    const Verdict v = scene.judge();
+    QVERIFY2(v.progress > 0.03, v.mechanism.c_str());
   }
 
   // A steady push on the hand moves the tool by about force / stiffness under Cartesian

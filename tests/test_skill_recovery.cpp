@@ -176,6 +176,45 @@ private Q_SLOTS:
     QVERIFY(turnBetween(arm.hand, turned) < 1e-6);
   }
 
+  // A hold that moved nothing, though pulled, came from the wrong face: the next grasp of the
+  // part comes along its other face first. A touch (a lock's button pressed) forgets that.
+  void aFaceThatHeldButMovedNothingIsTriedLast() {
+    ScriptedArm arm;
+    arm.hand = arm.clear = lookingDown({0.4, 0.0, 0.8});
+    arm.holdsAt = [](const Pose& p) { return (p.position - kHandle).norm() < 0.02; };
+    arm.blocker = [&](const Eigen::Vector3d& from, const Eigen::Vector3d&) -> std::optional<Eigen::Vector3d> {
+      if (arm.holds) return from; // held, the part moves no way
+      return std::nullopt;
+    };
+    PrimitiveSkills skills(arm, [](const std::string&) { return barHandle(kHandle); });
+    const auto graspFrom = [&](int line) {
+      const bool held = skills.invoke({"grasp_part", "", false, line});
+      const SkillEvent& e = skills.events().back();
+      return held && e.grasp ? e.grasp->normal : Eigen::Vector3d::Zero();
+    };
+    QVERIFY(graspFrom(1).z() > 0.9); // from above, the most supported face
+    QVERIFY(!skills.invoke({"rotate_part", "", true, 2}));
+    QVERIFY(skills.invoke({"release_part", "", false, 3}));
+    QVERIFY(graspFrom(4).z() > 0.9); // turned in vain, never pulled: the same face again
+    QVERIFY(!skills.invoke({"pull_part", "", false, 5}));
+    QVERIFY(skills.invoke({"release_part", "", false, 6}));
+    QVERIFY(graspFrom(7).x() < -0.9); // pulled in vain: now from the front
+    QVERIFY(!skills.invoke({"pull_part", "", false, 8}));
+    QVERIFY(skills.invoke({"release_part", "", false, 9}));
+    QVERIFY(skills.invoke({"touch_part", "", false, 10}));
+    QVERIFY(graspFrom(11).z() > 0.9); // after a press, from above again
+
+    // Fingers that closed on nothing from above try the front first at the next grasp.
+    ScriptedArm front;
+    front.hand = front.clear = lookingDown({0.4, 0.0, 0.8});
+    front.holdsAt = [](const Pose& p) { return p.axis(2).x() > 0.9 && (p.position - kHandle).norm() < 0.02; };
+    PrimitiveSkills again(front, [](const std::string&) { return barHandle(kHandle); });
+    QVERIFY(!again.invoke({"grasp_part", "", false, 1}));
+    QVERIFY(again.events().back().note.find("closed on nothing") != std::string::npos);
+    QVERIFY2(again.invoke({"grasp_part", "", false, 2}), again.events().back().note.c_str());
+    QVERIFY(again.events().back().grasp->normal.x() < -0.9);
+  }
+
   // The hand left in front of the part hides it: the part is found once the arm is clear.
   void aHiddenPartIsSoughtAgainWithTheArmClear() {
     ScriptedArm arm;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace adarpg {
 namespace {
@@ -13,6 +14,15 @@ namespace {
 // A fingertip's half-width (m): the fingers close from just outside the selected region, so the
 // body within this of it lies between them.
 constexpr double kFingertipHalfWidth = 0.01;
+// Points standing this far (m) toward the hand from the grasp point, within the fingers' reach
+// (m) across the approach, at least this many, are a knob or a bar the fingers close on.
+constexpr double kProudHeight = 0.01, kReach = 0.04;
+constexpr std::size_t kMinProudPoints = 20, kMaxProudShare = 10; // at most a tenth of the part
+// The hand's full opening (m).
+constexpr double kHandOpening = 0.08;
+// A part this many times as long as it is across has ends; an end face is seen when the
+// part's normals lean along the long axis by this much on average.
+constexpr double kEndAspect = 3, kMinEndFace = 0.05;
 
 // The points the paper's rule selects: those scoring above the threshold, or the best-scoring
 // tenth when none does.
@@ -114,8 +124,53 @@ Eigen::Vector3d bodyDepthPoint(const PartCloud& cloud, const std::vector<std::si
 // last hold asks for the wrist to be unwound (approach()).
 // `spread` is the part's scatter matrix about its centroid (partSpread()), the same for every
 // face tried.
-GraspChoice orientGrasp(const Eigen::Matrix3d& spread, std::size_t selected, const Eigen::Vector3d& point,
-                        const Eigen::Vector3d& normal, const SkillParams& params, const Pose& current) {
+// The narrow direction across the approach `z` of a spread twice as long as wide, seen along
+// it, turned toward `y`; nullopt for a round one.
+std::optional<Eigen::Vector3d> narrowSide(const Eigen::Matrix3d& spread, const Eigen::Vector3d& z,
+                                          const Eigen::Vector3d& y) {
+  const Eigen::Vector3d u = y, v = z.cross(y);
+  Eigen::Matrix<double, 3, 2> across;
+  across << u, v;
+  const Eigen::Matrix2d cov = across.transpose() * spread * across; // the spread seen along the approach
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> pca(cov);
+  if (!(pca.eigenvalues()(0) < 0.25 * pca.eigenvalues()(1))) return std::nullopt;
+  const Eigen::Vector2d minor = pca.eigenvectors().col(0);
+  Eigen::Vector3d narrow = minor.x() * u + minor.y() * v;
+  if (narrow.dot(y) < 0) narrow = -narrow;
+  return narrow.normalized();
+}
+
+// The scatter of the part's points that stand proud of the grasp point toward the hand (more
+// than kProudHeight) within the fingers' reach across the approach: a knob or a bar on a lid.
+// Zero when too few do, or too many, or when the part is narrow enough for the hand to close
+// across it (its narrow side, seen along the approach, under the hand's opening).
+Eigen::Matrix3d proudSpread(const PartCloud& cloud, const Eigen::Matrix3d& whole, const Eigen::Vector3d& point,
+                            const Eigen::Vector3d& normal) {
+  const Eigen::Vector3d u = normal.unitOrthogonal(), v = normal.cross(u);
+  Eigen::Matrix<double, 3, 2> across;
+  across << u, v;
+  const Eigen::Matrix2d seen = across.transpose() * whole * across / double(cloud.size());
+  // A uniform spread of width w has variance w^2 / 12.
+  if (std::sqrt(12 * Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(seen).eigenvalues()(0)) < kHandOpening)
+    return Eigen::Matrix3d::Zero();
+  std::vector<Eigen::Vector3d> proud;
+  for (const auto& q : cloud.points) {
+    const Eigen::Vector3d d = q.cast<double>() - point;
+    if (d.dot(normal) > kProudHeight && (d - d.dot(normal) * normal).norm() < kReach) proud.push_back(d);
+  }
+  Eigen::Matrix3d spread = Eigen::Matrix3d::Zero();
+  // A knob or a bar is a small share of the part; a tall cap's own top and upper side are not.
+  if (proud.size() < kMinProudPoints || proud.size() * kMaxProudShare > cloud.size()) return spread;
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const auto& d : proud) c += d;
+  c /= double(proud.size());
+  for (const auto& d : proud) spread += (d - c) * (d - c).transpose();
+  return spread;
+}
+
+GraspChoice orientGrasp(const Eigen::Matrix3d& spread, const Eigen::Matrix3d& proud, std::size_t selected,
+                        const Eigen::Vector3d& point, const Eigen::Vector3d& normal, const SkillParams& params,
+                        const Pose& current) {
   GraspChoice g;
   g.selected = selected;
   g.point = point;
@@ -124,16 +179,12 @@ GraspChoice orientGrasp(const Eigen::Matrix3d& spread, std::size_t selected, con
   Eigen::Vector3d y = current.axis(1) - current.axis(1).dot(z) * z;
   if (y.norm() < 1e-3) y = current.axis(0) - current.axis(0).dot(z) * z;
   y.normalize();
-  const Eigen::Vector3d u = y, v = z.cross(y);
-  Eigen::Matrix<double, 3, 2> across;
-  across << u, v;
-  const Eigen::Matrix2d cov = across.transpose() * spread * across; // the spread seen along the approach
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> pca(cov);
-  if (pca.eigenvalues()(0) < 0.25 * pca.eigenvalues()(1)) { // twice as long as wide: close across it
-    const Eigen::Vector2d minor = pca.eigenvectors().col(0);
-    Eigen::Vector3d narrow = minor.x() * u + minor.y() * v;
-    if (narrow.dot(y) < 0) narrow = -narrow;
-    y = narrow.normalized();
+  // Twice as long as wide: close across it. A round part with a bar standing on it (a lid's
+  // handle) is closed on across the bar.
+  std::optional<Eigen::Vector3d> narrow = narrowSide(spread, z, y);
+  if (!narrow && proud.trace() > 0) narrow = narrowSide(proud, z, y);
+  if (narrow) {
+    y = *narrow;
     g.symmetry = M_PI;
   }
   const Eigen::Vector3d x = y.cross(z);
@@ -144,6 +195,26 @@ GraspChoice orientGrasp(const Eigen::Matrix3d& spread, std::size_t selected, con
   g.pose.orientation = Eigen::Quaterniond(R);
   g.pose.position = g.point + params.graspDepth * z;
   return g;
+}
+
+// The outward axis of an elongated part's free end, when no face found so far lies within 45
+// degrees of it: a pen's cap seen from the side shows its long side most, yet is pulled off
+// along its length. The part's long axis (its spread three times as long as across, or more)
+// points to the free end, where the part's own surface closes over (normals along the axis);
+// at the joined end it shows no such face. nullopt for a part that is not elongated, or with
+// no end face seen.
+std::optional<Eigen::Vector3d> freeEnd(const PartCloud& cloud, const Eigen::Matrix3d& spread,
+                                       const std::vector<Eigen::Vector3d>& faces) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> pca(spread);
+  if (!(pca.eigenvalues()(2) > kEndAspect * kEndAspect * pca.eigenvalues()(1))) return std::nullopt;
+  Eigen::Vector3d axis = pca.eigenvectors().col(2).normalized();
+  double facing = 0;
+  for (const auto& n : cloud.normals) facing += n.cast<double>().dot(axis);
+  if (std::abs(facing) < kMinEndFace * double(cloud.size())) return std::nullopt;
+  if (facing < 0) axis = -axis;
+  for (const auto& f : faces)
+    if (f.dot(axis) > std::cos(M_PI / 4)) return std::nullopt;
+  return axis;
 }
 
 // Sum of (p - centroid)(p - centroid)^T over the part's points.
@@ -179,8 +250,12 @@ std::vector<GraspChoice> graspCandidates(const PartCloud& cloud, const std::vect
   // (uniform scores) this is the same rule.
   const Eigen::Matrix3d spread = partSpread(cloud);
   std::vector<GraspChoice> out;
-  for (const auto& n : normalModes(cloud, std::max<std::size_t>(1, maxCount)))
-    out.push_back(orientGrasp(spread, sel.size(), bodyDepthPoint(cloud, sel, mean, n), n, params, current));
+  std::vector<Eigen::Vector3d> normals = normalModes(cloud, std::max<std::size_t>(1, maxCount));
+  if (const auto end = freeEnd(cloud, spread, normals)) normals.push_back(*end);
+  for (const auto& n : normals) {
+    const Eigen::Vector3d point = bodyDepthPoint(cloud, sel, mean, n);
+    out.push_back(orientGrasp(spread, proudSpread(cloud, spread, point, n), sel.size(), point, n, params, current));
+  }
   return out;
 }
 

@@ -33,6 +33,8 @@ constexpr double kShortApproach = 0.03;
 // that is narrower than the hand's full opening: fully open fingers may strike what stands
 // around a part (the frame above a drawer's handle, the front behind it).
 constexpr double kShapeRadius = 0.03, kShapeRoom = 0.008, kHandOpening = 0.08;
+// A grasp point this close (m) to one whose hold moved nothing is on the same face.
+constexpr double kSameFace = 0.03;
 
 } // namespace
 
@@ -43,8 +45,16 @@ bool PrimitiveSkills::inWorkspace(const Eigen::Vector3d& q) const {
   return (q.array() >= p_.workspaceMin.array()).all() && (q.array() <= p_.workspaceMax.array()).all();
 }
 
+void PrimitiveSkills::noteDeadFace() {
+  if (arm_.holding() && pulledInVain_ && !movedWhileHeld_ && lastGrasp_)
+    deadFaces_.emplace_back(lastGrasp_->point, lastGrasp_->normal);
+  pulledInVain_ = movedWhileHeld_ = false;
+}
+
 bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string& note,
                                std::optional<GraspChoice>& chosen) {
+  noteDeadFace();
+  if (!grasp) deadFaces_.clear(); // a press may have released what held the part
   if (arm_.holding()) arm_.setGripper(false);
   LocatedPart located;
   try {
@@ -74,6 +84,14 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
     note = e.what();
     return false;
   }
+  // A face whose hold moved nothing, though pulled, is tried after the part's other faces: the
+  // part's free direction lies elsewhere (a pen's cap held by its side pulls only sideways).
+  const auto dead = [&](const GraspChoice& c) {
+    return std::any_of(deadFaces_.begin(), deadFaces_.end(), [&](const auto& f) {
+      return (c.point - f.first).norm() < kSameFace && c.normal.dot(f.second) > std::cos(M_PI / 9);
+    });
+  };
+  if (grasp) std::stable_partition(candidates.begin(), candidates.end(), [&](const auto& c) { return !dead(c); });
   // A hand turned well away from how it last closed on a part (a dial turned twice, let go and
   // grasped again) first tries each face of a round part with its wrist brought back toward the
   // middle of its roll, which leaves it room to turn on; where that pre-grasp is not reached,
@@ -214,6 +232,7 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
     arm_.setGripper(false);
     arm_.moveTo(pre, p_.motionSeconds);
   }
+  deadFaces_.emplace_back(g.point, g.normal); // the next grasp tries another face first
   return false;
 }
 
@@ -367,6 +386,7 @@ bool PrimitiveSkills::execute(Skill skill, const SkillCall& call, std::string& n
   case Skill::Grasp: return approach(call.part, true, note, chosen);
   case Skill::Touch: return approach(call.part, false, note, chosen);
   case Skill::Release: {
+    noteDeadFace();
     arm_.setGripper(false);
     const Pose back = backedOff(arm_.endEffector(), p_.approachDistance);
     if (!inWorkspace(back.position)) {
@@ -377,13 +397,25 @@ bool PrimitiveSkills::execute(Skill skill, const SkillCall& call, std::string& n
     note = m.reached ? "released and backed off" : "released; back-off blocked: " + m.note;
     return m.reached;
   }
-  case Skill::Push: return translate(Eigen::Vector3d::UnitZ(), note);
-  case Skill::Pull: return translate(-Eigen::Vector3d::UnitZ(), note);
-  case Skill::Move: return translate(Eigen::Vector3d(0, call.flag ? 1.0 : -1.0, 0), note);
-  case Skill::Rotate:
+  case Skill::Push:
+  case Skill::Pull:
+  case Skill::Move:
+  case Skill::Rotate: {
+    bool moved = false;
+    if (skill == Skill::Push) moved = translate(Eigen::Vector3d::UnitZ(), note);
+    if (skill == Skill::Pull) moved = translate(-Eigen::Vector3d::UnitZ(), note);
+    if (skill == Skill::Move) moved = translate(Eigen::Vector3d(0, call.flag ? 1.0 : -1.0, 0), note);
     // Clockwise as seen looking along the approach axis (from the hand toward the part),
     // which is a positive turn about the gripper's z axis.
-    return rotate(call.flag ? p_.rotationStep : -p_.rotationStep, note);
+    if (skill == Skill::Rotate) moved = rotate(call.flag ? p_.rotationStep : -p_.rotationStep, note);
+    if (moved) {
+      movedWhileHeld_ = true;
+      deadFaces_.clear();
+    } else if (skill == Skill::Pull) {
+      pulledInVain_ = true;
+    }
+    return moved;
+  }
   }
   note = "unknown skill '" + call.name + "'";
   return false;

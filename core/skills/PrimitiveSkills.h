@@ -65,6 +65,8 @@ private:
   bool translate(const Eigen::Vector3d& localDir, std::string& note);
   bool rotate(double angle, std::string& note);
   bool inWorkspace(const Eigen::Vector3d& p) const;
+  /// Before the gripper opens: remembers the face of a hold that moved nothing though pulled.
+  void noteDeadFace();
 
   Arm& arm_;
   Locator locate_;
@@ -73,7 +75,12 @@ private:
   std::vector<std::string> logLines_;
   std::optional<GraspChoice> lastGrasp_;
   std::optional<Pose> heldAt_; ///< the hand when it last closed on a part
-  int line_ = 0;               ///< policy line of the call being executed
+  /// Faces a hold came from that moved nothing, though pulled (grasp point, outward normal):
+  /// the next grasps near them try the part's other faces first. Forgotten once a motion moves
+  /// or a touch presses something (a lock released).
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> deadFaces_;
+  bool pulledInVain_ = false, movedWhileHeld_ = false; ///< during the present hold
+  int line_ = 0;                                       ///< policy line of the call being executed
   std::function<bool()> cancel_;
   std::function<void(const SkillEvent&)> observer_;
 };

@@ -4,6 +4,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyFixedConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace adarpg::sim {
@@ -56,34 +57,49 @@ void GraspAssist::restoreFingerCollisions() {
 }
 
 bool GraspAssist::tryAttach() {
+  // Of the links both fingers touch, the one they squeeze: its contacts press along the line
+  // between the fingers. A fingertip resting on another link below (the pot around a lid's
+  // knob) touches it with a normal across that line, and holds nothing there.
+  const btVector3 f0 = world_.collider(arm_, fingerLinks_[0])->getWorldTransform().getOrigin();
+  const btVector3 f1 = world_.collider(arm_, fingerLinks_[1])->getWorldTransform().getOrigin();
+  const btVector3 across = (f1 - f0).length() > btScalar(1e-6) ? (f1 - f0).normalized() : btVector3(0, 1, 0);
+  const Eigen::Vector3d axis(across.x(), across.y(), across.z());
+  Body* held = nullptr;
+  int heldLink = -1;
+  double squeeze = -1;
   for (const auto& b : world_.bodies()) {
     if (b.get() == &arm_) continue;
     for (int link = -1; link < b->mb->getNumLinks(); ++link) {
-      if (!world_.touching(arm_, fingerLinks_[0], *b, link) || !world_.touching(arm_, fingerLinks_[1], *b, link))
-        continue;
-      const btTransform handCom = arm_.mb->getLink(handLink_).m_collider->getWorldTransform();
-      const btTransform objCom = link < 0 ? b->mb->getBaseWorldTransform()
-                                          : b->mb->getLink(link).m_collider->getWorldTransform();
-      const btTransform rel = handCom.inverse() * objCom;
-      assist_ = std::make_unique<btMultiBodyFixedConstraint>(arm_.mb, handLink_, b->mb, link, rel.getOrigin(),
-                                                             btVector3(0, 0, 0), rel.getBasis(),
-                                                             btMatrix3x3::getIdentity());
-      assist_->setMaxAppliedImpulse(btScalar(4 * breakForce_ * World::kTimeStep));
-      world_.addConstraint(assist_.get());
-      force_ = 0;
-      // The assist now stands for the finger contacts: the fingers stop colliding with the
-      // held link, so squeeze and constraint do not fight.
-      restoreFingerCollisions();
-      heldCollider_ = world_.collider(*b, link);
-      heldTurn_ = heldRotation(); // measured as the slip check measures it
-      for (int f : fingerLinks_) {
-        world_.collider(arm_, f)->setIgnoreCollisionCheck(heldCollider_, true);
-        heldCollider_->setIgnoreCollisionCheck(world_.collider(arm_, f), true);
+      const double s = std::min(world_.pressAlong(arm_, fingerLinks_[0], *b, link, axis),
+                                world_.pressAlong(arm_, fingerLinks_[1], *b, link, axis));
+      if (s > squeeze + 1e-3) {
+        squeeze = s;
+        held = b.get();
+        heldLink = link;
       }
-      return true;
     }
   }
-  return false;
+  if (squeeze < 0) return false;
+  const btTransform handCom = arm_.mb->getLink(handLink_).m_collider->getWorldTransform();
+  const btTransform objCom = heldLink < 0 ? held->mb->getBaseWorldTransform()
+                                          : held->mb->getLink(heldLink).m_collider->getWorldTransform();
+  const btTransform rel = handCom.inverse() * objCom;
+  assist_ = std::make_unique<btMultiBodyFixedConstraint>(arm_.mb, handLink_, held->mb, heldLink, rel.getOrigin(),
+                                                         btVector3(0, 0, 0), rel.getBasis(),
+                                                         btMatrix3x3::getIdentity());
+  assist_->setMaxAppliedImpulse(btScalar(4 * breakForce_ * World::kTimeStep));
+  world_.addConstraint(assist_.get());
+  force_ = 0;
+  // The assist now stands for the finger contacts: the fingers stop colliding with the
+  // held link, so squeeze and constraint do not fight.
+  restoreFingerCollisions();
+  heldCollider_ = world_.collider(*held, heldLink);
+  heldTurn_ = heldRotation(); // measured as the slip check measures it
+  for (int f : fingerLinks_) {
+    world_.collider(arm_, f)->setIgnoreCollisionCheck(heldCollider_, true);
+    heldCollider_->setIgnoreCollisionCheck(world_.collider(arm_, f), true);
+  }
+  return true;
 }
 
 } // namespace adarpg::sim

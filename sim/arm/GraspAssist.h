@@ -28,8 +28,9 @@ public:
   /// Filtered force the assist carries, newtons (0 when not holding).
   double force() const { return force_; }
 
-  /// Attaches to the object link both fingers touch, if any; the fingers then stop colliding
-  /// with it. Returns whether it attached.
+  /// Attaches to the object link both fingers touch, if any (of several, the one they press
+  /// most squarely along the line between them); the fingers then stop colliding with it.
+  /// Returns whether it attached.
   bool tryAttach();
   /// After a physics step: lets go when the grip slips.
   void check();

@@ -345,17 +345,24 @@ btCollisionObject* World::collider(const Body& b, int link) const {
 }
 
 bool World::touching(const Body& a, int linkA, const Body& b, int linkB) const {
+  return pressAlong(a, linkA, b, linkB, Eigen::Vector3d::UnitZ()) >= 0;
+}
+
+double World::pressAlong(const Body& a, int linkA, const Body& b, int linkB, const Eigen::Vector3d& axis) const {
   const btCollisionObject* ca = collider(a, linkA);
   const btCollisionObject* cb = collider(b, linkB);
+  const btVector3 along(btScalar(axis.x()), btScalar(axis.y()), btScalar(axis.z()));
   auto* d = world_->getDispatcher();
+  double best = -1;
   for (int i = 0; i < d->getNumManifolds(); ++i) {
     const btPersistentManifold* m = d->getManifoldByIndexInternal(i);
     const bool pair = (m->getBody0() == ca && m->getBody1() == cb) || (m->getBody0() == cb && m->getBody1() == ca);
     if (!pair) continue;
     for (int k = 0; k < m->getNumContacts(); ++k)
-      if (m->getContactPoint(k).getDistance() < btScalar(0.002)) return true;
+      if (const btManifoldPoint& c = m->getContactPoint(k); c.getDistance() < btScalar(0.002))
+        best = std::max(best, double(std::abs(c.m_normalWorldOnB.dot(along))));
   }
-  return false;
+  return best;
 }
 
 void World::addConstraint(btMultiBodyConstraint* c) { world_->addMultiBodyConstraint(c); }

@@ -93,6 +93,9 @@ public:
 
   /// True when any contact point lies between the two links' colliders.
   bool touching(const Body& a, int linkA, const Body& b, int linkB) const;
+  /// How squarely the two links press along `axis` (unit, world frame): the largest |cosine|
+  /// between it and the normal of a contact point between them, or -1 when they do not touch.
+  double pressAlong(const Body& a, int linkA, const Body& b, int linkB, const Eigen::Vector3d& axis) const;
   btCollisionObject* collider(const Body& b, int link) const;
 
   btMultiBodyDynamicsWorld& bullet() { return *world_; }
