@@ -36,12 +36,12 @@ struct ObjectRow {
   std::map<std::string, std::vector<BenchOutcome>> byVariant;
 };
 
-std::string rowName(const QString& file) {
+} // namespace
+
+std::string objectRowName(const QString& file) {
   const QFileInfo f(file);
   return (f.fileName() == "adarpg.json" ? f.dir().dirName() : f.completeBaseName()).toStdString();
 }
-
-} // namespace
 
 QStringList objectFilesIn(const QString& dir) {
   QStringList files;
@@ -86,7 +86,7 @@ int runObjectBench(const ObjectBenchOptions& o) {
   for (const QString& file : files) {
     ObjectRow& r = rows.emplace_back();
     r.file = file;
-    r.name = rowName(file);
+    r.name = objectRowName(file);
     try {
       const sim::ObjectSummary s = sim::inspectObjectFile(file.toStdString(), 0);
       r.task = s.task;

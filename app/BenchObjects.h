@@ -13,6 +13,8 @@ namespace adarpg::cli {
 
 /// The object files of `dir`: DIR/*/adarpg.json and DIR/*.json, sorted by path.
 QStringList objectFilesIn(const QString& dir);
+/// An object file's row name: its folder's name for DIR/NAME/adarpg.json, else its base name.
+std::string objectRowName(const QString& file);
 
 /// Whether the part library trains on a category (an object file's task, '_' read as a
 /// space, case ignored) and on a part kind (handle, knob, ...: a word of a library part's kind).

@@ -1,4 +1,5 @@
 #include "app/PerceptionEvalCommand.h"
+#include "app/BenchObjects.h"
 #include "app/CommandLine.h"
 
 #include "sim/SimScene.h"
@@ -12,6 +13,7 @@
 #include "core/reasoning/OfflineReasoner.h"
 
 #include <QDir>
+#include <QFileInfo>
 #include <QSaveFile>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
@@ -26,8 +28,10 @@
 namespace adarpg::cli {
 namespace {
 
-Mask truthMask(const Frame& f, const std::string& link) {
-  const std::int32_t id = f.linkIdOf("/" + link);
+/// The camera's pixels of one part: `label` is the part's label within its object (a link, or
+/// "<link>:<region>" for a region of it such as a drawer's handle).
+Mask truthMask(const Frame& f, const std::string& label) {
+  const std::int32_t id = f.linkIdOf("/" + label);
   Mask m;
   m.width = f.width;
   m.height = f.height;
@@ -119,13 +123,18 @@ void dumpRegions(const QString& dir, const std::string& name, const Frame& f, co
     }
   // Beside it, every region's measured attributes and its score for the description.
   const PartQuery q = parsePartQuery(text);
-  QByteArray table = "id pixels x0 y0 x1 y1 r g b zmin zmax extent elongation verticality radial standoff score\n";
-  for (const auto& r : map.regions)
-    table += QString::asprintf("%d %zu %d %d %d %d %.3f %.3f %.3f %.3f %.3f %.3f %.2f %.2f %.3f %.3f %.3f\n", r.id,
-                               r.pixels, r.x0, r.y0, r.x1, r.y1, r.meanRgb.x(), r.meanRgb.y(), r.meanRgb.z(), r.zMin,
-                               r.zMax, r.extent, r.elongation, r.verticality, r.radial, r.standoff,
-                               scorePartRegion(q, r, map))
+  const std::vector<double> scores = scorePartRegions(q, map);
+  QByteArray table =
+      "id pixels x0 y0 x1 y1 r g b zmin zmax extent elongation verticality radial standoff score host assembly\n";
+  for (const auto& r : map.regions) {
+    QString pieces;
+    for (std::size_t k = 1; k < r.assembly.size(); ++k) pieces += (k > 1 ? "," : "") + QString::number(r.assembly[k]);
+    table += QString::asprintf("%d %zu %d %d %d %d %.3f %.3f %.3f %.3f %.3f %.3f %.2f %.2f %.3f %.3f %.3f %d %s\n",
+                               r.id, r.pixels, r.x0, r.y0, r.x1, r.y1, r.meanRgb.x(), r.meanRgb.y(), r.meanRgb.z(),
+                               r.zMin, r.zMax, r.extent, r.elongation, r.verticality, r.radial, r.standoff,
+                               scores[std::size_t(r.id)], r.host, pieces.isEmpty() ? "-" : qPrintable(pieces))
                  .toUtf8();
+  }
   QSaveFile tableOut(dir + "/" + QString::fromStdString(name) + "_regions.txt");
   if (!tableOut.open(QIODevice::WriteOnly) || tableOut.write(table) != table.size() || !tableOut.commit())
     throw Error("eval", "cannot write " + tableOut.fileName().toStdString());
@@ -155,10 +164,18 @@ struct LaterPart {
   }
 };
 
-std::vector<std::string> taskList(const QString& arg) {
+/// One row of the evaluation: a built-in task, or an object file from disk (named by its folder).
+struct EvalRow {
+  std::string name, task, objectFile;
+};
+
+std::vector<EvalRow> taskList(const QString& arg) {
   const auto& all = sim::simulatedTasks();
-  if (arg == "all") return all;
-  std::vector<std::string> out;
+  std::vector<EvalRow> out;
+  if (arg == "all") {
+    for (const auto& t : all) out.push_back({t, t, {}});
+    return out;
+  }
   for (const QString& t : arg.split(',', Qt::SkipEmptyParts)) {
     const std::string name = t.trimmed().toStdString();
     if (std::find(all.begin(), all.end(), name) == all.end()) {
@@ -166,9 +183,26 @@ std::vector<std::string> taskList(const QString& arg) {
       for (const auto& a : all) known += (known.empty() ? "" : ", ") + a;
       throw Error("config", "--tasks: '" + name + "' is not a simulated task (" + known + ")");
     }
-    out.push_back(name);
+    out.push_back({name, name, {}});
   }
   if (out.empty()) throw Error("config", "--tasks names no task");
+  return out;
+}
+
+/// The rows of --object FILE or --objects DIR.
+std::vector<EvalRow> objectRows(const QString& file, const QString& dir) {
+  QStringList files;
+  if (!file.isEmpty()) {
+    if (!QFileInfo(file).isFile()) throw Error("config", "--object " + file.toStdString() + " is not a file");
+    files << QFileInfo(file).absoluteFilePath();
+  } else {
+    if (!QFileInfo(dir).isDir()) throw Error("config", "--objects " + dir.toStdString() + " is not a folder");
+    files = objectFilesIn(dir);
+    if (files.isEmpty())
+      throw Error("config", "no object file in " + dir.toStdString() + " (looked for */adarpg.json and *.json)");
+  }
+  std::vector<EvalRow> out;
+  for (const QString& f : files) out.push_back({objectRowName(f), {}, f.toStdString()});
   return out;
 }
 
@@ -179,6 +213,8 @@ int runPerceptionEval(const QStringList& args) {
   p.setApplicationDescription("Mask IoU of a grounder and segmenter against the simulator's target-part masks.");
   p.addOptions(
       {{"tasks", "all, or a comma-separated list of tasks.", "T", "all"},
+       {"object", "Evaluate this object file (docs/objects.md) instead of the built-in tasks.", "FILE"},
+       {"objects", "Evaluate every object file in this folder (DIR/*/adarpg.json, DIR/*.json), one row each.", "DIR"},
        {"scenes", "Scenes (seeds) per task.", "N", "30"},
        {"first-seed", "First seed; held-out scenes start at 1000.", "S", "1000"},
        {"grounder", "embedded, oracle, torchscript or http.", "G", "embedded"},
@@ -203,7 +239,11 @@ int runPerceptionEval(const QStringList& args) {
   if (!ok2 || firstSeed < 0) return usageError("--first-seed must be a non-negative integer");
   if (!ok3 || threads < 1) return usageError("--threads must be a positive integer");
   try {
-    const std::vector<std::string> tasks = taskList(p.value("tasks"));
+    if ((p.isSet("object") || p.isSet("objects")) && (p.isSet("tasks") || (p.isSet("object") && p.isSet("objects"))))
+      return usageError("--tasks, --object and --objects exclude one another");
+    const std::vector<EvalRow> rows = p.isSet("object") || p.isSet("objects")
+                                          ? objectRows(p.value("object"), p.value("objects"))
+                                          : taskList(p.value("tasks"));
     cv::setNumThreads(threads);
     BackendChoice choice;
     choice.grounder = p.value("grounder").toStdString();
@@ -217,20 +257,30 @@ int runPerceptionEval(const QStringList& args) {
     nlohmann::json perTask = nlohmann::json::object();
     std::vector<double> totals;
     double groundSum = 0, segmentSum = 0, liftSum = 0;
-    for (const auto& task : tasks) {
+    for (const EvalRow& row : rows) {
+      const std::string& task = row.name;
       double iouSum = 0, genericSum = 0, minIou = 1;
       nlohmann::json below = nlohmann::json::array();
       // The parts after the first (the microwave's button, the safe's knob), grounded from the
       // text the policy code passes to grasp_part / touch_part ("the button"), in the same view.
       std::map<std::string, LaterPart> later; // by link
       for (int s = firstSeed; s < firstSeed + scenes; ++s) {
-        sim::SimScene scene(task, std::uint64_t(s));
+        sim::SceneOptions options;
+        options.objectFile = row.objectFile;
+        sim::SimScene scene(row.task, std::uint64_t(s), options);
         const Frame f = scene.camera().capture();
         const auto parts = scene.object().parts();
-        reasoner.setScene(scene.task(), scene.declaredParts());
-        backends.grounder->setDeclaredParts(scene.declaredParts());
-        if (parts.empty()) throw Error("eval", "task '" + task + "' declares no functional part");
-        const Mask truth = truthMask(f, parts.front().link);
+        const std::vector<DeclaredPart> declared = scene.declaredParts();
+        reasoner.setScene(scene.task(), declared);
+        backends.grounder->setDeclaredParts(declared);
+        if (parts.empty() || declared.empty()) throw Error("eval", "'" + task + "' declares no functional part");
+        // A task's truth is its first part; an object file's the part its instruction names
+        // (the one the reasoner describes), or that part's region when it declares one.
+        const DeclaredPart& target = row.objectFile.empty()
+                                         ? declared.front()
+                                         : declared[std::size_t(
+                                               std::max(0, OfflineReasoner::namedPart(scene.instruction(), declared)))];
+        const Mask truth = truthMask(f, partLabel(target.link, target.region));
         if (truth.count() == 0)
           throw Error("eval", task + " seed " + std::to_string(s) + ": the target part is not visible");
         const std::string text = p.isSet("prompt") ? p.value("prompt").toStdString()
@@ -248,7 +298,7 @@ int runPerceptionEval(const QStringList& args) {
           if (choice.grounder == "embedded") dumpRegions(dump, task + "_" + std::to_string(s), f, text);
         }
         const std::string policy = reasoner.writePolicy(scene.instruction(), {text, {}}).code;
-        for (std::size_t k = 1; k < parts.size(); ++k) {
+        for (std::size_t k = 1; row.objectFile.empty() && k < parts.size(); ++k) {
           const std::string laterText = policyPartText(parts[k]);
           // Only the parts the policy code grounds by that text (not the pot's fixed handles).
           if (policy.find('"' + laterText + '"') == std::string::npos) continue;

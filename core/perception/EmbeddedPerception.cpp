@@ -59,7 +59,8 @@ std::vector<Box> EmbeddedGrounder::ground(const Frame& frame, const std::string&
   const auto map = cache_->regionsOf(frame);
   const PartQuery q = parsePartQuery(text);
   std::vector<std::pair<double, const PartRegion*>> scored;
-  for (const auto& r : map->regions) scored.emplace_back(scorePartRegion(q, r, *map), &r);
+  const std::vector<double> scores = scorePartRegions(q, *map);
+  for (const auto& r : map->regions) scored.emplace_back(scores[std::size_t(r.id)], &r);
   std::sort(scored.begin(), scored.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
   // A part one grasps on a surface is all of what stands out there with the best piece: the
   // box takes the whole assembly (a lever with its stem and base plate).
@@ -130,6 +131,15 @@ Mask EmbeddedSegmenter::segment(const Frame& frame, const Box& box) {
       const double s = iou(u, pb);
       if (s > seedIou + 0.02) chosen[std::size_t(r.id)] = 1, joined = u, seedIou = s, grew = true;
     }
+  }
+  // What is mounted on the mask's regions within the box belongs to it: a knob on a lid, a
+  // button's printed centre (each such region's surrounding surface is a chosen region).
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (const auto& r : map->regions)
+      if (!chosen[std::size_t(r.id)] && r.host >= 0 && chosen[std::size_t(r.host)] &&
+          inside[std::size_t(r.id)] >= 0.9 * double(r.pixels))
+        chosen[std::size_t(r.id)] = 1, grew = true;
   }
   for (int v = pb.y0; v < pb.y1; ++v)
     for (int u = pb.x0; u < pb.x1; ++u) {

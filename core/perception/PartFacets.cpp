@@ -152,11 +152,25 @@ Borders facetBorders(const Frame& f, const PixelGeometry& g, const Facets& facet
             ++b.concave;
           else
             ++b.smooth;
+          // A step between parallel surfaces, too low for a depth jump: the offset between the
+          // two tangent planes, (x_a - x_e) . (n_a + n_e) / 2, which bending alone leaves at
+          // about zero (a crease or a curve is symmetric in it) and a raised rim does not.
+          const float stepMin = std::max(prm.stepMetres, g.cam[i].z() / float(f.K.fx));
+          if (na.dot(ne) > std::cos(prm.stepParallelDeg * float(M_PI) / 180.f)) {
+            const float h = 0.5f * d.dot(na + ne);
+            if (std::abs(h) > stepMin) ++((h > 0) == (facetOf[i] == key.first) ? b.firstRaised : b.secondRaised);
+          }
           break;
         }
       }
     }
   return borders;
+}
+
+bool raisedPiece(const Border& b, std::size_t firstPixels, std::size_t secondPixels, const PartRegionParams& prm) {
+  const std::size_t judged = b.convex + b.concave + b.smooth;
+  const std::size_t raised = firstPixels < secondPixels ? b.firstRaised : b.secondRaised;
+  return judged >= 3 && double(raised) > prm.raisedShare * double(judged);
 }
 
 void mergeFacetsOfOneColour(const std::vector<FacetStats>& fs, const Borders& borders, const PartRegionParams& prm,
@@ -168,6 +182,7 @@ void mergeFacetsOfOneColour(const std::vector<FacetStats>& fs, const Borders& bo
     // handle on a grey door): such facets stay apart here; 2b joins a part's own pieces.
     const std::size_t judged = b.convex + b.concave + b.smooth;
     if (judged >= 3 && double(b.concave) > prm.concaveShare * double(judged)) continue;
+    if (raisedPiece(b, fs[key.first].n, fs[key.second].n, prm)) continue;
     const Eigen::Vector3f a = fs[key.first].rgb / float(fs[key.first].n),
                           c = fs[key.second].rgb / float(fs[key.second].n);
     if (colourAngle(a, c) < mergeLim && ratio(a.sum(), c.sum()) < prm.mergeBrightness) uf.unite(key.first, key.second);
@@ -212,7 +227,7 @@ void joinFacesOfOnePart(const std::vector<FacetStats>& fs, const Borders& border
     std::map<std::pair<int, int>, Border> groupBorders;
     for (const auto& [key, b] : borders) {
       const int ga = uf.find(key.first), gb = uf.find(key.second);
-      if (ga != gb) groupBorders[std::minmax(ga, gb)].add(b);
+      if (ga != gb) groupBorders[std::minmax(ga, gb)].add(ga < gb ? b : b.flipped());
     }
     for (const auto& [key, b] : groupBorders) {
       const std::size_t judged = b.convex + b.concave + b.smooth;
@@ -234,6 +249,7 @@ void joinFacesOfOnePart(const std::vector<FacetStats>& fs, const Borders& border
                               std::max(1.f, std::min(countSum[key.first], countSum[key.second]));
       const bool attached = chroma <= prm.attachedChromaDeg && (coloured || sizeRatio <= prm.greyPieceRatio);
       if (!faces && !attached) continue;
+      if (raisedPiece(b, std::size_t(countSum[key.first]), std::size_t(countSum[key.second]), prm)) continue;
       uf.unite(key.first, key.second);
       joined = true;
     }

@@ -22,6 +22,10 @@ const std::map<std::string, Cues>& lexicon() {
       {"above", {C::Top}},
       {"over", {C::Top}},
       {"atop", {C::Top}},
+      {"left", {C::Left}},
+      {"leftmost", {C::Left}},
+      {"right", {C::Right}},
+      {"rightmost", {C::Right}},
       {"bottom", {C::Bottom}},
       {"lower", {C::Bottom}},
       {"lowest", {C::Bottom}},
@@ -40,8 +44,8 @@ const std::map<std::string, Cues>& lexicon() {
       {"stem", {C::Elongated}},
       {"knob", {C::Compact, C::Mounted}},
       {"cap", {C::Compact}},
-      {"button", {C::Compact, C::Small}},
-      {"switch", {C::Compact, C::Small}},
+      {"button", {C::Compact, C::Small, C::Raised}},
+      {"switch", {C::Compact, C::Small, C::Raised}},
       {"dial", {C::Compact, C::Mounted}},
       {"plug", {C::Compact}},
       {"stopper", {C::Compact}},
@@ -98,6 +102,13 @@ const std::set<std::string>& partNouns() {
   return s;
 }
 const std::set<std::string> kLargeParts = {"door", "drawer", "lid"};
+/// What a part noun says of the part when it is the target: a lid closes the object from above
+/// and is much of its top; a drawer runs across the front, and so does the handle it is pulled by.
+const std::map<std::string, std::vector<PartCue>> kHeadCues = {{"lid", {PartCue::Top, PartCue::Large}},
+                                                               {"drawer", {PartCue::Horizontal}}};
+constexpr float kPartStandoff = 0.005f; // a region standing this far out of its surface is a part...
+constexpr float kHandleReach = 0.06f;   // ... up to a handle's depth
+constexpr double kRivalMargin = 0.5;    // regions scoring within this of the best are its rivals for left and right
 const std::set<std::string> kNegators = {"not", "ignore", "except", "instead", "excluding", "avoid", "never", "nor"};
 const std::set<std::string> kPrepositions = {"of",         "on",     "at",     "in",   "to",    "from",   "with",
                                              "near",       "beside", "behind", "than", "below", "under",  "beneath",
@@ -105,7 +116,8 @@ const std::set<std::string> kPrepositions = {"of",         "on",     "at",     "
 const std::set<std::string> kClauseStarts = {"that", "which", "who", "it", "and"};
 const std::set<std::string> kDeterminers = {"the", "a", "an", "this", "its", "is"};
 
-bool isHeight(PartCue c) { return c == PartCue::Top || c == PartCue::Bottom; }
+bool isSide(PartCue c) { return c == PartCue::Left || c == PartCue::Right; }
+bool isHeight(PartCue c) { return c == PartCue::Top || c == PartCue::Bottom || isSide(c); }
 bool isSentenceEnd(const std::string& t) { return t == "." || t == ";" || t == "!" || t == "?"; }
 bool isClauseEnd(const std::string& t) { return t == "," || t == ":" || isSentenceEnd(t); }
 
@@ -182,6 +194,8 @@ double rankScore(const PartRegionMap& map, const PartRegion& r, bool top) {
   int better = 0;
   for (const auto& o : map.regions) {
     if (o.id == r.id || o.pixels < 40) continue;
+    // What is mounted on it (a knob on a lid) is no higher part than itself.
+    if (o.host == r.id) continue;
     // Heights within 3 mm are a tie: a handle's edge pixels on the lid are no higher part.
     if (top ? o.zTop > r.zTop + 0.003f : (o.id != map.bodyRegion && o.zMedian < r.zMedian - 0.003f)) ++better;
   }
@@ -205,6 +219,10 @@ double cueScore(PartCue c, const PartRegion& r, const PartRegionMap& map) {
   case PartCue::Body: return r.id == map.bodyRegion ? 1.0 : 0.0;
   case PartCue::Protruding: return map.objectRadius > 0 ? clamp01(r.radial / map.objectRadius) : 0.0;
   case PartCue::Mounted: return clamp01(r.standoff / 0.025);
+  // A button stands out of its panel, if only by a millimetre; a printed icon beside it does not.
+  case PartCue::Raised: return clamp01((r.standoff - 0.0003) / 0.0007);
+  case PartCue::Left:
+  case PartCue::Right: return 0.0; // ranked among the rivals only (scorePartRegions)
   case PartCue::Vertical: return r.verticality;
   case PartCue::Horizontal: return 1.0 - r.verticality;
   default: return colourMatches(c, r.meanRgb) ? 1.0 : 0.0;
@@ -224,6 +242,9 @@ double weight(PartCue c) {
   case PartCue::Vertical:
   case PartCue::Horizontal: return 0.5;
   case PartCue::Mounted: return 1.0;
+  case PartCue::Raised: return 0.5;
+  case PartCue::Left:
+  case PartCue::Right: return 1.5;
   default: return 1.5; // colour words are the most specific thing a description says
   }
 }
@@ -231,10 +252,10 @@ double weight(PartCue c) {
 } // namespace
 
 const char* toString(PartCue c) {
-  static const char* names[] = {"top",    "bottom",     "elongated", "compact",    "small",   "large",
-                                "body",   "protruding", "vertical",  "horizontal", "mounted", "red",
-                                "orange", "yellow",     "green",     "blue",       "purple",  "white",
-                                "black",  "grey",       "dark",      "bright"};
+  static const char* names[] = {"top",        "bottom",   "elongated",  "compact", "small",  "large",  "body",
+                                "protruding", "vertical", "horizontal", "mounted", "raised", "left",   "right",
+                                "red",        "orange",   "yellow",     "green",   "blue",   "purple", "white",
+                                "black",      "grey",     "dark",       "bright"};
   return names[static_cast<int>(c)];
 }
 
@@ -258,6 +279,8 @@ PartQuery parsePartQuery(const std::string& description) {
   } else {
     q.head = t[head];
     addCues(q.head, false, false, q);
+    if (auto it = kHeadCues.find(q.head); it != kHeadCues.end())
+      q.positive.insert(q.positive.end(), it->second.begin(), it->second.end());
     for (std::size_t i = head; i-- > 0 && !kDeterminers.count(t[i]) && !isClauseEnd(t[i]);)
       if (!partNouns().count(t[i])) addCues(t[i], false, false, q); // "the upper lid handle"
     bool negated = false, reference = false, mounted = false, onBody = false;
@@ -300,25 +323,91 @@ PartQuery parsePartQuery(const std::string& description) {
   return q;
 }
 
-double scorePartRegion(const PartQuery& q, const PartRegion& r, const PartRegionMap& map) {
-  std::size_t total = 0;
-  for (const auto& o : map.regions) total += o.pixels;
+namespace {
+
+bool isPlace(PartCue c) { return isHeight(c); }
+
+/// Left and right rank a region among its rivals; so do heights for a large part ("the top
+/// drawer" is the highest of the drawers, not the cabinet's top panel), while "the cap on top"
+/// of a bottle is the highest thing in view.
+bool rankedAmongRivals(const PartQuery& q, PartCue c) {
+  return isSide(c) || (isHeight(c) && kLargeParts.count(q.head) > 0);
+}
+
+/// The score of a region for the cues that describe it alone (not its place among others).
+double ownScore(const PartQuery& q, const PartRegion& r, const PartRegionMap& map, std::size_t total) {
   const double frac = double(r.pixels) / double(std::max<std::size_t>(1, total));
   if (q.generic()) return frac; // nothing asked for: the most visible region
   double s = 0;
-  for (PartCue c : q.positive) s += weight(c) * cueScore(c, r, map);
-  for (PartCue c : q.negative) s -= weight(c) * cueScore(c, r, map);
+  for (PartCue c : q.positive)
+    if (!isPlace(c) || !rankedAmongRivals(q, c)) s += weight(c) * cueScore(c, r, map);
+  for (PartCue c : q.negative)
+    if (!isPlace(c) || !rankedAmongRivals(q, c)) s -= weight(c) * cueScore(c, r, map);
   // A named part is a part, not the whole object; specks (slivers along a seam: few pixels,
   // drawn out) are no parts at all. A small round blob is: a microwave's release button,
   // 3 cm across, covers about 700 pixels, 0.4% of the object.
   if (!q.head.empty() && r.id != map.bodyRegion) s += 0.3;
-  const bool few = double(r.pixels) < std::max(40.0, 0.005 * double(total));
+  // What stands a handle's depth out of its surface is no seam, however few of the object's
+  // pixels it covers (a drawer's handle on a large cabinet); a strip far in front of the
+  // surface it is measured against (an edge seen over the tray below it) may still be one.
+  const bool standsOut = r.standoff >= kPartStandoff && r.standoff <= kHandleReach;
+  const bool few = double(r.pixels) < std::max(40.0, 0.005 * double(total)) && !standsOut;
   if (r.pixels < 40 || (few && r.elongation > 2.0)) s -= 2.0;
   // A hand-sized part is no longer than about 30 cm.
   if (!q.head.empty() && !kLargeParts.count(q.head)) s -= 2.0 * clamp01((r.extent - 0.3) / 0.15);
   // ... and stands clear of the table: what rests on it is a body, a base or a tray.
   if (!q.head.empty() && !kLargeParts.count(q.head)) s -= 1.5 * (1.0 - clamp01((r.zLow - 0.005) / 0.01));
   return s;
+}
+
+/// Whether o comes before r in the order a place word names (higher, lower, further left or
+/// right as the camera sees it); heights within 3 mm and positions within 2 pixels are a tie.
+bool before(PartCue c, const PartRegion& o, const PartRegion& r, const PartRegionMap& map) {
+  const double u = 0.5 * (r.x0 + r.x1), ou = 0.5 * (o.x0 + o.x1);
+  switch (c) {
+  case PartCue::Top: return o.zTop > r.zTop + 0.003f;
+  case PartCue::Bottom: return o.id != map.bodyRegion && o.zMedian < r.zMedian - 0.003f;
+  case PartCue::Left: return ou < u - 2.0;
+  default: return ou > u + 2.0;
+  }
+}
+
+/// A place word ranks a region among its rivals only, the regions that match the rest of the
+/// description about as well as the best one: "the right drawer" is the rightmost of the
+/// drawers' handles, not the rightmost thing in view. 1 for the first, 1/2 for the second ...;
+/// 0 for a region that is no rival. Its own pieces (its assembly, what is mounted on it) do
+/// not come before it.
+double rivalRank(PartCue c, const PartRegion& r, const PartRegionMap& map, const std::vector<double>& own, double best) {
+  if (own[std::size_t(r.id)] < best - kRivalMargin) return 0.0;
+  int better = 0;
+  for (const auto& o : map.regions) {
+    if (o.id == r.id || own[std::size_t(o.id)] < best - kRivalMargin || o.host == r.id) continue;
+    if (std::find(r.assembly.begin(), r.assembly.end(), o.id) != r.assembly.end()) continue;
+    if (before(c, o, r, map)) ++better;
+  }
+  return std::pow(0.5, better);
+}
+
+} // namespace
+
+std::vector<double> scorePartRegions(const PartQuery& q, const PartRegionMap& map) {
+  std::size_t total = 0;
+  for (const auto& o : map.regions) total += o.pixels;
+  std::vector<double> s(map.regions.size());
+  double best = -1e9;
+  for (const auto& r : map.regions) best = std::max(best, s[std::size_t(r.id)] = ownScore(q, r, map, total));
+  const std::vector<double> own = s;
+  for (const auto& r : map.regions) {
+    for (PartCue c : q.positive)
+      if (isPlace(c) && rankedAmongRivals(q, c)) s[std::size_t(r.id)] += weight(c) * rivalRank(c, r, map, own, best);
+    for (PartCue c : q.negative)
+      if (isPlace(c) && rankedAmongRivals(q, c)) s[std::size_t(r.id)] -= weight(c) * rivalRank(c, r, map, own, best);
+  }
+  return s;
+}
+
+double scorePartRegion(const PartQuery& q, const PartRegion& r, const PartRegionMap& map) {
+  return scorePartRegions(q, map)[std::size_t(r.id)];
 }
 
 } // namespace adarpg

@@ -35,6 +35,9 @@ enum class PartCue {
   Vertical,
   Horizontal,
   Mounted,
+  Raised,
+  Left,
+  Right,
   Red,
   Orange,
   Yellow,
@@ -61,5 +64,7 @@ PartQuery parsePartQuery(const std::string& description);
 
 /// How well `region` matches `query` (higher is better; comparable within one frame).
 double scorePartRegion(const PartQuery& query, const PartRegion& region, const PartRegionMap& map);
+/// Every region's score, by region id (one pass: a place word ranks each region among the others).
+std::vector<double> scorePartRegions(const PartQuery& query, const PartRegionMap& map);
 
 } // namespace adarpg

@@ -72,8 +72,18 @@ struct FacetStats {
 struct Border {
   std::size_t pairs = 0, jumps = 0;
   std::size_t convex = 0, concave = 0, smooth = 0; // pairs whose surfaces could be compared
+  /// Of the compared pairs, those where the first (second) facet's surface stands in front of
+  /// the other's, parallel to it, by a step too low for a depth jump (a button's rim).
+  std::size_t firstRaised = 0, secondRaised = 0;
   void add(const Border& o) {
     pairs += o.pairs, jumps += o.jumps, convex += o.convex, concave += o.concave, smooth += o.smooth;
+    firstRaised += o.firstRaised, secondRaised += o.secondRaised;
+  }
+  /// The same border seen from the other side (first and second swapped).
+  Border flipped() const {
+    Border b = *this;
+    std::swap(b.firstRaised, b.secondRaised);
+    return b;
   }
 };
 
@@ -101,7 +111,10 @@ void keepEdgePixelsOnTheirSurface(const Frame& f, const PixelGeometry& g, Facets
 /// Step 2: facet sizes and colours (from their interiors), and the borders between facets.
 std::vector<FacetStats> facetColours(const Frame& f, const Facets& facets);
 Borders facetBorders(const Frame& f, const PixelGeometry& g, const Facets& facets, const PartRegionParams& prm);
-/// Facets of one colour that touch without a depth jump or a concave seam are one part.
+/// Whether the smaller of two facets (or groups) stands in front of the larger along most of
+/// their border, by a step too low for a depth jump: a button or a rim raised out of its surface.
+bool raisedPiece(const Border& b, std::size_t firstPixels, std::size_t secondPixels, const PartRegionParams& prm);
+/// Facets of one colour that touch without a depth jump, a concave seam or a raised step are one part.
 void mergeFacetsOfOneColour(const std::vector<FacetStats>& fs, const Borders& borders, const PartRegionParams& prm,
                             UnionFind& uf);
 /// Groups too small to be parts join the neighbour they border most.

@@ -105,6 +105,7 @@ constexpr float kPieceStandoff = 0.0015f;  // a piece stands at least this far o
                                            // seen partly by its rim: a median of about 2 mm), no
                                            // farther than the region, between it and the surface
 constexpr float kPieceExtent = 0.12f;      // and is small, no larger than the region itself
+constexpr int kTouchReach = 2;             // pieces this many pixels apart touch
 constexpr float kPieceGrey = 0.25f;        // and of its finish: both grey (saturation below this)...
 constexpr float kPieceChromaDeg = 3.f;     // ... or of one hue
 
@@ -123,18 +124,20 @@ void measureStandoff(const Frame& f, const PixelGeometry& g, const std::vector<s
   constexpr int kRing = 4;
   const int nr = int(out.regions.size());
   const Eigen::Vector3f eye = f.T_world_cam.translation().cast<float>();
-  // Which regions touch.
+  // Which regions touch, or nearly: within kTouchReach pixels (the seam between a handle's bar
+  // and its post can be a line of the surface behind, handed to it as edge pixels).
   std::vector<std::vector<std::uint8_t>> touches(static_cast<std::size_t>(nr),
                                                  std::vector<std::uint8_t>(std::size_t(nr), 0));
   for (int v = 0; v < f.height; ++v)
     for (int u = 0; u < f.width; ++u) {
-      const std::size_t i = std::size_t(v) * f.width + u;
-      const int l = out.label[i];
+      const int l = out.label[std::size_t(v) * f.width + u];
       if (l < 0) continue;
-      for (std::size_t j : {u + 1 < f.width ? i + 1 : i, v + 1 < f.height ? i + f.width : i}) {
-        const int m = out.label[j];
-        if (m >= 0 && m != l) touches[std::size_t(l)][std::size_t(m)] = touches[std::size_t(m)][std::size_t(l)] = 1;
-      }
+      for (int dv = 0; dv <= kTouchReach; ++dv)
+        for (int du = -kTouchReach; du <= kTouchReach; ++du) {
+          if ((dv == 0 && du <= 0) || u + du < 0 || u + du >= f.width || v + dv >= f.height) continue;
+          const int m = out.label[std::size_t(v + dv) * f.width + u + du];
+          if (m >= 0 && m != l) touches[std::size_t(l)][std::size_t(m)] = touches[std::size_t(m)][std::size_t(l)] = 1;
+        }
     }
   // Median signed distance of a region's points in front of a plane.
   auto medianAbove = [&](int region, const Eigen::Vector3f& c, const Eigen::Vector3f& nrm) {

@@ -116,21 +116,25 @@ const char kSceneEnd[] = "# --- end of scene ---";
 
 int OfflineReasoner::namedPart(const std::string& instruction, const std::vector<DeclaredPart>& parts) {
   if (parts.empty()) return -1;
-  const std::string w = words(instruction);
   int best = 0;
   std::size_t bestLength = 0;
   for (std::size_t i = 0; i < parts.size(); ++i) {
-    std::vector<std::string> phrases = parts[i].aliases;
-    phrases.push_back(parts[i].name);
-    phrases.push_back(parts[i].kind);
-    for (const auto& p : phrases) {
-      const std::string pw = words(p);
-      if (pw.size() <= 2 || pw.size() <= bestLength) continue;
-      if (w.find(pw) != std::string::npos) {
-        best = int(i);
-        bestLength = pw.size();
-      }
-    }
+    const std::size_t length = words(namingPhrase(instruction, parts[i])).size();
+    if (length > 2 && length > bestLength) best = int(i), bestLength = length;
+  }
+  return best;
+}
+
+std::string OfflineReasoner::namingPhrase(const std::string& instruction, const DeclaredPart& part) {
+  const std::string w = words(instruction);
+  std::vector<std::string> phrases = part.aliases;
+  phrases.push_back(part.name);
+  phrases.push_back(part.kind);
+  std::string best;
+  std::size_t bestLength = 0;
+  for (const auto& p : phrases) {
+    const std::string pw = words(p);
+    if (pw.size() > 2 && pw.size() > bestLength && w.find(pw) != std::string::npos) best = p, bestLength = pw.size();
   }
   return best;
 }
@@ -174,7 +178,15 @@ PartDescription OfflineReasoner::describePart(const Frame&, const std::string& i
   // part it recognises), then the others that may hold its mechanism.
   const DeclaredPart& p = parts_[std::size_t(k)];
   const std::string label = partLabel(p);
-  std::string text = "The functional part is the " + label;
+  // By the words the instruction used when they say more than its name ("the top drawer"),
+  // and by the other words a person uses for it, which may tell it from its neighbours.
+  const std::string said = namingPhrase(instruction, p);
+  const std::string called = said.size() > label.size() && said != p.kind ? said : label;
+  std::string text = "The functional part is the " + called;
+  std::string also;
+  for (const std::string& a : p.aliases)
+    if (words(a) != words(called) && words(a) != words(p.kind)) also += (also.empty() ? "the " : " or the ") + a;
+  if (!also.empty()) text += ", also called " + also + (label != p.kind ? "" : ",");
   if (label != p.kind) text += ", a " + p.kind + ",";
   text += " of the object in front of the robot arm, not the object's body or the table.";
   std::string others;

@@ -26,6 +26,9 @@ public:
   /// The declared part an instruction names: the one with the longest name, alias or kind
   /// found in it as whole words (its earliest declared on a tie), else the first; -1 for none.
   static int namedPart(const std::string& instruction, const std::vector<DeclaredPart>& parts);
+  /// The words the instruction names the part by: that longest name, alias or kind as it is
+  /// declared; empty when the instruction holds none of them.
+  static std::string namingPhrase(const std::string& instruction, const DeclaredPart& part);
   /// What the policy and the description call a part: its name, else its kind.
   static std::string partLabel(const DeclaredPart& part);
 
