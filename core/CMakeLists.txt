@@ -23,7 +23,7 @@ add_library(adarpg_core STATIC
   perception/Grounding.h
   perception/OraclePerception.h perception/OraclePerception.cpp
   perception/PartRegions.h perception/PartRegions.cpp perception/PartRegionSteps.h perception/PartFacets.cpp
-  perception/PartLexicon.h perception/PartLexicon.cpp
+  perception/PartLexicon.h perception/PartLexicon.cpp perception/PartScoring.cpp
   perception/EmbeddedPerception.h perception/EmbeddedPerception.cpp
   perception/HttpPerception.h perception/HttpPerception.cpp
   perception/WordPiece.h perception/WordPiece.cpp

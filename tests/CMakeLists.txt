@@ -79,6 +79,7 @@ set_tests_properties(test_policy_input PROPERTIES TIMEOUT 1500) # seven episodes
 target_compile_definitions(test_cli PRIVATE ADARPG_SOURCE_TREE="${CMAKE_SOURCE_DIR}"
                                             ADARPG_PROJECT_VERSION="${PROJECT_VERSION}")
 adarpg_add_test(test_embedded_perception SOURCES test_embedded_perception.cpp LIBS adarpg_sim)
+adarpg_add_test(test_embedded_parts SOURCES test_embedded_parts.cpp LIBS adarpg_sim)
 adarpg_add_test(test_http_perception SOURCES test_http_perception.cpp
                 LIBS adarpg_core adarpg_loopback_llm Qt6::Gui nlohmann_json::nlohmann_json)
 # The TorchScript backends against stand-in modules built by the test (bench/ToyTorchModels).

@@ -2,6 +2,7 @@
 // the simulator's link masks, the text deciding which part is found, and what the backend
 // must never read (link ids).
 #include "sim/SimScene.h"
+#include "tests/MaskFixtures.h"
 #include "core/common/Error.h"
 #include "sim/objects/ArticulatedObject.h"
 #include "core/perception/EmbeddedPerception.h"
@@ -13,30 +14,9 @@
 #include <limits>
 
 using namespace adarpg;
+using namespace adarpg::test;
 
 namespace {
-
-Mask linkMask(const Frame& f, const std::string& link) {
-  Mask m;
-  m.width = f.width, m.height = f.height;
-  m.data.assign(std::size_t(f.width) * f.height, 0);
-  const std::int32_t id = f.linkIdOf("/" + link);
-  for (std::size_t i = 0; id >= 0 && i < m.data.size(); ++i) m.data[i] = f.linkIds[i] == id;
-  return m;
-}
-
-double iou(const Mask& a, const Mask& b) {
-  std::size_t inter = 0, uni = 0;
-  for (std::size_t i = 0; i < a.data.size(); ++i) inter += a.data[i] && b.data[i], uni += a.data[i] || b.data[i];
-  return uni ? double(inter) / double(uni) : 0.0;
-}
-
-/// Share of `a`'s pixels that lie in `b`.
-double inside(const Mask& a, const Mask& b) {
-  std::size_t in = 0, n = 0;
-  for (std::size_t i = 0; i < a.data.size(); ++i) n += a.data[i], in += a.data[i] && b.data[i];
-  return n ? double(in) / double(n) : 0.0;
-}
 
 struct Embedded {
   std::shared_ptr<PartRegionCache> cache = std::make_shared<PartRegionCache>();

@@ -121,6 +121,22 @@ private Q_SLOTS:
     QCOMPARE(r.describePart(Frame{}, "open it").partName, std::string("drawer handle"));
   }
 
+  void describesThePartByTheInstructionsWordsAndItsAliases() {
+    OfflineReasoner r;
+    r.setScene("cabinet", {{"link_2", "handle", "drawer", {"top drawer", "top right drawer"}, {}},
+                           {"link_3", "handle", "drawer", {"top left drawer"}, {}},
+                           {"link_0", "handle", "door", {}, {}}});
+    const PartDescription d = r.describePart(Frame{}, "open the top drawer");
+    QCOMPARE(d.partName, std::string("drawer"));
+    QVERIFY2(mentions(d.text, "The functional part is the top drawer, also called the top right drawer, a handle,"),
+             d.text.c_str());
+    QVERIFY2(!mentions(d.text, "top left"), d.text.c_str()); // another part's words are not this one's
+    // Words that do not hold its name are listed as aliases, the name kept.
+    r.setScene("cabinet", cabinet_);
+    const std::string top = r.describePart(Frame{}, "open the top drawer").text;
+    QVERIFY2(mentions(top, "the drawer handle, also called the top drawer, a handle,"), top.c_str());
+  }
+
   void writesTheGeneralPolicyForANovelObject() {
     OfflineReasoner r;
     r.setScene("cabinet", cabinet_);

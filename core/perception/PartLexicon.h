@@ -51,6 +51,11 @@ enum class PartCue {
   Bright
 };
 const char* toString(PartCue c);
+/// Left and right (as the camera sees them).
+inline bool isSideCue(PartCue c) { return c == PartCue::Left || c == PartCue::Right; }
+/// A place word: a height or a side. After a preposition only these say something of the
+/// target ("below the round knob" says "lower", not "round").
+inline bool isPlaceCue(PartCue c) { return c == PartCue::Top || c == PartCue::Bottom || isSideCue(c); }
 
 /// What a description asks for.
 struct PartQuery {

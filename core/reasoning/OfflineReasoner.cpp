@@ -178,10 +178,12 @@ PartDescription OfflineReasoner::describePart(const Frame&, const std::string& i
   // part it recognises), then the others that may hold its mechanism.
   const DeclaredPart& p = parts_[std::size_t(k)];
   const std::string label = partLabel(p);
-  // By the words the instruction used when they say more than its name ("the top drawer"),
-  // and by the other words a person uses for it, which may tell it from its neighbours.
+  // By the words the instruction used when they hold its name and say more ("the top drawer"
+  // for a drawer), and by the other words a person uses for it, which may tell it from its
+  // neighbours ("also called the top right drawer").
   const std::string said = namingPhrase(instruction, p);
-  const std::string called = said.size() > label.size() && said != p.kind ? said : label;
+  const bool saysMore = words(said).size() > words(label).size() && words(said).find(words(label)) != std::string::npos;
+  const std::string called = saysMore ? said : label;
   std::string text = "The functional part is the " + called;
   std::string also;
   for (const std::string& a : p.aliases)
