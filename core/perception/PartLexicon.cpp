@@ -22,6 +22,10 @@ const std::map<std::string, Cues>& lexicon() {
       {"above", {C::Top}},
       {"over", {C::Top}},
       {"atop", {C::Top}},
+      {"left", {C::Left}},
+      {"leftmost", {C::Left}},
+      {"right", {C::Right}},
+      {"rightmost", {C::Right}},
       {"bottom", {C::Bottom}},
       {"lower", {C::Bottom}},
       {"lowest", {C::Bottom}},
@@ -40,8 +44,8 @@ const std::map<std::string, Cues>& lexicon() {
       {"stem", {C::Elongated}},
       {"knob", {C::Compact, C::Mounted}},
       {"cap", {C::Compact}},
-      {"button", {C::Compact, C::Small}},
-      {"switch", {C::Compact, C::Small}},
+      {"button", {C::Compact, C::Small, C::Raised}},
+      {"switch", {C::Compact, C::Small, C::Raised}},
       {"dial", {C::Compact, C::Mounted}},
       {"plug", {C::Compact}},
       {"stopper", {C::Compact}},
@@ -97,7 +101,10 @@ const std::set<std::string>& partNouns() {
                                           "grip",  "trigger", "stopper", "door", "drawer", "portafilter"};
   return s;
 }
-const std::set<std::string> kLargeParts = {"door", "drawer", "lid"};
+/// What a part noun says of the part when it is the target: a lid closes the object from above
+/// and is much of its top; a drawer runs across the front, and so does the handle it is pulled by.
+const std::map<std::string, std::vector<PartCue>> kHeadCues = {{"lid", {PartCue::Top, PartCue::Large}},
+                                                               {"drawer", {PartCue::Horizontal}}};
 const std::set<std::string> kNegators = {"not", "ignore", "except", "instead", "excluding", "avoid", "never", "nor"};
 const std::set<std::string> kPrepositions = {"of",         "on",     "at",     "in",   "to",    "from",   "with",
                                              "near",       "beside", "behind", "than", "below", "under",  "beneath",
@@ -105,7 +112,6 @@ const std::set<std::string> kPrepositions = {"of",         "on",     "at",     "
 const std::set<std::string> kClauseStarts = {"that", "which", "who", "it", "and"};
 const std::set<std::string> kDeterminers = {"the", "a", "an", "this", "its", "is"};
 
-bool isHeight(PartCue c) { return c == PartCue::Top || c == PartCue::Bottom; }
 bool isSentenceEnd(const std::string& t) { return t == "." || t == ";" || t == "!" || t == "?"; }
 bool isClauseEnd(const std::string& t) { return t == "," || t == ":" || isSentenceEnd(t); }
 
@@ -141,100 +147,18 @@ void addCues(const std::string& word, bool negated, bool reference, PartQuery& q
   auto it = lexicon().find(word);
   if (it == lexicon().end()) return;
   for (PartCue c : it->second) {
-    if (reference && !isHeight(c)) continue; // "below the round knob": the knob's shape is not the target's
+    if (reference && !isPlaceCue(c)) continue; // "below the round knob": the knob's shape is not the target's
     (negated ? q.negative : q.positive).push_back(c);
-  }
-}
-
-// Hue, saturation and value of a mean colour, for the colour words.
-bool colourMatches(PartCue c, const Eigen::Vector3f& rgb) {
-  const float mx = rgb.maxCoeff(), mn = rgb.minCoeff();
-  const float v = mx, s = mx > 1e-4f ? (mx - mn) / mx : 0.f;
-  float h = 0;
-  if (mx - mn > 1e-4f) {
-    if (mx == rgb.x())
-      h = 60.f * std::fmod((rgb.y() - rgb.z()) / (mx - mn), 6.f);
-    else if (mx == rgb.y())
-      h = 60.f * ((rgb.z() - rgb.x()) / (mx - mn) + 2.f);
-    else
-      h = 60.f * ((rgb.x() - rgb.y()) / (mx - mn) + 4.f);
-    if (h < 0) h += 360.f;
-  }
-  const bool chromatic = s >= 0.2f && v >= 0.15f;
-  switch (c) {
-  case PartCue::Black: return v < 0.2f;
-  case PartCue::White: return v > 0.7f && s < 0.15f;
-  case PartCue::Grey: return s < 0.15f && v >= 0.2f;
-  case PartCue::Dark: return v < 0.35f;
-  case PartCue::Bright: return v > 0.7f;
-  case PartCue::Red: return chromatic && (h < 20 || h >= 340);
-  case PartCue::Orange: return chromatic && h >= 20 && h < 45;
-  case PartCue::Yellow: return chromatic && h >= 45 && h < 70;
-  case PartCue::Green: return chromatic && h >= 70 && h < 170;
-  case PartCue::Blue: return chromatic && h >= 170 && h < 260;
-  case PartCue::Purple: return chromatic && h >= 260 && h < 340;
-  default: return false;
-  }
-}
-
-/// 1 for the first of `order`, 1/2 for the second, 1/4 ...: "the top one" is a ranking.
-double rankScore(const PartRegionMap& map, const PartRegion& r, bool top) {
-  int better = 0;
-  for (const auto& o : map.regions) {
-    if (o.id == r.id || o.pixels < 40) continue;
-    // Heights within 3 mm are a tie: a handle's edge pixels on the lid are no higher part.
-    if (top ? o.zTop > r.zTop + 0.003f : (o.id != map.bodyRegion && o.zMedian < r.zMedian - 0.003f)) ++better;
-  }
-  return std::pow(0.5, better);
-}
-
-double clamp01(double x) { return std::clamp(x, 0.0, 1.0); }
-
-double cueScore(PartCue c, const PartRegion& r, const PartRegionMap& map) {
-  std::size_t total = 0;
-  for (const auto& o : map.regions) total += o.pixels;
-  const double frac = double(r.pixels) / double(std::max<std::size_t>(1, total));
-  const double elong = clamp01((r.elongation - 1.4) / 1.6);
-  switch (c) {
-  case PartCue::Top: return rankScore(map, r, true);
-  case PartCue::Bottom: return r.id == map.bodyRegion ? 0.0 : rankScore(map, r, false);
-  case PartCue::Elongated: return elong;
-  case PartCue::Compact: return 1.0 - elong;
-  case PartCue::Small: return 1.0 - clamp01(frac / 0.3);
-  case PartCue::Large: return clamp01(frac / 0.3);
-  case PartCue::Body: return r.id == map.bodyRegion ? 1.0 : 0.0;
-  case PartCue::Protruding: return map.objectRadius > 0 ? clamp01(r.radial / map.objectRadius) : 0.0;
-  case PartCue::Mounted: return clamp01(r.standoff / 0.025);
-  case PartCue::Vertical: return r.verticality;
-  case PartCue::Horizontal: return 1.0 - r.verticality;
-  default: return colourMatches(c, r.meanRgb) ? 1.0 : 0.0;
-  }
-}
-
-double weight(PartCue c) {
-  switch (c) {
-  case PartCue::Top:
-  case PartCue::Bottom: return 1.5;
-  case PartCue::Elongated:
-  case PartCue::Compact:
-  case PartCue::Body: return 1.0;
-  case PartCue::Small:
-  case PartCue::Large:
-  case PartCue::Protruding: return 0.7;
-  case PartCue::Vertical:
-  case PartCue::Horizontal: return 0.5;
-  case PartCue::Mounted: return 1.0;
-  default: return 1.5; // colour words are the most specific thing a description says
   }
 }
 
 } // namespace
 
 const char* toString(PartCue c) {
-  static const char* names[] = {"top",    "bottom",     "elongated", "compact",    "small",   "large",
-                                "body",   "protruding", "vertical",  "horizontal", "mounted", "red",
-                                "orange", "yellow",     "green",     "blue",       "purple",  "white",
-                                "black",  "grey",       "dark",      "bright"};
+  static const char* names[] = {"top",        "bottom",   "elongated",  "compact", "small",  "large",  "body",
+                                "protruding", "vertical", "horizontal", "mounted", "raised", "left",   "right",
+                                "red",        "orange",   "yellow",     "green",   "blue",   "purple", "white",
+                                "black",      "grey",     "dark",       "bright"};
   return names[static_cast<int>(c)];
 }
 
@@ -258,6 +182,8 @@ PartQuery parsePartQuery(const std::string& description) {
   } else {
     q.head = t[head];
     addCues(q.head, false, false, q);
+    if (auto it = kHeadCues.find(q.head); it != kHeadCues.end())
+      q.positive.insert(q.positive.end(), it->second.begin(), it->second.end());
     for (std::size_t i = head; i-- > 0 && !kDeterminers.count(t[i]) && !isClauseEnd(t[i]);)
       if (!partNouns().count(t[i])) addCues(t[i], false, false, q); // "the upper lid handle"
     bool negated = false, reference = false, mounted = false, onBody = false;
@@ -298,27 +224,6 @@ PartQuery parsePartQuery(const std::string& description) {
   q.negative.erase(std::remove_if(q.negative.begin(), q.negative.end(), [&](PartCue c) { return pos.count(c) > 0; }),
                    q.negative.end());
   return q;
-}
-
-double scorePartRegion(const PartQuery& q, const PartRegion& r, const PartRegionMap& map) {
-  std::size_t total = 0;
-  for (const auto& o : map.regions) total += o.pixels;
-  const double frac = double(r.pixels) / double(std::max<std::size_t>(1, total));
-  if (q.generic()) return frac; // nothing asked for: the most visible region
-  double s = 0;
-  for (PartCue c : q.positive) s += weight(c) * cueScore(c, r, map);
-  for (PartCue c : q.negative) s -= weight(c) * cueScore(c, r, map);
-  // A named part is a part, not the whole object; specks (slivers along a seam: few pixels,
-  // drawn out) are no parts at all. A small round blob is: a microwave's release button,
-  // 3 cm across, covers about 700 pixels, 0.4% of the object.
-  if (!q.head.empty() && r.id != map.bodyRegion) s += 0.3;
-  const bool few = double(r.pixels) < std::max(40.0, 0.005 * double(total));
-  if (r.pixels < 40 || (few && r.elongation > 2.0)) s -= 2.0;
-  // A hand-sized part is no longer than about 30 cm.
-  if (!q.head.empty() && !kLargeParts.count(q.head)) s -= 2.0 * clamp01((r.extent - 0.3) / 0.15);
-  // ... and stands clear of the table: what rests on it is a body, a base or a tray.
-  if (!q.head.empty() && !kLargeParts.count(q.head)) s -= 1.5 * (1.0 - clamp01((r.zLow - 0.005) / 0.01));
-  return s;
 }
 
 } // namespace adarpg

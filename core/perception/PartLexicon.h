@@ -15,7 +15,10 @@
 /// that surface (`PartRegion::standoff`), unless it is said to be on the body (it stands out of
 /// the body's side then, which the camera may see in profile). Every part noun but door, drawer and lid names a
 /// hand-sized part: a region much longer than a hand (an edge strip of a door) is none, and none
-/// rests on the table (a drip tray or a base does).
+/// rests on the table (a drip tray or a base does). A button or switch is raised out of its
+/// panel; a lid is the large top part; a drawer's handle runs across it. Left and right (as the
+/// camera sees them) rank a region among its rivals, and so do heights for a door, drawer or lid
+/// (PartScoring.cpp).
 #include "core/perception/PartRegions.h"
 
 #include <string>
@@ -35,6 +38,9 @@ enum class PartCue {
   Vertical,
   Horizontal,
   Mounted,
+  Raised,
+  Left,
+  Right,
   Red,
   Orange,
   Yellow,
@@ -48,6 +54,11 @@ enum class PartCue {
   Bright
 };
 const char* toString(PartCue c);
+/// Left and right (as the camera sees them).
+inline bool isSideCue(PartCue c) { return c == PartCue::Left || c == PartCue::Right; }
+/// A place word: a height or a side. After a preposition only these say something of the
+/// target ("below the round knob" says "lower", not "round").
+inline bool isPlaceCue(PartCue c) { return c == PartCue::Top || c == PartCue::Bottom || isSideCue(c); }
 
 /// What a description asks for.
 struct PartQuery {
@@ -61,5 +72,7 @@ PartQuery parsePartQuery(const std::string& description);
 
 /// How well `region` matches `query` (higher is better; comparable within one frame).
 double scorePartRegion(const PartQuery& query, const PartRegion& region, const PartRegionMap& map);
+/// Every region's score, by region id (one pass: a place word ranks each region among the others).
+std::vector<double> scorePartRegions(const PartQuery& query, const PartRegionMap& map);
 
 } // namespace adarpg
