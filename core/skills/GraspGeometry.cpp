@@ -208,9 +208,17 @@ std::optional<Eigen::Vector3d> freeEnd(const PartCloud& cloud, const Eigen::Matr
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> pca(spread);
   if (!(pca.eigenvalues()(2) > kEndAspect * kEndAspect * pca.eigenvalues()(1))) return std::nullopt;
   Eigen::Vector3d axis = pca.eigenvectors().col(2).normalized();
+  // The end face's points: normals within 45 degrees of the axis (a side's normals, summed
+  // along a slightly tilted axis, are no end face).
   double facing = 0;
-  for (const auto& n : cloud.normals) facing += n.cast<double>().dot(axis);
-  if (std::abs(facing) < kMinEndFace * double(cloud.size())) return std::nullopt;
+  std::size_t endPoints = 0;
+  for (const auto& n : cloud.normals) {
+    const double d = n.cast<double>().dot(axis);
+    if (std::abs(d) <= std::cos(M_PI / 4)) continue;
+    facing += d;
+    ++endPoints;
+  }
+  if (double(endPoints) < kMinEndFace * double(cloud.size())) return std::nullopt;
   if (facing < 0) axis = -axis;
   for (const auto& f : faces)
     if (f.dot(axis) > std::cos(M_PI / 4)) return std::nullopt;
