@@ -1,34 +1,25 @@
 #include "core/geometry/MountSurface.h"
 #include "core/common/Error.h"
 
+#include <opencv2/imgproc.hpp>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace adarpg {
 namespace {
 
-// The pixels within `r` of the mask (a square window), not in it: a summed-area table of the
-// mask answers each window in constant time.
+// The pixels within `r` of the mask (a square window), not in it.
 Mask ringAround(const Mask& mask, int r) {
-  const int w = mask.width, h = mask.height;
-  std::vector<int> sum(std::size_t(w + 1) * std::size_t(h + 1), 0);
-  const auto at = [&](int x, int y) -> int& { return sum[std::size_t(y) * std::size_t(w + 1) + std::size_t(x)]; };
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x)
-      at(x + 1, y + 1) = mask.data[std::size_t(y) * std::size_t(w) + std::size_t(x)] + at(x, y + 1) + at(x + 1, y) -
-                         at(x, y);
+  const cv::Mat in(mask.height, mask.width, CV_8U, const_cast<std::uint8_t*>(mask.data.data()));
+  cv::Mat grown;
+  cv::dilate(in, grown, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * r + 1, 2 * r + 1)));
   Mask ring;
-  ring.width = w;
-  ring.height = h;
+  ring.width = mask.width;
+  ring.height = mask.height;
   ring.data.assign(mask.data.size(), 0);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      const std::size_t i = std::size_t(y) * std::size_t(w) + std::size_t(x);
-      if (mask.data[i]) continue;
-      const int x0 = std::max(0, x - r), x1 = std::min(w, x + r + 1), y0 = std::max(0, y - r),
-                y1 = std::min(h, y + r + 1);
-      ring.data[i] = at(x1, y1) - at(x0, y1) - at(x1, y0) + at(x0, y0) > 0;
-    }
+  for (std::size_t i = 0; i < ring.data.size(); ++i) ring.data[i] = grown.data[i] && !mask.data[i];
   return ring;
 }
 
