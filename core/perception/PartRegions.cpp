@@ -109,9 +109,16 @@ constexpr int kTouchReach = 2;             // pieces this many pixels apart touc
 constexpr float kPieceGrey = 0.25f;        // and of its finish: both grey (saturation below this)...
 constexpr float kPieceChromaDeg = 3.f;     // ... or of one hue
 
-bool sameFinish(const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
+constexpr float kPieceNearer = 3.f; // ... or, small and shaded, this many times nearer its hue than the surface's
+
+/// Whether piece `b` is of the finish of part `a` mounted on a surface of colour `host`. A small
+/// piece in the part's shadow (a handle's post, where it meets the door) is darker and its mean
+/// takes some of the surface's colour from its edge pixels: it is of the part's finish still
+/// when its hue is much nearer the part's than the surface's.
+bool sameFinish(const Eigen::Vector3f& a, const Eigen::Vector3f& b, const Eigen::Vector3f& host) {
   if (saturation(a) < kPieceGrey && saturation(b) < kPieceGrey) return true;
-  return chromaAngle(a, b, 1.f, 1.f) * 180.f / float(M_PI) <= kPieceChromaDeg;
+  const float toPart = chromaAngle(a, b, 1.f, 1.f) * 180.f / float(M_PI);
+  return toPart <= kPieceChromaDeg || kPieceNearer * toPart <= chromaAngle(host, b, 1.f, 1.f) * 180.f / float(M_PI);
 }
 
 /// A region's standoff: the median distance of its points in front of the plane of the
@@ -191,7 +198,8 @@ void measureStandoff(const Frame& f, const PixelGeometry& g, const std::vector<s
       for (int o = 0; o < nr; ++o) {
         const PartRegion& O = out.regions[std::size_t(o)];
         if (in[std::size_t(o)] || !touches[std::size_t(R.assembly[k])][std::size_t(o)] || o == hostId ||
-            o == out.bodyRegion || O.extent > kPieceExtent || O.pixels > R.pixels || !sameFinish(R.meanRgb, O.meanRgb))
+            o == out.bodyRegion || O.extent > kPieceExtent || O.pixels > R.pixels ||
+            !sameFinish(R.meanRgb, O.meanRgb, out.regions[std::size_t(hostId)].meanRgb))
           continue;
         const float above = medianAbove(o, c, nrm);
         if (above < kPieceStandoff || above > R.standoff + kPieceStandoff) continue;

@@ -126,11 +126,19 @@ int bodyFor(const PartQuery& q, const PartRegionMap& map) {
   return body;
 }
 
+/// Whether the description says what a hand takes the part by: a handle, lever, knob ... (the
+/// cue of standing out of a surface to be grasped).
+bool graspedByAPiece(const PartQuery& q) {
+  return std::find(q.positive.begin(), q.positive.end(), PartCue::Mounted) != q.positive.end();
+}
+
 /// The score of a region for the cues that describe it alone (not its place among others).
 double ownScore(const PartQuery& q, const PartRegion& r, const PartRegionMap& map, std::size_t total, int body) {
   const double frac = double(r.pixels) / double(std::max<std::size_t>(1, total));
   if (q.generic()) return frac; // nothing asked for: the most visible region
-  const bool large = kLargeParts.count(q.head) > 0;
+  // A door or drawer said to be "a handle" (or a knob ...) is grasped by that: the target is
+  // the hand-sized piece on it, not its panel (a drawer's front stands out of a cabinet too).
+  const bool large = kLargeParts.count(q.head) > 0 && !graspedByAPiece(q);
   auto score = [&](PartCue c) { return c == PartCue::Body ? (r.id == body ? 1.0 : 0.0) : cueScore(c, r, map); };
   double s = 0;
   for (PartCue c : q.positive)
