@@ -34,11 +34,13 @@ Mask find(const Frame& f, const std::string& text) {
 
 /// A declarative object: its links' JSON, one part, one prismatic joint judged.
 std::string objectFile(const QTemporaryDir& dir, const std::string& name, const std::string& lookAt,
-                       const std::string& links, const std::string& part, const std::string& joint) {
+                       const std::string& links, const std::string& part, const std::string& joint,
+                       const std::string& camera = "") {
   const std::string path = dir.filePath(QString::fromStdString(name + ".json")).toStdString();
   std::ofstream(path) << R"({"task": ")" << name << R"(", "instruction": "open it", "pose": {"xyz": [0.6, 0, 0]},
   "look_at": )" << lookAt
-                      << R"(, "links": )" << links << R"(, "parts": [)" << part << R"(],
+                      << (camera.empty() ? "" : R"(, "camera": )" + camera) << R"(, "links": )" << links
+                      << R"(, "parts": [)" << part << R"(],
   "success": {"when": ")"
                       << joint << R"( > 0.05", "value": ")" << joint
                       << R"(", "threshold": 0.05, "quantity": "travel"}})";
@@ -82,6 +84,46 @@ std::string cabinet(const QTemporaryDir& dir) {
                  {"box": [0.025, 0.012, 0.08], "xyz": [0.0225, -0.5, 0.25], "rgb": [0.72, 0.72, 0.72]}]}])";
   return objectFile(dir, "test_cabinet", "[0.1, 0, 0.3]", links, R"({"link": "drawer_a", "kind": "handle"})",
                     "drawer_a_slide");
+}
+
+/// A wooden cabinet facing the camera (+x) with two doors side by side, each with an upright grey
+/// bar handle 1.5 cm out of it at its inner edge (links handle_a, handle_b), and above them a
+/// fixed drawer front, 42 cm wide and 3 cm out of the cabinet, over door_a's half and beyond:
+/// elongated, standing out of a surface and further to door_a's side than its handle.
+std::string twoDoorCabinet(const QTemporaryDir& dir) {
+  auto door = [](const std::string& name, double side) {
+    const std::string s = side > 0 ? "" : "-";
+    return R"({"name": ")" + name + R"(", "mass": 1, "joint": {"name": ")" + name +
+           R"(_hinge", "type": "revolute", "parent": "body", "xyz": [0.155, )" + s +
+           R"(0.3, 0], "axis": [0, 0, 1], "lower": 0, "upper": 1.5},
+      "shapes": [{"box": [0.01, 0.29, 0.28], "xyz": [0, )" +
+           (side > 0 ? "-" : "") + R"(0.145, 0.2], "rgb": [0.55, 0.33, 0.18]}]},
+     {"name": "handle_)" +
+           name.substr(name.size() - 1) + R"(", "mass": 0.1, "joint": {"name": ")" + name +
+           R"(_handle", "type": "fixed", "parent": ")" + name + R"("},
+      "shapes": [{"box": [0.015, 0.012, 0.1], "xyz": [0.0125, )" +
+           (side > 0 ? "-" : "") + R"(0.27, 0.2], "rgb": [0.72, 0.72, 0.72]}]})";
+  };
+  const std::string links = R"([{"name": "body", "mass": 10, "shapes": [
+      {"box": [0.3, 0.6, 0.5], "xyz": [0, 0, 0.25], "rgb": [0.5, 0.3, 0.16]},
+      {"box": [0.03, 0.42, 0.1], "xyz": [0.165, 0.06, 0.42], "rgb": [0.62, 0.3, 0.2]}]}, )" +
+                            door("door_a", 1) + ", " + door("door_b", -1) + "]";
+  return objectFile(dir, "test_two_doors", "[0.1, 0, 0.25]", links, R"({"link": "door_a", "kind": "handle"})",
+                    "door_a_hinge", "[0.8, 0.15, 0.45]");
+}
+
+/// A drawer front (wood) with a grey bar handle 2.5 cm out of it on two posts of a darker,
+/// warmer grey (link "posts"): the shade a handle's posts have where they meet the wood.
+std::string drawerWithPosts(const QTemporaryDir& dir) {
+  const std::string links = R"([{"name": "body", "mass": 10, "shapes": [{"box": [0.3, 0.4, 0.3], "xyz": [0, 0, 0.15],
+      "rgb": [0.55, 0.33, 0.18]}]},
+    {"name": "bar", "mass": 0.1, "joint": {"name": "slide", "type": "prismatic", "parent": "body", "axis": [1, 0, 0],
+      "lower": 0, "upper": 0.3},
+      "shapes": [{"box": [0.012, 0.12, 0.012], "xyz": [0.169, 0, 0.22], "rgb": [0.7, 0.64, 0.6]}]},
+    {"name": "posts", "mass": 0.1, "joint": {"name": "posts_fixed", "type": "fixed", "parent": "bar"},
+      "shapes": [{"box": [0.02, 0.016, 0.016], "xyz": [0.16, 0.052, 0.22], "rgb": [0.3, 0.25, 0.21]},
+                 {"box": [0.02, 0.016, 0.016], "xyz": [0.16, -0.052, 0.22], "rgb": [0.3, 0.25, 0.21]}]}])";
+  return objectFile(dir, "test_posts", "[0.1, 0, 0.2]", links, R"({"link": "bar", "kind": "handle"})", "slide");
 }
 
 } // namespace
@@ -151,6 +193,37 @@ private Q_SLOTS:
         objectFile(dir, "test_pot", "[0, 0, 0.12]", links, R"({"link": "lid", "kind": "lid"})", "lift"), "lid", 500,
         "The functional part is the lid of the object in front of the robot arm, not the object's body.");
     QVERIFY2(score > 0.93, std::to_string(score).c_str()); // -1: the lid is not in view
+  }
+  // "The left door, a handle": a door grasped by a handle is that hand-sized handle, not a
+  // 42 cm drawer front that also runs across the cabinet and stands out of it (and lies further
+  // to one side than that side's handle); left and right then pick the door's handle.
+  void doorSaidToBeAHandleIsItsHandle() {
+    QTemporaryDir dir;
+    const Frame f = capture(twoDoorCabinet(dir));
+    const Mask a = linkMask(f, "handle_a"), b = linkMask(f, "handle_b");
+    QVERIFY(a.count() > 20 && b.count() > 20);
+    const bool aIsRight = meanColumn(a) > meanColumn(b);
+    for (const bool right : {true, false}) {
+      const std::string text = std::string("The functional part is the ") + (right ? "right" : "left") +
+                               " door, a handle, of the object in front of the robot arm, not the object's body or "
+                               "the table.";
+      const Mask m = find(f, text);
+      const Mask& want = right == aIsRight ? a : b;
+      QVERIFY2(iou(m, want) > 0.6, (text + " IoU " + std::to_string(iou(m, want))).c_str());
+    }
+  }
+
+  // A handle's posts in the handle's shade (darker, warmer than its bar, nearer its hue than the
+  // wood's) are pieces of the handle: the mask holds them with the bar.
+  void handleWithItsShadedPosts() {
+    QTemporaryDir dir;
+    const Frame f = capture(drawerWithPosts(dir));
+    const Mask bar = linkMask(f, "bar"), posts = linkMask(f, "posts");
+    QVERIFY(bar.count() > 50 && posts.count() > 20);
+    const Mask m = find(f, "The functional part is the handle of the object in front of the robot arm, not the "
+                           "object's body or the table.");
+    QVERIFY2(inside(bar, m) > 0.8, std::to_string(inside(bar, m)).c_str());
+    QVERIFY2(inside(posts, m) > 0.5, std::to_string(inside(posts, m)).c_str());
   }
 };
 
