@@ -1,5 +1,6 @@
 // The surface a part stands on, seen around its mask (mountNormal), on synthetic depth images:
-// a bar in front of a flat panel, the panel seen at a slant, and the cases that say nothing.
+// a bar in front of a flat panel, the panel seen at a slant, and the cases that say nothing
+// (nothing near, two faces, a part in the surface's own plane).
 #include "core/geometry/MountSurface.h"
 
 #include <QtTest>
@@ -81,6 +82,24 @@ private Q_SLOTS:
     for (std::size_t i = 0; i < far.frame.depth.size(); ++i)
       if (!far.bar.data[i]) far.frame.depth[i] = 1.2f;
     QVERIFY(!mountNormal(far.frame, far.bar, cloudOf(far)).has_value());
+  }
+
+  // A part in the plane of the surface around it (a lid within its pot's rim, a cap going on
+  // from its pen's barrel) stands on nothing there; 2 mm proud is still in it; 25 mm proud
+  // (barOnPanel()) stands on it.
+  void aPartInTheSurfacesPlaneGivesNone() {
+    for (const float proud : {0.0f, 0.002f}) {
+      Scene s = barOnPanel();
+      for (std::size_t i = 0; i < s.frame.depth.size(); ++i)
+        if (s.bar.data[i]) s.frame.depth[i] = 0.8f - proud;
+      QVERIFY2(!mountNormal(s.frame, s.bar, cloudOf(s)).has_value(), qPrintable(QString::number(proud)));
+    }
+    Scene behind = barOnPanel();
+    for (std::size_t i = 0; i < behind.frame.depth.size(); ++i)
+      if (behind.bar.data[i]) behind.frame.depth[i] = 0.81f; // sunk into it
+    QVERIFY(!mountNormal(behind.frame, behind.bar, cloudOf(behind)).has_value());
+    const Scene standing = barOnPanel();
+    QVERIFY(mountNormal(standing.frame, standing.bar, cloudOf(standing)).has_value());
   }
 
   // A ridge under the bar, its two faces 60 degrees apart, neither holding most of the ring.
