@@ -1,6 +1,6 @@
 // The surface a part stands on, seen around its mask (mountNormal), on synthetic depth images:
 // a bar in front of a flat panel, the panel seen at a slant, and the cases that say nothing
-// (nothing near, two faces, a part in the surface's own plane).
+// (nothing near, two faces, a part within the surface).
 #include "core/geometry/MountSurface.h"
 
 #include <QtTest>
@@ -84,20 +84,20 @@ private Q_SLOTS:
     QVERIFY(!mountNormal(far.frame, far.bar, cloudOf(far)).has_value());
   }
 
-  // A part in the plane of the surface around it (a lid within its pot's rim, a cap going on
-  // from its pen's barrel) stands on nothing there; 2 mm proud is still in it; 25 mm proud
-  // (barOnPanel()) stands on it.
-  void aPartInTheSurfacesPlaneGivesNone() {
-    for (const float proud : {0.0f, 0.002f}) {
+  // A part within the surface around it (a lid sunk 0.5 mm in its pot's rim, a cap going on
+  // from its pen's barrel) stands on nothing there; 1 mm proud (a button on its panel) and 25 mm
+  // proud (barOnPanel()) it stands on it.
+  void aPartWithinTheSurfaceGivesNone() {
+    for (const float sunk : {0.0005f, 0.01f}) {
       Scene s = barOnPanel();
       for (std::size_t i = 0; i < s.frame.depth.size(); ++i)
-        if (s.bar.data[i]) s.frame.depth[i] = 0.8f - proud;
-      QVERIFY2(!mountNormal(s.frame, s.bar, cloudOf(s)).has_value(), qPrintable(QString::number(proud)));
+        if (s.bar.data[i]) s.frame.depth[i] = 0.8f + sunk;
+      QVERIFY2(!mountNormal(s.frame, s.bar, cloudOf(s)).has_value(), qPrintable(QString::number(sunk)));
     }
-    Scene behind = barOnPanel();
-    for (std::size_t i = 0; i < behind.frame.depth.size(); ++i)
-      if (behind.bar.data[i]) behind.frame.depth[i] = 0.81f; // sunk into it
-    QVERIFY(!mountNormal(behind.frame, behind.bar, cloudOf(behind)).has_value());
+    Scene button = barOnPanel();
+    for (std::size_t i = 0; i < button.frame.depth.size(); ++i)
+      if (button.bar.data[i]) button.frame.depth[i] = 0.799f;
+    QVERIFY(mountNormal(button.frame, button.bar, cloudOf(button)).has_value());
     const Scene standing = barOnPanel();
     QVERIFY(mountNormal(standing.frame, standing.bar, cloudOf(standing)).has_value());
   }

@@ -64,11 +64,11 @@ std::optional<Eigen::Vector3d> mountNormal(const Frame& frame, const Mask& mask,
   }
   if (double(best) < params.minShare * double(normals.size()) || bestSum.norm() == 0) return std::nullopt;
   const Eigen::Vector3f normal = bestSum.normalized();
-  // The part must stand in front of the surface: a handle 1.4-6 cm before its door, a knob
-  // before its panel. A lid sits within its pot's rim and a cap continues its pen's barrel
-  // (their median points 0.2 and 0.4 mm behind the ring's plane): the ring's normal is then a
-  // degree off the lid's own top, or the barrel's side, and sent the hand to close on the pot
-  // or to pull the cap sideways.
+  // The part must stand in front of the surface: a handle 1.4-6 cm before its door, a button
+  // 1 mm before its panel. A lid sits within its pot's rim and a cap goes on from its pen's
+  // barrel (their median points 0.2 and 0.4 mm behind the ring's plane): the ring's normal is
+  // then two degrees off the lid's own top, or along the barrel's side, and sent the hand to
+  // close on the pot or to pull the cap sideways.
   Eigen::Vector3f onSurface = Eigen::Vector3f::Zero();
   std::size_t count = 0;
   for (std::size_t i = 0; i < ring.size(); ++i)
@@ -83,7 +83,7 @@ std::optional<Eigen::Vector3d> mountNormal(const Frame& frame, const Mask& mask,
   for (const auto& q : part.points) heights.push_back((q - onSurface).dot(normal));
   const auto mid = heights.begin() + std::ptrdiff_t(heights.size() / 2);
   std::nth_element(heights.begin(), mid, heights.end());
-  if (double(*mid) < params.minProud) return std::nullopt;
+  if (!(double(*mid) > params.minProud)) return std::nullopt;
   return normal.cast<double>();
 }
 

@@ -16,17 +16,17 @@ struct MountParams {
   double agreeDegrees = 15;   ///< normals within this of the surface's count as on it
   double minShare = 0.6;      ///< the share of the ring's points that must lie on one surface
   std::size_t minPoints = 30; ///< fewer ring points say nothing
-  double minProud = 0.005;    ///< m: how far in front of the surface the part's median point must stand
+  double minProud = 0;        ///< m: how far in front of the surface the part's median point must stand
 };
 
 /// The outward normal (toward the camera) of the one flat surface around the part's mask: the
 /// pixels within `ringPixels` of the mask, neither the mask nor the robot, back-projected,
 /// those within `reach` of the part's bounding box, where at least `minShare` of them agree
-/// on one normal, and the part stands in front of that surface (the median of its points at
-/// least `minProud` before the plane through the agreeing ring points). None where the part
+/// on one normal, and the part stands in front of that surface (the median of its points more
+/// than `minProud` before the plane through the agreeing ring points). None where the part
 /// stands against nothing near (a cap against the room behind), against several faces (a
-/// drawer handle under a ledge), or in the surface's own plane (a lid within its pot's rim, a
-/// cap continuing its pen's barrel): the ring there is no face the hand meets the part against.
+/// drawer handle under a ledge), or within the surface (a lid sunk in its pot's rim, a cap
+/// going on from its pen's barrel): the ring there is no face the hand meets the part against.
 std::optional<Eigen::Vector3d> mountNormal(const Frame& frame, const Mask& mask, const PartCloud& part,
                                            const MountParams& params = {});
 
