@@ -67,6 +67,7 @@ adarpg_add_test(test_policy_stepping SOURCES test_policy_stepping.cpp LIBS adarp
 adarpg_add_test(test_skill_api SOURCES test_skill_api.cpp LIBS adarpg_core)
 adarpg_add_test(test_object_files SOURCES test_object_files.cpp LIBS adarpg_sim PkgConfig::BULLET)
 adarpg_add_test(test_urdf_objects SOURCES test_urdf_objects.cpp LIBS adarpg_sim PkgConfig::BULLET)
+adarpg_add_test(test_small_parts SOURCES test_small_parts.cpp LIBS adarpg_sim)
 adarpg_add_test(test_sidecar_objects SOURCES test_sidecar_objects.cpp LIBS adarpg_sim PkgConfig::BULLET)
 adarpg_add_test(test_object_materials SOURCES test_object_materials.cpp LIBS adarpg_sim Qt6::Gui PkgConfig::BULLET)
 adarpg_add_test(test_cli SOURCES test_cli.cpp LIBS Qt6::Core ENV "ADARPG_BIN=$<TARGET_FILE:adarpg>")

@@ -67,6 +67,10 @@ public:
     (void)width;
     setGripper(false);
   }
+  /// How far (m) the closed fingers' ends reach beyond the tool point (the fingertip centre,
+  /// endEffector()): what a touch meets a part with. 0 where the tool point is the fingers' ends
+  /// or the arm does not say.
+  virtual double fingertipReach() const { return 0; }
   /// True while the closed gripper holds something (both fingers in contact with it).
   virtual bool holding() const = 0;
   /// Lets the controller settle at the measured pose (after a blocked motion).

@@ -40,6 +40,7 @@ public:
     pass("open the gripper to the part's width");
     arm_.openGripperTo(width);
   }
+  double fingertipReach() const override { return arm_.fingertipReach(); }
   bool holding() const override { return arm_.holding(); }
   void holdHere() override {
     pass("hold at the measured pose");

@@ -304,6 +304,7 @@ public:
   }
   void setGripper(bool closed) override { gripper({{"op", "gripper"}, {"close", closed}}); }
   void openGripperTo(double width) override { gripper({{"op", "gripper"}, {"close", false}, {"width", width}}); }
+  double fingertipReach() const override { return d_.helloReply.value("fingertip_reach", 0.0); }
   bool holding() const override { return state().value("holding", false); }
   void holdHere() override { d_.request({{"op", "hold"}}, d_.opt.requestTimeoutS); }
   JointState jointState() const override { return d_.jointState(); }

@@ -281,6 +281,7 @@ struct RobotBridgeServer::Impl {
                   {"arm", env.arm().name()},
                   {"hardware", opt.hardware}};
     if (!joints.names.empty()) reply["joint_names"] = joints.names;
+    if (env.arm().fingertipReach() > 0) reply["fingertip_reach"] = env.arm().fingertipReach();
     return reply;
   }
 

@@ -115,6 +115,22 @@ Eigen::Vector3d bodyDepthPoint(const PartCloud& cloud, const std::vector<std::si
   return under > 0 ? Eigen::Vector3d(mean + std::max(0.0, bodyDepth / double(under) - selDepth) * zApproach) : mean;
 }
 
+// The closed fingertips' pad: a touch meets the outermost of the part's points within this
+// radius (m) of the grasp point across the approach.
+constexpr double kPadRadius = 0.015;
+
+// `point` moved along `normal` to the outermost of the part's points under the pad; `point`
+// itself where none lies farther out.
+Eigen::Vector3d outerSurface(const PartCloud& cloud, const Eigen::Vector3d& point, const Eigen::Vector3d& normal) {
+  double out = 0;
+  for (const auto& q : cloud.points) {
+    const Eigen::Vector3d d = q.cast<double>() - point;
+    const double h = d.dot(normal);
+    if (h > out && (d - h * normal).norm() <= kPadRadius) out = h;
+  }
+  return point + out * normal;
+}
+
 // Approach against the normal. A parallel gripper closes across the part's narrowest extent
 // seen along the approach (a bar's width, not its length; symmetry half a turn), the whole
 // part's, as its faces give the approach: a handful of selected points in a bar's middle is
@@ -170,7 +186,7 @@ Eigen::Matrix3d proudSpread(const PartCloud& cloud, const Eigen::Matrix3d& whole
 
 GraspChoice orientGrasp(const Eigen::Matrix3d& spread, const Eigen::Matrix3d& proud, std::size_t selected,
                         const Eigen::Vector3d& point, const Eigen::Vector3d& normal, const SkillParams& params,
-                        const Pose& current) {
+                        const Pose& current, const std::optional<Eigen::Vector3d>& mount) {
   GraspChoice g;
   g.selected = selected;
   g.point = point;
@@ -186,6 +202,15 @@ GraspChoice orientGrasp(const Eigen::Matrix3d& spread, const Eigen::Matrix3d& pr
   if (narrow) {
     y = *narrow;
     g.symmetry = M_PI;
+  } else if (mount && std::abs(mount->dot(z)) < std::cos(M_PI / 4)) {
+    // A round part come at from beside the surface it stands on (a slider's block on a switch's
+    // face, a knob seen from its side): the fingers open along that surface, so that neither
+    // lands on it (the far one would strike the face behind the part).
+    Eigen::Vector3d along = z.cross(*mount);
+    if (along.norm() > 1e-3) {
+      along.normalize();
+      y = along.dot(y) < 0 ? Eigen::Vector3d(-along) : along;
+    }
   }
   const Eigen::Vector3d x = y.cross(z);
   Eigen::Matrix3d R;
@@ -269,7 +294,9 @@ std::vector<GraspChoice> graspCandidates(const PartCloud& cloud, const std::vect
   if (const auto end = freeEnd(cloud, spread, faces)) faces.push_back(*end);
   for (const auto& n : faces) {
     const Eigen::Vector3d point = bodyDepthPoint(cloud, sel, mean, n);
-    out.push_back(orientGrasp(spread, proudSpread(cloud, spread, point, n), sel.size(), point, n, params, current));
+    out.push_back(
+        orientGrasp(spread, proudSpread(cloud, spread, point, n), sel.size(), point, n, params, current, mount));
+    out.back().surface = outerSurface(cloud, point, n);
   }
   out.front().onMount = onMount;
   return out;

@@ -20,9 +20,13 @@ namespace adarpg {
 /// fingers close around the part instead of skimming its face; with uniform scores the point
 /// is the mean of the whole cloud.
 struct GraspChoice {
-  Pose pose;                ///< fingertip-centre pose at the grasp
-  Eigen::Vector3d point;    ///< mean of the selected points, moved in to the body's mean depth
-  Eigen::Vector3d normal;   ///< outward surface normal the approach follows
+  Pose pose;              ///< fingertip-centre pose at the grasp
+  Eigen::Vector3d point;  ///< mean of the selected points, moved in to the body's mean depth
+  Eigen::Vector3d normal; ///< outward surface normal the approach follows
+  /// Where closed fingertips coming along the approach first meet the part: `point` moved out
+  /// along `normal` to the outermost of the part's points under a fingertip pad (a touch aims
+  /// here, not at the body's depth a grasp closes around).
+  Eigen::Vector3d surface = Eigen::Vector3d::Zero();
   std::size_t selected = 0; ///< points above the threshold
   double symmetry = 0; ///< the turn about the approach that maps the grasp onto itself: pi across a bar, 0 (any) on a round part
   bool onMount = false; ///< approached against the surface the part stands on (graspCandidates())

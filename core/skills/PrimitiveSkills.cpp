@@ -137,6 +137,11 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
   for (std::size_t a = 0; a < attempts.size() && !approached; ++a) {
     const std::size_t c = attempts[a].face;
     g = attempts[a].grasp;
+    // A touch meets the part with the closed fingers' ends, beyond the tool point, at the
+    // outermost surface under them: the ends aim a grasp's depth past that surface, so a touch
+    // that meets the part (a button standing a millimetre proud of a panel, a slider's face)
+    // stops within reach of its target instead of short of a point inside the part's body.
+    if (!grasp) g.pose.position = g.surface + (p_.graspDepth - arm_.fingertipReach()) * g.pose.axis(2);
     lastGrasp_ = g;
     chosen = g;
     pre = backedOff(g.pose, p_.approachDistance);

@@ -35,6 +35,9 @@ constexpr double kFingerOpen = 0.04;
 constexpr double kFingerStiffness = 3000, kFingerDamping = 10, kFingerForce = 70;
 constexpr double kFingerSpeed = 0.1; // m/s
 constexpr double kTcpFromHand = 0.1034;
+// The finger pads (arm7.urdf) start 58.4 mm from the hand and are 54 mm long: their ends lie
+// beyond the tool point, and a touch with the gripper closed meets a part with them.
+constexpr double kFingerFromHand = 0.0584, kFingerLength = 0.054;
 // Tracking error at which a motion counts as blocked by an unexpected contact.
 constexpr double kBlockedDistance = 0.03, kBlockedAngle = 0.3;
 
@@ -411,6 +414,8 @@ void SimArm::moveFingers(double each) {
 }
 
 void SimArm::requestStop(const std::string& why) { d->stopReason = why.empty() ? "stop requested" : why; }
+
+double SimArm::fingertipReach() const { return kFingerFromHand + kFingerLength - kTcpFromHand; }
 
 bool SimArm::holding() const { return d->grasp->holding(); }
 

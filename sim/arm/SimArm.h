@@ -51,6 +51,8 @@ public:
   bool reachesAgainst(const Eigen::Vector3d& point, const Eigen::Vector3d& normal) const;
   void setGripper(bool closed) override;
   void openGripperTo(double width) override;
+  /// The finger pads' ends lie 9 mm beyond the tool point (arm7.urdf).
+  double fingertipReach() const override;
   bool holding() const override;
   void holdHere() override;
   /// joint1..joint7 of the arm model, and the opening between the fingers.
