@@ -23,6 +23,10 @@ constexpr double kMinScrewAngle = 2.0 * M_PI / 180;
 constexpr double kMinPivotOffset = 0.01, kMinAxisTilt = 0.1, kMaxPivotOffset = 0.4;
 // A touch whose fingers stop this far (m) from the target did not reach the surface.
 constexpr double kTouchGap = 0.01;
+// A touch stopped this far (m) short is tried once more with the hand turned a quarter turn,
+// which is kept where it comes at least kTouchCloser (m) nearer: what stopped the fingers may
+// be a neighbour under the palm, not the part (a door handle beside a button).
+constexpr double kTouchRetry = 0.002, kTouchCloser = 0.001;
 // A return to the clear posture shorter than this (m) cannot have uncovered anything.
 constexpr double kClearMove = 0.05;
 // A grasp's last approach that stops this far (m) from the grasp pose is blocked by something
@@ -194,7 +198,7 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
     double gap = (arm_.endEffector().position - g.pose.position).norm();
     arm_.holdHere();
     std::string turned;
-    if (!m.reached && gap >= kTouchGap) {
+    if (gap >= kTouchRetry) {
       // Stopped short: the palm, four times as wide across the fingers as along them, may rest
       // on a neighbouring part (a door handle beside a button). Back off, turn the hand a
       // quarter turn about the approach axis and touch again, once.
@@ -208,7 +212,7 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
         gap = (arm_.endEffector().position - turnedPose.position).norm();
         arm_.holdHere();
         turned = " after the hand turned a quarter turn (" + mm(first) + " short before)";
-        if (!m.reached && gap >= kTouchGap) {
+        if (gap > first - kTouchCloser) {
           // No better turned: the hand goes back to the first approach, so the skills after
           // this one (a grasp that keeps the finger axis of a round part) start as before.
           arm_.moveTo(turnedPre, p_.motionSeconds);
