@@ -1,8 +1,6 @@
-// Small parts pressed and pushed on objects the tests build (URDF, box meshes, sidecar): a
-// button standing a millimetre and a half proud of a panel, pressed by a touch that must stop
-// on its face, not short of a point inside it; and a switch's slider block standing out of the
-// frame's front face, which a hand coming from above must close on with its fingers beside that
-// face (neither landing on the frame) and then lift.
+// Small parts pressed on objects the tests build (URDF, box meshes, sidecar): a button standing
+// a millimetre and a half proud of a panel, pressed by a touch that must stop on its face, not
+// short of a point inside it.
 #include "tests/OracleEpisode.h"
 #include "tests/UrdfFixtures.h"
 
@@ -79,17 +77,6 @@ class TestSmallParts : public QObject {
     QCOMPARE(touch.call.name, std::string("touch_part"));
     // The closed fingers' ends meet the button's face: the touch says so.
     QVERIFY2(touch.result, qPrintable(calls(r)));
-    QVERIFY2(r.success(), qPrintable(calls(r)));
-  }
-
-  void aSliderBlockIsHeldBesideTheFaceItStandsOutOfAndLifted() {
-    // A 10 cm tall frame; a slider block 27 mm out of its front face (toward the arm), 17 mm
-    // wide, 10 mm tall (its top the face seen most), its top 5 cm above the table, sliding up
-    // 5 cm. Seen from above it is too square for its shape to say how the fingers close.
-    // clang-format off
-    const EpisodeRecord r = run({{0.044, 0.044, 0.10}, {0.027, 0.017, 0.010}, "0 0 0.05", "-0.0355 0 0.045", "0 0 1",
-                                 0.05, "push the switch up", "switch", "-x", 0.012});
-    // clang-format on
     QVERIFY2(r.success(), qPrintable(calls(r)));
   }
 };

@@ -186,7 +186,7 @@ Eigen::Matrix3d proudSpread(const PartCloud& cloud, const Eigen::Matrix3d& whole
 
 GraspChoice orientGrasp(const Eigen::Matrix3d& spread, const Eigen::Matrix3d& proud, std::size_t selected,
                         const Eigen::Vector3d& point, const Eigen::Vector3d& normal, const SkillParams& params,
-                        const Pose& current, const std::optional<Eigen::Vector3d>& mount) {
+                        const Pose& current) {
   GraspChoice g;
   g.selected = selected;
   g.point = point;
@@ -202,15 +202,6 @@ GraspChoice orientGrasp(const Eigen::Matrix3d& spread, const Eigen::Matrix3d& pr
   if (narrow) {
     y = *narrow;
     g.symmetry = M_PI;
-  } else if (mount && std::abs(mount->dot(z)) < std::cos(M_PI / 4)) {
-    // A round part come at from beside the surface it stands on (a slider's block on a switch's
-    // face, a knob seen from its side): the fingers open along that surface, so that neither
-    // lands on it (the far one would strike the face behind the part).
-    Eigen::Vector3d along = z.cross(*mount);
-    if (along.norm() > 1e-3) {
-      along.normalize();
-      y = along.dot(y) < 0 ? Eigen::Vector3d(-along) : along;
-    }
   }
   const Eigen::Vector3d x = y.cross(z);
   Eigen::Matrix3d R;
@@ -294,8 +285,7 @@ std::vector<GraspChoice> graspCandidates(const PartCloud& cloud, const std::vect
   if (const auto end = freeEnd(cloud, spread, faces)) faces.push_back(*end);
   for (const auto& n : faces) {
     const Eigen::Vector3d point = bodyDepthPoint(cloud, sel, mean, n);
-    out.push_back(
-        orientGrasp(spread, proudSpread(cloud, spread, point, n), sel.size(), point, n, params, current, mount));
+    out.push_back(orientGrasp(spread, proudSpread(cloud, spread, point, n), sel.size(), point, n, params, current));
     out.back().surface = outerSurface(cloud, point, n);
   }
   out.front().onMount = onMount;
