@@ -40,29 +40,29 @@ std::optional<Eigen::Vector3d> mountNormal(const Frame& frame, const Mask& mask,
   } catch (const Error&) {
     return std::nullopt; // nothing with depth around the part
   }
-  std::vector<Eigen::Vector3f> normals;
+  std::vector<std::size_t> near; // the ring's points within reach of the part
   for (std::size_t i = 0; i < ring.size(); ++i)
-    if (box.contains(ring.points[i])) normals.push_back(ring.normals[i]);
-  if (normals.size() < params.minPoints) return std::nullopt;
+    if (box.contains(ring.points[i])) near.push_back(i);
+  if (near.size() < params.minPoints) return std::nullopt;
   // The normal most of the ring agrees with, averaged over those that agree.
   const float cosTol = float(std::cos(params.agreeDegrees * M_PI / 180));
-  const std::size_t stride = std::max<std::size_t>(1, normals.size() / 300);
+  const std::size_t stride = std::max<std::size_t>(1, near.size() / 300);
   std::size_t best = 0;
   Eigen::Vector3f bestSum = Eigen::Vector3f::Zero();
-  for (std::size_t a = 0; a < normals.size(); a += stride) {
+  for (std::size_t a = 0; a < near.size(); a += stride) {
     std::size_t support = 0;
     Eigen::Vector3f sum = Eigen::Vector3f::Zero();
-    for (const auto& n : normals)
-      if (n.dot(normals[a]) > cosTol) {
+    for (const std::size_t i : near)
+      if (ring.normals[i].dot(ring.normals[near[a]]) > cosTol) {
         ++support;
-        sum += n;
+        sum += ring.normals[i];
       }
     if (support > best) {
       best = support;
       bestSum = sum;
     }
   }
-  if (double(best) < params.minShare * double(normals.size()) || bestSum.norm() == 0) return std::nullopt;
+  if (double(best) < params.minShare * double(near.size()) || bestSum.norm() == 0) return std::nullopt;
   const Eigen::Vector3f normal = bestSum.normalized();
   // The part must stand in front of the surface: a handle 1.4-6 cm before its door, a button
   // 1 mm before its panel. A lid sits within its pot's rim and a cap goes on from its pen's
@@ -71,8 +71,8 @@ std::optional<Eigen::Vector3d> mountNormal(const Frame& frame, const Mask& mask,
   // close on the pot or to pull the cap sideways.
   Eigen::Vector3f onSurface = Eigen::Vector3f::Zero();
   std::size_t count = 0;
-  for (std::size_t i = 0; i < ring.size(); ++i)
-    if (box.contains(ring.points[i]) && ring.normals[i].dot(normal) > cosTol) {
+  for (const std::size_t i : near)
+    if (ring.normals[i].dot(normal) > cosTol) {
       onSurface += ring.points[i];
       ++count;
     }
