@@ -171,8 +171,6 @@ int runBench(const QStringList& argsIn) {
       if (p.isSet("object") || p.isSet("tasks") || p.isSet("shard") || p.isSet("report") || p.isSet("repeats"))
         return usageError(
             "--objects runs a folder of objects; leave out --object, --tasks, --shard, --repeats and --report");
-      if (!QFileInfo(p.value("objects")).isDir())
-        return usageError("--objects " + p.value("objects") + " is not a folder");
       ObjectBenchOptions ob;
       ob.dir = p.value("objects");
       ob.episodes = s.episodes;

@@ -44,12 +44,15 @@ std::string objectRowName(const QString& file) {
 }
 
 QStringList objectFilesIn(const QString& dir) {
+  if (!QFileInfo(dir).isDir()) throw Error("config", "--objects " + dir.toStdString() + " is not a folder");
   QStringList files;
   const QDir d(dir);
   for (const QString& sub : d.entryList(QDir::Dirs | QDir::NoDotAndDotDot, QDir::Name))
     if (QFileInfo(d.filePath(sub + "/adarpg.json")).isFile()) files << d.absoluteFilePath(sub + "/adarpg.json");
   for (const QString& f : d.entryList({"*.json"}, QDir::Files, QDir::Name)) files << d.absoluteFilePath(f);
   std::sort(files.begin(), files.end());
+  if (files.isEmpty())
+    throw Error("config", "no object file in " + dir.toStdString() + " (looked for */adarpg.json and *.json)");
   return files;
 }
 
@@ -74,10 +77,11 @@ bool kindInTraining(const std::string& kind) {
 }
 
 int runObjectBench(const ObjectBenchOptions& o) {
-  const QStringList files = objectFilesIn(o.dir);
-  if (files.isEmpty()) {
-    std::cerr << "adarpg: bench: no object file in " << o.dir.toStdString()
-              << " (looked for */adarpg.json and *.json)\n";
+  QStringList files;
+  try {
+    files = objectFilesIn(o.dir);
+  } catch (const Error& e) {
+    std::cerr << "adarpg: bench: " << e.what() << "\n";
     return 2;
   }
   std::vector<ObjectRow> rows;

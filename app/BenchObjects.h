@@ -11,7 +11,8 @@
 
 namespace adarpg::cli {
 
-/// The object files of `dir`: DIR/*/adarpg.json and DIR/*.json, sorted by path.
+/// The object files of `dir`: DIR/*/adarpg.json and DIR/*.json, sorted by path. Throws a
+/// config Error naming the folder when it is not one or holds no object file.
 QStringList objectFilesIn(const QString& dir);
 /// An object file's row name: its folder's name for DIR/NAME/adarpg.json, else its base name.
 std::string objectRowName(const QString& file);

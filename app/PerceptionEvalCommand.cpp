@@ -196,10 +196,7 @@ std::vector<EvalRow> objectRows(const QString& file, const QString& dir) {
     if (!QFileInfo(file).isFile()) throw Error("config", "--object " + file.toStdString() + " is not a file");
     files << QFileInfo(file).absoluteFilePath();
   } else {
-    if (!QFileInfo(dir).isDir()) throw Error("config", "--objects " + dir.toStdString() + " is not a folder");
     files = objectFilesIn(dir);
-    if (files.isEmpty())
-      throw Error("config", "no object file in " + dir.toStdString() + " (looked for */adarpg.json and *.json)");
   }
   std::vector<EvalRow> out;
   for (const QString& f : files) out.push_back({objectRowName(f), {}, f.toStdString()});

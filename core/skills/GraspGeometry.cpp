@@ -254,6 +254,23 @@ Eigen::Matrix3d partSpread(const PartCloud& cloud) {
   return spread;
 }
 
+// A part stands level, or has not sunk, within this height (m).
+constexpr double kRaisedHeight = 0.003;
+
+// `touch` moved across its approach to `target` and out to the part's surface there; nullopt
+// where `target` lies under the fingertip pad's middle already.
+std::optional<GraspChoice> touchMovedTo(const PartCloud& cloud, const GraspChoice& touch,
+                                        const Eigen::Vector3d& target) {
+  const Eigen::Vector3d n = touch.normal;
+  const Eigen::Vector3d across = (target - touch.point) - (target - touch.point).dot(n) * n;
+  if (across.norm() <= 0.5 * kPadRadius) return std::nullopt;
+  GraspChoice g = touch;
+  g.point = touch.point + across;
+  g.surface = outerSurface(cloud, g.point, n);
+  g.pose.position += across;
+  return g;
+}
+
 } // namespace
 
 std::vector<GraspChoice> graspCandidates(const PartCloud& cloud, const std::vector<float>& scores,
@@ -302,6 +319,55 @@ GraspChoice tiltedAlongBar(const GraspChoice& grasp, double angle, const SkillPa
   g.pose.orientation = grasp.pose.orientation * Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitY());
   g.pose.position = g.point + params.graspDepth * g.pose.axis(2);
   return g;
+}
+
+std::optional<GraspChoice> raisedEnd(const PartCloud& cloud, const GraspChoice& touch) {
+  if (cloud.size() == 0) return std::nullopt;
+  const Eigen::Vector3d n = touch.normal;
+  std::vector<double> h(cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i) h[i] = (cloud.points[i].cast<double>() - touch.point).dot(n);
+  std::vector<double> sorted = h;
+  std::nth_element(sorted.begin(), sorted.begin() + long(sorted.size() / 2), sorted.end());
+  const double median = sorted[sorted.size() / 2], top = *std::max_element(h.begin(), h.end());
+  if (top - median < kRaisedHeight) return std::nullopt;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    if (h[i] >= median + 0.5 * (top - median)) {
+      sum += cloud.points[i].cast<double>();
+      ++count;
+    }
+  return touchMovedTo(cloud, touch, sum / double(count));
+}
+
+std::optional<GraspChoice> sunkenEnd(const PartCloud& before, const PartCloud& after, const GraspChoice& touch) {
+  if (before.size() == 0 || after.size() == 0) return std::nullopt;
+  const Eigen::Vector3d n = touch.normal;
+  // Each point seen now against the point seen before nearest to it across the approach.
+  std::vector<double> sank(after.size());
+  double most = 0;
+  for (std::size_t i = 0; i < after.size(); ++i) {
+    const Eigen::Vector3d q = after.points[i].cast<double>();
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& b : before.points) {
+      const Eigen::Vector3d d = q - b.cast<double>();
+      const double h = d.dot(n), across = (d - h * n).squaredNorm();
+      if (across < best) {
+        best = across;
+        sank[i] = -h;
+      }
+    }
+    most = std::max(most, sank[i]);
+  }
+  if (most < kRaisedHeight) return std::nullopt;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < after.size(); ++i)
+    if (sank[i] >= 0.5 * most) {
+      sum += after.points[i].cast<double>();
+      ++count;
+    }
+  return touchMovedTo(after, touch, sum / double(count));
 }
 
 double widthBetweenFingers(const PartCloud& cloud, const GraspChoice& grasp, double radius) {

@@ -55,6 +55,20 @@ GraspChoice tiltedAlongBar(const GraspChoice& grasp, double angle, const SkillPa
 /// approach; 0 when none does.
 double widthBetweenFingers(const PartCloud& cloud, const GraspChoice& grasp, double radius);
 
+/// Where a press goes again on a part whose top is not level when pressing at `touch` was
+/// blocked (a rocker switch pressed near its pivot meets both halves at once; a lever's end):
+/// `touch` moved across its approach to the middle of the part's points that stand above half
+/// the height of its proudest one over the part's median height along the approach, and out to
+/// the surface there. Nullopt on a part that stands level within kRaisedHeight (3 mm), or whose
+/// raised points lie under the fingertip pad's middle already.
+std::optional<GraspChoice> raisedEnd(const PartCloud& cloud, const GraspChoice& touch);
+/// Where a press goes again on a part that turned under a press blocked at `touch` (a rocker
+/// switch pressed on one half, until the fingertips met the other): `touch` moved to the middle
+/// of the points seen `after` that sank by more than half the most any did since `before`,
+/// along the approach. Nullopt where nothing sank by kRaisedHeight, or it sank under the pad's
+/// middle (a button pressed home).
+std::optional<GraspChoice> sunkenEnd(const PartCloud& before, const PartCloud& after, const GraspChoice& touch);
+
 /// The pose `distance` back from `pose` along its approach axis (its z axis): the pre-grasp
 /// in front of a grasp, the hand backed off after a release.
 Pose backedOff(const Pose& pose, double distance);

@@ -231,7 +231,11 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
       }
     }
     note = "touched, " + mm(gap) + " from the target" + turned + face;
-    return m.reached || gap < kTouchGap;
+    const bool touched = m.reached || gap < kTouchGap;
+    // Remembered by its text (the description's for the episode's own part), which a look
+    // again perceives afresh.
+    if (touched) touched_ = Touched{part.empty() ? located.text : part, std::move(located.cloud), g};
+    return touched;
   }
   arm_.setGripper(true);
   if (arm_.holding()) {
@@ -298,6 +302,56 @@ bool PrimitiveSkills::translate(const Eigen::Vector3d& localDir, std::string& no
   if (!m.reached) arm_.holdHere(); // relieve the strain of a blocked motion
   note = "moved " + mm(moved) + " of " + mm(p_.translationStep) + (m.reached ? "" : "; " + m.note);
   return moved >= p_.successFraction * p_.translationStep;
+}
+
+// A rocker switch pressed on one half turns until the flat fingertips meet the other half and
+// stops; one resting tilted, pressed near its pivot, meets its raised half and does not turn.
+// Pressed once more where it gives (the end that sank, else the raised end) it turns on. The
+// part is seen again with the arm out of the camera's view, and the touch, moved there, is
+// approached from its pre-grasp and pressed.
+bool PrimitiveSkills::pressRaisedEnd(std::string& note) {
+  const Touched t = std::move(*touched_);
+  touched_.reset();
+  std::optional<GraspChoice> end = raisedEnd(t.cloud, t.touch);
+  std::string where = "its raised end";
+  if (!end) {
+    arm_.moveTo(backedOff(arm_.endEffector(), p_.approachDistance), p_.motionSeconds);
+    arm_.moveClear(p_.motionSeconds);
+    try {
+      const LocatedPart now = locate_(t.part);
+      if ((end = sunkenEnd(t.cloud, now.cloud, t.touch)))
+        where = "the end that sank";
+      else
+        end = raisedEnd(now.cloud, t.touch);
+    } catch (const Error& e) {
+      note += "; not seen again to press once more: " + e.stage() + ": " + e.what();
+      return false;
+    }
+  }
+  if (!end) {
+    note += "; seen again, no end of the part sank or stands raised to press once more";
+    return false;
+  }
+  where = " on " + where + ", " + mm((end->point - t.touch.point).norm()) + " from the first";
+  Pose target = end->pose;
+  target.position = end->surface + (p_.graspDepth - arm_.fingertipReach()) * target.axis(2);
+  const Pose pre = backedOff(target, p_.approachDistance);
+  if (!inWorkspace(pre.position) || !inWorkspace(target.position)) {
+    note += "; pressing again" + where + ": outside the workspace";
+    return false;
+  }
+  arm_.moveTo(backedOff(arm_.endEffector(), p_.approachDistance), p_.motionSeconds);
+  if (!arm_.moveFree(pre, p_.motionSeconds).reached) {
+    arm_.holdHere();
+    note += "; pressing again" + where + ": its pre-grasp not reached";
+    return false;
+  }
+  arm_.moveTo(target, p_.motionSeconds);
+  arm_.holdHere();
+  std::string again;
+  const bool moved = translate(Eigen::Vector3d::UnitZ(), again);
+  note += "; pressed again" + where + ": " + again;
+  return moved;
 }
 
 // A rotation starts about the gripper's own axis through the tool point. A held part on a
@@ -384,6 +438,9 @@ bool PrimitiveSkills::invoke(const SkillCall& call) {
   SkillEvent ev;
   ev.call = call;
   std::string& note = ev.note;
+  // A touch is remembered for the skill right after it only (a push that presses on).
+  std::optional<Touched> touched;
+  touched.swap(touched_);
   const SkillSpec* skill = findSkill(call.name);
   const bool needsHold = skill && skill->needsHeldPart;
   if (!skill) {
@@ -393,6 +450,7 @@ bool PrimitiveSkills::invoke(const SkillCall& call) {
     note = "no part in the gripper";
     ev.result = false;
   } else {
+    if (skill->id == Skill::Push) touched_.swap(touched);
     ev.result = execute(skill->id, call, note, ev.grasp);
   }
   if (needsHold && ev.result && !arm_.holding()) { // moving freely after the part slipped is no success
@@ -427,7 +485,11 @@ bool PrimitiveSkills::execute(Skill skill, const SkillCall& call, std::string& n
   case Skill::Move:
   case Skill::Rotate: {
     bool moved = false;
-    if (skill == Skill::Push) moved = translate(Eigen::Vector3d::UnitZ(), note);
+    if (skill == Skill::Push) {
+      moved = translate(Eigen::Vector3d::UnitZ(), note);
+      if (!moved && touched_ && !arm_.holding()) moved = pressRaisedEnd(note);
+      touched_.reset();
+    }
     if (skill == Skill::Pull) moved = translate(-Eigen::Vector3d::UnitZ(), note);
     if (skill == Skill::Move) moved = translate(Eigen::Vector3d(0, call.flag ? 1.0 : -1.0, 0), note);
     // Clockwise as seen looking along the approach axis (from the hand toward the part),

@@ -65,6 +65,10 @@ private:
   bool approach(const std::string& part, bool grasp, std::string& note, std::optional<GraspChoice>& chosen);
   bool translate(const Eigen::Vector3d& localDir, std::string& note);
   bool rotate(double angle, std::string& note);
+  /// After a push blocked right after a touch: the same press once more where the part gives,
+  /// on the end that sank under the first press (sunkenEnd(), seen again with the arm out of
+  /// the view) or on its raised end (raisedEnd()); false where neither is found.
+  bool pressRaisedEnd(std::string& note);
   bool inWorkspace(const Eigen::Vector3d& p) const;
   /// Before the gripper opens: remembers the face of a hold that moved nothing though pulled.
   void noteDeadFace();
@@ -76,6 +80,13 @@ private:
   std::vector<std::string> logLines_;
   std::optional<GraspChoice> lastGrasp_;
   std::optional<Pose> heldAt_; ///< the hand when it last closed on a part
+  /// The last touch_part, until the skill after it: the part's text, its cloud, the touch.
+  struct Touched {
+    std::string part;
+    PartCloud cloud;
+    GraspChoice touch;
+  };
+  std::optional<Touched> touched_;
   /// Faces a hold came from that moved nothing, though pulled (grasp point, outward normal):
   /// the next grasps near them try the part's other faces first. Forgotten once a motion moves
   /// or a touch presses something (a lock released).
