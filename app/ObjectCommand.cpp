@@ -13,6 +13,11 @@
 #include <iostream>
 
 namespace adarpg::cli {
+namespace {
+// A part shown by fewer camera pixels is barely in view: the camera that frames it itself tries
+// other places below this count (docs/objects.md).
+constexpr int kFewPixels = 100;
+} // namespace
 
 int runObjectCheck(const QStringList& args) {
   QCommandLineParser p;
@@ -37,7 +42,8 @@ int runObjectCheck(const QStringList& args) {
                        {"surface_normal", vec(part.surfaceNormal)},
                        {"pixels", part.pixels},
                        {"in_view", part.pixels > 0},
-                       {"reachable", part.reachable}});
+                       {"reachable", part.reachable},
+                       {"reachable_if_moved", vec(part.reachableIfMoved)}});
     nlohmann::json masses = nlohmann::json::object();
     for (const auto& [link, kg] : object.masses) masses[link] = kg;
     const nlohmann::json out = {
@@ -69,12 +75,21 @@ int runObjectCheck(const QStringList& args) {
                     part.link.c_str(), part.kind.c_str(), part.surface.c_str(), part.size.x(), part.size.y(),
                     part.size.z(), part.surfaceCentre.x(), part.surfaceCentre.y(), part.surfaceCentre.z(),
                     part.surfaceNormal.x(), part.surfaceNormal.y(), part.surfaceNormal.z());
-        std::printf("    %s; %s\n",
-                    part.pixels > 0 ? ("in view (" + std::to_string(part.pixels) + " pixels)").c_str()
-                                    : "NOT in view: set 'look_at' / 'camera', or check 'pose'",
-                    part.reachable ? "reachable from the arm"
-                                   : "NOT reachable against its surface: move it nearer with 'pose.xyz', or check "
-                                     "'surface'");
+        const Eigen::Vector3d& m = part.reachableIfMoved;
+        const std::string
+            reach = part.reachable ? "reachable from the arm"
+                    : m.isZero()
+                        ? "NOT reachable against its surface, nor with the object moved up to 15 cm along x or "
+                          "20 cm up: check 'pose.xyz' and 'surface'"
+                        : "NOT reachable against its surface; it would be with the object moved by (" +
+                              QString::number(m.x(), 'f', 2).toStdString() + ", " +
+                              QString::number(m.z(), 'f', 2).toStdString() +
+                              ") m in x and z ('pose.xyz'; x away from the arm's base, z up)";
+        const std::string view = part.pixels >= kFewPixels ? "in view (" + std::to_string(part.pixels) + " pixels)"
+                                 : part.pixels > 0         ? "barely in view (" + std::to_string(part.pixels) +
+                                                         " pixels): set 'look_at' / 'camera', or check 'pose'"
+                                                   : "NOT in view: set 'look_at' / 'camera', or check 'pose'";
+        std::printf("    %s; %s\n", view.c_str(), reach.c_str());
       }
       std::printf("  %s\n", object.mechanism.c_str());
       const std::size_t shown = std::min<std::size_t>(object.warnings.size(), 10);

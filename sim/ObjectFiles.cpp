@@ -15,6 +15,23 @@
 
 namespace adarpg::sim {
 
+namespace {
+
+// The smallest move of a point (along x and up) after which the arm reaches it against
+// `normal`; zero where none of the moves tried does.
+Eigen::Vector3d smallestReachingMove(SimArm& arm, const Eigen::Vector3d& at, const Eigen::Vector3d& normal) {
+  std::vector<Eigen::Vector3d> moves;
+  for (int x = -3; x <= 3; ++x)
+    for (int z = 0; z <= 4; ++z)
+      if (x != 0 || z != 0) moves.emplace_back(0.05 * x, 0, 0.05 * z);
+  std::stable_sort(moves.begin(), moves.end(), [](const auto& a, const auto& b) { return a.norm() < b.norm(); });
+  for (const Eigen::Vector3d& m : moves)
+    if (arm.reachesAgainst(at + m, normal)) return m;
+  return Eigen::Vector3d::Zero();
+}
+
+} // namespace
+
 ObjectSummary inspectObjectFile(const std::string& path, std::uint64_t seed) {
   SceneOptions options;
   options.objectFile = path;
@@ -51,6 +68,7 @@ ObjectSummary inspectObjectFile(const std::string& path, std::uint64_t seed) {
       if (label.name == object.task() + "/" + partLabel(part.link, part.visuals))
         p.pixels += int(std::count(frame.linkIds.begin(), frame.linkIds.end(), label.id));
     p.reachable = arm.reachesAgainst(p.surfaceCentre, p.surfaceNormal);
+    if (!p.reachable) p.reachableIfMoved = smallestReachingMove(arm, p.surfaceCentre, p.surfaceNormal);
     s.parts.push_back(p);
   }
   s.successAtRest = object.judge().success;

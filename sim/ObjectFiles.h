@@ -18,6 +18,10 @@ struct ObjectSummary {
     Eigen::Vector3d surfaceNormal = Eigen::Vector3d::Zero(); ///< that surface's outward normal, world frame
     int pixels = 0;                                          ///< how many of the scene camera's pixels show it
     bool reachable = false; ///< the arm reaches that centre, approaching against the normal
+    /// Where not: the smallest move of the object (world frame, metres; along x and up, in
+    /// 5 cm steps up to 15 cm and 20 cm) after which the arm would reach that centre, as far as
+    /// its kinematics say (not what the moved object would be in the way of); none found: zero.
+    Eigen::Vector3d reachableIfMoved = Eigen::Vector3d::Zero();
   };
   std::string task, instruction, mechanism;
   std::vector<Part> parts;

@@ -3,6 +3,9 @@
 #include "sim/objects/DeclaredObject.h"
 #include "sim/physics/World.h"
 #include "sim/render/OffscreenRenderer.h"
+#include "core/robot/Environment.h"
+
+#include <algorithm>
 
 namespace adarpg::sim {
 
@@ -29,9 +32,8 @@ public:
   Frame capture() override {
     if (!renderer_) {
       renderer_ = std::make_unique<OffscreenRenderer>(opt_.width, opt_.height);
-      const Eigen::Vector3d target = object_.lookAt();
-      const Eigen::Vector3d eye = target + object_.cameraOffset();
-      renderer_->setView(eye, target, Eigen::Vector3d::UnitZ(), opt_.verticalFovDeg);
+      renderer_->setLinks(world_.visuals());
+      chooseView();
     }
     renderer_->setLinks(world_.visuals());
     Frame f = renderer_->render([this](std::int32_t id) { return world_.visualPose(id); });
@@ -52,6 +54,36 @@ public:
   }
 
 private:
+  /// How many pixels of the first part the camera sees from `offset`.
+  int partPixels(const Eigen::Vector3d& offset) {
+    renderer_->setView(object_.lookAt() + offset, object_.lookAt(), Eigen::Vector3d::UnitZ(), opt_.verticalFovDeg);
+    const Frame f = renderer_->render([this](std::int32_t id) { return world_.visualPose(id); });
+    const FunctionalPart p = object_.parts().front();
+    const std::string label = object_.task() + "/" + partLabel(p.link, p.visuals);
+    int n = 0;
+    for (const auto& l : f.labels)
+      if (l.name == label) n += int(std::count(f.linkIds.begin(), f.linkIds.end(), l.id));
+    return n;
+  }
+  /// The object's camera place; where the arm hides most of the first part from it (it shows
+  /// fewer than kWellSeen pixels), the alternative that shows at least twice as many.
+  void chooseView() {
+    constexpr int kWellSeen = 100;
+    Eigen::Vector3d best = object_.cameraOffset();
+    const std::vector<Eigen::Vector3d> others = object_.cameraAlternatives();
+    if (!others.empty() && !object_.parts().empty()) {
+      const int first = partPixels(best);
+      int most = first;
+      if (first < kWellSeen)
+        for (const Eigen::Vector3d& o : others)
+          if (const int n = partPixels(o); n > most && n >= 2 * first) {
+            most = n;
+            best = o;
+          }
+    }
+    renderer_->setView(object_.lookAt() + best, object_.lookAt(), Eigen::Vector3d::UnitZ(), opt_.verticalFovDeg);
+  }
+
   World& world_;
   const ArticulatedObject& object_;
   SceneOptions opt_;

@@ -238,6 +238,36 @@ class TestUrdfObjects : public QObject {
                                                 0);
     QVERIFY(out.parts[0].pixels > 100);
     QVERIFY(!out.parts[0].reachable);
+    QVERIFY(out.parts[0].reachableIfMoved.isZero()); // no small move brings it in reach
+    // Just out of reach, the check names the move that brings it in: moved so, it is reached.
+    QTemporaryDir edge, moved;
+    const ObjectSummary e = inspectObjectFile(writeCabinet(QDir(edge.path()), cabinetUrdf(), sidecarAt("1.15, 0, 0")), 0);
+    QVERIFY(!e.parts[0].reachable);
+    const Eigen::Vector3d m = e.parts[0].reachableIfMoved;
+    QVERIFY(!m.isZero());
+    const QString at = QString("%1, 0, %2").arg(1.15 + m.x()).arg(m.z());
+    const ObjectSummary r = inspectObjectFile(
+        writeCabinet(QDir(moved.path()), cabinetUrdf(), sidecarAt(at.toStdString())), 0);
+    QVERIFY2(r.parts[0].reachable, qPrintable("moved to " + at));
+  }
+
+  void aCameraLeftToTheSceneLooksPastWhatHidesThePart() {
+    // A screen fixed to the cabinet stands 0.2 m in front of the handle, on the line from it to
+    // where the camera frames a part facing the arm (up, and toward +y): the camera tries its
+    // other places and takes one that shows the handle.
+    std::string urdf = cabinetUrdf();
+    const std::string screen = R"( <link name="screen">
+  <visual><origin xyz="-0.176 0.476 0.776"/><geometry><box size="0.25 0.25 0.25"/></geometry></visual>
+ </link>
+ <joint name="joint_screen" type="fixed"><parent link="link_0"/><child link="screen"/></joint>
+</robot>)";
+    urdf.replace(urdf.find("</robot>"), std::string("</robot>").size(), screen);
+    std::string sidecar = cabinetSidecar();
+    const std::string camera = R"("look_at": [-0.1, 0, 0.2], "camera": [-0.45, 0.1, 0.3],)";
+    sidecar.replace(sidecar.find(camera), camera.size(), "");
+    QTemporaryDir dir;
+    const ObjectSummary s = inspectObjectFile(writeCabinet(QDir(dir.path()), urdf, sidecar), 0);
+    QVERIFY2(s.parts[0].pixels > 300, qPrintable(QString("%1 handle pixels").arg(s.parts[0].pixels)));
   }
 
   void aPartMayBeTheHandleRegionOfItsLink() {

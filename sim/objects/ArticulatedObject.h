@@ -54,6 +54,10 @@ public:
   virtual Eigen::Vector3d lookAt() const = 0;
   /// Where the camera stands relative to lookAt() (world frame, metres).
   virtual Eigen::Vector3d cameraOffset() const = 0;
+  /// Other places for the camera (offsets as cameraOffset()), tried in order where that one
+  /// shows little of the first part (the arm in front of it): an object file that leaves the
+  /// camera to the scene has some; one that places it, none.
+  virtual std::vector<Eigen::Vector3d> cameraAlternatives() const { return {}; }
   virtual Verdict judge() const = 0;
   /// The hidden mechanism, for tests and diagnostics only (never shown to the policy).
   virtual std::string mechanismSummary() const = 0;

@@ -193,10 +193,22 @@ void DeclaredObject::frameFirstPart() {
   // Facing the part's affordance surface from above and from the side away from the arm's
   // reach (+y), far enough for the part's box to fill at most 70% of the default 45-degree view.
   const Eigen::Vector3d normal = T.linear() * surfaceAxis(p.surface);
-  const Eigen::Vector3d direction = (0.7 * normal + Eigen::Vector3d(-0.2, 0.5, 0.5)).normalized();
   const double radius = 0.5 * box.sizes().norm();
   const double distance = std::clamp(radius / (0.7 * std::sin(kFramingHalfFov)), 0.45, 1.5);
-  desc.cameraOffset = distance * direction;
+  desc.cameraOffset = distance * (0.7 * normal + Eigen::Vector3d(-0.2, 0.5, 0.5)).normalized();
+  // Where the arm stands between that place and the part, the scene's camera tries these at the
+  // same distance (SimScene): the other side, higher, along the surface's normal, and level from
+  // either side; none below the table or straight above the part.
+  desc.cameraAlternatives.clear();
+  for (const Eigen::Vector3d& d : {Eigen::Vector3d(0.7 * normal + Eigen::Vector3d(-0.2, -0.5, 0.5)),
+                                   Eigen::Vector3d(0.7 * normal + Eigen::Vector3d(0, 0.3, 1.0)),
+                                   Eigen::Vector3d(normal + Eigen::Vector3d(0, 0, 0.3)),
+                                   Eigen::Vector3d(0.4 * normal + Eigen::Vector3d(0, 1, 0.4)),
+                                   Eigen::Vector3d(0.4 * normal + Eigen::Vector3d(0, -1, 0.4))}) {
+    if (d.norm() < 1e-6 || std::abs(d.normalized().z()) > 0.98) continue; // a view needs an up
+    const Eigen::Vector3d offset = distance * d.normalized();
+    if (desc.lookAt.z() + offset.z() > 0.05) desc.cameraAlternatives.push_back(offset);
+  }
 }
 
 DeclaredObject::~DeclaredObject() = default;
@@ -218,6 +230,7 @@ PartGeometry DeclaredObject::partGeometry(const std::string& link) const {
 }
 Eigen::Vector3d DeclaredObject::lookAt() const { return d->desc.lookAt; }
 Eigen::Vector3d DeclaredObject::cameraOffset() const { return d->desc.cameraOffset; }
+std::vector<Eigen::Vector3d> DeclaredObject::cameraAlternatives() const { return d->desc.cameraAlternatives; }
 const std::string& DeclaredObject::urdf() const { return d->urdf; }
 
 double DeclaredObject::jointPosition(const std::string& joint) const {

@@ -26,6 +26,7 @@ public:
   PartGeometry partGeometry(const std::string& link) const override;
   Eigen::Vector3d lookAt() const override;
   Eigen::Vector3d cameraOffset() const override;
+  std::vector<Eigen::Vector3d> cameraAlternatives() const override;
   Verdict judge() const override;
   std::string mechanismSummary() const override;
 

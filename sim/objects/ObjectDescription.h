@@ -69,6 +69,7 @@ struct ObjectDescription {
   Eigen::AlignedBox3d worldBounds; ///< the model's visual bounds at its start positions, world frame (sidecars)
   Eigen::Vector3d lookAt = Eigen::Vector3d::Zero();
   Eigen::Vector3d cameraOffset = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Vector3d> cameraAlternatives; ///< where the camera was framed (DeclaredObject)
   /// A sidecar that leaves out `look_at` / `camera`: the built object frames its first part
   /// (DeclaredObject), since a model's own origin says nothing about where its parts are.
   bool frameLookAt = false, frameCamera = false;
