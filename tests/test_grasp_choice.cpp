@@ -196,6 +196,31 @@ private Q_SLOTS:
     QVERIFY(std::abs(plain.pose.axis(1).y()) > 0.99);
   }
 
+  void theOpenFingersStopOnADomeAroundItsKnob() {
+    // A domed lid 200 mm across, 60 mm high in the middle (z = 0.06 (1 - r^2 / R^2)), with a
+    // knob 30 mm wide standing 20 mm on its top, scored over the middle 140 mm: the body under
+    // the scored region lies below the dome 40 mm out, where the open fingers come down, so
+    // the grasp stops where they meet it and closes on the knob between them.
+    PartCloud c;
+    std::vector<float> scores;
+    const auto dome = [](double r) { return 0.06 * (1 - r * r / 0.01); };
+    for (int i = -50; i <= 50; ++i)
+      for (int j = -50; j <= 50; ++j) {
+        const double x = 0.002 * i, y = 0.002 * j, r = std::hypot(x, y);
+        if (r > 0.1) continue;
+        c.points.emplace_back(float(x), float(y), float(r < 0.015 ? 0.08 : dome(r)));
+        c.normals.emplace_back(0.f, 0.f, 1.f);
+        scores.push_back(r < 0.07 ? 1.f : 0.f);
+      }
+    const GraspChoice g = chooseGrasp(c, scores, SkillParams{}, lookingDown());
+    const double underFingers = dome(0.04);
+    QVERIFY2(
+        g.point.z() >= underFingers - 1e-3,
+        qPrintable(
+            QString("grasp point at %1 m, the dome under the open fingers at %2 m").arg(g.point.z()).arg(underFingers)));
+    QVERIFY2(g.point.z() < 0.08, qPrintable(QString::number(g.point.z()))); // below the knob's top: it closes on it
+  }
+
   void aLongPartIsOfferedItsFreeEnd() {
     // A pen's cap 50 mm tall and 6 mm in radius standing on z = 0, seen from the side (+y):
     // its side, and a little of its top (normals +z); its joined bottom shows nothing. The

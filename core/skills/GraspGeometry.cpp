@@ -254,6 +254,27 @@ Eigen::Matrix3d partSpread(const PartCloud& cloud) {
   return spread;
 }
 
+// The open fingers come down on either side of the grasp point, half the hand's opening out
+// along the closing axis: on a part wider than the hand (a lid with a knob, a dome) they meet
+// its surface there before the tool point reaches a depth taken from the body under the whole
+// part, and the approach would stop short. The grasp then goes no deeper than the highest of
+// the part's points under either open fingertip: they close from there, on what stands proud
+// between them.
+void stopAtFingertips(const PartCloud& cloud, GraspChoice& g, const SkillParams& params) {
+  const Eigen::Vector3d y = g.pose.axis(1), n = g.normal;
+  double stop = -std::numeric_limits<double>::infinity();
+  for (const auto& q : cloud.points) {
+    const Eigen::Vector3d d = q.cast<double>() - g.point;
+    const double h = d.dot(n);
+    const Eigen::Vector3d flat = d - h * n;
+    for (const double side : {-1.0, 1.0})
+      if ((flat - side * 0.5 * kHandOpening * y).norm() < kFingertipHalfWidth) stop = std::max(stop, h);
+  }
+  if (!(stop > 0)) return;
+  g.point += stop * n;
+  g.pose.position = g.point + params.graspDepth * g.pose.axis(2);
+}
+
 // A part stands level, or has not sunk, within this height (m).
 constexpr double kRaisedHeight = 0.003;
 
@@ -303,7 +324,8 @@ std::vector<GraspChoice> graspCandidates(const PartCloud& cloud, const std::vect
   for (const auto& n : faces) {
     const Eigen::Vector3d point = bodyDepthPoint(cloud, sel, mean, n);
     out.push_back(orientGrasp(spread, proudSpread(cloud, spread, point, n), sel.size(), point, n, params, current));
-    out.back().surface = outerSurface(cloud, point, n);
+    stopAtFingertips(cloud, out.back(), params);
+    out.back().surface = outerSurface(cloud, out.back().point, n);
   }
   out.front().onMount = onMount;
   return out;
