@@ -65,6 +65,10 @@ class Info:
     # go slower or yield earlier than its controller allows.
     min_speed: float = 0.0
     min_force: float = 0.0
+    # Metres the closed fingers' ends lie beyond the fingertip centre that poses name, along the
+    # approach (hello's "fingertip_reach"): a touch aims the ends, not the centre, at the part.
+    # 0 (not sent) where unknown; measure it on the hand.
+    fingertip_reach: float = 0.0
     extra: dict = field(default_factory=dict)
 
 

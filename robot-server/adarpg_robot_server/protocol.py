@@ -225,6 +225,8 @@ class BridgeServer:
             reply["joint_limits"] = info.joint_limits
         if info.joint_names:
             reply["joint_names"] = info.joint_names
+        if info.fingertip_reach > 0:
+            reply["fingertip_reach"] = info.fingertip_reach
         return reply
 
     def capture(self):

@@ -90,10 +90,27 @@ class HelloTest(unittest.TestCase):
                 self.assertEqual(hello["hardware"], hardware)
                 self.assertEqual(server.dispatch({"op": "task"})["hardware"], hardware)
                 self.assertNotIn("joint_state", hello["capabilities"])  # the point arm has no joints
+                self.assertNotIn("fingertip_reach", hello)  # not known: not sent
             finally:
                 server.cmd.close()
                 server.ctl.close()
                 server.ctx.term()
+
+
+    def test_hello_sends_the_fingertip_reach_a_driver_knows(self):
+        from adarpg_robot_server.protocol import BridgeServer
+        from adarpg_robot_server.standin import StandInDriver
+        driver = StandInDriver()
+        info = driver.info()
+        info.fingertip_reach = 0.009
+        driver.info = lambda: info
+        server = BridgeServer(driver, "tcp://127.0.0.1:0")
+        try:
+            self.assertAlmostEqual(server.dispatch({"op": "hello", "protocol": 1})["fingertip_reach"], 0.009)
+        finally:
+            server.cmd.close()
+            server.ctl.close()
+            server.ctx.term()
 
 
 class GripperTest(unittest.TestCase):
