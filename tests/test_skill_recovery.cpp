@@ -24,26 +24,11 @@ public:
   std::function<bool(const Pose&)> holdsAt;      ///< whether closing the gripper here takes hold
   std::function<Pose(const Pose&, double)> roll; ///< roomiestRoll(), when set
   std::function<bool(const Pose&)> reaches;      ///< whether a target can be held at all, when set
-  /// Whether no straight line leads from the hand to a target (moveFree still gets there).
-  std::function<bool(const Pose&)> noLine;
   mutable int rolls = 0;
-  int frees = 0;
 
   std::string name() const override { return "scripted"; }
   Pose endEffector() const override { return hand; }
-  MotionResult moveTo(const Pose& target, double seconds) override {
-    MotionResult r;
-    if (noLine && noLine(target)) {
-      r.note = "no inverse-kinematics solution at 5% of the path";
-      return r;
-    }
-    return reach(target, seconds);
-  }
-  MotionResult moveFree(const Pose& target, double seconds) override {
-    ++frees;
-    return reach(target, seconds);
-  }
-  MotionResult reach(const Pose& target, double) {
+  MotionResult moveTo(const Pose& target, double) override {
     MotionResult r;
     if (reaches && !reaches(target)) {
       r.note = "out of reach";
@@ -53,7 +38,6 @@ public:
     hand.orientation = target.orientation;
     hand.position = stop ? *stop : target.position;
     r.reached = !stop;
-    r.collided = bool(stop);
     if (stop) r.note = "blocked";
     return r;
   }
@@ -272,25 +256,6 @@ private Q_SLOTS:
   }
 
   // The hand left in front of the part hides it: the part is found once the arm is clear.
-  void aReleaseWithNoStraightWayBackTakesAnotherPath() {
-    // Holding a door's handle after its arc turned the hand: no straight line backs off, so
-    // the hand backs off by another path; blocked by contact, it stays.
-    ScriptedArm arm;
-    arm.hand = facingForward(kHandle);
-    arm.noLine = [&](const Pose& p) { return (p.position - kHandle).norm() > 0.05; };
-    PrimitiveSkills skills(arm, [](const std::string&) { return uprightBar(kHandle); });
-    QVERIFY2(skills.invoke({"release_part", "", true, 1}), skills.events().back().note.c_str());
-    QCOMPARE(arm.frees, 1);
-    QVERIFY((arm.hand.position - kHandle).norm() > 0.09);
-    QVERIFY(skills.events().back().note.find("another path") != std::string::npos);
-
-    arm.hand = facingForward(kHandle);
-    arm.noLine = nullptr;
-    arm.blocker = [](const Eigen::Vector3d& from, const Eigen::Vector3d&) { return from; };
-    QVERIFY(!skills.invoke({"release_part", "", true, 2}));
-    QCOMPARE(arm.frees, 1); // a contact is not gone round
-  }
-
   void aHiddenPartIsSoughtAgainWithTheArmClear() {
     ScriptedArm arm;
     arm.clear = lookingDown({0.3, 0.0, 0.8});

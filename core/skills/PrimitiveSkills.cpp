@@ -477,14 +477,6 @@ bool PrimitiveSkills::execute(Skill skill, const SkillCall& call, std::string& n
       return false;
     }
     const auto m = arm_.moveTo(back, p_.motionSeconds);
-    if (!m.reached && !m.collided) {
-      // No straight path, though nothing is in the way (a door's arc has turned the hand to
-      // where the straight line leaves the arm's reach): any path the arm can take.
-      if (arm_.moveFree(back, p_.motionSeconds).reached) {
-        note = "released and backed off by another path (straight: " + m.note + ")";
-        return true;
-      }
-    }
     note = m.reached ? "released and backed off" : "released; back-off blocked: " + m.note;
     return m.reached;
   }
