@@ -221,6 +221,41 @@ private Q_SLOTS:
     QVERIFY2(g.point.z() < 0.08, qPrintable(QString::number(g.point.z()))); // below the knob's top: it closes on it
   }
 
+  void aPressGoesAgainWhereThePartSankOrStandsRaised() {
+    // A rocker's top, 60 mm along y and 20 mm across, its pivot across its middle, seen from
+    // above at a tilt of `angle` (the +y end down for a positive one).
+    const auto rocker = [](double angle) {
+      PartCloud c;
+      for (int i = -15; i <= 15; ++i)
+        for (int j = -5; j <= 5; ++j) {
+          const double y = 0.002 * i;
+          c.points.emplace_back(float(0.002 * j), float(y * std::cos(angle)), float(0.01 - y * std::sin(angle)));
+          c.normals.emplace_back(0.f, float(std::sin(angle)), float(std::cos(angle)));
+        }
+      return c;
+    };
+    const PartCloud level = rocker(0), turned = rocker(0.2);
+    GraspChoice touch = chooseGrasp(level, std::vector<float>(level.size(), 1.f), SkillParams{}, lookingDown());
+    // Level, nothing stands raised; turned by the press, the +y end sank 6 mm: pressed again there.
+    QVERIFY(!raisedEnd(level, touch));
+    const std::optional<GraspChoice> sank = sunkenEnd(level, turned, touch);
+    QVERIFY(sank);
+    QVERIFY2(sank->point.y() > 0.01, qPrintable(QString::number(sank->point.y())));
+    // Pressed home evenly (a button 4 mm down), nothing sank off the pad's middle.
+    PartCloud home = level;
+    for (auto& q : home.points) q.z() -= 0.004f;
+    QVERIFY(!sunkenEnd(level, home, touch));
+    // Resting tilted in a panel, touched against the panel's face (the surface it stands on),
+    // the raised (-y) end is pressed, seen at the touch itself.
+    const PartCloud resting = rocker(0.25);
+    touch = graspCandidates(resting, std::vector<float>(resting.size(), 1.f), SkillParams{}, lookingDown(), 3,
+                            Eigen::Vector3d::UnitZ())
+                .front();
+    const std::optional<GraspChoice> raised = raisedEnd(resting, touch);
+    QVERIFY(raised);
+    QVERIFY2(raised->point.y() < -0.01, qPrintable(QString::number(raised->point.y())));
+  }
+
   void aLongPartIsOfferedItsFreeEnd() {
     // A pen's cap 50 mm tall and 6 mm in radius standing on z = 0, seen from the side (+y):
     // its side, and a little of its top (normals +z); its joined bottom shows nothing. The

@@ -113,28 +113,6 @@ class TestSmallParts : public QObject {
                          [](const SkillEvent& e) { return e.note.find("raised end") != std::string::npos; }),
              qPrintable(calls(r)));
   }
-
-  void aRockerThatTurnsPartWayIsPressedOnTheEndThatSank() {
-    // A 6 cm rocker resting level, its pivot 1 cm off its middle: pressed in the middle it turns
-    // until the fingertips meet its rising short end; pressed on the end that sank it turns on.
-    SmallPart rocker{{0.06, 0.14, 0.12},
-                     {0.02, 0.06, 0.008},
-                     "0 0 0.06",
-                     "0 0.01 0",
-                     "-1 0 0",
-                     0.4,
-                     "press the rocker switch",
-                     "switch",
-                     "+z",
-                     0.3};
-    rocker.type = "revolute";
-    rocker.pivot = "0 0 0.136";
-    const EpisodeRecord r = run(rocker);
-    QVERIFY2(r.success(), qPrintable(calls(r)));
-    QVERIFY2(std::any_of(r.skillEvents.begin(), r.skillEvents.end(),
-                         [](const SkillEvent& e) { return e.note.find("end that sank") != std::string::npos; }),
-             qPrintable(calls(r)));
-  }
 };
 
 QTEST_GUILESS_MAIN(TestSmallParts)

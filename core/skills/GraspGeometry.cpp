@@ -365,14 +365,22 @@ std::optional<GraspChoice> raisedEnd(const PartCloud& cloud, const GraspChoice& 
 std::optional<GraspChoice> sunkenEnd(const PartCloud& before, const PartCloud& after, const GraspChoice& touch) {
   if (before.size() == 0 || after.size() == 0) return std::nullopt;
   const Eigen::Vector3d n = touch.normal;
-  // Each point seen now against the point seen before nearest to it across the approach.
-  std::vector<double> sank(after.size());
+  // Each point of a face toward the hand seen now against the point of such a face seen before
+  // nearest to it across the approach, where one lies within kSameSpot: a side face, seen from
+  // another place, would stand for a sinking top.
+  constexpr double kSameSpot = 0.003, kFacing = 0.8;
+  const auto facing = [&](const PartCloud& c, std::size_t i) {
+    return c.normals.size() != c.points.size() || double(c.normals[i].cast<double>().dot(n)) > kFacing;
+  };
+  std::vector<double> sank(after.size(), 0.0);
   double most = 0;
   for (std::size_t i = 0; i < after.size(); ++i) {
+    if (!facing(after, i)) continue;
     const Eigen::Vector3d q = after.points[i].cast<double>();
-    double best = std::numeric_limits<double>::infinity();
-    for (const auto& b : before.points) {
-      const Eigen::Vector3d d = q - b.cast<double>();
+    double best = kSameSpot * kSameSpot;
+    for (std::size_t j = 0; j < before.size(); ++j) {
+      if (!facing(before, j)) continue;
+      const Eigen::Vector3d d = q - before.points[j].cast<double>();
       const double h = d.dot(n), across = (d - h * n).squaredNorm();
       if (across < best) {
         best = across;
@@ -389,6 +397,8 @@ std::optional<GraspChoice> sunkenEnd(const PartCloud& before, const PartCloud& a
       sum += after.points[i].cast<double>();
       ++count;
     }
+  // A few stray points are no end of the part.
+  if (count * 20 < after.size()) return std::nullopt;
   return touchMovedTo(after, touch, sum / double(count));
 }
 

@@ -27,6 +27,9 @@ constexpr double kTouchGap = 0.01;
 // which is kept where it comes at least kTouchCloser (m) nearer: what stopped the fingers may
 // be a neighbour under the palm, not the part (a door handle beside a button).
 constexpr double kTouchRetry = 0.002, kTouchCloser = 0.001;
+// A blocked press that moved the hand this far (m) before it stopped moved the part: it may
+// have turned under the fingertips (pressRaisedEnd()).
+constexpr double kGaveWay = 0.001;
 // A return to the clear posture shorter than this (m) cannot have uncovered anything.
 constexpr double kClearMove = 0.05;
 // A grasp's last approach that stops this far (m) from the grasp pose is blocked by something
@@ -306,31 +309,38 @@ bool PrimitiveSkills::translate(const Eigen::Vector3d& localDir, std::string& no
 
 // A rocker switch pressed on one half turns until the flat fingertips meet the other half and
 // stops; one resting tilted, pressed near its pivot, meets its raised half and does not turn.
-// Pressed once more where it gives (the end that sank, else the raised end) it turns on. The
-// part is seen again with the arm out of the camera's view, and the touch, moved there, is
-// approached from its pre-grasp and pressed.
-bool PrimitiveSkills::pressRaisedEnd(std::string& note) {
+// Pressed once more where it gives (the raised end, else the end that sank) it turns on. A
+// part that gave a millimetre before the press stopped is seen again with the hand backed off
+// to the pre-grasp, and the touch, moved to where it gives, is approached and pressed; where
+// nothing gives the hand goes back to where the press stopped.
+bool PrimitiveSkills::pressRaisedEnd(double gave, std::string& note) {
   const Touched t = std::move(*touched_);
   touched_.reset();
   std::optional<GraspChoice> end = raisedEnd(t.cloud, t.touch);
   std::string where = "its raised end";
+  // Only a part that gave a little before it stopped (kGaveWay) may have turned under the press;
+  // one that did not move is left as the press left it.
+  if (!end && gave < kGaveWay) return false;
   if (!end) {
-    arm_.moveTo(backedOff(arm_.endEffector(), p_.approachDistance), p_.motionSeconds);
-    arm_.moveClear(p_.motionSeconds);
+    const Pose pressed = arm_.endEffector();
+    arm_.moveTo(backedOff(pressed, p_.approachDistance), p_.motionSeconds);
+    std::string seen;
     try {
       const LocatedPart now = locate_(t.part);
       if ((end = sunkenEnd(t.cloud, now.cloud, t.touch)))
         where = "the end that sank";
-      else
-        end = raisedEnd(now.cloud, t.touch);
+      else if (!(end = raisedEnd(now.cloud, t.touch)))
+        seen = "seen again, no end of the part sank or stands raised to press once more";
     } catch (const Error& e) {
-      note += "; not seen again to press once more: " + e.stage() + ": " + e.what();
+      seen = "not seen again to press once more: " + e.stage() + ": " + e.what();
+    }
+    if (!end) {
+      // Back where the press stopped, as the skills after it expect the hand to be.
+      arm_.moveTo(pressed, p_.motionSeconds);
+      arm_.holdHere();
+      note += "; " + seen;
       return false;
     }
-  }
-  if (!end) {
-    note += "; seen again, no end of the part sank or stands raised to press once more";
-    return false;
   }
   where = " on " + where + ", " + mm((end->point - t.touch.point).norm()) + " from the first";
   Pose target = end->pose;
@@ -486,8 +496,10 @@ bool PrimitiveSkills::execute(Skill skill, const SkillCall& call, std::string& n
   case Skill::Rotate: {
     bool moved = false;
     if (skill == Skill::Push) {
+      const Pose from = arm_.endEffector();
       moved = translate(Eigen::Vector3d::UnitZ(), note);
-      if (!moved && touched_ && !arm_.holding()) moved = pressRaisedEnd(note);
+      const double gave = (arm_.endEffector().position - from.position).dot(from.axis(2));
+      if (!moved && touched_ && !arm_.holding()) moved = pressRaisedEnd(gave, note);
       touched_.reset();
     }
     if (skill == Skill::Pull) moved = translate(-Eigen::Vector3d::UnitZ(), note);

@@ -65,10 +65,11 @@ private:
   bool approach(const std::string& part, bool grasp, std::string& note, std::optional<GraspChoice>& chosen);
   bool translate(const Eigen::Vector3d& localDir, std::string& note);
   bool rotate(double angle, std::string& note);
-  /// After a push blocked right after a touch: the same press once more where the part gives,
-  /// on the end that sank under the first press (sunkenEnd(), seen again with the arm out of
-  /// the view) or on its raised end (raisedEnd()); false where neither is found.
-  bool pressRaisedEnd(std::string& note);
+  /// After a push blocked right after a touch, which moved the hand `gave` metres: the same
+  /// press once more where the part gives, on its raised end (raisedEnd()) or, where it gave a
+  /// little, on the end that sank under the first press (sunkenEnd(), seen again); false where
+  /// neither is found.
+  bool pressRaisedEnd(double gave, std::string& note);
   bool inWorkspace(const Eigen::Vector3d& p) const;
   /// Before the gripper opens: remembers the face of a hold that moved nothing though pulled.
   void noteDeadFace();
