@@ -64,9 +64,7 @@ ObjectSummary inspectObjectFile(const std::string& path, std::uint64_t seed) {
     ObjectSummary::Part p{part.link, part.kind, part.surface, g.localBox.sizes()};
     p.surfaceNormal = g.worldNormal();
     p.surfaceCentre = g.T_world_link * (g.localBox.center() + g.surfaceNormal.cwiseProduct(g.localBox.sizes() / 2));
-    for (const auto& label : frame.labels)
-      if (label.name == object.task() + "/" + partLabel(part.link, part.visuals))
-        p.pixels += int(std::count(frame.linkIds.begin(), frame.linkIds.end(), label.id));
+    p.pixels = partPixels(frame, object.task(), part);
     p.reachable = arm.reachesAgainst(p.surfaceCentre, p.surfaceNormal);
     if (!p.reachable) p.reachableIfMoved = smallestReachingMove(arm, p.surfaceCentre, p.surfaceNormal);
     s.parts.push_back(p);

@@ -21,6 +21,14 @@ const std::vector<std::string>& simulatedTasks() {
   return tasks;
 }
 
+int partPixels(const Frame& frame, const std::string& task, const FunctionalPart& part) {
+  const std::string label = task + "/" + partLabel(part.link, part.visuals);
+  int n = 0;
+  for (const auto& l : frame.labels)
+    if (l.name == label) n += int(std::count(frame.linkIds.begin(), frame.linkIds.end(), l.id));
+  return n;
+}
+
 namespace {
 
 /// The scene camera: rendered on demand through EGL, created at the first capture so that
@@ -30,12 +38,10 @@ public:
   SimCamera(World& w, const ArticulatedObject& o, const SceneOptions& opt) : world_(w), object_(o), opt_(opt) {}
   std::string name() const override { return "sim-egl-vtk"; }
   Frame capture() override {
-    if (!renderer_) {
-      renderer_ = std::make_unique<OffscreenRenderer>(opt_.width, opt_.height);
-      renderer_->setLinks(world_.visuals());
-      chooseView();
-    }
+    const bool first = !renderer_;
+    if (first) renderer_ = std::make_unique<OffscreenRenderer>(opt_.width, opt_.height);
     renderer_->setLinks(world_.visuals());
+    if (first) chooseView();
     Frame f = renderer_->render([this](std::int32_t id) { return world_.visualPose(id); });
     // The arm's links as drawn at its joint angles: the self-filter a real arm gets by drawing
     // its URDF from the calibrated camera.
@@ -55,15 +61,10 @@ public:
 
 private:
   /// How many pixels of the first part the camera sees from `offset`.
-  int partPixels(const Eigen::Vector3d& offset) {
+  int firstPartPixels(const Eigen::Vector3d& offset) {
     renderer_->setView(object_.lookAt() + offset, object_.lookAt(), Eigen::Vector3d::UnitZ(), opt_.verticalFovDeg);
     const Frame f = renderer_->render([this](std::int32_t id) { return world_.visualPose(id); });
-    const FunctionalPart p = object_.parts().front();
-    const std::string label = object_.task() + "/" + partLabel(p.link, p.visuals);
-    int n = 0;
-    for (const auto& l : f.labels)
-      if (l.name == label) n += int(std::count(f.linkIds.begin(), f.linkIds.end(), l.id));
-    return n;
+    return partPixels(f, object_.task(), object_.parts().front());
   }
   /// The object's camera place; where the arm hides most of the first part from it (it shows
   /// fewer than kWellSeen pixels), the alternative that shows at least twice as many.
@@ -72,11 +73,11 @@ private:
     Eigen::Vector3d best = object_.cameraOffset();
     const std::vector<Eigen::Vector3d> others = object_.cameraAlternatives();
     if (!others.empty() && !object_.parts().empty()) {
-      const int first = partPixels(best);
+      const int first = firstPartPixels(best);
       int most = first;
       if (first < kWellSeen)
         for (const Eigen::Vector3d& o : others)
-          if (const int n = partPixels(o); n > most && n >= 2 * first) {
+          if (const int n = firstPartPixels(o); n > most && n >= 2 * first) {
             most = n;
             best = o;
           }

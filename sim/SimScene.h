@@ -12,6 +12,7 @@ namespace adarpg::sim {
 
 class World;
 class ArticulatedObject;
+struct FunctionalPart;
 
 struct SceneOptions {
   int width = 640, height = 480; ///< camera resolution
@@ -24,6 +25,10 @@ struct SceneOptions {
 
 /// The tasks this simulator builds (the project's task names, docs/skill-api.md).
 const std::vector<std::string>& simulatedTasks();
+
+/// How many of `frame`'s pixels show `part` of the object of task `task` (the camera labels it
+/// `<task>/<link>`, or `<task>/<link>:<visuals>`).
+int partPixels(const Frame& frame, const std::string& task, const FunctionalPart& part);
 
 class SimScene : public Environment {
 public:

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <utility>
 
 namespace adarpg {
 namespace {
@@ -278,6 +279,19 @@ void stopAtFingertips(const PartCloud& cloud, GraspChoice& g, const SkillParams&
 // A part stands level, or has not sunk, within this height (m).
 constexpr double kRaisedHeight = 0.003;
 
+// The mean of the cloud's points whose `value` is at least `least`, and how many there are.
+std::pair<Eigen::Vector3d, std::size_t> meanWhere(const PartCloud& cloud, const std::vector<double>& value,
+                                                  double least) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    if (value[i] >= least) {
+      sum += cloud.points[i].cast<double>();
+      ++count;
+    }
+  return {count > 0 ? Eigen::Vector3d(sum / double(count)) : sum, count};
+}
+
 // `touch` moved across its approach to `target` and out to the part's surface there; nullopt
 // where `target` lies under the fingertip pad's middle already.
 std::optional<GraspChoice> touchMovedTo(const PartCloud& cloud, const GraspChoice& touch,
@@ -352,14 +366,7 @@ std::optional<GraspChoice> raisedEnd(const PartCloud& cloud, const GraspChoice& 
   std::nth_element(sorted.begin(), sorted.begin() + long(sorted.size() / 2), sorted.end());
   const double median = sorted[sorted.size() / 2], top = *std::max_element(h.begin(), h.end());
   if (top - median < kRaisedHeight) return std::nullopt;
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  std::size_t count = 0;
-  for (std::size_t i = 0; i < cloud.size(); ++i)
-    if (h[i] >= median + 0.5 * (top - median)) {
-      sum += cloud.points[i].cast<double>();
-      ++count;
-    }
-  return touchMovedTo(cloud, touch, sum / double(count));
+  return touchMovedTo(cloud, touch, meanWhere(cloud, h, median + 0.5 * (top - median)).first);
 }
 
 std::optional<GraspChoice> sunkenEnd(const PartCloud& before, const PartCloud& after, const GraspChoice& touch) {
@@ -390,16 +397,9 @@ std::optional<GraspChoice> sunkenEnd(const PartCloud& before, const PartCloud& a
     most = std::max(most, sank[i]);
   }
   if (most < kRaisedHeight) return std::nullopt;
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  std::size_t count = 0;
-  for (std::size_t i = 0; i < after.size(); ++i)
-    if (sank[i] >= 0.5 * most) {
-      sum += after.points[i].cast<double>();
-      ++count;
-    }
-  // A few stray points are no end of the part.
-  if (count * 20 < after.size()) return std::nullopt;
-  return touchMovedTo(after, touch, sum / double(count));
+  const auto [middle, count] = meanWhere(after, sank, 0.5 * most);
+  if (count * 20 < after.size()) return std::nullopt; // a few stray points are no end of the part
+  return touchMovedTo(after, touch, middle);
 }
 
 double widthBetweenFingers(const PartCloud& cloud, const GraspChoice& grasp, double radius) {

@@ -63,6 +63,7 @@ void PrimitiveSkills::noteDeadFace() {
 bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string& note,
                                std::optional<GraspChoice>& chosen) {
   noteDeadFace();
+  touched_.reset();               // remembered again below where this touch succeeds
   if (!grasp) deadFaces_.clear(); // a press may have released what held the part
   if (arm_.holding()) arm_.setGripper(false);
   LocatedPart located;
@@ -314,8 +315,7 @@ bool PrimitiveSkills::translate(const Eigen::Vector3d& localDir, std::string& no
 // to the pre-grasp, and the touch, moved to where it gives, is approached and pressed; where
 // nothing gives the hand goes back to where the press stopped.
 bool PrimitiveSkills::pressRaisedEnd(double gave, std::string& note) {
-  const Touched t = std::move(*touched_);
-  touched_.reset();
+  const Touched& t = *touched_;
   std::optional<GraspChoice> end = raisedEnd(t.cloud, t.touch);
   std::string where = "its raised end";
   // Only a part that gave a little before it stopped (kGaveWay) may have turned under the press;
@@ -448,9 +448,6 @@ bool PrimitiveSkills::invoke(const SkillCall& call) {
   SkillEvent ev;
   ev.call = call;
   std::string& note = ev.note;
-  // A touch is remembered for the skill right after it only (a push that presses on).
-  std::optional<Touched> touched;
-  touched.swap(touched_);
   const SkillSpec* skill = findSkill(call.name);
   const bool needsHold = skill && skill->needsHeldPart;
   if (!skill) {
@@ -460,9 +457,10 @@ bool PrimitiveSkills::invoke(const SkillCall& call) {
     note = "no part in the gripper";
     ev.result = false;
   } else {
-    if (skill->id == Skill::Push) touched_.swap(touched);
     ev.result = execute(skill->id, call, note, ev.grasp);
   }
+  // A touch is remembered for the skill right after it only (a push that presses on).
+  if (!skill || skill->id != Skill::Touch) touched_.reset();
   if (needsHold && ev.result && !arm_.holding()) { // moving freely after the part slipped is no success
     ev.result = false;
     note += "; the part slipped out of the gripper";
@@ -500,7 +498,6 @@ bool PrimitiveSkills::execute(Skill skill, const SkillCall& call, std::string& n
       moved = translate(Eigen::Vector3d::UnitZ(), note);
       const double gave = (arm_.endEffector().position - from.position).dot(from.axis(2));
       if (!moved && touched_ && !arm_.holding()) moved = pressRaisedEnd(gave, note);
-      touched_.reset();
     }
     if (skill == Skill::Pull) moved = translate(-Eigen::Vector3d::UnitZ(), note);
     if (skill == Skill::Move) moved = translate(Eigen::Vector3d(0, call.flag ? 1.0 : -1.0, 0), note);
