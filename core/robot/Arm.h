@@ -61,8 +61,9 @@ public:
   virtual void setGripper(bool closed) = 0;
   /// Opens the fingers to `width` metres between them (at most the hand's full opening): the
   /// fingers shaped to a part before an approach, so that they pass beside it where fully open
-  /// ones would strike what stands around it. Returns once they have stopped. An arm that
-  /// cannot set its opening opens fully.
+  /// ones would strike what stands around it, or a grip on a held part eased so that the part
+  /// turns between them. Returns once they have stopped. An arm that cannot set its opening
+  /// opens fully.
   virtual void openGripperTo(double width) {
     (void)width;
     setGripper(false);

@@ -30,6 +30,9 @@ constexpr double kTouchRetry = 0.002, kTouchCloser = 0.001;
 // A blocked press that moved the hand this far (m) before it stopped moved the part: it may
 // have turned under the fingertips (pressRaisedEnd()).
 constexpr double kGaveWay = 0.001;
+// A regrip turns the hand back at least this far (rad), with the fingers eased this much (m)
+// wider than the handle they held.
+constexpr double kMinRegrip = 0.1, kRegripEase = 0.02;
 // A return to the clear posture shorter than this (m) cannot have uncovered anything.
 constexpr double kClearMove = 0.05;
 // A grasp's last approach that stops this far (m) from the grasp pose is blocked by something
@@ -282,6 +285,8 @@ bool PrimitiveSkills::translate(const Eigen::Vector3d& localDir, std::string& no
   }
   const int n = std::max(1, int(std::ceil(p_.translationStep / p_.increment)));
   MotionResult m;
+  bool regripped = false;
+  std::string regripNote;
   for (int k = 1; k <= n; ++k) {
     const Pose here = arm_.endEffector();
     const double along = (here.position - start.position).dot(dir);
@@ -293,6 +298,17 @@ bool PrimitiveSkills::translate(const Eigen::Vector3d& localDir, std::string& no
       break;
     }
     m = arm_.moveTo(target, p_.motionSeconds / n);
+    // Where the arm cannot follow a held part's turn any further (no IK solution: a door's arc
+    // has carried the wrist to its limits), the hand grips the handle afresh, turned back about
+    // it, and goes on from there, once per motion.
+    const bool unplanned = !m.reached && !m.collided && m.seconds == 0;
+    if (unplanned && !regripped && arm_.holding() && heldAt_) {
+      regripped = true;
+      if (regrip(regripNote)) {
+        --k;
+        continue;
+      }
+    }
     // The hand may lag the increments by one and a half (a heavy lid follows the compliant
     // hand a few millimetres behind), not more: a soft stop that gives way a little per
     // increment is still a stop.
@@ -304,8 +320,44 @@ bool PrimitiveSkills::translate(const Eigen::Vector3d& localDir, std::string& no
   }
   const double moved = (arm_.endEffector().position - start.position).dot(dir);
   if (!m.reached) arm_.holdHere(); // relieve the strain of a blocked motion
-  note = "moved " + mm(moved) + " of " + mm(p_.translationStep) + (m.reached ? "" : "; " + m.note);
+  note = "moved " + mm(moved) + " of " + mm(p_.translationStep) + (m.reached ? "" : "; " + m.note) +
+         (regripNote.empty() ? "" : "; " + regripNote);
   return moved >= p_.successFraction * p_.translationStep;
+}
+
+Pose PrimitiveSkills::unrolled(const Pose& here) const {
+  const Eigen::Vector3d line = here.axis(0), z = here.axis(2);
+  const Eigen::Vector3d was = heldAt_->axis(2) -
+                              heldAt_->axis(2).dot(line) * line; // the grasp's approach, seen along the line
+  Pose p = here;
+  if (was.norm() < 1e-6) return p;
+  p.orientation = Eigen::AngleAxisd(std::atan2(z.cross(was).dot(line), z.dot(was)), line) * here.orientation;
+  p.orientation.normalize();
+  return p;
+}
+
+// A person whose wrist runs out of turn while pulling a door's handle eases the grip, turns
+// the hand back about the bar and closes it again. So does the hand: fingers opened a little
+// wider than the handle, a turn about the pads' line through the tool point back to the
+// approach it grasped with (unrolled()), fingers closed. The handle stays between the fingers
+// throughout; false (and why) where nothing was to be turned back or the hand lost it.
+bool PrimitiveSkills::regrip(std::string& why) {
+  const Pose here = arm_.endEffector();
+  const Pose turned = unrolled(here);
+  const double angle = Eigen::AngleAxisd(turned.orientation * here.orientation.conjugate()).angle();
+  if (angle < kMinRegrip) return false;
+  const double width = arm_.jointState().gripperWidth;
+  if (width < 0) return false; // a hand that cannot tell its opening does not ease its grip
+  arm_.openGripperTo(width + kRegripEase);
+  const MotionResult m = arm_.moveTo(turned, p_.motionSeconds);
+  arm_.setGripper(true);
+  why = "gripped the handle afresh, turned " + deg(angle) + " back about it" +
+        (m.reached ? std::string() : " (" + m.note + ")");
+  if (!arm_.holding()) {
+    why += ", and lost it";
+    return false;
+  }
+  return true;
 }
 
 // A rocker switch pressed on one half turns until the flat fingertips meet the other half and

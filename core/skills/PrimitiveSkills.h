@@ -71,6 +71,12 @@ private:
   /// neither is found.
   bool pressRaisedEnd(double gave, std::string& note);
   bool inWorkspace(const Eigen::Vector3d& p) const;
+  /// `here` turned about the pads' line (the hand's x, square to the fingers' closing and to
+  /// the approach) back to the approach the hand had when it closed on the part: the one turn
+  /// a held handle allows, rolling in the fingers.
+  Pose unrolled(const Pose& here) const;
+  /// Eases the grip on a held handle, turns the hand back about it (unrolled()), closes again.
+  bool regrip(std::string& why);
   /// Before the gripper opens: remembers the face of a hold that moved nothing though pulled.
   void noteDeadFace();
 

@@ -34,6 +34,8 @@ constexpr double kFingerOpen = 0.04;
 // Finger force saturates at the 70 N a Panda gripper holds continuously.
 constexpr double kFingerStiffness = 3000, kFingerDamping = 10, kFingerForce = 70;
 constexpr double kFingerSpeed = 0.1; // m/s
+// An eased grip's fingers pass through the part they held until each has moved this far (m).
+constexpr double kEaseClear = 0.001;
 constexpr double kTcpFromHand = 0.1034;
 // The finger pads (arm7.urdf) start 58.4 mm from the hand and are 54 mm long: their ends lie
 // beyond the tool point, and a touch with the gripper closed meets a part with them.
@@ -395,16 +397,22 @@ MotionResult SimArm::Impl::jointMotion(const Eigen::VectorXd& q1, double maxSeco
 void SimArm::setGripper(bool closed) { moveFingers(closed ? 0.0 : kFingerOpen); }
 
 void SimArm::openGripperTo(double width) {
-  moveFingers(std::isfinite(width) ? std::clamp(width / 2, 0.0, kFingerOpen) : kFingerOpen);
+  // A grip eased to a width keeps the part it held between fingers that touch it again at once:
+  // a door let go of falls onto them, not through them.
+  moveFingers(std::isfinite(width) ? std::clamp(width / 2, 0.0, kFingerOpen) : kFingerOpen, false);
 }
 
-void SimArm::moveFingers(double each) {
+void SimArm::moveFingers(double each, bool passThrough) {
   const bool closed = each <= 0.0;
   if (!closed) d->grasp->release();
   d->fingerTarget = each;
+  const double from = d->arm->mb->getJointPos(d->fingerLink[0]);
   const int steps = int(1.0 / World::kTimeStep);
   for (int s = 0; s < steps; ++s) {
     d->world.step();
+    // Eased, the fingers touch the part again as soon as they have cleared the squeeze.
+    if (!passThrough && std::abs(d->arm->mb->getJointPos(d->fingerLink[0]) - from) > kEaseClear)
+      d->grasp->restoreFingerCollisions();
     const double v = std::abs(d->arm->mb->getJointVel(d->fingerLink[0])) +
                      std::abs(d->arm->mb->getJointVel(d->fingerLink[1]));
     if (d->fingerSetpoint == d->fingerTarget && v < 1e-3) break;

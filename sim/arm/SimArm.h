@@ -61,7 +61,9 @@ public:
 
 private:
   /// Each finger to `each` metres from the middle (0 closes and may take hold of the part).
-  void moveFingers(double each);
+  /// Opening lets go of a held part, and the fingers pass through it until they have stopped
+  /// (so that a release clears it) unless `passThrough` is false.
+  void moveFingers(double each, bool passThrough = true);
   struct Impl;
   std::unique_ptr<Impl> d;
 };
