@@ -121,6 +121,11 @@ class TestSimArm : public QObject {
     for (int finger : {arm.joint("finger_joint1"), arm.joint("finger_joint2")})
       QVERIFY(w.touching(arm, finger, object, -1) && w.touching(arm, finger, object, object.link("knob")));
     QVERIFY(scene.arm().holding());
+    // Held, the knob no longer collides with the fingers (the grip stands for their contacts):
+    // contacts left over from the squeeze would push the fingers and the knob apart against it.
+    scene.arm().holdHere();
+    for (int finger : {arm.joint("finger_joint1"), arm.joint("finger_joint2")})
+      QVERIFY(!w.touching(arm, finger, object, object.link("knob")));
     Pose up = scene.arm().endEffector();
     up.position.z() += 0.05;
     scene.arm().moveTo(up, 6);

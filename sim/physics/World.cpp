@@ -6,6 +6,7 @@
 #include "sim/physics/UrdfPose.h"
 
 #include <algorithm>
+#include <BulletCollision/BroadphaseCollision/btCollisionAlgorithm.h>
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
 #include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
@@ -60,6 +61,23 @@ int collisionMask(CollisionGroup g) {
   }
 }
 
+// btMultiBodyLinkCollider answers whether it collides with a link of another multibody without
+// looking at the list that setIgnoreCollisionCheck fills, so a pair told to ignore each other (a
+// held part and the fingers holding it) went on colliding. The near phase asks the list itself,
+// and empties a pair's contacts from before it was told, which the solver would go on solving.
+void nearCallback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher, const btDispatcherInfo& info) {
+  const auto* a = static_cast<const btCollisionObject*>(pair.m_pProxy0->m_clientObject);
+  const auto* b = static_cast<const btCollisionObject*>(pair.m_pProxy1->m_clientObject);
+  if (a->btCollisionObject::checkCollideWithOverride(b) && b->btCollisionObject::checkCollideWithOverride(a)) {
+    btCollisionDispatcher::defaultNearCallback(pair, dispatcher, info);
+    return;
+  }
+  if (!pair.m_algorithm) return;
+  btManifoldArray manifolds;
+  pair.m_algorithm->getAllContactManifolds(manifolds);
+  for (int i = 0; i < manifolds.size(); ++i) manifolds[i]->clearManifold();
+}
+
 } // namespace
 
 struct World::Owned {
@@ -91,6 +109,7 @@ World::World() : own_(std::make_unique<Owned>()) {
   own_->world = std::make_unique<btMultiBodyDynamicsWorld>(&own_->dispatcher, &own_->broadphase, &own_->solver,
                                                            &own_->config);
   world_ = own_->world.get();
+  own_->dispatcher.setNearCallback(nearCallback);
   world_->setGravity(btVector3(0, 0, btScalar(-9.81)));
   world_->getSolverInfo().m_numIterations = 150;
 
