@@ -13,8 +13,9 @@
 namespace adarpg::test {
 
 /// A fixed body and a part on a prismatic joint (z up, metres): box sizes, where each box's
-/// centre lies, the joint's axis and travel, and what the sidecar says. A revolute part turns
-/// about `axis` through `pivot` (its box centred there), from `start` within [lower, travel].
+/// centre lies (the part's in its own frame, which sits at `pivot` on the body), the joint's
+/// axis and travel, and what the sidecar says. A revolute part turns about `axis` through
+/// `pivot`, from `start` within [lower, travel].
 /// A handle bar (box size `handle`, centred at `handleAt` in the part's frame) is fixed to the
 /// part where its size is given, and is then the part the sidecar names.
 struct SmallPart {
