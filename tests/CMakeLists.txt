@@ -23,6 +23,7 @@ adarpg_add_test(test_coffee_mechanism SOURCES test_coffee_mechanism.cpp LIBS ada
 adarpg_add_test(test_sim_arm SOURCES test_sim_arm.cpp LIBS adarpg_sim PkgConfig::BULLET)
 adarpg_add_test(test_geometry SOURCES test_geometry.cpp LIBS adarpg_core)
 adarpg_add_test(test_grasp_choice SOURCES test_grasp_choice.cpp LIBS adarpg_core)
+adarpg_add_test(test_part_scoring SOURCES test_part_scoring.cpp LIBS adarpg_core)
 adarpg_add_test(test_mount_surface SOURCES test_mount_surface.cpp LIBS adarpg_core)
 adarpg_add_test(test_skill_recovery SOURCES test_skill_recovery.cpp LIBS adarpg_core)
 adarpg_add_test(test_episode SOURCES test_episode.cpp LIBS adarpg_sim)

@@ -297,6 +297,7 @@ PartRegionMap proposePartRegions(const Frame& f, const PartRegionParams& prm) {
   out.width = f.width;
   out.height = f.height;
   out.label.assign(n, -1);
+  out.cameraRight = f.T_world_cam.linear().col(0).cast<float>();
 
   // 1. Facets: object pixels not on a depth jump, crease or colour edge, connected.
   Facets facets = findFacets(f, g, obj, prm);

@@ -36,11 +36,12 @@ struct PartRegion {
 /// The object and its candidate parts in one frame.
 struct PartRegionMap {
   int width = 0, height = 0;
-  std::vector<std::int32_t> label; ///< region index per pixel, -1 off the object
-  std::vector<PartRegion> regions; ///< index = label
-  float objectZMax = 0;            ///< top of the object, world z
-  float objectRadius = 0;          ///< horizontal radius of the object around its axis
-  int bodyRegion = -1;             ///< the largest region (the object's body)
+  std::vector<std::int32_t> label;      ///< region index per pixel, -1 off the object
+  std::vector<PartRegion> regions;      ///< index = label
+  float objectZMax = 0;                 ///< top of the object, world z
+  float objectRadius = 0;               ///< horizontal radius of the object around its axis
+  int bodyRegion = -1;                  ///< the largest region (the object's body)
+  Eigen::Vector3f cameraRight{0, 1, 0}; ///< world direction of the image's +u (left to right)
   bool empty() const { return regions.empty(); }
 };
 

@@ -15,6 +15,7 @@ constexpr float kPartStandoff = 0.005f; // a region standing this far out of its
 constexpr float kHandleReach = 0.06f;   // ... up to a handle's depth
 constexpr double kRivalMargin = 0.5;    // regions scoring within this of the best are its rivals
 constexpr float kOnTable = 0.01f;       // a region reaching this close to the table rests on it
+constexpr float kSideTie = 0.01f;       // regions this close sideways (m) are neither left nor right of the other
 
 // Hue, saturation and value of a mean colour, for the colour words.
 bool colourMatches(PartCue c, const Eigen::Vector3f& rgb) {
@@ -163,14 +164,16 @@ double ownScore(const PartQuery& q, const PartRegion& r, const PartRegionMap& ma
 }
 
 /// Whether o comes before r in the order a place word names (higher, lower, further left or
-/// right as the camera sees it); heights within 3 mm and positions within 2 pixels are a tie.
+/// right as the camera sees it: along the image's rows, in the world, so that of two handles one
+/// above the other the nearer is no further right for being drawn further out by perspective);
+/// heights within 3 mm and sideways positions within 1 cm are a tie.
 bool before(PartCue c, const PartRegion& o, const PartRegion& r, const PartRegionMap& map) {
-  const double u = 0.5 * (r.x0 + r.x1), ou = 0.5 * (o.x0 + o.x1);
+  const float u = r.centroid.dot(map.cameraRight), ou = o.centroid.dot(map.cameraRight);
   switch (c) {
   case PartCue::Top: return o.zTop > r.zTop + 0.003f;
   case PartCue::Bottom: return o.id != map.bodyRegion && o.zMedian < r.zMedian - 0.003f;
-  case PartCue::Left: return ou < u - 2.0;
-  default: return ou > u + 2.0;
+  case PartCue::Left: return ou < u - kSideTie;
+  default: return ou > u + kSideTie;
   }
 }
 
