@@ -1,7 +1,7 @@
 // The embedded grounder on objects of the kinds real models bring (a cabinet with drawers side by
-// side, a panel with a raised button beside a printed icon, a lid with a knob), built by the test
-// from primitive shapes and drawn by the simulator's camera; the truth is the camera's link ids,
-// which the grounder never reads.
+// side, a panel with a raised button beside a printed icon, a slider in its slot, a lid with a
+// knob), built by the test from primitive shapes and drawn by the simulator's camera; the truth
+// is the camera's link ids, which the grounder never reads.
 #include "sim/SimScene.h"
 #include "tests/MaskFixtures.h"
 #include "core/perception/EmbeddedPerception.h"
@@ -175,6 +175,30 @@ private Q_SLOTS:
         "button", 50,
         "The functional part is the button of the object in front of the robot arm, not the object's body.");
     QVERIFY2(score > 0.6, std::to_string(score).c_str()); // -1: the button is not in view
+  }
+
+  // A slider standing in the slot it runs in is a part of its own, not a piece of the slot's
+  // dark floor beside it: the two are greys of about one size, but meet along one short edge,
+  // where a piece moulded on a part (a knob's face ringed by its side) meets it all round.
+  void sliderApartFromItsSlot() {
+    QTemporaryDir dir;
+    const std::string rim = R"("rgb": [0.74, 0.75, 0.76]})";
+    const std::string
+        links = R"([{"name": "body", "mass": 1, "shapes": [{"box": [0.1, 0.2, 0.04], "xyz": [0, 0, 0.02], )" + rim +
+                R"(, {"box": [0.035, 0.2, 0.01], "xyz": [-0.0325, 0, 0.045], )" + rim +
+                R"(, {"box": [0.035, 0.2, 0.01], "xyz": [0.0325, 0, 0.045], )" + rim +
+                R"(, {"box": [0.03, 0.07, 0.01], "xyz": [0, -0.065, 0.045], )" + rim +
+                R"(, {"box": [0.03, 0.07, 0.01], "xyz": [0, 0.065, 0.045], )" + rim +
+                R"(, {"box": [0.03, 0.06, 0.002], "xyz": [0, 0, 0.041], "rgb": [0.08, 0.08, 0.08]}]},
+            {"name": "slider", "mass": 0.01, "joint": {"name": "slide", "type": "prismatic", "parent": "body",
+              "xyz": [0, -0.012, 0.05], "axis": [0, 1, 0], "lower": 0, "upper": 0.02},
+             "shapes": [{"box": [0.028, 0.035, 0.016], "xyz": [0, 0, 0], "rgb": [0.3, 0.3, 0.3]}]}])";
+    const double score = describedIou(
+        objectFile(dir, "test_slider", "[0, 0, 0.05]", links, R"({"link": "slider", "kind": "switch"})", "slide"),
+        "slider", 50,
+        "The functional part is the switch slider of the object in front of the robot arm, not the "
+        "object's body.");
+    QVERIFY2(score > 0.85, std::to_string(score).c_str()); // -1: the slider is not in view
   }
 
   // A lid is the large part on top, and what is mounted on it (a knob of another colour) is in

@@ -61,6 +61,7 @@ struct PartRegionParams {
   float attachedChromaDeg = 2.0f;   ///< ... and pieces of one part meeting at a concave seam by less than this
   float attachedSaturation = 0.25f; ///< ... when both are coloured at least this much (greys have no hue)
   float greyPieceRatio = 3.0f;      ///< ... or, grey, the larger has at most this many times the pixels
+  float attachedOutline = 0.5f;     ///< ... and their border is this share of a square's outline of the smaller
   float stepMetres = 0.0008f;       ///< a step between parallel surfaces at least this high (and a pixel's width)...
   float stepParallelDeg = 20.f;     ///< ... whose normals differ by less than this...
   float raisedShare = 0.5f; ///< ... along more than this share of a border: the smaller side is raised out of the other
