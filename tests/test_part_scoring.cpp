@@ -33,10 +33,10 @@ class TestPartScoring : public QObject {
 private Q_SLOTS:
   // "The upper right door": a cupboard of four doors, two over two, with an upright handle at
   // each door's inner edge, seen from above and to one side (the doors' fronts and the body reach
-  // higher than every handle). The lower right handle, nearer the
-  // camera, is drawn 5 pixels further right than the upper right one, above it in the world;
-  // sideways they stand level. Right is measured along the image's rows in the world, so the
-  // two right handles tie on it and the upper one is the upper right door's.
+  // higher than every handle). The lower right handle, nearer the camera, is drawn 5 pixels
+  // further right than the upper right one, above it in the world; sideways they stand level.
+  // Right is measured along the image's rows in the world, so the two right handles tie on it
+  // and the upper one is the upper right door's.
   void upperRightIsTheUpperOfTheRightHandles() {
     PartRegionMap map;
     map.width = 640, map.height = 480;

@@ -245,11 +245,10 @@ void joinFacesOfOnePart(const std::vector<FacetStats>& fs, const Borders& border
       // (a wing on a switch), never a small piece on a large one (a handle on a grey lid).
       const bool coloured = saturation(rgbSum[key.first]) >= prm.attachedSaturation &&
                             saturation(rgbSum[key.second]) >= prm.attachedSaturation;
-      const float sizeRatio = std::max(countSum[key.first], countSum[key.second]) /
-                              std::max(1.f, std::min(countSum[key.first], countSum[key.second]));
+      const float smaller = std::min(countSum[key.first], countSum[key.second]);
+      const float sizeRatio = std::max(countSum[key.first], countSum[key.second]) / std::max(1.f, smaller);
       // It meets its part along much of its outline (a knob's face ringed by its side), not
       // along one short edge (a slider in the slot it runs in).
-      const float smaller = std::min(countSum[key.first], countSum[key.second]);
       const bool ringed = double(b.pairs) >= prm.attachedOutline * 4.0 * std::sqrt(double(smaller));
       const bool attached = chroma <= prm.attachedChromaDeg && (coloured || sizeRatio <= prm.greyPieceRatio) && ringed;
       if (!faces && !attached) continue;
