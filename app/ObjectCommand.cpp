@@ -10,6 +10,7 @@
 #include <QString>
 #include <cstdio>
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 
 namespace adarpg::cli {
@@ -17,6 +18,31 @@ namespace {
 // A part shown by fewer camera pixels is barely in view: the camera that frames it itself tries
 // other places below this count (docs/objects.md).
 constexpr int kFewPixels = 100;
+
+// A raise (m) rounded up to the centimetre, so that it clears what it is for.
+double raiseFor(double depth) { return std::ceil(depth * 100 - 1e-6) / 100; }
+
+nlohmann::json runsInto(const sim::ObjectSummary::Part& part) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& c : part.sweep)
+    out.push_back({{"towards", c.to}, {"meets_at", c.meetsAt}, {"sinks_m", c.deepest}, {"sinks_halfway_m", c.halfway}});
+  return out;
+}
+
+// Where a part's joint runs into the table, one line each way, with the raise that frees the
+// first half of the way (a door need not open flat to be open; a larger raise may take the part
+// out of the arm's reach), and the one that frees all of it.
+std::string sweepLine(const sim::ObjectSummary::Part& part, const sim::SweepContact& c) {
+  const auto num = [](double v) { return QString::number(v, 'f', 2).toStdString(); };
+  const std::string all = num(raiseFor(c.deepest + sim::kMeetDepth)) + " m";
+  const std::string raise = c.halfway > 0 ? num(raiseFor(c.halfway + sim::kMeetDepth)) +
+                                                " m ('pose.xyz' z) to clear the first half of the "
+                                                "way (" +
+                                                all + " clears all of it)"
+                                          : all + " ('pose.xyz' z) if it must go that far: its first half is clear";
+  return part.joint + " (" + num(part.lower) + " to " + num(part.upper) + ", from " + num(part.start) +
+         "): meets the table at " + num(c.meetsAt) + " on the way to " + num(c.to) + "; raise the object by " + raise;
+}
 } // namespace
 
 int runObjectCheck(const QStringList& args) {
@@ -43,7 +69,12 @@ int runObjectCheck(const QStringList& args) {
                        {"pixels", part.pixels},
                        {"in_view", part.pixels > 0},
                        {"reachable", part.reachable},
-                       {"reachable_if_moved", vec(part.reachableIfMoved)}});
+                       {"reached_tilted", part.reachedTilted},
+                       {"reachable_if_moved", vec(part.reachableIfMoved)},
+                       {"joint", part.joint},
+                       {"range", {part.lower, part.upper}},
+                       {"start", part.start},
+                       {"meets_table", runsInto(part)}});
     nlohmann::json masses = nlohmann::json::object();
     for (const auto& [link, kg] : object.masses) masses[link] = kg;
     const nlohmann::json out = {
@@ -77,7 +108,8 @@ int runObjectCheck(const QStringList& args) {
                     part.surfaceNormal.x(), part.surfaceNormal.y(), part.surfaceNormal.z());
         const Eigen::Vector3d& m = part.reachableIfMoved;
         const std::string
-            reach = part.reachable ? "reachable from the arm"
+            reach = part.reachable ? (part.reachedTilted ? "reachable from the arm, approached tilted from its normal"
+                                                         : "reachable from the arm")
                     : m.isZero()
                         ? "NOT reachable against its surface, nor with the object moved up to 15 cm along x or "
                           "20 cm up: check 'pose.xyz' and 'surface'"
@@ -90,6 +122,7 @@ int runObjectCheck(const QStringList& args) {
                                                          " pixels): set 'look_at' / 'camera', or check 'pose'"
                                                    : "NOT in view: set 'look_at' / 'camera', or check 'pose'";
         std::printf("    %s; %s\n", view.c_str(), reach.c_str());
+        for (const auto& c : part.sweep) std::printf("    %s\n", sweepLine(part, c).c_str());
       }
       std::printf("  %s\n", object.mechanism.c_str());
       const std::size_t shown = std::min<std::size_t>(object.warnings.size(), 10);

@@ -22,6 +22,7 @@ add_library(adarpg_sim STATIC
   objects/ObjectDescription.h objects/ObjectDescription.cpp
   objects/UrdfWriter.h objects/UrdfWriter.cpp
   objects/Mechanism.h objects/Mechanism.cpp
+  objects/JointSweep.h objects/JointSweep.cpp
   objects/DeclaredObject.h objects/DeclaredObject.cpp
   objects/ObjectExport.h objects/ObjectExport.cpp
   objects/LinkSurface.h objects/LinkSurface.cpp

@@ -6,6 +6,7 @@
 #include "sim/arm/SimArm.h"
 #include "sim/objects/ArticulatedObject.h"
 #include "sim/physics/World.h"
+#include "core/skills/SkillParams.h"
 #include "sim/render/Visuals.h"
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
@@ -17,8 +18,30 @@ namespace adarpg::sim {
 
 namespace {
 
+// The approaches a grasp tries on a face (PrimitiveSkills): against it, then tilted by the
+// skills' bar tilt up, down and to either side.
+std::vector<Eigen::Vector3d> approachNormals(const Eigen::Vector3d& normal) {
+  const Eigen::Vector3d n = normal.normalized();
+  const Eigen::Vector3d
+      side = (std::abs(n.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX()).cross(n).normalized();
+  const Eigen::Vector3d up = n.cross(side);
+  const double t = SkillParams{}.barTilt;
+  return {n, Eigen::AngleAxisd(t, side) * n, Eigen::AngleAxisd(-t, side) * n, Eigen::AngleAxisd(t, up) * n,
+          Eigen::AngleAxisd(-t, up) * n};
+}
+
+// The first of approachNormals() along which the arm reaches `at` (0: straight), or -1.
+int reachingApproach(SimArm& arm, const Eigen::Vector3d& at, const Eigen::Vector3d& normal) {
+  const std::vector<Eigen::Vector3d> normals = approachNormals(normal);
+  for (std::size_t k = 0; k < normals.size(); ++k)
+    if (arm.reachesAgainst(at, normals[k])) return int(k);
+  return -1;
+}
+
 // The smallest move of a point (along x and up) after which the arm reaches it against
-// `normal`; zero where none of the moves tried does.
+// `normal`, straight: each failing test costs the IK's restarts, and five approaches for every
+// move would make the check of an unreachable part take a minute. Zero where none of the moves
+// tried does.
 Eigen::Vector3d smallestReachingMove(SimArm& arm, const Eigen::Vector3d& at, const Eigen::Vector3d& normal) {
   std::vector<Eigen::Vector3d> moves;
   for (int x = -3; x <= 3; ++x)
@@ -41,7 +64,7 @@ ObjectSummary inspectObjectFile(const std::string& path, std::uint64_t seed) {
   s.task = object.task();
   s.instruction = object.instruction();
   s.mechanism = object.mechanismSummary();
-  const Body& body = scene.world().body(object.task());
+  Body& body = scene.world().body(object.task());
   for (const auto& [link, index] : body.linkIndex) {
     for (const std::int32_t id : body.visualIdsOf(index)) {
       if (id < 0) continue;
@@ -61,12 +84,27 @@ ObjectSummary inspectObjectFile(const std::string& path, std::uint64_t seed) {
   auto& arm = static_cast<SimArm&>(scene.arm());
   for (const auto& part : object.parts()) {
     const PartGeometry g = object.partGeometry(part.link);
-    ObjectSummary::Part p{part.link, part.kind, part.surface, g.localBox.sizes()};
+    ObjectSummary::Part p;
+    p.link = part.link;
+    p.kind = part.kind;
+    p.surface = part.surface;
+    p.size = g.localBox.sizes();
     p.surfaceNormal = g.worldNormal();
     p.surfaceCentre = g.T_world_link * (g.localBox.center() + g.surfaceNormal.cwiseProduct(g.localBox.sizes() / 2));
     p.pixels = partPixels(frame, object.task(), part);
-    p.reachable = arm.reachesAgainst(p.surfaceCentre, p.surfaceNormal);
+    const int approach = reachingApproach(arm, p.surfaceCentre, p.surfaceNormal);
+    p.reachable = approach >= 0;
+    p.reachedTilted = approach > 0;
     if (!p.reachable) p.reachableIfMoved = smallestReachingMove(arm, p.surfaceCentre, p.surfaceNormal);
+    if (const auto* declared = dynamic_cast<const DeclaredObject*>(&object)) {
+      const DeclaredObject::PartJoint j = declared->partJoint(part.link);
+      p.joint = j.joint;
+      p.lower = j.lower;
+      p.upper = j.upper;
+      p.start = j.start;
+      if (!j.joint.empty() && j.type != "continuous") // a free-turning joint turns about itself
+        p.sweep = sweepJoint(scene.world(), body, body.joint(j.joint), j.lower, j.upper, j.start, j.type == "revolute");
+    }
     s.parts.push_back(p);
   }
   s.successAtRest = object.judge().success;

@@ -1,6 +1,8 @@
 #pragma once
 /// Object files from outside the simulator's own code: checking one, and exporting a task's
 /// object as a PartNet-Mobility-style folder (sim/objects/ObjectExport.h).
+#include "sim/objects/JointSweep.h"
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
@@ -17,11 +19,18 @@ struct ObjectSummary {
     Eigen::Vector3d surfaceCentre = Eigen::Vector3d::Zero(); ///< its affordance surface's centre, world frame
     Eigen::Vector3d surfaceNormal = Eigen::Vector3d::Zero(); ///< that surface's outward normal, world frame
     int pixels = 0;                                          ///< how many of the scene camera's pixels show it
-    bool reachable = false; ///< the arm reaches that centre, approaching against the normal
+    /// The arm reaches that centre, approaching against the normal or, as a grasp tries next,
+    /// tilted by the skills' bar tilt from it (reachedTilted).
+    bool reachable = false;
+    bool reachedTilted = false;
     /// Where not: the smallest move of the object (world frame, metres; along x and up, in
-    /// 5 cm steps up to 15 cm and 20 cm) after which the arm would reach that centre, as far as
+    /// 5 cm steps up to 15 cm and 20 cm) after which the arm would reach that centre straight, as far as
     /// its kinematics say (not what the moved object would be in the way of); none found: zero.
     Eigen::Vector3d reachableIfMoved = Eigen::Vector3d::Zero();
+    std::string joint; ///< the joint that moves it (sweepJoint()); empty where none does
+    double lower = 0, upper = 0, start = 0;
+    /// Where that joint's range runs into the table, each way that does.
+    std::vector<SweepContact> sweep;
   };
   std::string task, instruction, mechanism;
   std::vector<Part> parts;

@@ -85,4 +85,32 @@ inline std::string writeCabinet(const QDir& dir, const std::string& urdf = cabin
   return dir.filePath("adarpg.json").toStdString();
 }
 
+/// A box-built cabinet (z up, 0.3 x 0.4 x 0.3 m) with a door hinged along its lower front edge,
+/// `hingeHeight` above the cabinet's bottom, opening toward -x down to -1.5 rad; no meshes.
+inline std::string dropDoorCabinetUrdf(double hingeHeight) {
+  return R"(<?xml version="1.0"?>
+<robot name="low_cabinet">
+ <link name="body">
+  <visual><origin xyz="0 0 0.15"/><geometry><box size="0.3 0.4 0.3"/></geometry></visual>
+  <collision><origin xyz="0 0 0.15"/><geometry><box size="0.3 0.4 0.3"/></geometry></collision>
+ </link>
+ <link name="door">
+  <visual><origin xyz="-0.01 0 0.13"/><geometry><box size="0.02 0.36 0.26"/></geometry></visual>
+  <collision><origin xyz="-0.01 0 0.13"/><geometry><box size="0.02 0.36 0.26"/></geometry></collision>
+ </link>
+ <joint name="hinge" type="revolute"><origin xyz="-0.15 0 )" +
+         std::to_string(hingeHeight) + R"("/><axis xyz="0 1 0"/>
+  <parent link="body"/><child link="door"/><limit lower="-1.5" upper="0"/></joint>
+</robot>
+)";
+}
+
+/// Its sidecar (URDF cabinet.urdf), standing at `xyz` ("x, y, z").
+inline std::string dropDoorCabinetSidecar(const std::string& xyz) {
+  return R"J({"task": "low_cabinet", "instruction": "open the door", "urdf": "cabinet.urdf",
+  "pose": {"xyz": [)J" +
+         xyz + R"J(]}, "parts": [{"link": "door", "kind": "handle", "surface": "-x"}],
+  "success": {"when": "hinge < -0.4", "value": "-hinge", "threshold": 0.4, "quantity": "door swing (rad)"}})J";
+}
+
 } // namespace adarpg::test

@@ -1,6 +1,7 @@
 // The command-line contract of docs/cli.md, through the real `adarpg` binary: one JSON object
 // on stdout with --json, errors on stderr with a non-zero status.
 #include "tests/AdarpgRun.h"
+#include "tests/UrdfFixtures.h"
 #include <QCryptographicHash>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -233,6 +234,24 @@ private Q_SLOTS:
     QCOMPARE(j["policy"].toString(), QString("naive"));
     QVERIFY(j["rate"].toDouble(-1) >= 0 && j["rate"].toDouble(-1) <= 1);
     QCOMPARE(j["rate"].toDouble() * 2, double(j["successes"].toInt()));
+  }
+
+  void objectCheckNamesTheRaiseThatFreesADoorFromTheTable() {
+    QTemporaryDir tmp;
+    adarpg::test::write(QDir(tmp.path()).filePath("cabinet.urdf"), adarpg::test::dropDoorCabinetUrdf(0.0));
+    adarpg::test::write(QDir(tmp.path()).filePath("adarpg.json"), adarpg::test::dropDoorCabinetSidecar("0.6, 0, 0"));
+    const QString sidecar = QDir(tmp.path()).filePath("adarpg.json");
+    const Run text = runAdarpg({"object", "check", sidecar});
+    QCOMPARE(text.status, 0);
+    QVERIFY2(text.out.contains("hinge (-1.50 to 0.00, from 0.00): meets the table at -0.0") &&
+                 text.out.contains("; raise the object by 0.02 m ('pose.xyz' z) to clear the first half of the way "
+                                   "(0.03 m clears all of it)"),
+             text.out.constData());
+    const QJsonObject part = onlyObject(runAdarpg({"object", "check", sidecar, "--json"}).out)["parts"][0].toObject();
+    QCOMPARE(part["joint"].toString(), QString("hinge"));
+    const QJsonObject way = part["meets_table"].toArray().at(0).toObject();
+    QCOMPARE(way["towards"].toDouble(), -1.5);
+    QVERIFY(way["sinks_halfway_m"].toDouble() > 0.01 && way["sinks_m"].toDouble() > way["sinks_halfway_m"].toDouble());
   }
 
   void objectExportThenCheckAndEpisode() {

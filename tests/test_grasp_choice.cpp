@@ -354,6 +354,26 @@ private Q_SLOTS:
     QVERIFY(far.normal.isApprox(leaning.normal));
   }
 
+  // A small handle near a door's far edge, seen side-on: the camera sees only its side (facing
+  // -y), which the arm may not reach from there; the door front it stands on (facing -x) shows
+  // no face of its own, yet is a way to come at it, tried after the side.
+  void aPartSeenSideOnIsStillOfferedItsMountsFace() {
+    PartCloud c;
+    for (int i = 0; i <= 10; ++i)
+      for (int j = 0; j <= 15; ++j) {
+        c.points.emplace_back(-0.002f * float(i), -0.015f, 0.002f * float(j));
+        c.normals.emplace_back(0.f, -1.f, 0.f);
+      }
+    const std::vector<float> s(c.size(), 1.f);
+    const std::vector<GraspChoice> shown = graspCandidates(c, s, SkillParams{}, lookingDown());
+    const std::vector<GraspChoice> g = graspCandidates(c, s, SkillParams{}, lookingDown(), 3, Eigen::Vector3d(-1, 0, 0));
+    QCOMPARE(g.size(), shown.size() + 1);
+    QVERIFY(g.front().normal.isApprox(Eigen::Vector3d(0, -1, 0), 1e-6)); // the face it shows first
+    QVERIFY(!g.front().onMount);
+    QVERIFY(g.back().normal.isApprox(Eigen::Vector3d(-1, 0, 0), 1e-6));
+    QVERIFY(g.back().pose.axis(2).x() > 0.999); // the hand comes along the door's normal
+  }
+
   // Tilted along the bar, the hand keeps its closing axis and the grasp point.
   void aTiltAlongTheBarKeepsTheFingersAcrossIt() {
     std::vector<bool> top;

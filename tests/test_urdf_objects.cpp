@@ -10,6 +10,7 @@
 #include "sim/physics/World.h"
 #include "core/perception/OraclePerception.h"
 
+#include <algorithm>
 #include <BulletCollision/CollisionDispatch/btCollisionObject.h>
 #include <BulletCollision/CollisionShapes/btCollisionShape.h>
 #include <BulletCollision/CollisionShapes/btCompoundShape.h>
@@ -239,13 +240,19 @@ class TestUrdfObjects : public QObject {
     QVERIFY(out.parts[0].pixels > 100);
     QVERIFY(!out.parts[0].reachable);
     QVERIFY(out.parts[0].reachableIfMoved.isZero()); // no small move brings it in reach
-    // Just out of reach, the check names the move that brings it in: moved so, it is reached.
-    QTemporaryDir edge, moved;
-    const ObjectSummary e = inspectObjectFile(writeCabinet(QDir(edge.path()), cabinetUrdf(), sidecarAt("1.15, 0, 0")), 0);
-    QVERIFY(!e.parts[0].reachable);
-    const Eigen::Vector3d m = e.parts[0].reachableIfMoved;
+    // At the edge of the arm's reach only an approach tilted from the normal reaches it, as a
+    // grasp on a bar tries next.
+    QTemporaryDir edge, beyond, moved;
+    const ObjectSummary e = inspectObjectFile(writeCabinet(QDir(edge.path()), cabinetUrdf(), sidecarAt("1.15, 0, 0")),
+                                              0);
+    QVERIFY(e.parts[0].reachable && e.parts[0].reachedTilted);
+    // Just beyond, the check names the move that brings it in: moved so, it is reached.
+    const ObjectSummary b = inspectObjectFile(writeCabinet(QDir(beyond.path()), cabinetUrdf(), sidecarAt("1.25, 0, 0")),
+                                              0);
+    QVERIFY(!b.parts[0].reachable);
+    const Eigen::Vector3d m = b.parts[0].reachableIfMoved;
     QVERIFY(!m.isZero());
-    const QString at = QString("%1, 0, %2").arg(1.15 + m.x()).arg(m.z());
+    const QString at = QString("%1, 0, %2").arg(1.25 + m.x()).arg(m.z());
     const ObjectSummary r = inspectObjectFile(
         writeCabinet(QDir(moved.path()), cabinetUrdf(), sidecarAt(at.toStdString())), 0);
     QVERIFY2(r.parts[0].reachable, qPrintable("moved to " + at));
@@ -316,15 +323,57 @@ class TestUrdfObjects : public QObject {
         QCOMPARE(f.linkIds[i], region); // the handle's pixels only, not the drawer's front around it
       }
     QVERIFY2(inMask > 100, qPrintable(QString("%1 handle pixels").arg(inMask)));
-    // The part's box in its link takes in the handle (object check, the camera's framing).
+    // The part's box is the handle's alone (0.24 x 0.04 x 0.06 at scale 0.5), not the drawer's
+    // around it (0.35 m wide): object check tests the arm's reach there, the camera frames it.
     const ObjectSummary s = inspectObjectFile(options.objectFile, 0);
     QCOMPARE(s.parts[0].pixels, inMask);
+    Eigen::Vector3d size = s.parts[0].size;
+    std::sort(size.data(), size.data() + 3);
+    QVERIFY2((size - Eigen::Vector3d(0.02, 0.03, 0.12)).norm() < 1e-6,
+             qPrintable(QString("part box %1 x %2 x %3").arg(size.x()).arg(size.y()).arg(size.z())));
     // A prefix that no visual of the link has is refused, listing the link's visuals.
     QTemporaryDir bad;
     const QString why = refusal(writeCabinet(QDir(bad.path()), urdf, withPart("knob")));
     QVERIFY2(why.contains("parts[0].visuals: link 'link_1' has no visual whose name begins with 'knob' (its visuals: "
                           "drawer_front-3, handle-4)"),
              qPrintable(why));
+  }
+
+  void objectCheckSaysWhereADropDownDoorMeetsTheTable() {
+    // A box-built cabinet standing on the table with a door hinged along its lower front edge:
+    // opening toward the arm, the door's inner bottom edge sinks below the hinge at once, so
+    // the door meets the table part way down (at the start, in an episode). The check finds
+    // where, and the raise it names clears the first half of the way; a drawer meets nothing.
+    const auto check = [&](const QTemporaryDir& dir, double hingeHeight, const std::string& pose) {
+      write(QDir(dir.path()).filePath("cabinet.urdf"), dropDoorCabinetUrdf(hingeHeight));
+      write(QDir(dir.path()).filePath("adarpg.json"), dropDoorCabinetSidecar(pose));
+      return inspectObjectFile(QDir(dir.path()).filePath("adarpg.json").toStdString(), 0).parts.at(0);
+    };
+    QTemporaryDir low, raised;
+    const ObjectSummary::Part atTable = check(low, 0.0, "0.6, 0, 0");
+    QCOMPARE(atTable.joint, std::string("hinge"));
+    QCOMPARE(int(atTable.sweep.size()), 1); // the other way, toward 0, is no way at all
+    const SweepContact& c = atTable.sweep[0];
+    QCOMPARE(c.to, -1.5);
+    // The inner edge, 2 cm behind the hinge, sinks 2 cm * sin(angle): 0.5 mm at about 1.4 degrees.
+    QVERIFY2(c.meetsAt < 0 && c.meetsAt > -0.1, qPrintable(QString("meets at %1 rad").arg(c.meetsAt)));
+    QVERIFY2(c.halfway > 0.012 && c.halfway < 0.016,
+             qPrintable(QString("%1 m by half way").arg(c.halfway))); // 2 cm * sin(0.75)
+    QVERIFY2(c.deepest > 0.019 && c.deepest < 0.021, qPrintable(QString("%1 m at the end").arg(c.deepest)));
+    // Raised by what clears the first half of the way (and a millimetre), the door meets the
+    // table only beyond it.
+    const ObjectSummary::Part up = check(raised, 0.0, "0.6, 0, " + std::to_string(c.halfway + 0.001));
+    QCOMPARE(int(up.sweep.size()), 1);
+    QVERIFY2(up.sweep[0].halfway == 0 && up.sweep[0].meetsAt < -0.75,
+             qPrintable(QString("meets at %1 rad").arg(up.sweep[0].meetsAt)));
+    // Hinged 3 cm above the table, it opens all the way without meeting it.
+    QTemporaryDir clear;
+    QVERIFY(check(clear, 0.03, "0.6, 0, 0").sweep.empty());
+    // A drawer slides level: the cabinet's drawer meets nothing.
+    QTemporaryDir drawer;
+    const ObjectSummary d = inspectObjectFile(writeCabinet(QDir(drawer.path())), 0);
+    QCOMPARE(d.parts[0].joint, std::string("joint_0"));
+    QVERIFY(d.parts[0].sweep.empty());
   }
 
   void aLargeMeshWeighsWhatItsVolumeSays() {

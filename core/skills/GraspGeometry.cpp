@@ -333,6 +333,12 @@ std::vector<GraspChoice> graspCandidates(const PartCloud& cloud, const std::vect
   // Its own face stays next, where the arm cannot come at the part along the mount's normal.
   const bool onMount = mount && faces.front().dot(*mount) > std::cos(M_PI / 4);
   if (onMount) faces.insert(faces.begin(), mount->normalized());
+  // A part seen side-on (a small handle near a door's far edge shows the camera its side) may
+  // show no face along the mount's normal; coming at it against the mount is still a way in,
+  // tried after the faces it shows.
+  if (mount &&
+      std::none_of(faces.begin(), faces.end(), [&](const auto& f) { return f.dot(*mount) > std::cos(M_PI / 4); }))
+    faces.push_back(mount->normalized());
   std::vector<GraspChoice> out;
   if (const auto end = freeEnd(cloud, spread, faces)) faces.push_back(*end);
   for (const auto& n : faces) {

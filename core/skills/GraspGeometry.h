@@ -41,7 +41,8 @@ GraspChoice chooseGrasp(const PartCloud& cloud, const std::vector<float>& scores
 /// handle on a door may be reachable only from the front. `mount`, the normal of the surface the
 /// part stands on (mountNormal()), comes before the first face where it lies within 45 degrees
 /// of it: a rounded bar shows the camera the side that faces it, and its first face leans that
-/// way. Throws as chooseGrasp().
+/// way; where no face lies within 45 degrees of it (a small handle seen side-on), it comes after
+/// the faces. Throws as chooseGrasp().
 std::vector<GraspChoice> graspCandidates(const PartCloud& cloud, const std::vector<float>& scores,
                                          const SkillParams& params, const Pose& current, std::size_t maxCount = 3,
                                          const std::optional<Eigen::Vector3d>& mount = std::nullopt);

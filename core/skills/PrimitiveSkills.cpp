@@ -43,8 +43,6 @@ constexpr double kShortApproach = 0.03;
 // that is narrower than the hand's full opening: fully open fingers may strike what stands
 // around a part (the frame above a drawer's handle, the front behind it).
 constexpr double kShapeRadius = 0.03, kShapeRoom = 0.008, kHandOpening = 0.08;
-// A bar's face not reached straight is tried with the approach tilted this far along the bar.
-constexpr double kBarTilt = 20 * M_PI / 180;
 // A grasp point this close (m) to one whose hold moved nothing is on the same face.
 constexpr double kSameFace = 0.03;
 
@@ -133,7 +131,7 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
     attempts.push_back({candidates[c], c});
     if (grasp && candidates[c].symmetry > 0) {
       // About y the approach z turns toward x: the downward tilt turns it against x's height.
-      const double down = candidates[c].pose.axis(0).z() > 0 ? -kBarTilt : kBarTilt;
+      const double down = candidates[c].pose.axis(0).z() > 0 ? -p_.barTilt : p_.barTilt;
       for (const double t : {down, -down}) attempts.push_back({tiltedAlongBar(candidates[c], t, p_), c, false, t});
     }
   }
@@ -167,7 +165,7 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
     if (attempts[a].unwound)
       how = "with the wrist unwound";
     else if (attempts[a].tilt != 0)
-      how = "tilted " + deg(kBarTilt) + (g.pose.axis(2).z() < candidates[c].pose.axis(2).z() ? " down" : " up") +
+      how = "tilted " + deg(p_.barTilt) + (g.pose.axis(2).z() < candidates[c].pose.axis(2).z() ? " down" : " up") +
             " along the part";
     else if (a > 0 && attempts[a - 1].face == c)
       how = "as held";

@@ -17,6 +17,7 @@ struct SkillParams {
   double motionSeconds = 6;          ///< time limit of one skill's motion
   double increment = 0.006;          ///< m, deviation-corrected sub-step of a translation
   double angleIncrement = M_PI / 36; ///< rad, deviation-corrected sub-step of a rotation
+  double barTilt = 20 * M_PI / 180;  ///< rad, a bar's face not reached straight is approached tilted this far along it
   /// Workspace box (world frame): no target outside it is ever commanded.
   Eigen::Vector3d workspaceMin{0.10, -0.6, 0.005}, workspaceMax{0.95, 0.6, 0.95};
 };

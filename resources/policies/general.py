@@ -10,6 +10,8 @@ OTHER_PARTS = []
 # --- end of scene ---
 
 MAX_ACTIONS = 110
+OPEN_STEPS = 16  # a part that keeps giving is followed this many steps: a wide door's arc is long
+REGRASP_BEFORE = 10  # a handle that stops giving before this many steps is grasped afresh
 spent = [0]  # skill calls so far (a list, so that functions can count into it)
 
 
@@ -65,21 +67,21 @@ def probe(with_push):
 
 
 def open_from(way):
-    moved = 1 + keep_moving(way, 9)
+    moved = 1 + keep_moving(way, OPEN_STEPS - 1)
     log(f"the part gives ({['pull', 'move +', 'move -', 'push'][way]}): moved {moved} steps")
     # A handle that moved and then stops may have carried the hand out of its reach (a door's
     # arc turns the hand) or slipped in the fingers: let go, grasp it afresh where it is now and
     # go on, twice at most. Only a handle: a lid or a cap let go in the air falls back. A hand
     # that cannot back off from it stays: grasping again from there would push the part back.
     regrasps = 0
-    while KIND == "handle" and moved < 10 and regrasps < 2 and budget_left():
+    while KIND == "handle" and moved < REGRASP_BEFORE and regrasps < 2 and budget_left():
         regrasps += 1
         if not call(release_part()):
             log("the hand cannot back off from the part; it stays")
             break
         if not grasp(PART, 1):
             break
-        more = keep_moving(way, 10 - moved)
+        more = keep_moving(way, OPEN_STEPS - moved)
         log(f"grasped afresh: moved {more} more steps")
         if more == 0:
             break

@@ -112,11 +112,13 @@ struct DeclaredObject::Impl {
   Impl(World& w, std::string src, std::uint64_t seed)
       : world(w), source(std::move(src)), ctx(seed * 0x9E3779B97F4A7C15ull + 1), rd(source, ctx) {}
 
-  /// Bounding box of a link's visual shapes in its frame.
-  Eigen::AlignedBox3d partBox(const std::string& link) const {
+  /// Bounding box, in its link's frame, of a part's visual shapes: those of its `visuals` only
+  /// where it names some (a door's handle, not the whole door), else all of the link's.
+  Eigen::AlignedBox3d partBox(const FunctionalPart& part) const {
     Eigen::AlignedBox3d box;
-    for (const std::int32_t id : body->visualIdsOf(body->link(link)))
-      if (id >= 0)
+    const auto ids = body->visualIdsOf(body->link(part.link));
+    for (const std::int32_t id : ids)
+      if (id >= 0 && (part.visuals.empty() || id == ids[1]))
         for (const auto& s : world.visuals()[std::size_t(id)].shapes) box.extend(boundsInLink(s));
     return box;
   }
@@ -157,7 +159,7 @@ DeclaredObject::DeclaredObject(World& world, const std::string& json, const std:
       throw Error("object", field + ".visuals: link '" + p.link + "' has no visual whose name begins with '" +
                                 p.visuals + "' (its visuals: " + (names.empty() ? "none" : names) + ")");
     }
-    if ((d->partBoxes[p.link] = d->partBox(p.link)).isEmpty())
+    if ((d->partBoxes[p.link] = d->partBox(p)).isEmpty())
       throw Error("object", field + ".link: link '" + p.link + "' has no visual geometry to see or annotate");
     const Eigen::Isometry3d T = world.linkPose(*d->body, d->body->link(p.link));
     if (p.surfaceFrame == "object") { // the link axis nearest to the named object axis, at the start
@@ -228,6 +230,18 @@ PartGeometry DeclaredObject::partGeometry(const std::string& link) const {
   }
   throw Error("object", d->source + ": '" + link + "' is not a declared part");
 }
+DeclaredObject::PartJoint DeclaredObject::partJoint(const std::string& link) const {
+  std::string at = link;
+  for (std::size_t hops = 0; hops <= d->desc.links.size() && !at.empty(); ++hops) {
+    const auto l = std::find_if(d->desc.links.begin(), d->desc.links.end(),
+                                [&](const LinkSpec& s) { return s.name == at; });
+    if (l == d->desc.links.end()) break;
+    if (l->movable()) return {l->joint, l->jointType, l->lower, l->upper, l->start};
+    at = l->parent;
+  }
+  return {};
+}
+
 Eigen::Vector3d DeclaredObject::lookAt() const { return d->desc.lookAt; }
 Eigen::Vector3d DeclaredObject::cameraOffset() const { return d->desc.cameraOffset; }
 std::vector<Eigen::Vector3d> DeclaredObject::cameraAlternatives() const { return d->desc.cameraAlternatives; }

@@ -37,6 +37,15 @@ public:
   /// True while the lock rule on `joint` holds it closed.
   bool locked(const std::string& joint) const;
 
+  /// The joint that moves a part's link: the nearest movable joint at or above it (a handle
+  /// fixed on a door moves by the door's hinge), with its declared range and start.
+  struct PartJoint {
+    std::string joint; ///< empty: nothing moves the link
+    std::string type;  ///< revolute, prismatic, continuous
+    double lower = 0, upper = 0, start = 0;
+  };
+  PartJoint partJoint(const std::string& link) const;
+
   /// The URDF text generated for this seed, or read from the file a sidecar names.
   const std::string& urdf() const;
 

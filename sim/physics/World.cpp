@@ -363,6 +363,8 @@ btCollisionObject* World::collider(const Body& b, int link) const {
                   : static_cast<btCollisionObject*>(b.mb->getLink(link).m_collider);
 }
 
+const btCollisionObject& World::tableCollider() const { return *own_->table; }
+
 bool World::touching(const Body& a, int linkA, const Body& b, int linkB) const {
   return pressAlong(a, linkA, b, linkB, Eigen::Vector3d::UnitZ()) >= 0;
 }

@@ -97,6 +97,8 @@ public:
   /// between it and the normal of a contact point between them, or -1 when they do not touch.
   double pressAlong(const Body& a, int linkA, const Body& b, int linkB, const Eigen::Vector3d& axis) const;
   btCollisionObject* collider(const Body& b, int link) const;
+  /// The table's collider (its top is the plane z = 0).
+  const btCollisionObject& tableCollider() const;
 
   btMultiBodyDynamicsWorld& bullet() { return *world_; }
   void addConstraint(btMultiBodyConstraint* c);
