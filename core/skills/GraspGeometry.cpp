@@ -331,14 +331,13 @@ std::vector<GraspChoice> graspCandidates(const PartCloud& cloud, const std::vect
   // first face leans that way (32 degrees on a cabinet handle seen from beside the arm); the
   // surface it stands on does not.
   // Its own face stays next, where the arm cannot come at the part along the mount's normal.
-  const bool onMount = mount && faces.front().dot(*mount) > std::cos(M_PI / 4);
+  const auto nearMount = [&](const Eigen::Vector3d& f) { return f.dot(*mount) > std::cos(M_PI / 4); };
+  const bool onMount = mount && nearMount(faces.front());
   if (onMount) faces.insert(faces.begin(), mount->normalized());
   // A part seen side-on (a small handle near a door's far edge shows the camera its side) may
   // show no face along the mount's normal; coming at it against the mount is still a way in,
   // tried after the faces it shows.
-  if (mount &&
-      std::none_of(faces.begin(), faces.end(), [&](const auto& f) { return f.dot(*mount) > std::cos(M_PI / 4); }))
-    faces.push_back(mount->normalized());
+  if (mount && std::none_of(faces.begin(), faces.end(), nearMount)) faces.push_back(mount->normalized());
   std::vector<GraspChoice> out;
   if (const auto end = freeEnd(cloud, spread, faces)) faces.push_back(*end);
   for (const auto& n : faces) {

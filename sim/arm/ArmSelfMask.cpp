@@ -45,9 +45,7 @@ struct ArmSelfMask::Impl {
         if (!q.count(m) && m.find("finger") != std::string::npos && model->getJoint(m)->type == urdf::Joint::PRISMATIC)
           q[m] = js.gripperWidth / 2;
     for (const auto& [name, v] : q) arm->mb->setJointPos(arm->joint(name), btScalar(v));
-    btAlignedObjectArray<btQuaternion> w2l;
-    btAlignedObjectArray<btVector3> origin;
-    arm->mb->updateCollisionObjectWorldTransforms(w2l, origin);
+    updateColliders(*arm->mb);
   }
 };
 

@@ -199,9 +199,7 @@ SimArm::SimArm(World& world, const ArmGains& gains) : d(std::make_unique<Impl>(w
   d->fingerGear->setMaxAppliedImpulse(btScalar(200 * World::kTimeStep));
   world.addConstraint(d->fingerGear.get());
   d->qDes = d->posture;
-  btAlignedObjectArray<btQuaternion> w2l;
-  btAlignedObjectArray<btVector3> origin;
-  d->arm->mb->updateCollisionObjectWorldTransforms(w2l, origin);
+  updateColliders(*d->arm->mb);
   world.addPreStepHook([this] { d->control(); });
   world.addPostStepHook([this] { d->grasp->check(); });
 }

@@ -36,12 +36,6 @@ btVector3 lowest(const btCollisionShape& shape, const btTransform& T) {
   return min;
 }
 
-void updateColliders(btMultiBody& mb) {
-  btAlignedObjectArray<btQuaternion> w2l;
-  btAlignedObjectArray<btVector3> origin;
-  mb.updateCollisionObjectWorldTransforms(w2l, origin);
-}
-
 } // namespace
 
 std::vector<SweepContact> sweepJoint(World& world, Body& body, int jointLink, double lower, double upper, double start,
@@ -77,7 +71,8 @@ std::vector<SweepContact> sweepJoint(World& world, Body& body, int jointLink, do
     const double length = std::abs(to - start);
     if (length < 1e-9) continue;
     const int n = std::max(1, int(std::ceil(length / step)));
-    SweepContact way{start, to};
+    SweepContact way;
+    way.to = to;
     bool meets = false;
     for (int k = 1; k <= n; ++k) {
       const double q = start + (to - start) * k / n;

@@ -12,7 +12,6 @@ struct Body;
 
 /// One way of a joint's range that runs into the table.
 struct SweepContact {
-  double from = 0;    ///< the joint's start
   double to = 0;      ///< the limit this way
   double meetsAt = 0; ///< first position where the moving links sink kMeetDepth deeper than at the start
   double deepest = 0; ///< the deepest they sink, from the start to `to` (m, beyond the start's)

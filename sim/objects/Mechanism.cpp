@@ -49,9 +49,7 @@ Mechanism::Mechanism(World& world, Body& body, const std::vector<LinkSpec>& link
     world_.addConstraint(m.get());
     frictions_.push_back(std::move(m));
   }
-  btAlignedObjectArray<btQuaternion> w2l; // the colliders follow the start positions now
-  btAlignedObjectArray<btVector3> origin;
-  mb->updateCollisionObjectWorldTransforms(w2l, origin);
+  updateColliders(*mb); // the colliders follow the start positions now
   updateJointVariables();
   applyRules();
   world_.addPreStepHook([this] { applySprings(); });

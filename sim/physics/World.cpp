@@ -321,9 +321,7 @@ Body& World::addUrdf(const std::string& name, const urdf::ModelInterface& model,
       visualOwner_.push_back({body.get(), linkIdx});
     }
   }
-  btAlignedObjectArray<btQuaternion> w2l;
-  btAlignedObjectArray<btVector3> origin;
-  mb->updateCollisionObjectWorldTransforms(w2l, origin);
+  updateColliders(*mb);
 
   body->mb = mb;
   own_->multibodies.push_back(std::move(mbOwned));
@@ -364,6 +362,12 @@ btCollisionObject* World::collider(const Body& b, int link) const {
 }
 
 const btCollisionObject& World::tableCollider() const { return *own_->table; }
+
+void updateColliders(btMultiBody& mb) {
+  btAlignedObjectArray<btQuaternion> w2l;
+  btAlignedObjectArray<btVector3> origin;
+  mb.updateCollisionObjectWorldTransforms(w2l, origin);
+}
 
 bool World::touching(const Body& a, int linkA, const Body& b, int linkB) const {
   return pressAlong(a, linkA, b, linkB, Eigen::Vector3d::UnitZ()) >= 0;

@@ -115,6 +115,9 @@ private:
   double time_ = 0;
 };
 
+/// Moves a multibody's colliders to its joint positions as set (setJointPos), without a step.
+void updateColliders(btMultiBody& mb);
+
 Eigen::Isometry3d toEigen(const btTransform& t);
 btTransform toBullet(const Eigen::Isometry3d& t);
 
