@@ -77,7 +77,9 @@ Run runAdarpg(const QStringList& args) {
   t.start();
   p.start(qEnvironmentVariable("ADARPG_BIN"), args);
   Run r;
-  if (!p.waitForFinished(20000)) {
+  // A guard against a hang, not a speed test: the check of an object whose part the arm does
+  // not reach tries 34 moves of it (15 s on an idle 2-core machine).
+  if (!p.waitForFinished(120000)) {
     p.kill();
     p.waitForFinished();
     return r;

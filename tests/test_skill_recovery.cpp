@@ -255,6 +255,67 @@ private Q_SLOTS:
     QVERIFY(again.events().back().grasp->normal.x() < -0.9);
   }
 
+  // A door grasped at the middle of its flat face closes on nothing; the next grasp goes for its
+  // bar handle, the one thing standing proud of the face, and holds.
+  void fingersThatClosedOnAFlatFaceGoNextForWhatStandsProud() {
+    const Eigen::Vector3d bar(0.57, 0.0, 0.72); // 3 cm proud of the door's face at x = 0.6
+    const auto door = [&](const std::string&) {
+      LocatedPart p;
+      p.text = "the door";
+      for (int i = -15; i <= 15; ++i)
+        for (int j = -15; j <= 15; ++j) {
+          p.cloud.points.emplace_back(0.6f, float(0.01 * i), float(0.6 + 0.01 * j));
+          p.cloud.normals.emplace_back(-1.f, 0.f, 0.f);
+        }
+      for (int i = -10; i <= 10; ++i)
+        for (int j = -1; j <= 1; ++j) {
+          p.cloud.points.push_back((bar + Eigen::Vector3d(0, 0.01 * i, 0.005 * j)).cast<float>());
+          p.cloud.normals.emplace_back(-1.f, 0.f, 0.f);
+        }
+      p.scores.assign(p.cloud.size(), 1.0f);
+      return p;
+    };
+    ScriptedArm arm;
+    arm.hand = arm.clear = facingForward({0.4, 0.0, 0.6});
+    arm.holdsAt = [&](const Pose& p) { return std::abs(p.position.z() - bar.z()) < 0.01 && p.position.x() < 0.6; };
+    PrimitiveSkills skills(arm, door);
+    QVERIFY(!skills.invoke({"grasp_part", "", false, 1}));
+    const SkillEvent& first = skills.events().back();
+    QVERIFY2(first.note.find("closed on nothing") != std::string::npos, first.note.c_str());
+    QVERIFY(first.grasp && first.grasp->point.z() < 0.65); // the middle of the face
+    QVERIFY2(skills.invoke({"grasp_part", "", false, 2}), skills.events().back().note.c_str());
+    const SkillEvent& second = skills.events().back();
+    QVERIFY2(second.note.find("stands proud") != std::string::npos, second.note.c_str());
+    QVERIFY(std::abs(second.grasp->point.z() - bar.z()) < 0.01);
+    // Held once, the next grasp takes the points chosen again.
+    QVERIFY(skills.invoke({"release_part", "", false, 3}));
+    QVERIFY(!skills.invoke({"grasp_part", "", false, 4}));
+    QVERIFY(skills.events().back().note.find("stands proud") == std::string::npos);
+  }
+
+  // A hand with no way back from where it let go (the end of the arm's reach) goes back to the
+  // arm's start posture, and the part can be grasped afresh from there.
+  void aHandThatCannotBackOffGoesBackToTheStartPosture() {
+    ScriptedArm arm;
+    arm.hand = arm.clear = lookingDown({0.4, 0.0, 0.8});
+    arm.holdsAt = [](const Pose& p) { return (p.position - kHandle).norm() < 0.02; };
+    bool stuck = false;
+    arm.blocker = [&](const Eigen::Vector3d& from, const Eigen::Vector3d&) -> std::optional<Eigen::Vector3d> {
+      if (stuck) return from;
+      return std::nullopt;
+    };
+    PrimitiveSkills skills(arm, [](const std::string&) { return barHandle(kHandle); });
+    QVERIFY(skills.invoke({"grasp_part", "", false, 1}));
+    stuck = true;
+    QVERIFY2(skills.invoke({"release_part", "", false, 2}), skills.events().back().note.c_str());
+    QVERIFY2(skills.events().back().note.find("start posture") != std::string::npos,
+             skills.events().back().note.c_str());
+    QCOMPARE(arm.clears, 1);
+    QVERIFY(!arm.closed);
+    stuck = false;
+    QVERIFY(skills.invoke({"grasp_part", "", false, 3}));
+  }
+
   // The hand left in front of the part hides it: the part is found once the arm is clear.
   void aHiddenPartIsSoughtAgainWithTheArmClear() {
     ScriptedArm arm;

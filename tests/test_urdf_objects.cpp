@@ -142,6 +142,46 @@ class TestUrdfObjects : public QObject {
     QVERIFY2(tip > 0.024 && tip <= 0.025 + 1e-6, qPrintable(QString("tip at %1 m").arg(tip)));
   }
 
+  // A crate's walls as one open-topped mesh: on a body that never moves they collide as the
+  // mesh's own triangles, so a box set on the crate's floor rests there (the walls' hull would
+  // fill the crate and throw it out); the same mesh on a link that moves collides as its hull.
+  void aStillConcaveMeshCollidesAsItsTriangles() {
+    QTemporaryDir tmp;
+    // Floor and four walls of a 20 cm crate, 10 cm tall, open at the top.
+    write(tmp.filePath("crate.obj"), "v -0.1 -0.1 0\nv 0.1 -0.1 0\nv 0.1 0.1 0\nv -0.1 0.1 0\n"
+                                     "v -0.1 -0.1 0.1\nv 0.1 -0.1 0.1\nv 0.1 0.1 0.1\nv -0.1 0.1 0.1\n"
+                                     "f 1 3 2\nf 1 4 3\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\n"
+                                     "f 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n");
+    const std::string mesh = "<geometry><mesh filename=\"crate.obj\"/></geometry>";
+    const std::string inertial = "<inertial><mass value=\"0.5\"/><inertia ixx=\"1e-3\" iyy=\"1e-3\" "
+                                 "izz=\"1e-3\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>";
+    const std::string crate = "<robot name=\"crate\"><link name=\"base\"><collision>" + mesh +
+                              "</collision></link><link name=\"lid\">" + inertial + "<collision>" + mesh +
+                              "</collision></link><joint name=\"hinge\" type=\"revolute\"><parent link=\"base\"/>"
+                              "<child link=\"lid\"/><origin xyz=\"0 0 0.5\"/><axis xyz=\"0 1 0\"/>"
+                              "<limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint></robot>";
+    const std::string box = "<robot name=\"box\"><link name=\"base\">" + inertial +
+                            "<collision><geometry><box size=\"0.04 0.04 0.04\"/></geometry></collision></link></robot>";
+    World world;
+    Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
+    at.translation() = Eigen::Vector3d(0.6, 0, 0.05);
+    Body& c = world.addUrdf("crate", *World::parseUrdf(crate, "crate"), at, true, kGroupObject,
+                            tmp.path().toStdString());
+    const auto childType = [&](int link) {
+      return static_cast<const btCompoundShape*>(world.collider(c, link)->getCollisionShape())
+          ->getChildShape(0)
+          ->getShapeType();
+    };
+    QCOMPARE(childType(-1), int(SCALED_TRIANGLE_MESH_SHAPE_PROXYTYPE));
+    QCOMPARE(childType(c.link("lid")), int(CONVEX_HULL_SHAPE_PROXYTYPE));
+    at.translation() = Eigen::Vector3d(0.6, 0, 0.05 + 0.025);
+    Body& b = world.addUrdf("box", *World::parseUrdf(box, "box"), at, false, kGroupObject);
+    world.step(240);
+    const Eigen::Vector3d p = world.linkPose(b, -1).translation();
+    QVERIFY2((p - Eigen::Vector3d(0.6, 0, 0.07)).norm() < 0.005,
+             qPrintable(QString("the box is at (%1, %2, %3)").arg(p.x()).arg(p.y()).arg(p.z())));
+  }
+
   void stlAndPlyMeshesLoadToo() {
     QTemporaryDir tmp;
     std::string urdf = cabinetUrdf("textured_objs/handle.stl");

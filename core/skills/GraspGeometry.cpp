@@ -279,6 +279,27 @@ void stopAtFingertips(const PartCloud& cloud, GraspChoice& g, const SkillParams&
 // A part stands level, or has not sunk, within this height (m).
 constexpr double kRaisedHeight = 0.003;
 
+/// What a part stands proud of itself by (m) for a grasp to go for what stands out.
+constexpr double kProudGrasp = 0.01;
+
+// The cloud's points' heights along `n`, their median and their top.
+struct Heights {
+  std::vector<double> along;
+  double median = 0, top = 0;
+  double raised() const { return median + 0.5 * (top - median); } ///< where the raised points start
+};
+
+Heights heightsAlong(const PartCloud& cloud, const Eigen::Vector3d& n) {
+  Heights h;
+  h.along.resize(cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i) h.along[i] = cloud.points[i].cast<double>().dot(n);
+  std::vector<double> sorted = h.along;
+  std::nth_element(sorted.begin(), sorted.begin() + long(sorted.size() / 2), sorted.end());
+  h.median = sorted[sorted.size() / 2];
+  h.top = *std::max_element(h.along.begin(), h.along.end());
+  return h;
+}
+
 // The mean of the cloud's points whose `value` is at least `least`, and how many there are.
 std::pair<Eigen::Vector3d, std::size_t> meanWhere(const PartCloud& cloud, const std::vector<double>& value,
                                                   double least) {
@@ -364,14 +385,18 @@ GraspChoice tiltedAlongBar(const GraspChoice& grasp, double angle, const SkillPa
 
 std::optional<GraspChoice> raisedEnd(const PartCloud& cloud, const GraspChoice& touch) {
   if (cloud.size() == 0) return std::nullopt;
-  const Eigen::Vector3d n = touch.normal;
-  std::vector<double> h(cloud.size());
-  for (std::size_t i = 0; i < cloud.size(); ++i) h[i] = (cloud.points[i].cast<double>() - touch.point).dot(n);
-  std::vector<double> sorted = h;
-  std::nth_element(sorted.begin(), sorted.begin() + long(sorted.size() / 2), sorted.end());
-  const double median = sorted[sorted.size() / 2], top = *std::max_element(h.begin(), h.end());
-  if (top - median < kRaisedHeight) return std::nullopt;
-  return touchMovedTo(cloud, touch, meanWhere(cloud, h, median + 0.5 * (top - median)).first);
+  const Heights h = heightsAlong(cloud, touch.normal);
+  if (h.top - h.median < kRaisedHeight) return std::nullopt;
+  return touchMovedTo(cloud, touch, meanWhere(cloud, h.along, h.raised()).first);
+}
+
+std::optional<std::vector<float>> proudPoints(const PartCloud& cloud, const Eigen::Vector3d& normal) {
+  if (cloud.size() == 0) return std::nullopt;
+  const Heights h = heightsAlong(cloud, normal);
+  if (h.top - h.median < kProudGrasp) return std::nullopt;
+  std::vector<float> scores(cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i) scores[i] = h.along[i] >= h.raised() ? 1.0f : 0.0f;
+  return scores;
 }
 
 std::optional<GraspChoice> sunkenEnd(const PartCloud& before, const PartCloud& after, const GraspChoice& touch) {

@@ -56,6 +56,12 @@ GraspChoice tiltedAlongBar(const GraspChoice& grasp, double angle, const SkillPa
 /// approach; 0 when none does.
 double widthBetweenFingers(const PartCloud& cloud, const GraspChoice& grasp, double radius);
 
+/// Scores that select what stands proud of a part along `normal` (its outward face): the points
+/// above half the height of its proudest one over the part's median height, the rest zero. A
+/// door's bar handle, a drawer's knob: where fingers that closed on nothing at a broad flat
+/// face find something to close on. Nullopt where nothing stands kProudGrasp (1 cm) proud.
+std::optional<std::vector<float>> proudPoints(const PartCloud& cloud, const Eigen::Vector3d& normal);
+
 /// Where a press goes again on a part whose top is not level when pressing at `touch` was
 /// blocked (a rocker switch pressed near its pivot meets both halves at once; a lever's end):
 /// `touch` moved across its approach to the middle of the part's points that stand above half

@@ -88,6 +88,14 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
       return false;
     }
   }
+  // Fingers that closed on nothing at the points chosen (the middle of a door's flat glass) go
+  // next for what stands out of the part's face there (its handle), as a hand would.
+  std::string proud;
+  if (grasp && closedOnNothing_)
+    if (auto s = proudPoints(located.cloud, *closedOnNothing_)) {
+      located.scores = std::move(*s);
+      proud = " (at what stands proud of the part: the fingers had closed on nothing)";
+    }
   std::vector<GraspChoice> candidates;
   try {
     candidates = graspCandidates(located.cloud, located.scores, p_, arm_.endEffector(), 3, located.mount);
@@ -245,7 +253,8 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
   arm_.setGripper(true);
   if (arm_.holding()) {
     heldAt_ = arm_.endEffector();
-    note = "holding the part" + face;
+    closedOnNothing_.reset();
+    note = "holding the part" + face + proud;
     return true;
   }
   note = "the fingers closed on nothing" + (m.reached ? std::string() : " (" + m.note + ")") + face;
@@ -258,7 +267,8 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
     arm_.setGripper(true);
     if (arm_.holding()) {
       heldAt_ = arm_.endEffector();
-      note = "holding the part, the fingers opened only " + mm(width) + " (before: " + note + ")";
+      closedOnNothing_.reset();
+      note = "holding the part, the fingers opened only " + mm(width) + " (before: " + note + ")" + proud;
       return true;
     }
     note += "; again with the fingers opened " + mm(width) + ": closed on nothing" +
@@ -267,6 +277,8 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
     arm_.moveTo(pre, p_.motionSeconds);
   }
   deadFaces_.emplace_back(g.point, g.normal); // the next grasp tries another face first
+  closedOnNothing_ = g.normal;
+  note += proud;
   return false;
 }
 
@@ -535,8 +547,25 @@ bool PrimitiveSkills::execute(Skill skill, const SkillCall& call, std::string& n
       return false;
     }
     const auto m = arm_.moveTo(back, p_.motionSeconds);
-    note = m.reached ? "released and backed off" : "released; back-off blocked: " + m.note;
-    return m.reached;
+    if (m.reached) {
+      note = "released and backed off";
+      return true;
+    }
+    // A hand at the end of the arm's reach (a door followed down as far as it goes) has no
+    // straight way back; another posture of the arm may still bring it there.
+    // Where none does, the arm goes back to its start posture, clear of the part.
+    arm_.holdHere();
+    const auto free = arm_.moveFree(back, p_.motionSeconds);
+    if (free.reached) {
+      note = "released and backed off, the arm in another posture (straight back: " + m.note + ")";
+      return true;
+    }
+    arm_.holdHere();
+    const auto clear = arm_.moveClear(p_.motionSeconds);
+    note = clear.reached ? "released; the arm went back to its start posture (straight back: " + m.note + ")"
+                         : "released; back-off blocked: " + m.note + "; in another posture: " + free.note +
+                               "; to the start posture: " + clear.note;
+    return clear.reached;
   }
   case Skill::Push:
   case Skill::Pull:

@@ -98,6 +98,9 @@ private:
   /// the next grasps near them try the part's other faces first. Forgotten once a motion moves
   /// or a touch presses something (a lock released).
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> deadFaces_;
+  /// The outward normal of the face where the fingers last closed on nothing, until a grasp
+  /// holds: the next grasp goes for what stands proud of the part along it (proudPoints()).
+  std::optional<Eigen::Vector3d> closedOnNothing_;
   bool pulledInVain_ = false, movedWhileHeld_ = false; ///< during the present hold
   int line_ = 0;                                       ///< policy line of the call being executed
   std::function<bool()> cancel_;

@@ -1,6 +1,9 @@
 #include "sim/physics/CollisionShapes.h"
 
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btBvhTriangleMeshShape.h>
+#include <BulletCollision/CollisionShapes/btScaledBvhTriangleMeshShape.h>
+#include <BulletCollision/CollisionShapes/btTriangleIndexVertexArray.h>
 #include <BulletCollision/CollisionShapes/btConvexHullShape.h>
 #include <BulletCollision/CollisionShapes/btShapeHull.h>
 #include <BulletCollision/CollisionShapes/btSphereShape.h>
@@ -188,7 +191,59 @@ std::unique_ptr<btCollisionShape> hullOf(const std::shared_ptr<const TriangleMes
   return shape;
 }
 
+/// A mesh's triangles as Bullet's bounding-volume tree over the mesh's own arrays, built once per
+/// mesh and shared by every scale and use (it keeps the mesh alive).
+struct Triangles {
+  std::shared_ptr<const TriangleMesh> mesh;
+  btTriangleIndexVertexArray arrays;
+  std::unique_ptr<btBvhTriangleMeshShape> tree;
+};
+
+std::shared_ptr<Triangles> trianglesFor(const std::shared_ptr<const TriangleMesh>& mesh) {
+  static std::mutex mutex;
+  static std::map<const TriangleMesh*, std::weak_ptr<Triangles>> cache;
+  std::lock_guard<std::mutex> lock(mutex);
+  for (auto it = cache.begin(); it != cache.end();) it = it->second.expired() ? cache.erase(it) : std::next(it);
+  if (auto found = cache.find(mesh.get()); found != cache.end())
+    if (auto t = found->second.lock(); t && t->mesh == mesh) return t;
+  auto t = std::make_shared<Triangles>();
+  t->mesh = mesh;
+  static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(btScalar), "the mesh's vertices are Bullet's scalars");
+  btIndexedMesh m;
+  m.m_numTriangles = int(mesh->triangles.size());
+  m.m_triangleIndexBase = reinterpret_cast<const unsigned char*>(mesh->triangles.data());
+  m.m_triangleIndexStride = int(sizeof(mesh->triangles[0]));
+  m.m_numVertices = int(mesh->vertices.size());
+  m.m_vertexBase = reinterpret_cast<const unsigned char*>(mesh->vertices.data());
+  m.m_vertexStride = int(sizeof(mesh->vertices[0]));
+  m.m_indexType = PHY_INTEGER;
+  m.m_vertexType = PHY_FLOAT;
+  t->arrays.addIndexedMesh(m, PHY_INTEGER);
+  t->tree = std::make_unique<btBvhTriangleMeshShape>(&t->arrays, true);
+  cache[mesh.get()] = t;
+  return t;
+}
+
+/// A scaled use of a shared triangle tree, holding it while the shape lives.
+class ScaledTriangles : public btScaledBvhTriangleMeshShape {
+public:
+  ScaledTriangles(std::shared_ptr<Triangles> t, const Eigen::Vector3d& scale)
+      : btScaledBvhTriangleMeshShape(t->tree.get(), bt(scale)), triangles_(std::move(t)) {}
+
+private:
+  std::shared_ptr<Triangles> triangles_;
+};
+
 } // namespace
+
+std::unique_ptr<btCollisionShape> stillCollisionShapeOf(const VisualShape& p) {
+  if (p.kind == VisualShape::Kind::Mesh && p.mesh && !p.mesh->triangles.empty() && !hullFor(p.mesh, p.size)->box) {
+    auto shape = std::make_unique<ScaledTriangles>(trianglesFor(p.mesh), p.size);
+    shape->setMargin(kShapeMargin);
+    return shape;
+  }
+  return collisionShapeOf(p);
+}
 
 std::unique_ptr<btCollisionShape> collisionShapeOf(const VisualShape& p) {
   switch (p.kind) {

@@ -251,6 +251,12 @@ Body& World::addUrdf(const std::string& name, const urdf::ModelInterface& model,
   mb->setHasSelfCollision(false);
   world_->addMultiBody(mb);
 
+  // Links that never move: the base of a fixed body and what hangs from it by fixed joints only.
+  std::vector<bool> still(order.size(), fixedBase);
+  for (std::size_t i = 1; i < order.size(); ++i)
+    still[i] = still[std::size_t(body->linkIndex.at(order[i]->getParent()->name) + 1)] &&
+               order[i]->parent_joint->type == urdf::Joint::FIXED;
+
   // Colliders: every link gets one (a link without a collider never moves).
   body->visualIds.assign(order.size(), -1);
   body->regionIds.assign(order.size(), -1);
@@ -266,7 +272,7 @@ Body& World::addUrdf(const std::string& name, const urdf::ModelInterface& model,
       if (!c->geometry) continue;
       const auto prim = shapeOf(c->geometry, meshDir, name + ": link '" + l->name + "' collision");
       if (!prim) continue;
-      std::unique_ptr<btCollisionShape> s = collisionShapeOf(*prim);
+      std::unique_ptr<btCollisionShape> s = still[i] ? stillCollisionShapeOf(*prim) : collisionShapeOf(*prim);
       s->setMargin(kShapeMargin);
       compound->addChildShape(toBullet(comToLink * toEigen(c->origin)), s.get());
       own_->shapes.push_back(std::move(s));

@@ -66,7 +66,8 @@ public:
   World& operator=(const World&) = delete;
 
   /// Builds a multibody from a URDF model: box, cylinder, sphere and mesh geometry (OBJ, STL,
-  /// PLY, resolved against `meshDir`; a mesh collides as its convex hull). A missing or broken
+  /// PLY, resolved against `meshDir`; a mesh collides as its convex hull on a link that moves, as
+  /// its own triangles on one that never does: stillCollisionShapeOf()). A missing or broken
   /// mesh is refused with the link's name.
   /// `regions`: visuals labelled apart (a link's region that no visual matches has no id).
   Body& addUrdf(const std::string& name, const urdf::ModelInterface& model, const Eigen::Isometry3d& basePose,
