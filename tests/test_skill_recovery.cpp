@@ -293,29 +293,6 @@ private Q_SLOTS:
     QVERIFY(skills.events().back().note.find("stands proud") == std::string::npos);
   }
 
-  // A hand with no way back from where it let go (the end of the arm's reach) goes back to the
-  // arm's start posture, and the part can be grasped afresh from there.
-  void aHandThatCannotBackOffGoesBackToTheStartPosture() {
-    ScriptedArm arm;
-    arm.hand = arm.clear = lookingDown({0.4, 0.0, 0.8});
-    arm.holdsAt = [](const Pose& p) { return (p.position - kHandle).norm() < 0.02; };
-    bool stuck = false;
-    arm.blocker = [&](const Eigen::Vector3d& from, const Eigen::Vector3d&) -> std::optional<Eigen::Vector3d> {
-      if (stuck) return from;
-      return std::nullopt;
-    };
-    PrimitiveSkills skills(arm, [](const std::string&) { return barHandle(kHandle); });
-    QVERIFY(skills.invoke({"grasp_part", "", false, 1}));
-    stuck = true;
-    QVERIFY2(skills.invoke({"release_part", "", false, 2}), skills.events().back().note.c_str());
-    QVERIFY2(skills.events().back().note.find("start posture") != std::string::npos,
-             skills.events().back().note.c_str());
-    QCOMPARE(arm.clears, 1);
-    QVERIFY(!arm.closed);
-    stuck = false;
-    QVERIFY(skills.invoke({"grasp_part", "", false, 3}));
-  }
-
   // The hand left in front of the part hides it: the part is found once the arm is clear.
   void aHiddenPartIsSoughtAgainWithTheArmClear() {
     ScriptedArm arm;

@@ -547,25 +547,8 @@ bool PrimitiveSkills::execute(Skill skill, const SkillCall& call, std::string& n
       return false;
     }
     const auto m = arm_.moveTo(back, p_.motionSeconds);
-    if (m.reached) {
-      note = "released and backed off";
-      return true;
-    }
-    // A hand at the end of the arm's reach (a door followed down as far as it goes) has no
-    // straight way back; another posture of the arm may still bring it there.
-    // Where none does, the arm goes back to its start posture, clear of the part.
-    arm_.holdHere();
-    const auto free = arm_.moveFree(back, p_.motionSeconds);
-    if (free.reached) {
-      note = "released and backed off, the arm in another posture (straight back: " + m.note + ")";
-      return true;
-    }
-    arm_.holdHere();
-    const auto clear = arm_.moveClear(p_.motionSeconds);
-    note = clear.reached ? "released; the arm went back to its start posture (straight back: " + m.note + ")"
-                         : "released; back-off blocked: " + m.note + "; in another posture: " + free.note +
-                               "; to the start posture: " + clear.note;
-    return clear.reached;
+    note = m.reached ? "released and backed off" : "released; back-off blocked: " + m.note;
+    return m.reached;
   }
   case Skill::Push:
   case Skill::Pull:

@@ -42,11 +42,26 @@ std::unique_ptr<btCollisionShape> boxOf(const std::vector<double>& coords) {
   return std::make_unique<btBoxShape>(bt(b.max()));
 }
 
+/// Whether the mesh's vertices all lie on the corners of their bounding box (a box, wherever it
+/// stands in its own frame, or an open one: computeHull checks its faces are all there).
+bool isBox(const std::vector<double>& coords) {
+  Eigen::AlignedBox3d b;
+  for (std::size_t i = 0; i + 2 < coords.size(); i += 3)
+    b.extend(Eigen::Vector3d(coords[i], coords[i + 1], coords[i + 2]));
+  const double tol = 1e-6 + 1e-4 * b.sizes().maxCoeff();
+  if (b.sizes().minCoeff() <= 2 * tol) return false;
+  for (std::size_t i = 0; i + 2 < coords.size(); i += 3)
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(coords[i + k] - b.min()[k]) > tol && std::abs(coords[i + k] - b.max()[k]) > tol) return false;
+  return true;
+}
+
 /// What a scaled mesh collides as, worked out once: PartNet-Mobility names every mesh twice
 /// (visual and collision) and a benchmark builds the same object for every seed, and the hull
 /// of a large mesh takes far longer than reading it.
 struct Hull {
-  bool box = false;
+  bool box = false;         ///< a box centred on the mesh's frame: collides as Bullet's box
+  bool boxAnywhere = false; ///< a box wherever it stands: convex, so its hull is exact
   btVector3 halfExtents{0, 0, 0};
   std::vector<btVector3> points; ///< the hull's vertices, faces moved in by the margin
   double volume = 0;             ///< of the hull at the mesh's own faces (m^3)
@@ -125,6 +140,19 @@ Hull computeHull(const TriangleMesh& mesh, const Eigen::Vector3d& scale) {
   for (const auto& v : mesh.vertices)
     for (int k = 0; k < 3; ++k) coords.push_back(double(v[k]) * scale[k]);
   if (mesh.vertices.size() > kHullExactVertices) coords = extremePoints(coords);
+  if (isBox(coords)) { // and closed: its triangles cover the box's faces once
+    Eigen::AlignedBox3d b = mesh.bounds(scale);
+    double area = 0;
+    for (const auto& t : mesh.triangles) {
+      const Eigen::Vector3d a = mesh.vertices[t[0]].cast<double>().cwiseProduct(scale),
+                            u = mesh.vertices[t[1]].cast<double>().cwiseProduct(scale) - a,
+                            v = mesh.vertices[t[2]].cast<double>().cwiseProduct(scale) - a;
+      area += 0.5 * u.cross(v).norm();
+    }
+    const Eigen::Vector3d d = b.sizes();
+    const double faces = 2 * (d.x() * d.y() + d.y() * d.z() + d.z() * d.x());
+    h.boxAnywhere = std::abs(area - faces) < 0.01 * faces;
+  }
   if (auto box = boxOf(coords)) {
     h.box = true;
     h.halfExtents = static_cast<btBoxShape*>(box.get())->getHalfExtentsWithMargin();
@@ -237,7 +265,8 @@ private:
 } // namespace
 
 std::unique_ptr<btCollisionShape> stillCollisionShapeOf(const VisualShape& p) {
-  if (p.kind == VisualShape::Kind::Mesh && p.mesh && !p.mesh->triangles.empty() && !hullFor(p.mesh, p.size)->box) {
+  if (p.kind == VisualShape::Kind::Mesh && p.mesh && !p.mesh->triangles.empty() &&
+      !hullFor(p.mesh, p.size)->boxAnywhere) {
     auto shape = std::make_unique<ScaledTriangles>(trianglesFor(p.mesh), p.size);
     shape->setMargin(kShapeMargin);
     return shape;

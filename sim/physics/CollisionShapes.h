@@ -16,7 +16,8 @@ constexpr btScalar kShapeMargin = btScalar(0.001);
 std::unique_ptr<btCollisionShape> collisionShapeOf(const VisualShape& p);
 
 /// The Bullet shape of a primitive on a link that never moves (fixed to the world through fixed
-/// joints only): a mesh that is not a box collides as its own triangles, concave as it is. The
+/// joints only): a mesh that is not a box (wherever the box stands in the mesh's frame)
+/// collides as its own triangles, concave as it is. The
 /// hull of a cabinet's carcass or a door's frame fills the openings its drawers and doors sit
 /// in, and the fingers closing on a drawer's front then held the carcass. The triangle tree is
 /// built once per mesh and shared by every scale. Other primitives as collisionShapeOf.
