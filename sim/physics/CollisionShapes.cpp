@@ -28,20 +28,6 @@ constexpr int kMaxHullPoints = 64;
 constexpr std::size_t kHullExactVertices = 4096;
 constexpr int kHullDirections = 2048;
 
-/// A box shape when the mesh is an axis-aligned box (its vertices all on the corners of their
-/// bounding box): exact, and boxes get Bullet's multi-point box contacts.
-std::unique_ptr<btCollisionShape> boxOf(const std::vector<double>& coords) {
-  Eigen::AlignedBox3d b;
-  for (std::size_t i = 0; i + 2 < coords.size(); i += 3)
-    b.extend(Eigen::Vector3d(coords[i], coords[i + 1], coords[i + 2]));
-  const double tol = 1e-6 + 1e-4 * b.sizes().maxCoeff();
-  if (!b.center().isZero(tol) || b.sizes().minCoeff() <= 2 * tol) return nullptr;
-  for (std::size_t i = 0; i + 2 < coords.size(); i += 3)
-    for (int k = 0; k < 3; ++k)
-      if (std::abs(std::abs(coords[i + k]) - b.max()[k]) > tol) return nullptr;
-  return std::make_unique<btBoxShape>(bt(b.max()));
-}
-
 /// Whether the mesh's vertices all lie on the corners of their bounding box (a box, wherever it
 /// stands in its own frame, or an open one: computeHull checks its faces are all there).
 bool isBox(const std::vector<double>& coords) {
@@ -54,6 +40,17 @@ bool isBox(const std::vector<double>& coords) {
     for (int k = 0; k < 3; ++k)
       if (std::abs(coords[i + k] - b.min()[k]) > tol && std::abs(coords[i + k] - b.max()[k]) > tol) return false;
   return true;
+}
+
+/// A box shape when the mesh is an axis-aligned box centred on its frame (isBox()): exact, and
+/// boxes get Bullet's multi-point box contacts.
+std::unique_ptr<btCollisionShape> boxOf(const std::vector<double>& coords) {
+  Eigen::AlignedBox3d b;
+  for (std::size_t i = 0; i + 2 < coords.size(); i += 3)
+    b.extend(Eigen::Vector3d(coords[i], coords[i + 1], coords[i + 2]));
+  const double tol = 1e-6 + 1e-4 * b.sizes().maxCoeff();
+  if (!b.center().isZero(tol) || !isBox(coords)) return nullptr;
+  return std::make_unique<btBoxShape>(bt(b.max()));
 }
 
 /// What a scaled mesh collides as, worked out once: PartNet-Mobility names every mesh twice
