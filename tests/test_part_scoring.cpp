@@ -26,6 +26,29 @@ PartRegion handle(int id, float y, float z, int x0) {
   return r;
 }
 
+/// A region of `pixels` between world heights z0 and z1 (its 1st and 95th percentiles there too),
+/// `extent` long and `elongation` times as long as wide, standing `standoff` out of region `host`.
+PartRegion region(int id, std::size_t pixels, float z0, float z1, float extent, float elongation, float verticality,
+                  float standoff, int host) {
+  PartRegion r;
+  r.id = id;
+  r.pixels = pixels;
+  r.x0 = 10 * id, r.x1 = r.x0 + 10, r.y0 = 100, r.y1 = 110;
+  r.meanRgb = {0.5f, 0.45f, 0.4f};
+  r.centroid = {0.7f, 0, 0.5f * (z0 + z1)};
+  r.zMin = r.zLow = z0, r.zMax = r.zTop = z1, r.zMedian = 0.5f * (z0 + z1);
+  r.extent = extent, r.elongation = elongation, r.verticality = verticality;
+  r.radial = 0.1f, r.standoff = standoff, r.host = host;
+  r.assembly = {id};
+  return r;
+}
+
+/// The region the query scores best.
+int bestOf(const PartQuery& q, const PartRegionMap& map) {
+  const std::vector<double> s = scorePartRegions(q, map);
+  return int(std::max_element(s.begin(), s.end()) - s.begin());
+}
+
 } // namespace
 
 class TestPartScoring : public QObject {
@@ -75,6 +98,47 @@ private Q_SLOTS:
     const std::vector<double> r = scorePartRegions(
         parsePartQuery("The functional part is the right door handle of the object in front of the robot arm."), map);
     QVERIFY(std::min(r[1], r[2]) > std::max(r[3], r[4]));
+  }
+  // A table's drawer knob, named by its sidecar as "drawer handle" with the aliases "drawer knob"
+  // and "drawer": the description says handle, knob and handle again. A far leg seen below the
+  // apron measures 7 cm out of the apron's curved lower edge and is long and thin, a handle's
+  // shape. Said three times, standing out outweighed the leg's resting on the floor; each cue
+  // counts once, and the knob 1.5 cm out of the drawer's front is the part.
+  void aPartCalledByOtherNamesIsNoMoreMountedForIt() {
+    PartRegionMap map;
+    map.width = 640, map.height = 480;
+    map.regions = {region(0, 79793, 0.735f, 0.753f, 0.574f, 1.12f, 0.01f, 0, -1),     // table top
+                   region(1, 40753, 0.647f, 0.719f, 0.383f, 4.95f, 0.0f, 0.0204f, 0), // apron, drawer front
+                   region(2, 837, 0.671f, 0.695f, 0.024f, 1.08f, 0.64f, 0.0149f, 1),  // knob
+                   region(3, 1483, 0.009f, 0.306f, 0.308f, 10.13f, 1.0f, 0.0704f, 1), // far leg
+                   region(4, 9059, 0.445f, 0.704f, 0.259f, 4.8f, 1.0f, -0.038f, 0)};  // near leg
+    map.bodyRegion = 0;
+    map.objectZMax = 0.753f, map.objectRadius = 0.55f;
+    const PartQuery q = parsePartQuery("The functional part is the drawer handle, also called the drawer knob or the "
+                                       "drawer, a handle, of the object in front of the robot arm, not the object's "
+                                       "body or the table.");
+    QCOMPARE(std::count(q.positive.begin(), q.positive.end(), PartCue::Mounted), 1);
+    QCOMPARE(bestOf(q, map), 2);
+  }
+
+  // A safe's lever below its dial: "below" ranks every region by height, and a dark strip of the
+  // body seen under the door, 7 cm behind the door's plane, is lower than the lever and as long
+  // and thin. A handle stands in front of its surface; what lies behind it counts against.
+  void whatLiesBehindItsSurfaceIsNoHandle() {
+    PartRegionMap map;
+    map.width = 640, map.height = 480;
+    map.regions = {region(0, 89387, 0.459f, 0.755f, 0.348f, 1.23f, 0.01f, 0, -1),     // door
+                   region(1, 2795, 0.592f, 0.616f, 0.096f, 3.62f, 0.03f, 0.0589f, 0), // lever
+                   region(2, 3957, 0.579f, 0.631f, 0.057f, 1.0f, 0.29f, 0.028f, 0),   // dial
+                   region(3, 328, 0.597f, 0.608f, 0.031f, 2.03f, 0.15f, 0.0144f, 0),  // the lever's post
+                   region(4, 4332, 0.146f, 0.374f, 0.239f, 5.32f, 1.0f, -0.0721f, 0), // the body below
+                   region(5, 150, 0.419f, 0.517f, 0.103f, 33.f, 1.0f, -0.0393f, 0)};  // the door's edge
+    map.bodyRegion = 0;
+    map.objectZMax = 0.787f, map.objectRadius = 0.3f;
+    const PartQuery q = parsePartQuery(
+        "The functional part is the handle on the safe's door, the lever below the round "
+        "dial knob, not the knob itself.");
+    QCOMPARE(bestOf(q, map), 1);
   }
 };
 

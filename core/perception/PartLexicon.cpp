@@ -170,6 +170,7 @@ PartQuery parsePartQuery(const std::string& description) {
     if (!kNegators.count(t[i])) continue;
     for (std::size_t j = i + 1; j < t.size() && !isClauseEnd(t[j]); ++j) addCues(t[j], true, false, q);
   }
+  bool onBodySaid = false;
   std::size_t head = t.size();
   for (std::size_t i = 0; i < t.size(); ++i)
     if (partNouns().count(t[i])) {
@@ -217,8 +218,19 @@ PartQuery parsePartQuery(const std::string& description) {
     }
     // It stands out of the body's side (radially), which the camera may see in profile: its
     // standoff toward the camera from the surface around it says nothing then.
+    onBodySaid = onBody;
     if (onBody) q.positive.erase(std::remove(q.positive.begin(), q.positive.end(), PartCue::Mounted), q.positive.end());
   }
+  // Each cue counts once however often the text says it: a part "also called" by other names
+  // ("the drawer handle, also called the drawer knob, a handle") is no more mounted for it.
+  // Only the body's outside said outright counts twice (above).
+  const auto once = [](std::vector<PartCue>& cues, const std::set<PartCue>& twice) {
+    std::map<PartCue, int> seen;
+    cues.erase(std::remove_if(cues.begin(), cues.end(), [&](PartCue c) { return ++seen[c] > (twice.count(c) ? 2 : 1); }),
+               cues.end());
+  };
+  once(q.positive, onBodySaid ? std::set<PartCue>{PartCue::Protruding} : std::set<PartCue>{});
+  once(q.negative, {});
   // A cue both wanted and ruled out ("the handle, not the fixed handles") decides nothing.
   std::set<PartCue> pos(q.positive.begin(), q.positive.end());
   q.negative.erase(std::remove_if(q.negative.begin(), q.negative.end(), [&](PartCue c) { return pos.count(c) > 0; }),

@@ -6,7 +6,8 @@
 /// run, "handle"). Cues come from the words around it up to the end of its sentence: height
 /// (upper, top, lower, below, base), shape (handle, lever, bar: elongated; knob, cap, button,
 /// switch, dial: compact), size (small, short, large), protruding (sticks out), orientation
-/// (vertical, horizontal), the main body (body, barrel, holder, pot) and colour words. A cue
+/// (vertical, horizontal), the main body (body, barrel, holder, pot) and colour words, each cue
+/// once however often it is said. A cue
 /// after "not", "ignore", "instead of" ... up to the next comma counts against a region.
 /// After a preposition (of, on, below, than ...) only height words count: "below the round
 /// knob" says "lower", not "round". A body word after "on" or "to" ("the handle on the pot
