@@ -140,6 +140,28 @@ private Q_SLOTS:
         "dial knob, not the knob itself.");
     QCOMPARE(bestOf(q, map), 1);
   }
+  // A cap closes a bottle's top end. A round label low on the bottle is as compact as the cap on
+  // top; and where the cap is of the bottle's grey and no seam splits it off, the bottle, whose
+  // top the cap is, beats a sliver of its foot on the table, though the text rules the body out.
+  void aCapIsOnTop() {
+    const char* text = "The functional part is the cap, also called the bottle cap or the lid, of the object in front "
+                       "of the robot arm, not the object's body or the table.";
+    PartRegionMap map;
+    map.width = 640, map.height = 480;
+    map.regions = {region(0, 6000, 0.0f, 0.16f, 0.16f, 2.5f, 1.0f, 0, -1),       // bottle
+                   region(1, 500, 0.05f, 0.08f, 0.03f, 1.1f, 0.5f, 0.001f, 0),   // round label
+                   region(2, 480, 0.165f, 0.19f, 0.03f, 1.1f, 0.5f, 0.004f, 0)}; // cap
+    map.bodyRegion = 0;
+    map.objectZMax = 0.19f, map.objectRadius = 0.04f;
+    QCOMPARE(bestOf(parsePartQuery(text), map), 2);
+    PartRegionMap unsplit;
+    unsplit.width = 640, unsplit.height = 480;
+    unsplit.regions = {region(0, 5676, 0.008f, 0.097f, 0.093f, 1.84f, 0.92f, 0, -1),    // bottle and cap
+                       region(1, 63, 0.006f, 0.06f, 0.055f, 5.18f, 1.0f, -0.0003f, 0)}; // sliver at its foot
+    unsplit.bodyRegion = 0;
+    unsplit.objectZMax = 0.098f, unsplit.objectRadius = 0.03f;
+    QCOMPARE(bestOf(parsePartQuery(text), unsplit), 0);
+  }
 };
 
 QTEST_GUILESS_MAIN(TestPartScoring)

@@ -102,9 +102,10 @@ const std::set<std::string>& partNouns() {
   return s;
 }
 /// What a part noun says of the part when it is the target: a lid closes the object from above
-/// and is much of its top; a drawer runs across the front, and so does the handle it is pulled by.
-const std::map<std::string, std::vector<PartCue>> kHeadCues = {{"lid", {PartCue::Top, PartCue::Large}},
-                                                               {"drawer", {PartCue::Horizontal}}};
+/// and is much of its top, a cap closes a bottle's or a pen's top end; a drawer runs across the
+/// front, and so does the handle it is pulled by.
+const std::map<std::string, std::vector<PartCue>> kHeadCues = {
+    {"lid", {PartCue::Top, PartCue::Large}}, {"cap", {PartCue::Top}}, {"drawer", {PartCue::Horizontal}}};
 const std::set<std::string> kNegators = {"not", "ignore", "except", "instead", "excluding", "avoid", "never", "nor"};
 const std::set<std::string> kPrepositions = {"of",         "on",     "at",     "in",   "to",    "from",   "with",
                                              "near",       "beside", "behind", "than", "below", "under",  "beneath",

@@ -18,7 +18,7 @@
 /// hand-sized part, and so does a door, drawer or lid said to be grasped by one ("the left door, a
 /// handle"): a region much longer than a hand (an edge strip of a door) is none, and none
 /// rests on the table (a drip tray or a base does). A button or switch is raised out of its
-/// panel; a lid is the large top part; a drawer's handle runs across it. Left and right (as the
+/// panel; a lid is the large top part, a cap is on top; a drawer's handle runs across it. Left and right (as the
 /// camera sees them) rank a region among its rivals, and so do heights for a door, drawer or lid
 /// (PartScoring.cpp).
 #include "core/perception/PartRegions.h"
