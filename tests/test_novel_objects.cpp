@@ -22,18 +22,20 @@ bool mentions(const std::string& text, const std::string& word) { return text.fi
 /// default part (grasp_part()) is the target.
 class StandIn : public SkillHandler {
 public:
-  enum Open { Pull, MovePositive, MoveNegative, Push, Press };
+  enum Open { Pull, MovePositive, MoveNegative, Push, Press, Unscrew };
   std::string target = "handle", release; // the words the policy names them by
   Open open = Pull;
   int turnRange = 0;     ///< turns of the target before it opens (0: no turn needed)
   bool clockwise = true; ///< the way the target (or the release lever) turns
   bool releaseIsButton = true;
-  int releaseTurns = 3; ///< turns of a release lever to unlock
-  int reach = 0;        ///< steps one grasp can move the part before the hand cannot follow (0: any)
-  int needed = 4;       ///< steps that open it
+  int releaseTurns = 3;      ///< turns of a release lever to unlock
+  int reach = 0;             ///< steps one grasp can move the part before the hand cannot follow (0: any)
+  int wristTurns = 0;        ///< turns one grasp can make before the wrist runs out (0: any)
+  bool freeBothWays = false; ///< the target turns the other way too, undoing its turns (a cap on a free thread)
+  int needed = 4;            ///< steps that open it
   bool locked = false;
   bool letGoMoved = false; ///< the part was let go after it had moved
-  int turned = 0, leverTurned = 0, moved = 0, calls = 0, sinceGrasp = 0;
+  int turned = 0, leverTurned = 0, moved = 0, calls = 0, sinceGrasp = 0, turnsSinceGrasp = 0;
   std::string held, touched, lines;
 
   bool invoke(const SkillCall& c) override {
@@ -42,7 +44,7 @@ public:
     if (c.name == "grasp_part") {
       touched.clear();
       held = part;
-      sinceGrasp = 0;
+      sinceGrasp = turnsSinceGrasp = 0;
       return true;
     }
     if (c.name == "touch_part") {
@@ -71,8 +73,11 @@ public:
     }
     if (held.empty()) return false;
     if (c.name == "rotate_part") {
-      if (c.flag != clockwise || turned >= turnRange) return false;
-      ++turned;
+      if (wristTurns > 0 && turnsSinceGrasp >= wristTurns) return false;
+      if (c.flag != clockwise && !freeBothWays) return false;
+      if (c.flag == clockwise && turned >= turnRange && open != Unscrew) return false;
+      turned += c.flag == clockwise ? 1 : -1;
+      ++turnsSinceGrasp;
       return true;
     }
     const bool matches = (c.name == "pull_part" && open == Pull) || (c.name == "push_part" && open == Push) ||
@@ -84,7 +89,7 @@ public:
     return true;
   }
   void log(const std::string& m, int) override { lines += m + "\n"; }
-  bool opened() const { return moved >= (open == Press ? 1 : needed); }
+  bool opened() const { return open == Unscrew ? turned >= turnRange : moved >= (open == Press ? 1 : needed); }
 };
 
 Frame labelledFrame() {
@@ -178,6 +183,7 @@ private Q_SLOTS:
     QTest::newRow("lock released by a lever") << 6;
     QTest::newRow("a button to press") << 7;
     QTest::newRow("a door whose arc leaves the hand's reach") << 8;
+    QTest::newRow("a cap unscrewed further than one grasp turns") << 9;
   }
   void generalPolicyOpensEveryKindOfMechanism() {
     QFETCH(int, family);
@@ -219,6 +225,15 @@ private Q_SLOTS:
       case 8: // each grasp swings it 3 steps: opened by grasping afresh
         m.reach = 3;
         m.needed = 8;
+        break;
+      case 9: // a right-hand thread, free either way: the wrist turns 5 steps a grasp
+        parts = {{"link_1", "cap", "", {}, {}}};
+        m.target = "cap";
+        m.open = StandIn::Unscrew;
+        m.clockwise = false;
+        m.freeBothWays = true;
+        m.turnRange = between(7, 12);
+        m.wristTurns = 5;
         break;
       default: break;
       }

@@ -90,12 +90,14 @@ def open_from(way):
 
 
 def turn_then_open():
-    # Turn either way; after each turn, try the plain motions more often the more it has
+    # Turn either way, a cap first the way a right-hand thread unscrews (counter-clockwise as
+    # the hand sees it); after each turn, try the plain motions more often the more it has
     # turned, and always once it stops turning after having turned.
-    clockwise = random() < 0.5
+    clockwise = False if KIND == "cap" else random() < 0.5
     rotations = 0
     failures = 0
-    while rotations < 12 and failures < 3 and budget_left():
+    regrasps = 0
+    while rotations < 24 and failures < 3 and budget_left():
         turned = call(rotate_part(clockwise=clockwise))
         if turned:
             rotations += 1
@@ -118,6 +120,13 @@ def turn_then_open():
                     moved += keep_moving(way, 6)
                 return moved
             if not turned:
+                # The wrist may have run out of turn, or the part slipped in the fingers: take it
+                # afresh (the hand unwound) and turn on the same way, twice at most.
+                if regrasps < 2 and call(release_part()) and grasp(PART, 1):
+                    regrasps += 1
+                    failures = 0
+                    log(f"it stopped after {rotations} turns and does not give: grasped afresh to turn on")
+                    continue
                 log(f"it stopped after {rotations} turns and does not give")
                 return 0
     log(f"turning gave nothing ({rotations} turns)")
