@@ -94,12 +94,14 @@ KinematicChain::IkResult KinematicChain::inverse(const Eigen::Isometry3d& target
     // the others make up for it instead of the step being clipped away (clamping loop).
     std::vector<bool> frozen(std::size_t(dof()), false);
     for (int pass = 0; pass < dof(); ++pass) {
-      // In refinement, damping grows only near a singularity (smallest singular value below 0.05).
-      const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
-      const double smin = svd.singularValues()(svd.singularValues().size() - 1);
-      const double lambda = !refine       ? 0.05
-                            : smin < 0.05 ? 0.05 * std::sqrt(1 - (smin / 0.05) * (smin / 0.05)) + 0.005
-                                          : 0.005;
+      // In refinement, damping grows only near a singularity (smallest singular value below
+      // 0.05); the decomposition is made only there.
+      double lambda = 0.05;
+      if (refine) {
+        const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
+        const double smin = svd.singularValues()(svd.singularValues().size() - 1);
+        lambda = smin < 0.05 ? 0.05 * std::sqrt(1 - (smin / 0.05) * (smin / 0.05)) + 0.005 : 0.005;
+      }
       const Eigen::MatrixXd JJt = J * J.transpose() + lambda * lambda * Eigen::MatrixXd::Identity(6, 6);
       const Eigen::MatrixXd Jpinv = J.transpose() * JJt.ldlt().solve(Eigen::MatrixXd::Identity(6, 6));
       Eigen::MatrixXd N = Eigen::MatrixXd::Identity(dof(), dof()) - Jpinv * J;
