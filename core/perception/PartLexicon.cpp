@@ -171,7 +171,7 @@ PartQuery parsePartQuery(const std::string& description) {
     if (!kNegators.count(t[i])) continue;
     for (std::size_t j = i + 1; j < t.size() && !isClauseEnd(t[j]); ++j) addCues(t[j], true, false, q);
   }
-  bool onBodySaid = false;
+  bool onBody = false; // "the handle on the pot body" (below)
   std::size_t head = t.size();
   for (std::size_t i = 0; i < t.size(); ++i)
     if (partNouns().count(t[i])) {
@@ -188,7 +188,7 @@ PartQuery parsePartQuery(const std::string& description) {
       q.positive.insert(q.positive.end(), it->second.begin(), it->second.end());
     for (std::size_t i = head; i-- > 0 && !kDeterminers.count(t[i]) && !isClauseEnd(t[i]);)
       if (!partNouns().count(t[i])) addCues(t[i], false, false, q); // "the upper lid handle"
-    bool negated = false, reference = false, mounted = false, onBody = false;
+    bool negated = false, reference = false, mounted = false;
     for (std::size_t i = head + 1; i < t.size() && !isSentenceEnd(t[i]); ++i) {
       const std::string& w = t[i];
       if (isClauseEnd(w)) {
@@ -219,19 +219,20 @@ PartQuery parsePartQuery(const std::string& description) {
     }
     // It stands out of the body's side (radially), which the camera may see in profile: its
     // standoff toward the camera from the surface around it says nothing then.
-    onBodySaid = onBody;
     if (onBody) q.positive.erase(std::remove(q.positive.begin(), q.positive.end(), PartCue::Mounted), q.positive.end());
   }
   // Each cue counts once however often the text says it: a part "also called" by other names
   // ("the drawer handle, also called the drawer knob, a handle") is no more mounted for it.
   // Only the body's outside said outright counts twice (above).
-  const auto once = [](std::vector<PartCue>& cues, const std::set<PartCue>& twice) {
+  const auto once = [](std::vector<PartCue>& cues, bool protrudingTwice) {
     std::map<PartCue, int> seen;
-    cues.erase(std::remove_if(cues.begin(), cues.end(), [&](PartCue c) { return ++seen[c] > (twice.count(c) ? 2 : 1); }),
-               cues.end());
+    cues.erase(
+        std::remove_if(cues.begin(), cues.end(),
+                       [&](PartCue c) { return ++seen[c] > (protrudingTwice && c == PartCue::Protruding ? 2 : 1); }),
+        cues.end());
   };
-  once(q.positive, onBodySaid ? std::set<PartCue>{PartCue::Protruding} : std::set<PartCue>{});
-  once(q.negative, {});
+  once(q.positive, onBody);
+  once(q.negative, false);
   // A cue both wanted and ruled out ("the handle, not the fixed handles") decides nothing.
   std::set<PartCue> pos(q.positive.begin(), q.positive.end());
   q.negative.erase(std::remove_if(q.negative.begin(), q.negative.end(), [&](PartCue c) { return pos.count(c) > 0; }),

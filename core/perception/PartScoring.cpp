@@ -79,7 +79,7 @@ double cueScore(PartCue c, const PartRegion& r, const PartRegionMap& map) {
   case PartCue::Protruding: return map.objectRadius > 0 ? clamp01(r.radial / map.objectRadius) : 0.0;
   // A part one grasps on a surface stands in front of it; what lies behind the surface around
   // it (a leg seen below an apron, the far side through a gap) is no such part.
-  case PartCue::Mounted: return r.standoff >= 0 ? clamp01(r.standoff / 0.025) : -clamp01(-r.standoff / 0.025);
+  case PartCue::Mounted: return std::clamp(r.standoff / 0.025, -1.0, 1.0);
   // A button stands out of its panel, if only by a millimetre; a printed icon beside it does not.
   case PartCue::Raised: return clamp01((r.standoff - 0.0003) / 0.0007);
   case PartCue::Left:

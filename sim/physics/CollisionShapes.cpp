@@ -28,29 +28,26 @@ constexpr int kMaxHullPoints = 64;
 constexpr std::size_t kHullExactVertices = 4096;
 constexpr int kHullDirections = 2048;
 
-/// Whether the mesh's vertices all lie on the corners of their bounding box (a box, wherever it
-/// stands in its own frame, or an open one: computeHull checks its faces are all there).
-bool isBox(const std::vector<double>& coords) {
+/// The bounding box of coordinates given as x, y, z triples.
+Eigen::AlignedBox3d boundsOf(const std::vector<double>& coords) {
   Eigen::AlignedBox3d b;
   for (std::size_t i = 0; i + 2 < coords.size(); i += 3)
     b.extend(Eigen::Vector3d(coords[i], coords[i + 1], coords[i + 2]));
-  const double tol = 1e-6 + 1e-4 * b.sizes().maxCoeff();
+  return b;
+}
+
+/// How near a coordinate must lie to a face of its bounding box `b` to be on it.
+double boxTolerance(const Eigen::AlignedBox3d& b) { return 1e-6 + 1e-4 * b.sizes().maxCoeff(); }
+
+/// Whether the mesh's vertices all lie on the corners of their bounding box `b` (a box, wherever
+/// it stands in its own frame, or an open one: computeHull checks its faces are all there).
+bool isBox(const std::vector<double>& coords, const Eigen::AlignedBox3d& b) {
+  const double tol = boxTolerance(b);
   if (b.sizes().minCoeff() <= 2 * tol) return false;
   for (std::size_t i = 0; i + 2 < coords.size(); i += 3)
     for (int k = 0; k < 3; ++k)
       if (std::abs(coords[i + k] - b.min()[k]) > tol && std::abs(coords[i + k] - b.max()[k]) > tol) return false;
   return true;
-}
-
-/// A box shape when the mesh is an axis-aligned box centred on its frame (isBox()): exact, and
-/// boxes get Bullet's multi-point box contacts.
-std::unique_ptr<btCollisionShape> boxOf(const std::vector<double>& coords) {
-  Eigen::AlignedBox3d b;
-  for (std::size_t i = 0; i + 2 < coords.size(); i += 3)
-    b.extend(Eigen::Vector3d(coords[i], coords[i + 1], coords[i + 2]));
-  const double tol = 1e-6 + 1e-4 * b.sizes().maxCoeff();
-  if (!b.center().isZero(tol) || !isBox(coords)) return nullptr;
-  return std::make_unique<btBoxShape>(bt(b.max()));
 }
 
 /// What a scaled mesh collides as, worked out once: PartNet-Mobility names every mesh twice
@@ -137,7 +134,8 @@ Hull computeHull(const TriangleMesh& mesh, const Eigen::Vector3d& scale) {
   for (const auto& v : mesh.vertices)
     for (int k = 0; k < 3; ++k) coords.push_back(double(v[k]) * scale[k]);
   if (mesh.vertices.size() > kHullExactVertices) coords = extremePoints(coords);
-  if (isBox(coords)) { // and closed: its triangles cover the box's faces once
+  const Eigen::AlignedBox3d corners = boundsOf(coords);
+  if (isBox(coords, corners)) { // and closed: its triangles cover the box's faces once
     Eigen::AlignedBox3d b = mesh.bounds(scale);
     double area = 0;
     for (const auto& t : mesh.triangles) {
@@ -149,12 +147,14 @@ Hull computeHull(const TriangleMesh& mesh, const Eigen::Vector3d& scale) {
     const Eigen::Vector3d d = b.sizes();
     const double faces = 2 * (d.x() * d.y() + d.y() * d.z() + d.z() * d.x());
     h.boxAnywhere = std::abs(area - faces) < 0.01 * faces;
-  }
-  if (auto box = boxOf(coords)) {
-    h.box = true;
-    h.halfExtents = static_cast<btBoxShape*>(box.get())->getHalfExtentsWithMargin();
-    h.volume = 8.0 * double(h.halfExtents.x()) * double(h.halfExtents.y()) * double(h.halfExtents.z());
-    return h;
+    // Centred on its frame, it collides as Bullet's box: exact, with multi-point box contacts.
+    if (corners.center().isZero(boxTolerance(corners))) {
+      const btBoxShape box(bt(corners.max()));
+      h.box = true;
+      h.halfExtents = box.getHalfExtentsWithMargin();
+      h.volume = 8.0 * double(h.halfExtents.x()) * double(h.halfExtents.y()) * double(h.halfExtents.z());
+      return h;
+    }
   }
   btConvexHullComputer computer;
   computer.compute(coords.data(), int(3 * sizeof(double)), int(coords.size() / 3), kShapeMargin, btScalar(0.5));
