@@ -3,6 +3,7 @@ add_library(adarpg_sim STATIC
   ObjectFiles.h ObjectFiles.cpp
   physics/World.h physics/World.cpp physics/UrdfPose.h
   physics/CollisionShapes.h physics/CollisionShapes.cpp
+  physics/FaceContacts.h physics/FaceContacts.cpp
   physics/MeshFile.h physics/MeshFile.cpp physics/UrdfGeometry.h physics/UrdfGeometry.cpp
   physics/MeshHeader.h physics/MeshHeader.cpp physics/FileCache.h
   physics/MeshMaterials.h physics/MeshMaterials.cpp physics/MtlFile.h physics/MtlFile.cpp
@@ -18,6 +19,7 @@ add_library(adarpg_sim STATIC
   objects/ObjectReader.h
   objects/FieldCheck.h objects/FieldCheck.cpp
   objects/JointOverrides.h objects/JointOverrides.cpp
+  objects/ScrewThreads.h objects/ScrewThreads.cpp
   objects/Placement.h objects/Placement.cpp
   objects/ObjectDescription.h objects/ObjectDescription.cpp
   objects/UrdfWriter.h objects/UrdfWriter.cpp

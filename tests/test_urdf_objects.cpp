@@ -129,17 +129,18 @@ class TestUrdfObjects : public QObject {
     };
     // A mesh that is a box collides as an exact box.
     QCOMPARE(childOf("link_1")->getShapeType(), int(BOX_SHAPE_PROXYTYPE));
-    // Any other collides as its hull, margin included: its faces lie on the mesh's faces, not a
-    // margin beyond them (tips are rounded by less than the 1 mm margin).
+    // Any other collides as its hull: its faces lie on the mesh's faces, where contacts with the
+    // fingers (boxes) are found.
     const btConvexShape* hull = childOf("link_2");
     QCOMPARE(hull->getShapeType(), int(CONVEX_HULL_SHAPE_PROXYTYPE));
     for (const btVector3& normal : {btVector3(1, 1, 1), btVector3(-1, 1, -1), btVector3(1, -1, -1)}) {
-      const double reach = hull->localGetSupportingVertex(normal.normalized()).dot(normal.normalized());
+      const double reach = hull->localGetSupportVertexWithoutMarginNonVirtual(normal.normalized())
+                               .dot(normal.normalized());
       QVERIFY2(std::abs(reach - 0.025 / std::sqrt(3.0)) < 1e-4,
                qPrintable(QString("face at %1 m, the mesh's at %2 m").arg(reach).arg(0.025 / std::sqrt(3.0))));
     }
-    const double tip = hull->localGetSupportingVertex(btVector3(1, 0, 0)).x();
-    QVERIFY2(tip > 0.024 && tip <= 0.025 + 1e-6, qPrintable(QString("tip at %1 m").arg(tip)));
+    const double tip = hull->localGetSupportVertexWithoutMarginNonVirtual(btVector3(1, 0, 0)).x();
+    QVERIFY2(std::abs(tip - 0.025) < 1e-6, qPrintable(QString("tip at %1 m").arg(tip)));
   }
 
   // A crate's walls as one open-topped mesh: on a body that never moves they collide as the
@@ -182,6 +183,45 @@ class TestUrdfObjects : public QObject {
              qPrintable(QString("the box is at (%1, %2, %3)").arg(p.x()).arg(p.y()).arg(p.z())));
   }
 
+  // A finger pushed against the side of a bottle cap a centimetre and a half across stops at the
+  // cap's surface. Bullet's distance test (GJK) misjudges shapes this small by several
+  // millimetres when their sides meet, and the finger sank into the cap, touching what lies
+  // inside it instead (a bottle's neck); the world finds such contacts between the shapes' faces.
+  void aFingerPushedOnASmallCapsSideStopsAtItsSurface_data() {
+    QTest::addColumn<double>("turn"); // the finger's turn about the vertical, radians
+    QTest::newRow("square on") << 0.0;
+    QTest::newRow("turned 45 degrees") << M_PI / 4;
+  }
+  void aFingerPushedOnASmallCapsSideStopsAtItsSurface() {
+    QFETCH(double, turn);
+    const std::string
+        cap = "<robot name=\"cap\"><link name=\"base\"><collision><origin xyz=\"0 0 0.008\"/>"
+              "<geometry><cylinder radius=\"0.015\" length=\"0.016\"/></geometry></collision></link></robot>";
+    const std::string finger = "<robot name=\"finger\"><link name=\"base\"><inertial><mass value=\"0.1\"/><inertia "
+                               "ixx=\"1e-4\" iyy=\"1e-4\" izz=\"1e-4\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>"
+                               "<collision><geometry><box size=\"0.02 0.015 0.054\"/></geometry></collision></link>"
+                               "</robot>";
+    World world;
+    Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
+    at.translation() = Eigen::Vector3d(0.5, 0, 0);
+    world.addUrdf("cap", *World::parseUrdf(cap, "cap"), at, true, kGroupObject);
+    // The finger's face 2 mm off the cap's side, pushed toward the cap's axis along its thin side.
+    const Eigen::Vector3d toward(-std::sin(turn), std::cos(turn), 0);
+    Eigen::Isometry3d f = Eigen::Isometry3d::Identity();
+    f.linear() = Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    f.translation() = Eigen::Vector3d(0.5, 0, 0.0275) - toward * (0.015 + 0.0075 + 0.002);
+    Body& b = world.addUrdf("finger", *World::parseUrdf(finger, "finger"), f, false, kGroupObject);
+    for (int k = 0; k < 240; ++k) {
+      b.mb->addBaseForce(btVector3(btScalar(4 * toward.x()), btScalar(4 * toward.y()), 0));
+      world.step();
+    }
+    const Eigen::Vector3d p = world.linkPose(b, -1).translation();
+    const double face = (p - Eigen::Vector3d(0.5, 0, p.z())).norm() - 0.0075; // from the cap's axis
+    QVERIFY2(std::abs(face - 0.015) < 0.001,
+             qPrintable(QString("the finger's face stopped %1 mm from the cap's axis; its side is at 15 mm")
+                            .arg(face * 1000, 0, 'f', 2)));
+  }
+
   void stlAndPlyMeshesLoadToo() {
     QTemporaryDir tmp;
     std::string urdf = cabinetUrdf("textured_objs/handle.stl");
@@ -220,6 +260,79 @@ class TestUrdfObjects : public QObject {
     const double q = cabinet.jointPosition("joint_0");
     QVERIFY2(std::abs(q - 0.2) < 0.005, qPrintable(QString("drawer at %1 m, limit 0.4 x 0.5 = 0.2 m").arg(q)));
     QVERIFY(cabinet.judge().success);
+  }
+
+  // PartNet-Mobility's screw cap: a slide and a turn on one axis with a link between them that
+  // has nothing of its own. The thread holds the slide until the cap has been unscrewed one
+  // turn the right-hand way about the direction the slide opens in; turned the other way, or
+  // less, it stays on; `thread_turns: 0` frees the slide from the start.
+  void aScrewCapIsHeldOnItsThreadUntilUnscrewed_data() {
+    QTest::addColumn<double>("axisSign"); // the turn's axis along (+1) or against (-1) the slide's
+    QTest::newRow("axes alike") << 1.0;
+    QTest::newRow("turn's axis reversed") << -1.0;
+  }
+  void aScrewCapIsHeldOnItsThreadUntilUnscrewed() {
+    QFETCH(double, axisSign);
+    QTemporaryDir tmp;
+    const std::string cylinder = "<geometry><cylinder radius=\"0.015\" length=\"0.02\"/></geometry>";
+    const std::string urdf =
+        "<robot name=\"bottle\"><link name=\"body\"><collision><origin xyz=\"0 0 0.05\"/><geometry><cylinder "
+        "radius=\"0.03\" length=\"0.1\"/></geometry></collision></link>"
+        "<link name=\"helper\"/><joint name=\"lift\" type=\"prismatic\"><parent link=\"body\"/><child "
+        "link=\"helper\"/><origin xyz=\"0 0 0.11\"/><axis xyz=\"0 0 1\"/><limit lower=\"0\" upper=\"0.05\"/></joint>"
+        "<link name=\"cap\"><visual>" +
+        cylinder + "</visual><collision>" + cylinder +
+        "</collision></link>"
+        "<joint name=\"twist\" type=\"continuous\"><parent link=\"helper\"/><child link=\"cap\"/><axis xyz=\"0 0 " +
+        std::to_string(axisSign) + "\"/></joint></robot>";
+    write(tmp.filePath("bottle.urdf"), urdf);
+    const std::string sidecar = tmp.filePath("adarpg.json").toStdString();
+    auto sidecarWith = [&](const std::string& extra) {
+      return "{\"task\": \"bottle_cap\", \"instruction\": \"open the bottle\", \"urdf\": \"bottle.urdf\", " + extra +
+             "\"pose\": {\"xyz\": [0.5, 0, 0]}, \"parts\": [{\"link\": \"cap\", \"kind\": \"cap\", \"surface\": "
+             "\"+z\"}], \"success\": {\"when\": \"lift > 0.02\", \"value\": \"lift\", \"threshold\": 0.02, "
+             "\"quantity\": \"cap lift (m)\"}}";
+    };
+    // Turns the cap by `turns` full turns (counter-clockwise seen from above: the way that
+    // unscrews) with the slide pushed up all along; returns where the slide got to.
+    auto turnAndLift = [&](World& world, DeclaredObject& bottle, double turns) {
+      Body& body = world.body("bottle_cap");
+      const int twist = body.joint("twist"), lift = body.joint("lift");
+      const double goal = bottle.jointPosition("twist") + axisSign * 2 * M_PI * turns;
+      for (int k = 0; k < 2400 && std::abs(bottle.jointPosition("twist") - goal) > 0.05; ++k) {
+        body.mb->addJointTorque(twist, btScalar(std::clamp(goal - bottle.jointPosition("twist"), -1.0, 1.0) * 0.5 -
+                                                0.05 * body.mb->getJointVel(twist)));
+        body.mb->addJointTorque(lift, 2.0);
+        world.step();
+      }
+      for (int k = 0; k < 240; ++k) {
+        body.mb->addJointTorque(lift, 2.0);
+        world.step();
+      }
+      return bottle.jointPosition("lift");
+    };
+    {
+      write(tmp.filePath("adarpg.json"), sidecarWith(""));
+      World world;
+      DeclaredObject bottle(world, readObjectFile(sidecar), sidecar, 0);
+      QVERIFY(bottle.locked("lift"));
+      QVERIFY2(turnAndLift(world, bottle, -1.5) < 0.002, "tightened, the cap came off");
+      QVERIFY2(turnAndLift(world, bottle, 2.0) < 0.002, "half a turn short of unscrewed, the cap came off");
+      QVERIFY2(turnAndLift(world, bottle, 1.0) > 0.045, "unscrewed, the cap stayed on");
+      QVERIFY(!bottle.locked("lift"));
+      QVERIFY(bottle.judge().success);
+    }
+    {
+      write(tmp.filePath("adarpg.json"), sidecarWith("\"thread_turns\": 0, "));
+      World world;
+      DeclaredObject bottle(world, readObjectFile(sidecar), sidecar, 0);
+      QVERIFY(!bottle.locked("lift"));
+      QVERIFY2(turnAndLift(world, bottle, 0) > 0.045, "with no thread, the cap stayed on");
+    }
+    {
+      write(tmp.filePath("adarpg.json"), sidecarWith("\"thread_turns\": -1, "));
+      QVERIFY(refusal(sidecar).contains("thread_turns: must not be negative"));
+    }
   }
 
   void theCameraSeesTheMeshes() {

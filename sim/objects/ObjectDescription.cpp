@@ -5,6 +5,7 @@
 #include "sim/objects/FieldCheck.h"
 #include "sim/objects/JointOverrides.h"
 #include "sim/objects/Placement.h"
+#include "sim/objects/ScrewThreads.h"
 #include "sim/physics/UrdfGeometry.h"
 #include "sim/physics/World.h"
 
@@ -37,6 +38,8 @@ constexpr double kFreeTurn = 1e4;
 /// Density (kg/m^3) that gives a URDF link without `<inertial>` its mass from the volume of its
 /// collision hulls: between wood and plastic, and low because hulls close hollow parts.
 constexpr double kDefaultDensity = 300;
+/// Full turns that unscrew a cap whose file does not say (thread_turns).
+constexpr double kThreadTurns = 1;
 /// Lightest link a computed mass gives (kg): the solver stays stable with the inertia floor.
 constexpr double kMassFloor = 0.02;
 
@@ -63,6 +66,7 @@ private:
   Shape readShape(const Json& sj, const std::string& sf);
   void readParts(const Json& j);
   void readMechanism(const Json& j);
+  void readThreads(const Json& j);
 
   const ObjectReader& rd_;
   ExpressionContext& ctx_;
@@ -81,10 +85,10 @@ void DescriptionReader::read(const std::string& text) {
   if (j.contains("urdf") && j.contains("links")) rd_.fail("urdf", "give the object's links or a URDF file, not both");
   if (j.contains("urdf"))
     checkKnownFields(rd_, j, "(document)",
-                     {"task",      "instruction", "parameters", "state",   "hidden",         "pose",
-                      "placement", "look_at",     "camera",     "urdf",    "scale",          "link_mass",
-                      "masses",    "density",     "start",      "limits",  "joint_friction", "joint_damping",
-                      "parts",     "mechanism",   "success",    "exported"});
+                     {"task",         "instruction", "parameters", "state",   "hidden",         "pose",
+                      "placement",    "look_at",     "camera",     "urdf",    "scale",          "link_mass",
+                      "masses",       "density",     "start",      "limits",  "joint_friction", "joint_damping",
+                      "thread_turns", "parts",       "mechanism",  "success", "exported"});
   else
     checkKnownFields(rd_, j, "(document)",
                      {"task", "instruction", "parameters", "state", "hidden", "pose", "look_at", "camera", "links",
@@ -104,6 +108,7 @@ void DescriptionReader::read(const std::string& text) {
   d_.lookAt = d_.pose * d_.lookAt;
   readParts(j);
   readMechanism(j);
+  if (d_.external) readThreads(j);
   if (!j.contains("success") || !j["success"].is_object())
     rd_.fail("success", "expected an object with 'when', 'value', 'threshold', 'quantity'");
   d_.success = j["success"];
@@ -231,6 +236,15 @@ void DescriptionReader::readMechanism(const Json& j) {
     }
     d_.rules.push_back(r);
   }
+}
+
+// A screw cap's slide is held by its thread until the cap has been unscrewed (ScrewThreads.h).
+void DescriptionReader::readThreads(const Json& j) {
+  const double turns = rd_.num(j, "thread_turns", "(document)", kThreadTurns);
+  if (!(turns >= 0)) rd_.fail("thread_turns", "must not be negative (0: the slides are free)");
+  if (turns == 0) return;
+  for (const auto& t : screwThreads(*d_.external, d_.links, d_.rules))
+    d_.rules.push_back(threadLock(t, d_.links, turns));
 }
 
 void DescriptionReader::readLinks(const Json& j) {

@@ -57,31 +57,28 @@ struct Hull {
   bool box = false;         ///< a box centred on the mesh's frame: collides as Bullet's box
   bool boxAnywhere = false; ///< a box wherever it stands: convex, so its hull is exact
   btVector3 halfExtents{0, 0, 0};
-  std::vector<btVector3> points; ///< the hull's vertices, faces moved in by the margin
-  double volume = 0;             ///< of the hull at the mesh's own faces (m^3)
+  std::vector<btVector3> points; ///< the hull's vertices, on the mesh's own faces
+  double volume = 0;             ///< of the hull (m^3)
 };
 
-/// Volume and area of the hull computer's polyhedron, by fanning each face from its first vertex.
-void measure(const btConvexHullComputer& c, double& volume, double& area) {
-  volume = area = 0;
+/// Volume of the hull computer's polyhedron, by fanning each face from its first vertex.
+double hullVolume(const btConvexHullComputer& c) {
+  double volume = 0;
   for (int f = 0; f < c.faces.size(); ++f) {
     const btConvexHullComputer::Edge* first = &c.edges[c.faces[f]];
     const btVector3 a = c.vertices[first->getSourceVertex()];
     for (const btConvexHullComputer::Edge* e = first->getNextEdgeOfFace();
-         e->getTargetVertex() != first->getSourceVertex(); e = e->getNextEdgeOfFace()) {
-      const btVector3 b = c.vertices[e->getSourceVertex()], d = c.vertices[e->getTargetVertex()];
-      volume += double(a.dot(b.cross(d))) / 6.0;
-      area += double((b - a).cross(d - a).length()) / 2.0;
-    }
+         e->getTargetVertex() != first->getSourceVertex(); e = e->getNextEdgeOfFace())
+      volume += double(a.dot(c.vertices[e->getSourceVertex()].cross(c.vertices[e->getTargetVertex()]))) / 6.0;
   }
-  volume = std::abs(volume);
+  return std::abs(volume);
 }
 
 /// The vertices a large mesh's hull is computed from: those farthest along kHullDirections
 /// directions spread evenly over the sphere (a Fibonacci lattice). The hull of a 100,000-vertex
-/// scan takes seconds, nearly all of it moving the faces of a hull with as many vertices in by
-/// the margin, for a collider that keeps at most kMaxHullPoints of them; these extreme points'
-/// hull is inside the exact one and within a fraction of a percent of its volume.
+/// scan has about as many vertices, for a collider that keeps at most kMaxHullPoints of them;
+/// these extreme points' hull is inside the exact one and within a fraction of a percent of
+/// its volume.
 std::vector<double> extremePoints(const std::vector<double>& coords) {
   const std::size_t n = coords.size() / 3;
   // The vertices as three float arrays, and the directions eight at a time, so that one pass
@@ -157,12 +154,10 @@ Hull computeHull(const TriangleMesh& mesh, const Eigen::Vector3d& scale) {
     }
   }
   btConvexHullComputer computer;
-  computer.compute(coords.data(), int(3 * sizeof(double)), int(coords.size() / 3), kShapeMargin, btScalar(0.5));
-  double area = 0;
-  measure(computer, h.volume, area);
-  h.volume += area * double(kShapeMargin); // the faces were moved in by the margin
+  computer.compute(coords.data(), int(3 * sizeof(double)), int(coords.size() / 3), 0, 0);
+  h.volume = hullVolume(computer);
   btConvexHullShape hull;
-  hull.setMargin(kShapeMargin);
+  hull.setMargin(0); // the reduction below keeps the points it finds along directions, not beyond
   for (int i = 0; i < computer.vertices.size(); ++i) hull.addPoint(computer.vertices[i], false);
   hull.recalcLocalAabb();
   if (hull.getNumPoints() <= kMaxHullPoints) {
@@ -203,9 +198,9 @@ std::shared_ptr<const Hull> hullFor(const std::shared_ptr<const TriangleMesh>& m
   return hull;
 }
 
-/// The collision shape of a scaled mesh: a box when it is one, otherwise its convex hull with
-/// the faces moved in by the collision margin (which Bullet adds back outside, so contacts lie
-/// on the mesh's own hull), reduced to at most about kMaxHullPoints vertices.
+/// The collision shape of a scaled mesh: a box when it is one, otherwise its convex hull,
+/// reduced to at most about kMaxHullPoints vertices. Contacts with other polyhedra and with
+/// triangles lie on its faces (FaceContacts.h); only a sphere meets it a margin beyond them.
 std::unique_ptr<btCollisionShape> hullOf(const std::shared_ptr<const TriangleMesh>& mesh, const Eigen::Vector3d& scale) {
   const auto h = hullFor(mesh, scale);
   if (h->box) return std::make_unique<btBoxShape>(h->halfExtents);

@@ -2,6 +2,7 @@
 #include "core/common/Error.h"
 #include "core/robot/Environment.h"
 #include "sim/physics/CollisionShapes.h"
+#include "sim/physics/FaceContacts.h"
 #include "sim/physics/UrdfGeometry.h"
 #include "sim/physics/UrdfPose.h"
 
@@ -83,6 +84,7 @@ void nearCallback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher, con
 struct World::Owned {
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher{&config};
+  FaceContacts faceContacts{dispatcher}; // outlives the world, whose contact algorithms it makes
   btDbvtBroadphase broadphase;
   btMultiBodyConstraintSolver solver;
   std::unique_ptr<btMultiBodyDynamicsWorld> world;
@@ -112,10 +114,12 @@ World::World() : own_(std::make_unique<Owned>()) {
   own_->dispatcher.setNearCallback(nearCallback);
   world_->setGravity(btVector3(0, 0, btScalar(-9.81)));
   world_->getSolverInfo().m_numIterations = 150;
+  FaceContacts::apply(world_->getDispatchInfo());
 
   // The table: its top is the plane z = 0, the robot's base stands on it.
   const Eigen::Vector3d half(0.7, 0.8, 0.025);
   auto shape = std::make_unique<btBoxShape>(bt(half));
+  withFaces(*shape);
   own_->tableMotion = std::make_unique<btDefaultMotionState>(
       btTransform(btQuaternion::getIdentity(), btVector3(btScalar(0.35), 0, btScalar(-half.z()))));
   own_->table = std::make_unique<btRigidBody>(
@@ -274,6 +278,7 @@ Body& World::addUrdf(const std::string& name, const urdf::ModelInterface& model,
       if (!prim) continue;
       std::unique_ptr<btCollisionShape> s = still[i] ? stillCollisionShapeOf(*prim) : collisionShapeOf(*prim);
       s->setMargin(kShapeMargin);
+      withFaces(*s);
       compound->addChildShape(toBullet(comToLink * toEigen(c->origin)), s.get());
       own_->shapes.push_back(std::move(s));
     }
