@@ -189,14 +189,34 @@ class TestUrdfObjects : public QObject {
   // inside it instead (a bottle's neck); the world finds such contacts between the shapes' faces.
   void aFingerPushedOnASmallCapsSideStopsAtItsSurface_data() {
     QTest::addColumn<double>("turn"); // the finger's turn about the vertical, radians
-    QTest::newRow("square on") << 0.0;
-    QTest::newRow("turned 45 degrees") << M_PI / 4;
+    QTest::addColumn<bool>("mesh");   // the cap a mesh that stands still: it collides as its triangles
+    QTest::newRow("square on") << 0.0 << false;
+    QTest::newRow("turned 45 degrees") << M_PI / 4 << false;
+    QTest::newRow("square on a mesh's triangles") << 0.0 << true;
+    QTest::newRow("turned 2 degrees on a mesh's triangles") << 0.035 << true;
+    QTest::newRow("turned 45 degrees on a mesh's triangles") << M_PI / 4 << true;
   }
   void aFingerPushedOnASmallCapsSideStopsAtItsSurface() {
     QFETCH(double, turn);
-    const std::string
-        cap = "<robot name=\"cap\"><link name=\"base\"><collision><origin xyz=\"0 0 0.008\"/>"
-              "<geometry><cylinder radius=\"0.015\" length=\"0.016\"/></geometry></collision></link></robot>";
+    QFETCH(bool, mesh);
+    QTemporaryDir tmp;
+    // A 64-sided prism, open at the bottom: concave to the loader, so a mesh of triangles.
+    std::ostringstream obj;
+    for (int k = 0; k < 64; ++k)
+      for (double z : {0.0, 0.016})
+        obj << "v " << 0.015 * std::cos(k * M_PI / 32) << ' ' << 0.015 * std::sin(k * M_PI / 32) << ' ' << z << "\n";
+    for (int k = 0; k < 64; ++k) {
+      const int a = 2 * k + 1, b = 2 * ((k + 1) % 64) + 1;
+      obj << "f " << a << ' ' << b << ' ' << b + 1 << "\nf " << a << ' ' << b + 1 << ' ' << a + 1 << "\n";
+      if (k > 0 && k < 63) obj << "f 2 " << a + 1 << ' ' << b + 1 << "\n";
+    }
+    write(tmp.filePath("cap.obj"), obj.str());
+    const std::string cap =
+        "<robot name=\"cap\"><link name=\"base\"><collision>" +
+        std::string(
+            mesh ? "<geometry><mesh filename=\"cap.obj\"/></geometry>"
+                 : "<origin xyz=\"0 0 0.008\"/><geometry><cylinder radius=\"0.015\" length=\"0.016\"/></geometry>") +
+        "</collision></link></robot>";
     const std::string finger = "<robot name=\"finger\"><link name=\"base\"><inertial><mass value=\"0.1\"/><inertia "
                                "ixx=\"1e-4\" iyy=\"1e-4\" izz=\"1e-4\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>"
                                "<collision><geometry><box size=\"0.02 0.015 0.054\"/></geometry></collision></link>"
@@ -204,7 +224,10 @@ class TestUrdfObjects : public QObject {
     World world;
     Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
     at.translation() = Eigen::Vector3d(0.5, 0, 0);
-    world.addUrdf("cap", *World::parseUrdf(cap, "cap"), at, true, kGroupObject);
+    Body& c = world.addUrdf("cap", *World::parseUrdf(cap, "cap"), at, true, kGroupObject, tmp.path().toStdString());
+    QCOMPARE(
+        static_cast<const btCompoundShape*>(world.collider(c, -1)->getCollisionShape())->getChildShape(0)->isConcave(),
+        mesh);
     // The finger's face 2 mm off the cap's side, pushed toward the cap's axis along its thin side.
     const Eigen::Vector3d toward(-std::sin(turn), std::cos(turn), 0);
     Eigen::Isometry3d f = Eigen::Isometry3d::Identity();
@@ -217,6 +240,11 @@ class TestUrdfObjects : public QObject {
     }
     const Eigen::Vector3d p = world.linkPose(b, -1).translation();
     const double face = (p - Eigen::Vector3d(0.5, 0, p.z())).norm() - 0.0075; // from the cap's axis
+    if (mesh && turn == 0.0)
+      QEXPECT_FAIL("",
+                   "a vertical ridge of triangles met square on by a face whose edges it parallels is missed, "
+                   "by Bullet's own face clipping too; two degrees off, it holds",
+                   Continue);
     QVERIFY2(std::abs(face - 0.015) < 0.001,
              qPrintable(QString("the finger's face stopped %1 mm from the cap's axis; its side is at 15 mm")
                             .arg(face * 1000, 0, 'f', 2)));
