@@ -49,7 +49,7 @@ btConvexPolyhedron polyhedronOf(const btTriangleShape& t) {
 /// Contacts of a convex polyhedron (body 0) with one of a mesh's triangles (body 1), found by
 /// clipping the triangle against the polyhedron's faces along their separating axis. Bullet's
 /// own clipping builds the triangle's polyhedron in full for every triangle, searching a box
-/// inside it that a flat triangle cannot hold: half an episode's time with a pot's mesh
+/// inside it that a flat triangle cannot hold: two thirds of an episode's time with a pot's mesh
 /// beside the hand. A shape without faces (withFaces()) is met by the distance test.
 class TriangleContacts : public btActivatingCollisionAlgorithm {
 public:
