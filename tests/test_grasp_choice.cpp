@@ -127,6 +127,30 @@ private Q_SLOTS:
     QVERIFY((g.point - mean).norm() < 1e-6);
   }
 
+  void aModelThatMarksNothingLeavesTheWholePart() {
+    // No point reaches the threshold (a model that learnt handles, shown a door with none): its
+    // scores say nothing of where to take the part, however they rank its points, and the grasp
+    // takes the whole part as with uniform scores. One point at the threshold marks the part.
+    std::vector<bool> top;
+    const PartCloud c = cap(0.02, 0.03, top);
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const auto& p : c.points) mean += p.cast<double>();
+    mean /= double(c.size());
+    for (const float best : {0.01f, 0.3f, 0.49f}) {
+      std::vector<float> s(c.size(), 0.001f);
+      for (std::size_t i = 0; i < s.size(); ++i)
+        if (top[i]) s[i] = best;
+      const GraspChoice g = chooseGrasp(c, s, SkillParams{}, lookingDown());
+      QCOMPARE(g.selected, c.size());
+      QVERIFY((g.point - mean).norm() < 1e-6);
+    }
+    std::vector<float> s(c.size(), 0.001f);
+    std::size_t marked = 0;
+    for (std::size_t i = 0; i < s.size(); ++i)
+      if (top[i]) s[i] = 0.5f, ++marked;
+    QCOMPARE(chooseGrasp(c, s, SkillParams{}, lookingDown()).selected, marked);
+  }
+
   void pointsOutsideTheFootprintDoNotDeepen() {
     // A front plate 5 cm to the side, far below the cap's top, must not pull the grasp down.
     std::vector<bool> top;
@@ -312,15 +336,6 @@ private Q_SLOTS:
     const double w = widthBetweenFingers(c, g, 0.03);
     QVERIFY2(std::abs(w - 0.016) < 0.001, qPrintable(QString::number(w)));
     QCOMPARE(widthBetweenFingers(PartCloud{}, g, 0.03), 0.0);
-  }
-
-  void nothingAboveTheThresholdTakesTheBestTenth() {
-    std::vector<bool> top;
-    const PartCloud c = cap(0.02, 0.03, top);
-    std::vector<float> s(c.size());
-    for (std::size_t i = 0; i < s.size(); ++i) s[i] = 0.4f * float(i) / float(s.size());
-    const GraspChoice g = chooseGrasp(c, s, SkillParams{}, lookingDown());
-    QCOMPARE(g.selected, c.size() / 10);
   }
 
   // A round bar standing upright on a door front (facing -x), seen from a camera off to +y: the

@@ -140,6 +140,52 @@ private Q_SLOTS:
         "dial knob, not the knob itself.");
     QCOMPARE(bestOf(q, map), 1);
   }
+  // A range's oven door, its handle 1 cm out of the door's front, seen from above the cooktop: a
+  // burner's grate at the cooktop's front edge, seen edge on, measures 2.7 cm out of a dark
+  // piece of the grate beside it, no longer than itself, and is as elongated as a handle. A door's
+  // handle stands out of the door's front, a panel longer than itself: the handle is the part.
+  void aDoorsHandleStandsOutOfTheDoor() {
+    PartRegionMap map;
+    map.width = 640, map.height = 480;
+    map.regions = {region(0, 42144, 0.101f, 0.502f, 0.423f, 1.71f, 0.98f, 0, -1),       // left door and body
+                   region(1, 26946, 0.021f, 0.335f, 0.412f, 1.5f, 0.58f, 0.0004f, 0),   // right door
+                   region(2, 1154, 0.216f, 0.225f, 0.198f, 13.4f, 0.01f, 0.0095f, 1),   // its handle
+                   region(3, 185, 0.645f, 0.654f, 0.076f, 1.65f, 0.04f, 0, -1),         // grate, dark piece
+                   region(4, 79, 0.640f, 0.654f, 0.073f, 3.87f, 0.07f, 0.0273f, 3),     // grate, edge on
+                   region(5, 33036, 0.531f, 0.649f, 0.333f, 1.5f, 0.26f, -0.0042f, 0)}; // cooktop front
+    map.bodyRegion = 0;
+    map.objectZMax = 0.69f, map.objectRadius = 0.4f;
+    const PartQuery q = parsePartQuery("The functional part is the right oven door, also called the right door, a "
+                                       "handle, of the object in front of the robot arm, not the object's body or "
+                                       "the table.");
+    QCOMPARE(bestOf(q, map), 2);
+  }
+  // A microwave's door with no handle on it, named by its sidecar as a handle: nothing in view
+  // stands out far enough for fingers to reach behind it (a speck at the door's corner measures
+  // 5.5 mm out of the door's dark border), so the part is the door itself, a flat upright
+  // panel: its glass or its frame, not the body's red shell seen over its top and side corner,
+  // as large and of the door frame's colour. Where a piece does stand out, it is the handle.
+  void aDoorWithNoHandleIsTheDoor() {
+    PartRegionMap map;
+    map.width = 640, map.height = 480;
+    map.regions = {region(0, 23349, 0.024f, 0.259f, 0.546f, 1.8f, 0.24f, 0, -1),       // shell: top and side
+                   region(1, 6144, 0.004f, 0.256f, 0.509f, 2.65f, 0.29f, 0.0041f, 0),  // door's dark border
+                   region(2, 46, 0.239f, 0.258f, 0.026f, 3.64f, 0.82f, 0.0055f, 1),    // speck at its corner
+                   region(3, 10278, 0.015f, 0.242f, 0.449f, 1.46f, 0.01f, 0.0011f, 4), // door frame
+                   region(4, 25458, 0.037f, 0.215f, 0.318f, 1.69f, 0.0f, 0, -1)};      // glass
+    map.regions[0].flatness = 0.62f, map.regions[0].normal = {0.03f, 0.24f, 0.97f};
+    for (int flat : {1, 2, 3, 4})
+      map.regions[std::size_t(flat)].flatness = 0.01f, map.regions[std::size_t(flat)].normal = {1, 0, 0};
+    map.bodyRegion = 4;
+    map.objectZMax = 0.259f, map.objectRadius = 0.3f;
+    const PartQuery q = parsePartQuery("The functional part is the microwave door, also called the door or the oven "
+                                       "door, a handle, of the object in front of the robot arm, not the object's "
+                                       "body or the table.");
+    const int door = bestOf(q, map);
+    QVERIFY2(door == 3 || door == 4, qPrintable(QString::number(door)));
+    map.regions[2].standoff = 0.02f;
+    QCOMPARE(bestOf(q, map), 2);
+  }
   // A cap closes a bottle's top end. A round label low on the bottle is as compact as the cap on
   // top; and where the cap is of the bottle's grey and no seam splits it off, the bottle, whose
   // top the cap is, beats a sliver of its foot on the table, though the text rules the body out.

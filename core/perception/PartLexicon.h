@@ -16,7 +16,8 @@
 /// that surface (`PartRegion::standoff`), unless it is said to be on the body (it stands out of
 /// the body's side then, which the camera may see in profile). Every part noun but door, drawer and lid names a
 /// hand-sized part, and so does a door, drawer or lid said to be grasped by one ("the left door, a
-/// handle"): a region much longer than a hand (an edge strip of a door) is none, and none
+/// handle"; a door's or drawer's piece stands out of the front, a panel longer than itself): a
+/// region much longer than a hand (an edge strip of a door) is none, and none
 /// rests on the table (a drip tray or a base does). A button or switch is raised out of its
 /// panel; a lid is the large top part, a cap is on top; a drawer's handle runs across it. Left and right (as the
 /// camera sees them) rank a region among its rivals, and so do heights for a door, drawer or lid

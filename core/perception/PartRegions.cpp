@@ -272,6 +272,8 @@ std::vector<std::vector<Eigen::Vector3f>> measureRegions(const Frame& f, const P
     R.extent = std::sqrt(12.f * ev(2));
     R.elongation = std::sqrt(ev(2) / std::max(ev(1), 1e-10f));
     R.verticality = std::abs(es.eigenvectors().col(2).z());
+    R.flatness = std::sqrt(ev(0) / std::max(ev(1), 1e-10f));
+    R.normal = es.eigenvectors().col(0);
     R.radial = (c.head<2>() - axis).norm();
     for (const auto& p : P) out.objectRadius = std::max(out.objectRadius, (p.head<2>() - axis).norm());
     if (R.pixels > biggest) biggest = R.pixels, out.bodyRegion = r;

@@ -25,9 +25,11 @@ struct PartRegion {
   float extent = 0;                      ///< longest principal extent, metres
   float elongation = 1;                  ///< longest / second principal extent (>= 1)
   float verticality = 0;                 ///< |z| of the longest principal axis, 0..1
-  float radial = 0;                      ///< horizontal distance of the centroid from the object's axis, metres
-  float standoff = 0; ///< how far it stands in front of the surface around it (toward the camera), metres
-  int host = -1;      ///< the region whose surface that is (-1: none measured)
+  float flatness = 1; ///< spread across its thinnest principal axis over the middle one's: 0 for a plane, 1 for a ball
+  Eigen::Vector3f normal{0, 0, 1}; ///< its thinnest principal axis, world frame (a flat region's normal)
+  float radial = 0;                ///< horizontal distance of the centroid from the object's axis, metres
+  float standoff = 0;              ///< how far it stands in front of the surface around it (toward the camera), metres
+  int host = -1;                   ///< the region whose surface that is (-1: none measured)
   /// The pieces that stand out of the host's surface with it and touch it (a lever, its
   /// stem and its base plate): itself first. Only itself when it stands on nothing.
   std::vector<int> assembly;

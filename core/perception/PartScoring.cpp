@@ -11,11 +11,17 @@ namespace adarpg {
 namespace {
 
 const std::set<std::string> kLargeParts = {"door", "drawer", "lid"};
-constexpr float kPartStandoff = 0.005f; // a region standing this far out of its surface is a part...
-constexpr float kHandleReach = 0.06f;   // ... up to a handle's depth
-constexpr double kRivalMargin = 0.5;    // regions scoring within this of the best are its rivals
-constexpr float kOnTable = 0.01f;       // a region reaching this close to the table rests on it
-constexpr float kSideTie = 0.01f;       // regions this close sideways (m) are neither left nor right of the other
+const std::set<std::string> kFrontParts = {"door", "drawer"};
+constexpr double kHandlePanel = 1.25;     // a door's front is at least this many times as long as its handle
+constexpr double kFlatPanel = 0.2;        // a panel spreads less than this share across its face as along it
+constexpr double kUprightFront = 0.85;    // a face whose normal's |z| reaches this (30 degrees from level) is no front;
+constexpr double kUprightFade = 0.15;     // ... one up to 0.7 (45 degrees from upright) is, in full
+constexpr float kFingersBehind = 0.0075f; // a handle stands this far out of the door, or fingers cannot reach behind it
+constexpr float kPartStandoff = 0.005f;   // a region standing this far out of its surface is a part...
+constexpr float kHandleReach = 0.06f;     // ... up to a handle's depth
+constexpr double kRivalMargin = 0.5;      // regions scoring within this of the best are its rivals
+constexpr float kOnTable = 0.01f;         // a region reaching this close to the table rests on it
+constexpr float kSideTie = 0.01f;         // regions this close sideways (m) are neither left nor right of the other
 
 // Hue, saturation and value of a mean colour, for the colour words.
 bool colourMatches(PartCue c, const Eigen::Vector3f& rgb) {
@@ -135,6 +141,26 @@ bool graspedByAPiece(const PartQuery& q) {
   return std::find(q.positive.begin(), q.positive.end(), PartCue::Mounted) != q.positive.end();
 }
 
+/// A door's or drawer's handle stands out of the door's or drawer's front, a panel longer than
+/// itself, not out of a piece no larger than itself beside it (a burner's grate seen edge on
+/// above an oven door, out of the grate's dark edge): how much its standing out counts, 0..1.
+double frontShare(const PartQuery& q, const PartRegion& r, const PartRegionMap& map) {
+  if (!kFrontParts.count(q.head) || !graspedByAPiece(q) || r.host < 0) return 1.0;
+  const double ratio = map.regions[std::size_t(r.host)].extent / std::max(1e-6f, r.extent);
+  return clamp01((ratio - 1.0) / (kHandlePanel - 1.0));
+}
+
+/// Whether some region in view is a piece a hand could take a door, drawer or lid by: one
+/// standing out of its surface (a door's out of its front) far enough for fingers to reach
+/// behind it.
+bool aPieceStandsOut(const PartQuery& q, const PartRegionMap& map) {
+  for (const auto& r : map.regions)
+    if (r.id != map.bodyRegion && r.pixels >= 40 && r.standoff * frontShare(q, r, map) >= kFingersBehind &&
+        r.standoff <= kHandleReach)
+      return true;
+  return false;
+}
+
 /// The score of a region for the cues that describe it alone (not its place among others).
 double ownScore(const PartQuery& q, const PartRegion& r, const PartRegionMap& map, std::size_t total, int body) {
   const double frac = double(r.pixels) / double(std::max<std::size_t>(1, total));
@@ -142,8 +168,17 @@ double ownScore(const PartQuery& q, const PartRegion& r, const PartRegionMap& ma
   // A door or drawer said to be "a handle" (or a knob ...) is grasped by that: the target is
   // the hand-sized piece on it, not its panel (a drawer's front stands out of a cabinet too).
   const bool large = kLargeParts.count(q.head) > 0 && !graspedByAPiece(q);
-  auto score = [&](PartCue c) { return c == PartCue::Body ? (r.id == body ? 1.0 : 0.0) : cueScore(c, r, map); };
+  const double panel = frontShare(q, r, map);
+  auto score = [&](PartCue c) {
+    if (c == PartCue::Body) return r.id == body ? 1.0 : 0.0;
+    const double s = cueScore(c, r, map);
+    return c == PartCue::Mounted && s > 0 ? s * panel : s;
+  };
   double s = 0;
+  // A door's or drawer's front, taken as a whole, is a flat upright panel, not the body's shell
+  // seen over a corner (its top and side, one region of one colour).
+  if (large && kFrontParts.count(q.head))
+    s += (1.0 - clamp01(r.flatness / kFlatPanel)) * clamp01((kUprightFront - std::abs(r.normal.z())) / kUprightFade);
   for (PartCue c : q.positive)
     if (!isPlaceCue(c) || !rankedAmongRivals(q, c)) s += weight(c) * score(c);
   for (PartCue c : q.negative)
@@ -198,6 +233,21 @@ double rivalRank(PartCue c, const PartRegion& r, const PartRegionMap& map, const
 } // namespace
 
 std::vector<double> scorePartRegions(const PartQuery& q, const PartRegionMap& map) {
+  // A door, drawer or lid said to be grasped by a handle (or a knob ...) where no piece in view
+  // stands out for a hand to take (a microwave's door with none on it) is the door itself: the
+  // large part, without the piece's shape.
+  if (kLargeParts.count(q.head) && graspedByAPiece(q) && !aPieceStandsOut(q, map)) {
+    PartQuery whole = q;
+    auto& p = whole.positive;
+    p.erase(std::remove_if(p.begin(), p.end(),
+                           [](PartCue c) {
+                             return c == PartCue::Elongated || c == PartCue::Compact || c == PartCue::Mounted ||
+                                    c == PartCue::Small || c == PartCue::Large;
+                           }),
+            p.end());
+    p.push_back(PartCue::Large);
+    return scorePartRegions(whole, map);
+  }
   std::size_t total = 0;
   for (const auto& o : map.regions) total += o.pixels;
   std::vector<double> s(map.regions.size());

@@ -25,17 +25,16 @@ constexpr double kHandOpening = 0.08;
 // part's normals lean along the long axis by this much on average.
 constexpr double kEndAspect = 3, kMinEndFace = 0.05;
 
-// The points the paper's rule selects: those scoring above the threshold, or the best-scoring
-// tenth when none does.
+// The points the paper's rule selects: those scoring at least the threshold. When none does, the
+// model marks no point of the part (a door with no handle on it, to a model that learnt handles):
+// its scores say nothing of where to take it, so every point counts, as with uniform scores.
 std::vector<std::size_t> selectPoints(const std::vector<float>& scores, double threshold) {
   std::vector<std::size_t> sel;
   for (std::size_t i = 0; i < scores.size(); ++i)
     if (scores[i] >= threshold) sel.push_back(i);
   if (sel.empty()) {
-    std::vector<std::size_t> idx(scores.size());
-    for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
-    std::sort(idx.begin(), idx.end(), [&](auto a, auto b) { return scores[a] > scores[b]; });
-    sel.assign(idx.begin(), idx.begin() + std::max<std::ptrdiff_t>(1, std::ptrdiff_t(idx.size() / 10)));
+    sel.resize(scores.size());
+    for (std::size_t i = 0; i < sel.size(); ++i) sel[i] = i;
   }
   return sel;
 }
