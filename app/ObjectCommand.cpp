@@ -71,6 +71,7 @@ int runObjectCheck(const QStringList& args) {
                        {"reachable", part.reachable},
                        {"reached_tilted", part.reachedTilted},
                        {"reachable_if_moved", vec(part.reachableIfMoved)},
+                       {"hand_clearance_m", part.handClearance},
                        {"joint", part.joint},
                        {"range", {part.lower, part.upper}},
                        {"start", part.start},
@@ -122,6 +123,10 @@ int runObjectCheck(const QStringList& args) {
                                                          " pixels): set 'look_at' / 'camera', or check 'pose'"
                                                    : "NOT in view: set 'look_at' / 'camera', or check 'pose'";
         std::printf("    %s; %s\n", view.c_str(), reach.c_str());
+        if (part.handClearance < 0) // a centimetre's margin over the table, in whole centimetres
+          std::printf("    the hand (20 cm along its fingers' closing axis) would meet the table %.0f mm deep at a "
+                      "straight grasp: raise the object %d cm ('pose.xyz' z)\n",
+                      -1000 * part.handClearance, int(std::ceil(100 * (0.01 - part.handClearance))));
         for (const auto& c : part.sweep) std::printf("    %s\n", sweepLine(part, c).c_str());
       }
       std::printf("  %s\n", object.mechanism.c_str());

@@ -53,6 +53,33 @@ Eigen::Vector3d smallestReachingMove(SimArm& arm, const Eigen::Vector3d& at, con
   return Eigen::Vector3d::Zero();
 }
 
+// handClearance of ObjectSummary::Part: the tool at `at` against `normal`, its fingers closing
+// across the narrow side of the part's box `size` (link frame `R`) seen along the approach, or
+// any way for a box no twice as long as wide.
+double handClearance(const Eigen::Vector3d& at, const Eigen::Vector3d& normal, const Eigen::Matrix3d& R,
+                     const Eigen::Vector3d& size) {
+  const Eigen::Vector3d z = -normal.normalized();
+  std::vector<std::pair<double, Eigen::Vector3d>> across; // the box's axes across the approach
+  for (int k = 0; k < 3; ++k)
+    if (std::abs(R.col(k).dot(z)) < 0.7) across.emplace_back(size[k], (R.col(k) - R.col(k).dot(z) * z).normalized());
+  std::vector<Eigen::Vector3d> closing;
+  if (across.size() == 2 && std::max(across[0].first, across[1].first) > 2 * std::min(across[0].first, across[1].first))
+    closing.push_back(across[0].first < across[1].first ? across[0].second : across[1].second);
+  else
+    for (int step = 0; step < 12; ++step) // a round part: the fingers may close any way
+      closing.push_back(Eigen::AngleAxisd(step * M_PI / 12, z) * z.unitOrthogonal());
+  double best = -1e9;
+  for (const Eigen::Vector3d& y : closing) {
+    Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();
+    tool.linear().col(0) = y.cross(z);
+    tool.linear().col(1) = y;
+    tool.linear().col(2) = z;
+    tool.translation() = at;
+    best = std::max(best, SimArm::handBoxAt(tool).min().z());
+  }
+  return best;
+}
+
 } // namespace
 
 ObjectSummary inspectObjectFile(const std::string& path, std::uint64_t seed) {
@@ -96,6 +123,7 @@ ObjectSummary inspectObjectFile(const std::string& path, std::uint64_t seed) {
     p.reachable = approach >= 0;
     p.reachedTilted = approach > 0;
     if (!p.reachable) p.reachableIfMoved = smallestReachingMove(arm, p.surfaceCentre, p.surfaceNormal);
+    p.handClearance = handClearance(p.surfaceCentre, p.surfaceNormal, g.T_world_link.linear(), p.size);
     if (const auto* declared = dynamic_cast<const DeclaredObject*>(&object)) {
       const DeclaredObject::PartJoint j = declared->partJoint(part.link);
       p.joint = j.joint;

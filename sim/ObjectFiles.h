@@ -27,6 +27,11 @@ struct ObjectSummary {
     /// 5 cm steps up to 15 cm and 20 cm) after which the arm would reach that centre straight, as far as
     /// its kinematics say (not what the moved object would be in the way of); none found: zero.
     Eigen::Vector3d reachableIfMoved = Eigen::Vector3d::Zero();
+    /// How far the hand's body stays above the table with the tool at that centre, approaching
+    /// straight against the normal, its fingers closing across the part where the part's box is
+    /// twice as long as wide seen along the approach (as a grasp closes across a bar), else along
+    /// whichever way keeps the hand highest; metres, negative where it would meet the table.
+    double handClearance = 0;
     std::string joint; ///< the joint that moves it (sweepJoint()); empty where none does
     double lower = 0, upper = 0, start = 0;
     /// Where that joint's range runs into the table, each way that does.

@@ -113,4 +113,33 @@ inline std::string dropDoorCabinetSidecar(const std::string& xyz) {
   "success": {"when": "hinge < -0.4", "value": "-hinge", "threshold": 0.4, "quantity": "door swing (rad)"}})J";
 }
 
+/// A low box-built chest (z up, 0.3 x 0.4 x 0.1 m) with one drawer pulled toward -x by a
+/// handle on its front, `handle` its box size ("x y z", metres), centred 4 cm above the table.
+inline std::string lowDrawerUrdf(const std::string& handle) {
+  return R"(<?xml version="1.0"?>
+<robot name="low_chest">
+ <link name="body">
+  <visual><origin xyz="0 0 0.05"/><geometry><box size="0.3 0.4 0.1"/></geometry></visual>
+  <collision><origin xyz="0 0 0.05"/><geometry><box size="0.3 0.4 0.1"/></geometry></collision>
+ </link>
+ <link name="handle">
+  <visual><geometry><box size=")" +
+         handle + R"("/></geometry></visual>
+  <collision><geometry><box size=")" +
+         handle + R"("/></geometry></collision>
+ </link>
+ <joint name="slide" type="prismatic"><origin xyz="-0.16 0 0.04"/><axis xyz="-1 0 0"/>
+  <parent link="body"/><child link="handle"/><limit lower="0" upper="0.2"/></joint>
+</robot>
+)";
+}
+
+/// Its sidecar (URDF chest.urdf), standing at `xyz` ("x, y, z").
+inline std::string lowDrawerSidecar(const std::string& xyz) {
+  return R"J({"task": "low_chest", "instruction": "open the drawer", "urdf": "chest.urdf",
+  "pose": {"xyz": [)J" +
+         xyz + R"J(]}, "parts": [{"link": "handle", "kind": "handle", "surface": "-x"}],
+  "success": {"when": "slide > 0.05", "value": "slide", "threshold": 0.05, "quantity": "drawer travel (m)"}})J";
+}
+
 } // namespace adarpg::test

@@ -557,6 +557,26 @@ class TestUrdfObjects : public QObject {
     QVERIFY(d.parts[0].sweep.empty());
   }
 
+  void objectCheckSaysWhereTheHandWouldMeetTheTable() {
+    // A drawer's bar handle 4 cm above the table, 16 cm long and level: the fingers close across
+    // it, up and down, and the hand, 20 cm along that axis, would reach 6 cm below the table top.
+    // The check says so, and raised by what it names, the hand clears the table. A knob as
+    // low leaves the hand free to close level, clear of the table.
+    const auto check = [&](const QTemporaryDir& dir, const std::string& handle, const std::string& pose) {
+      write(QDir(dir.path()).filePath("chest.urdf"), lowDrawerUrdf(handle));
+      write(QDir(dir.path()).filePath("adarpg.json"), lowDrawerSidecar(pose));
+      return inspectObjectFile(QDir(dir.path()).filePath("adarpg.json").toStdString(), 0).parts.at(0);
+    };
+    QTemporaryDir bar, raised, knob;
+    const ObjectSummary::Part low = check(bar, "0.02 0.16 0.015", "0.55, 0, 0");
+    QVERIFY(low.reachable);
+    QVERIFY2(low.handClearance < -0.05 && low.handClearance > -0.07, qPrintable(QString::number(low.handClearance)));
+    const double raise = std::ceil(100 * (0.01 - low.handClearance)) / 100;
+    const ObjectSummary::Part up = check(raised, "0.02 0.16 0.015", "0.55, 0, " + std::to_string(raise));
+    QVERIFY2(up.handClearance >= 0.01, qPrintable(QString::number(up.handClearance)));
+    QVERIFY2(check(knob, "0.02 0.025 0.025", "0.55, 0, 0").handClearance > 0.01, "a knob's grasp may close level");
+  }
+
   void aLargeMeshWeighsWhatItsVolumeSays() {
     // A 40,000-vertex sphere (a scan-sized mesh) without <inertial>: its hull comes from its
     // extreme points, and the mass from that hull is the solid sphere's at the default density.

@@ -40,6 +40,10 @@ constexpr double kTcpFromHand = 0.1034;
 // The finger pads (arm7.urdf) start 58.4 mm from the hand and are 54 mm long: their ends lie
 // beyond the tool point, and a touch with the gripper closed meets a part with them.
 constexpr double kFingerFromHand = 0.0584, kFingerLength = 0.054;
+// The hand's collision box (arm7.urdf): half its size along the tool's x, y and z, centred
+// 30 mm out of the hand's base.
+const Eigen::Vector3d kHandHalfBox{0.025, 0.1, 0.025};
+constexpr double kHandBoxFromHand = 0.03;
 // Tracking error at which a motion counts as blocked by an unexpected contact.
 constexpr double kBlockedDistance = 0.03, kBlockedAngle = 0.3;
 
@@ -422,6 +426,12 @@ void SimArm::moveFingers(double each, bool passThrough) {
 void SimArm::requestStop(const std::string& why) { d->stopReason = why.empty() ? "stop requested" : why; }
 
 double SimArm::fingertipReach() const { return kFingerFromHand + kFingerLength - kTcpFromHand; }
+
+Eigen::AlignedBox3d SimArm::handBoxAt(const Eigen::Isometry3d& tool) {
+  const Eigen::Vector3d centre = tool * Eigen::Vector3d(0, 0, kHandBoxFromHand - kTcpFromHand);
+  const Eigen::Vector3d half = tool.linear().cwiseAbs() * kHandHalfBox;
+  return Eigen::AlignedBox3d(centre - half, centre + half);
+}
 
 bool SimArm::holding() const { return d->grasp->holding(); }
 

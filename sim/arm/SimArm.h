@@ -53,6 +53,9 @@ public:
   void openGripperTo(double width) override;
   /// The finger pads' ends lie 9 mm beyond the tool point (arm7.urdf).
   double fingertipReach() const override;
+  /// The world box around the hand's body (arm7.urdf: 5 x 20 x 5 cm, 20 cm along the fingers'
+  /// closing axis, the tool's y) with the tool at `tool`: what meets a table below a grasp.
+  static Eigen::AlignedBox3d handBoxAt(const Eigen::Isometry3d& tool);
   bool holding() const override;
   void holdHere() override;
   /// joint1..joint7 of the arm model, and the opening between the fingers.
