@@ -128,26 +128,25 @@ private Q_SLOTS:
   }
 
   void aModelThatMarksNothingLeavesTheWholePart() {
-    // No point reaches the threshold (a model that learnt handles, shown a door with none): its
-    // scores say nothing of where to take the part, however they rank its points, and the grasp
-    // takes the whole part as with uniform scores. One point at the threshold marks the part.
+    // Scores near zero everywhere (a model that learnt handles, shown a door with none), its best
+    // tenth under a quarter of the threshold: the best of them is noise, and the grasp takes the
+    // whole part as with uniform scores. A weak mark, under the threshold but not near zero,
+    // still selects the best tenth; points at the threshold select themselves.
     std::vector<bool> top;
     const PartCloud c = cap(0.02, 0.03, top);
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
     for (const auto& p : c.points) mean += p.cast<double>();
     mean /= double(c.size());
-    for (const float best : {0.01f, 0.3f, 0.49f}) {
-      std::vector<float> s(c.size(), 0.001f);
-      for (std::size_t i = 0; i < s.size(); ++i)
-        if (top[i]) s[i] = best;
-      const GraspChoice g = chooseGrasp(c, s, SkillParams{}, lookingDown());
-      QCOMPARE(g.selected, c.size());
-      QVERIFY((g.point - mean).norm() < 1e-6);
-    }
     std::vector<float> s(c.size(), 0.001f);
-    std::size_t marked = 0;
     for (std::size_t i = 0; i < s.size(); ++i)
-      if (top[i]) s[i] = 0.5f, ++marked;
+      if (top[i]) s[i] = 0.1f;
+    const GraspChoice flat = chooseGrasp(c, s, SkillParams{}, lookingDown());
+    QCOMPARE(flat.selected, c.size());
+    QVERIFY((flat.point - mean).norm() < 1e-6);
+    for (std::size_t i = 0; i < s.size(); ++i) s[i] = 0.4f * float(i) / float(s.size());
+    QCOMPARE(chooseGrasp(c, s, SkillParams{}, lookingDown()).selected, c.size() / 10);
+    std::size_t marked = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) s[i] = top[i] ? (++marked, 0.5f) : 0.001f;
     QCOMPARE(chooseGrasp(c, s, SkillParams{}, lookingDown()).selected, marked);
   }
 

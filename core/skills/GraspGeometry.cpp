@@ -25,18 +25,30 @@ constexpr double kHandOpening = 0.08;
 // part's normals lean along the long axis by this much on average.
 constexpr double kEndAspect = 3, kMinEndFace = 0.05;
 
-// The points the paper's rule selects: those scoring at least the threshold. When none does, the
-// model marks no point of the part (a door with no handle on it, to a model that learnt handles):
-// its scores say nothing of where to take it, so every point counts, as with uniform scores.
+// A score map whose best tenth scores under this share of the threshold marks nothing on the
+// part (a door with no handle on it, to a model that learnt handles): the best of its near-zero
+// scores is noise.
+constexpr double kAbstainShare = 0.25;
+
+// The points the paper's rule selects: those scoring at least the threshold, or the best-scoring
+// tenth when none does (a weak mark is still one: a box flap grasped afresh, its best tenth at 0.34
+// to 0.40); every point,
+// as with uniform scores, when even that tenth scores under a quarter of the threshold.
 std::vector<std::size_t> selectPoints(const std::vector<float>& scores, double threshold) {
   std::vector<std::size_t> sel;
   for (std::size_t i = 0; i < scores.size(); ++i)
     if (scores[i] >= threshold) sel.push_back(i);
-  if (sel.empty()) {
-    sel.resize(scores.size());
-    for (std::size_t i = 0; i < sel.size(); ++i) sel[i] = i;
+  if (!sel.empty() || scores.empty()) return sel;
+  std::vector<std::size_t> idx(scores.size());
+  for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+  std::sort(idx.begin(), idx.end(), [&](auto a, auto b) { return scores[a] > scores[b]; });
+  const std::size_t tenth = std::max<std::size_t>(1, idx.size() / 10);
+  if (scores[idx[tenth - 1]] >= kAbstainShare * threshold) {
+    idx.resize(tenth);
+    return idx;
   }
-  return sel;
+  for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i; // every point
+  return idx;
 }
 
 // Dominant normals: the normal that most of the part's points agree with (within 20 degrees),
