@@ -6,6 +6,7 @@
 #include "sim/arm/SimArm.h"
 #include "sim/objects/ArticulatedObject.h"
 #include "sim/physics/World.h"
+#include "core/skills/GraspGeometry.h"
 #include "core/skills/SkillParams.h"
 #include "sim/render/Visuals.h"
 
@@ -54,17 +55,16 @@ Eigen::Vector3d smallestReachingMove(SimArm& arm, const Eigen::Vector3d& at, con
 }
 
 // handClearance of ObjectSummary::Part: the tool at `at` against `normal`, its fingers closing
-// across the narrow side of the part's box `size` (link frame `R`) seen along the approach, or
-// any way for a box no twice as long as wide.
+// as a grasp closes on the part's box `size` (link frame `R`): across its narrow side seen along
+// the approach (narrowSide()), or any way for a box not twice as long as wide.
 double handClearance(const Eigen::Vector3d& at, const Eigen::Vector3d& normal, const Eigen::Matrix3d& R,
                      const Eigen::Vector3d& size) {
   const Eigen::Vector3d z = -normal.normalized();
-  std::vector<std::pair<double, Eigen::Vector3d>> across; // the box's axes across the approach
-  for (int k = 0; k < 3; ++k)
-    if (std::abs(R.col(k).dot(z)) < 0.7) across.emplace_back(size[k], (R.col(k) - R.col(k).dot(z) * z).normalized());
+  // A uniform box's spread: its size squared over 12 along each of its axes.
+  const Eigen::Matrix3d spread = R * (size.array().square() / 12.0).matrix().asDiagonal() * R.transpose();
   std::vector<Eigen::Vector3d> closing;
-  if (across.size() == 2 && std::max(across[0].first, across[1].first) > 2 * std::min(across[0].first, across[1].first))
-    closing.push_back(across[0].first < across[1].first ? across[0].second : across[1].second);
+  if (const auto narrow = narrowSide(spread, z, z.unitOrthogonal()))
+    closing.push_back(*narrow);
   else
     for (int step = 0; step < 12; ++step) // a round part: the fingers may close any way
       closing.push_back(Eigen::AngleAxisd(step * M_PI / 12, z) * z.unitOrthogonal());

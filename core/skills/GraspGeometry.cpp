@@ -31,9 +31,9 @@ constexpr double kEndAspect = 3, kMinEndFace = 0.05;
 constexpr double kAbstainShare = 0.25;
 
 // The points the paper's rule selects: those scoring at least the threshold, or the best-scoring
-// tenth when none does (a weak mark is still one: a box flap grasped afresh, its best tenth at 0.34
-// to 0.40); every point,
-// as with uniform scores, when even that tenth scores under a quarter of the threshold.
+// tenth when none does (a weak mark is still one: a box flap grasped afresh, its best tenth at
+// 0.34 to 0.40); every point, as with uniform scores, when even that tenth scores under a quarter
+// of the threshold.
 std::vector<std::size_t> selectPoints(const std::vector<float>& scores, double threshold) {
   std::vector<std::size_t> sel;
   for (std::size_t i = 0; i < scores.size(); ++i)
@@ -152,8 +152,8 @@ Eigen::Vector3d outerSurface(const PartCloud& cloud, const Eigen::Vector3d& poin
 // last hold asks for the wrist to be unwound (approach()).
 // `spread` is the part's scatter matrix about its centroid (partSpread()), the same for every
 // face tried.
-// The narrow direction across the approach `z` of a spread twice as long as wide, seen along
-// it, turned toward `y`; nullopt for a round one.
+} // namespace
+
 std::optional<Eigen::Vector3d> narrowSide(const Eigen::Matrix3d& spread, const Eigen::Vector3d& z,
                                           const Eigen::Vector3d& y) {
   const Eigen::Vector3d u = y, v = z.cross(y);
@@ -167,6 +167,8 @@ std::optional<Eigen::Vector3d> narrowSide(const Eigen::Matrix3d& spread, const E
   if (narrow.dot(y) < 0) narrow = -narrow;
   return narrow.normalized();
 }
+
+namespace {
 
 // The scatter of the part's points that stand proud of the grasp point toward the hand (more
 // than kProudHeight) within the fingers' reach across the approach: a knob or a bar on a lid.

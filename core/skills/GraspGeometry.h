@@ -47,6 +47,13 @@ std::vector<GraspChoice> graspCandidates(const PartCloud& cloud, const std::vect
                                          const SkillParams& params, const Pose& current, std::size_t maxCount = 3,
                                          const std::optional<Eigen::Vector3d>& mount = std::nullopt);
 
+/// The way a parallel gripper closes across a part approached along `z`: the narrow direction,
+/// seen along `z`, of the part's scatter matrix `spread` where it is twice as long as wide (a
+/// bar: across its width), turned toward `y` (a unit vector across `z`); nullopt for a round one,
+/// which the fingers may close on any way.
+std::optional<Eigen::Vector3d> narrowSide(const Eigen::Matrix3d& spread, const Eigen::Vector3d& z,
+                                          const Eigen::Vector3d& y);
+
 /// `grasp` approached tilted by `angle` (rad) about its closing axis (the pose's y): across a bar
 /// the fingers still close on its width, the hand comes at it along its length.
 GraspChoice tiltedAlongBar(const GraspChoice& grasp, double angle, const SkillParams& params);
