@@ -6,6 +6,8 @@
 #include "sim/objects/DeclaredObject.h"
 #include "sim/physics/World.h"
 
+#include <BulletCollision/CollisionDispatch/btCollisionObject.h>
+
 #include <QFile>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -14,6 +16,47 @@
 
 using namespace adarpg;
 using namespace adarpg::sim;
+
+namespace {
+
+// A knob standing 4 cm out of a 6 cm body, lifted on a prismatic joint; its collider reaches
+// `reach` into the body below it, as a cap's hull reaches over a bottle's neck.
+SceneOptions knobScene(const QTemporaryDir& tmp, double reach = 0) {
+  const QString file = tmp.filePath("knob.json");
+  QFile f(file);
+  if (!f.open(QIODevice::WriteOnly)) qFatal("cannot write %s", qPrintable(file));
+  QByteArray text(R"json({"task": "knob", "instruction": "lift the knob", "pose": {"xyz": [0.55, 0, 0]},
+    "links": [
+      {"name": "body", "mass": 2, "shapes": [{"box": [0.2, 0.2, 0.06], "xyz": [0, 0, 0.03]}]},
+      {"name": "knob", "mass": 0.05, "shapes": [{"box": [0.015, 0.06, HEIGHT], "xyz": [0, 0, MIDDLE]}],
+       "joint": {"name": "lift", "type": "prismatic", "parent": "body", "xyz": [0, 0, 0.06], "axis": [0, 0, 1],
+                 "lower": 0, "upper": 0.1}}],
+    "parts": [{"link": "knob", "kind": "knob", "surface": "+z"}],
+    "success": {"when": "lift > 0.02", "value": "lift", "threshold": 0.02, "quantity": "lift (m)"}})json");
+  text.replace("HEIGHT", QByteArray::number(0.04 + reach)).replace("MIDDLE", QByteArray::number(0.02 - reach / 2));
+  f.write(text);
+  SceneOptions o;
+  o.objectFile = file.toStdString();
+  return o;
+}
+
+// Closes the fingers across the knob from above, their tips coming to rest on the body's top;
+// false when the hand does not reach above it.
+bool graspKnobFromAbove(SimScene& scene) {
+  Pose above; // looking down, the fingers closing along x, across the knob
+  above.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX())) *
+                      Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ());
+  above.position = Eigen::Vector3d(0.55, 0, 0.2);
+  scene.arm().setGripper(false);
+  if (!scene.arm().moveFree(above, 6).reached) return false;
+  Pose down = above;
+  down.position.z() = 0.04; // 2 cm below the body's top: the fingertips come to rest on it
+  scene.arm().moveTo(down, 6);
+  scene.arm().setGripper(true);
+  return true;
+}
+
+} // namespace
 
 class TestSimArm : public QObject {
   Q_OBJECT private Q_SLOTS : void kinematicsMatchesPhysics() {
@@ -88,32 +131,8 @@ class TestSimArm : public QObject {
   void theFingersHoldTheLinkTheySqueeze() {
     QTemporaryDir tmp;
     QVERIFY(tmp.isValid());
-    const QString file = tmp.filePath("knob.json");
-    QFile f(file);
-    QVERIFY(f.open(QIODevice::WriteOnly));
-    f.write(R"json({"task": "knob", "instruction": "lift the knob", "pose": {"xyz": [0.55, 0, 0]},
-      "links": [
-        {"name": "body", "mass": 2, "shapes": [{"box": [0.2, 0.2, 0.06], "xyz": [0, 0, 0.03]}]},
-        {"name": "knob", "mass": 0.05, "shapes": [{"box": [0.015, 0.06, 0.04], "xyz": [0, 0, 0.02]}],
-         "joint": {"name": "lift", "type": "prismatic", "parent": "body", "xyz": [0, 0, 0.06], "axis": [0, 0, 1],
-                   "lower": 0, "upper": 0.1}}],
-      "parts": [{"link": "knob", "kind": "knob", "surface": "+z"}],
-      "success": {"when": "lift > 0.02", "value": "lift", "threshold": 0.02, "quantity": "lift (m)"}})json");
-    f.close();
-    SceneOptions o;
-    o.objectFile = file.toStdString();
-    SimScene scene("", 0, o);
-    Pose above; // looking down, the fingers closing along x, across the knob
-    above.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX())) *
-                        Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ());
-    above.position = Eigen::Vector3d(0.55, 0, 0.2);
-    scene.arm().setGripper(false);
-    QVERIFY(scene.arm().moveFree(above, 6).reached);
-    Pose down = above;
-    down.position
-        .z() = 0.04; // 2 cm below the body's top: the fingertips come to rest on it's top: the fingertips come to rest on it
-    scene.arm().moveTo(down, 6);
-    scene.arm().setGripper(true);
+    SimScene scene("", 0, knobScene(tmp));
+    QVERIFY(graspKnobFromAbove(scene));
     // Both fingers touch both links: the body under their tips, the knob between them.
     World& w = scene.world();
     const Body& arm = w.body("arm");
@@ -131,6 +150,31 @@ class TestSimArm : public QObject {
     scene.arm().moveTo(up, 6);
     const Verdict v = scene.judge();
     QVERIFY2(v.progress > 0.03, v.mechanism.c_str());
+  }
+
+  // A body's links never collide with each other, however often each has been held: a grasp
+  // has the fingers pass through the link it holds, and lets them touch again once open. Two
+  // parts held in turn that then met would meet wherever their hulls overlap (a cap's hull
+  // holds the bottle's neck), and the two fingers would meet each other.
+  void linksHeldInTurnStillPassThroughTheirOwnBody() {
+    QTemporaryDir tmp;
+    QVERIFY(tmp.isValid());
+    SimScene scene("", 0, knobScene(tmp, 0.01));
+    World& w = scene.world();
+    const Body& arm = w.body("arm");
+    const Body& object = w.body("knob");
+    const int knob = object.link("knob"), finger1 = arm.joint("finger_joint1"), finger2 = arm.joint("finger_joint2");
+    btCollisionObject* fingers = w.collider(arm, finger1);
+    for (btCollisionObject* held : {w.collider(object, knob), w.collider(object, -1), w.collider(arm, finger2)}) {
+      held->setIgnoreCollisionCheck(fingers, true); // as held, then let go of
+      fingers->setIgnoreCollisionCheck(held, true);
+      held->setIgnoreCollisionCheck(fingers, false);
+      fingers->setIgnoreCollisionCheck(held, false);
+    }
+    scene.arm().setGripper(true); // closed on nothing, the fingers come together
+    w.step(120);
+    QVERIFY(!w.touching(object, knob, object, -1));
+    QVERIFY(!w.touching(arm, finger1, arm, finger2));
   }
 
   // A steady push on the hand moves the tool by about force / stiffness under Cartesian

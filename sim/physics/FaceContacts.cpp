@@ -11,11 +11,16 @@
 #include <BulletCollision/NarrowPhaseCollision/btPolyhedralContactClipping.h>
 #include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
 
+#include <algorithm>
 #include <initializer_list>
 #include <new>
 
 namespace adarpg::sim {
 namespace {
+
+/// How far apart along an axis a triangle must be before its faces are not clipped: a
+/// hundredth of a millimetre, well above single precision at the arm's reach.
+constexpr btScalar kApartSlack = btScalar(1e-5);
 
 /// One of a triangle's two faces, facing `normal` (a unit vector), as a polyhedron's face.
 btFace faceOf(const btVector3 (&v)[3], const btVector3& normal, std::initializer_list<int> order) {
@@ -46,6 +51,35 @@ btConvexPolyhedron polyhedronOf(const btTriangleShape& t) {
   return p;
 }
 
+/// Whether a polyhedron stands clear of a triangle along the polyhedron's own axes (by its
+/// box, margin included, which holds a hull's vertices) or the triangle's normal. Convex shapes
+/// apart along any axis do not touch, so the search for a separating axis would find one too.
+/// That search projects both shapes on every face and pair of edges, dozens of times this test,
+/// and most triangles in a hull's bounds do not touch it.
+bool apart(const btConvexShape& convex, const btConvexPolyhedron& hull, const btTransform& at,
+           const btTriangleShape& triangle, const btTransform& triangleAt) {
+  btVector3 low, high;
+  convex.getAabb(btTransform::getIdentity(), low, high);
+  const btTransform toHull = at.inverseTimes(triangleAt);
+  btVector3 v[3];
+  for (int i = 0; i < 3; ++i) v[i] = toHull * triangle.m_vertices1[i];
+  for (int k = 0; k < 3; ++k) {
+    const btScalar lo = std::min({v[0][k], v[1][k], v[2][k]}), hi = std::max({v[0][k], v[1][k], v[2][k]});
+    if (lo > high[k] + kApartSlack || hi < low[k] - kApartSlack) return true;
+  }
+  const btVector3 normal = (v[1] - v[0]).cross(v[2] - v[0]);
+  const btScalar length = normal.length();
+  if (length <= SIMD_EPSILON) return false;
+  const btScalar plane = normal.dot(v[0]);
+  btScalar lo = SIMD_INFINITY, hi = -SIMD_INFINITY;
+  for (int i = 0; i < hull.m_vertices.size(); ++i) {
+    const btScalar d = normal.dot(hull.m_vertices[i]);
+    lo = std::min(lo, d);
+    hi = std::max(hi, d);
+  }
+  return lo > plane + kApartSlack * length || hi < plane - kApartSlack * length;
+}
+
 /// Contacts of a convex polyhedron (body 0) with one of a mesh's triangles (body 1), found by
 /// clipping the triangle against the polyhedron's faces along their separating axis. Bullet's
 /// own clipping builds the triangle's polyhedron in full for every triangle, searching a box
@@ -73,6 +107,7 @@ public:
     const auto* triangle = static_cast<const btTriangleShape*>(b->getCollisionShape());
     const btScalar threshold = manifold_->getContactBreakingThreshold() + out->m_closestPointDistanceThreshold;
     if (const btConvexPolyhedron* hull = convex->getConvexPolyhedron()) {
+      if (apart(*convex, *hull, a->getWorldTransform(), *triangle, b->getWorldTransform())) return;
       const btConvexPolyhedron flat = polyhedronOf(*triangle);
       btVector3 axis;
       if (btPolyhedralContactClipping::findSeparatingAxis(*hull, flat, a->getWorldTransform(), b->getWorldTransform(),

@@ -62,14 +62,22 @@ int collisionMask(CollisionGroup g) {
   }
 }
 
-// btMultiBodyLinkCollider answers whether it collides with a link of another multibody without
-// looking at the list that setIgnoreCollisionCheck fills, so a pair told to ignore each other (a
-// held part and the fingers holding it) went on colliding. The near phase asks the list itself,
-// and empties a pair's contacts from before it was told, which the solver would go on solving.
+// Whether `a` may touch `b`, by both of Bullet's rules. btMultiBodyLinkCollider answers for the
+// links of a body (its own links never touch each other) without looking at the list that
+// setIgnoreCollisionCheck fills, so a pair told to ignore each other (a held part and the
+// fingers holding it) went on colliding. And Bullet stops asking the collider at all once that
+// list is emptied again, so two links of a body that had each been held met each other: a
+// cap's hull, which holds the bottle's neck, met the neck's every triangle.
+bool mayTouch(const btCollisionObject* a, const btCollisionObject* b) {
+  return a->btCollisionObject::checkCollideWithOverride(b) && a->checkCollideWithOverride(b);
+}
+
+// The near phase asks both rules itself, and empties a pair's contacts from before it was told
+// to ignore it, which the solver would go on solving.
 void nearCallback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher, const btDispatcherInfo& info) {
   const auto* a = static_cast<const btCollisionObject*>(pair.m_pProxy0->m_clientObject);
   const auto* b = static_cast<const btCollisionObject*>(pair.m_pProxy1->m_clientObject);
-  if (a->btCollisionObject::checkCollideWithOverride(b) && b->btCollisionObject::checkCollideWithOverride(a)) {
+  if (mayTouch(a, b) && mayTouch(b, a)) {
     btCollisionDispatcher::defaultNearCallback(pair, dispatcher, info);
     return;
   }
