@@ -22,10 +22,10 @@ bool mentions(const std::string& text, const std::string& word) { return text.fi
 /// default part (grasp_part()) is the target.
 class StandIn : public SkillHandler {
 public:
-  enum Open { Pull, MovePositive, MoveNegative, Push, Press, Unscrew };
+  enum Open { Pull, MovePositive, MoveNegative, Push, Press, Unscrew, Swing };
   std::string target = "handle", release; // the words the policy names them by
   Open open = Pull;
-  int turnRange = 0;     ///< turns of the target before it opens (0: no turn needed)
+  int turnRange = 0;     ///< turns of the target before it opens (0: no turn needed); a lever's stop each way
   bool clockwise = true; ///< the way the target (or the release lever) turns
   bool releaseIsButton = true;
   int releaseTurns = 3;      ///< turns of a release lever to unlock
@@ -42,6 +42,9 @@ public:
     ++calls;
     const std::string part = c.part.empty() ? target : c.part;
     if (c.name == "grasp_part") {
+      // The hand's approach knocks a lever turned out of the middle one step back (a faucet's
+      // lever was left at 0.23 rad of the 1.53 it had been turned after three grasps more).
+      if (open == Swing && mentions(part, target) && turned != 0) turned += turned > 0 ? -1 : 1;
       touched.clear();
       held = part;
       sinceGrasp = turnsSinceGrasp = 0;
@@ -72,6 +75,13 @@ public:
       return false;
     }
     if (held.empty()) return false;
+    if (c.name == "rotate_part" && open == Swing) { // a lever: either way, to its stop each side
+      const int next = turned + (c.flag ? 1 : -1);
+      if (std::abs(next) > turnRange || (wristTurns > 0 && turnsSinceGrasp >= wristTurns)) return false;
+      turned = next;
+      ++turnsSinceGrasp;
+      return true;
+    }
     if (c.name == "rotate_part") {
       if (wristTurns > 0 && turnsSinceGrasp >= wristTurns) return false;
       if (c.flag != clockwise && !freeBothWays) return false;
@@ -89,7 +99,10 @@ public:
     return true;
   }
   void log(const std::string& m, int) override { lines += m + "\n"; }
-  bool opened() const { return open == Unscrew ? turned >= turnRange : moved >= (open == Press ? 1 : needed); }
+  bool opened() const {
+    if (open == Swing) return std::abs(turned) >= needed; // where it was left, not how far it went
+    return open == Unscrew ? turned >= turnRange : moved >= (open == Press ? 1 : needed);
+  }
 };
 
 Frame labelledFrame() {
@@ -156,6 +169,19 @@ private Q_SLOTS:
     QVERIFY(issues.empty());
   }
 
+  // The general policy is told whether the turn itself is what the instruction asks for.
+  void theGoalIsTheTurnWhenTheInstructionAsksForNothingElse() {
+    for (const char* turn : {"turn the faucet lever to one side", "Rotate the dial.", "twist the knob"})
+      QCOMPARE(OfflineReasoner::goalOf(turn), std::string("turn"));
+    for (const char* open : {"open the lid", "turn the handle and pull the door open", "unscrew the cap",
+                             "press the button", "turnover the box"})
+      QCOMPARE(OfflineReasoner::goalOf(open), std::string("open"));
+    OfflineReasoner r;
+    r.setScene("faucet", {{"link_0", "handle", "faucet lever", {}, {}}});
+    const std::string instruction = "turn the faucet lever to one side";
+    QVERIFY(mentions(r.writePolicy(instruction, r.describePart(Frame{}, instruction)).code, "GOAL = \"turn\""));
+  }
+
   void theNineTasksKeepTheirPolicies() {
     OfflineReasoner r;
     r.setScene("microwave", cabinet_);
@@ -184,6 +210,7 @@ private Q_SLOTS:
     QTest::newRow("a button to press") << 7;
     QTest::newRow("a door whose arc leaves the hand's reach") << 8;
     QTest::newRow("a cap unscrewed further than one grasp turns") << 9;
+    QTest::newRow("a lever turned to one side, the turn asked for") << 10;
   }
   void generalPolicyOpensEveryKindOfMechanism() {
     QFETCH(int, family);
@@ -195,6 +222,7 @@ private Q_SLOTS:
     for (int trial = 0; trial < trials; ++trial) {
       StandIn m;
       std::vector<DeclaredPart> parts = {{"link_1", "handle", "", {}, {}}};
+      std::string instruction = "operate it";
       m.clockwise = coin();
       switch (family) {
       case 1: m.open = coin() ? StandIn::MovePositive : StandIn::MoveNegative; break;
@@ -235,11 +263,20 @@ private Q_SLOTS:
         m.turnRange = between(7, 12);
         m.wristTurns = 5;
         break;
+      case 10: // a faucet's lever: free either way to its stops, the wrist turning 2 steps a grasp
+        parts = {{"link_1", "handle", "lever", {}, {}}};
+        m.target = "lever";
+        m.open = StandIn::Swing;
+        m.turnRange = between(2, 4);
+        m.needed = 2;
+        m.wristTurns = coin() ? 2 : 0;
+        instruction = "turn the lever to one side";
+        break;
       default: break;
       }
       OfflineReasoner r;
       r.setScene("novel_object", parts);
-      const std::string code = r.writePolicy("operate it", r.describePart(Frame{}, "operate it")).code;
+      const std::string code = r.writePolicy(instruction, r.describePart(Frame{}, instruction)).code;
       PolicyLimits l;
       l.seed = std::uint64_t(trial);
       l.wallSeconds = 60;
@@ -255,6 +292,9 @@ private Q_SLOTS:
     qInfo("%d/%d opened, at most %d skill calls", opened, trials, worst);
     QCOMPARE(opened, trials);
     QVERIFY(worst <= 130);
+    // A turn asked for is done once the part stops: no pulls, pushes and fresh grasps after it,
+    // each of which could knock it back (at most 101 calls when the policy went on to open it).
+    if (family == 10) QVERIFY2(worst <= 20, qPrintable(QString::number(worst)));
   }
 
   void oracleGroundsDeclaredPartsOnly() {

@@ -4,6 +4,7 @@
 #include <QFile>
 
 #include <cctype>
+#include <initializer_list>
 
 namespace adarpg {
 namespace {
@@ -199,6 +200,19 @@ PartDescription OfflineReasoner::describePart(const Frame&, const std::string& i
   return {text, label};
 }
 
+std::string OfflineReasoner::goalOf(const std::string& instruction) {
+  const std::string w = words(instruction);
+  const auto says = [&](std::initializer_list<const char*> verbs) {
+    for (const char* v : verbs)
+      if (w.find(std::string(" ") + v + " ") != std::string::npos) return true;
+    return false;
+  };
+  const bool turn = says({"turn", "rotate", "twist", "swing", "swivel", "flip"});
+  const bool move = says({"open", "close", "shut", "pull", "push", "press", "lift", "raise", "slide", "unscrew",
+                          "unlock", "remove", "take"});
+  return turn && !move ? "turn" : "open";
+}
+
 PolicyCode OfflineReasoner::writePolicy(const std::string& instruction, const PartDescription& part) {
   const std::string task = answerTask(instruction);
   if (!task.empty()) return {readPolicy(task), "task:" + task};
@@ -213,6 +227,7 @@ PolicyCode OfflineReasoner::writePolicy(const std::string& instruction, const Pa
   std::string scene = std::string(kSceneBegin) + "\n";
   scene += "PART = " + pyText(part.partName.empty() ? partLabel(target) : part.partName) + "\n";
   scene += "KIND = " + pyText(target.kind) + "\n";
+  scene += "GOAL = " + pyText(goalOf(instruction)) + "\n";
   std::string others;
   for (std::size_t i = 0; i < parts_.size(); ++i)
     if (int(i) != k && partLabel(parts_[i]) != partLabel(target))

@@ -31,6 +31,10 @@ public:
   static std::string namingPhrase(const std::string& instruction, const DeclaredPart& part);
   /// What the policy and the description call a part: its name, else its kind.
   static std::string partLabel(const DeclaredPart& part);
+  /// What the instruction asks of the part, for the general policy: "turn" when its verb is a
+  /// turn and no other motion ("turn the faucet lever to one side", "rotate the dial"), the
+  /// turn being the goal; "open" otherwise ("open the lid", "turn the handle and pull").
+  static std::string goalOf(const std::string& instruction);
 
   /// The task an instruction is about, found by its noun as a whole word ("open the pen",
   /// "open the pressure cooker" or "pressure_cooker"); empty when none matches.

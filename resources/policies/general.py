@@ -2,10 +2,12 @@
 # pull, push, lift or slide, may have to be turned first (either way, by an unknown amount), or
 # may be held by a lock that another part releases (a button pressed, a lever or dial turned).
 # Every step is decided by the skills' feedback. The reasoner writes the scene block below for
-# the object in front of the robot; the part's kind decides which strategy is tried first.
+# the object in front of the robot; the part's kind decides which strategy is tried first, and
+# the goal whether the part is to open ("open") or the turn itself is asked for ("turn").
 # --- scene: written for the object in front of the robot ---
 PART = "the handle"
 KIND = "handle"
+GOAL = "open"
 OTHER_PARTS = []
 # --- end of scene ---
 
@@ -195,8 +197,40 @@ def operate_target():
     return turn_fully(PART)
 
 
+def turn_to_stop():
+    # The turn is the goal (a faucet's lever, a dial): turn the part one way until it stops,
+    # else the other way, grasped afresh when a turn stops (the wrist may have run out of roll),
+    # twice at most, and leave it turned: turning back, or trying to open it, would undo it.
+    if not grasp(None, 3):
+        return 0
+    clockwise = False if KIND == "cap" else random() < 0.5
+    turns = 0
+    regrasps = 0
+    for side in range(2):
+        while turns < 24 and budget_left():
+            if call(rotate_part(clockwise=clockwise)):
+                turns += 1
+                continue
+            if turns == 0 or regrasps >= 2 or not call(release_part()) or not grasp(PART, 1):
+                break
+            regrasps += 1
+            log(f"it stopped after {turns} turns: grasped afresh to turn on")
+            if not call(rotate_part(clockwise=clockwise)):
+                break
+            turns += 1
+        if turns > 0:
+            break
+        clockwise = not clockwise
+        log(f"it does not turn; trying clockwise={clockwise}")
+    call(release_part())
+    log(f"turned {turns} steps")
+    return turns
+
+
 if KIND == "button" or KIND == "switch":
     moved = operate_target()
+elif GOAL == "turn" and budget_left() and turn_to_stop() > 0:
+    moved = 1
 else:
     moved = try_target(True)
     for other in OTHER_PARTS:
