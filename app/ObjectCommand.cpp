@@ -85,6 +85,7 @@ int runObjectCheck(const QStringList& args) {
         {"instruction", object.instruction},
         {"parts", parts},
         {"world_bounds", {{"min", vec(object.worldBounds.min())}, {"max", vec(object.worldBounds.max())}}},
+        {"stands_up_m", object.standsUp},
         {"masses_kg", masses},
         {"mechanism", object.mechanism},
         {"success_at_rest", object.successAtRest},
@@ -97,6 +98,10 @@ int runObjectCheck(const QStringList& args) {
                   static_cast<unsigned long long>(seed));
       std::printf("  stands in x %.3f..%.3f, y %.3f..%.3f, z %.3f..%.3f m (the arm's base is at the origin)\n",
                   b.min().x(), b.max().x(), b.min().y(), b.max().y(), b.min().z(), b.max().z());
+      if (object.standsUp > 0)
+        std::printf("  stands %.1f mm off the table, so that the links that move clear it (they reach as low as "
+                    "the rest, and would drag on it)\n",
+                    1000 * object.standsUp);
       std::string massLine;
       for (const auto& [link, kg] : object.masses)
         massLine += " " + link + "=" + QString::number(kg, 'g', 3).toStdString();

@@ -91,6 +91,7 @@ ObjectSummary inspectObjectFile(const std::string& path, std::uint64_t seed) {
   s.task = object.task();
   s.instruction = object.instruction();
   s.mechanism = object.mechanismSummary();
+  if (const auto* declared = dynamic_cast<const DeclaredObject*>(&object)) s.standsUp = declared->standsUp();
   Body& body = scene.world().body(object.task());
   for (const auto& [link, index] : body.linkIndex) {
     for (const std::int32_t id : body.visualIdsOf(index)) {

@@ -39,7 +39,8 @@ struct ObjectSummary {
   };
   std::string task, instruction, mechanism;
   std::vector<Part> parts;
-  Eigen::AlignedBox3d worldBounds;                    ///< the object's visual bounds as it stands
+  Eigen::AlignedBox3d worldBounds; ///< the object's visual bounds as it stands
+  double standsUp = 0;             ///< how far it stands off the table so that the links that move clear it
   std::vector<std::pair<std::string, double>> masses; ///< kg per link, base first
   bool successAtRest = false;                         ///< the success check already holds: a broken file
   /// What the camera cannot draw as the files say (a missing material library or texture,

@@ -2,6 +2,7 @@
 // sidecar, loaded as is; the export of a task's object, which must behave as its source; and
 // broken folders refused naming the file and the field.
 #include "sim/ObjectFiles.h"
+#include "sim/objects/Placement.h"
 #include "tests/UrdfFixtures.h"
 #include "tests/OracleEpisode.h"
 #include "sim/SimScene.h"
@@ -522,34 +523,42 @@ class TestUrdfObjects : public QObject {
 
   void objectCheckSaysWhereADropDownDoorMeetsTheTable() {
     // A box-built cabinet standing on the table with a door hinged along its lower front edge:
-    // opening toward the arm, the door's inner bottom edge sinks below the hinge at once, so
-    // the door meets the table part way down (at the start, in an episode). The check finds
-    // where, and the raise it names clears the first half of the way; a drawer meets nothing.
+    // the door reaches as low as the cabinet, so the cabinet stands kPartClearance up (the door
+    // would drag on the table). Opening toward the arm, the door's inner bottom edge sinks below
+    // the hinge, so the door meets the table part way down. The check finds where, and the raise
+    // it names clears the first half of the way; a drawer meets nothing.
     const auto check = [&](const QTemporaryDir& dir, double hingeHeight, const std::string& pose) {
       write(QDir(dir.path()).filePath("cabinet.urdf"), dropDoorCabinetUrdf(hingeHeight));
       write(QDir(dir.path()).filePath("adarpg.json"), dropDoorCabinetSidecar(pose));
-      return inspectObjectFile(QDir(dir.path()).filePath("adarpg.json").toStdString(), 0).parts.at(0);
+      return inspectObjectFile(QDir(dir.path()).filePath("adarpg.json").toStdString(), 0);
     };
     QTemporaryDir low, raised;
-    const ObjectSummary::Part atTable = check(low, 0.0, "0.6, 0, 0");
+    const ObjectSummary cabinet = check(low, 0.0, "0.6, 0, 0");
+    QCOMPARE(cabinet.standsUp, kPartClearance);
+    QVERIFY(std::abs(cabinet.worldBounds.min().z() - kPartClearance) < 1e-6);
+    const ObjectSummary::Part& atTable = cabinet.parts.at(0);
     QCOMPARE(atTable.joint, std::string("hinge"));
     QCOMPARE(int(atTable.sweep.size()), 1); // the other way, toward 0, is no way at all
     const SweepContact& c = atTable.sweep[0];
     QCOMPARE(c.to, -1.5);
-    // The inner edge, 2 cm behind the hinge, sinks 2 cm * sin(angle): 0.5 mm at about 1.4 degrees.
-    QVERIFY2(c.meetsAt < 0 && c.meetsAt > -0.1, qPrintable(QString("meets at %1 rad").arg(c.meetsAt)));
-    QVERIFY2(c.halfway > 0.012 && c.halfway < 0.016,
-             qPrintable(QString("%1 m by half way").arg(c.halfway))); // 2 cm * sin(0.75)
-    QVERIFY2(c.deepest > 0.019 && c.deepest < 0.021, qPrintable(QString("%1 m at the end").arg(c.deepest)));
+    // The inner edge, 2 cm behind the hinge, sinks 2 cm * sin(angle): the clearance and half a
+    // millimetre at asin(5.5 / 20) = 0.28 rad.
+    QVERIFY2(c.meetsAt < -0.26 && c.meetsAt > -0.30, qPrintable(QString("meets at %1 rad").arg(c.meetsAt)));
+    QVERIFY2(c.halfway > 0.007 && c.halfway < 0.010,
+             qPrintable(QString("%1 m by half way").arg(c.halfway))); // 2 cm * sin(0.75), less the clearance
+    QVERIFY2(c.deepest > 0.014 && c.deepest < 0.016, qPrintable(QString("%1 m at the end").arg(c.deepest)));
     // Raised by what clears the first half of the way (and a millimetre), the door meets the
     // table only beyond it.
-    const ObjectSummary::Part up = check(raised, 0.0, "0.6, 0, " + std::to_string(c.halfway + 0.001));
+    const ObjectSummary::Part up = check(raised, 0.0, "0.6, 0, " + std::to_string(c.halfway + 0.001)).parts.at(0);
     QCOMPARE(int(up.sweep.size()), 1);
     QVERIFY2(up.sweep[0].halfway == 0 && up.sweep[0].meetsAt < -0.75,
              qPrintable(QString("meets at %1 rad").arg(up.sweep[0].meetsAt)));
-    // Hinged 3 cm above the table, it opens all the way without meeting it.
+    // Hinged 3 cm above the table, the cabinet stands on it and the door opens all the way
+    // without meeting it.
     QTemporaryDir clear;
-    QVERIFY(check(clear, 0.03, "0.6, 0, 0").sweep.empty());
+    const ObjectSummary high = check(clear, 0.03, "0.6, 0, 0");
+    QCOMPARE(high.standsUp, 0.0);
+    QVERIFY(high.parts.at(0).sweep.empty());
     // A drawer slides level: the cabinet's drawer meets nothing.
     QTemporaryDir drawer;
     const ObjectSummary d = inspectObjectFile(writeCabinet(QDir(drawer.path())), 0);

@@ -218,6 +218,7 @@ DeclaredObject::~DeclaredObject() = default;
 std::string DeclaredObject::task() const { return d->desc.task; }
 std::string DeclaredObject::instruction() const { return d->desc.instruction; }
 std::vector<FunctionalPart> DeclaredObject::parts() const { return d->desc.parts; }
+double DeclaredObject::standsUp() const { return d->desc.standsUp; }
 
 PartGeometry DeclaredObject::partGeometry(const std::string& link) const {
   for (const auto& p : d->desc.parts) {

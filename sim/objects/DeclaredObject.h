@@ -23,6 +23,8 @@ public:
   std::string task() const override;
   std::string instruction() const override;
   std::vector<FunctionalPart> parts() const override;
+  /// How far placement stood the model off the table so that its moving links clear it (metres).
+  double standsUp() const;
   PartGeometry partGeometry(const std::string& link) const override;
   Eigen::Vector3d lookAt() const override;
   Eigen::Vector3d cameraOffset() const override;

@@ -398,8 +398,12 @@ void DescriptionReader::readUrdf(const Json& j) {
     Eigen::Isometry3d turned = Eigen::Isometry3d::Identity();
     turned.linear() = d_.pose.linear();
     const Eigen::AlignedBox3d box = modelBounds(*d_.external, d_.meshDir, poses, turned);
-    if (placement == "table" && !box.isEmpty())
-      d_.pose.translation() -= Eigen::Vector3d(box.center().x(), box.center().y(), box.min().z());
+    if (placement == "table" && !box.isEmpty()) {
+      const std::set<std::string> moving = movingLinks(d_.links);
+      const Eigen::AlignedBox3d parts = modelBounds(*d_.external, d_.meshDir, poses, turned, &moving);
+      d_.standsUp = standingHeight(box.min().z(), parts.isEmpty() ? INFINITY : parts.min().z());
+      d_.pose.translation() -= Eigen::Vector3d(box.center().x(), box.center().y(), box.min().z() - d_.standsUp);
+    }
     d_.worldBounds = box.isEmpty() ? box : box.translated(d_.pose.translation());
   } catch (const Error& e) {
     rd_.fail("urdf", e.what());

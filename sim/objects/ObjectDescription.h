@@ -67,6 +67,7 @@ struct ObjectDescription {
   /// lowest point is at pose.xyz's height and its footprint is centred on pose.xyz.
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   Eigen::AlignedBox3d worldBounds; ///< the model's visual bounds at its start positions, world frame (sidecars)
+  double standsUp = 0;             ///< how far placement lifted the model's lowest point off pose.xyz (kPartClearance)
   Eigen::Vector3d lookAt = Eigen::Vector3d::Zero();
   Eigen::Vector3d cameraOffset = Eigen::Vector3d::Zero();
   std::vector<Eigen::Vector3d> cameraAlternatives; ///< where the camera was framed (DeclaredObject)

@@ -4,6 +4,7 @@
 
 #include <urdf_model/model.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -66,11 +67,12 @@ std::map<std::string, Eigen::Isometry3d> linkPosesAtStart(const urdf::ModelInter
 }
 
 Eigen::AlignedBox3d modelBounds(const urdf::ModelInterface& model, const std::string& meshDir,
-                                const std::map<std::string, Eigen::Isometry3d>& poses, const Eigen::Isometry3d& frame) {
+                                const std::map<std::string, Eigen::Isometry3d>& poses, const Eigen::Isometry3d& frame,
+                                const std::set<std::string>* only) {
   Eigen::AlignedBox3d box;
   for (const auto& [name, link] : model.links_) {
     const auto pose = poses.find(name);
-    if (pose == poses.end()) continue;
+    if (pose == poses.end() || (only && !only->count(name))) continue;
     auto addAll = [&](const auto& elements, const char* what) {
       for (const auto& e : elements) {
         auto shape = shapeOf(e->geometry, meshDir, "link '" + name + "' " + what);
@@ -91,6 +93,17 @@ Eigen::AlignedBox3d modelBounds(const urdf::ModelInterface& model, const std::st
       addAll(link->collision_array, "collision");
   }
   return box;
+}
+
+double standingHeight(double low, double movingLow) {
+  return std::isfinite(movingLow) ? std::max(0.0, kPartClearance - (movingLow - low)) : 0.0;
+}
+
+std::set<std::string> movingLinks(const std::vector<LinkSpec>& links) {
+  std::set<std::string> moving;
+  for (const LinkSpec& l : links) // parents come before their children
+    if (l.movable() || moving.count(l.parent)) moving.insert(l.name);
+  return moving;
 }
 
 double gravityLoad(const urdf::ModelInterface& model, const std::string& joint,
