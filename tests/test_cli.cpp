@@ -13,6 +13,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <cmath>
+
 #include <cstdio>
 
 using adarpg::testfix::Run;
@@ -243,15 +245,20 @@ private Q_SLOTS:
     const QString sidecar = QDir(tmp.path()).filePath("adarpg.json");
     const Run text = runAdarpg({"object", "check", sidecar});
     QCOMPARE(text.status, 0);
-    QVERIFY2(text.out.contains("hinge (-1.50 to 0.00, from 0.00): meets the table at -0.0") &&
-                 text.out.contains("; raise the object by 0.02 m ('pose.xyz' z) to clear the first half of the way "
-                                   "(0.03 m clears all of it)"),
+    // The door reaches as low as the cabinet, so the cabinet stands 5 mm up; opening, the door's
+    // inner edge still sinks into the table, from 0.28 rad on.
+    QVERIFY2(text.out.contains("stands 5.0 mm off the table, so that the links that move clear it") &&
+                 text.out.contains("hinge (-1.50 to 0.00, from 0.00): meets the table at -0.2") &&
+                 text.out.contains("; raise the object by 0.01 m ('pose.xyz' z) to clear the first half of the way "
+                                   "(0.02 m clears all of it)"),
              text.out.constData());
-    const QJsonObject part = onlyObject(runAdarpg({"object", "check", sidecar, "--json"}).out)["parts"][0].toObject();
+    const QJsonObject check = onlyObject(runAdarpg({"object", "check", sidecar, "--json"}).out);
+    QVERIFY(std::abs(check["stands_up_m"].toDouble() - 0.005) < 1e-9);
+    const QJsonObject part = check["parts"][0].toObject();
     QCOMPARE(part["joint"].toString(), QString("hinge"));
     const QJsonObject way = part["meets_table"].toArray().at(0).toObject();
     QCOMPARE(way["towards"].toDouble(), -1.5);
-    QVERIFY(way["sinks_halfway_m"].toDouble() > 0.01 && way["sinks_m"].toDouble() > way["sinks_halfway_m"].toDouble());
+    QVERIFY(way["sinks_halfway_m"].toDouble() > 0.005 && way["sinks_m"].toDouble() > way["sinks_halfway_m"].toDouble());
   }
 
   void objectExportThenCheckAndEpisode() {
