@@ -143,15 +143,6 @@ Eigen::Vector3d outerSurface(const PartCloud& cloud, const Eigen::Vector3d& poin
   return point + out * normal;
 }
 
-// Approach against the normal. A parallel gripper closes across the part's narrowest extent
-// seen along the approach (a bar's width, not its length; symmetry half a turn), the whole
-// part's, as its faces give the approach: a handful of selected points in a bar's middle is
-// round and would leave the fingers along the bar; for a round
-// part any closing direction does (symmetry 0), so the finger axis stays as close to the
-// current one as it can and the wrist twists no more than it must, unless a long turn since the
-// last hold asks for the wrist to be unwound (approach()).
-// `spread` is the part's scatter matrix about its centroid (partSpread()), the same for every
-// face tried.
 } // namespace
 
 std::optional<Eigen::Vector3d> narrowSide(const Eigen::Matrix3d& spread, const Eigen::Vector3d& z,
@@ -198,6 +189,15 @@ Eigen::Matrix3d proudSpread(const PartCloud& cloud, const Eigen::Matrix3d& whole
   return spread;
 }
 
+// Approach against the normal. A parallel gripper closes across the part's narrowest extent
+// seen along the approach (a bar's width, not its length; symmetry half a turn), the whole
+// part's, as its faces give the approach: a handful of selected points in a bar's middle is
+// round and would leave the fingers along the bar; for a round
+// part any closing direction does (symmetry 0), so the finger axis stays as close to the
+// current one as it can and the wrist twists no more than it must, unless a long turn since the
+// last hold asks for the wrist to be unwound (approach()).
+// `spread` is the part's scatter matrix about its centroid (partSpread()), the same for every
+// face tried.
 GraspChoice orientGrasp(const Eigen::Matrix3d& spread, const Eigen::Matrix3d& proud, std::size_t selected,
                         const Eigen::Vector3d& point, const Eigen::Vector3d& normal, const SkillParams& params,
                         const Pose& current) {
