@@ -50,6 +50,17 @@ double maskIou(const Mask& a, const Mask& b) {
   return uni ? double(inter) / double(uni) : 0.0;
 }
 
+/// The share of a predicted mask that lies on the part (0 for an empty mask): a mask on the
+/// handle of a door whose link holds the handle is wholly on the door, if of a low IoU with it.
+double shareOn(const Mask& pred, const Mask& part) {
+  std::size_t inter = 0, n = 0;
+  for (std::size_t i = 0; i < pred.data.size() && i < part.data.size(); ++i) {
+    n += pred.data[i] != 0;
+    inter += pred.data[i] && part.data[i];
+  }
+  return n ? double(inter) / double(n) : 0.0;
+}
+
 struct Outcome {
   Mask mask;
   double groundMs = 0, segmentMs = 0, liftMs = 0;
@@ -256,7 +267,7 @@ int runPerceptionEval(const QStringList& args) {
     double groundSum = 0, segmentSum = 0, liftSum = 0;
     for (const EvalRow& row : rows) {
       const std::string& task = row.name;
-      double iouSum = 0, genericSum = 0, minIou = 1;
+      double iouSum = 0, genericSum = 0, minIou = 1, onPartSum = 0;
       nlohmann::json below = nlohmann::json::array();
       // The parts after the first (the microwave's button, the safe's knob), grounded from the
       // text the policy code passes to grasp_part / touch_part ("the button"), in the same view.
@@ -286,6 +297,10 @@ int runPerceptionEval(const QStringList& args) {
         const Outcome generic = perceive(backends, f, kGenericPrompt);
         const double iou = maskIou(described.mask, truth), giou = maskIou(generic.mask, truth);
         iouSum += iou, genericSum += giou, minIou = std::min(minIou, iou);
+        Mask wholePart = truthMask(f, target.link); // the link with its region, if it declares one
+        if (!target.region.empty())
+          for (std::size_t i = 0; i < truth.data.size(); ++i) wholePart.data[i] |= truth.data[i];
+        onPartSum += shareOn(described.mask, wholePart);
         if (iou < 0.85) below.push_back(s);
         const double total = described.groundMs + described.segmentMs + described.liftMs;
         totals.push_back(total);
@@ -319,6 +334,7 @@ int runPerceptionEval(const QStringList& args) {
                        {"generic_prompt_iou", genericSum / scenes},
                        {"scenes", scenes},
                        {"min_iou", minIou},
+                       {"on_part", onPartSum / scenes},
                        {"seeds_below_0_85", below}};
       if (!later.empty()) {
         nlohmann::json out = nlohmann::json::object();
@@ -349,7 +365,8 @@ int runPerceptionEval(const QStringList& args) {
                 << firstSeed + scenes - 1 << "\n";
       for (const auto& [task, r] : perTask.items()) {
         std::cout << "  " << task << ": IoU " << r["iou"].get<double>() << ", generic prompt "
-                  << r["generic_prompt_iou"].get<double>() << ", min " << r["min_iou"].get<double>() << "\n";
+                  << r["generic_prompt_iou"].get<double>() << ", min " << r["min_iou"].get<double>() << ", on the part "
+                  << r["on_part"].get<double>() << "\n";
         if (r.contains("later_parts"))
           for (const auto& [link, l] : r["later_parts"].items())
             std::cout << "    then " << link << " (\"" << l["text"].get<std::string>() << "\"): IoU "

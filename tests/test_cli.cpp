@@ -208,6 +208,22 @@ private Q_SLOTS:
     QVERIFY(noOut.err.contains("--out"));
   }
 
+  // The grounding figures a user reads: a mask's IoU with the part, and how much of it lies on
+  // the part at all (a door's handle grounded for the door is on it, of a low IoU with it).
+  void perceptionEvalSaysHowMuchOfTheMaskIsOnThePart() {
+    const Run eval = runAdarpg({"perception", "eval", "--tasks", "door", "--scenes", "1", "--threads", "1", "--json"});
+    QCOMPARE(eval.status, 0);
+    const QJsonObject door = onlyObject(eval.out)["tasks"].toObject()["door"].toObject();
+    QVERIFY2(door["iou"].toDouble() > 0.85, eval.out.constData());
+    QVERIFY2(door["on_part"].toDouble() >= door["iou"].toDouble(), eval.out.constData());
+    // The generic prompt grounds what is most in view, not the handle.
+    const Run generic = runAdarpg({"perception", "eval", "--tasks", "door", "--scenes", "1", "--threads", "1",
+                                   "--prompt", "the table", "--json"});
+    QCOMPARE(generic.status, 0);
+    QVERIFY2(onlyObject(generic.out)["tasks"].toObject()["door"].toObject()["on_part"].toDouble() < 0.5,
+             generic.out.constData());
+  }
+
   void networkCommandsWaitPassivelyUnlessTheUserChose() {
     // The commands that run the network re-execute with libgomp's passive wait policy (two
     // spinning threads made an inference several times slower); the user's own choice stands.

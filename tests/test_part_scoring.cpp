@@ -153,11 +153,36 @@ private Q_SLOTS:
                    region(3, 185, 0.645f, 0.654f, 0.076f, 1.65f, 0.04f, 0, -1),         // grate, dark piece
                    region(4, 79, 0.640f, 0.654f, 0.073f, 3.87f, 0.07f, 0.0273f, 3),     // grate, edge on
                    region(5, 33036, 0.531f, 0.649f, 0.333f, 1.5f, 0.26f, -0.0042f, 0)}; // cooktop front
+    map.regions[0].normal = map.regions[1].normal = {-1, 0, 0};                         // the fronts stand upright
     map.bodyRegion = 0;
     map.objectZMax = 0.69f, map.objectRadius = 0.4f;
     const PartQuery q = parsePartQuery("The functional part is the right oven door, also called the right door, a "
                                        "handle, of the object in front of the robot arm, not the object's body or "
                                        "the table.");
+    QCOMPARE(bestOf(q, map), 2);
+    // Seen whole, the grate is longer than its bar, but it lies level: no door's front.
+    map.regions[3].extent = 0.25f;
+    QCOMPARE(bestOf(q, map), 2);
+  }
+  // A fridge's upper door: its handle, a bar 38 cm long and 4 cm across (its posts included),
+  // standing 5 cm out of the door, and the lower door's, 21 cm long, seen below it. A hand closes
+  // round a bar across its width, so a handle asked for may run a tall door's length: the upper
+  // door's handle is the upper one. The table's apron of the test above, 38 cm long but 8 cm
+  // across, stays no handle.
+  void aTallDoorsLongHandleIsAHandle() {
+    PartRegionMap map;
+    map.width = 640, map.height = 480;
+    map.regions = {region(0, 75474, 0.577f, 0.950f, 0.415f, 1.14f, 0.0f, 0, -1),        // upper door
+                   region(1, 23241, 0.100f, 0.509f, 0.477f, 1.88f, 0.74f, 0, -1),       // lower door
+                   region(2, 4097, 0.658f, 0.691f, 0.382f, 9.57f, 0.0f, 0.0476f, 0),    // upper handle
+                   region(3, 1419, 0.443f, 0.471f, 0.214f, 9.81f, 0.04f, 0.0469f, 1),   // lower handle
+                   region(4, 18653, 0.067f, 0.935f, 0.834f, 2.36f, 1.0f, -0.0077f, 0)}; // the body's side
+    for (auto& r : map.regions) r.normal = {-1, 0, 0};
+    map.bodyRegion = 0;
+    map.objectZMax = 0.97f, map.objectRadius = 0.3f;
+    const PartQuery q = parsePartQuery("The functional part is the fridge door handle, also called the upper door "
+                                       "handle or the upper fridge door or the top door, a handle, of the object in "
+                                       "front of the robot arm, not the object's body or the table.");
     QCOMPARE(bestOf(q, map), 2);
   }
   // A microwave's door with no handle on it, named by its sidecar as a handle: nothing in view

@@ -22,6 +22,10 @@ constexpr float kHandleReach = 0.06f;     // ... up to a handle's depth
 constexpr double kRivalMargin = 0.5;      // regions scoring within this of the best are its rivals
 constexpr float kOnTable = 0.01f;         // a region reaching this close to the table rests on it
 constexpr float kSideTie = 0.01f;         // regions this close sideways (m) are neither left nor right of the other
+constexpr float kHandSized = 0.3f;        // a hand-sized part is no longer than this (m) ...
+constexpr float kBarLength = 1.0f;        // ... but a bar a hand closes round may run a tall door's length
+constexpr float kHandWidth = 0.07f;       // ... as long as it is no wider across than a hand closes round
+constexpr float kBarElongation = 6.f;     // ... (its posts included, m) and this many times as long as wide
 
 // Hue, saturation and value of a mean colour, for the colour words.
 bool colourMatches(PartCue c, const Eigen::Vector3f& rgb) {
@@ -141,13 +145,18 @@ bool graspedByAPiece(const PartQuery& q) {
   return std::find(q.positive.begin(), q.positive.end(), PartCue::Mounted) != q.positive.end();
 }
 
-/// A door's or drawer's handle stands out of the door's or drawer's front, a panel longer than
-/// itself, not out of a piece no larger than itself beside it (a burner's grate seen edge on
-/// above an oven door, out of the grate's dark edge): how much its standing out counts, 0..1.
+/// How upright a face is, 0..1: a front stands up; one tilted 30 degrees from level is none.
+double upright(const PartRegion& r) { return clamp01((kUprightFront - std::abs(r.normal.z())) / kUprightFade); }
+
+/// A door's or drawer's handle stands out of the door's or drawer's front, an upright panel
+/// longer than itself, not out of a piece no larger than itself beside it (a burner's grate seen
+/// edge on above an oven door, out of the grate's dark edge) nor out of a level top (a grate's
+/// bar out of the cooktop): how much its standing out counts, 0..1.
 double frontShare(const PartQuery& q, const PartRegion& r, const PartRegionMap& map) {
   if (!kFrontParts.count(q.head) || !graspedByAPiece(q) || r.host < 0) return 1.0;
-  const double ratio = map.regions[std::size_t(r.host)].extent / std::max(1e-6f, r.extent);
-  return clamp01((ratio - 1.0) / (kHandlePanel - 1.0));
+  const PartRegion& host = map.regions[std::size_t(r.host)];
+  const double ratio = host.extent / std::max(1e-6f, r.extent);
+  return clamp01((ratio - 1.0) / (kHandlePanel - 1.0)) * upright(host);
 }
 
 /// Whether some region in view is a piece a hand could take a door, drawer or lid by: one
@@ -177,8 +186,7 @@ double ownScore(const PartQuery& q, const PartRegion& r, const PartRegionMap& ma
   double s = 0;
   // A door's or drawer's front, taken as a whole, is a flat upright panel, not the body's shell
   // seen over a corner (its top and side, one region of one colour).
-  if (large && kFrontParts.count(q.head))
-    s += (1.0 - clamp01(r.flatness / kFlatPanel)) * clamp01((kUprightFront - std::abs(r.normal.z())) / kUprightFade);
+  if (large && kFrontParts.count(q.head)) s += (1.0 - clamp01(r.flatness / kFlatPanel)) * upright(r);
   for (PartCue c : q.positive)
     if (!isPlaceCue(c) || !rankedAmongRivals(q, c)) s += weight(c) * score(c);
   for (PartCue c : q.negative)
@@ -193,8 +201,12 @@ double ownScore(const PartQuery& q, const PartRegion& r, const PartRegionMap& ma
   const bool standsOut = r.standoff >= kPartStandoff && r.standoff <= kHandleReach;
   const bool few = double(r.pixels) < std::max(40.0, 0.005 * double(total)) && !standsOut;
   if (r.pixels < 40 || (few && r.elongation > 2.0)) s -= 2.0;
-  // A hand-sized part is no longer than about 30 cm.
-  if (!q.head.empty() && !large) s -= 2.0 * clamp01((r.extent - 0.3) / 0.15);
+  // A hand-sized part is no longer than about 30 cm; a bar asked for (a handle, a rail: drawn
+  // out) is held across its width, so it may run the length of a tall fridge's door.
+  const bool bar = std::find(q.positive.begin(), q.positive.end(), PartCue::Elongated) != q.positive.end() &&
+                   r.elongation >= kBarElongation && r.extent <= kHandWidth * r.elongation;
+  const float longest = bar ? kBarLength : kHandSized;
+  if (!q.head.empty() && !large) s -= 2.0 * clamp01((r.extent - longest) / 0.15);
   // ... and stands clear of the table: what rests on it is a body, a base or a tray.
   if (!q.head.empty() && !large) s -= 1.5 * (1.0 - clamp01((r.zLow - 0.005) / 0.01));
   return s;
