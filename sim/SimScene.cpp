@@ -31,6 +31,8 @@ int partPixels(const Frame& frame, const std::string& task, const FunctionalPart
 
 namespace {
 
+constexpr double kOutOfRange = 1e3; // m: drawn this far down, a link is beyond the camera's far plane
+
 /// The scene camera: rendered on demand through EGL, created at the first capture so that
 /// physics-only use needs no GL at all.
 class SimCamera : public RgbdCamera {
@@ -60,27 +62,51 @@ public:
   }
 
 private:
-  /// How many pixels of the first part the camera sees from `offset`.
-  int firstPartPixels(const Eigen::Vector3d& offset) {
+  /// The first part's pixels seen from `offset`, and those the arm hides there (counted with
+  /// the arm drawn out of the camera's range).
+  struct PartView {
+    int seen = 0, hidden = 0;
+    bool hiddenMuch() const { return hidden > seen / 2; } // the arm hides more than a third of it
+  };
+  PartView firstPartView(const Eigen::Vector3d& offset) {
     renderer_->setView(object_.lookAt() + offset, object_.lookAt(), Eigen::Vector3d::UnitZ(), opt_.verticalFovDeg);
-    const Frame f = renderer_->render([this](std::int32_t id) { return world_.visualPose(id); });
-    return partPixels(f, object_.task(), object_.parts().front());
+    const FunctionalPart part = object_.parts().front();
+    PartView v;
+    v.seen = partPixels(renderer_->render([this](std::int32_t id) { return world_.visualPose(id); }), object_.task(),
+                        part);
+    const Frame bare = renderer_->render([this](std::int32_t id) {
+      Eigen::Isometry3d T = world_.visualPose(id);
+      if (isArm(id)) T.translation().z() -= kOutOfRange;
+      return T;
+    });
+    v.hidden = std::max(0, partPixels(bare, object_.task(), part) - v.seen);
+    return v;
+  }
+  bool isArm(std::int32_t id) const {
+    for (const auto& l : world_.visuals())
+      if (l.id == id) return l.name.rfind("arm/", 0) == 0;
+    return false;
   }
   /// The object's camera place; where the arm hides most of the first part from it (it shows
-  /// fewer than kWellSeen pixels), the alternative that shows at least twice as many.
+  /// fewer than kWellSeen pixels), the alternative that shows at least twice as many; where it
+  /// hides more than a third of it, the alternative where it hides the least share, if at most
+  /// half the share, and that still shows it well.
   void chooseView() {
     constexpr int kWellSeen = 100;
     Eigen::Vector3d best = object_.cameraOffset();
     const std::vector<Eigen::Vector3d> others = object_.cameraAlternatives();
     if (!others.empty() && !object_.parts().empty()) {
-      const int first = firstPartPixels(best);
-      int most = first;
-      if (first < kWellSeen)
-        for (const Eigen::Vector3d& o : others)
-          if (const int n = firstPartPixels(o); n > most && n >= 2 * first) {
-            most = n;
-            best = o;
-          }
+      const PartView first = firstPartView(best);
+      PartView most = first;
+      auto share = [](const PartView& v) { return double(v.hidden) / double(std::max(1, v.seen + v.hidden)); };
+      if (first.seen < kWellSeen || first.hiddenMuch())
+        for (const Eigen::Vector3d& o : others) {
+          const PartView v = firstPartView(o);
+          const bool better = first.seen < kWellSeen
+                                  ? v.seen > most.seen && v.seen >= 2 * first.seen
+                                  : v.seen >= kWellSeen && share(v) <= share(first) / 2 && share(v) < share(most);
+          if (better) most = v, best = o;
+        }
     }
     renderer_->setView(object_.lookAt() + best, object_.lookAt(), Eigen::Vector3d::UnitZ(), opt_.verticalFovDeg);
   }

@@ -394,6 +394,50 @@ class TestUrdfObjects : public QObject {
     QCOMPARE(meshes, 3);
   }
 
+  // A door panel 30 x 25 cm on a wide cabinet, where the arm's hand hangs in front of it in the
+  // object's usual view: the camera takes another of its places, where the arm hides little of it.
+  void theCameraLooksPastAnArmThatHidesMuchOfThePart() {
+    QTemporaryDir tmp;
+    const QDir dir(tmp.path());
+    write(dir.filePath("body.obj"), boxObj(0.4, 0.9, 0.7));
+    write(dir.filePath("door.obj"), boxObj(0.02, 0.3, 0.25));
+    const auto mesh = [](const char* file, const char* xyz) {
+      const std::string g = std::string("<origin xyz=\"") + xyz + "\"/><geometry><mesh filename=\"" + file +
+                            "\"/></geometry>";
+      return "<visual>" + g + "</visual><collision>" + g + "</collision>";
+    };
+    write(
+        dir.filePath("mobility.urdf"),
+        "<?xml version=\"1.0\"?>\n<robot name=\"wide\"><link name=\"base\"/>\n<link name=\"link_0\">" +
+            mesh("body.obj", "0 0 0.35") + "</link>\n<link name=\"link_1\">" + mesh("door.obj", "-0.01 0.21 0.465") +
+            "</link>\n<joint name=\"fixed\" type=\"fixed\"><parent link=\"base\"/><child link=\"link_0\"/></joint>\n"
+            "<joint name=\"joint_0\" type=\"revolute\"><origin xyz=\"-0.2 -0.425 0.05\"/><axis xyz=\"0 0 1\"/>"
+            "<parent link=\"link_0\"/><child link=\"link_1\"/><limit lower=\"0\" upper=\"1.5\"/></joint>\n</robot>\n");
+    write(dir.filePath("adarpg.json"), R"J({"task": "wide_door", "instruction": "open the door",
+      "urdf": "mobility.urdf", "pose": {"xyz": [0.75, 0, 0]},
+      "parts": [{"link": "link_1", "kind": "handle", "surface": "-x"}],
+      "success": {"when": "joint_0 > 0.5", "value": "joint_0", "threshold": 0.5, "quantity": "door opening (rad)"}})J");
+    SceneOptions options;
+    options.objectFile = dir.filePath("adarpg.json").toStdString();
+    SimScene scene("", 0, options);
+    const Frame f = scene.camera().capture();
+    std::int32_t door = -1;
+    for (const auto& l : f.labels)
+      if (l.name == "wide_door/link_1") door = l.id;
+    QVERIFY(door >= 0);
+    // The arm's pixels within the door's box in the image, against the door's own.
+    int u0 = f.width, u1 = -1, v0 = f.height, v1 = -1, doorPixels = 0;
+    for (int v = 0; v < f.height; ++v)
+      for (int u = 0; u < f.width; ++u)
+        if (f.linkIds[std::size_t(v * f.width + u)] == door)
+          ++doorPixels, u0 = std::min(u0, u), u1 = std::max(u1, u), v0 = std::min(v0, v), v1 = std::max(v1, v);
+    int armPixels = 0;
+    for (int v = v0; v <= v1; ++v)
+      for (int u = u0; u <= u1; ++u) armPixels += f.selfMask[std::size_t(v * f.width + u)] != 0;
+    QVERIFY2(doorPixels > 1000 && armPixels < doorPixels / 4,
+             qPrintable(QString("door %1 pixels, the arm %2 within its box").arg(doorPixels).arg(armPixels)));
+  }
+
   void objectCheckFramesThePartAndSaysWhetherTheArmReachesIt() {
     // A sidecar that names no camera: the camera frames its first part wherever the model
     // stands; the check reports the bounds, the masses, the pixels and the reach.
