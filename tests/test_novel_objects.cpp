@@ -28,14 +28,15 @@ public:
   int turnRange = 0;     ///< turns of the target before it opens (0: no turn needed); a lever's stop each way
   bool clockwise = true; ///< the way the target (or the release lever) turns
   bool releaseIsButton = true;
-  int releaseTurns = 3;      ///< turns of a release lever to unlock
-  int reach = 0;             ///< steps one grasp can move the part before the hand cannot follow (0: any)
-  int wristTurns = 0;        ///< turns one grasp can make before the wrist runs out (0: any)
-  bool freeBothWays = false; ///< the target turns the other way too, undoing its turns (a cap on a free thread)
-  int needed = 4;            ///< steps that open it
+  int releaseTurns = 3;        ///< turns of a release lever to unlock
+  int reach = 0;               ///< steps one grasp can move the part before the hand cannot follow (0: any)
+  int wristTurns = 0;          ///< turns one grasp can make before the wrist runs out (0: any)
+  bool freeBothWays = false;   ///< the target turns the other way too, undoing its turns (a cap on a free thread)
+  bool firstGraspOnly = false; ///< a grasp of the target afresh closes on nothing (only the first found its knob)
+  int needed = 4;              ///< steps that open it
   bool locked = false;
   bool letGoMoved = false; ///< the part was let go after it had moved
-  int turned = 0, leverTurned = 0, moved = 0, calls = 0, sinceGrasp = 0, turnsSinceGrasp = 0;
+  int turned = 0, leverTurned = 0, moved = 0, calls = 0, sinceGrasp = 0, turnsSinceGrasp = 0, targetGrasps = 0;
   std::string held, touched, lines;
 
   bool invoke(const SkillCall& c) override {
@@ -46,6 +47,8 @@ public:
       // lever was left at 0.23 rad of the 1.53 it had been turned after three grasps more).
       if (open == Swing && mentions(part, target) && turned != 0) turned += turned > 0 ? -1 : 1;
       touched.clear();
+      held.clear();
+      if (firstGraspOnly && mentions(part, target) && targetGrasps++ > 0) return false;
       held = part;
       sinceGrasp = turnsSinceGrasp = 0;
       return true;
@@ -211,6 +214,7 @@ private Q_SLOTS:
     QTest::newRow("a door whose arc leaves the hand's reach") << 8;
     QTest::newRow("a cap unscrewed further than one grasp turns") << 9;
     QTest::newRow("a lever turned to one side, the turn asked for") << 10;
+    QTest::newRow("a lid lifted straight off, lost once let go") << 11;
   }
   void generalPolicyOpensEveryKindOfMechanism() {
     QFETCH(int, family);
@@ -272,6 +276,11 @@ private Q_SLOTS:
         m.wristTurns = coin() ? 2 : 0;
         instruction = "turn the lever to one side";
         break;
+      case 11: // a pot's lid: no turn, and a grasp afresh misses its knob (a stock pot's was never lifted)
+        parts = {{"link_1", "lid", "", {}, {}}};
+        m.target = "lid";
+        m.firstGraspOnly = true;
+        break;
       default: break;
       }
       OfflineReasoner r;
@@ -282,7 +291,7 @@ private Q_SLOTS:
       l.wallSeconds = 60;
       const PolicyResult res = runner_.run(code, m, l);
       QVERIFY2(res.ok(), res.summary().c_str());
-      if (family == 4) QVERIFY(!m.letGoMoved); // a lift let go would fall back
+      if (family == 4 || family == 11) QVERIFY(!m.letGoMoved); // a lift let go would fall back
       worst = std::max(worst, res.skillCalls);
       if (m.opened())
         ++opened;

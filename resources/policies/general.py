@@ -131,6 +131,13 @@ def turn_then_open():
                     continue
                 log(f"it stopped after {rotations} turns and does not give")
                 return 0
+    if rotations == 0 and budget_left():
+        # It turns neither way: still held, it may come off by a plain motion (a lid lifted by
+        # its knob), which a grasp afresh might not find again.
+        way = probe(False)
+        if way >= 0:
+            log("it does not turn, but gives")
+            return open_from(way)
     log(f"turning gave nothing ({rotations} turns)")
     return 0
 
