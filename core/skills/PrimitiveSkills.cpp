@@ -189,7 +189,7 @@ bool PrimitiveSkills::approach(const std::string& part, bool grasp, std::string&
     if (grasp && !m.reached && gap >= kShortApproach && a + 1 < attempts.size()) {
       arm_.holdHere();
       arm_.moveTo(pre, p_.motionSeconds);
-      misses += which + "stopped " + mm(gap) + " before the grasp";
+      misses += which + "stopped " + mm(gap) + " before the grasp" + (m.note.empty() ? "" : " (" + m.note + ")");
       continue;
     }
     approached = true;
