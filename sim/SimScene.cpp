@@ -72,8 +72,9 @@ private:
     renderer_->setView(object_.lookAt() + offset, object_.lookAt(), Eigen::Vector3d::UnitZ(), opt_.verticalFovDeg);
     const FunctionalPart part = object_.parts().front();
     PartView v;
-    v.seen = partPixels(renderer_->render([this](std::int32_t id) { return world_.visualPose(id); }), object_.task(),
-                        part);
+    const Frame f = renderer_->render([this](std::int32_t id) { return world_.visualPose(id); });
+    v.seen = partPixels(f, object_.task(), part);
+    if (v.seen > 0 && !armNear(f, part)) return v; // nothing of the arm where it could hide the part
     const Frame bare = renderer_->render([this](std::int32_t id) {
       Eigen::Isometry3d T = world_.visualPose(id);
       if (isArm(id)) T.translation().z() -= kOutOfRange;
@@ -82,10 +83,34 @@ private:
     v.hidden = std::max(0, partPixels(bare, object_.task(), part) - v.seen);
     return v;
   }
-  bool isArm(std::int32_t id) const {
-    for (const auto& l : world_.visuals())
-      if (l.id == id) return l.name.rfind("arm/", 0) == 0;
+  /// Whether the arm is drawn within the part's box in the image, grown by half its size each
+  /// way (an arm hiding half of a door lies beside the half that shows).
+  bool armNear(const Frame& f, const FunctionalPart& part) {
+    const std::string label = object_.task() + "/" + partLabel(part.link, part.visuals);
+    std::int32_t id = -1;
+    for (const auto& l : f.labels)
+      if (l.name == label) id = l.id;
+    int u0 = f.width, u1 = -1, v0 = f.height, v1 = -1;
+    for (int v = 0; v < f.height; ++v)
+      for (int u = 0; u < f.width; ++u)
+        if (f.linkIds[std::size_t(v) * f.width + u] == id)
+          u0 = std::min(u0, u), u1 = std::max(u1, u), v0 = std::min(v0, v), v1 = std::max(v1, v);
+    const int gu = (u1 - u0) / 2 + 1, gv = (v1 - v0) / 2 + 1;
+    for (int v = std::max(0, v0 - gv); v <= std::min(f.height - 1, v1 + gv); ++v)
+      for (int u = std::max(0, u0 - gu); u <= std::min(f.width - 1, u1 + gu); ++u)
+        if (isArm(f.linkIds[std::size_t(v) * f.width + u])) return true;
     return false;
+  }
+  bool isArm(std::int32_t id) {
+    if (armIds_.empty()) {
+      armIds_.assign(1, 0);
+      for (const auto& l : world_.visuals())
+        if (l.id >= 0 && l.name.rfind("arm/", 0) == 0) {
+          if (std::size_t(l.id) >= armIds_.size()) armIds_.resize(std::size_t(l.id) + 1, 0);
+          armIds_[std::size_t(l.id)] = 1;
+        }
+    }
+    return id >= 0 && std::size_t(id) < armIds_.size() && armIds_[std::size_t(id)];
   }
   /// The object's camera place; where the arm hides most of the first part from it (it shows
   /// fewer than kWellSeen pixels), the alternative that shows at least twice as many; where it
@@ -115,6 +140,7 @@ private:
   const ArticulatedObject& object_;
   SceneOptions opt_;
   std::unique_ptr<OffscreenRenderer> renderer_;
+  std::vector<char> armIds_; ///< by visual id: the arm's links
 };
 
 } // namespace
