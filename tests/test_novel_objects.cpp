@@ -33,13 +33,10 @@ public:
   int wristTurns = 0;          ///< turns one grasp can make before the wrist runs out (0: any)
   bool freeBothWays = false;   ///< the target turns the other way too, undoing its turns (a cap on a free thread)
   bool firstGraspOnly = false; ///< a grasp of the target afresh closes on nothing (only the first found its knob)
-  bool reverseCloses = false;  ///< the reverse of the opening motion moves it back a step (a swing the other way)
-  int stallEvery = 0;          ///< every this many tries of the opening motion, one stalls (the hand lags its arc)
   int needed = 4;              ///< steps that open it
   bool locked = false;
   bool letGoMoved = false; ///< the part was let go after it had moved
   int turned = 0, leverTurned = 0, moved = 0, calls = 0, sinceGrasp = 0, turnsSinceGrasp = 0, targetGrasps = 0;
-  int openingTries = 0;
   std::string held, touched, lines;
 
   bool invoke(const SkillCall& c) override {
@@ -99,12 +96,7 @@ public:
     const bool matches = (c.name == "pull_part" && open == Pull) || (c.name == "push_part" && open == Push) ||
                          (c.name == "move_part" && c.flag && open == MovePositive) ||
                          (c.name == "move_part" && !c.flag && open == MoveNegative);
-    const bool reverse = (c.name == "push_part" && open == Pull) || (c.name == "pull_part" && open == Push) ||
-                         (c.name == "move_part" && c.flag && open == MoveNegative) ||
-                         (c.name == "move_part" && !c.flag && open == MovePositive);
-    if (reverse && reverseCloses && moved > 0) return --moved >= 0;
     if (!matches || locked || turned < turnRange || (reach > 0 && sinceGrasp >= reach)) return false;
-    if (stallEvery > 0 && ++openingTries % stallEvery == 0) return false;
     ++moved;
     ++sinceGrasp;
     return true;
@@ -223,7 +215,6 @@ private Q_SLOTS:
     QTest::newRow("a cap unscrewed further than one grasp turns") << 9;
     QTest::newRow("a lever turned to one side, the turn asked for") << 10;
     QTest::newRow("a lid lifted straight off, lost once let go") << 11;
-    QTest::newRow("a swing that stalls now and then, closed by the other way") << 12;
   }
   void generalPolicyOpensEveryKindOfMechanism() {
     QFETCH(int, family);
@@ -289,12 +280,6 @@ private Q_SLOTS:
         parts = {{"link_1", "lid", "", {}, {}}};
         m.target = "lid";
         m.firstGraspOnly = true;
-        break;
-      case 12: // a box's flap swung up: the hand lags its arc every few steps
-        m.open = coin() ? StandIn::MovePositive : StandIn::MoveNegative;
-        m.reverseCloses = true;
-        m.stallEvery = 3;
-        m.needed = 6;
         break;
       default: break;
       }

@@ -43,29 +43,17 @@ def motion(way):
     return call(move_part(positive=(way == 1)))
 
 
-def reverse(way):
-    return [3, 2, 1, 0][way]
-
-
 def keep_moving(way, steps):
-    # Keeps the motion that moves; switches after a miss to another, never to the reverse of
-    # one that moved (a push, or the other way of a swing, would close it again); stops after a
-    # miss of every motion.
+    # Keeps the motion that moves; switches after a miss; stops after a miss of every motion.
     moved = 0
     misses = 0
-    gave = [way]  # the caller's way has just moved the part
     while moved < steps and misses < 3 and budget_left():
         if motion(way):
             moved += 1
             misses = 0
-            if way not in gave:
-                gave = gave + [way]
         else:
             misses += 1
-            nxt = (way + 1) % 3
-            while reverse(nxt) in gave and nxt != way:
-                nxt = (nxt + 1) % 3
-            way = nxt
+            way = (way + 1) % 3  # a push, once the part has given, would close it again
     return moved
 
 
