@@ -21,8 +21,32 @@ const std::vector<std::string>& simulatedTasks() {
   return tasks;
 }
 
+namespace {
+
+/// The camera's label of a part: "<task>/<link>", or "<task>/<link>:<region>".
+std::string imageLabel(const std::string& task, const FunctionalPart& part) {
+  return task + "/" + partLabel(part.link, part.visuals);
+}
+
+/// By link id, whether it is one of the arm's links ("arm/..."), from a frame's labels.
+std::vector<char> armLinks(const std::vector<LinkLabel>& labels) {
+  std::vector<char> arm;
+  for (const auto& l : labels)
+    if (l.id >= 0 && l.name.rfind("arm/", 0) == 0) {
+      if (std::size_t(l.id) >= arm.size()) arm.resize(std::size_t(l.id) + 1, 0);
+      arm[std::size_t(l.id)] = 1;
+    }
+  return arm;
+}
+
+bool isArm(const std::vector<char>& arm, std::int32_t id) {
+  return id >= 0 && std::size_t(id) < arm.size() && arm[std::size_t(id)];
+}
+
+} // namespace
+
 int partPixels(const Frame& frame, const std::string& task, const FunctionalPart& part) {
-  const std::string label = task + "/" + partLabel(part.link, part.visuals);
+  const std::string label = imageLabel(task, part);
   int n = 0;
   for (const auto& l : frame.labels)
     if (l.name == label) n += int(std::count(frame.linkIds.begin(), frame.linkIds.end(), l.id));
@@ -47,17 +71,9 @@ public:
     Frame f = renderer_->render([this](std::int32_t id) { return world_.visualPose(id); });
     // The arm's links as drawn at its joint angles: the self-filter a real arm gets by drawing
     // its URDF from the calibrated camera.
-    std::vector<char> arm;
-    for (const auto& l : f.labels)
-      if (l.id >= 0 && l.name.rfind("arm/", 0) == 0) {
-        if (std::size_t(l.id) >= arm.size()) arm.resize(std::size_t(l.id) + 1, 0);
-        arm[std::size_t(l.id)] = 1;
-      }
+    const std::vector<char> arm = armLinks(f.labels);
     f.selfMask.assign(f.linkIds.size(), 0);
-    for (std::size_t i = 0; i < f.linkIds.size(); ++i) {
-      const std::int32_t id = f.linkIds[i];
-      f.selfMask[i] = id >= 0 && std::size_t(id) < arm.size() && arm[std::size_t(id)];
-    }
+    for (std::size_t i = 0; i < f.linkIds.size(); ++i) f.selfMask[i] = isArm(arm, f.linkIds[i]);
     return f;
   }
 
@@ -74,10 +90,11 @@ private:
     PartView v;
     const Frame f = renderer_->render([this](std::int32_t id) { return world_.visualPose(id); });
     v.seen = partPixels(f, object_.task(), part);
-    if (v.seen > 0 && !armNear(f, part)) return v; // nothing of the arm where it could hide the part
-    const Frame bare = renderer_->render([this](std::int32_t id) {
+    const std::vector<char> arm = armLinks(f.labels);
+    if (v.seen > 0 && !armNear(f, arm, part)) return v; // nothing of the arm where it could hide the part
+    const Frame bare = renderer_->render([&](std::int32_t id) {
       Eigen::Isometry3d T = world_.visualPose(id);
-      if (isArm(id)) T.translation().z() -= kOutOfRange;
+      if (isArm(arm, id)) T.translation().z() -= kOutOfRange;
       return T;
     });
     v.hidden = std::max(0, partPixels(bare, object_.task(), part) - v.seen);
@@ -85,8 +102,8 @@ private:
   }
   /// Whether the arm is drawn within the part's box in the image, grown by half its size each
   /// way (an arm hiding half of a door lies beside the half that shows).
-  bool armNear(const Frame& f, const FunctionalPart& part) {
-    const std::string label = object_.task() + "/" + partLabel(part.link, part.visuals);
+  bool armNear(const Frame& f, const std::vector<char>& arm, const FunctionalPart& part) const {
+    const std::string label = imageLabel(object_.task(), part);
     std::int32_t id = -1;
     for (const auto& l : f.labels)
       if (l.name == label) id = l.id;
@@ -98,19 +115,8 @@ private:
     const int gu = (u1 - u0) / 2 + 1, gv = (v1 - v0) / 2 + 1;
     for (int v = std::max(0, v0 - gv); v <= std::min(f.height - 1, v1 + gv); ++v)
       for (int u = std::max(0, u0 - gu); u <= std::min(f.width - 1, u1 + gu); ++u)
-        if (isArm(f.linkIds[std::size_t(v) * f.width + u])) return true;
+        if (isArm(arm, f.linkIds[std::size_t(v) * f.width + u])) return true;
     return false;
-  }
-  bool isArm(std::int32_t id) {
-    if (armIds_.empty()) {
-      armIds_.assign(1, 0);
-      for (const auto& l : world_.visuals())
-        if (l.id >= 0 && l.name.rfind("arm/", 0) == 0) {
-          if (std::size_t(l.id) >= armIds_.size()) armIds_.resize(std::size_t(l.id) + 1, 0);
-          armIds_[std::size_t(l.id)] = 1;
-        }
-    }
-    return id >= 0 && std::size_t(id) < armIds_.size() && armIds_[std::size_t(id)];
   }
   /// The object's camera place; where the arm hides most of the first part from it (it shows
   /// fewer than kWellSeen pixels), the alternative that shows at least twice as many; where it
@@ -140,7 +146,6 @@ private:
   const ArticulatedObject& object_;
   SceneOptions opt_;
   std::unique_ptr<OffscreenRenderer> renderer_;
-  std::vector<char> armIds_; ///< by visual id: the arm's links
 };
 
 } // namespace
